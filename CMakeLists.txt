@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(acrl_studio VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Interactive actor-critic RL user-study tool (Mathewson & Pilarski 2017)")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ACRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ACRL_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(ACRL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+include(cmake/CompileOptions.cmake)
+include(cmake/Dependencies.cmake)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(ACRL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ACRL_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,8 @@
+# The headless command-line tool: thin wiring over core/.
+add_library(acrl_cli_commands STATIC arguments.cc progress_bar.cc batch_command.cc)
+target_link_libraries(acrl_cli_commands PUBLIC acrl_options acrl_batch)
+target_compile_definitions(acrl_cli_commands PRIVATE ACRL_VERSION="${PROJECT_VERSION}")
+
+add_executable(acrl-cli main.cpp)
+target_link_libraries(acrl-cli PRIVATE acrl_cli_commands)
+target_compile_definitions(acrl-cli PRIVATE ACRL_VERSION="${PROJECT_VERSION}")

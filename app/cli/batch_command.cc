@@ -1,0 +1,219 @@
+#include <cstdio>
+#include <sstream>
+
+#include "app/cli/arguments.h"
+#include "app/cli/commands.h"
+#include "app/cli/progress_bar.h"
+#include "core/batch/batch_runner.h"
+#include "core/io/csv.h"
+#include "core/io/number_format.h"
+#include "core/io/text_file.h"
+
+namespace acrl::cli {
+namespace {
+
+ArgumentParser batchParser() {
+  ArgumentParser p("acrl-cli batch --conditions LIST --out DIR [options]",
+                   "Runs the listed conditions headless, --runs seeds each, and writes per-run\n"
+                   "CSVs, runs.csv, summary.csv, summary.json and parameters.txt into DIR.\n"
+                   "Run r of every condition uses seed (--seed + r).");
+  p.option({"conditions", "LIST", "comma-separated: C, CF, F, simCF, simC"})
+      .option({"runs", "N", "runs (seeds) per condition, default 30"})
+      .option({"seed", "N", "first seed, default 1"})
+      .option({"jobs", "N", "worker threads, default 1"})
+      .option({"out", "DIR", "output folder; must not exist unless --force"})
+      .option({"force", "", "write into an existing output folder, replacing its batch files"})
+      .option({"shard", "I/N", "run only shard I of N (1-based) of the seeds"})
+      .option({"steps", "N", "steps per run (same as --set steps=N), default 10400"})
+      .option({"set", "KEY=VALUE", "override a parameter, e.g. smear=0.99", true})
+      .option({"params", "FILE", "read parameters from a parameters.txt (key=value) file"})
+      .option({"control-script", "FILE",
+               "CSV with a 'signal' column, one row per step: the participant's control\n"
+               "                            signal for C and CF"})
+      .option({"presses", "FILE",
+               "CSV with columns step,button (reward|punish): the participant's presses\n"
+               "                            for CF and F"})
+      .option({"no-steps", "", "skip the per-step CSVs (metrics and summaries only)"});
+  return p;
+}
+
+std::vector<const Condition*> parseConditions(const std::string& list) {
+  std::vector<const Condition*> out;
+  std::stringstream in(list);
+  std::string code;
+  while (std::getline(in, code, ',')) {
+    const Condition* c = findCondition(code);
+    if (!c) throw UsageError("unknown condition \"" + code + "\"; use " + conditionCodeList());
+    for (const Condition* seen : out)
+      if (seen == c) throw UsageError("condition " + code + " listed twice");
+    out.push_back(c);
+  }
+  if (out.empty()) throw UsageError("--conditions is empty; use " + conditionCodeList());
+  return out;
+}
+
+std::vector<double> readControlScript(const std::string& path) {
+  const CsvTable table = parseCsv(readTextFile(path), path);
+  const std::size_t col = table.column("signal", path);
+  std::vector<double> values;
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const auto v = parseDouble(table.rows[i][col]);
+    if (!v) throw UsageError(path + " line " + std::to_string(i + 2) + ": signal is not a number");
+    values.push_back(*v);
+  }
+  return values;
+}
+
+std::vector<ScriptedPress> readPresses(const std::string& path) {
+  const CsvTable table = parseCsv(readTextFile(path), path);
+  const std::size_t stepCol = table.column("step", path);
+  const std::size_t buttonCol = table.column("button", path);
+  std::vector<ScriptedPress> presses;
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const auto step = parseInt(table.rows[i][stepCol]);
+    const std::string& button = table.rows[i][buttonCol];
+    if (!step || *step < 0 || (button != "reward" && button != "punish"))
+      throw UsageError(path + " line " + std::to_string(i + 2) +
+                       ": expected a step >= 0 and button reward or punish");
+    presses.push_back({*step, button == "reward"});
+  }
+  return presses;
+}
+
+BatchOptions parseBatchOptions(const Arguments& a) {
+  BatchOptions o;
+  if (!a.has("conditions")) throw UsageError("--conditions is required");
+  if (!a.has("out")) throw UsageError("--out is required");
+  o.conditions = parseConditions(a.value("conditions"));
+  o.runs = static_cast<int>(a.integer("runs", 30, 1, 100000));
+  o.seed = static_cast<std::uint64_t>(a.integer("seed", 1, 0, (1LL << 53)));
+  o.jobs = static_cast<int>(a.integer("jobs", 1, 1, 256));
+  o.outDir = a.value("out");
+  o.force = a.has("force");
+  o.writeSteps = !a.has("no-steps");
+  if (a.has("shard")) {
+    const auto shard = Shard::parse(a.value("shard"));
+    if (!shard) throw UsageError("--shard must be I/N with 1 <= I <= N, not \"" + a.value("shard") + "\"");
+    o.shard = *shard;
+  }
+  try {
+    if (a.has("params")) o.params = Parameters::fromKeyValue(readTextFile(a.value("params")));
+    if (a.has("steps")) o.params.set("steps", a.value("steps"));
+    for (const std::string& kv : a.values("set")) {
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) throw UsageError("--set expects KEY=VALUE, not \"" + kv + "\"");
+      o.params.set(kv.substr(0, eq), kv.substr(eq + 1));
+    }
+  } catch (const ParameterError& e) {
+    throw UsageError(e.what());
+  }
+  const std::vector<std::string> errors = o.params.validate();
+  if (!errors.empty()) throw UsageError("invalid parameter " + errors.front());
+  if (a.has("control-script")) o.inputs.control = readControlScript(a.value("control-script"));
+  if (a.has("presses")) o.inputs.presses = readPresses(a.value("presses"));
+  return o;
+}
+
+void printSummary(const std::vector<RunRow>& rows, double seconds) {
+  std::printf("%-10s %5s %12s %12s %12s %10s\n", "condition", "runs", "MAE median", "MAE q1",
+              "MAE q3", "feedback");
+  for (const ConditionSummary& s : summarizeRuns(rows)) {
+    const Condition* c = findCondition(s.condition);
+    std::printf("%-10s %5d %12.4f %12.4f %12.4f %10.0f\n",
+                std::string(c ? c->label : s.condition).c_str(), s.runs, s.mae.median, s.mae.q1,
+                s.mae.q3, s.feedbackCount.median);
+  }
+  std::printf("%.2f s\n", seconds);
+}
+
+}  // namespace
+
+int batchCommand(const std::vector<std::string>& args) {
+  const ArgumentParser parser = batchParser();
+  BatchOptions options;
+  try {
+    const Arguments a = parser.parse(args, false);
+    if (a.has("help")) {
+      std::printf("%s", parser.help().c_str());
+      return kExitOk;
+    }
+    options = parseBatchOptions(a);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "acrl-cli batch: %s\nTry 'acrl-cli batch --help'.\n", e.what());
+    return kExitUsage;
+  } catch (const std::exception& e) {  // unreadable or malformed input files
+    std::fprintf(stderr, "acrl-cli batch: %s\n", e.what());
+    return kExitUsage;
+  }
+
+  const int total = static_cast<int>(
+      planBatch(options.conditions, options.runs, options.seed, options.shard).size());
+  std::string codes;
+  for (const Condition* c : options.conditions) codes += (codes.empty() ? "" : ",") + std::string(c->code);
+  std::fprintf(stderr, "acrl-cli batch: %d runs of %s (%lld steps each, %s arm), seeds %llu..%llu%s, %d thread%s -> %s\n",
+               total, codes.c_str(), static_cast<long long>(options.params.steps),
+               options.params.arm.c_str(), static_cast<unsigned long long>(options.seed),
+               static_cast<unsigned long long>(options.seed + options.runs - 1),
+               options.shard.whole() ? "" : (", shard " + options.shard.toString()).c_str(),
+               options.jobs, options.jobs == 1 ? "" : "s", options.outDir.string().c_str());
+
+  ProgressBar bar("runs");
+  try {
+    const BatchResult result =
+        runBatch(options, [&bar](int done, int all) { bar.update(done, all); });
+    bar.finish();
+    printSummary(result.rows, result.seconds);
+    return kExitOk;
+  } catch (const BatchError& e) {
+    bar.finish();
+    std::fprintf(stderr, "acrl-cli batch: %s\n", e.what());
+    return kExitUsage;
+  } catch (const RunError& e) {
+    bar.finish();
+    std::fprintf(stderr, "acrl-cli batch: %s\n", e.what());
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    bar.finish();
+    std::fprintf(stderr, "acrl-cli batch: %s\nRuns finished before the failure are in %s/runs.\n",
+                 e.what(), options.outDir.string().c_str());
+    return kExitFailure;
+  }
+}
+
+int mergeCommand(const std::vector<std::string>& args) {
+  ArgumentParser parser("acrl-cli merge --out DIR SHARD_DIR...",
+                        "Combines the output folders of the shards of one sweep (acrl-cli batch\n"
+                        "--shard I/N) into DIR, and recomputes its summary.");
+  parser.option({"out", "DIR", "merged output folder; must not exist unless --force"})
+      .option({"force", "", "write into an existing output folder, replacing its batch files"});
+  std::vector<std::filesystem::path> shards;
+  Arguments a;
+  try {
+    a = parser.parse(args, true);
+    if (a.has("help")) {
+      std::printf("%s", parser.help().c_str());
+      return kExitOk;
+    }
+    if (!a.has("out")) throw UsageError("--out is required");
+    if (a.positional().empty()) throw UsageError("name at least one shard folder");
+    for (const std::string& s : a.positional()) shards.emplace_back(s);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "acrl-cli merge: %s\nTry 'acrl-cli merge --help'.\n", e.what());
+    return kExitUsage;
+  }
+  try {
+    const BatchResult merged = mergeBatches(shards, a.value("out"), a.has("force"));
+    std::fprintf(stderr, "acrl-cli merge: %zu runs from %zu shards -> %s\n", merged.rows.size(),
+                 shards.size(), a.value("out").c_str());
+    printSummary(merged.rows, merged.seconds);
+    return kExitOk;
+  } catch (const BatchError& e) {
+    std::fprintf(stderr, "acrl-cli merge: %s\n", e.what());
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "acrl-cli merge: %s\n", e.what());
+    return kExitFailure;
+  }
+}
+
+}  // namespace acrl::cli

@@ -1,0 +1,14 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace acrl::cli {
+
+/// `acrl-cli batch ...`: headless sweeps of conditions and seeds. Returns the exit code.
+int batchCommand(const std::vector<std::string>& args);
+/// `acrl-cli merge ...`: combines the shard folders of one sweep. Returns the exit code.
+int mergeCommand(const std::vector<std::string>& args);
+
+
+}  // namespace acrl::cli

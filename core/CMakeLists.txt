@@ -1,0 +1,10 @@
+# The core: plain C++17 (+ Eigen). No target here links Qt.
+add_subdirectory(random)
+add_subdirectory(io)
+add_subdirectory(learning)
+add_subdirectory(robot)
+add_subdirectory(task)
+add_subdirectory(signals)
+add_subdirectory(stats)
+add_subdirectory(study)
+add_subdirectory(batch)

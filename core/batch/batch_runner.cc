@@ -1,0 +1,202 @@
+#include "core/batch/batch_runner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "core/io/text_file.h"
+
+namespace acrl {
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const kBatchFiles[] = {"runs.csv", "summary.csv", "summary.json", "parameters.txt"};
+
+std::string runFileName(const BatchTask& task) {
+  return "runs/" + std::string(task.condition->code) + "-seed" + std::to_string(task.seed) + ".csv";
+}
+
+int conditionRank(const std::string& code) {
+  const auto& all = allConditions();
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (all[i].code == code) return static_cast<int>(i);
+  return static_cast<int>(all.size());
+}
+
+void sortRows(std::vector<RunRow>& rows, const std::vector<const Condition*>& order) {
+  const auto rank = [&order](const std::string& code) {
+    for (std::size_t i = 0; i < order.size(); ++i)
+      if (order[i]->code == code) return static_cast<int>(i);
+    return static_cast<int>(order.size()) + conditionRank(code);
+  };
+  std::stable_sort(rows.begin(), rows.end(), [&](const RunRow& a, const RunRow& b) {
+    const int ra = rank(a.condition), rb = rank(b.condition);
+    return ra != rb ? ra < rb : a.run < b.run;
+  });
+}
+
+}  // namespace
+
+void prepareOutputDir(const fs::path& outDir, bool force) {
+  std::error_code ec;
+  if (fs::exists(outDir, ec)) {
+    if (!force)
+      throw BatchError(outDir.string() + " already exists; choose another folder or pass --force");
+    if (!fs::is_directory(outDir, ec)) throw BatchError(outDir.string() + " is not a folder");
+    fs::remove_all(outDir / "runs", ec);
+    for (const char* name : kBatchFiles) fs::remove(outDir / name, ec);
+  }
+  fs::create_directories(outDir / "runs", ec);
+  if (ec) throw BatchError("cannot create " + (outDir / "runs").string() + ": " + ec.message());
+}
+
+BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  if (options.conditions.empty()) throw BatchError("no conditions to run");
+  if (options.runs < 1) throw BatchError("runs must be at least 1");
+
+  // fail on bad parameters or missing inputs before touching the disk
+  const std::vector<BatchTask> tasks =
+      planBatch(options.conditions, options.runs, options.seed, options.shard);
+  for (const Condition* c : options.conditions) checkRunInputs(options.params, *c, options.inputs);
+  prepareOutputDir(options.outDir, options.force);
+
+  std::vector<RunRow> rows(tasks.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex progressMutex;
+  int done = 0;
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+
+  const auto worker = [&]() {
+    while (true) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= tasks.size()) return;
+      {
+        std::lock_guard<std::mutex> lock(failureMutex);
+        if (failure) return;
+      }
+      try {
+        const BatchTask& task = tasks[i];
+        const auto runStart = Clock::now();
+        const RunResult result = simulateRun(options.params, *task.condition, task.seed, options.inputs);
+        RunRow& row = rows[i];
+        row.condition = std::string(task.condition->code);
+        row.run = task.run;
+        row.seed = task.seed;
+        row.mae = result.metrics.mae;
+        row.maeFirst1000 = result.metrics.maeFirst1000;
+        row.emgError = result.metrics.emgError;
+        row.feedbackCount = result.metrics.feedbackCount;
+        row.convergenceStep = result.metrics.convergenceStep;
+        if (options.writeSteps) {
+          row.file = runFileName(task);
+          writeTextFileAtomic(options.outDir / row.file, stepRecordsCsv(result.records));
+        }
+        row.seconds = std::chrono::duration<double>(Clock::now() - runStart).count();
+        std::lock_guard<std::mutex> lock(progressMutex);
+        ++done;
+        if (progress) progress(done, static_cast<int>(tasks.size()));
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failureMutex);
+        if (!failure) failure = std::current_exception();
+        return;
+      }
+    }
+  };
+
+  const int jobs = std::clamp(options.jobs, 1, std::max(1, static_cast<int>(tasks.size())));
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+
+  BatchResult result;
+  result.rows = std::move(rows);
+  sortRows(result.rows, options.conditions);
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+
+  JsonValue extra = JsonValue::object();
+  extra["seed"] = static_cast<double>(options.seed);
+  extra["runs_per_condition"] = options.runs;
+  extra["shard"] = options.shard.toString();
+  extra["jobs"] = jobs;
+  writeBatchFiles(options.outDir, result.rows, options.params, result.seconds, extra);
+  return result;
+}
+
+BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path& outDir,
+                         bool force) {
+  if (shardDirs.empty()) throw BatchError("no shard folders to merge");
+  std::optional<Parameters> params;
+  BatchResult merged;
+  std::set<std::pair<std::string, std::uint64_t>> seen;
+  std::vector<std::pair<fs::path, RunRow>> sources;
+  JsonValue extra = JsonValue::object();
+
+  for (const fs::path& dir : shardDirs) {
+    Parameters p;
+    try {
+      p = Parameters::fromKeyValue(readTextFile(dir / "parameters.txt"));
+    } catch (const FileError& e) {
+      throw BatchError(std::string(e.what()) + " (is " + dir.string() + " a batch folder?)");
+    } catch (const ParameterError& e) {
+      throw BatchError((dir / "parameters.txt").string() + ": " + e.what());
+    }
+    if (params && *params != p)
+      throw BatchError(dir.string() + " was run with other parameters than " +
+                       shardDirs.front().string() + "; shards of one sweep must match");
+    params = p;
+    try {
+      const JsonValue summary = parseJson(readTextFile(dir / "summary.json"));
+      merged.seconds += summary.at("seconds").asNumber();
+      if (summary.contains("seed")) extra["seed"] = summary.at("seed");
+      if (summary.contains("runs_per_condition"))
+        extra["runs_per_condition"] = summary.at("runs_per_condition");
+    } catch (const std::exception& e) {
+      throw BatchError((dir / "summary.json").string() + ": " + e.what());
+    }
+    const fs::path runsFile = dir / "runs.csv";
+    std::vector<RunRow> rows;
+    try {
+      rows = parseRunsCsv(readTextFile(runsFile), runsFile.string());
+    } catch (const FileError& e) {
+      throw BatchError(e.what());
+    }
+    for (const RunRow& r : rows) {
+      if (!seen.insert({r.condition, r.seed}).second)
+        throw BatchError(runsFile.string() + ": run " + r.condition + " seed " +
+                         std::to_string(r.seed) + " appears in more than one shard");
+      sources.emplace_back(dir, r);
+    }
+  }
+
+  prepareOutputDir(outDir, force);
+  for (auto& [dir, row] : sources) {
+    if (!row.file.empty()) {
+      const fs::path from = dir / row.file;
+      const fs::path to = outDir / row.file;
+      std::error_code ec;
+      fs::create_hard_link(from, to, ec);
+      if (ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
+      if (ec) throw BatchError("cannot copy " + from.string() + " to " + to.string() + ": " + ec.message());
+    }
+    merged.rows.push_back(row);
+  }
+  std::vector<const Condition*> order;
+  for (const Condition& c : allConditions()) order.push_back(&c);
+  sortRows(merged.rows, order);
+  extra["shards"] = static_cast<int>(shardDirs.size());
+  extra["shard"] = std::string("merged");
+  writeBatchFiles(outDir, merged.rows, *params, merged.seconds, extra);
+  return merged;
+}
+
+}  // namespace acrl

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/batch/batch_plan.h"
+#include "core/batch/batch_summary.h"
+#include "core/study/parameters.h"
+#include "core/study/run.h"
+
+namespace acrl {
+
+/// What a batch runs and where it writes.
+struct BatchOptions {
+  Parameters params;
+  std::vector<const Condition*> conditions;
+  int runs = 30;               ///< runs per condition
+  std::uint64_t seed = 1;      ///< run r uses seed + r
+  int jobs = 1;                ///< worker threads
+  Shard shard;
+  std::filesystem::path outDir;
+  bool force = false;          ///< allow an existing outDir
+  bool writeSteps = true;      ///< write each run's per-step CSV under runs/
+  RunInputs inputs;            ///< streams for the participant conditions, shared by all runs
+};
+
+/// Called from the worker threads, serialised by the runner: runs finished so far, and total.
+using BatchProgress = std::function<void(int done, int total)>;
+
+/// The rows of a finished batch, sorted by condition order then run, and its wall time.
+struct BatchResult {
+  std::vector<RunRow> rows;
+  double seconds = 0.0;
+};
+
+/// Runs every task of the plan on `jobs` threads and writes, in outDir: runs/<condition>-seed<N>.csv
+/// (one per run), runs.csv, summary.csv, summary.json and parameters.txt. The result does not
+/// depend on `jobs`. Throws BatchError if outDir exists and force is off, RunError for bad
+/// parameters or inputs (before any run starts), and FileError if a file cannot be written;
+/// the runs written before a failure stay on disk.
+BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress = {});
+
+/// Combines the shard folders of one sweep into `outDir`: their parameters must be identical and
+/// no run may appear twice. The per-run CSVs are linked (or copied) into outDir/runs, and the
+/// summary is recomputed; "seconds" is the sum of the shards' times. Throws BatchError.
+BatchResult mergeBatches(const std::vector<std::filesystem::path>& shardDirs,
+                         const std::filesystem::path& outDir, bool force);
+
+/// Creates outDir for writing. Throws BatchError if it exists and `force` is off; with force,
+/// removes the files a batch writes there (and nothing else).
+void prepareOutputDir(const std::filesystem::path& outDir, bool force);
+
+}  // namespace acrl

@@ -1,0 +1,155 @@
+#include "core/batch/batch_summary.h"
+
+#include <algorithm>
+
+#include "core/io/csv.h"
+#include "core/io/number_format.h"
+#include "core/io/text_file.h"
+#include "core/study/conditions.h"
+
+namespace acrl {
+namespace {
+
+const std::vector<std::string> kRunColumns = {
+    "condition", "run",           "seed",         "mae_rad", "mae_first1000_rad",
+    "emg_error", "feedback_count", "convergence_step", "seconds", "file"};
+
+JsonValue summaryObject(const Summary& s, bool quartiles) {
+  JsonValue o = JsonValue::object();
+  o["median"] = s.median;
+  if (quartiles) {
+    o["q1"] = s.q1;
+    o["q3"] = s.q3;
+  }
+  o["min"] = s.min;
+  o["max"] = s.max;
+  o["mean"] = s.mean;
+  return o;
+}
+
+}  // namespace
+
+std::vector<ConditionSummary> summarizeRuns(const std::vector<RunRow>& rows) {
+  std::vector<std::string> order;
+  for (const RunRow& r : rows)
+    if (std::find(order.begin(), order.end(), r.condition) == order.end())
+      order.push_back(r.condition);
+  std::vector<ConditionSummary> out;
+  for (const std::string& code : order) {
+    std::vector<double> mae, feedback;
+    for (const RunRow& r : rows) {
+      if (r.condition != code) continue;
+      mae.push_back(r.mae);
+      feedback.push_back(r.feedbackCount);
+    }
+    ConditionSummary s;
+    s.condition = code;
+    s.runs = static_cast<int>(mae.size());
+    s.mae = summarize(mae);
+    s.feedbackCount = summarize(feedback);
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::string runsCsv(const std::vector<RunRow>& rows) {
+  CsvWriter csv;
+  csv.row(kRunColumns);
+  for (const RunRow& r : rows) {
+    csv.field(r.condition).field(r.run).field(std::to_string(r.seed)).field(r.mae);
+    csv.field(r.maeFirst1000).field(r.emgError).field(r.feedbackCount);
+    csv.field(static_cast<long long>(r.convergenceStep)).field(r.seconds).field(r.file).endRow();
+  }
+  return csv.take();
+}
+
+std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& sourceName) {
+  try {
+    const CsvTable table = parseCsv(text, sourceName);
+    std::vector<std::size_t> col;
+    for (const std::string& name : kRunColumns) col.push_back(table.column(name, sourceName));
+    std::vector<RunRow> rows;
+    int line = 1;
+    for (const auto& f : table.rows) {
+      ++line;
+      const auto bad = [&](const std::string& what) {
+        return BatchError(sourceName + " record " + std::to_string(line - 1) + ": bad " + what);
+      };
+      RunRow r;
+      r.condition = f[col[0]];
+      if (!findCondition(r.condition)) throw bad("condition \"" + r.condition + "\"");
+      const auto run = parseInt(f[col[1]]);
+      const auto seed = parseInt(f[col[2]]);
+      const auto mae = parseDouble(f[col[3]]);
+      const auto mae1000 = parseDouble(f[col[4]]);
+      const auto emg = parseDouble(f[col[5]]);
+      const auto feedback = parseInt(f[col[6]]);
+      const auto convergence = parseInt(f[col[7]]);
+      const auto seconds = parseDouble(f[col[8]]);
+      if (!run || *run < 0) throw bad("run");
+      if (!seed || *seed < 0) throw bad("seed");
+      if (!mae || !mae1000 || !emg) throw bad("metric");
+      if (!feedback || *feedback < 0) throw bad("feedback_count");
+      if (!convergence || !seconds) throw bad("convergence_step or seconds");
+      r.run = static_cast<int>(*run);
+      r.seed = static_cast<std::uint64_t>(*seed);
+      r.mae = *mae;
+      r.maeFirst1000 = *mae1000;
+      r.emgError = *emg;
+      r.feedbackCount = static_cast<int>(*feedback);
+      r.convergenceStep = *convergence;
+      r.seconds = *seconds;
+      r.file = f[col[9]];
+      rows.push_back(r);
+    }
+    return rows;
+  } catch (const CsvError& e) {
+    throw BatchError(e.what());
+  }
+}
+
+std::string summaryCsv(const std::vector<ConditionSummary>& summaries) {
+  CsvWriter csv;
+  csv.row({"condition", "label", "runs", "mae_median", "mae_q1", "mae_q3", "mae_min", "mae_max",
+           "mae_mean", "feedback_median", "feedback_q1", "feedback_q3", "feedback_min",
+           "feedback_max", "feedback_mean"});
+  for (const ConditionSummary& s : summaries) {
+    const Condition* c = findCondition(s.condition);
+    csv.field(s.condition).field(c ? c->label : s.condition).field(s.runs);
+    for (const Summary* x : {&s.mae, &s.feedbackCount})
+      csv.field(x->median).field(x->q1).field(x->q3).field(x->min).field(x->max).field(x->mean);
+    csv.endRow();
+  }
+  return csv.take();
+}
+
+JsonValue summaryJson(const std::vector<ConditionSummary>& summaries, const Parameters& params,
+                      double seconds, const JsonValue& extra) {
+  JsonValue root = extra.isObject() ? extra : JsonValue::object();
+  JsonValue conditions = JsonValue::object();
+  for (const ConditionSummary& s : summaries) {
+    JsonValue c = JsonValue::object();
+    const Condition* known = findCondition(s.condition);
+    c["label"] = std::string(known ? known->label : s.condition);
+    c["runs"] = s.runs;
+    c["mae"] = summaryObject(s.mae, true);
+    c["feedback_count"] = summaryObject(s.feedbackCount, true);
+    conditions[s.condition] = c;
+  }
+  root["conditions"] = conditions;
+  root["parameters"] = params.toJson();
+  root["seconds"] = seconds;
+  return root;
+}
+
+void writeBatchFiles(const std::filesystem::path& dir, const std::vector<RunRow>& rows,
+                     const Parameters& params, double seconds, const JsonValue& extra) {
+  const std::vector<ConditionSummary> summaries = summarizeRuns(rows);
+  writeTextFileAtomic(dir / "runs.csv", runsCsv(rows));
+  writeTextFileAtomic(dir / "summary.csv", summaryCsv(summaries));
+  writeTextFileAtomic(dir / "summary.json",
+                      summaryJson(summaries, params, seconds, extra).dump(2) + "\n");
+  writeTextFileAtomic(dir / "parameters.txt", params.toKeyValue());
+}
+
+}  // namespace acrl

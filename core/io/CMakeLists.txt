@@ -1,0 +1,2 @@
+add_library(acrl_io STATIC number_format.cc json.cc csv.cc text_file.cc)
+target_link_libraries(acrl_io PUBLIC acrl_options)

@@ -1,0 +1,132 @@
+#include "core/io/csv.h"
+
+#include "core/io/number_format.h"
+
+namespace acrl {
+
+void CsvWriter::separator() {
+  if (m_rowStarted) m_text += ',';
+  m_rowStarted = true;
+}
+
+CsvWriter& CsvWriter::field(std::string_view text) {
+  separator();
+  if (text.find_first_of(",\"\r\n") == std::string_view::npos) {
+    m_text += text;
+    return *this;
+  }
+  m_text += '"';
+  for (const char c : text) {
+    if (c == '"') m_text += '"';
+    m_text += c;
+  }
+  m_text += '"';
+  return *this;
+}
+
+CsvWriter& CsvWriter::field(double value) {
+  separator();
+  appendDouble(m_text, value);
+  return *this;
+}
+
+CsvWriter& CsvWriter::field(long long value) {
+  separator();
+  m_text += std::to_string(value);
+  return *this;
+}
+
+CsvWriter& CsvWriter::endRow() {
+  m_text += "\r\n";
+  m_rowStarted = false;
+  return *this;
+}
+
+CsvWriter& CsvWriter::row(const std::vector<std::string>& fields) {
+  for (const std::string& f : fields) field(std::string_view(f));
+  return endRow();
+}
+
+std::size_t CsvTable::column(const std::string& name, const std::string& what) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return i;
+  throw CsvError(what + ": no column \"" + name + "\"");
+}
+
+CsvTable parseCsv(std::string_view text, const std::string& sourceName) {
+  CsvTable table;
+  std::vector<std::string> record;
+  std::string field;
+  bool inQuotes = false;
+  bool haveHeader = false;
+  bool fieldStarted = false;  // anything seen on this record yet
+  int line = 1;
+  int recordLine = 1;
+
+  const auto endRecord = [&]() {
+    record.push_back(std::move(field));
+    field.clear();
+    if (!haveHeader) {
+      table.header = std::move(record);
+      haveHeader = true;
+    } else {
+      if (record.size() != table.header.size())
+        throw CsvError(sourceName + " line " + std::to_string(recordLine) + ": " +
+                       std::to_string(record.size()) + " fields, the header has " +
+                       std::to_string(table.header.size()));
+      table.rows.push_back(std::move(record));
+    }
+    record.clear();
+    fieldStarted = false;
+  };
+
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inQuotes) {
+      if (c == '"') {
+        if (i + 1 < text.size() && text[i + 1] == '"') {
+          field += '"';
+          ++i;
+        } else {
+          inQuotes = false;
+        }
+      } else {
+        if (c == '\n') ++line;
+        field += c;
+      }
+      continue;
+    }
+    switch (c) {
+      case '"':
+        if (!field.empty())
+          throw CsvError(sourceName + " line " + std::to_string(line) +
+                         ": a quote inside an unquoted field");
+        inQuotes = true;
+        fieldStarted = true;
+        break;
+      case ',':
+        record.push_back(std::move(field));
+        field.clear();
+        fieldStarted = true;
+        break;
+      case '\r':
+        if (i + 1 < text.size() && text[i + 1] == '\n') break;  // CRLF: the LF ends it
+        field += c;
+        break;
+      case '\n':
+        if (fieldStarted || !field.empty() || !record.empty()) endRecord();
+        ++line;
+        recordLine = line;
+        break;
+      default:
+        field += c;
+        fieldStarted = true;
+    }
+  }
+  if (inQuotes) throw CsvError(sourceName + " line " + std::to_string(recordLine) + ": unterminated quoted field");
+  if (fieldStarted || !field.empty() || !record.empty()) endRecord();
+  if (!haveHeader) throw CsvError(sourceName + ": empty file, no header");
+  return table;
+}
+
+}  // namespace acrl

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace acrl {
+
+/// Builds RFC 4180 CSV text: comma-separated, CRLF line ends, and fields holding a comma, a
+/// quote or a line break quoted with doubled quotes. pandas' read_csv and R's read.csv read it
+/// as it is.
+class CsvWriter {
+ public:
+  CsvWriter& field(std::string_view text);
+  CsvWriter& field(double value);
+  CsvWriter& field(long long value);
+  CsvWriter& field(int value) { return field(static_cast<long long>(value)); }
+  CsvWriter& field(long value) { return field(static_cast<long long>(value)); }
+  /// Ends the current record.
+  CsvWriter& endRow();
+  /// Writes a whole header or record.
+  CsvWriter& row(const std::vector<std::string>& fields);
+
+  const std::string& text() const { return m_text; }
+  std::string take() { return std::move(m_text); }
+  void clear() { m_text.clear(); }
+  void reserve(std::size_t bytes) { m_text.reserve(bytes); }
+
+ private:
+  void separator();
+  std::string m_text;
+  bool m_rowStarted = false;
+};
+
+/// A malformed CSV text; what() names the line.
+class CsvError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Parsed CSV: the header and the records, each as text fields.
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+
+  /// Index of a header column; throws CsvError naming `what` if it is missing.
+  std::size_t column(const std::string& name, const std::string& what) const;
+};
+
+/// Parses RFC 4180 CSV (CRLF or LF line ends) whose first record is the header. Every record
+/// must have the header's field count. Throws CsvError naming `sourceName` and the line.
+CsvTable parseCsv(std::string_view text, const std::string& sourceName);
+
+}  // namespace acrl

@@ -1,0 +1,52 @@
+#include "core/learning/tile_coder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace acrl {
+
+TileCoder::TileCoder(TileCoderConfig config) : m_config(std::move(config)) {
+  if (m_config.numTilings <= 0) throw std::invalid_argument("tile coder: numTilings must be > 0");
+  if (m_config.resolutions.empty())
+    throw std::invalid_argument("tile coder: at least one resolution is needed");
+  int offset = 0;
+  for (int r : m_config.resolutions) {
+    if (r <= 0) throw std::invalid_argument("tile coder: resolutions must be > 0");
+    m_offsets.push_back(offset);
+    offset += m_config.numTilings * (r + 1) * (r + 1);
+  }
+  m_numFeatures = offset + (m_config.bias ? 1 : 0);
+  m_numActive = m_config.numTilings * static_cast<int>(m_config.resolutions.size()) +
+                (m_config.bias ? 1 : 0);
+}
+
+void TileCoder::activeFeatures(double s0, double s1, int* active) const {
+  const int n = m_config.numTilings;
+  // clamp, and read NaN as 0, so that a bad input can never index outside the weights
+  s0 = s0 >= 0.0 ? std::min(s0, 1.0) : 0.0;
+  s1 = s1 >= 0.0 ? std::min(s1, 1.0) : 0.0;
+  int k = 0;
+  for (std::size_t j = 0; j < m_config.resolutions.size(); ++j) {
+    const int r = m_config.resolutions[j];
+    const int side = r + 1;
+    // position in units of 1/n of a tile
+    const int q0 = static_cast<int>(std::floor(s0 * r * n));
+    const int q1 = static_cast<int>(std::floor(s1 * r * n));
+    int base = m_offsets[j];
+    for (int t = 0; t < n; ++t, base += side * side) {
+      const int i0 = (q0 + t) / n;
+      const int i1 = (q1 + t) / n;
+      active[k++] = base + i0 * side + i1;
+    }
+  }
+  if (m_config.bias) active[k] = m_numFeatures - 1;
+}
+
+std::vector<int> TileCoder::activeFeatures(double s0, double s1) const {
+  std::vector<int> active(static_cast<std::size_t>(m_numActive));
+  activeFeatures(s0, s1, active.data());
+  return active;
+}
+
+}  // namespace acrl

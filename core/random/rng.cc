@@ -1,0 +1,27 @@
+#include "core/random/rng.h"
+
+#include <cmath>
+
+namespace acrl {
+
+std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+Rng::Rng(std::uint64_t seed, RngStream stream)
+    : m_engine(mixSeed(seed, static_cast<std::uint64_t>(stream))) {}
+
+double Rng::uniform() { return static_cast<double>(m_engine() >> 11) * 0x1.0p-53; }
+
+double Rng::normal() {
+  constexpr double kTwoPi = 6.283185307179586476925286766559;
+  // 1 - u lies in (0, 1], so the logarithm is finite.
+  const double u1 = 1.0 - uniform();
+  const double u2 = uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
+}
+
+}  // namespace acrl

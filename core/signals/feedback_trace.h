@@ -1,0 +1,32 @@
+#pragma once
+
+namespace acrl {
+
+/// Values of the two feedback buttons and the smear of the human reward (DESIGN.md section 2).
+struct FeedbackConfig {
+  double rewardValue = 1.0;   ///< REWARD button
+  double punishValue = -0.5;  ///< PUNISH button
+  /// h_t = presses_t + smear·h_{t-1}. The lab's 2011 code decayed by (1 - 0.01) per step,
+  /// which is smear = 0.99 here.
+  double smear = 0.01;
+};
+
+/// The smeared human reward h_t, carrying presses forward in time.
+class FeedbackTrace {
+ public:
+  explicit FeedbackTrace(double smear) : m_smear(smear) {}
+
+  /// Adds this step's summed press values and returns h_t.
+  double update(double presses) {
+    m_h = presses + m_smear * m_h;
+    return m_h;
+  }
+  double value() const { return m_h; }
+  void reset() { m_h = 0.0; }
+
+ private:
+  double m_smear;
+  double m_h = 0.0;
+};
+
+}  // namespace acrl

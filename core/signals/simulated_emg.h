@@ -1,0 +1,33 @@
+#pragma once
+
+#include <cstdint>
+
+#include "core/random/rng.h"
+#include "core/signals/control_source.h"
+#include "core/task/trajectory.h"
+
+namespace acrl {
+
+/// Simulated participant (DESIGN.md section 2).
+struct SimulatedEmgConfig {
+  double noiseSd = 0.05;  ///< sd of the additive Gaussian noise
+  int delaySteps = 0;     ///< reaction delay d: the signal follows the ideal EMG of step t - d
+};
+
+/// Ideal EMG of step t - delaySteps, plus N(0, noiseSd), clipped to [0, 1]. Before the run
+/// starts the ideal signal is rest (0).
+class SimulatedEmg final : public ControlSource {
+ public:
+  SimulatedEmg(const SimulatedEmgConfig& config, const TrajectoryConfig& trajectory,
+               std::uint64_t seed);
+
+  double signal(std::int64_t step) override;
+  std::string name() const override { return "simulated"; }
+
+ private:
+  SimulatedEmgConfig m_config;
+  TrajectoryConfig m_trajectory;
+  Rng m_rng;
+};
+
+}  // namespace acrl

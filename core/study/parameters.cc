@@ -1,0 +1,266 @@
+#include "core/study/parameters.h"
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <sstream>
+
+#include "core/io/number_format.h"
+
+namespace acrl {
+namespace {
+
+// One parameter: its key and typed access into a Parameters. Both serialisers and set/get go
+// through this one table, so a new parameter is added in one place.
+struct Field {
+  const char* key;
+  std::function<std::string(const Parameters&)> get;
+  std::function<bool(Parameters&, const std::string&)> set;  // false: value does not parse
+};
+
+template <typename T>
+bool parseInto(T& target, const std::string& text) {
+  if constexpr (std::is_same_v<T, double>) {
+    const auto v = parseDouble(text);
+    if (!v) return false;
+    target = *v;
+  } else if constexpr (std::is_same_v<T, bool>) {
+    if (text == "true" || text == "1") target = true;
+    else if (text == "false" || text == "0") target = false;
+    else return false;
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    target = text;
+  } else if constexpr (std::is_same_v<T, std::vector<int>>) {
+    std::vector<int> values;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+      const auto v = parseInt(item);
+      if (!v || *v < INT32_MIN || *v > INT32_MAX) return false;
+      values.push_back(static_cast<int>(*v));
+    }
+    target = values;
+  } else {
+    const auto v = parseInt(text);
+    if (!v || *v < static_cast<std::int64_t>(std::numeric_limits<T>::min()) ||
+        *v > static_cast<std::int64_t>(std::numeric_limits<T>::max()))
+      return false;
+    target = static_cast<T>(*v);
+  }
+  return true;
+}
+
+template <typename T>
+std::string toText(const T& value) {
+  if constexpr (std::is_same_v<T, double>) {
+    return formatDouble(value);
+  } else if constexpr (std::is_same_v<T, bool>) {
+    return value ? "true" : "false";
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    return value;
+  } else if constexpr (std::is_same_v<T, std::vector<int>>) {
+    std::string out;
+    for (std::size_t i = 0; i < value.size(); ++i) out += (i ? "," : "") + std::to_string(value[i]);
+    return out;
+  } else {
+    return std::to_string(value);
+  }
+}
+
+template <typename T>
+Field field(const char* key, T Parameters::*member) {
+  return {key, [member](const Parameters& p) { return toText(p.*member); },
+          [member](Parameters& p, const std::string& v) { return parseInto(p.*member, v); }};
+}
+
+template <typename S, typename T>
+Field field(const char* key, S Parameters::*outer, T S::*member) {
+  return {key, [outer, member](const Parameters& p) { return toText(p.*outer.*member); },
+          [outer, member](Parameters& p, const std::string& v) {
+            return parseInto(p.*outer.*member, v);
+          }};
+}
+
+template <typename T>
+Field taskField(const char* key, T MirrorTaskConfig::*member) {
+  return field(key, &Parameters::task, member);
+}
+
+template <typename S, typename T>
+Field taskField(const char* key, S MirrorTaskConfig::*inner, T S::*member) {
+  return {key, [inner, member](const Parameters& p) { return toText(p.task.*inner.*member); },
+          [inner, member](Parameters& p, const std::string& v) {
+            return parseInto(p.task.*inner.*member, v);
+          }};
+}
+
+const std::vector<Field>& fields() {
+  static const std::vector<Field> table = {
+      field("steps", &Parameters::steps),
+      field("stepMs", &Parameters::stepMs),
+      field("maeTailSteps", &Parameters::maeTailSteps),
+      field("arm", &Parameters::arm),
+      taskField("windowSteps", &MirrorTaskConfig::trajectory, &TrajectoryConfig::windowSteps),
+      taskField("lowRad", &MirrorTaskConfig::trajectory, &TrajectoryConfig::lowRad),
+      taskField("highRad", &MirrorTaskConfig::trajectory, &TrajectoryConfig::highRad),
+      taskField("rampSteps", &MirrorTaskConfig::trajectory, &TrajectoryConfig::rampSteps),
+      taskField("jointMinRad", &MirrorTaskConfig::joint, &JointRange::minRad),
+      taskField("jointMaxRad", &MirrorTaskConfig::joint, &JointRange::maxRad),
+      taskField("thresholdRad", &MirrorTaskConfig::reward, &RewardConfig::thresholdRad),
+      taskField("maxDisplacementRad", &MirrorTaskConfig::maxDisplacementRad),
+      taskField("initialAngleRad", &MirrorTaskConfig::initialAngleRad),
+      field("numTilings", &Parameters::tiles, &TileCoderConfig::numTilings),
+      field("resolutions", &Parameters::tiles, &TileCoderConfig::resolutions),
+      field("bias", &Parameters::tiles, &TileCoderConfig::bias),
+      field("alphaV", &Parameters::agent, &AgentParams::alphaV),
+      field("alphaMu", &Parameters::agent, &AgentParams::alphaMu),
+      field("alphaSigma", &Parameters::agent, &AgentParams::alphaSigma),
+      field("gamma", &Parameters::agent, &AgentParams::gamma),
+      field("lambdaV", &Parameters::agent, &AgentParams::lambdaV),
+      field("lambdaW", &Parameters::agent, &AgentParams::lambdaW),
+      field("sigmaFloor", &Parameters::agent, &AgentParams::sigmaFloor),
+      field("sigmaCeiling", &Parameters::agent, &AgentParams::sigmaCeiling),
+      field("traceThreshold", &Parameters::agent, &AgentParams::traceThreshold),
+      field("emgNoiseSd", &Parameters::emg, &SimulatedEmgConfig::noiseSd),
+      field("emgDelaySteps", &Parameters::emg, &SimulatedEmgConfig::delaySteps),
+      field("rewardValue", &Parameters::feedback, &FeedbackConfig::rewardValue),
+      field("punishValue", &Parameters::feedback, &FeedbackConfig::punishValue),
+      field("smear", &Parameters::feedback, &FeedbackConfig::smear),
+      field("trainerPGive", &Parameters::trainer, &TrainerConfig::pGive),
+      field("trainerPCorrect", &Parameters::trainer, &TrainerConfig::pCorrect),
+  };
+  return table;
+}
+
+const Field& findField(const std::string& key) {
+  for (const Field& f : fields())
+    if (key == f.key) return f;
+  throw ParameterError("unknown parameter \"" + key + "\"");
+}
+
+}  // namespace
+
+void Parameters::set(const std::string& key, const std::string& value) {
+  if (!findField(key).set(*this, value))
+    throw ParameterError("parameter " + key + ": cannot read \"" + value + "\"");
+}
+
+std::string Parameters::get(const std::string& key) const { return findField(key).get(*this); }
+
+std::vector<std::string> Parameters::keys() {
+  std::vector<std::string> out;
+  for (const Field& f : fields()) out.emplace_back(f.key);
+  return out;
+}
+
+std::string Parameters::toKeyValue() const {
+  std::string out;
+  for (const Field& f : fields()) out += std::string(f.key) + "=" + f.get(*this) + "\n";
+  return out;
+}
+
+Parameters Parameters::fromKeyValue(const std::string& text) {
+  Parameters p;
+  std::istringstream in(text);
+  std::string line;
+  int lineNumber = 0;
+  while (std::getline(in, line)) {
+    ++lineNumber;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    const auto eq = line.find('=');
+    if (eq == std::string::npos)
+      throw ParameterError("line " + std::to_string(lineNumber) + ": expected key=value");
+    try {
+      p.set(line.substr(0, eq), line.substr(eq + 1));
+    } catch (const ParameterError& e) {
+      throw ParameterError("line " + std::to_string(lineNumber) + ": " + e.what());
+    }
+  }
+  return p;
+}
+
+JsonValue Parameters::toJson() const {
+  JsonValue out = JsonValue::object();
+  for (const Field& f : fields()) {
+    const std::string text = f.get(*this);
+    const std::string key = f.key;
+    if (key == "arm") {
+      out[key] = text;
+    } else if (key == "bias") {
+      out[key] = tiles.bias;
+    } else if (key == "resolutions") {
+      JsonValue list = JsonValue::array();
+      for (int r : tiles.resolutions) list.push(r);
+      out[key] = list;
+    } else {
+      out[key] = *parseDouble(text);
+    }
+  }
+  return out;
+}
+
+Parameters Parameters::fromJson(const JsonValue& json) {
+  Parameters p;
+  if (!json.isObject()) throw ParameterError("parameters: expected a JSON object");
+  for (const auto& [key, value] : json.asObject()) {
+    std::string text;
+    switch (value.type()) {
+      case JsonValue::Type::kString: text = value.asString(); break;
+      case JsonValue::Type::kBool: text = value.asBool() ? "true" : "false"; break;
+      case JsonValue::Type::kNumber: text = formatDouble(value.asNumber()); break;
+      case JsonValue::Type::kArray:
+        for (const JsonValue& item : value.asArray()) {
+          if (!item.isNumber()) throw ParameterError("parameter " + key + ": expected numbers");
+          text += (text.empty() ? "" : ",") + formatDouble(item.asNumber());
+        }
+        break;
+      default: throw ParameterError("parameter " + key + ": unexpected JSON type");
+    }
+    p.set(key, text);
+  }
+  return p;
+}
+
+std::vector<std::string> Parameters::validate() const {
+  std::vector<std::string> errors;
+  const auto check = [&errors](bool ok, const char* key, const char* why) {
+    if (!ok) errors.push_back(std::string(key) + ": " + why);
+  };
+  const TrajectoryConfig& tr = task.trajectory;
+  const JointRange& j = task.joint;
+  check(steps > 0, "steps", "must be > 0");
+  check(stepMs > 0, "stepMs", "must be > 0");
+  check(maeTailSteps > 0, "maeTailSteps", "must be > 0");
+  check(arm == "kinematic", "arm", "must be \"kinematic\"");
+  check(tr.windowSteps >= 2 && tr.windowSteps % 2 == 0, "windowSteps", "must be even and >= 2");
+  check(tr.rampSteps >= 0 && tr.rampSteps <= tr.windowSteps / 2, "rampSteps",
+        "must be in [0, windowSteps/2]");
+  check(j.minRad < j.maxRad, "jointMinRad", "must be below jointMaxRad");
+  check(tr.lowRad >= j.minRad && tr.lowRad <= j.maxRad, "lowRad", "must lie in the joint range");
+  check(tr.highRad >= j.minRad && tr.highRad <= j.maxRad, "highRad", "must lie in the joint range");
+  check(task.reward.thresholdRad > 0, "thresholdRad", "must be > 0");
+  check(task.maxDisplacementRad > 0, "maxDisplacementRad", "must be > 0");
+  check(tiles.numTilings > 0, "numTilings", "must be > 0");
+  bool resolutionsOk = !tiles.resolutions.empty();
+  for (int r : tiles.resolutions) resolutionsOk = resolutionsOk && r > 0 && r <= 1000;
+  check(resolutionsOk, "resolutions", "must be a non-empty list of values in [1, 1000]");
+  check(agent.alphaV >= 0, "alphaV", "must be >= 0");
+  check(agent.alphaMu >= 0, "alphaMu", "must be >= 0");
+  check(agent.alphaSigma >= 0, "alphaSigma", "must be >= 0");
+  check(agent.gamma >= 0 && agent.gamma <= 1, "gamma", "must be in [0, 1]");
+  check(agent.lambdaV >= 0 && agent.lambdaV <= 1, "lambdaV", "must be in [0, 1]");
+  check(agent.lambdaW >= 0 && agent.lambdaW <= 1, "lambdaW", "must be in [0, 1]");
+  check(agent.sigmaFloor > 0, "sigmaFloor", "must be > 0");
+  check(agent.sigmaCeiling > agent.sigmaFloor, "sigmaCeiling", "must be above sigmaFloor");
+  check(agent.traceThreshold >= 0 && agent.traceThreshold <= 1e-6, "traceThreshold",
+        "must be in [0, 1e-6]");
+  check(emg.noiseSd >= 0, "emgNoiseSd", "must be >= 0");
+  check(emg.delaySteps >= 0, "emgDelaySteps", "must be >= 0");
+  check(feedback.smear >= 0 && feedback.smear <= 1, "smear", "must be in [0, 1]");
+  check(trainer.pGive >= 0 && trainer.pGive <= 1, "trainerPGive", "must be in [0, 1]");
+  check(trainer.pCorrect >= 0 && trainer.pCorrect <= 1, "trainerPCorrect", "must be in [0, 1]");
+  return errors;
+}
+
+}  // namespace acrl

@@ -1,0 +1,77 @@
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/io/json.h"
+#include "core/learning/tile_coder.h"
+#include "core/signals/feedback_trace.h"
+#include "core/signals/simulated_emg.h"
+#include "core/signals/simulated_trainer.h"
+#include "core/task/mirror_task.h"
+
+namespace acrl {
+
+/// Actor-critic settings as the paper states them. The step sizes are the numerators: the agent
+/// uses alpha / m, with m the number of active features (DESIGN.md section 2).
+struct AgentParams {
+  double alphaV = 0.1;        ///< critic: alpha_v = 0.1 / m
+  double alphaMu = 0.01;      ///< actor mean: alpha_mu = 0.01 / m
+  double alphaSigma = 0.01;   ///< actor spread: alpha_sigma = 0.01 / m
+  double gamma = 0.9;
+  double lambdaV = 0.7;
+  double lambdaW = 0.3;
+  double sigmaFloor = 0.01;
+  double sigmaCeiling = 1e3;      ///< numerical guard (ActorCriticConfig)
+  double traceThreshold = 1e-12;  ///< sparse-trace drop threshold (ActorCriticConfig)
+};
+
+/// Every setting of a run, with DESIGN.md's defaults. Recorded with each run, and readable back
+/// from that record: a run is a deterministic function of these, its seed and its input streams.
+struct Parameters {
+  std::int64_t steps = 10400;  ///< 13 windows of 800
+  double stepMs = 30.0;        ///< control period (about 33 Hz)
+  int maeTailSteps = 5000;     ///< MAE is taken over the last this many steps
+  std::string arm = "kinematic";
+
+  MirrorTaskConfig task;
+  TileCoderConfig tiles;
+  AgentParams agent;
+  SimulatedEmgConfig emg;
+  FeedbackConfig feedback;
+  TrainerConfig trainer;
+
+  /// Sets one parameter from text, by its key (see keys()). Throws ParameterError for an unknown
+  /// key or a value that does not parse; range checks are validate()'s job.
+  void set(const std::string& key, const std::string& value);
+  /// The value of one parameter as text. Throws ParameterError for an unknown key.
+  std::string get(const std::string& key) const;
+  /// Every key, in a fixed order.
+  static std::vector<std::string> keys();
+
+  /// "key=value" lines, one per parameter, in keys() order.
+  std::string toKeyValue() const;
+  /// Reads toKeyValue()'s format; blank lines and lines starting with '#' are skipped, and keys
+  /// not given keep their defaults. Throws ParameterError naming the line.
+  static Parameters fromKeyValue(const std::string& text);
+  /// A JSON object with one member per key; numbers as numbers.
+  JsonValue toJson() const;
+  /// Reads toJson()'s format. Throws ParameterError.
+  static Parameters fromJson(const JsonValue& json);
+
+  /// Every range problem, as "key: reason" lines; empty when the parameters are usable.
+  std::vector<std::string> validate() const;
+
+  bool operator==(const Parameters& other) const { return toKeyValue() == other.toKeyValue(); }
+  bool operator!=(const Parameters& other) const { return !(*this == other); }
+};
+
+/// An unknown parameter key or an unreadable value.
+class ParameterError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace acrl

@@ -1,0 +1,165 @@
+#include "core/study/run.h"
+
+#include <cmath>
+
+#include "core/robot/kinematic_arm.h"
+#include "core/signals/scripted_control.h"
+#include "core/signals/simulated_emg.h"
+#include "core/signals/simulated_trainer.h"
+
+namespace acrl {
+namespace {
+
+const Parameters& checked(const Parameters& params) {
+  const std::vector<std::string> errors = params.validate();
+  if (!errors.empty()) {
+    std::string text = "invalid parameters:";
+    for (const std::string& e : errors) text += "\n  " + e;
+    throw RunError(text);
+  }
+  return params;
+}
+
+ActorCriticConfig agentConfig(const Parameters& p, const TileCoder& tiles) {
+  const double m = tiles.numActive();  // step sizes are per active feature
+  ActorCriticConfig c;
+  c.numFeatures = tiles.numFeatures();
+  c.alphaV = p.agent.alphaV / m;
+  c.alphaMu = p.agent.alphaMu / m;
+  c.alphaSigma = p.agent.alphaSigma / m;
+  c.gamma = p.agent.gamma;
+  c.lambdaV = p.agent.lambdaV;
+  c.lambdaW = p.agent.lambdaW;
+  c.sigmaFloor = p.agent.sigmaFloor;
+  c.sigmaCeiling = p.agent.sigmaCeiling;
+  c.traceThreshold = p.agent.traceThreshold;
+  return c;
+}
+
+}  // namespace
+
+Run::Run(const Parameters& params, Arm& arm, ControlSource& control, FeedbackSource& feedback,
+         std::uint64_t seed)
+    : m_params(checked(params)),
+      m_arm(arm),
+      m_control(control),
+      m_feedback(feedback),
+      m_tiles(m_params.tiles),
+      m_agent(agentConfig(m_params, m_tiles)),
+      m_task(m_params.task, m_arm),
+      m_trace(m_params.feedback.smear),
+      m_rng(seed, RngStream::kAgent),
+      m_x(static_cast<std::size_t>(m_tiles.numActive())),
+      m_xNext(static_cast<std::size_t>(m_tiles.numActive())) {
+  if (const auto length = control.length(); length && *length < m_params.steps)
+    throw RunError("the control stream has " + std::to_string(*length) + " values; the run needs " +
+                   std::to_string(m_params.steps));
+  m_task.reset();
+  m_previousAbsError = std::abs(m_task.learnerAngle() - m_task.targetAngle());
+  m_emg = m_control.signal(0);
+  m_tiles.activeFeatures(m_emg, m_task.normalisedLearnerAngle(), m_x.data());
+}
+
+StepRecord Run::step() {
+  if (done()) throw std::logic_error("Run::step() after the last step");
+  const std::int64_t t = m_step;
+  const int n = m_tiles.numActive();
+
+  // act: a ~ N(mu, sigma) at s_t
+  const Policy pi = m_agent.policy(m_x.data(), n);
+  const double a = pi.mu + pi.sigma * m_rng.normal();
+  const TaskOutcome out = m_task.step(t, a);
+
+  // reward: r = r_MDP + h_t, h_t = presses_t + smear·h_{t-1}
+  const double absError = std::abs(out.errorRad);
+  const Presses presses = m_feedback.presses(t, {absError, m_previousAbsError});
+  const double h = m_trace.update(presses.value);
+  const double r = out.rewardMdp + h;
+
+  // observe s_{t+1}; the last step bootstraps from its own control value
+  const double emgNext = t + 1 < m_params.steps ? m_control.signal(t + 1) : m_emg;
+  m_tiles.activeFeatures(emgNext, m_task.normalisedLearnerAngle(), m_xNext.data());
+  const double delta = m_agent.update(m_x.data(), n, a, pi, r, m_xNext.data(), n);
+
+  StepRecord rec;
+  rec.step = t;
+  rec.timeS = static_cast<double>(t) * m_params.stepMs / 1000.0;
+  rec.targetRad = out.targetRad;
+  rec.learnerRad = out.learnerRad;
+  rec.errorRad = out.errorRad;
+  rec.emg = m_emg;
+  rec.idealEmg = idealEmg(m_params.task.trajectory, t);
+  rec.action = a;
+  rec.mu = pi.mu;
+  rec.sigma = pi.sigma;
+  rec.rewardMdp = out.rewardMdp;
+  rec.presses = presses.value;
+  rec.pressCount = presses.count;
+  rec.rewardHuman = h;
+  rec.rewardTotal = r;
+  rec.delta = delta;
+
+  m_x.swap(m_xNext);
+  m_emg = emgNext;
+  m_previousAbsError = absError;
+  ++m_step;
+  return rec;
+}
+
+std::unique_ptr<Arm> makeArm(const Parameters& params) {
+  if (params.arm == "kinematic") return std::make_unique<KinematicArm>();
+  throw RunError("unknown arm \"" + params.arm + "\"");
+}
+
+void checkRunInputs(const Parameters& params, const Condition& condition, const RunInputs& inputs) {
+  checked(params);
+  makeArm(params);
+  if (condition.control == ControlKind::kHuman) {
+    if (!inputs.control)
+      throw RunError("condition " + std::string(condition.label) +
+                     " needs the participant's control signal as an input stream");
+    if (static_cast<std::int64_t>(inputs.control->size()) < params.steps)
+      throw RunError("the control stream has " + std::to_string(inputs.control->size()) +
+                     " values; the run needs " + std::to_string(params.steps));
+  }
+  if (condition.feedback == FeedbackKind::kHuman && !inputs.presses)
+    throw RunError("condition " + std::string(condition.label) +
+                   " needs the participant's button presses as an input stream");
+}
+
+RunResult simulateRun(const Parameters& params, const Condition& condition, std::uint64_t seed,
+                      const RunInputs& inputs) {
+  checkRunInputs(params, condition, inputs);
+  std::unique_ptr<Arm> arm = makeArm(params);
+
+  std::unique_ptr<ControlSource> control;
+  if (condition.control == ControlKind::kSimulated) {
+    control = std::make_unique<SimulatedEmg>(params.emg, params.task.trajectory, seed);
+  } else {
+    control = std::make_unique<ScriptedControl>(*inputs.control);
+  }
+
+  std::unique_ptr<FeedbackSource> feedback;
+  switch (condition.feedback) {
+    case FeedbackKind::kNone: feedback = std::make_unique<NoFeedback>(); break;
+    case FeedbackKind::kSimulatedTrainer:
+      feedback = std::make_unique<SimulatedTrainer>(params.trainer, params.feedback,
+                                                    params.task.reward.thresholdRad, seed);
+      break;
+    case FeedbackKind::kHuman:
+      feedback = std::make_unique<ScriptedFeedback>(*inputs.presses, params.feedback);
+      break;
+  }
+
+  Run run(params, *arm, *control, *feedback, seed);
+  RunResult result;
+  result.records.reserve(static_cast<std::size_t>(params.steps));
+  while (!run.done()) result.records.push_back(run.step());
+  result.metrics = computeMetrics(result.records, params);
+  result.arm = arm->name();
+  result.controlSource = control->name();
+  result.feedbackSource = feedback->name();
+  return result;
+}
+
+}  // namespace acrl

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace acrl {
+
+/// Everything that happened on one control step t. The state is (emg, learner angle before the
+/// step); the angles, error and rewards are those after the action.
+struct StepRecord {
+  std::int64_t step = 0;
+  double timeS = 0.0;        ///< t · stepMs, start of the step
+  double targetRad = 0.0;    ///< right elbow
+  double learnerRad = 0.0;   ///< left elbow (measured)
+  double errorRad = 0.0;     ///< learner - target
+  double emg = 0.0;          ///< control signal the agent saw
+  double idealEmg = 0.0;
+  double action = 0.0;       ///< sampled a, before clipping
+  double mu = 0.0;
+  double sigma = 0.0;
+  double rewardMdp = 0.0;
+  double presses = 0.0;      ///< summed press values counted on this step
+  int pressCount = 0;        ///< number of presses counted on this step
+  double rewardHuman = 0.0;  ///< smeared h_t
+  double rewardTotal = 0.0;  ///< r = r_MDP + h_t
+  double delta = 0.0;        ///< TD error
+};
+
+/// Column names of a per-step CSV, in StepRecord's order.
+const std::vector<std::string>& stepRecordColumns();
+
+}  // namespace acrl
+
+namespace acrl {
+
+/// The records as CSV text with a header (stepRecordColumns()), RFC 4180.
+std::string stepRecordsCsv(const std::vector<StepRecord>& records);
+
+}  // namespace acrl

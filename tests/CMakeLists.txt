@@ -1,0 +1,24 @@
+# One GoogleTest executable per test file, registered with ctest through gtest_discover_tests.
+# Labels: "core" for the pure-C++ engine suites (run again under the sanitizers in CI),
+# "cli" for tests that drive the built acrl-cli.
+include(GoogleTest)
+
+function(acrl_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE acrl_options ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    ACRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    ACRL_CLI_PATH="$<TARGET_FILE:acrl-cli>")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(learning)
+add_subdirectory(task)
+add_subdirectory(signals)
+add_subdirectory(study)
+add_subdirectory(stats)
+add_subdirectory(io)
+add_subdirectory(batch)
+add_subdirectory(cli)
