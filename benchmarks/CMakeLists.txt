@@ -1,1 +1,3 @@
-
+# Google Benchmark programs: built by default, run by hand (not in CI). See README, "Benchmarks".
+add_executable(acrl-bench-core bench_core.cc)
+target_link_libraries(acrl-bench-core PRIVATE acrl_options acrl_batch benchmark::benchmark)

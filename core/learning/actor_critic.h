@@ -22,16 +22,18 @@ struct ActorCriticConfig {
   /// reward (smear near 1) w_sigma can grow until exp() overflows, and an infinite sigma turns
   /// every weight into NaN. Any bound far above the action clip (0.1 rad) leaves the task as is.
   double sigmaCeiling = 1e3;
-  /// A trace entry is dropped once |e_v|, |e_mu| and |e_sigma| all fall below this. The weights
-  /// then differ from the dense algorithm's by at most about alpha·|delta|·threshold/(1 - lambda)
-  /// per dropped entry: far below 1e-9 for the default.
+  /// A feature's trace entry is dropped once |e_v|, |e_mu| and |e_sigma| have all decayed below
+  /// this. The dense algorithm would go on adding alpha·delta·e·rho^k for ever; the sum of those
+  /// is at most alpha·|delta|·threshold/(1 - rho) per dropped entry, far below 1e-9 for 1e-12.
   double traceThreshold = 1e-12;
 };
 
-/// Gaussian policy at one state: a ~ N(mu, sigma^2).
+/// The agent's view of one state: its Gaussian policy a ~ N(mu, sigma^2), and the critic's value
+/// v·x(s), which the update needs and which is cheapest to compute in the same pass.
 struct Policy {
   double mu = 0.0;
   double sigma = 1.0;
+  double value = 0.0;
 };
 
 /// Continuous-action actor-critic with eligibility traces, exactly Algorithm 1:
@@ -42,46 +44,71 @@ struct Policy {
 ///   e_mu    = lambdaW·e_mu + (a - mu)·x(s);                   w_mu    += alphaMu·delta·e_mu
 ///   e_sigma = lambdaW·e_sigma + ((a - mu)^2 - sigma^2)·x(s);  w_sigma += alphaSigma·delta·e_sigma
 ///
-/// Features are binary, given as lists of active indices. Only the trace entries that are live
-/// (above traceThreshold) are stored and updated, so a step costs O(live entries), not
-/// O(numFeatures). Weights and traces start at zero. The live list is preallocated: update()
-/// allocates nothing. Not thread-safe; one agent belongs to one run.
+/// Features are binary, given as lists of active indices.
+///
+/// Sparse traces. Written out, every step touches every weight. But between two steps on which
+/// feature i is active its traces only decay, e(t) = e(s)·rho^(t-s) (rho = lambdaV·gamma for the
+/// critic, lambdaW for the actor), so the weight change they cause over that stretch is
+///   alpha·e(s)·sum_{s<tau<=t} delta_tau·rho^(tau-s) = alpha·e(s)·rho^(-s)·(P(t) - P(s)),
+/// with P the running sum of delta_tau·rho^tau. The agent keeps P for a short epoch (so that
+/// rho^(-s) stays well inside double range) and applies a feature's pending change when the
+/// feature is next active, or at the epoch's end, when every live entry is brought up to date
+/// and the ones that have decayed below traceThreshold are dropped. A step thus costs O(m)
+/// plus O(live entries / epoch length), not O(numFeatures), and gives the dense algorithm's
+/// weights to rounding (the tests check 1e-9 over 1000 steps).
+///
+/// Nothing is allocated after construction. Not thread-safe; one agent belongs to one run.
 class ActorCritic {
  public:
+  /// Throws std::invalid_argument if numFeatures <= 0.
   explicit ActorCritic(const ActorCriticConfig& config);
 
-  /// The policy at the state whose active features are x[0..n).
+  /// The policy and value at the state whose active features are x[0..n).
   Policy policy(const int* x, int n) const;
   /// v·x(s).
   double value(const int* x, int n) const;
 
-  /// One learning update for the transition (s, a, r, s'), where (mu, sigma) is the policy
-  /// that sampled a at s. Returns delta.
+  /// One learning update for the transition (s, a, r, s'), where `pi` is policy(x) at the
+  /// present weights, the one that sampled a. Returns delta.
   double update(const int* x, int n, double a, const Policy& pi, double r, const int* xNext,
                 int nNext);
 
-  const Eigen::VectorXd& v() const { return m_v; }
-  const Eigen::VectorXd& wMu() const { return m_wMu; }
-  const Eigen::VectorXd& wSigma() const { return m_wSigma; }
-  /// Number of trace entries now stored.
+  /// The current weight vectors (computed on demand: for tests and inspection).
+  Eigen::VectorXd v() const;
+  Eigen::VectorXd wMu() const;
+  Eigen::VectorXd wSigma() const;
+  /// Number of features whose traces are stored (active within the last few epochs).
   int liveTraces() const { return static_cast<int>(m_live.size()); }
+  /// Steps per bookkeeping epoch.
+  int epochLength() const { return m_epochLength; }
   const ActorCriticConfig& config() const { return m_config; }
 
  private:
-  static double dot(const Eigen::VectorXd& w, const int* x, int n);
-
-  // One stored trace entry: the three traces of feature `index`.
-  struct Trace {
-    int index;
-    double critic;  // e_v
-    double mu;      // e_mu
-    double sigma;   // e_sigma
+  // Weights and traces of one feature, as of step `stamp` of the current epoch; one cache line.
+  struct alignas(64) Feature {
+    double v = 0.0, wMu = 0.0, wSigma = 0.0;
+    double eV = 0.0, eMu = 0.0, eSigma = 0.0;
+    int stamp = 0;  // epoch step the values above are current at
+    int slot = -1;  // position in m_live, or -1
+  };
+  struct Weights {
+    double v, wMu, wSigma;
   };
 
+  inline Weights current(const Feature& f) const;  // weights as of the present step
+  void bringUpToDate(Feature& f) const;     // applies pending changes and decay, stamp = now
+  void endEpoch();
+  Eigen::VectorXd collect(double Weights::*member) const;
+
   ActorCriticConfig m_config;
-  Eigen::VectorXd m_v, m_wMu, m_wSigma;
-  std::vector<Trace> m_live;     // the live trace entries, in no particular order
-  std::vector<int> m_slotOf;     // feature -> position in m_live, or -1
+  double m_rhoV, m_rhoW;         // per-step trace decays: lambdaV·gamma and lambdaW
+  int m_epochLength = 1;
+  int m_now = 0;                 // steps taken in this epoch
+  std::vector<double> m_sumV, m_sumW;          // P(k) = sum_{j<=k} delta_j·rho^j, this epoch
+  std::vector<double> m_powV, m_powW;          // rho^k
+  std::vector<double> m_invPowV, m_invPowW;    // rho^(-k)
+  std::vector<Feature> m_features;
+  std::vector<int> m_live;       // features with stored traces
 };
 
 }  // namespace acrl

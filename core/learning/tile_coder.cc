@@ -30,15 +30,21 @@ void TileCoder::activeFeatures(double s0, double s1, int* active) const {
   for (std::size_t j = 0; j < m_config.resolutions.size(); ++j) {
     const int r = m_config.resolutions[j];
     const int side = r + 1;
-    // position in units of 1/n of a tile
+    // position in units of 1/n of a tile: q = n·tile + rem. Tiling t adds t units, so its tile
+    // index is tile + 1 once t >= n - rem, else tile (no division inside the loop).
     const int q0 = static_cast<int>(std::floor(s0 * r * n));
     const int q1 = static_cast<int>(std::floor(s1 * r * n));
-    int base = m_offsets[j];
-    for (int t = 0; t < n; ++t, base += side * side) {
-      const int i0 = (q0 + t) / n;
-      const int i1 = (q1 + t) / n;
-      active[k++] = base + i0 * side + i1;
-    }
+    const int step0 = n - q0 % n, step1 = n - q1 % n;  // first tiling past a tile edge
+    const int area = side * side;
+    const int first = m_offsets[j] + (q0 / n) * side + q1 / n;  // tiling 0's feature
+    // the index is affine in t on each of three stretches: before either edge, between, after
+    const int lo = std::min(step0, step1), hi = std::max(step0, step1);
+    const int between = step0 < step1 ? side : 1;
+    int t = 0;
+    for (; t < lo; ++t) active[k + t] = first + t * area;
+    for (; t < hi; ++t) active[k + t] = first + t * area + between;
+    for (; t < n; ++t) active[k + t] = first + t * area + side + 1;
+    k += n;
   }
   if (m_config.bias) active[k] = m_numFeatures - 1;
 }

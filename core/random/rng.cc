@@ -18,10 +18,16 @@ double Rng::uniform() { return static_cast<double>(m_engine() >> 11) * 0x1.0p-53
 
 double Rng::normal() {
   constexpr double kTwoPi = 6.283185307179586476925286766559;
+  if (m_hasSpare) {
+    m_hasSpare = false;
+    return m_spare;
+  }
   // 1 - u lies in (0, 1], so the logarithm is finite.
-  const double u1 = 1.0 - uniform();
-  const double u2 = uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
+  const double radius = std::sqrt(-2.0 * std::log(1.0 - uniform()));
+  const double angle = kTwoPi * uniform();
+  m_spare = radius * std::sin(angle);
+  m_hasSpare = true;
+  return radius * std::cos(angle);
 }
 
 }  // namespace acrl

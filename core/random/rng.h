@@ -21,13 +21,16 @@ class Rng {
 
   /// Uniform on [0, 1), 53 random bits.
   double uniform();
-  /// Standard normal N(0, 1), by the Box-Muller transform (one value per call).
+  /// Standard normal N(0, 1), by the Box-Muller transform: each pair of uniforms gives two
+  /// normals, the second kept for the next call.
   double normal();
   /// True with probability p.
   bool bernoulli(double p) { return uniform() < p; }
 
  private:
   std::mt19937_64 m_engine;
+  double m_spare = 0.0;
+  bool m_hasSpare = false;
 };
 
 /// Mixes a seed and a stream id into a well-spread 64-bit seed (SplitMix64 finaliser).

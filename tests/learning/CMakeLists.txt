@@ -1,0 +1,2 @@
+acrl_add_test(test_tile_coder SOURCES test_tile_coder.cc LIBS acrl_learning LABELS core)
+acrl_add_test(test_actor_critic SOURCES test_actor_critic.cc LIBS acrl_study LABELS core)

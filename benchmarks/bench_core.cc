@@ -1,0 +1,98 @@
+// Speed of the engine: tile coding, one agent update, one run step, a whole kinematic run, and
+// the paper's simulated study (2 conditions × 30 runs). Run: build/bin/acrl-bench-core
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "core/batch/batch_runner.h"
+#include "core/robot/kinematic_arm.h"
+#include "core/signals/feedback_source.h"
+#include "core/signals/simulated_emg.h"
+#include "core/study/run.h"
+
+namespace acrl {
+namespace {
+
+void BM_TileCoding(benchmark::State& state) {
+  TileCoder tiles;
+  std::vector<int> x(static_cast<std::size_t>(tiles.numActive()));
+  double s0 = 0.1, s1 = 0.7;
+  for (auto _ : state) {
+    tiles.activeFeatures(s0, s1, x.data());
+    benchmark::DoNotOptimize(x.data());
+    s0 = s0 > 0.9 ? 0.1 : s0 + 0.0123;  // move around so the branch predictor cannot learn it
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_TileCoding);
+
+// One Algorithm 1 update (policy at s, then the learning step), replaying the feature vectors
+// of a real sim(C) run, so the trace population is the one the agent really carries.
+void BM_AgentStep(benchmark::State& state) {
+  Parameters p;
+  p.steps = 4000;
+  const RunResult run = simulateRun(p, *findCondition("simC"), 1);
+  TileCoder tiles(p.tiles);
+  const int m = tiles.numActive();
+  std::vector<std::vector<int>> xs;
+  for (const StepRecord& r : run.records)
+    xs.push_back(tiles.activeFeatures(r.emg, p.task.joint.normalise(r.learnerRad)));
+  ActorCriticConfig c;
+  c.numFeatures = tiles.numFeatures();
+  c.alphaV = 0.1 / m;
+  c.alphaMu = c.alphaSigma = 0.01 / m;
+  ActorCritic agent(c);
+  std::size_t t = 0;
+  for (auto _ : state) {
+    const std::size_t next = (t + 1) % xs.size();
+    const Policy pi = agent.policy(xs[t].data(), m);
+    benchmark::DoNotOptimize(agent.update(xs[t].data(), m, run.records[t].action, pi,
+                                          run.records[t].rewardTotal, xs[next].data(), m));
+    t = next;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_AgentStep);
+
+// Run::step: agent + kinematic task + simulated EMG, in the middle of a run.
+void BM_RunStep(benchmark::State& state) {
+  Parameters p;
+  p.steps = 1LL << 40;
+  KinematicArm arm;
+  SimulatedEmg emg(p.emg, p.task.trajectory, 1);
+  NoFeedback none;
+  Run run(p, arm, emg, none, 1);
+  for (int i = 0; i < 5000; ++i) run.step();  // past the first windows
+  for (auto _ : state) benchmark::DoNotOptimize(run.step());
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RunStep);
+
+// A whole 10400-step sim(C) run with the kinematic arm, metrics included. Items = steps.
+void BM_KinematicRun(benchmark::State& state) {
+  const Parameters p;
+  std::uint64_t seed = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(simulateRun(p, *findCondition("simC"), seed++));
+  state.SetItemsProcessed(state.iterations() * p.steps);
+}
+BENCHMARK(BM_KinematicRun)->Unit(benchmark::kMillisecond);
+
+// The paper's simulated study: sim(C) and sim(C+F), 30 runs each, per-run CSVs written.
+// Argument: worker threads.
+void BM_Batch(benchmark::State& state) {
+  BatchOptions o;
+  o.conditions = {findCondition("simC"), findCondition("simCF")};
+  o.runs = 30;
+  o.jobs = static_cast<int>(state.range(0));
+  o.outDir = std::filesystem::temp_directory_path() / "acrl-bench-batch";
+  o.force = true;
+  for (auto _ : state) benchmark::DoNotOptimize(runBatch(o));
+  std::filesystem::remove_all(o.outDir);
+  state.SetItemsProcessed(state.iterations() * 60 * o.params.steps);
+}
+BENCHMARK(BM_Batch)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
+
+}  // namespace
+}  // namespace acrl
+
+BENCHMARK_MAIN();

@@ -1,0 +1,115 @@
+#include "core/study/parameters.h"
+
+#include <gtest/gtest.h>
+
+namespace acrl {
+namespace {
+
+TEST(Parameters, DefaultsAreTheDesignValues) {
+  const Parameters p;
+  EXPECT_EQ(p.steps, 10400);
+  EXPECT_EQ(p.stepMs, 30.0);
+  EXPECT_EQ(p.maeTailSteps, 5000);
+  EXPECT_EQ(p.get("windowSteps"), "800");
+  EXPECT_EQ(p.get("lowRad"), "0.35");
+  EXPECT_EQ(p.get("highRad"), "1.22");
+  EXPECT_EQ(p.get("rampSteps"), "50");
+  EXPECT_EQ(p.get("jointMinRad"), "0.0349");
+  EXPECT_EQ(p.get("jointMaxRad"), "1.5446");
+  EXPECT_EQ(p.get("resolutions"), "5,8,12,20");
+  EXPECT_EQ(p.get("numTilings"), "25");
+  EXPECT_EQ(p.get("alphaV"), "0.1");
+  EXPECT_EQ(p.get("alphaMu"), "0.01");
+  EXPECT_EQ(p.get("gamma"), "0.9");
+  EXPECT_EQ(p.get("lambdaW"), "0.3");
+  EXPECT_EQ(p.get("lambdaV"), "0.7");
+  EXPECT_EQ(p.get("sigmaFloor"), "0.01");
+  EXPECT_EQ(p.get("maxDisplacementRad"), "0.1");
+  EXPECT_EQ(p.get("thresholdRad"), "0.05");
+  EXPECT_EQ(p.get("smear"), "0.01");
+  EXPECT_EQ(p.get("rewardValue"), "1");
+  EXPECT_EQ(p.get("punishValue"), "-0.5");
+  EXPECT_EQ(p.get("trainerPGive"), "0.1");
+  EXPECT_EQ(p.get("trainerPCorrect"), "0.8");
+  EXPECT_EQ(p.get("emgNoiseSd"), "0.05");
+  EXPECT_EQ(p.get("emgDelaySteps"), "0");
+  EXPECT_TRUE(p.validate().empty());
+}
+
+TEST(Parameters, SetChangesTheField) {
+  Parameters p;
+  p.set("smear", "0.99");
+  p.set("resolutions", "4,6");
+  p.set("bias", "false");
+  p.set("steps", "900");
+  EXPECT_EQ(p.feedback.smear, 0.99);
+  EXPECT_EQ(p.tiles.resolutions, (std::vector<int>{4, 6}));
+  EXPECT_FALSE(p.tiles.bias);
+  EXPECT_EQ(p.steps, 900);
+}
+
+TEST(Parameters, KeyValueRoundTrips) {
+  Parameters p;
+  p.set("smear", "0.99");
+  p.set("gamma", "0.123456789012345");
+  p.set("resolutions", "3,7");
+  p.set("arm", "kinematic");
+  const Parameters q = Parameters::fromKeyValue(p.toKeyValue());
+  EXPECT_EQ(q.feedback.smear, 0.99);
+  EXPECT_EQ(q.agent.gamma, 0.123456789012345);
+  EXPECT_EQ(q.tiles.resolutions, (std::vector<int>{3, 7}));
+  EXPECT_TRUE(p == q);
+}
+
+TEST(Parameters, JsonRoundTrips) {
+  Parameters p;
+  p.set("lambdaV", "0.55");
+  p.set("emgDelaySteps", "20");
+  const JsonValue json = p.toJson();
+  EXPECT_EQ(json.at("lambdaV").asNumber(), 0.55);
+  EXPECT_EQ(json.at("arm").asString(), "kinematic");
+  EXPECT_EQ(json.at("resolutions").asArray().size(), 4u);
+  EXPECT_TRUE(Parameters::fromJson(parseJson(json.dump())) == p);
+}
+
+TEST(Parameters, KeyValueSkipsCommentsAndKeepsDefaults) {
+  const Parameters p = Parameters::fromKeyValue("# ablation\n\nsmear=0.5\r\n");
+  EXPECT_EQ(p.feedback.smear, 0.5);
+  EXPECT_EQ(p.agent.gamma, 0.9);
+}
+
+TEST(Parameters, UnknownKeyAndBadValuesThrow) {
+  Parameters p;
+  EXPECT_THROW(p.set("nosuch", "1"), ParameterError);
+  EXPECT_THROW(p.set("gamma", "fast"), ParameterError);
+  EXPECT_THROW(p.set("steps", "1.5"), ParameterError);
+  EXPECT_THROW(p.set("bias", "maybe"), ParameterError);
+  EXPECT_THROW(p.set("resolutions", "5,x"), ParameterError);
+  EXPECT_THROW(Parameters::fromKeyValue("gamma 0.9\n"), ParameterError);
+  try {
+    Parameters::fromKeyValue("smear=0.1\nwho=3\n");
+    FAIL();
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos);
+  }
+}
+
+TEST(Parameters, ValidateNamesEachProblem) {
+  Parameters p;
+  p.set("smear", "2");
+  p.set("jointMinRad", "2");
+  p.set("steps", "0");
+  const std::vector<std::string> errors = p.validate();
+  const auto mentions = [&](const std::string& key) {
+    for (const std::string& e : errors)
+      if (e.rfind(key + ":", 0) == 0) return true;
+    return false;
+  };
+  EXPECT_TRUE(mentions("smear"));
+  EXPECT_TRUE(mentions("jointMinRad"));
+  EXPECT_TRUE(mentions("steps"));
+  EXPECT_FALSE(mentions("gamma"));
+}
+
+}  // namespace
+}  // namespace acrl
