@@ -1,0 +1,480 @@
+// runBatch and mergeBatches on tiny real batches (900 steps, simC and simCF, 3 runs).
+#include "core/batch/batch_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "core/io/json.h"
+#include "core/io/text_file.h"
+#include "core/study/conditions.h"
+#include "tests/io/temp_dir.h"
+
+namespace acrl {
+namespace {
+namespace fs = std::filesystem;
+
+constexpr int kSteps = 900;
+constexpr int kTail = 500;
+constexpr int kRuns = 3;
+
+BatchOptions tinyBatch(const fs::path& out, int jobs = 2) {
+  BatchOptions o;
+  o.params.steps = kSteps;
+  o.params.maeTailSteps = kTail;
+  o.conditions = {findCondition("simC"), findCondition("simCF")};
+  o.runs = kRuns;
+  o.seed = 1;
+  o.jobs = jobs;
+  o.outDir = out;
+  return o;
+}
+
+// A deliberately naive CSV reader for the per-step and runs files, which hold no quoted
+// fields: split on newlines and commas, drop the CR of CRLF.
+struct PlainCsv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::size_t col(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error("no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  }
+};
+
+std::vector<std::string> splitComma(const std::string& line) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(line);
+  while (std::getline(in, item, ',')) out.push_back(item);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+PlainCsv readPlainCsv(const fs::path& path) {
+  PlainCsv csv;
+  std::istringstream in(readTextFile(path));
+  std::string line;
+  bool first = true;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    if (first) csv.header = splitComma(line);
+    else csv.rows.push_back(splitComma(line));
+    first = false;
+  }
+  return csv;
+}
+
+double number(const std::string& text) { return std::strtod(text.c_str(), nullptr); }
+
+// mean |error_rad| over rows [first, last) of a per-step CSV
+double meanAbsErrorOf(const PlainCsv& steps, std::size_t first, std::size_t last) {
+  const std::size_t e = steps.col("error_rad");
+  double sum = 0.0;
+  for (std::size_t i = first; i < last; ++i) sum += std::fabs(number(steps.rows[i][e]));
+  return sum / static_cast<double>(last - first);
+}
+
+double medianOfThree(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[1];
+}
+
+// runs.csv with the seconds column blanked out
+std::string runsCsvWithoutSeconds(const fs::path& file) {
+  PlainCsv csv = readPlainCsv(file);
+  const std::size_t s = csv.col("seconds");
+  std::string out;
+  for (auto& r : csv.rows) {
+    r[s].clear();
+    for (const auto& f : r) out += f + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+std::vector<std::string> filesUnder(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    out.push_back(fs::relative(e.path(), dir).generic_string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+using RowKey = std::tuple<std::string, int, std::uint64_t, double, double, double, int, std::int64_t>;
+
+// the rows without seconds and file, in a fixed order
+std::vector<RowKey> comparable(const std::vector<RunRow>& rows) {
+  std::vector<RowKey> out;
+  for (const RunRow& r : rows)
+    out.emplace_back(r.condition, r.run, r.seed, r.mae, r.maeFirst1000, r.emgError, r.feedbackCount,
+                     r.convergenceStep);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// ---- one batch, shared by the tests that only read its output ----
+
+class RunBatchOutput : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    s_dir = std::make_unique<test::TempDir>("acrl-batch");
+    s_result = std::make_unique<BatchResult>(runBatch(tinyBatch(s_dir->path() / "out")));
+  }
+  static void TearDownTestSuite() {
+    s_result.reset();
+    s_dir.reset();
+  }
+  static fs::path out() { return s_dir->path() / "out"; }
+
+  static std::unique_ptr<test::TempDir> s_dir;
+  static std::unique_ptr<BatchResult> s_result;
+};
+std::unique_ptr<test::TempDir> RunBatchOutput::s_dir;
+std::unique_ptr<BatchResult> RunBatchOutput::s_result;
+
+TEST_F(RunBatchOutput, WritesEveryBatchFileAndOneCsvPerRun) {
+  EXPECT_EQ(filesUnder(out()),
+            (std::vector<std::string>{"parameters.txt", "runs", "runs.csv", "runs/simC-seed1.csv",
+                                      "runs/simC-seed2.csv", "runs/simC-seed3.csv",
+                                      "runs/simCF-seed1.csv", "runs/simCF-seed2.csv",
+                                      "runs/simCF-seed3.csv", "summary.csv", "summary.json"}));
+}
+
+TEST_F(RunBatchOutput, RowsAreSortedByConditionThenRunWithSeedBasePlusRun) {
+  ASSERT_EQ(s_result->rows.size(), 6u);
+  const char* codes[] = {"simC", "simC", "simC", "simCF", "simCF", "simCF"};
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(s_result->rows[i].condition, codes[i]) << i;
+    EXPECT_EQ(s_result->rows[i].run, static_cast<int>(i % 3)) << i;
+    EXPECT_EQ(s_result->rows[i].seed, 1u + i % 3) << i;
+  }
+}
+
+TEST_F(RunBatchOutput, RunsCsvHoldsTheReturnedRows) {
+  const auto rows = parseRunsCsv(readTextFile(out() / "runs.csv"), "runs.csv");
+  ASSERT_EQ(rows.size(), s_result->rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].condition, s_result->rows[i].condition);
+    EXPECT_EQ(rows[i].seed, s_result->rows[i].seed);
+    EXPECT_EQ(rows[i].mae, s_result->rows[i].mae);
+    EXPECT_EQ(rows[i].file, s_result->rows[i].file);
+  }
+}
+
+TEST_F(RunBatchOutput, PerStepCsvHasOneRowPerStep) {
+  const PlainCsv steps = readPlainCsv(out() / "runs/simC-seed1.csv");
+  ASSERT_EQ(steps.rows.size(), static_cast<std::size_t>(kSteps));
+  const std::size_t s = steps.col("step");
+  for (std::size_t i = 0; i < steps.rows.size(); ++i) ASSERT_EQ(steps.rows[i][s], std::to_string(i));
+}
+
+TEST_F(RunBatchOutput, RunMaeIsTailMeanOfPerStepAbsoluteErrors) {
+  const PlainCsv runs = readPlainCsv(out() / "runs.csv");
+  for (const auto& r : runs.rows) {
+    const PlainCsv steps = readPlainCsv(out() / r[runs.col("file")]);
+    const double expected = meanAbsErrorOf(steps, kSteps - kTail, kSteps);
+    EXPECT_DOUBLE_EQ(number(r[runs.col("mae_rad")]), expected) << r[runs.col("file")];
+  }
+}
+
+TEST_F(RunBatchOutput, RunMaeFirst1000IsMeanOverAllStepsOfAShortRun) {
+  // with 900 steps, "the first 1000 steps" is the whole run
+  const PlainCsv runs = readPlainCsv(out() / "runs.csv");
+  for (const auto& r : runs.rows) {
+    const PlainCsv steps = readPlainCsv(out() / r[runs.col("file")]);
+    EXPECT_DOUBLE_EQ(number(r[runs.col("mae_first1000_rad")]), meanAbsErrorOf(steps, 0, kSteps));
+  }
+}
+
+TEST_F(RunBatchOutput, FeedbackCountIsSumOfPerStepPressCounts) {
+  const PlainCsv runs = readPlainCsv(out() / "runs.csv");
+  for (const auto& r : runs.rows) {
+    const PlainCsv steps = readPlainCsv(out() / r[runs.col("file")]);
+    long long presses = 0;
+    for (const auto& s : steps.rows) presses += std::atoll(s[steps.col("press_count")].c_str());
+    EXPECT_EQ(std::atoll(r[runs.col("feedback_count")].c_str()), presses) << r[runs.col("file")];
+    if (r[runs.col("condition")] == "simC") {
+      EXPECT_EQ(presses, 0);
+    }
+  }
+}
+
+TEST_F(RunBatchOutput, SummaryJsonHasTheDocumentedShape) {
+  const JsonValue json = parseJson(readTextFile(out() / "summary.json"));
+  EXPECT_TRUE(json.at("seconds").isNumber());
+  EXPECT_EQ(json.at("parameters").at("steps").asNumber(), kSteps);
+  EXPECT_EQ(json.at("parameters").at("maeTailSteps").asNumber(), kTail);
+  const JsonValue& conditions = json.at("conditions");
+  EXPECT_EQ(conditions.asObject().size(), 2u);
+  for (const char* code : {"simC", "simCF"}) {
+    SCOPED_TRACE(code);
+    const JsonValue& c = conditions.at(code);
+    EXPECT_EQ(c.at("runs").asNumber(), kRuns);
+    for (const char* key : {"median", "q1", "q3", "min", "max"})
+      EXPECT_TRUE(c.at("mae").at(key).isNumber()) << key;
+    for (const char* key : {"median", "min", "max"})
+      EXPECT_TRUE(c.at("feedback_count").at(key).isNumber()) << key;
+  }
+}
+
+TEST_F(RunBatchOutput, SummaryMedianEqualsMedianRecomputedFromPerStepCsvs) {
+  const JsonValue json = parseJson(readTextFile(out() / "summary.json"));
+  for (const char* code : {"simC", "simCF"}) {
+    std::vector<double> maes;
+    for (int seed = 1; seed <= kRuns; ++seed) {
+      const PlainCsv steps =
+          readPlainCsv(out() / "runs" / (std::string(code) + "-seed" + std::to_string(seed) + ".csv"));
+      ASSERT_EQ(steps.rows.size(), static_cast<std::size_t>(kSteps));
+      maes.push_back(meanAbsErrorOf(steps, kSteps - kTail, kSteps));
+    }
+    const JsonValue& mae = json.at("conditions").at(code).at("mae");
+    EXPECT_DOUBLE_EQ(mae.at("median").asNumber(), medianOfThree(maes)) << code;
+    EXPECT_DOUBLE_EQ(mae.at("min").asNumber(), *std::min_element(maes.begin(), maes.end())) << code;
+    EXPECT_DOUBLE_EQ(mae.at("max").asNumber(), *std::max_element(maes.begin(), maes.end())) << code;
+  }
+}
+
+TEST_F(RunBatchOutput, SummaryQuartilesOfThreeRunsAreMidpoints) {
+  // type 7 with n = 3: q1 halfway between the two lowest, q3 between the two highest
+  const JsonValue json = parseJson(readTextFile(out() / "summary.json"));
+  const PlainCsv runs = readPlainCsv(out() / "runs.csv");
+  std::vector<double> maes;
+  for (const auto& r : runs.rows)
+    if (r[runs.col("condition")] == "simCF") maes.push_back(number(r[runs.col("mae_rad")]));
+  ASSERT_EQ(maes.size(), 3u);
+  std::sort(maes.begin(), maes.end());
+  const JsonValue& mae = json.at("conditions").at("simCF").at("mae");
+  EXPECT_DOUBLE_EQ(mae.at("q1").asNumber(), (maes[0] + maes[1]) / 2);
+  EXPECT_DOUBLE_EQ(mae.at("q3").asNumber(), (maes[1] + maes[2]) / 2);
+}
+
+TEST_F(RunBatchOutput, ParametersTxtReadsBackAsTheRunParameters) {
+  const Parameters p = Parameters::fromKeyValue(readTextFile(out() / "parameters.txt"));
+  EXPECT_EQ(p.steps, kSteps);
+  EXPECT_EQ(p.maeTailSteps, kTail);
+  EXPECT_EQ(p, tinyBatch(out()).params);
+}
+
+TEST_F(RunBatchOutput, SummaryCsvHasOneRecordPerCondition) {
+  const PlainCsv summary = readPlainCsv(out() / "summary.csv");
+  ASSERT_EQ(summary.rows.size(), 2u);
+  EXPECT_EQ(summary.rows[0][summary.col("condition")], "simC");
+  EXPECT_EQ(summary.rows[1][summary.col("condition")], "simCF");
+  EXPECT_EQ(summary.rows[0][summary.col("runs")], "3");
+}
+
+// ---- batches of their own ----
+
+TEST(RunBatch, ResultDoesNotDependOnJobs) {
+  test::TempDir dir("acrl-batch");
+  runBatch(tinyBatch(dir / "one", 1));
+  runBatch(tinyBatch(dir / "two", 2));
+  EXPECT_EQ(runsCsvWithoutSeconds(dir / "one" / "runs.csv"),
+            runsCsvWithoutSeconds(dir / "two" / "runs.csv"));
+}
+
+TEST(RunBatch, PerStepCsvsDoNotDependOnJobs) {
+  test::TempDir dir("acrl-batch");
+  runBatch(tinyBatch(dir / "one", 1));
+  runBatch(tinyBatch(dir / "two", 3));
+  for (const char* name : {"runs/simC-seed2.csv", "runs/simCF-seed3.csv"})
+    EXPECT_EQ(readTextFile(dir / "one" / name), readTextFile(dir / "two" / name)) << name;
+}
+
+TEST(RunBatch, RefusesExistingFolderWithoutForceAndLeavesItUntouched) {
+  test::TempDir dir("acrl-batch");
+  const fs::path out = dir / "out";
+  fs::create_directory(out);
+  writeTextFileAtomic(out / "runs.csv", "old runs");
+  writeTextFileAtomic(out / "notes.txt", "mine");
+  EXPECT_THROW(runBatch(tinyBatch(out)), BatchError);
+  EXPECT_EQ(filesUnder(out), (std::vector<std::string>{"notes.txt", "runs.csv"}));
+  EXPECT_EQ(readTextFile(out / "runs.csv"), "old runs");
+  EXPECT_EQ(readTextFile(out / "notes.txt"), "mine");
+}
+
+TEST(RunBatch, ForceReplacesBatchFilesAndKeepsOtherFiles) {
+  test::TempDir dir("acrl-batch");
+  const fs::path out = dir / "out";
+  fs::create_directories(out / "runs");
+  writeTextFileAtomic(out / "runs" / "stale.csv", "stale");
+  writeTextFileAtomic(out / "runs.csv", "old runs");
+  writeTextFileAtomic(out / "notes.txt", "mine");
+  BatchOptions o = tinyBatch(out);
+  o.force = true;
+  runBatch(o);
+  EXPECT_FALSE(fs::exists(out / "runs" / "stale.csv"));
+  EXPECT_EQ(readTextFile(out / "notes.txt"), "mine");
+  EXPECT_EQ(parseRunsCsv(readTextFile(out / "runs.csv"), "runs.csv").size(), 6u);
+}
+
+TEST(RunBatch, NoStepsWritesNoPerRunFiles) {
+  test::TempDir dir("acrl-batch");
+  BatchOptions o = tinyBatch(dir / "out");
+  o.writeSteps = false;
+  const BatchResult result = runBatch(o);
+  EXPECT_TRUE(fs::is_empty(dir / "out" / "runs"));
+  for (const RunRow& r : result.rows) EXPECT_EQ(r.file, "");
+}
+
+TEST(RunBatch, ShardRunsOnlyItsOwnSeeds) {
+  test::TempDir dir("acrl-batch");
+  BatchOptions o = tinyBatch(dir / "out");
+  o.shard = Shard{2, 2};
+  const BatchResult result = runBatch(o);
+  // runs 0..2, shard 2 of 2 holds run 1 (seed 2) of each condition
+  ASSERT_EQ(result.rows.size(), 2u);
+  for (const RunRow& r : result.rows) {
+    EXPECT_EQ(r.run, 1);
+    EXPECT_EQ(r.seed, 2u);
+  }
+}
+
+TEST(RunBatch, ReportsProgressOncePerRunUpToTheTotal) {
+  test::TempDir dir("acrl-batch");
+  std::vector<std::pair<int, int>> calls;
+  runBatch(tinyBatch(dir / "out"), [&calls](int done, int total) { calls.emplace_back(done, total); });
+  ASSERT_EQ(calls.size(), 6u);
+  for (std::size_t i = 0; i < calls.size(); ++i) {
+    EXPECT_EQ(calls[i].first, static_cast<int>(i) + 1);
+    EXPECT_EQ(calls[i].second, 6);
+  }
+}
+
+TEST(RunBatch, HumanControlConditionWithoutControlStreamFailsBeforeWriting) {
+  test::TempDir dir("acrl-batch");
+  BatchOptions o = tinyBatch(dir / "out");
+  o.conditions = {findCondition("C")};
+  EXPECT_THROW(runBatch(o), RunError);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(RunBatch, HumanControlConditionRunsWithAControlStream) {
+  test::TempDir dir("acrl-batch");
+  BatchOptions o = tinyBatch(dir / "out");
+  o.conditions = {findCondition("C")};
+  o.runs = 1;
+  o.inputs.control = std::vector<double>(kSteps, 0.5);
+  const BatchResult result = runBatch(o);
+  ASSERT_EQ(result.rows.size(), 1u);
+  EXPECT_EQ(result.rows[0].condition, "C");
+  const PlainCsv steps = readPlainCsv(dir / "out" / result.rows[0].file);
+  ASSERT_EQ(steps.rows.size(), static_cast<std::size_t>(kSteps));
+  EXPECT_EQ(number(steps.rows[10][steps.col("emg")]), 0.5);  // the agent saw the scripted signal
+}
+
+TEST(RunBatch, InvalidParametersFailBeforeWriting) {
+  test::TempDir dir("acrl-batch");
+  BatchOptions o = tinyBatch(dir / "out");
+  o.params.feedback.smear = 2.0;
+  EXPECT_THROW(runBatch(o), RunError);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(RunBatch, NoConditionsIsBatchError) {
+  test::TempDir dir("acrl-batch");
+  BatchOptions o = tinyBatch(dir / "out");
+  o.conditions.clear();
+  EXPECT_THROW(runBatch(o), BatchError);
+}
+
+// ---- merging shards ----
+
+class MergeBatches : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    s_dir = std::make_unique<test::TempDir>("acrl-merge");
+    s_whole = std::make_unique<BatchResult>(runBatch(tinyBatch(s_dir->path() / "whole")));
+    for (int i = 1; i <= 2; ++i) {
+      BatchOptions o = tinyBatch(shard(i));
+      o.shard = Shard{i, 2};
+      runBatch(o);
+    }
+  }
+  static void TearDownTestSuite() {
+    s_whole.reset();
+    s_dir.reset();
+  }
+  static fs::path shard(int i) { return s_dir->path() / ("shard" + std::to_string(i)); }
+  static fs::path whole() { return s_dir->path() / "whole"; }
+
+  test::TempDir m_out{"acrl-merge-out"};
+  static std::unique_ptr<test::TempDir> s_dir;
+  static std::unique_ptr<BatchResult> s_whole;
+};
+std::unique_ptr<test::TempDir> MergeBatches::s_dir;
+std::unique_ptr<BatchResult> MergeBatches::s_whole;
+
+TEST_F(MergeBatches, ShardsGiveTheSameRowsAsTheUnshardedBatch) {
+  const BatchResult merged = mergeBatches({shard(1), shard(2)}, m_out / "m", false);
+  EXPECT_EQ(comparable(merged.rows), comparable(s_whole->rows));
+  const auto written = parseRunsCsv(readTextFile(m_out / "m" / "runs.csv"), "runs.csv");
+  EXPECT_EQ(comparable(written), comparable(s_whole->rows));
+}
+
+TEST_F(MergeBatches, MergedSummaryEqualsUnshardedSummary) {
+  mergeBatches({shard(2), shard(1)}, m_out / "m", false);
+  const JsonValue merged = parseJson(readTextFile(m_out / "m" / "summary.json"));
+  const JsonValue single = parseJson(readTextFile(whole() / "summary.json"));
+  EXPECT_EQ(merged.at("conditions").dump(0), single.at("conditions").dump(0));
+  EXPECT_EQ(merged.at("parameters").dump(0), single.at("parameters").dump(0));
+}
+
+TEST_F(MergeBatches, PerRunCsvsAreCopiedIntoTheMergedFolder) {
+  const BatchResult merged = mergeBatches({shard(1), shard(2)}, m_out / "m", false);
+  ASSERT_EQ(merged.rows.size(), 6u);
+  for (const RunRow& r : merged.rows) {
+    ASSERT_TRUE(fs::exists(m_out / "m" / r.file)) << r.file;
+    EXPECT_EQ(readTextFile(m_out / "m" / r.file), readTextFile(whole() / r.file)) << r.file;
+  }
+}
+
+TEST_F(MergeBatches, SecondsIsTheSumOfTheShards) {
+  mergeBatches({shard(1), shard(2)}, m_out / "m", false);
+  const auto seconds = [](const fs::path& dir) {
+    return parseJson(readTextFile(dir / "summary.json")).at("seconds").asNumber();
+  };
+  EXPECT_DOUBLE_EQ(seconds(m_out / "m"), seconds(shard(1)) + seconds(shard(2)));
+}
+
+TEST_F(MergeBatches, RejectsADuplicatedShard) {
+  EXPECT_THROW(mergeBatches({shard(1), shard(2), shard(1)}, m_out / "m", false), BatchError);
+  EXPECT_FALSE(fs::exists(m_out / "m"));
+}
+
+TEST_F(MergeBatches, RejectsShardsRunWithDifferentParameters) {
+  BatchOptions o = tinyBatch(m_out / "other");
+  o.shard = Shard{2, 2};
+  o.params.feedback.smear = 0.5;
+  runBatch(o);
+  EXPECT_THROW(mergeBatches({shard(1), m_out / "other"}, m_out / "m", false), BatchError);
+  EXPECT_FALSE(fs::exists(m_out / "m"));
+}
+
+TEST_F(MergeBatches, RejectsAFolderThatIsNotABatch) {
+  fs::create_directory(m_out / "empty");
+  EXPECT_THROW(mergeBatches({shard(1), m_out / "empty"}, m_out / "m", false), BatchError);
+}
+
+TEST_F(MergeBatches, RefusesExistingOutputWithoutForce) {
+  fs::create_directory(m_out / "m");
+  writeTextFileAtomic(m_out / "m" / "runs.csv", "old");
+  EXPECT_THROW(mergeBatches({shard(1), shard(2)}, m_out / "m", false), BatchError);
+  EXPECT_EQ(readTextFile(m_out / "m" / "runs.csv"), "old");
+}
+
+}  // namespace
+}  // namespace acrl

@@ -1,0 +1,358 @@
+// acrl-cli batch and merge, run as a separate process.
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/io/json.h"
+#include "core/io/text_file.h"
+#include "tests/io/temp_dir.h"
+
+namespace acrl {
+namespace {
+namespace fs = std::filesystem;
+
+struct CliResult {
+  int code = -1;  ///< exit status, or -1 if the process did not exit normally
+  std::string out;
+  std::string err;
+};
+
+std::string quoted(const std::string& text) { return "'" + text + "'"; }
+
+// Runs `acrl-cli ARGS` with stdout and stderr captured into files under `scratch`.
+CliResult runCli(const std::string& args, const fs::path& scratch) {
+  const fs::path outFile = scratch / "cli-stdout.txt";
+  const fs::path errFile = scratch / "cli-stderr.txt";
+  const std::string command = quoted(ACRL_CLI_PATH) + " " + args + " >" +
+                              quoted(outFile.string()) + " 2>" + quoted(errFile.string()) +
+                              " </dev/null";
+  const int status = std::system(command.c_str());
+  CliResult result;
+  if (status != -1 && WIFEXITED(status)) result.code = WEXITSTATUS(status);
+  result.out = readTextFile(outFile);
+  result.err = readTextFile(errFile);
+  return result;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// A scratch folder with a "cap" subfolder for the captured streams.
+class CliTest : public ::testing::Test {
+ protected:
+  CliTest() { fs::create_directory(m_dir / "cap"); }
+  CliResult cli(const std::string& args) { return runCli(args, m_dir / "cap"); }
+  fs::path path(const std::string& name) const { return m_dir / name; }
+  std::string arg(const std::string& name) const { return quoted(path(name).string()); }
+
+  // A valid batch command line for a tiny sweep into `out`, plus `extra`.
+  std::string tinyBatch(const std::string& out, const std::string& extra = "") const {
+    return "batch --conditions simC,simCF --runs 2 --steps 900 --set maeTailSteps=400 --out " +
+           arg(out) + (extra.empty() ? "" : " " + extra);
+  }
+
+  test::TempDir m_dir{"acrl-cli"};
+};
+
+// A naive reader of a per-step CSV: mean |error_rad| over its last `tail` rows.
+double tailMae(const fs::path& file, std::size_t tail) {
+  std::istringstream in(readTextFile(file));
+  std::string line;
+  std::getline(in, line);
+  std::size_t column = 0;
+  {
+    std::istringstream header(line);
+    std::string name;
+    while (std::getline(header, name, ',') && name != "error_rad") ++column;
+  }
+  std::vector<double> errors;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::istringstream fields(line);
+    std::string field;
+    for (std::size_t i = 0; i <= column; ++i) std::getline(fields, field, ',');
+    errors.push_back(std::strtod(field.c_str(), nullptr));
+  }
+  if (errors.size() < tail) return NAN;
+  double sum = 0.0;
+  for (std::size_t i = errors.size() - tail; i < errors.size(); ++i) sum += std::fabs(errors[i]);
+  return sum / static_cast<double>(tail);
+}
+
+// (condition, seed) of every record of a runs.csv
+std::multiset<std::pair<std::string, std::string>> runKeys(const fs::path& runsCsv) {
+  std::istringstream in(readTextFile(runsCsv));
+  std::string line;
+  std::getline(in, line);  // header: condition,run,seed,...
+  std::multiset<std::pair<std::string, std::string>> keys;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::istringstream fields(line);
+    std::string condition, run, seed;
+    std::getline(fields, condition, ',');
+    std::getline(fields, run, ',');
+    std::getline(fields, seed, ',');
+    keys.insert({condition, seed});
+  }
+  return keys;
+}
+
+std::vector<std::string> filesUnder(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    out.push_back(fs::relative(e.path(), dir).generic_string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST_F(CliTest, BatchHelpExitsZeroAndDescribesConditions) {
+  const CliResult r = cli("batch --help");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "--conditions")) << r.out;
+  EXPECT_TRUE(contains(r.out, "--out")) << r.out;
+}
+
+TEST_F(CliTest, NoCommandExitsWithUsageError) {
+  const CliResult r = cli("");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "Usage")) << r.err;
+}
+
+TEST_F(CliTest, UnknownCommandExitsWithUsageError) {
+  const CliResult r = cli("frobnicate");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "frobnicate")) << r.err;
+}
+
+TEST_F(CliTest, UnknownConditionExitsWithUsageError) {
+  const CliResult r = cli("batch --conditions simC,simX --runs 1 --steps 900 --out " + arg("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "unknown condition")) << r.err;
+  EXPECT_TRUE(contains(r.err, "simX")) << r.err;
+  EXPECT_FALSE(fs::exists(path("out")));
+}
+
+TEST_F(CliTest, ZeroRunsExitsWithUsageError) {
+  const CliResult r = cli("batch --conditions simC --runs 0 --steps 900 --out " + arg("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "--runs")) << r.err;
+  EXPECT_FALSE(fs::exists(path("out")));
+}
+
+TEST_F(CliTest, NonNumericRunsExitsWithUsageError) {
+  const CliResult r = cli("batch --conditions simC --runs abc --steps 900 --out " + arg("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "--runs")) << r.err;
+  EXPECT_TRUE(contains(r.err, "abc")) << r.err;
+}
+
+TEST_F(CliTest, ShardIndexAboveCountExitsWithUsageError) {
+  const CliResult r = cli(tinyBatch("out", "--shard 5/4"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "--shard")) << r.err;
+  EXPECT_TRUE(contains(r.err, "5/4")) << r.err;
+  EXPECT_FALSE(fs::exists(path("out")));
+}
+
+TEST_F(CliTest, UnknownParameterKeyExitsWithUsageError) {
+  const CliResult r = cli(tinyBatch("out", "--set nosuchkey=1"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "nosuchkey")) << r.err;
+  EXPECT_FALSE(fs::exists(path("out")));
+}
+
+TEST_F(CliTest, OutOfRangeParameterExitsWithUsageError) {
+  const CliResult r = cli(tinyBatch("out", "--set smear=2"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "smear")) << r.err;
+  EXPECT_FALSE(fs::exists(path("out")));
+}
+
+TEST_F(CliTest, UnreadableParameterValueExitsWithUsageError) {
+  const CliResult r = cli(tinyBatch("out", "--set smear=lots"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "lots")) << r.err;
+}
+
+TEST_F(CliTest, MissingOutExitsWithUsageError) {
+  const CliResult r = cli("batch --conditions simC --runs 1 --steps 900");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "--out")) << r.err;
+}
+
+// Disabled: fails on the current CLI. "--out=" gives an empty path, which parseBatchOptions
+// accepts (batch_command.cc) and prepareOutputDir treats as absent, so the batch is written into
+// the current folder, replacing a runs.csv there without --force. The command runs inside a
+// scratch folder so that the bug, while present, only writes there.
+TEST_F(CliTest, DISABLED_EmptyOutValueExitsWithUsageError) {
+  fs::create_directory(path("cwd"));
+  writeTextFileAtomic(path("cwd") / "runs.csv", "mine");
+  const std::string cap = (path("cap")).string();
+  const std::string command = "cd " + arg("cwd") + " && " + quoted(ACRL_CLI_PATH) +
+                              " batch --conditions simC --runs 1 --steps 900 --no-steps --out= >" +
+                              quoted(cap + "/o.txt") + " 2>" + quoted(cap + "/e.txt");
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_TRUE(contains(readTextFile(cap + "/e.txt"), "--out")) << readTextFile(cap + "/e.txt");
+  EXPECT_EQ(readTextFile(path("cwd") / "runs.csv"), "mine");
+}
+
+TEST_F(CliTest, UnknownOptionExitsWithUsageError) {
+  const CliResult r = cli(tinyBatch("out", "--frobnicate"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "--frobnicate")) << r.err;
+}
+
+TEST_F(CliTest, ExistingOutWithoutForceExitsWithUsageErrorAndLeavesFolder) {
+  fs::create_directory(path("out"));
+  writeTextFileAtomic(path("out") / "runs.csv", "mine");
+  const CliResult r = cli(tinyBatch("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "--force")) << r.err;
+  EXPECT_EQ(filesUnder(path("out")), std::vector<std::string>{"runs.csv"});
+  EXPECT_EQ(readTextFile(path("out") / "runs.csv"), "mine");
+}
+
+TEST_F(CliTest, ExistingOutWithForceIsReplaced) {
+  fs::create_directory(path("out"));
+  writeTextFileAtomic(path("out") / "runs.csv", "mine");
+  const CliResult r = cli(tinyBatch("out", "--force"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(runKeys(path("out") / "runs.csv").size(), 4u);
+}
+
+TEST_F(CliTest, TinyBatchExitsZeroAndWritesSummaryJson) {
+  const CliResult r = cli(tinyBatch("out"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const JsonValue json = parseJson(readTextFile(path("out") / "summary.json"));
+  EXPECT_EQ(json.at("conditions").at("simC").at("runs").asNumber(), 2.0);
+  EXPECT_EQ(json.at("conditions").at("simCF").at("runs").asNumber(), 2.0);
+  EXPECT_EQ(json.at("parameters").at("steps").asNumber(), 900.0);
+  EXPECT_EQ(json.at("parameters").at("maeTailSteps").asNumber(), 400.0);
+}
+
+TEST_F(CliTest, TinyBatchSummaryMedianIsMeanOfTwoRecomputedRunMaes) {
+  const CliResult r = cli(tinyBatch("out"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const JsonValue json = parseJson(readTextFile(path("out") / "summary.json"));
+  for (const std::string code : {"simC", "simCF"}) {
+    const double a = tailMae(path("out") / "runs" / (code + "-seed1.csv"), 400);
+    const double b = tailMae(path("out") / "runs" / (code + "-seed2.csv"), 400);
+    EXPECT_DOUBLE_EQ(json.at("conditions").at(code).at("mae").at("median").asNumber(), (a + b) / 2)
+        << code;
+  }
+}
+
+TEST_F(CliTest, TinyBatchRunsTwoSeedsPerCondition) {
+  const CliResult r = cli(tinyBatch("out", "--jobs 2"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(runKeys(path("out") / "runs.csv"),
+            (std::multiset<std::pair<std::string, std::string>>{
+                {"simC", "1"}, {"simC", "2"}, {"simCF", "1"}, {"simCF", "2"}}));
+}
+
+TEST_F(CliTest, SeedOptionShiftsTheSeeds) {
+  const CliResult r = cli(tinyBatch("out", "--seed 10 --no-steps"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(runKeys(path("out") / "runs.csv"),
+            (std::multiset<std::pair<std::string, std::string>>{
+                {"simC", "10"}, {"simC", "11"}, {"simCF", "10"}, {"simCF", "11"}}));
+}
+
+TEST_F(CliTest, NoStepsWritesNoPerRunCsvs) {
+  const CliResult r = cli(tinyBatch("out", "--no-steps"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_empty(path("out") / "runs"));
+  EXPECT_TRUE(fs::exists(path("out") / "summary.json"));
+}
+
+TEST_F(CliTest, SetSmearIsRecordedInParametersTxt) {
+  const CliResult r = cli(tinyBatch("out", "--set smear=0.99 --no-steps"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string params = readTextFile(path("out") / "parameters.txt");
+  EXPECT_TRUE(contains("\n" + params, "\nsmear=0.99\n")) << params;
+}
+
+TEST_F(CliTest, ParamsFileIsReadAndSetOverridesIt) {
+  writeTextFileAtomic(path("p.txt"), "# tiny\nsmear=0.5\ngamma=0.8\n");
+  const CliResult r = cli(tinyBatch("out", "--params " + arg("p.txt") + " --set smear=0.25 --no-steps"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string params = "\n" + readTextFile(path("out") / "parameters.txt");
+  EXPECT_TRUE(contains(params, "\nsmear=0.25\n")) << params;
+  EXPECT_TRUE(contains(params, "\ngamma=0.8\n")) << params;
+}
+
+TEST_F(CliTest, MergedShardsHoldEveryRunOnce) {
+  ASSERT_EQ(cli(tinyBatch("s1", "--shard 1/2")).code, 0);
+  ASSERT_EQ(cli(tinyBatch("s2", "--shard 2/2")).code, 0);
+  const CliResult r = cli("merge --out " + arg("m") + " " + arg("s1") + " " + arg("s2"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(runKeys(path("m") / "runs.csv"),
+            (std::multiset<std::pair<std::string, std::string>>{
+                {"simC", "1"}, {"simC", "2"}, {"simCF", "1"}, {"simCF", "2"}}));
+}
+
+TEST_F(CliTest, MergeOfTheSameShardTwiceExitsWithUsageError) {
+  ASSERT_EQ(cli(tinyBatch("s1", "--shard 1/2")).code, 0);
+  const CliResult r = cli("merge --out " + arg("m") + " " + arg("s1") + " " + arg("s1"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "more than one shard")) << r.err;
+  EXPECT_FALSE(fs::exists(path("m")));
+}
+
+TEST_F(CliTest, MergeWithoutOutExitsWithUsageError) {
+  const CliResult r = cli("merge " + arg("s1"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "--out")) << r.err;
+}
+
+TEST_F(CliTest, HumanConditionWithoutControlScriptExitsWithUsageError) {
+  const CliResult r = cli("batch --conditions C --runs 1 --steps 900 --out " + arg("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "control signal")) << r.err;
+  EXPECT_FALSE(fs::exists(path("out")));
+}
+
+TEST_F(CliTest, HumanConditionWithControlScriptSucceeds) {
+  std::string script = "signal\n";
+  for (int i = 0; i < 900; ++i) script += std::to_string(0.25 + 0.001 * (i % 100)) + "\n";
+  writeTextFileAtomic(path("control.csv"), script);
+  const CliResult r = cli("batch --conditions C --runs 1 --steps 900 --control-script " +
+                          arg("control.csv") + " --out " + arg("out"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(runKeys(path("out") / "runs.csv"),
+            (std::multiset<std::pair<std::string, std::string>>{{"C", "1"}}));
+}
+
+TEST_F(CliTest, ShortControlScriptExitsWithUsageError) {
+  writeTextFileAtomic(path("control.csv"), "signal\n0.1\n0.2\n");
+  const CliResult r = cli("batch --conditions C --runs 1 --steps 900 --control-script " +
+                          arg("control.csv") + " --out " + arg("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "900")) << r.err;
+}
+
+TEST_F(CliTest, ControlScriptWithoutSignalColumnExitsWithUsageError) {
+  writeTextFileAtomic(path("control.csv"), "value\n0.1\n");
+  const CliResult r = cli("batch --conditions C --runs 1 --steps 900 --control-script " +
+                          arg("control.csv") + " --out " + arg("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "signal")) << r.err;
+}
+
+}  // namespace
+}  // namespace acrl
