@@ -42,12 +42,15 @@ std::vector<const Condition*> parseConditions(const std::string& list) {
   std::stringstream in(list);
   std::string code;
   while (std::getline(in, code, ',')) {
+    if (code.empty()) throw UsageError("--conditions has an empty entry in \"" + list + "\"");
     const Condition* c = findCondition(code);
     if (!c) throw UsageError("unknown condition \"" + code + "\"; use " + conditionCodeList());
     for (const Condition* seen : out)
       if (seen == c) throw UsageError("condition " + code + " listed twice");
     out.push_back(c);
   }
+  if (!list.empty() && list.back() == ',')
+    throw UsageError("--conditions has an empty entry in \"" + list + "\"");
   if (out.empty()) throw UsageError("--conditions is empty; use " + conditionCodeList());
   return out;
 }
@@ -83,7 +86,7 @@ std::vector<ScriptedPress> readPresses(const std::string& path) {
 BatchOptions parseBatchOptions(const Arguments& a) {
   BatchOptions o;
   if (!a.has("conditions")) throw UsageError("--conditions is required");
-  if (!a.has("out")) throw UsageError("--out is required");
+  if (a.value("out").empty()) throw UsageError("--out is required and must name a folder");
   o.conditions = parseConditions(a.value("conditions"));
   o.runs = static_cast<int>(a.integer("runs", 30, 1, 100000));
   o.seed = static_cast<std::uint64_t>(a.integer("seed", 1, 0, (1LL << 53)));
@@ -194,7 +197,7 @@ int mergeCommand(const std::vector<std::string>& args) {
       std::printf("%s", parser.help().c_str());
       return kExitOk;
     }
-    if (!a.has("out")) throw UsageError("--out is required");
+    if (a.value("out").empty()) throw UsageError("--out is required and must name a folder");
     if (a.positional().empty()) throw UsageError("name at least one shard folder");
     for (const std::string& s : a.positional()) shards.emplace_back(s);
   } catch (const UsageError& e) {

@@ -8,6 +8,7 @@
 #include <set>
 #include <thread>
 
+#include "core/io/number_format.h"
 #include "core/io/text_file.h"
 
 namespace acrl {
@@ -43,6 +44,7 @@ void sortRows(std::vector<RunRow>& rows, const std::vector<const Condition*>& or
 }  // namespace
 
 void prepareOutputDir(const fs::path& outDir, bool force) {
+  if (outDir.empty()) throw BatchError("no output folder given");
   std::error_code ec;
   if (fs::exists(outDir, ec)) {
     if (!force)
@@ -140,6 +142,9 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
   std::set<std::pair<std::string, std::uint64_t>> seen;
   std::vector<std::pair<fs::path, RunRow>> sources;
   JsonValue extra = JsonValue::object();
+  std::string sweepKey;
+  std::optional<int> shardCount;
+  std::set<int> shardsSeen;
 
   for (const fs::path& dir : shardDirs) {
     Parameters p;
@@ -157,9 +162,26 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
     try {
       const JsonValue summary = parseJson(readTextFile(dir / "summary.json"));
       merged.seconds += summary.at("seconds").asNumber();
-      if (summary.contains("seed")) extra["seed"] = summary.at("seed");
-      if (summary.contains("runs_per_condition"))
+      const std::string sweep = formatDouble(summary.at("seed").asNumber()) + " x " +
+                                formatDouble(summary.at("runs_per_condition").asNumber());
+      if (sweepKey.empty()) {
+        sweepKey = sweep;
+        extra["seed"] = summary.at("seed");
         extra["runs_per_condition"] = summary.at("runs_per_condition");
+      } else if (sweep != sweepKey) {
+        throw BatchError(dir.string() + " belongs to another sweep (seed x runs " + sweep +
+                         ", not " + sweepKey + ")");
+      }
+      const auto shard = Shard::parse(summary.at("shard").asString());
+      if (!shard) throw BatchError("\"shard\" is not I/N");
+      if (shardCount && *shardCount != shard->count)
+        throw BatchError(dir.string() + " is a shard of " + std::to_string(shard->count) +
+                         ", the others of " + std::to_string(*shardCount));
+      shardCount = shard->count;
+      if (!shardsSeen.insert(shard->index).second)
+        throw BatchError(dir.string() + " repeats shard " + shard->toString());
+    } catch (const BatchError&) {
+      throw;
     } catch (const std::exception& e) {
       throw BatchError((dir / "summary.json").string() + ": " + e.what());
     }
@@ -178,6 +200,13 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
     }
   }
 
+  if (static_cast<int>(shardsSeen.size()) != *shardCount) {
+    std::string missing;
+    for (int i = 1; i <= *shardCount; ++i)
+      if (!shardsSeen.count(i)) missing += (missing.empty() ? "" : ", ") + Shard{i, *shardCount}.toString();
+    throw BatchError("shards missing from the sweep: " + missing);
+  }
+
   prepareOutputDir(outDir, force);
   for (auto& [dir, row] : sources) {
     if (!row.file.empty()) {
@@ -190,11 +219,14 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
     }
     merged.rows.push_back(row);
   }
-  std::vector<const Condition*> order;
-  for (const Condition& c : allConditions()) order.push_back(&c);
+  std::vector<const Condition*> order;  // as the shards list them
+  for (const RunRow& r : merged.rows) {
+    const Condition* c = findCondition(r.condition);
+    if (std::find(order.begin(), order.end(), c) == order.end()) order.push_back(c);
+  }
   sortRows(merged.rows, order);
   extra["shards"] = static_cast<int>(shardDirs.size());
-  extra["shard"] = std::string("merged");
+  extra["shard"] = std::string("1/1");  // the merged folder is the whole sweep
   writeBatchFiles(outDir, merged.rows, *params, merged.seconds, extra);
   return merged;
 }

@@ -10,7 +10,12 @@ void CsvWriter::separator() {
 }
 
 CsvWriter& CsvWriter::field(std::string_view text) {
+  const bool first = !m_rowStarted;
   separator();
+  if (text.empty() && first) {  // quoted, so a one-column record is not read as a blank line
+    m_text += "\"\"";
+    return *this;
+  }
   if (text.find_first_of(",\"\r\n") == std::string_view::npos) {
     m_text += text;
     return *this;

@@ -273,6 +273,8 @@ class Parser {
       const unsigned low = hex4();
       if (low < 0xDC00 || low > 0xDFFF) fail("bad low surrogate");
       cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
+    } else if (cp >= 0xDC00 && cp <= 0xDFFF) {
+      fail("lone low surrogate");
     }
     if (cp < 0x80) {
       out += char(cp);
@@ -291,15 +293,35 @@ class Parser {
     }
   }
 
+  // RFC 8259 number: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
   JsonValue numberValue() {
     const std::size_t start = m_pos;
-    while (m_pos < m_text.size() &&
-           std::string_view("+-0123456789.eE").find(m_text[m_pos]) != std::string_view::npos)
+    const auto digit = [this]() { return m_pos < m_text.size() && m_text[m_pos] >= '0' && m_text[m_pos] <= '9'; };
+    const auto digits = [&]() {
+      const std::size_t from = m_pos;
+      while (digit()) ++m_pos;
+      return m_pos > from;
+    };
+    if (m_pos < m_text.size() && m_text[m_pos] == '-') ++m_pos;
+    if (m_pos < m_text.size() && m_text[m_pos] == '0') {
       ++m_pos;
+    } else if (!digits()) {
+      m_pos = start;
+      fail("expected a value");
+    }
+    if (m_pos < m_text.size() && m_text[m_pos] == '.') {
+      ++m_pos;
+      if (!digits()) fail("expected digits after the decimal point");
+    }
+    if (m_pos < m_text.size() && (m_text[m_pos] == 'e' || m_text[m_pos] == 'E')) {
+      ++m_pos;
+      if (m_pos < m_text.size() && (m_text[m_pos] == '+' || m_text[m_pos] == '-')) ++m_pos;
+      if (!digits()) fail("expected digits in the exponent");
+    }
     const auto number = parseDouble(m_text.substr(start, m_pos - start));
     if (!number) {
       m_pos = start;
-      fail("expected a value");
+      fail("number out of range");
     }
     return JsonValue(*number);
   }

@@ -9,6 +9,9 @@
 namespace acrl {
 
 std::string readTextFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw FileError("cannot read " + path.string() + ": it is a folder");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError("cannot open " + path.string() + ": " + std::strerror(errno));
   std::ostringstream buffer;

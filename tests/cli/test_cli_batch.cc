@@ -197,7 +197,7 @@ TEST_F(CliTest, MissingOutExitsWithUsageError) {
 // accepts (batch_command.cc) and prepareOutputDir treats as absent, so the batch is written into
 // the current folder, replacing a runs.csv there without --force. The command runs inside a
 // scratch folder so that the bug, while present, only writes there.
-TEST_F(CliTest, DISABLED_EmptyOutValueExitsWithUsageError) {
+TEST_F(CliTest, EmptyOutValueExitsWithUsageError) {
   fs::create_directory(path("cwd"));
   writeTextFileAtomic(path("cwd") / "runs.csv", "mine");
   const std::string cap = (path("cap")).string();
@@ -310,8 +310,32 @@ TEST_F(CliTest, MergeOfTheSameShardTwiceExitsWithUsageError) {
   ASSERT_EQ(cli(tinyBatch("s1", "--shard 1/2")).code, 0);
   const CliResult r = cli("merge --out " + arg("m") + " " + arg("s1") + " " + arg("s1"));
   EXPECT_EQ(r.code, 2);
-  EXPECT_TRUE(contains(r.err, "more than one shard")) << r.err;
+  EXPECT_TRUE(contains(r.err, "repeats shard 1/2")) << r.err;
   EXPECT_FALSE(fs::exists(path("m")));
+}
+
+TEST_F(CliTest, MergeOfAnIncompleteSweepNamesTheMissingShards) {
+  ASSERT_EQ(cli(tinyBatch("s1", "--shard 1/3")).code, 0);
+  ASSERT_EQ(cli(tinyBatch("s3", "--shard 3/3")).code, 0);
+  const CliResult r = cli("merge --out " + arg("m") + " " + arg("s1") + " " + arg("s3"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "missing")) << r.err;
+  EXPECT_TRUE(contains(r.err, "2/3")) << r.err;
+  EXPECT_FALSE(fs::exists(path("m")));
+}
+
+TEST_F(CliTest, MergeOfShardsFromDifferentSeedsIsRefused) {
+  ASSERT_EQ(cli(tinyBatch("s1", "--shard 1/2 --seed 1")).code, 0);
+  ASSERT_EQ(cli(tinyBatch("s2", "--shard 2/2 --seed 100")).code, 0);
+  const CliResult r = cli("merge --out " + arg("m") + " " + arg("s1") + " " + arg("s2"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "another sweep")) << r.err;
+}
+
+TEST_F(CliTest, TrailingCommaInConditionsIsAUsageError) {
+  const CliResult r = cli("batch --conditions simC, --runs 1 --steps 900 --out " + arg("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "empty entry")) << r.err;
 }
 
 TEST_F(CliTest, MergeWithoutOutExitsWithUsageError) {

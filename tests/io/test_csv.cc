@@ -99,7 +99,7 @@ TEST(ParseCsv, RoundTripsTrickyFieldsWrittenByCsvWriter) {
 // bare "\r\n" (csv.cc, CsvWriter::field leaves empty text unquoted) and parseCsv skips blank
 // lines, so the record is lost: 2 rows written, 1 read back. Enable once the writer quotes a
 // record's only empty field ("") or the reader keeps blank records.
-TEST(ParseCsv, DISABLED_RoundTripsEmptyFieldInOneColumnTable) {
+TEST(ParseCsv, RoundTripsEmptyFieldInOneColumnTable) {
   CsvWriter csv;
   csv.row({"signal"});
   csv.row({""});

@@ -247,5 +247,17 @@ TEST(Json, ModifyingACopyLeavesTheOriginalUnchanged) {
   EXPECT_EQ(copy.at("list").asArray().size(), 2u);
 }
 
+TEST(Json, NumbersOutsideTheJsonGrammarAreErrors) {
+  for (const char* text : {"+1", "01", "1.", ".5", "-", "1e", "1e+", "--1", "0x10"})
+    EXPECT_THROW(parseJson(text), JsonError) << text;
+  EXPECT_EQ(parseJson("-0.5e+2").asNumber(), -50.0);
+  EXPECT_EQ(parseJson("0").asNumber(), 0.0);
+  EXPECT_EQ(parseJson("10E-1").asNumber(), 1.0);
+}
+
+TEST(Json, LoneLowSurrogateIsAnError) {
+  EXPECT_THROW(parseJson("\"\\udc00\""), JsonError);
+}
+
 }  // namespace
 }  // namespace acrl

@@ -96,7 +96,7 @@ TEST(TextFile, ReadMissingFileThrowsNamingThePath) {
 // Disabled: fails on the current core. On Linux an ifstream opens a folder without error and
 // reading it yields nothing, so readTextFile(folder) returns "" instead of throwing
 // (text_file.cc, readTextFile). Enable once it checks that the path is a regular file.
-TEST(TextFile, DISABLED_ReadOfAFolderThrowsFileError) {
+TEST(TextFile, ReadOfAFolderThrowsFileError) {
   test::TempDir dir("acrl-text_file");
   EXPECT_THROW(readTextFile(dir.path()), FileError);
 }
