@@ -26,41 +26,26 @@ ActorCritic::ActorCritic(const ActorCriticConfig& config)
       m_rhoW(config.lambdaW) {
   if (config.numFeatures <= 0) throw std::invalid_argument("actor-critic: numFeatures must be > 0");
   m_epochLength = std::min(epochLengthFor(m_rhoV), epochLengthFor(m_rhoW));
-  const std::size_t k = static_cast<std::size_t>(m_epochLength) + 1;
-  m_sumV.assign(k, 0.0);
-  m_sumW.assign(k, 0.0);
-  for (std::size_t j = 0; j < k; ++j) {
+  for (int j = 0; j <= m_epochLength; ++j) {
     m_powV.push_back(std::pow(m_rhoV, double(j)));
     m_powW.push_back(std::pow(m_rhoW, double(j)));
-    // with rho = 0 the running sums never change, so any finite factor will do
+    // with rho = 0 a trace never outlives its step, so the scale is never read back
     m_invPowV.push_back(m_powV.back() > 0.0 ? 1.0 / m_powV.back() : 0.0);
     m_invPowW.push_back(m_powW.back() > 0.0 ? 1.0 / m_powW.back() : 0.0);
   }
-  m_features.resize(static_cast<std::size_t>(config.numFeatures));
-  m_live.reserve(static_cast<std::size_t>(config.numFeatures));
+  const auto n = static_cast<std::size_t>(config.numFeatures);
+  m_features.resize(n);
+  m_slot.assign(n, -1);
+  m_live.reserve(n);
 }
 
 inline ActorCritic::Weights ActorCritic::current(const Feature& f) const {
-  // sum over the steps since f.stamp of delta·rho^(tau - stamp); exactly 0 if stamp is now.
-  // No branch here: whether a feature is up to date is as good as random, and mispredictions
-  // would cost more than the arithmetic.
-  const double pendingV = m_invPowV[f.stamp] * (m_sumV[m_now] - m_sumV[f.stamp]);
-  const double pendingW = m_invPowW[f.stamp] * (m_sumW[m_now] - m_sumW[f.stamp]);
+  // the pending change alpha·e(s)·rho^(-s)·(P(now) - P(s)); exactly 0 for a fresh feature
+  const double pendingV = m_sumV - f.sumV;
+  const double pendingW = m_sumW - f.sumW;
   return {f.v + m_config.alphaV * f.eV * pendingV,
           f.wMu + m_config.alphaMu * f.eMu * pendingW,
           f.wSigma + m_config.alphaSigma * f.eSigma * pendingW};
-}
-
-void ActorCritic::bringUpToDate(Feature& f) const {
-  const Weights w = current(f);
-  f.v = w.v;
-  f.wMu = w.wMu;
-  f.wSigma = w.wSigma;
-  const int age = m_now - f.stamp;
-  f.eV *= m_powV[age];
-  f.eMu *= m_powW[age];
-  f.eSigma *= m_powW[age];
-  f.stamp = m_now;
 }
 
 Policy ActorCritic::policy(const int* x, int n) const {
@@ -85,54 +70,67 @@ double ActorCritic::update(const int* x, int n, double a, const Policy& pi, doub
   const ActorCriticConfig& c = m_config;
   const double delta = r + c.gamma * value(xNext, nNext) - pi.value;
 
-  // the features of s: bring them to the present, then Algorithm 1's trace and weight updates
+  // P(now + 1) carries this step's change for every live feature not in x(s)
+  const int next = m_now + 1;
+  const double sumV = m_sumV + delta * m_powV[next];
+  const double sumW = m_sumW + delta * m_powW[next];
+
+  // the features of s get Algorithm 1's updates explicitly; stored traces are scaled by
+  // rho^(-now), so rho^(now + 1) turns one into the decayed trace rho·e
   const double gradMu = a - pi.mu;  // the actor traces use the sampled action a
   const double gradSigma = gradMu * gradMu - pi.sigma * pi.sigma;
-  const int next = m_now + 1;
+  const double decayV = m_powV[next], decayW = m_powW[next];
+  const double scaleV = m_invPowV[next], scaleW = m_invPowW[next];
   for (int i = 0; i < n; ++i) {
-    Feature& f = m_features[static_cast<std::size_t>(x[i])];
-    if (f.slot < 0) {  // traces are zero: nothing pending
-      f.slot = static_cast<int>(m_live.size());
+    const auto k = static_cast<std::size_t>(x[i]);
+    if (m_slot[k] < 0) {
+      m_slot[k] = static_cast<int>(m_live.size());
       m_live.push_back(x[i]);
-      f.stamp = m_now;
     }
-    bringUpToDate(f);
-    f.eV = std::min(1.0, m_rhoV * f.eV + 1.0);
-    f.eMu = m_rhoW * f.eMu + gradMu;
-    f.eSigma = m_rhoW * f.eSigma + gradSigma;
-    f.v += c.alphaV * delta * f.eV;
-    f.wMu += c.alphaMu * delta * f.eMu;
-    f.wSigma += c.alphaSigma * delta * f.eSigma;
-    f.stamp = next;
+    Feature& f = m_features[k];
+    const Weights w = current(f);
+    const double eV = std::min(1.0, decayV * f.eV + 1.0);
+    const double eMu = decayW * f.eMu + gradMu;
+    const double eSigma = decayW * f.eSigma + gradSigma;
+    f.v = w.v + c.alphaV * delta * eV;
+    f.wMu = w.wMu + c.alphaMu * delta * eMu;
+    f.wSigma = w.wSigma + c.alphaSigma * delta * eSigma;
+    f.eV = eV * scaleV;
+    f.eMu = eMu * scaleW;
+    f.eSigma = eSigma * scaleW;
+    f.sumV = sumV;
+    f.sumW = sumW;
   }
 
-  // every other live feature's change this step is carried by the running sums
-  m_sumV[static_cast<std::size_t>(next)] = m_sumV[static_cast<std::size_t>(m_now)] + delta * m_powV[next];
-  m_sumW[static_cast<std::size_t>(next)] = m_sumW[static_cast<std::size_t>(m_now)] + delta * m_powW[next];
+  m_sumV = sumV;
+  m_sumW = sumW;
   m_now = next;
   if (m_now == m_epochLength) endEpoch();
   return delta;
 }
 
 void ActorCritic::endEpoch() {
+  // bring every live feature up to date and rescale its traces to the new epoch
   const double eps = m_config.traceThreshold;
+  const double decayV = m_powV[m_now], decayW = m_powW[m_now];
   std::size_t k = 0;
   while (k < m_live.size()) {
-    Feature& f = m_features[static_cast<std::size_t>(m_live[k])];
-    bringUpToDate(f);
-    f.stamp = 0;
+    const auto index = static_cast<std::size_t>(m_live[k]);
+    Feature& f = m_features[index];
+    const Weights w = current(f);
+    f = {w.v, w.wMu, w.wSigma, f.eV * decayV, f.eMu * decayW, f.eSigma * decayW, 0.0, 0.0};
     if (std::abs(f.eV) < eps && std::abs(f.eMu) < eps && std::abs(f.eSigma) < eps) {
       f.eV = f.eMu = f.eSigma = 0.0;
-      f.slot = -1;
+      m_slot[index] = -1;
       m_live[k] = m_live.back();
       m_live.pop_back();
-      if (k < m_live.size()) m_features[static_cast<std::size_t>(m_live[k])].slot = static_cast<int>(k);
-      continue;  // the entry moved into slot k is visited next
+      if (k < m_live.size()) m_slot[static_cast<std::size_t>(m_live[k])] = static_cast<int>(k);
+      continue;  // the entry moved into place k is visited next
     }
     ++k;
   }
   m_now = 0;
-  m_sumV[0] = m_sumW[0] = 0.0;
+  m_sumV = m_sumW = 0.0;
 }
 
 Eigen::VectorXd ActorCritic::collect(double Weights::*member) const {

@@ -5,6 +5,18 @@
 #include <stdexcept>
 
 namespace acrl {
+namespace {
+
+// q / n for q >= 0, by a multiplication and one correction: integer division by a value
+// known only at run time costs tens of cycles, and the tile coder needs eight per state.
+inline int divide(int q, int n, double invN) {
+  int t = static_cast<int>(q * invN);
+  if (t * n > q) --t;
+  if ((t + 1) * n <= q) ++t;
+  return t;
+}
+
+}  // namespace
 
 TileCoder::TileCoder(TileCoderConfig config) : m_config(std::move(config)) {
   if (m_config.numTilings <= 0) throw std::invalid_argument("tile coder: numTilings must be > 0");
@@ -26,17 +38,19 @@ void TileCoder::activeFeatures(double s0, double s1, int* active) const {
   // clamp, and read NaN as 0, so that a bad input can never index outside the weights
   s0 = s0 >= 0.0 ? std::min(s0, 1.0) : 0.0;
   s1 = s1 >= 0.0 ? std::min(s1, 1.0) : 0.0;
+  const double invN = 1.0 / n;
   int k = 0;
   for (std::size_t j = 0; j < m_config.resolutions.size(); ++j) {
     const int r = m_config.resolutions[j];
     const int side = r + 1;
     // position in units of 1/n of a tile: q = n·tile + rem. Tiling t adds t units, so its tile
     // index is tile + 1 once t >= n - rem, else tile (no division inside the loop).
-    const int q0 = static_cast<int>(std::floor(s0 * r * n));
-    const int q1 = static_cast<int>(std::floor(s1 * r * n));
-    const int step0 = n - q0 % n, step1 = n - q1 % n;  // first tiling past a tile edge
+    const int q0 = static_cast<int>(s0 * r * n);  // s >= 0: truncation is floor
+    const int q1 = static_cast<int>(s1 * r * n);
+    const int tile0 = divide(q0, n, invN), tile1 = divide(q1, n, invN);
+    const int step0 = n - (q0 - tile0 * n), step1 = n - (q1 - tile1 * n);  // first tiling past an edge
     const int area = side * side;
-    const int first = m_offsets[j] + (q0 / n) * side + q1 / n;  // tiling 0's feature
+    const int first = m_offsets[j] + tile0 * side + tile1;  // tiling 0's feature
     // the index is affine in t on each of three stretches: before either edge, between, after
     const int lo = std::min(step0, step1), hi = std::max(step0, step1);
     const int between = step0 < step1 ? side : 1;

@@ -25,7 +25,7 @@ struct AgentParams {
   double lambdaW = 0.3;
   double sigmaFloor = 0.01;
   double sigmaCeiling = 1e3;      ///< numerical guard (ActorCriticConfig)
-  double traceThreshold = 1e-12;  ///< sparse-trace drop threshold (ActorCriticConfig)
+  double traceThreshold = 1e-9;  ///< sparse-trace drop threshold (ActorCriticConfig)
 };
 
 /// Every setting of a run, with DESIGN.md's defaults. Recorded with each run, and readable back
