@@ -1,0 +1,3 @@
+# Writes a C++ source holding a text file as a string constant: cmake -DIN=... -DOUT=... -DNAME=...
+file(READ "${IN}" CONTENT)
+file(WRITE "${OUT}" "// Generated from ${IN}; do not edit.\nnamespace acrl {\nextern const char* const ${NAME};\nconst char* const ${NAME} = R\"acrlmodel(${CONTENT})acrlmodel\";\n}  // namespace acrl\n")
