@@ -20,6 +20,7 @@ PACKAGES=(
   libqt6sql6-sqlite libqcustomplot-dev
   libsimbody-dev libeigen3-dev libosmesa6-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  fonts-dejavu-core
 )
 
 install_missing() {

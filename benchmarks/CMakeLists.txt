@@ -4,3 +4,6 @@ target_link_libraries(acrl-bench-core PRIVATE acrl_options acrl_batch benchmark:
 
 add_executable(acrl-bench-render bench_render.cc)
 target_link_libraries(acrl-bench-render PRIVATE acrl_options acrl_render benchmark::benchmark)
+
+add_executable(acrl-bench-robot bench_robot.cc)
+target_link_libraries(acrl-bench-robot PRIVATE acrl_options acrl_robot_simbody acrl_task acrl_random benchmark::benchmark)

@@ -9,7 +9,8 @@ function(acrl_add_test name)
   target_link_libraries(${name} PRIVATE acrl_options ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     ACRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    ACRL_CLI_PATH="$<TARGET_FILE:acrl-cli>")
+    ACRL_CLI_PATH="$<TARGET_FILE:acrl-cli>"
+    ACRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -23,3 +24,5 @@ add_subdirectory(io)
 add_subdirectory(batch)
 add_subdirectory(cli)
 add_subdirectory(render)
+add_subdirectory(robot)
+add_subdirectory(ui)

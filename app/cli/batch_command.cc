@@ -25,6 +25,8 @@ ArgumentParser batchParser() {
       .option({"force", "", "write into an existing output folder, replacing its batch files"})
       .option({"shard", "I/N", "run only shard I of N (1-based) of the seeds"})
       .option({"steps", "N", "steps per run (same as --set steps=N), default 10400"})
+      .option({"arm", "KIND", "kinematic (ideal servo, default) or simbody (physics)"})
+      .option({"model", "FILE", "robot model file for the simbody arm (default: built-in Nao)"})
       .option({"set", "KEY=VALUE", "override a parameter, e.g. smear=0.99", true})
       .option({"params", "FILE", "read parameters from a parameters.txt (key=value) file"})
       .option({"control-script", "FILE",
@@ -102,6 +104,8 @@ BatchOptions parseBatchOptions(const Arguments& a) {
   try {
     if (a.has("params")) o.params = Parameters::fromKeyValue(readTextFile(a.value("params")));
     if (a.has("steps")) o.params.set("steps", a.value("steps"));
+    if (a.has("arm")) o.params.set("arm", a.value("arm"));
+    if (a.has("model")) o.params.set("armModel", a.value("model"));
     for (const std::string& kv : a.values("set")) {
       const auto eq = kv.find('=');
       if (eq == std::string::npos) throw UsageError("--set expects KEY=VALUE, not \"" + kv + "\"");

@@ -9,6 +9,8 @@ namespace acrl::cli {
 int batchCommand(const std::vector<std::string>& args);
 /// `acrl-cli merge ...`: combines the shard folders of one sweep. Returns the exit code.
 int mergeCommand(const std::vector<std::string>& args);
+/// `acrl-cli render ...`: a PNG of the arm view. Returns the exit code.
+int renderCommand(const std::vector<std::string>& args);
 
 
 }  // namespace acrl::cli

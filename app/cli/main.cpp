@@ -13,7 +13,8 @@ void printUsage(std::FILE* out) {
                "Usage: acrl-cli COMMAND [options]\n\n"
                "Commands:\n"
                "  batch   run conditions x seeds headless and summarise them\n"
-               "  merge   combine the shard folders of one batch sweep\n\n"
+               "  merge   combine the shard folders of one batch sweep\n"
+               "  render  draw the arm view to a PNG, at given angles or a logged step\n\n"
                "'acrl-cli COMMAND --help' describes a command's options.\n");
 }
 
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (command == "batch") return acrl::cli::batchCommand(rest);
   if (command == "merge") return acrl::cli::mergeCommand(rest);
+  if (command == "render") return acrl::cli::renderCommand(rest);
   if (command == "--help" || command == "-h" || command == "help") {
     printUsage(stdout);
     return acrl::cli::kExitOk;

@@ -81,20 +81,26 @@ double ActorCritic::update(const int* x, int n, double a, const Policy& pi, doub
   const double gradSigma = gradMu * gradMu - pi.sigma * pi.sigma;
   const double decayV = m_powV[next], decayW = m_powW[next];
   const double scaleV = m_invPowV[next], scaleW = m_invPowW[next];
+  // loop invariants in locals: the stores below could alias members as far as the compiler knows
+  const double alphaV = c.alphaV, alphaMu = c.alphaMu, alphaSigma = c.alphaSigma;
+  const double stepV = alphaV * delta, stepMu = alphaMu * delta, stepSigma = alphaSigma * delta;
+  const double nowV = m_sumV, nowW = m_sumW;
+  Feature* const features = m_features.data();
+  int* const slots = m_slot.data();
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(x[i]);
-    if (m_slot[k] < 0) {
-      m_slot[k] = static_cast<int>(m_live.size());
+    if (slots[k] < 0) {
+      slots[k] = static_cast<int>(m_live.size());
       m_live.push_back(x[i]);
     }
-    Feature& f = m_features[k];
-    const Weights w = current(f);
+    Feature& f = features[k];
+    const double pendingV = nowV - f.sumV, pendingW = nowW - f.sumW;  // as current()
     const double eV = std::min(1.0, decayV * f.eV + 1.0);
     const double eMu = decayW * f.eMu + gradMu;
     const double eSigma = decayW * f.eSigma + gradSigma;
-    f.v = w.v + c.alphaV * delta * eV;
-    f.wMu = w.wMu + c.alphaMu * delta * eMu;
-    f.wSigma = w.wSigma + c.alphaSigma * delta * eSigma;
+    f.v += alphaV * f.eV * pendingV + stepV * eV;
+    f.wMu += alphaMu * f.eMu * pendingW + stepMu * eMu;
+    f.wSigma += alphaSigma * f.eSigma * pendingW + stepSigma * eSigma;
     f.eV = eV * scaleV;
     f.eMu = eMu * scaleW;
     f.eSigma = eSigma * scaleW;

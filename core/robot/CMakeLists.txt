@@ -10,3 +10,8 @@ add_custom_command(OUTPUT ${_embedded}
 
 add_library(acrl_robot STATIC kinematic_arm.cc arm_model.cc arm_kinematics.cc ${_embedded})
 target_link_libraries(acrl_robot PUBLIC acrl_options acrl_io Eigen3::Eigen)
+
+# The physics arm: Simbody, as SYSTEM includes so its headers never trip -Werror.
+add_library(acrl_robot_simbody STATIC simbody_arm.cc)
+target_link_libraries(acrl_robot_simbody PUBLIC acrl_robot PRIVATE ${Simbody_LIBRARIES})
+target_include_directories(acrl_robot_simbody SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})

@@ -100,6 +100,7 @@ const std::vector<Field>& fields() {
       field("stepMs", &Parameters::stepMs),
       field("maeTailSteps", &Parameters::maeTailSteps),
       field("arm", &Parameters::arm),
+      field("armModel", &Parameters::armModel),
       taskField("windowSteps", &MirrorTaskConfig::trajectory, &TrajectoryConfig::windowSteps),
       taskField("lowRad", &MirrorTaskConfig::trajectory, &TrajectoryConfig::lowRad),
       taskField("highRad", &MirrorTaskConfig::trajectory, &TrajectoryConfig::highRad),
@@ -185,7 +186,7 @@ JsonValue Parameters::toJson() const {
   for (const Field& f : fields()) {
     const std::string text = f.get(*this);
     const std::string key = f.key;
-    if (key == "arm") {
+    if (key == "arm" || key == "armModel") {
       out[key] = text;
     } else if (key == "bias") {
       out[key] = tiles.bias;
@@ -232,7 +233,7 @@ std::vector<std::string> Parameters::validate() const {
   check(steps > 0, "steps", "must be > 0");
   check(stepMs > 0, "stepMs", "must be > 0");
   check(maeTailSteps > 0, "maeTailSteps", "must be > 0");
-  check(arm == "kinematic", "arm", "must be \"kinematic\"");
+  check(arm == "kinematic" || arm == "simbody", "arm", "must be \"kinematic\" or \"simbody\"");
   check(tr.windowSteps >= 2 && tr.windowSteps % 2 == 0, "windowSteps", "must be even and >= 2");
   check(tr.rampSteps >= 0 && tr.rampSteps <= tr.windowSteps / 2, "rampSteps",
         "must be in [0, windowSteps/2]");

@@ -34,7 +34,8 @@ struct Parameters {
   std::int64_t steps = 10400;  ///< 13 windows of 800
   double stepMs = 30.0;        ///< control period (about 33 Hz)
   int maeTailSteps = 5000;     ///< MAE is taken over the last this many steps
-  std::string arm = "kinematic";
+  std::string arm = "kinematic";  ///< "kinematic" (ideal servo) or "simbody" (physics)
+  std::string armModel;           ///< robot model file for the simbody arm; empty: built-in Nao
 
   MirrorTaskConfig task;
   TileCoderConfig tiles;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/robot/kinematic_arm.h"
+#include "core/robot/simbody_arm.h"
 #include "core/signals/scripted_control.h"
 #include "core/signals/simulated_emg.h"
 #include "core/signals/simulated_trainer.h"
@@ -108,6 +109,17 @@ StepRecord Run::step() {
 
 std::unique_ptr<Arm> makeArm(const Parameters& params) {
   if (params.arm == "kinematic") return std::make_unique<KinematicArm>();
+  if (params.arm == "simbody") {
+    try {
+      const ArmModel model =
+          params.armModel.empty() ? ArmModel::nao() : ArmModel::load(params.armModel);
+      SimbodyArmConfig config;
+      config.stepSeconds = params.stepMs / 1000.0;
+      return std::make_unique<SimbodyArm>(model, config);
+    } catch (const ArmModelError& e) {
+      throw RunError(std::string("robot model: ") + e.what());
+    }
+  }
   throw RunError("unknown arm \"" + params.arm + "\"");
 }
 

@@ -1,0 +1,45 @@
+// Cost of one 30 ms control step of the physics arm. Run: build/bin/acrl-bench-robot
+#include <benchmark/benchmark.h>
+
+#include "core/random/rng.h"
+#include "core/robot/kinematic_arm.h"
+#include "core/robot/simbody_arm.h"
+#include "core/task/trajectory.h"
+
+namespace acrl {
+namespace {
+
+// Commands like a learning agent's: random displacements of up to 0.1 rad a step, clamped to
+// the joint range; the right elbow follows the study trajectory.
+template <typename ArmType>
+void runSteps(benchmark::State& state, ArmType& arm) {
+  Rng rng(1, RngStream::kAgent);
+  const TrajectoryConfig trajectory;
+  arm.reset(0.35, 0.35);
+  double command = 0.35;
+  std::int64_t k = 0;
+  for (auto _ : state) {
+    command = std::clamp(command + 0.1 * (2 * rng.uniform() - 1), 0.0349, 1.5446);
+    arm.step(command, targetAngle(trajectory, k++));
+    benchmark::DoNotOptimize(arm.leftAngle());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_SimbodyArmStep(benchmark::State& state) {
+  SimbodyArm arm(ArmModel::nao());
+  runSteps(state, arm);
+  state.counters["substeps"] = arm.lastSubsteps();
+}
+BENCHMARK(BM_SimbodyArmStep)->Unit(benchmark::kMicrosecond);
+
+void BM_KinematicArmStep(benchmark::State& state) {
+  KinematicArm arm;
+  runSteps(state, arm);
+}
+BENCHMARK(BM_KinematicArmStep);
+
+}  // namespace
+}  // namespace acrl
+
+BENCHMARK_MAIN();

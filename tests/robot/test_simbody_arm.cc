@@ -1,0 +1,139 @@
+#include "core/robot/simbody_arm.h"
+
+#include <cmath>
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+namespace acrl {
+namespace {
+
+constexpr double kMin = 0.0349, kMax = 1.5446;
+
+// Holds `angle` for `steps` steps from rest there.
+void settle(SimbodyArm& arm, double angle, int steps = 10) {
+  arm.reset(angle, 0.35);
+  for (int i = 0; i < steps; ++i) arm.step(angle, 0.35);
+}
+
+TEST(SimbodyArm, StartsWhereItIsReset) {
+  SimbodyArm arm(ArmModel::nao());
+  arm.reset(0.8, 1.0);
+  EXPECT_DOUBLE_EQ(arm.leftAngle(), 0.8);
+  EXPECT_NEAR(arm.rightAngle(), 1.0, 1e-12);
+  EXPECT_EQ(arm.name(), "simbody");
+}
+
+TEST(SimbodyArm, ReachesACommandedTenthOfARadianWithinOneStep) {
+  SimbodyArm arm(ArmModel::nao());
+  for (double start : {0.3, 0.8, 1.3}) {
+    for (double d : {0.1, -0.1}) {
+      settle(arm, start);
+      arm.step(start + d, 0.35);
+      EXPECT_NEAR(arm.leftAngle(), start + d, 0.005) << "from " << start << " by " << d;
+    }
+  }
+}
+
+TEST(SimbodyArm, HoldsTheJointLimitsUnderCommandsFarOutside) {
+  SimbodyArm arm(ArmModel::nao());
+  arm.reset(0.8, 0.35);
+  double lowest = 10, highest = -10;
+  for (int cycle = 0; cycle < 3; ++cycle) {
+    for (double command : {5.0, -5.0, 100.0, -100.0}) {
+      for (int i = 0; i < 15; ++i) {
+        arm.step(command, 0.35);
+        lowest = std::min(lowest, arm.leftAngle());
+        highest = std::max(highest, arm.leftAngle());
+      }
+    }
+  }
+  EXPECT_GE(lowest, kMin - 0.005);
+  EXPECT_LE(highest, kMax + 0.005);
+  // and it got there: the limits were reached, not avoided
+  EXPECT_LT(lowest, kMin + 0.01);
+  EXPECT_GT(highest, kMax - 0.01);
+}
+
+TEST(SimbodyArm, SpeedStaysWithinTheServoLimit) {
+  SimbodyArm arm(ArmModel::nao());
+  arm.reset(0.1, 0.35);
+  double fastest = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    arm.step(1.5, 0.35);
+    fastest = std::max(fastest, std::abs(arm.leftSpeed()));
+  }
+  EXPECT_LE(fastest, 7.19 * 1.02);
+  // 1.4 rad at 7.19 rad/s takes 0.19 s: after 4 steps (0.12 s) it is still on its way
+  EXPECT_LT(arm.leftAngle(), 1.5 - 0.4);
+  EXPECT_GT(arm.leftAngle(), 0.1 + 0.12 * 7.19 * 0.7);
+}
+
+TEST(SimbodyArm, GravitySagStaysWithinTheServoBound) {
+  // Held still, the servo's torque balances gravity: stiffness · sag = m g d sin(phi), so the
+  // sag is at most m g d / stiffness, with m and d the forearm + hand mass and its centre's
+  // distance from the elbow axis.
+  const ArmSideModel& a = ArmModel::nao().left;
+  const double mf = a.forearm.massKg, mh = a.hand.massKg, m = mf + mh;
+  const double xc = (mf * a.forearm.comM[0] + mh * (a.lowerArmLengthM + a.hand.comM[0])) / m;
+  const double yc = (mf * a.forearm.comM[1] + mh * a.hand.comM[1]) / m;
+  const SimbodyArmConfig config;
+  const double bound = m * config.gravity * std::hypot(xc, yc) / config.servoStiffness;
+  SimbodyArm arm(ArmModel::nao(), config);
+  double largest = 0.0;
+  for (double angle : {0.2, 0.6, 1.0, 1.4}) {
+    settle(arm, angle, 20);
+    const double sag = std::abs(arm.leftAngle() - angle);
+    EXPECT_LE(sag, bound * 1.05) << angle;
+    largest = std::max(largest, sag);
+  }
+  EXPECT_GT(largest, bound * 0.1);  // gravity is really on
+}
+
+TEST(SimbodyArm, RightElbowFollowsItsTargets) {
+  SimbodyArm arm(ArmModel::nao());
+  arm.reset(0.35, 0.35);
+  for (int k = 0; k < 60; ++k) {
+    const double target = 0.35 + 0.87 * (1 - std::cos(M_PI * k / 59.0)) / 2;
+    arm.step(0.35, target);
+    EXPECT_NEAR(arm.rightAngle(), target, 1e-9);
+  }
+}
+
+TEST(SimbodyArm, TheSameCommandsGiveTheSameMotion) {
+  SimbodyArm a(ArmModel::nao()), b(ArmModel::nao());
+  a.reset(0.35, 0.35);
+  b.reset(0.35, 0.35);
+  for (int k = 0; k < 100; ++k) {
+    const double command = 0.35 + 0.1 * ((k * 37) % 11) - 0.3 * (k % 3);
+    a.step(command, 0.35 + 0.005 * k);
+    b.step(command, 0.35 + 0.005 * k);
+    const double la = a.leftAngle(), lb = b.leftAngle();
+    ASSERT_EQ(std::memcmp(&la, &lb, sizeof la), 0) << k;
+  }
+}
+
+TEST(SimbodyArm, BodyFramesAgreeWithTheKinematics) {
+  SimbodyArm arm(ArmModel::nao());
+  arm.reset(0.35, 0.35);
+  for (int k = 0; k < 10; ++k) arm.step(0.35 + 0.1 * k, 0.35 + 0.08 * k);
+  const ArmFrames simLeft = arm.leftFrames(), simRight = arm.rightFrames();
+  const ArmFrames kinLeft = armFrames(ArmModel::nao().left, arm.leftAngle());
+  const ArmFrames kinRight = armFrames(ArmModel::nao().right, arm.rightAngle());
+  EXPECT_LT((simLeft.handPoint - kinLeft.handPoint).norm(), 1e-9);
+  EXPECT_LT((simRight.handPoint - kinRight.handPoint).norm(), 1e-9);
+  EXPECT_LT((simLeft.forearm.matrix() - kinLeft.forearm.matrix()).norm(), 1e-9);
+}
+
+TEST(SimbodyArm, AViolentRightTargetDoesNotStopTheSimulation) {
+  SimbodyArm arm(ArmModel::nao());
+  arm.reset(0.35, 0.35);
+  arm.step(0.35, 1.5);  // 1.15 rad in one step
+  arm.step(0.35, 0.1);
+  arm.step(0.35, 1.5);
+  EXPECT_NEAR(arm.rightAngle(), 1.5, 1e-9);
+  EXPECT_NEAR(arm.leftAngle(), 0.35, 0.005);
+}
+
+}  // namespace
+}  // namespace acrl

@@ -1,0 +1,12 @@
+# Qt Test suites for the widgets, run on the offscreen platform.
+set(CMAKE_AUTOMOC ON)
+
+function(acrl_add_qt_test name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE acrl_options ${ARGN} Qt6::Test)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
+endfunction()
+
+acrl_add_qt_test(test_arm_view acrl_ui_arm_view)

@@ -1,0 +1,83 @@
+#include <QSignalSpy>
+#include <QtTest>
+
+#include "ui/arm_view/arm_view.h"
+
+using namespace acrl;
+
+namespace {
+
+// Pixels close to the learner's forearm colour (lighting shades them, so by hue and strength).
+int learnerPixels(const QImage& image) {
+  int n = 0;
+  const QImage rgb = image.convertToFormat(QImage::Format_RGB32);
+  for (int y = 0; y < rgb.height(); ++y)
+    for (int x = 0; x < rgb.width(); ++x) {
+      const QColor c = QColor::fromRgb(rgb.pixel(x, y));
+      n += c.red() > 150 && c.green() > 50 && c.green() < c.red() * 0.8 && c.blue() < 80;
+    }
+  return n;
+}
+
+}  // namespace
+
+class ArmViewTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void showsAFrameOfTheArms() {
+    ui::ArmView view(ArmModel::nao());
+    view.resize(320, 240);
+    view.show();
+    QSignalSpy shown(&view, &ui::ArmView::frameShown);
+    view.setScene({0.6, 1.0, 1.0, 0.05, std::nullopt, std::nullopt});
+    QVERIFY(shown.wait(5000));
+    const QImage frame = view.lastFrame();
+    QCOMPARE(frame.size(), QSize(320, 240) * view.devicePixelRatioF());
+    QVERIFY(learnerPixels(frame) > 200);
+    // the widget paints it: a grab is not one flat colour
+    const QImage grabbed = view.grab().toImage();
+    QVERIFY(learnerPixels(grabbed) > 200);
+  }
+
+  void followsTheWidgetSize() {
+    ui::ArmView view(ArmModel::nao());
+    view.resize(200, 150);
+    view.show();
+    QSignalSpy shown(&view, &ui::ArmView::frameShown);
+    view.setScene({0.3, 0.3, 0.3, 0.05, std::nullopt, std::nullopt});
+    QVERIFY(shown.wait(5000));
+    view.resize(400, 300);
+    QTRY_COMPARE_WITH_TIMEOUT(view.lastFrame().size(), QSize(400, 300) * view.devicePixelRatioF(), 5000);
+  }
+
+  void rendersAtMostThirtyFramesASecond() {
+    ui::ArmView view(ArmModel::nao());
+    view.resize(160, 120);
+    view.show();
+    QSignalSpy shown(&view, &ui::ArmView::frameShown);
+    QElapsedTimer clock;
+    clock.start();
+    // change the scene far faster than 30 Hz for one second
+    while (clock.elapsed() < 1000) {
+      view.setScene({0.3 + 0.001 * (clock.elapsed() % 1000), 0.5, 0.5, 0.05, std::nullopt, std::nullopt});
+      QTest::qWait(2);
+    }
+    QVERIFY(shown.count() >= 5);
+    QVERIFY(shown.count() <= 32);  // one frame per 33 ms timer tick at most
+  }
+
+  void aStillSceneIsNotRedrawn() {
+    ui::ArmView view(ArmModel::nao());
+    view.resize(160, 120);
+    view.show();
+    QSignalSpy shown(&view, &ui::ArmView::frameShown);
+    view.setScene({0.3, 0.5, 0.5, 0.05, std::nullopt, std::nullopt});
+    QVERIFY(shown.wait(5000));
+    QTest::qWait(300);
+    QCOMPARE(shown.count(), 1);
+  }
+};
+
+QTEST_MAIN(ArmViewTest)
+#include "test_arm_view.moc"

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <QImage>
+#include <QMutex>
+#include <QObject>
+#include <QSize>
+#include <memory>
+
+#include "core/render/arm_renderer.h"
+#include "ui/arm_view/arm_overlay.h"
+
+namespace acrl::ui {
+
+/// One frame to draw.
+struct ArmFrameRequest {
+  ArmScene scene;
+  ArmViewOptions options;
+  ArmOverlay overlay;
+  QSize pixels;  ///< device pixels
+};
+
+/// Renders arm-view frames on its own thread, away from the GUI and the control loop.
+///
+/// Thread contract: construct it on the GUI thread and move it to a worker QThread (ArmView
+/// does). post() may be called from any thread; it replaces any request not yet drawn (latest
+/// wins), so a slow frame never queues work up. The renderer and its OSMesa context are
+/// created, used and destroyed on the worker thread only. m_mutex guards m_pending and
+/// m_hasPending.
+class ArmViewWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit ArmViewWorker(ArmModel model);
+  ~ArmViewWorker() override;
+
+  /// Asks for a frame; frameReady() follows on the worker thread's signal.
+  void post(const ArmFrameRequest& request);
+
+ signals:
+  void frameReady(const QImage& frame);
+  void failed(const QString& reason);
+
+ private slots:
+  void renderPending();
+
+ private:
+  ArmModel m_model;
+  std::unique_ptr<ArmRenderer> m_renderer;  // worker thread only
+  QMutex m_mutex;
+  ArmFrameRequest m_pending;
+  bool m_hasPending = false;
+  bool m_failed = false;  // worker thread only
+};
+
+}  // namespace acrl::ui
