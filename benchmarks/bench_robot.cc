@@ -4,6 +4,7 @@
 #include "core/random/rng.h"
 #include "core/robot/kinematic_arm.h"
 #include "core/robot/simbody_arm.h"
+#include "core/task/joint_range.h"
 #include "core/task/trajectory.h"
 
 namespace acrl {
@@ -15,21 +16,35 @@ template <typename ArmType>
 void runSteps(benchmark::State& state, ArmType& arm) {
   Rng rng(1, RngStream::kAgent);
   const TrajectoryConfig trajectory;
+  const JointRange joint;
   arm.reset(0.35, 0.35);
   double command = 0.35;
   std::int64_t k = 0;
   for (auto _ : state) {
-    command = std::clamp(command + 0.1 * (2 * rng.uniform() - 1), 0.0349, 1.5446);
+    command = joint.clamp(command + 0.1 * (2 * rng.uniform() - 1));
     arm.step(command, targetAngle(trajectory, k++));
     benchmark::DoNotOptimize(arm.leftAngle());
   }
   state.SetItemsProcessed(state.iterations());
 }
 
+// A SimbodyArm that counts its integrator steps, for the mean per control step.
+struct CountingSimbodyArm {
+  SimbodyArm arm{ArmModel::nao()};
+  long substeps = 0, steps = 0;
+  void reset(double l, double r) { arm.reset(l, r); }
+  void step(double l, double r) {
+    arm.step(l, r);
+    substeps += arm.lastSubsteps();
+    ++steps;
+  }
+  double leftAngle() const { return arm.leftAngle(); }
+};
+
 void BM_SimbodyArmStep(benchmark::State& state) {
-  SimbodyArm arm(ArmModel::nao());
+  CountingSimbodyArm arm;
   runSteps(state, arm);
-  state.counters["substeps"] = arm.lastSubsteps();
+  state.counters["substeps"] = double(arm.substeps) / std::max(1L, arm.steps);
 }
 BENCHMARK(BM_SimbodyArmStep)->Unit(benchmark::kMicrosecond);
 

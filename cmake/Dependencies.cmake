@@ -1,4 +1,4 @@
-# Every dependency comes from a Debian 12 package (scripts/setup.sh installs them) and is
+# Every dependency comes from a Debian 12 package (dev.sh installs them) and is
 # found through its own CMake config package or pkg-config. Configuring fails early, with
 # CMake's message naming the package, if one is missing.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

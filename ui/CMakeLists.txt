@@ -1,6 +1,9 @@
 # Qt Widgets of the study application. Widgets show state and forward user actions.
 set(CMAKE_AUTOMOC ON)
 
-add_library(acrl_ui_arm_view STATIC
-  arm_view/arm_overlay.cc arm_view/arm_view_worker.cc arm_view/arm_view.cc)
-target_link_libraries(acrl_ui_arm_view PUBLIC acrl_options acrl_render Qt6::Widgets)
+# text over arm-view frames: QtGui only, so the command-line tool needs no widgets
+add_library(acrl_ui_arm_overlay STATIC arm_view/arm_overlay.cc)
+target_link_libraries(acrl_ui_arm_overlay PUBLIC acrl_options Qt6::Gui)
+
+add_library(acrl_ui_arm_view STATIC arm_view/arm_view_worker.cc arm_view/arm_view.cc)
+target_link_libraries(acrl_ui_arm_view PUBLIC acrl_ui_arm_overlay acrl_render Qt6::Widgets)

@@ -1,7 +1,6 @@
 # The headless command-line tool: thin wiring over core/.
 add_library(acrl_cli_commands STATIC arguments.cc progress_bar.cc batch_command.cc render_command.cc)
-target_link_libraries(acrl_cli_commands PUBLIC acrl_options acrl_batch acrl_ui_arm_view Qt6::Gui)
-target_compile_definitions(acrl_cli_commands PRIVATE ACRL_VERSION="${PROJECT_VERSION}")
+target_link_libraries(acrl_cli_commands PUBLIC acrl_options acrl_batch acrl_render acrl_ui_arm_overlay)
 
 add_executable(acrl-cli main.cpp)
 target_link_libraries(acrl-cli PRIVATE acrl_cli_commands)

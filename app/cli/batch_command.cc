@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -58,19 +59,20 @@ std::vector<const Condition*> parseConditions(const std::string& list) {
 }
 
 std::vector<double> readControlScript(const std::string& path) {
-  const CsvTable table = parseCsv(readTextFile(path), path);
+  const CsvTable table = readCsvFile(path);
   const std::size_t col = table.column("signal", path);
   std::vector<double> values;
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const auto v = parseDouble(table.rows[i][col]);
-    if (!v) throw UsageError(path + " line " + std::to_string(i + 2) + ": signal is not a number");
+    if (!v || !std::isfinite(*v))
+      throw UsageError(path + " line " + std::to_string(table.lines[i]) + ": signal is not a finite number");
     values.push_back(*v);
   }
   return values;
 }
 
 std::vector<ScriptedPress> readPresses(const std::string& path) {
-  const CsvTable table = parseCsv(readTextFile(path), path);
+  const CsvTable table = readCsvFile(path);
   const std::size_t stepCol = table.column("step", path);
   const std::size_t buttonCol = table.column("button", path);
   std::vector<ScriptedPress> presses;
@@ -78,7 +80,7 @@ std::vector<ScriptedPress> readPresses(const std::string& path) {
     const auto step = parseInt(table.rows[i][stepCol]);
     const std::string& button = table.rows[i][buttonCol];
     if (!step || *step < 0 || (button != "reward" && button != "punish"))
-      throw UsageError(path + " line " + std::to_string(i + 2) +
+      throw UsageError(path + " line " + std::to_string(table.lines[i]) +
                        ": expected a step >= 0 and button reward or punish");
     presses.push_back({*step, button == "reward"});
   }
@@ -102,7 +104,15 @@ BatchOptions parseBatchOptions(const Arguments& a) {
     o.shard = *shard;
   }
   try {
-    if (a.has("params")) o.params = Parameters::fromKeyValue(readTextFile(a.value("params")));
+    if (a.has("params")) {
+      try {
+        o.params = Parameters::fromKeyValue(readTextFile(a.value("params")));
+      } catch (const ParameterError& e) {
+        throw UsageError(a.value("params") + ": " + e.what());
+      }
+      if (const auto errors = o.params.validate(); !errors.empty())
+        throw UsageError(a.value("params") + ": invalid parameter " + errors.front());
+    }
     if (a.has("steps")) o.params.set("steps", a.value("steps"));
     if (a.has("arm")) o.params.set("arm", a.value("arm"));
     if (a.has("model")) o.params.set("armModel", a.value("model"));
@@ -165,9 +175,12 @@ int batchCommand(const std::vector<std::string>& args) {
                options.jobs, options.jobs == 1 ? "" : "s", options.outDir.string().c_str());
 
   ProgressBar bar("runs");
+  int finished = 0;
   try {
-    const BatchResult result =
-        runBatch(options, [&bar](int done, int all) { bar.update(done, all); });
+    const BatchResult result = runBatch(options, [&bar, &finished](int done, int all) {
+      finished = done;
+      bar.update(done, all);
+    });
     bar.finish();
     printSummary(result.rows, result.seconds);
     return kExitOk;
@@ -179,10 +192,12 @@ int batchCommand(const std::vector<std::string>& args) {
     bar.finish();
     std::fprintf(stderr, "acrl-cli batch: %s\n", e.what());
     return kExitUsage;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // a file that cannot be written, or no memory
     bar.finish();
-    std::fprintf(stderr, "acrl-cli batch: %s\nRuns finished before the failure are in %s/runs.\n",
-                 e.what(), options.outDir.string().c_str());
+    std::fprintf(stderr, "acrl-cli batch: %s\n", e.what());
+    if (options.writeSteps && finished > 0)
+      std::fprintf(stderr, "acrl-cli batch: the %d runs finished before the failure are in %s/runs\n",
+                   finished, options.outDir.string().c_str());
     return kExitFailure;
   }
 }

@@ -8,6 +8,8 @@ namespace acrl::cli {
 
 /// A progress bar on stderr. On a terminal it redraws one line; otherwise (a log file, CI) it
 /// prints a line at every tenth of the way, so logs stay short.
+///
+/// Not thread-safe: the caller serialises update(), as runBatch() does for its progress callback.
 class ProgressBar {
  public:
   ProgressBar(std::string label, std::FILE* stream = stderr);

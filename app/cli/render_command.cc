@@ -1,6 +1,8 @@
 // acrl-cli render: a PNG of the arm view at given angles, or at step N of a logged run.
 #include <QGuiApplication>
 #include <QImage>
+#include <QBuffer>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -47,7 +49,7 @@ double angleOption(const Arguments& a, const std::string& name) {
 
 // Reads step `step` of a per-step CSV: learner and target angles.
 void sceneFromRun(const std::string& path, long long step, ArmScene& scene, ui::ArmOverlay& overlay) {
-  const CsvTable table = parseCsv(readTextFile(path), path);
+  const CsvTable table = readCsvFile(path);
   const std::size_t stepCol = table.column("step", path);
   const std::size_t learnerCol = table.column("learner_rad", path);
   const std::size_t targetCol = table.column("target_rad", path);
@@ -56,7 +58,8 @@ void sceneFromRun(const std::string& path, long long step, ArmScene& scene, ui::
     if (!s || *s != step) continue;
     const auto learner = parseDouble(table.rows[i][learnerCol]);
     const auto target = parseDouble(table.rows[i][targetCol]);
-    if (!learner || !target) throw UsageError(path + " line " + std::to_string(i + 2) + ": bad angle");
+    if (!learner || !target || !std::isfinite(*learner) || !std::isfinite(*target))
+      throw UsageError(path + " line " + std::to_string(table.lines[i]) + ": bad angle");
     scene.leftFlexionRad = *learner;
     scene.rightFlexionRad = *target;
     scene.targetFlexionRad = *target;
@@ -125,12 +128,11 @@ int renderCommand(const std::vector<std::string>& args) {
     ArmRenderer renderer(model, width, height);
     QImage image = ui::imageFromRgba(renderer.render(scene, options).data(), width, height);
     ui::drawArmOverlay(image, overlay);
-    const std::filesystem::path partial = out.string() + ".partial";
-    if (!image.save(QString::fromStdString(partial.string()), "PNG")) {
-      std::filesystem::remove(partial);
-      throw FileError("cannot write " + out.string());
-    }
-    std::filesystem::rename(partial, out);
+    QByteArray png;
+    QBuffer buffer(&png);
+    buffer.open(QIODevice::WriteOnly);
+    if (!image.save(&buffer, "PNG")) throw FileError("cannot encode the PNG");
+    writeTextFileAtomic(out, std::string_view(png.constData(), static_cast<std::size_t>(png.size())));
     std::fprintf(stderr, "acrl-cli render: %dx%d -> %s\n", width, height, out.string().c_str());
     return kExitOk;
   } catch (const std::exception& e) {

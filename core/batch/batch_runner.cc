@@ -22,18 +22,11 @@ std::string runFileName(const BatchTask& task) {
   return "runs/" + std::string(task.condition->code) + "-seed" + std::to_string(task.seed) + ".csv";
 }
 
-int conditionRank(const std::string& code) {
-  const auto& all = allConditions();
-  for (std::size_t i = 0; i < all.size(); ++i)
-    if (all[i].code == code) return static_cast<int>(i);
-  return static_cast<int>(all.size());
-}
-
 void sortRows(std::vector<RunRow>& rows, const std::vector<const Condition*>& order) {
   const auto rank = [&order](const std::string& code) {
     for (std::size_t i = 0; i < order.size(); ++i)
       if (order[i]->code == code) return static_cast<int>(i);
-    return static_cast<int>(order.size()) + conditionRank(code);
+    return static_cast<int>(order.size());
   };
   std::stable_sort(rows.begin(), rows.end(), [&](const RunRow& a, const RunRow& b) {
     const int ra = rank(a.condition), rb = rank(b.condition);
@@ -54,7 +47,7 @@ void prepareOutputDir(const fs::path& outDir, bool force) {
     for (const char* name : kBatchFiles) fs::remove(outDir / name, ec);
   }
   fs::create_directories(outDir / "runs", ec);
-  if (ec) throw BatchError("cannot create " + (outDir / "runs").string() + ": " + ec.message());
+  if (ec) throw FileError("cannot create " + (outDir / "runs").string() + ": " + ec.message());
 }
 
 BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress) {
@@ -97,11 +90,11 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
         row.emgError = result.metrics.emgError;
         row.feedbackCount = result.metrics.feedbackCount;
         row.convergenceStep = result.metrics.convergenceStep;
+        row.seconds = std::chrono::duration<double>(Clock::now() - runStart).count();
         if (options.writeSteps) {
           row.file = runFileName(task);
           writeTextFileAtomic(options.outDir / row.file, stepRecordsCsv(result.records));
         }
-        row.seconds = std::chrono::duration<double>(Clock::now() - runStart).count();
         std::lock_guard<std::mutex> lock(progressMutex);
         ++done;
         if (progress) progress(done, static_cast<int>(tasks.size()));
@@ -121,8 +114,7 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
   if (failure) std::rethrow_exception(failure);
 
   BatchResult result;
-  result.rows = std::move(rows);
-  sortRows(result.rows, options.conditions);
+  result.rows = std::move(rows);  // in plan order: condition, then run
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
 
   JsonValue extra = JsonValue::object();
@@ -130,6 +122,9 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
   extra["runs_per_condition"] = options.runs;
   extra["shard"] = options.shard.toString();
   extra["jobs"] = jobs;
+  JsonValue codes = JsonValue::array();
+  for (const Condition* c : options.conditions) codes.push(std::string(c->code));
+  extra["conditions_run"] = codes;
   writeBatchFiles(options.outDir, result.rows, options.params, result.seconds, extra);
   return result;
 }
@@ -142,9 +137,18 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
   std::set<std::pair<std::string, std::uint64_t>> seen;
   std::vector<std::pair<fs::path, RunRow>> sources;
   JsonValue extra = JsonValue::object();
-  std::string sweepKey;
+  std::string sweepKey, conditionsKey;
   std::optional<int> shardCount;
   std::set<int> shardsSeen;
+  std::set<std::pair<std::string, std::uint64_t>> planned;  // the runs the shards should hold
+  std::error_code ec;
+  for (const fs::path& dir : shardDirs) {
+    const fs::path out = fs::weakly_canonical(outDir, ec), shard = fs::weakly_canonical(dir, ec);
+    const auto mismatch = std::mismatch(shard.begin(), shard.end(), out.begin(), out.end());
+    if (mismatch.first == shard.end())
+      throw BatchError("the output folder " + outDir.string() + " is (inside) the shard " +
+                       dir.string() + "; merge into a new folder");
+  }
 
   for (const fs::path& dir : shardDirs) {
     Parameters p;
@@ -174,6 +178,20 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
       }
       const auto shard = Shard::parse(summary.at("shard").asString());
       if (!shard) throw BatchError("\"shard\" is not I/N");
+      std::vector<const Condition*> conditions;
+      for (const JsonValue& code : summary.at("conditions_run").asArray()) {
+        const Condition* c = findCondition(code.asString());
+        if (!c) throw BatchError("unknown condition \"" + code.asString() + "\"");
+        conditions.push_back(c);
+      }
+      const std::string conditionList = summary.at("conditions_run").dump(0);
+      if (conditionsKey.empty()) conditionsKey = conditionList;
+      if (conditionList != conditionsKey)
+        throw BatchError(dir.string() + " ran conditions " + conditionList + ", the others " +
+                         conditionsKey);
+      for (const BatchTask& t : planBatch(conditions, static_cast<int>(summary.at("runs_per_condition").asNumber()),
+                                          static_cast<std::uint64_t>(summary.at("seed").asNumber()), *shard))
+        planned.insert({std::string(t.condition->code), t.seed});
       if (shardCount && *shardCount != shard->count)
         throw BatchError(dir.string() + " is a shard of " + std::to_string(shard->count) +
                          ", the others of " + std::to_string(*shardCount));
@@ -196,9 +214,16 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
       if (!seen.insert({r.condition, r.seed}).second)
         throw BatchError(runsFile.string() + ": run " + r.condition + " seed " +
                          std::to_string(r.seed) + " appears in more than one shard");
+      if (!r.file.empty() && !fs::is_regular_file(dir / r.file, ec))
+        throw BatchError((dir / r.file).string() + " is missing");
       sources.emplace_back(dir, r);
     }
   }
+  std::set<std::pair<std::string, std::uint64_t>> held(seen.begin(), seen.end());
+  if (held != planned && shardsSeen.size() == static_cast<std::size_t>(shardCount.value_or(0)))
+    throw BatchError("the shards' runs.csv files do not hold exactly the sweep's runs (" +
+                     std::to_string(held.size()) + " held, " + std::to_string(planned.size()) +
+                     " planned)");
 
   if (static_cast<int>(shardsSeen.size()) != *shardCount) {
     std::string missing;
@@ -212,10 +237,9 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
     if (!row.file.empty()) {
       const fs::path from = dir / row.file;
       const fs::path to = outDir / row.file;
-      std::error_code ec;
       fs::create_hard_link(from, to, ec);
       if (ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
-      if (ec) throw BatchError("cannot copy " + from.string() + " to " + to.string() + ": " + ec.message());
+      if (ec) throw FileError("cannot copy " + from.string() + " to " + to.string() + ": " + ec.message());
     }
     merged.rows.push_back(row);
   }

@@ -14,13 +14,11 @@ const std::vector<std::string> kRunColumns = {
     "condition", "run",           "seed",         "mae_rad", "mae_first1000_rad",
     "emg_error", "feedback_count", "convergence_step", "seconds", "file"};
 
-JsonValue summaryObject(const Summary& s, bool quartiles) {
+JsonValue summaryObject(const Summary& s) {
   JsonValue o = JsonValue::object();
   o["median"] = s.median;
-  if (quartiles) {
-    o["q1"] = s.q1;
-    o["q3"] = s.q3;
-  }
+  o["q1"] = s.q1;
+  o["q3"] = s.q3;
   o["min"] = s.min;
   o["max"] = s.max;
   o["mean"] = s.mean;
@@ -69,11 +67,10 @@ std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& sou
     std::vector<std::size_t> col;
     for (const std::string& name : kRunColumns) col.push_back(table.column(name, sourceName));
     std::vector<RunRow> rows;
-    int line = 1;
-    for (const auto& f : table.rows) {
-      ++line;
+    for (std::size_t i = 0; i < table.rows.size(); ++i) {
+      const auto& f = table.rows[i];
       const auto bad = [&](const std::string& what) {
-        return BatchError(sourceName + " record " + std::to_string(line - 1) + ": bad " + what);
+        return BatchError(sourceName + " line " + std::to_string(table.lines[i]) + ": bad " + what);
       };
       RunRow r;
       r.condition = f[col[0]];
@@ -132,8 +129,8 @@ JsonValue summaryJson(const std::vector<ConditionSummary>& summaries, const Para
     const Condition* known = findCondition(s.condition);
     c["label"] = std::string(known ? known->label : s.condition);
     c["runs"] = s.runs;
-    c["mae"] = summaryObject(s.mae, true);
-    c["feedback_count"] = summaryObject(s.feedbackCount, true);
+    c["mae"] = summaryObject(s.mae);
+    c["feedback_count"] = summaryObject(s.feedbackCount);
     conditions[s.condition] = c;
   }
   root["conditions"] = conditions;

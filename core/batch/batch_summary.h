@@ -22,7 +22,7 @@ struct RunRow {
   double emgError = 0.0;
   int feedbackCount = 0;
   std::int64_t convergenceStep = -1;
-  double seconds = 0.0;        ///< compute time of this run
+  double seconds = 0.0;        ///< compute time of this run (its CSV write excluded)
   std::string file;            ///< per-step CSV, relative to the batch folder
 };
 

@@ -1,6 +1,7 @@
 #include "core/io/csv.h"
 
 #include "core/io/number_format.h"
+#include "core/io/text_file.h"
 
 namespace acrl {
 
@@ -80,6 +81,7 @@ CsvTable parseCsv(std::string_view text, const std::string& sourceName) {
                        std::to_string(record.size()) + " fields, the header has " +
                        std::to_string(table.header.size()));
       table.rows.push_back(std::move(record));
+      table.lines.push_back(recordLine);
     }
     record.clear();
     fieldStarted = false;
@@ -133,5 +135,7 @@ CsvTable parseCsv(std::string_view text, const std::string& sourceName) {
   if (!haveHeader) throw CsvError(sourceName + ": empty file, no header");
   return table;
 }
+
+CsvTable readCsvFile(const std::string& path) { return parseCsv(readTextFile(path), path); }
 
 }  // namespace acrl

@@ -43,6 +43,7 @@ class CsvError : public std::runtime_error {
 struct CsvTable {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
+  std::vector<int> lines;  ///< the line each row starts on (1-based, the header is line 1)
 
   /// Index of a header column; throws CsvError naming `what` if it is missing.
   std::size_t column(const std::string& name, const std::string& what) const;
@@ -51,5 +52,8 @@ struct CsvTable {
 /// Parses RFC 4180 CSV (CRLF or LF line ends) whose first record is the header. Every record
 /// must have the header's field count. Throws CsvError naming `sourceName` and the line.
 CsvTable parseCsv(std::string_view text, const std::string& sourceName);
+
+/// Reads and parses a CSV file; errors (FileError, CsvError) name the file.
+CsvTable readCsvFile(const std::string& path);
 
 }  // namespace acrl

@@ -1,5 +1,7 @@
 #include "core/io/text_file.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -25,7 +27,9 @@ void writeTextFileAtomic(const std::filesystem::path& path, std::string_view tex
   temp += ".partial";
   std::FILE* f = std::fopen(temp.c_str(), "wb");
   if (!f) throw FileError("cannot create " + temp.string() + ": " + std::strerror(errno));
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  // flushed to the disk before the rename, so even a power cut leaves the old file or the new
+  bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  written = written && std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
   const int writeErrno = errno;
   const bool closed = std::fclose(f) == 0;
   if (!written || !closed) {

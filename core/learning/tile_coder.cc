@@ -22,13 +22,15 @@ TileCoder::TileCoder(TileCoderConfig config) : m_config(std::move(config)) {
   if (m_config.numTilings <= 0) throw std::invalid_argument("tile coder: numTilings must be > 0");
   if (m_config.resolutions.empty())
     throw std::invalid_argument("tile coder: at least one resolution is needed");
-  int offset = 0;
+  std::int64_t offset = 0;
   for (int r : m_config.resolutions) {
-    if (r <= 0) throw std::invalid_argument("tile coder: resolutions must be > 0");
-    m_offsets.push_back(offset);
-    offset += m_config.numTilings * (r + 1) * (r + 1);
+    if (r <= 0 || r > 46340) throw std::invalid_argument("tile coder: resolutions must be in [1, 46340]");
+    m_offsets.push_back(static_cast<int>(offset));
+    offset += static_cast<std::int64_t>(m_config.numTilings) * (r + 1) * (r + 1);
+    if (offset >= (std::int64_t{1} << 31) - 1)
+      throw std::invalid_argument("tile coder: more features than an int can index");
   }
-  m_numFeatures = offset + (m_config.bias ? 1 : 0);
+  m_numFeatures = static_cast<int>(offset) + (m_config.bias ? 1 : 0);
   m_numActive = m_config.numTilings * static_cast<int>(m_config.resolutions.size()) +
                 (m_config.bias ? 1 : 0);
 }

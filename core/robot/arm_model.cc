@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/io/json.h"
+#include "core/io/number_format.h"
 #include "core/io/text_file.h"
 
 namespace acrl {
@@ -24,32 +26,35 @@ class Reader {
     throw ArmModelError(m_file, field, reason);
   }
 
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
   const JsonValue& member(const JsonValue& parent, const std::string& path,
                           const std::string& key) const {
-    const std::string field = path.empty() ? key : path + "." + key;
     if (!parent.isObject()) fail(path, "expected an object");
-    if (!parent.contains(key)) fail(field, "missing");
+    if (!parent.contains(key)) fail(join(path, key), "missing");
     return parent.at(key);
   }
 
   double number(const JsonValue& parent, const std::string& path, const std::string& key) const {
     const JsonValue& v = member(parent, path, key);
-    if (!v.isNumber()) fail(path + "." + key, "expected a number");
+    if (!v.isNumber()) fail(join(path, key), "expected a number");
     return v.asNumber();
   }
 
   double positive(const JsonValue& parent, const std::string& path, const std::string& key) const {
     const double v = number(parent, path, key);
-    if (!(v > 0.0)) fail(path + "." + key, "must be positive, not " + std::to_string(v));
+    if (!(v > 0.0)) fail(join(path, key), "must be positive, not " + formatDouble(v));
     return v;
   }
 
   Vec3 vec3(const JsonValue& parent, const std::string& path, const std::string& key) const {
     const JsonValue& v = member(parent, path, key);
-    if (!v.isArray() || v.asArray().size() != 3) fail(path + "." + key, "expected [x, y, z]");
+    if (!v.isArray() || v.asArray().size() != 3) fail(join(path, key), "expected [x, y, z]");
     Vec3 out{};
     for (std::size_t i = 0; i < 3; ++i) {
-      if (!v.asArray()[i].isNumber()) fail(path + "." + key, "expected numbers");
+      if (!v.asArray()[i].isNumber()) fail(join(path, key), "expected numbers");
       out[i] = v.asArray()[i].asNumber();
     }
     return out;
@@ -57,7 +62,7 @@ class Reader {
 
   LinkInertial inertial(const JsonValue& parent, const std::string& path,
                         const std::string& key) const {
-    const std::string p = path + "." + key;
+    const std::string p = join(path, key);
     const JsonValue& link = member(parent, path, key);
     LinkInertial out;
     out.massKg = positive(link, p, "mass");

@@ -5,7 +5,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/io/json.h"
 
 namespace acrl {
 

@@ -128,9 +128,7 @@ struct SimbodyArm::Impl {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
-  SimTK::MobilizedBody::Pin* leftElbow = nullptr;
-  SimTK::MobilizedBody::Pin* rightElbow = nullptr;
-  std::unique_ptr<SimTK::MobilizedBody::Pin> leftElbowHolder, rightElbowHolder;
+  SimTK::MobilizedBody::Pin leftElbow, rightElbow;  // handles into the matter subsystem
   SimTK::State initialState;
   std::unique_ptr<SimTK::Integrator> integrator;
   int substeps = 0;
@@ -148,25 +146,21 @@ SimbodyArm::SimbodyArm(const ArmModel& model, const SimbodyArmConfig& config)
 
   // the torso is welded to the ground: build the arms on the ground body in the torso frame
   SimTK::MobilizedBody& torso = s.matter.updGround();
-  const auto buildSide = [&](const ArmSideModel& side,
-                             std::unique_ptr<SimTK::MobilizedBody::Pin>& elbow) {
+  const auto buildSide = [&](const ArmSideModel& side, SimTK::MobilizedBody::Pin& elbow) {
     const SimTK::Transform jointFrame = toSimbody(shoulderFrame(side) * elbowJointFrame(side));
     // the hand is welded to the forearm (the wrist holds still): one rigid body carries both,
     // which is the same physics with half the bodies to realise
     SimTK::Body::Rigid forearmBody(forearmWithHand(side));
-    elbow = std::make_unique<SimTK::MobilizedBody::Pin>(torso, jointFrame, forearmBody,
-                                                        SimTK::Transform());
-    SimTK::Force::MobilityLinearStop(s.forces, *elbow, SimTK::MobilizerQIndex(0),
+    elbow = SimTK::MobilizedBody::Pin(torso, jointFrame, forearmBody, SimTK::Transform());
+    SimTK::Force::MobilityLinearStop(s.forces, elbow, SimTK::MobilizerQIndex(0),
                                      config.stopStiffness, config.stopDissipation,
                                      side.elbowLowerRad, side.elbowUpperRad);
   };
-  buildSide(model.left, s.leftElbowHolder);
-  buildSide(model.right, s.rightElbowHolder);
-  s.leftElbow = s.leftElbowHolder.get();
-  s.rightElbow = s.rightElbowHolder.get();
+  buildSide(model.left, s.leftElbow);
+  buildSide(model.right, s.rightElbow);
 
-  SimTK::Motion::Custom(*s.rightElbow, new RightElbowMotion(&s.inputs));
-  SimTK::Force::Custom(s.forces, new LeftElbowServo(*s.leftElbow, &s.inputs, config.servoStiffness,
+  SimTK::Motion::Custom(s.rightElbow, new RightElbowMotion(&s.inputs));
+  SimTK::Force::Custom(s.forces, new LeftElbowServo(s.leftElbow, &s.inputs, config.servoStiffness,
                                                     config.servoDamping, model.left.torqueLimitNm,
                                                     model.left.speedLimitRadPerS));
   s.initialState = s.system.realizeTopology();
@@ -185,8 +179,8 @@ void SimbodyArm::reset(double leftRad, double rightRad) {
   s.inputs = {leftRoll, 0.0, m_config.stepSeconds, rightRoll, rightRoll, 0.0, 0.0};
   SimTK::State state = s.initialState;
   state.setTime(0.0);
-  s.leftElbow->setOneQ(state, SimTK::MobilizerQIndex(0), leftRoll);
-  s.leftElbow->setOneU(state, SimTK::MobilizerUIndex(0), 0.0);
+  s.leftElbow.setOneQ(state, SimTK::MobilizerQIndex(0), leftRoll);
+  s.leftElbow.setOneU(state, SimTK::MobilizerUIndex(0), 0.0);
   s.system.realize(state, SimTK::Stage::Position);
   s.integrator->initialize(state);
   s.substeps = 0;
@@ -206,7 +200,11 @@ void SimbodyArm::step(double leftCommandRad, double rightTargetRad) {
   in.t0 = t0;
   in.dt = m_config.stepSeconds;
   const int before = s.integrator->getNumStepsTaken();
-  const SimTK::State start = s.integrator->getState();
+  // the step's start, in case the integrator has to be restarted from it
+  const SimTK::State& now = s.integrator->getState();
+  const double startTime = now.getTime();
+  const double startQ = s.leftElbow.getOneQ(now, SimTK::MobilizerQIndex(0));
+  const double startU = s.leftElbow.getOneU(now, SimTK::MobilizerUIndex(0));
   try {
     // the inputs changed under the integrator's feet: discard what it cached
     s.integrator->updAdvancedState().invalidateAllCacheAtOrAbove(SimTK::Stage::Time);
@@ -215,6 +213,11 @@ void SimbodyArm::step(double leftCommandRad, double rightTargetRad) {
   } catch (const SimTK::Exception::Base&) {
     // a violent input (a right target far from the last) can stall the restarted error
     // control; a full restart from the step's start state always gets through
+    SimTK::State start = s.initialState;
+    start.setTime(startTime);
+    s.leftElbow.setOneQ(start, SimTK::MobilizerQIndex(0), startQ);
+    s.leftElbow.setOneU(start, SimTK::MobilizerUIndex(0), startU);
+    s.system.realize(start, SimTK::Stage::Position);
     s.integrator->initialize(start);
     advanceTo(t1);
   }
@@ -232,17 +235,17 @@ void SimbodyArm::advanceTo(double t1) {
 
 double SimbodyArm::leftAngle() const {
   const Impl& s = *m_impl;
-  return s.model.left.flexionFromRoll(s.leftElbow->getOneQ(s.integrator->getState(), SimTK::MobilizerQIndex(0)));
+  return s.model.left.flexionFromRoll(s.leftElbow.getOneQ(s.integrator->getState(), SimTK::MobilizerQIndex(0)));
 }
 
 double SimbodyArm::rightAngle() const {
   const Impl& s = *m_impl;
-  return s.model.right.flexionFromRoll(s.rightElbow->getOneQ(s.integrator->getState(), SimTK::MobilizerQIndex(0)));
+  return s.model.right.flexionFromRoll(s.rightElbow.getOneQ(s.integrator->getState(), SimTK::MobilizerQIndex(0)));
 }
 
 double SimbodyArm::leftSpeed() const {
   const Impl& s = *m_impl;
-  return s.model.left.flexionFromRoll(s.leftElbow->getOneU(s.integrator->getState(), SimTK::MobilizerUIndex(0)));
+  return s.model.left.flexionFromRoll(s.leftElbow.getOneU(s.integrator->getState(), SimTK::MobilizerUIndex(0)));
 }
 
 namespace {
@@ -261,12 +264,12 @@ ArmFrames framesOf(const SimTK::State& state, const ArmSideModel& side,
 
 ArmFrames SimbodyArm::leftFrames() const {
   const Impl& s = *m_impl;
-  return framesOf(s.integrator->getState(), s.model.left, *s.leftElbow);
+  return framesOf(s.integrator->getState(), s.model.left, s.leftElbow);
 }
 
 ArmFrames SimbodyArm::rightFrames() const {
   const Impl& s = *m_impl;
-  return framesOf(s.integrator->getState(), s.model.right, *s.rightElbow);
+  return framesOf(s.integrator->getState(), s.model.right, s.rightElbow);
 }
 
 int SimbodyArm::lastSubsteps() const { return m_impl->substeps; }

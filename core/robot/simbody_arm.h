@@ -28,8 +28,9 @@ struct SimbodyArmConfig {
 /// joint frame), the elbow roll is a pin joint carrying the forearm with the hand welded on
 /// (one rigid body with both links' mass properties). Gravity is on, and MobilityLinearStop forces hold the elbow limits.
 ///
-/// The right elbow is prescribed (Motion::Custom, position level): over each step it moves
-/// linearly from the previous target to the new one. The left elbow is driven by a torque- and
+/// The right elbow is prescribed (Motion::Custom, position level): over each step a cubic
+/// Hermite segment takes it from the previous target to the new one, with position and speed
+/// continuous across steps. The left elbow is driven by a torque- and
 /// speed-limited position servo tracking the commanded angle; the angles reported are the
 /// simulated ones, so lag and gravity sag are real. Not thread-safe.
 class SimbodyArm final : public Arm {

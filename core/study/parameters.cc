@@ -1,7 +1,9 @@
 #include "core/study/parameters.h"
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
+#include <type_traits>
 #include <limits>
 #include <sstream>
 
@@ -16,6 +18,8 @@ struct Field {
   const char* key;
   std::function<std::string(const Parameters&)> get;
   std::function<bool(Parameters&, const std::string&)> set;  // false: value does not parse
+  std::function<JsonValue(const Parameters&)> json;
+  bool isReal = false;  // a double: must be finite
 };
 
 template <typename T>
@@ -68,17 +72,37 @@ std::string toText(const T& value) {
 }
 
 template <typename T>
+JsonValue toJsonValue(const T& value) {
+  if constexpr (std::is_same_v<T, std::vector<int>>) {
+    JsonValue list = JsonValue::array();
+    for (int v : value) list.push(v);
+    return list;
+  } else if constexpr (std::is_same_v<T, std::string> || std::is_same_v<T, bool>) {
+    return JsonValue(value);
+  } else {
+    return JsonValue(static_cast<double>(value));
+  }
+}
+
+// A field reached from a Parameters through `access`, which returns a reference to it.
+template <typename Access>
+Field makeField(const char* key, Access access) {
+  using T = std::remove_reference_t<decltype(access(std::declval<Parameters&>()))>;
+  return {key,
+          [access](const Parameters& p) { return toText(access(const_cast<Parameters&>(p))); },
+          [access](Parameters& p, const std::string& v) { return parseInto(access(p), v); },
+          [access](const Parameters& p) { return toJsonValue(access(const_cast<Parameters&>(p))); },
+          std::is_same_v<T, double>};
+}
+
+template <typename T>
 Field field(const char* key, T Parameters::*member) {
-  return {key, [member](const Parameters& p) { return toText(p.*member); },
-          [member](Parameters& p, const std::string& v) { return parseInto(p.*member, v); }};
+  return makeField(key, [member](Parameters& p) -> T& { return p.*member; });
 }
 
 template <typename S, typename T>
 Field field(const char* key, S Parameters::*outer, T S::*member) {
-  return {key, [outer, member](const Parameters& p) { return toText(p.*outer.*member); },
-          [outer, member](Parameters& p, const std::string& v) {
-            return parseInto(p.*outer.*member, v);
-          }};
+  return makeField(key, [outer, member](Parameters& p) -> T& { return p.*outer.*member; });
 }
 
 template <typename T>
@@ -88,10 +112,7 @@ Field taskField(const char* key, T MirrorTaskConfig::*member) {
 
 template <typename S, typename T>
 Field taskField(const char* key, S MirrorTaskConfig::*inner, T S::*member) {
-  return {key, [inner, member](const Parameters& p) { return toText(p.task.*inner.*member); },
-          [inner, member](Parameters& p, const std::string& v) {
-            return parseInto(p.task.*inner.*member, v);
-          }};
+  return makeField(key, [inner, member](Parameters& p) -> T& { return p.task.*inner.*member; });
 }
 
 const std::vector<Field>& fields() {
@@ -183,37 +204,27 @@ Parameters Parameters::fromKeyValue(const std::string& text) {
 
 JsonValue Parameters::toJson() const {
   JsonValue out = JsonValue::object();
-  for (const Field& f : fields()) {
-    const std::string text = f.get(*this);
-    const std::string key = f.key;
-    if (key == "arm" || key == "armModel") {
-      out[key] = text;
-    } else if (key == "bias") {
-      out[key] = tiles.bias;
-    } else if (key == "resolutions") {
-      JsonValue list = JsonValue::array();
-      for (int r : tiles.resolutions) list.push(r);
-      out[key] = list;
-    } else {
-      out[key] = *parseDouble(text);
-    }
-  }
+  for (const Field& f : fields()) out[f.key] = f.json(*this);
   return out;
 }
 
 Parameters Parameters::fromJson(const JsonValue& json) {
   Parameters p;
   if (!json.isObject()) throw ParameterError("parameters: expected a JSON object");
+  const auto number = [](double v) {  // integers as integers, so that "steps" reads back
+    return std::abs(v) < 9e15 && v == std::floor(v) ? std::to_string(static_cast<long long>(v))
+                                                     : formatDouble(v);
+  };
   for (const auto& [key, value] : json.asObject()) {
     std::string text;
     switch (value.type()) {
       case JsonValue::Type::kString: text = value.asString(); break;
       case JsonValue::Type::kBool: text = value.asBool() ? "true" : "false"; break;
-      case JsonValue::Type::kNumber: text = formatDouble(value.asNumber()); break;
+      case JsonValue::Type::kNumber: text = number(value.asNumber()); break;
       case JsonValue::Type::kArray:
         for (const JsonValue& item : value.asArray()) {
           if (!item.isNumber()) throw ParameterError("parameter " + key + ": expected numbers");
-          text += (text.empty() ? "" : ",") + formatDouble(item.asNumber());
+          text += (text.empty() ? "" : ",") + number(item.asNumber());
         }
         break;
       default: throw ParameterError("parameter " + key + ": unexpected JSON type");
@@ -230,7 +241,13 @@ std::vector<std::string> Parameters::validate() const {
   };
   const TrajectoryConfig& tr = task.trajectory;
   const JointRange& j = task.joint;
-  check(steps > 0, "steps", "must be > 0");
+  for (const Field& f : fields()) {
+    if (!f.isReal) continue;
+    const auto v = parseDouble(f.get(*this));
+    if (!v || !std::isfinite(*v)) errors.push_back(std::string(f.key) + ": must be a finite number");
+  }
+  if (!errors.empty()) return errors;  // the range checks below assume finite values
+  check(steps > 0 && steps <= 100000000, "steps", "must be in [1, 1e8]");
   check(stepMs > 0, "stepMs", "must be > 0");
   check(maeTailSteps > 0, "maeTailSteps", "must be > 0");
   check(arm == "kinematic" || arm == "simbody", "arm", "must be \"kinematic\" or \"simbody\"");
@@ -242,10 +259,18 @@ std::vector<std::string> Parameters::validate() const {
   check(tr.highRad >= j.minRad && tr.highRad <= j.maxRad, "highRad", "must lie in the joint range");
   check(task.reward.thresholdRad > 0, "thresholdRad", "must be > 0");
   check(task.maxDisplacementRad > 0, "maxDisplacementRad", "must be > 0");
-  check(tiles.numTilings > 0, "numTilings", "must be > 0");
-  bool resolutionsOk = !tiles.resolutions.empty();
-  for (int r : tiles.resolutions) resolutionsOk = resolutionsOk && r > 0 && r <= 1000;
-  check(resolutionsOk, "resolutions", "must be a non-empty list of values in [1, 1000]");
+  check(tiles.numTilings > 0 && tiles.numTilings <= 1000, "numTilings", "must be in [1, 1000]");
+  bool resolutionsOk = !tiles.resolutions.empty() && tiles.resolutions.size() <= 64;
+  std::int64_t features = 1;
+  for (int r : tiles.resolutions) {
+    resolutionsOk = resolutionsOk && r > 0 && r <= 1000;
+    features += static_cast<std::int64_t>(std::max(tiles.numTilings, 0)) * (r + 1) * (r + 1);
+  }
+  check(resolutionsOk, "resolutions", "must be a list of at most 64 values in [1, 1000]");
+  check(!resolutionsOk || features <= (1 << 24), "resolutions",
+        "give more than 2^24 features with numTilings; use fewer or coarser tilings");
+  check(task.initialAngleRad >= j.minRad && task.initialAngleRad <= j.maxRad, "initialAngleRad",
+        "must lie in the joint range");
   check(agent.alphaV >= 0, "alphaV", "must be >= 0");
   check(agent.alphaMu >= 0, "alphaMu", "must be >= 0");
   check(agent.alphaSigma >= 0, "alphaSigma", "must be >= 0");

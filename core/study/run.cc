@@ -1,6 +1,9 @@
 #include "core/study/run.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "core/io/number_format.h"
 
 #include "core/robot/kinematic_arm.h"
 #include "core/robot/simbody_arm.h"
@@ -107,12 +110,35 @@ StepRecord Run::step() {
   return rec;
 }
 
+namespace {
+
+// The robot model a simbody run uses, checked against the task's joint range: the servo clamps
+// to the model's limits, the task to its own, and the two must agree.
+ArmModel robotModel(const Parameters& params) {
+  ArmModel model;
+  try {
+    model = params.armModel.empty() ? ArmModel::nao() : ArmModel::load(params.armModel);
+  } catch (const ArmModelError& e) {
+    throw RunError(std::string("robot model: ") + e.what());
+  }
+  const ArmSideModel& left = model.left;
+  const double lo = std::min(left.flexionFromRoll(left.elbowLowerRad), left.flexionFromRoll(left.elbowUpperRad));
+  const double hi = std::max(left.flexionFromRoll(left.elbowLowerRad), left.flexionFromRoll(left.elbowUpperRad));
+  if (std::abs(lo - params.task.joint.minRad) > 1e-9 || std::abs(hi - params.task.joint.maxRad) > 1e-9)
+    throw RunError("robot model: the left elbow's flexion range [" + formatDouble(lo) + ", " +
+                   formatDouble(hi) + "] rad differs from jointMinRad/jointMaxRad [" +
+                   formatDouble(params.task.joint.minRad) + ", " +
+                   formatDouble(params.task.joint.maxRad) + "]; set them to match");
+  return model;
+}
+
+}  // namespace
+
 std::unique_ptr<Arm> makeArm(const Parameters& params) {
   if (params.arm == "kinematic") return std::make_unique<KinematicArm>();
   if (params.arm == "simbody") {
     try {
-      const ArmModel model =
-          params.armModel.empty() ? ArmModel::nao() : ArmModel::load(params.armModel);
+      const ArmModel model = robotModel(params);
       SimbodyArmConfig config;
       config.stepSeconds = params.stepMs / 1000.0;
       return std::make_unique<SimbodyArm>(model, config);
@@ -125,7 +151,9 @@ std::unique_ptr<Arm> makeArm(const Parameters& params) {
 
 void checkRunInputs(const Parameters& params, const Condition& condition, const RunInputs& inputs) {
   checked(params);
-  makeArm(params);
+  if (params.arm == "simbody") robotModel(params);
+  else if (!params.armModel.empty())
+    throw RunError("a robot model file only applies to the simbody arm (arm=simbody)");
   if (condition.control == ControlKind::kHuman) {
     if (!inputs.control)
       throw RunError("condition " + std::string(condition.label) +

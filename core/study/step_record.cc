@@ -1,5 +1,7 @@
 #include "core/study/step_record.h"
 
+#include "core/io/csv.h"
+
 namespace acrl {
 
 const std::vector<std::string>& stepRecordColumns() {
@@ -10,11 +12,6 @@ const std::vector<std::string>& stepRecordColumns() {
   return columns;
 }
 
-}  // namespace acrl
-
-#include "core/io/csv.h"
-
-namespace acrl {
 
 std::string stepRecordsCsv(const std::vector<StepRecord>& records) {
   CsvWriter csv;

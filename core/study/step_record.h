@@ -30,10 +30,6 @@ struct StepRecord {
 /// Column names of a per-step CSV, in StepRecord's order.
 const std::vector<std::string>& stepRecordColumns();
 
-}  // namespace acrl
-
-namespace acrl {
-
 /// The records as CSV text with a header (stepRecordColumns()), RFC 4180.
 std::string stepRecordsCsv(const std::vector<StepRecord>& records);
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -336,6 +337,59 @@ TEST_F(CliTest, TrailingCommaInConditionsIsAUsageError) {
   const CliResult r = cli("batch --conditions simC, --runs 1 --steps 900 --out " + arg("out"));
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.err, "empty entry")) << r.err;
+}
+
+TEST_F(CliTest, MergeIntoOneOfItsShardsIsRefusedAndTheShardSurvives) {
+  ASSERT_EQ(cli(tinyBatch("s1", "--shard 1/2")).code, 0);
+  ASSERT_EQ(cli(tinyBatch("s2", "--shard 2/2")).code, 0);
+  const CliResult r = cli("merge --force --out " + arg("s1") + " " + arg("s1") + " " + arg("s2"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "new folder")) << r.err;
+  EXPECT_TRUE(fs::exists(path("s1") / "runs.csv"));
+  EXPECT_FALSE(fs::is_empty(path("s1") / "runs"));
+}
+
+TEST_F(CliTest, MergeOfShardsOfDifferentConditionsIsRefused) {
+  ASSERT_EQ(cli("batch --conditions simC --runs 2 --steps 900 --shard 1/2 --out " + arg("s1")).code, 0);
+  ASSERT_EQ(cli("batch --conditions simCF --runs 2 --steps 900 --shard 2/2 --out " + arg("s2")).code, 0);
+  const CliResult r = cli("merge --out " + arg("m") + " " + arg("s1") + " " + arg("s2"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "conditions")) << r.err;
+  EXPECT_FALSE(fs::exists(path("m")));
+}
+
+TEST_F(CliTest, NonFiniteParametersAreUsageErrors) {
+  for (const char* set : {"initialAngleRad=nan", "stepMs=inf", "rewardValue=nan", "jointMinRad=-inf"}) {
+    const CliResult r = cli("batch --conditions simC --runs 1 --steps 20 --set " + std::string(set) +
+                            " --out " + arg("out"));
+    EXPECT_EQ(r.code, 2) << set;
+    EXPECT_TRUE(contains(r.err, "finite")) << set << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(path("out")));
+}
+
+TEST_F(CliTest, OversizedTileCodingIsAUsageError) {
+  const CliResult r = cli("batch --conditions simC --runs 1 --steps 20 --set numTilings=1000 "
+                          "--set resolutions=1000 --out " + arg("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "2^24")) << r.err;
+  EXPECT_FALSE(fs::exists(path("out")));
+}
+
+TEST_F(CliTest, AModelFileWithoutTheSimbodyArmIsAUsageError) {
+  const CliResult r = cli("batch --conditions simC --runs 1 --steps 20 --model /nonexistent.json --out " + arg("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "simbody")) << r.err;
+}
+
+TEST_F(CliTest, ParamsFileErrorsNameTheFile) {
+  {
+    std::ofstream(path("p.txt")) << "smear=0.5\nfoo=1\n";
+  }
+  const CliResult r = cli("batch --conditions simC --runs 1 --steps 20 --params " + arg("p.txt") + " --out " + arg("out"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "p.txt")) << r.err;
+  EXPECT_TRUE(contains(r.err, "line 2")) << r.err;
 }
 
 TEST_F(CliTest, MergeWithoutOutExitsWithUsageError) {

@@ -157,6 +157,27 @@ TEST(ArmModel, UnknownFormatIsRefused) {
   EXPECT_EQ(e.field(), "format");
 }
 
+TEST(ArmModel, BatchRefusesAModelWhoseRangeDiffersFromTheTasks) {
+  const auto dir = std::filesystem::temp_directory_path() / ("acrl-range-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream(dir / "narrow.json") << edited("\"lower\": -1.5446, \"upper\": -0.0349", "\"lower\": -1.0, \"upper\": -0.2");
+  }
+  const std::string cmd = std::string(ACRL_CLI_PATH) + " batch --conditions simC --runs 1 --steps 10 --arm simbody --model " +
+                          (dir / "narrow.json").string() + " --out " + (dir / "out").string() + " 2>" +
+                          (dir / "err.txt").string();
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
+  const std::string err = readTextFile(dir / "err.txt");
+  EXPECT_NE(err.find("jointMinRad"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ArmModel, FieldPathsHaveNoLeadingDot) {
+  const ArmModelError e = parseError(edited("\"version\": 1,", "\"version\": \"one\","));
+  EXPECT_EQ(e.field(), "version");
+}
+
 TEST(ArmModel, BatchRefusesToStartWithABadModel) {
   const auto dir = std::filesystem::temp_directory_path() / ("acrl-model-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

@@ -17,17 +17,15 @@ std::vector<RunMetrics> runSeeds(const char* condition) {
   return out;
 }
 
-TEST(Learning, SimCMedianMaeIsAtMostPoint12Rad) {
+// one sweep of 30 full runs serves both sim(C) checks
+TEST(Learning, SimCMedianMaeIsAtMostPoint12RadAndEveryRunEndsBetterThanItStarts) {
   const std::vector<RunMetrics> runs = runSeeds("simC");
   std::vector<double> mae;
-  for (const RunMetrics& m : runs) mae.push_back(m.mae);
-  EXPECT_LE(quantile(mae, 0.5), 0.12);
-}
-
-TEST(Learning, EverySimCRunEndsBetterThanItStarts) {
-  const std::vector<RunMetrics> runs = runSeeds("simC");
-  for (std::size_t i = 0; i < runs.size(); ++i)
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    mae.push_back(runs[i].mae);
     EXPECT_LT(runs[i].mae, runs[i].maeFirst1000) << "seed " << i + 1;
+  }
+  EXPECT_LE(quantile(mae, 0.5), 0.12);
 }
 
 TEST(Learning, SimCFGivesAbout1040FeedbacksPerRun) {

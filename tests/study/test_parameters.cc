@@ -72,6 +72,19 @@ TEST(Parameters, JsonRoundTrips) {
   EXPECT_TRUE(Parameters::fromJson(parseJson(json.dump())) == p);
 }
 
+TEST(Parameters, JsonRoundTripKeepsLargeIntegers) {
+  Parameters p;
+  p.set("steps", "100000");
+  EXPECT_EQ(Parameters::fromJson(parseJson(p.toJson().dump())).steps, 100000);
+}
+
+TEST(Parameters, NonFiniteValuesAreInvalid) {
+  Parameters p;
+  p.set("initialAngleRad", "nan");
+  ASSERT_FALSE(p.validate().empty());
+  EXPECT_EQ(p.validate().front().rfind("initialAngleRad:", 0), 0u);
+}
+
 TEST(Parameters, KeyValueSkipsCommentsAndKeepsDefaults) {
   const Parameters p = Parameters::fromKeyValue("# ablation\n\nsmear=0.5\r\n");
   EXPECT_EQ(p.feedback.smear, 0.5);
