@@ -57,7 +57,7 @@ BENCHMARK(BM_AgentStep);
 // Run::step: agent + kinematic task + simulated EMG, in the middle of a run.
 void BM_RunStep(benchmark::State& state) {
   Parameters p;
-  p.steps = 1LL << 40;
+  p.steps = 100000000;  // the largest run validate() accepts: more than any benchmark takes
   KinematicArm arm;
   SimulatedEmg emg(p.emg, p.task.trajectory, 1);
   NoFeedback none;
