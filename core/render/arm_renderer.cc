@@ -59,17 +59,23 @@ class MeshBuilder {
         ++rings;
       }
     }
-    for (int i = 0; i + 1 < rings; ++i) {
-      for (int j = 0; j < kSlices; ++j) {
-        const int j1 = (j + 1) % kSlices;
-        const GLuint p00 = base + static_cast<GLuint>(i * kSlices + j);
-        const GLuint p01 = base + static_cast<GLuint>(i * kSlices + j1);
-        const GLuint p11 = base + static_cast<GLuint>((i + 1) * kSlices + j1);
-        const GLuint p10 = base + static_cast<GLuint>((i + 1) * kSlices + j);
+    wrappedGrid(base, rings, kSlices);
+    return end(range);
+  }
+
+  // Two triangles per cell of a rows x columns vertex grid starting at `base`, whose columns
+  // wrap round (the last joins the first), in the winding the meshes use.
+  void wrappedGrid(GLuint base, int rows, int columns) {
+    for (int row = 0; row + 1 < rows; ++row) {
+      for (int col = 0; col < columns; ++col) {
+        const int col1 = (col + 1) % columns;
+        const GLuint p00 = base + static_cast<GLuint>(row * columns + col);
+        const GLuint p01 = base + static_cast<GLuint>(row * columns + col1);
+        const GLuint p11 = base + static_cast<GLuint>((row + 1) * columns + col1);
+        const GLuint p10 = base + static_cast<GLuint>((row + 1) * columns + col);
         m_indices.insert(m_indices.end(), {p00, p01, p11, p00, p11, p10});
       }
     }
-    return end(range);
   }
 
   // An axis-aligned box with edges and corners rounded to radius r: a sphere split into
@@ -96,16 +102,7 @@ class MeshBuilder {
         vertex(centre + corner + r * n, n);
       }
     }
-    for (int row = 0; row + 1 < kRows; ++row) {
-      for (int col = 0; col < kColumns; ++col) {
-        const int col1 = (col + 1) % kColumns;
-        const GLuint p00 = base + static_cast<GLuint>(row * kColumns + col);
-        const GLuint p01 = base + static_cast<GLuint>(row * kColumns + col1);
-        const GLuint p11 = base + static_cast<GLuint>((row + 1) * kColumns + col1);
-        const GLuint p10 = base + static_cast<GLuint>((row + 1) * kColumns + col);
-        m_indices.insert(m_indices.end(), {p00, p01, p11, p00, p11, p10});
-      }
-    }
+    wrappedGrid(base, kRows, kColumns);
     for (double sz : {1.0, -1.0}) {
       const GLuint cap = vertexCount();
       for (const auto& signs : kQuadrantSigns)

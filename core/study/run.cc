@@ -137,22 +137,19 @@ ArmModel robotModel(const Parameters& params) {
 std::unique_ptr<Arm> makeArm(const Parameters& params) {
   if (params.arm == "kinematic") return std::make_unique<KinematicArm>();
   if (params.arm == "simbody") {
-    try {
-      const ArmModel model = robotModel(params);
-      SimbodyArmConfig config;
-      config.stepSeconds = params.stepMs / 1000.0;
-      return std::make_unique<SimbodyArm>(model, config);
-    } catch (const ArmModelError& e) {
-      throw RunError(std::string("robot model: ") + e.what());
-    }
+    SimbodyArmConfig config;
+    config.stepSeconds = params.stepMs / 1000.0;
+    return std::make_unique<SimbodyArm>(robotModel(params), config);
   }
   throw RunError("unknown arm \"" + params.arm + "\"");
 }
 
-void checkRunInputs(const Parameters& params, const Condition& condition, const RunInputs& inputs) {
+namespace {
+
+// The checks of checkRunInputs() other than the robot model's, which makeArm() makes anyway.
+void checkStreams(const Parameters& params, const Condition& condition, const RunInputs& inputs) {
   checked(params);
-  if (params.arm == "simbody") robotModel(params);
-  else if (!params.armModel.empty())
+  if (params.arm != "simbody" && !params.armModel.empty())
     throw RunError("a robot model file only applies to the simbody arm (arm=simbody)");
   if (condition.control == ControlKind::kHuman) {
     if (!inputs.control)
@@ -167,10 +164,17 @@ void checkRunInputs(const Parameters& params, const Condition& condition, const 
                    " needs the participant's button presses as an input stream");
 }
 
+}  // namespace
+
+void checkRunInputs(const Parameters& params, const Condition& condition, const RunInputs& inputs) {
+  checkStreams(params, condition, inputs);
+  if (params.arm == "simbody") robotModel(params);
+}
+
 RunResult simulateRun(const Parameters& params, const Condition& condition, std::uint64_t seed,
                       const RunInputs& inputs) {
-  checkRunInputs(params, condition, inputs);
-  std::unique_ptr<Arm> arm = makeArm(params);
+  checkStreams(params, condition, inputs);
+  std::unique_ptr<Arm> arm = makeArm(params);  // loads and checks the robot model once
 
   std::unique_ptr<ControlSource> control;
   if (condition.control == ControlKind::kSimulated) {
