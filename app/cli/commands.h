@@ -11,6 +11,9 @@ int batchCommand(const std::vector<std::string>& args);
 int mergeCommand(const std::vector<std::string>& args);
 /// `acrl-cli render ...`: a PNG of the arm view. Returns the exit code.
 int renderCommand(const std::vector<std::string>& args);
-
+/// `acrl-cli emg ...`: a recording through the EMG pipeline, one control value per step.
+int emgCommand(const std::vector<std::string>& args);
+/// `acrl-cli myo scan|record ...`: piloting and recording with the Myo armband.
+int myoCommand(const std::vector<std::string>& args);
 
 }  // namespace acrl::cli

@@ -14,7 +14,9 @@ void printUsage(std::FILE* out) {
                "Commands:\n"
                "  batch   run conditions x seeds headless and summarise them\n"
                "  merge   combine the shard folders of one batch sweep\n"
-               "  render  draw the arm view to a PNG, at given angles or a logged step\n\n"
+               "  render  draw the arm view to a PNG, at given angles or a logged step\n"
+               "  emg     turn an EMG recording into the control signal, one row per step\n"
+               "  myo     scan for Myo armbands, or record EMG from one\n\n"
                "'acrl-cli COMMAND --help' describes a command's options.\n");
 }
 
@@ -31,6 +33,8 @@ int main(int argc, char** argv) {
   if (command == "batch") return acrl::cli::batchCommand(rest);
   if (command == "merge") return acrl::cli::mergeCommand(rest);
   if (command == "render") return acrl::cli::renderCommand(rest);
+  if (command == "emg") return acrl::cli::emgCommand(rest);
+  if (command == "myo") return acrl::cli::myoCommand(rest);
   if (command == "--help" || command == "-h" || command == "help") {
     printUsage(stdout);
     return acrl::cli::kExitOk;

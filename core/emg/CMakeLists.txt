@@ -1,0 +1,1 @@
+# EMG pipeline and recordings

@@ -1,0 +1,1 @@
+# tests of the Myo protocol, the BLE client and the mock BlueZ
