@@ -13,7 +13,8 @@ cd "$(dirname "$0")"
 
 JOBS=${JOBS:-$(nproc)}
 
-# Debian 12 packages the build, the tests and the application need.
+# Debian 12 packages the build, the tests and the application need. clang and its runtime build
+# the fuzz target; dbus and python3-dbusmock run the mock BlueZ of the Bluetooth tests.
 PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache
   qt6-base-dev qt6-connectivity-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
@@ -21,6 +22,8 @@ PACKAGES=(
   libsimbody-dev libeigen3-dev libosmesa6-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   fonts-dejavu-core
+  clang libclang-rt-14-dev
+  dbus python3-dbusmock python3-gi
 )
 
 install_missing() {
