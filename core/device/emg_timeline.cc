@@ -7,7 +7,7 @@
 namespace acrl::myo {
 namespace {
 
-constexpr int kRotation = static_cast<int>(kEmgCharacteristics.size());  // EmgData0..3
+constexpr int kRotation = static_cast<int>(kEmgCharacteristics.size());              // EmgData0..3
 constexpr double kNotificationPeriodS = kSamplesPerNotification / kEmgSampleRateHz;  // 10 ms
 // Bluetooth batches notifications into connection events, so arrivals jitter by up to a
 // connection interval (tens of ms). Below this silence the rotation alone says what was lost;
@@ -59,7 +59,8 @@ void EmgTimeline::skip(std::int64_t samples) {
 std::int64_t EmgTimeline::samplesExpected(double nowS) const {
   if (!m_started) return 0;
   const double elapsedS = std::max(0.0, nowS - m_firstArrivalS);
-  return kSamplesPerNotification + static_cast<std::int64_t>(std::floor(elapsedS * kEmgSampleRateHz));
+  return kSamplesPerNotification +
+         static_cast<std::int64_t>(std::floor(elapsedS * kEmgSampleRateHz));
 }
 
 double EmgTimeline::sampleRateHz(double nowS) const {

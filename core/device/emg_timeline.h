@@ -34,7 +34,8 @@ class EmgTimeline {
   /// Adds the notification from EmgData`characteristic` (0..3) that arrived at `arrivalS`
   /// (seconds on a monotonic clock). Appends its two samples to `out`, numbered after any samples
   /// found missing before them.
-  void add(int characteristic, const EmgPacket& packet, double arrivalS, std::vector<TimedSample>& out);
+  void add(int characteristic, const EmgPacket& packet, double arrivalS,
+           std::vector<TimedSample>& out);
 
   /// Marks an interruption of the stream (a reconnect): the next notification is placed by the
   /// clock alone, since the rotation restarts anywhere.

@@ -79,14 +79,16 @@ Parsed<ArmbandInfo> parseArmbandInfo(const std::uint8_t* data, std::size_t size)
 
 Parsed<int> parseBatteryLevel(const std::uint8_t* data, std::size_t size) {
   if (data == nullptr || size != 1) return wrongLength("battery level", 1, size);
-  if (data[0] > 100) return ParseError{"battery level: " + std::to_string(data[0]) + " % is above 100"};
+  if (data[0] > 100)
+    return ParseError{"battery level: " + std::to_string(data[0]) + " % is above 100"};
   return static_cast<int>(data[0]);
 }
 
 std::optional<int> emgCharacteristicIndex(const std::string& uuidText) {
   std::string text;
   for (char ch : uuidText)
-    if (ch != '{' && ch != '}') text += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ch != '{' && ch != '}')
+      text += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   for (int i = 0; i < 4; ++i)
     if (text == uuid(kEmgCharacteristics[i])) return i;
   return std::nullopt;

@@ -30,7 +30,8 @@ inline constexpr std::uint16_t kFirmwareCharacteristic = 0x0201;  // read
 inline constexpr std::uint16_t kCommandCharacteristic = 0x0401;   // write
 inline constexpr std::uint16_t kEmgService = 0x0005;
 /// EmgData0..3 (notify). Each carries every fourth notification; all four give 200 Hz.
-inline constexpr std::array<std::uint16_t, 4> kEmgCharacteristics = {0x0105, 0x0205, 0x0305, 0x0405};
+inline constexpr std::array<std::uint16_t, 4> kEmgCharacteristics = {0x0105, 0x0205, 0x0305,
+                                                                     0x0405};
 /// The standard battery service and level characteristic (16-bit SIG UUIDs).
 inline constexpr std::uint16_t kBatteryService = 0x180F;
 inline constexpr std::uint16_t kBatteryLevelCharacteristic = 0x2A19;
@@ -43,7 +44,13 @@ inline const Bytes kNotificationsOff = {0x00, 0x00};
 // ---- Commands (written to the command characteristic) -----------------------------------------
 
 enum class EmgMode : std::uint8_t { kNone = 0x00, kFiltered = 0x02, kRaw = 0x03 };
-enum class ImuMode : std::uint8_t { kNone = 0x00, kData = 0x01, kEvents = 0x02, kAll = 0x03, kRaw = 0x04 };
+enum class ImuMode : std::uint8_t {
+  kNone = 0x00,
+  kData = 0x01,
+  kEvents = 0x02,
+  kAll = 0x03,
+  kRaw = 0x04
+};
 enum class ClassifierMode : std::uint8_t { kDisabled = 0x00, kEnabled = 0x01 };
 enum class SleepMode : std::uint8_t { kNormal = 0x00, kNeverSleep = 0x01 };
 
@@ -107,12 +114,18 @@ Parsed<ArmbandInfo> parseArmbandInfo(const std::uint8_t* data, std::size_t size)
 /// The battery level characteristic: one byte, 0..100 %.
 Parsed<int> parseBatteryLevel(const std::uint8_t* data, std::size_t size);
 
-inline Parsed<EmgPacket> parseEmgPacket(const Bytes& b) { return parseEmgPacket(b.data(), b.size()); }
+inline Parsed<EmgPacket> parseEmgPacket(const Bytes& b) {
+  return parseEmgPacket(b.data(), b.size());
+}
 inline Parsed<FirmwareVersion> parseFirmwareVersion(const Bytes& b) {
   return parseFirmwareVersion(b.data(), b.size());
 }
-inline Parsed<ArmbandInfo> parseArmbandInfo(const Bytes& b) { return parseArmbandInfo(b.data(), b.size()); }
-inline Parsed<int> parseBatteryLevel(const Bytes& b) { return parseBatteryLevel(b.data(), b.size()); }
+inline Parsed<ArmbandInfo> parseArmbandInfo(const Bytes& b) {
+  return parseArmbandInfo(b.data(), b.size());
+}
+inline Parsed<int> parseBatteryLevel(const Bytes& b) {
+  return parseBatteryLevel(b.data(), b.size());
+}
 
 /// Which EmgData characteristic (0..3) a UUID names, or nullopt for any other UUID. Accepts
 /// upper or lower case, with or without braces.

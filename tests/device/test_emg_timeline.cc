@@ -1,0 +1,99 @@
+// The 200 Hz timeline rebuilt from notifications on the four rotating EMG characteristics.
+#include "core/device/emg_timeline.h"
+
+#include <gtest/gtest.h>
+
+namespace acrl::myo {
+namespace {
+
+EmgPacket packetTagged(int tag) {  // channel 0 carries a tag so a sample can be traced
+  EmgPacket p{};
+  p.samples[0][0] = static_cast<std::int8_t>(tag);
+  p.samples[1][0] = static_cast<std::int8_t>(tag + 1);
+  return p;
+}
+
+constexpr double kPeriodS = 0.010;  // one notification every 10 ms at 200 Hz
+
+TEST(EmgTimeline, NumbersAnUnbrokenStreamConsecutively) {
+  EmgTimeline timeline;
+  std::vector<TimedSample> out;
+  for (int n = 0; n < 40; ++n) timeline.add(n % 4, packetTagged(2 * n), n * kPeriodS, out);
+  ASSERT_EQ(out.size(), 80u);
+  for (int i = 0; i < 80; ++i) {
+    EXPECT_EQ(out[i].index, i);
+    EXPECT_EQ(out[i].channels[0], i);
+  }
+  EXPECT_EQ(timeline.samplesReceived(), 80);
+  EXPECT_EQ(timeline.samplesMissing(), 0);
+  EXPECT_TRUE(timeline.gaps().empty());
+  // 39 notifications (78 samples) after the first one, over 0.39 s: 200 Hz.
+  EXPECT_DOUBLE_EQ(timeline.sampleRateHz(39 * kPeriodS), 78 / 0.39);
+  EXPECT_EQ(timeline.samplesExpected(39 * kPeriodS), 80);
+}
+
+TEST(EmgTimeline, BurstyArrivalDoesNotMoveSamples) {
+  // Four notifications per 40 ms connection event, all arriving at once.
+  EmgTimeline timeline;
+  std::vector<TimedSample> out;
+  for (int n = 0; n < 16; ++n) timeline.add(n % 4, packetTagged(0), (n / 4) * 0.040, out);
+  EXPECT_EQ(timeline.samplesMissing(), 0);
+  EXPECT_EQ(out.back().index, 31);
+}
+
+TEST(EmgTimeline, ASkipInTheRotationIsAGap) {
+  EmgTimeline timeline;
+  std::vector<TimedSample> out;
+  timeline.add(0, packetTagged(0), 0.00, out);
+  timeline.add(1, packetTagged(0), 0.01, out);
+  // EmgData2 and EmgData3 lost; EmgData0 arrives on time.
+  timeline.add(0, packetTagged(0), 0.04, out);
+  ASSERT_EQ(timeline.gaps().size(), 1u);
+  EXPECT_EQ(timeline.gaps()[0].firstIndex, 4);
+  EXPECT_EQ(timeline.gaps()[0].count, 4);
+  EXPECT_EQ(out.back().index, 9);
+  EXPECT_EQ(timeline.samplesMissing(), 4);
+  EXPECT_EQ(timeline.samplesReceived(), 6);
+}
+
+TEST(EmgTimeline, ALongSilenceCountsWholeRotationsByTheClock) {
+  EmgTimeline timeline;
+  std::vector<TimedSample> out;
+  for (int n = 0; n < 4; ++n) timeline.add(n % 4, packetTagged(0), n * kPeriodS, out);
+  // Notifications 4..13 lost (10 of them): the next is EmgData2 at 140 ms, within 15 ms of jitter.
+  timeline.add(2, packetTagged(0), 0.155, out);
+  ASSERT_EQ(timeline.gaps().size(), 1u);
+  EXPECT_EQ(timeline.gaps()[0].firstIndex, 8);
+  EXPECT_EQ(timeline.gaps()[0].count, 20);
+  EXPECT_EQ(out.back().index, 29);
+}
+
+TEST(EmgTimeline, AfterAnInterruptionOnlyTheClockCounts) {
+  EmgTimeline timeline;
+  std::vector<TimedSample> out;
+  timeline.add(0, packetTagged(0), 0.0, out);
+  timeline.add(1, packetTagged(0), 0.01, out);
+  timeline.markInterruption();
+  // Reconnected 1 s later; the rotation restarts at EmgData1: 99 notifications fell between.
+  timeline.add(1, packetTagged(0), 1.01, out);
+  ASSERT_EQ(timeline.gaps().size(), 1u);
+  EXPECT_EQ(timeline.gaps()[0].firstIndex, 4);
+  EXPECT_EQ(timeline.gaps()[0].count, 198);
+  // Back to the rotation: EmgData2 next, no gap.
+  timeline.add(2, packetTagged(0), 1.02, out);
+  EXPECT_EQ(timeline.gaps().size(), 1u);
+  EXPECT_EQ(out.back().index, 205);
+}
+
+TEST(EmgTimeline, RejectsAnUnknownCharacteristic) {
+  EmgTimeline timeline;
+  std::vector<TimedSample> out;
+  EXPECT_THROW(timeline.add(4, packetTagged(0), 0.0, out), std::invalid_argument);
+  EXPECT_THROW(timeline.add(-1, packetTagged(0), 0.0, out), std::invalid_argument);
+  EXPECT_TRUE(out.empty());
+  EXPECT_EQ(timeline.samplesExpected(5.0), 0);
+  EXPECT_EQ(timeline.sampleRateHz(5.0), 0.0);
+}
+
+}  // namespace
+}  // namespace acrl::myo
