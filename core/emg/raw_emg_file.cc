@@ -1,0 +1,166 @@
+#include "core/emg/raw_emg_file.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+#include "core/emg/emg_text_parser.h"
+#include "core/io/number_format.h"
+#include "core/io/text_file.h"
+
+namespace acrl {
+namespace {
+
+std::string headerField(const char* key, const std::string& value) {
+  if (value.find_first_of("\r\n") != std::string::npos)
+    throw std::invalid_argument(std::string("raw-EMG header field ") + key + " holds a line break");
+  return std::string("# ") + key + ": " + value + "\n";
+}
+
+}  // namespace
+
+RawEmgWriter::RawEmgWriter(const std::string& path, const RawEmgHeader& header)
+    : m_path(path), m_partPath(path + ".part"), m_sampleRateHz(header.sampleRateHz) {
+  if (!(m_sampleRateHz > 0.0) || !std::isfinite(m_sampleRateHz))
+    throw std::invalid_argument("raw-EMG sample rate must be positive");
+  m_flushEvery = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(m_sampleRateHz)));
+  std::string text = std::string(kRawEmgMagic) + "\n";
+  text += headerField("emg_mode", header.emgMode);
+  text += headerField("firmware", header.firmware);
+  text += headerField("battery_percent", std::to_string(header.batteryPercent));
+  text += headerField("started_utc", header.startedUtc);
+  text += headerField("sample_rate_hz", formatDouble(m_sampleRateHz));
+  text += std::string(kRawEmgColumns) + "\n";
+  m_file = std::fopen(m_partPath.c_str(), "wb");
+  if (!m_file) fail("create", errno);
+  write(text);
+  if (std::fflush(m_file) != 0) fail("write", errno);
+  m_row.reserve(96);
+}
+
+RawEmgWriter::~RawEmgWriter() {
+  if (m_file) std::fclose(m_file);  // flushes what was appended; the .part file stays
+}
+
+void RawEmgWriter::write(const std::string& text) {
+  if (std::fwrite(text.data(), 1, text.size(), m_file) != text.size()) fail("write", errno);
+}
+
+void RawEmgWriter::fail(const char* action, int error) const {
+  throw FileError(std::string("cannot ") + action + " " + m_partPath + ": " + std::strerror(error));
+}
+
+void RawEmgWriter::append(std::int64_t sampleIndex, const myo::EmgSample& channels) {
+  if (!m_file) throw std::logic_error("RawEmgWriter::append() after finish()");
+  if (sampleIndex < 0 || sampleIndex <= m_lastIndex)
+    throw std::invalid_argument("raw-EMG sample index " + std::to_string(sampleIndex) +
+                                " does not follow " + std::to_string(m_lastIndex));
+  m_row.clear();
+  m_row += std::to_string(sampleIndex);
+  m_row += ',';
+  appendDouble(m_row, static_cast<double>(sampleIndex) / m_sampleRateHz);
+  char number[8];
+  for (const std::int8_t v : channels) {
+    const int n = std::snprintf(number, sizeof number, ",%d", static_cast<int>(v));
+    m_row.append(number, static_cast<std::size_t>(n));
+  }
+  m_row += '\n';
+  write(m_row);
+  m_lastIndex = sampleIndex;
+  ++m_written;
+  if (++m_sinceFlush >= m_flushEvery) {
+    if (std::fflush(m_file) != 0) fail("write", errno);
+    m_sinceFlush = 0;
+  }
+}
+
+void RawEmgWriter::finish() {
+  if (!m_file) throw std::logic_error("RawEmgWriter::finish() called twice");
+  bool ok = std::fflush(m_file) == 0 && ::fsync(::fileno(m_file)) == 0;
+  const int error = errno;
+  ok = std::fclose(m_file) == 0 && ok;
+  m_file = nullptr;
+  if (!ok) fail("write", error != 0 ? error : errno);
+  std::error_code ec;
+  std::filesystem::rename(m_partPath, m_path, ec);
+  if (ec) throw FileError("cannot rename " + m_partPath + " to " + m_path + ": " + ec.message());
+}
+
+EmgRecording parseRawEmg(const std::string& text, const std::string& sourceName) {
+  EmgTextParser in(text, sourceName);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) in.failFile("empty file");
+  in.next();
+  if (in.line().rfind("# acrl raw-emg ", 0) != 0)
+    in.fail(std::string("not an acrl raw-EMG log (expected \"") + kRawEmgMagic + "\")");
+  if (in.line() != kRawEmgMagic)
+    in.fail("unsupported raw-EMG version \"" + std::string(in.line()) + "\"");
+
+  EmgRecording rec;
+  rec.source = sourceName;
+  rec.header.emgMode.clear();
+  // "# key: value" lines, then the column header
+  while (true) {
+    if (!in.next()) in.failFile("no column header \"" + std::string(kRawEmgColumns) + "\"");
+    const std::string_view line = in.line();
+    if (line.empty() || line[0] != '#') break;
+    const std::size_t colon = line.find(':');
+    if (line.rfind("# ", 0) != 0 || colon == std::string_view::npos)
+      in.fail("header lines must read \"# key: value\"");
+    const std::string key(line.substr(2, colon - 2));
+    std::string_view valueView = line.substr(colon + 1);
+    if (!valueView.empty() && valueView.front() == ' ') valueView.remove_prefix(1);
+    const std::string value(valueView);
+    if (key == "emg_mode") {
+      rec.header.emgMode = value;
+    } else if (key == "firmware") {
+      rec.header.firmware = value;
+    } else if (key == "started_utc") {
+      rec.header.startedUtc = value;
+    } else if (key == "battery_percent") {
+      const auto v = parseInt(value);
+      if (!v || *v < -1 || *v > 100) in.fail("battery_percent must be -1..100");
+      rec.header.batteryPercent = static_cast<int>(*v);
+    } else if (key == "sample_rate_hz") {
+      const auto v = parseDouble(value);
+      if (!v || !(*v > 0.0) || !std::isfinite(*v)) in.fail("sample_rate_hz must be positive");
+      rec.header.sampleRateHz = *v;
+    }
+  }
+  if (in.line() != kRawEmgColumns)
+    in.fail("expected the column header \"" + std::string(kRawEmgColumns) + "\"");
+
+  const double rate = rec.header.sampleRateHz;
+  rec.samples.reserve(text.size() / 32);
+  rec.sampleIndices.reserve(text.size() / 32);
+  while (in.next()) {
+    if (in.line().empty()) {
+      if (in.atEnd()) break;  // one blank line at the very end is tolerated
+      in.fail("empty line");
+    }
+    in.split(10, "sample_index, time_s and 8 channels");
+    const std::int64_t index = in.integer(0, 0, (1LL << 53), "sample_index");
+    if (!rec.sampleIndices.empty() && index <= rec.sampleIndices.back())
+      in.fail("sample_index " + std::to_string(index) + " does not follow " +
+              std::to_string(rec.sampleIndices.back()));
+    const double timeS = in.number(1, "time_s");
+    const double expected = static_cast<double>(index) / rate;
+    if (std::abs(timeS - expected) > 1e-6 * std::max(1.0, expected))
+      in.fail("time_s " + formatDouble(timeS) + " disagrees with sample_index " +
+              std::to_string(index) + " at " + formatDouble(rate) + " Hz");
+    rec.samples.push_back(in.channels(2));
+    rec.sampleIndices.push_back(index);
+  }
+  if (rec.samples.empty()) in.failFile("no samples");
+  return rec;
+}
+
+EmgRecording readRawEmgFile(const std::string& path) {
+  return parseRawEmg(readTextFile(path), path);
+}
+
+}  // namespace acrl
