@@ -19,6 +19,9 @@ class ControlSource {
   virtual std::optional<std::int64_t> length() const { return std::nullopt; }
   /// Short description recorded with a run ("simulated", "scripted", ...).
   virtual std::string name() const = 0;
+  /// Why the source cannot supply a signal right now (a lost Myo link, say), or nullopt while
+  /// it can. A live session pauses itself on a fault.
+  virtual std::optional<std::string> fault() const { return std::nullopt; }
 };
 
 }  // namespace acrl

@@ -1,0 +1,37 @@
+#include "core/session/session_feedback.h"
+
+namespace acrl {
+
+SessionFeedback::SessionFeedback(PressQueue& live, bool countLive,
+                                 std::unique_ptr<FeedbackSource> simulated, double stepS)
+    : m_live(live), m_countLive(countLive), m_simulated(std::move(simulated)), m_stepS(stepS) {
+  m_applied.reserve(64);
+  m_dropped.reserve(64);
+}
+
+Presses SessionFeedback::presses(std::int64_t step, const TrainerView& view) {
+  m_applied.clear();
+  Presses sum;
+  if (m_simulated) {
+    sum = m_simulated->presses(step, view);
+    // the simulated trainer presses once per step at most, at the step's start
+    if (sum.count > 0) m_applied.push_back(PressEvent{sum.value, step * m_stepS, step, true});
+  }
+  if (!m_countLive) {
+    m_dropped.clear();
+    m_live.take(step, m_dropped);
+    return sum;
+  }
+  const Presses human = m_live.take(step, m_applied);
+  sum.value += human.value;
+  sum.count += human.count;
+  return sum;
+}
+
+std::string SessionFeedback::name() const {
+  if (m_simulated && m_countLive) return m_simulated->name() + " + participant";
+  if (m_simulated) return m_simulated->name();
+  return m_countLive ? "participant" : "none";
+}
+
+}  // namespace acrl

@@ -1,0 +1,199 @@
+#include "core/session/session_runner.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/robot/arm.h"
+#include "core/signals/control_source.h"
+#include "core/signals/simulated_emg.h"
+#include "core/signals/simulated_trainer.h"
+#include "core/stats/descriptive.h"
+#include "core/study/run.h"
+
+namespace acrl {
+
+SessionRunner::SessionRunner(const Parameters& params, const Condition& condition,
+                             std::uint64_t seed, ControlSource* control, PressQueue& presses,
+                             SessionLog& log)
+    : m_params(params),
+      m_condition(condition),
+      m_period(std::chrono::microseconds(std::llround(params.stepMs * 1000.0))),
+      m_log(log),
+      m_control(control) {
+  if (const std::vector<std::string> errors = params.validate(); !errors.empty())
+    throw RunError("invalid parameters: " + errors.front());
+  if (condition.control == ControlKind::kSimulated) {
+    m_ownedControl = std::make_unique<SimulatedEmg>(params.emg, params.task.trajectory, seed);
+    m_control = m_ownedControl.get();
+  } else if (m_control == nullptr) {
+    throw RunError("condition " + std::string(condition.label) +
+                   " needs the participant's control signal (a Myo or a recording)");
+  }
+  std::unique_ptr<FeedbackSource> trainer;
+  if (condition.feedback == FeedbackKind::kSimulatedTrainer)
+    trainer = std::make_unique<SimulatedTrainer>(params.trainer, params.feedback,
+                                                 params.task.reward.thresholdRad, seed);
+  // in sim(C+F) the person at the screen may click along with the simulated trainer
+  const bool countLive = condition.feedback != FeedbackKind::kNone;
+  m_feedback = std::make_unique<SessionFeedback>(presses, countLive, std::move(trainer),
+                                                 params.stepMs / 1000.0);
+  m_arm = makeArm(params);
+  m_run = std::make_unique<Run>(m_params, *m_arm, *m_control, *m_feedback, seed);
+  m_deviationMs.resize(static_cast<std::size_t>(params.steps));
+  m_status.steps = params.steps;
+}
+
+SessionRunner::~SessionRunner() {
+  stop();
+  if (m_thread.joinable()) m_thread.join();
+}
+
+void SessionRunner::start() {
+  const std::lock_guard<std::mutex> lock(m_mutex);
+  if (m_status.state != SessionState::kReady) return;
+  m_status.state = SessionState::kRunning;
+  m_thread = std::thread([this] { loop(); });
+}
+
+void SessionRunner::pause() {
+  const std::lock_guard<std::mutex> lock(m_mutex);
+  if (m_status.state != SessionState::kRunning) return;
+  m_status.state = SessionState::kPaused;
+  m_status.pauseReason.clear();
+  m_wake.notify_all();
+}
+
+bool SessionRunner::resume() {
+  std::unique_lock<std::mutex> lock(m_mutex);
+  if (m_status.state != SessionState::kPaused) return m_status.state == SessionState::kRunning;
+  m_resumeRequested = true;
+  m_wake.notify_all();
+  // the runner thread checks the control source (it owns it) and answers
+  m_wake.wait(lock, [this] { return !m_resumeRequested; });
+  return m_status.state == SessionState::kRunning;
+}
+
+void SessionRunner::stop() {
+  const std::lock_guard<std::mutex> lock(m_mutex);
+  if (ended()) return;
+  m_status.state = SessionState::kStopped;
+  m_wake.notify_all();
+}
+
+bool SessionRunner::ended() const {
+  return m_status.state == SessionState::kFinished || m_status.state == SessionState::kStopped ||
+         m_status.state == SessionState::kFailed;
+}
+
+SessionStatus SessionRunner::status() const {
+  const std::lock_guard<std::mutex> lock(m_mutex);
+  return m_status;
+}
+
+bool SessionRunner::waitUntilDone(std::chrono::milliseconds timeout) const {
+  std::unique_lock<std::mutex> lock(m_mutex);
+  return m_wake.wait_for(lock, timeout, [this] { return ended(); });
+}
+
+std::string SessionRunner::controlName() const { return m_control->name(); }
+std::string SessionRunner::feedbackName() const { return m_feedback->name(); }
+std::string SessionRunner::armName() const { return m_arm->name(); }
+
+void SessionRunner::loop() {
+  std::unique_lock<std::mutex> lock(m_mutex);
+  Clock::time_point deadline = Clock::now();
+  while (true) {
+    // paused: wait for resume() or stop(); a resume is granted only with a healthy source
+    while (m_status.state == SessionState::kPaused) {
+      m_wake.wait(lock,
+                  [this] { return m_resumeRequested || m_status.state != SessionState::kPaused; });
+      if (m_resumeRequested) {
+        m_resumeRequested = false;
+        if (const auto fault = m_control->fault()) {
+          m_status.pauseReason = *fault;
+        } else {
+          m_status.state = SessionState::kRunning;
+          m_status.pauseReason.clear();
+          deadline = Clock::now() + m_period;  // the frozen clock restarts one period later
+        }
+        m_wake.notify_all();
+      }
+    }
+    if (m_status.state != SessionState::kRunning) break;
+
+    // sleep to the deadline; pause() and stop() wake the thread early
+    if (m_wake.wait_until(lock, deadline,
+                          [this] { return m_status.state != SessionState::kRunning; }))
+      continue;
+    const Clock::time_point started = Clock::now();
+
+    if (const auto fault = m_control->fault()) {
+      m_status.state = SessionState::kPaused;
+      m_status.pauseReason = *fault;
+      m_wake.notify_all();
+      continue;
+    }
+
+    lock.unlock();
+    std::string error;
+    try {
+      const StepRecord record = m_run->step();
+      m_log.append(record, m_feedback->lastStepPresses());
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    lock.lock();
+
+    if (!error.empty()) {
+      m_status.state = SessionState::kFailed;
+      m_status.error = error;
+      break;
+    }
+    const std::int64_t t = m_status.step++;
+    m_deviationMs[static_cast<std::size_t>(t)] =
+        static_cast<float>(std::chrono::duration<double, std::milli>(started - deadline).count());
+    m_timedSteps = m_status.step;
+    deadline += m_period;
+    if (m_run->done()) {
+      m_status.state = SessionState::kFinished;
+      break;
+    }
+  }
+  m_wake.notify_all();
+}
+
+StepTimingSummary SessionRunner::timing() const {
+  std::vector<double> deviations;
+  {
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    deviations.assign(m_deviationMs.begin(), m_deviationMs.begin() + m_timedSteps);
+  }
+  StepTimingSummary out;
+  out.steps = static_cast<std::int64_t>(deviations.size());
+  if (deviations.empty()) return out;
+  for (double& d : deviations) d = std::abs(d);
+  out.p50Ms = quantile(deviations, 0.5);
+  out.p99Ms = quantile(deviations, 0.99);
+  out.maxMs = *std::max_element(deviations.begin(), deviations.end());
+  return out;
+}
+
+const char* sessionStateName(SessionState state) {
+  switch (state) {
+    case SessionState::kReady:
+      return "ready";
+    case SessionState::kRunning:
+      return "running";
+    case SessionState::kPaused:
+      return "paused";
+    case SessionState::kFinished:
+      return "finished";
+    case SessionState::kStopped:
+      return "stopped";
+    case SessionState::kFailed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+}  // namespace acrl

@@ -1,0 +1,121 @@
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/session/press_queue.h"
+#include "core/session/session_feedback.h"
+#include "core/session/session_log.h"
+#include "core/study/conditions.h"
+#include "core/study/parameters.h"
+
+namespace acrl {
+
+class Arm;
+class ControlSource;
+class Run;
+
+enum class SessionState {
+  kReady,  ///< built, not started
+  kRunning,
+  kPaused,    ///< by the experimenter, or by itself when the control source failed
+  kFinished,  ///< every step taken
+  kStopped,   ///< stopped early by the experimenter
+  kFailed,    ///< a step threw; `error` says why
+};
+
+/// What the GUI shows of a session.
+struct SessionStatus {
+  SessionState state = SessionState::kReady;
+  std::int64_t step = 0;    ///< steps taken
+  std::int64_t steps = 0;   ///< steps in the run
+  std::string pauseReason;  ///< why the runner paused itself; empty for the experimenter's pause
+  std::string error;
+};
+
+/// How far each step started from its deadline, for the timing report.
+struct StepTimingSummary {
+  std::int64_t steps = 0;
+  double p50Ms = 0.0, p99Ms = 0.0, maxMs = 0.0;  ///< |start - deadline|
+};
+
+/// A live session: one Run stepped on its own thread at the control period (30 ms), on a
+/// drift-free clock. Deadlines are start + k·period on steady_clock, and the thread sleeps
+/// until each one, so neither GUI load nor the step's own cost stretches the period.
+///
+/// Each step reads the control source, takes the presses made since the previous step, steps
+/// the environment and the agent, and appends the record to the SessionLog.
+///
+/// A pause freezes the step counter, and with it the target trajectory and the environment
+/// clock: resuming continues at the next step, one period after resume(). If the control source
+/// reports a fault (a lost Myo link), the runner pauses itself and says why; resume() is refused
+/// until the source is healthy again.
+///
+/// Thread contract: start/pause/resume/stop/status/timing may be called from any thread (the
+/// GUI's); they take one mutex briefly. The control source and the arm are used only on the
+/// runner thread once start() is called; the caller must keep `control`, `presses` and `log`
+/// alive until the runner is destroyed. The destructor stops and joins the thread.
+class SessionRunner {
+ public:
+  /// `control` is the participant's signal for conditions with human control; conditions that
+  /// simulate it get SimulatedEmg from the seed, and `control` may then be null. Throws
+  /// RunError for invalid parameters or a missing control source.
+  SessionRunner(const Parameters& params, const Condition& condition, std::uint64_t seed,
+                ControlSource* control, PressQueue& presses, SessionLog& log);
+  ~SessionRunner();
+  SessionRunner(const SessionRunner&) = delete;
+  SessionRunner& operator=(const SessionRunner&) = delete;
+
+  void start();
+  void pause();
+  /// Returns false, and stays paused, while the control source reports a fault.
+  bool resume();
+  /// Ends the session early (state kStopped); the steps taken stay in the log.
+  void stop();
+
+  SessionStatus status() const;
+  StepTimingSummary timing() const;
+  const Condition& condition() const { return m_condition; }
+  std::string controlName() const;
+  std::string feedbackName() const;
+  std::string armName() const;
+
+  /// Blocks until the session has finished, stopped or failed, or `timeout` passed.
+  bool waitUntilDone(std::chrono::milliseconds timeout) const;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  void loop();
+  bool ended() const;  // m_mutex held
+
+  const Parameters m_params;
+  const Condition m_condition;
+  const std::chrono::microseconds m_period;
+  SessionLog& m_log;
+
+  // used only on the runner thread after start()
+  std::unique_ptr<Arm> m_arm;
+  std::unique_ptr<ControlSource> m_ownedControl;
+  ControlSource* m_control;
+  std::unique_ptr<SessionFeedback> m_feedback;
+  std::unique_ptr<Run> m_run;
+  std::vector<float> m_deviationMs;  // per step, preallocated; read under m_mutex after join
+
+  mutable std::mutex m_mutex;
+  mutable std::condition_variable m_wake;
+  SessionStatus m_status;          // guarded by m_mutex
+  bool m_resumeRequested = false;  // guarded by m_mutex
+  std::int64_t m_timedSteps = 0;   // guarded by m_mutex
+  std::thread m_thread;
+};
+
+/// "running", "paused", ... for logs and the database.
+const char* sessionStateName(SessionState state);
+
+}  // namespace acrl
