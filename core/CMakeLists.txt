@@ -1,4 +1,4 @@
-# The core: plain C++17 (+ Eigen). No target here links Qt.
+# The core: plain C++17 (+ Eigen). Only device/ (QtBluetooth) and store/ (QtSql) link Qt.
 add_subdirectory(random)
 add_subdirectory(io)
 add_subdirectory(learning)
@@ -12,3 +12,4 @@ add_subdirectory(batch)
 add_subdirectory(render)
 add_subdirectory(device)
 add_subdirectory(session)
+add_subdirectory(store)

@@ -6,12 +6,51 @@ namespace acrl {
 
 const std::vector<std::string>& stepRecordColumns() {
   static const std::vector<std::string> columns = {
-      "step",     "time_s", "target_rad", "learner_rad", "error_rad",    "emg",
-      "ideal_emg", "action", "mu",         "sigma",       "reward_mdp",   "presses",
+      "step",        "time_s",       "target_rad",   "learner_rad", "error_rad",  "emg",
+      "ideal_emg",   "action",       "mu",           "sigma",       "reward_mdp", "presses",
       "press_count", "reward_human", "reward_total", "delta"};
   return columns;
 }
 
+std::array<double, kStepRecordFields> stepRecordValues(const StepRecord& r) {
+  return {static_cast<double>(r.step),
+          r.timeS,
+          r.targetRad,
+          r.learnerRad,
+          r.errorRad,
+          r.emg,
+          r.idealEmg,
+          r.action,
+          r.mu,
+          r.sigma,
+          r.rewardMdp,
+          r.presses,
+          static_cast<double>(r.pressCount),
+          r.rewardHuman,
+          r.rewardTotal,
+          r.delta};
+}
+
+StepRecord stepRecordFromValues(const std::array<double, kStepRecordFields>& v) {
+  StepRecord r;
+  r.step = static_cast<std::int64_t>(v[0]);
+  r.timeS = v[1];
+  r.targetRad = v[2];
+  r.learnerRad = v[3];
+  r.errorRad = v[4];
+  r.emg = v[5];
+  r.idealEmg = v[6];
+  r.action = v[7];
+  r.mu = v[8];
+  r.sigma = v[9];
+  r.rewardMdp = v[10];
+  r.presses = v[11];
+  r.pressCount = static_cast<int>(v[12]);
+  r.rewardHuman = v[13];
+  r.rewardTotal = v[14];
+  r.delta = v[15];
+  return r;
+}
 
 std::string stepRecordsCsv(const std::vector<StepRecord>& records) {
   CsvWriter csv;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -10,13 +12,13 @@ namespace acrl {
 /// step); the angles, error and rewards are those after the action.
 struct StepRecord {
   std::int64_t step = 0;
-  double timeS = 0.0;        ///< t · stepMs, start of the step
-  double targetRad = 0.0;    ///< right elbow
-  double learnerRad = 0.0;   ///< left elbow (measured)
-  double errorRad = 0.0;     ///< learner - target
-  double emg = 0.0;          ///< control signal the agent saw
+  double timeS = 0.0;       ///< t · stepMs, start of the step
+  double targetRad = 0.0;   ///< right elbow
+  double learnerRad = 0.0;  ///< left elbow (measured)
+  double errorRad = 0.0;    ///< learner - target
+  double emg = 0.0;         ///< control signal the agent saw
   double idealEmg = 0.0;
-  double action = 0.0;       ///< sampled a, before clipping
+  double action = 0.0;  ///< sampled a, before clipping
   double mu = 0.0;
   double sigma = 0.0;
   double rewardMdp = 0.0;
@@ -27,8 +29,17 @@ struct StepRecord {
   double delta = 0.0;        ///< TD error
 };
 
-/// Column names of a per-step CSV, in StepRecord's order.
+/// Column names of a per-step CSV (and of the study database's steps table), in StepRecord's
+/// order.
 const std::vector<std::string>& stepRecordColumns();
+
+/// Number of fields in a StepRecord: the length of stepRecordColumns().
+inline constexpr std::size_t kStepRecordFields = 16;
+
+/// The record's fields in column order, as doubles (step and press_count are exact integers).
+std::array<double, kStepRecordFields> stepRecordValues(const StepRecord& record);
+/// The inverse of stepRecordValues().
+StepRecord stepRecordFromValues(const std::array<double, kStepRecordFields>& values);
 
 /// The records as CSV text with a header (stepRecordColumns()), RFC 4180.
 std::string stepRecordsCsv(const std::vector<StepRecord>& records);
