@@ -1,2 +1,5 @@
 # Tests of the EMG pipeline and recordings ("core"), and of acrl-cli emg / batch --emg ("cli").
-acrl_add_test(test_raw_emg_file SOURCES test_raw_emg_file.cc LIBS acrl_emg LABELS core)
+foreach(name high_pass_filter moving_window emg_calibration emg_calibrator emg_pipeline
+        recorded_emg_control raw_emg_file myo_readings_file emg_recordings)
+  acrl_add_test(test_${name} SOURCES test_${name}.cc LIBS acrl_emg LABELS core)
+endforeach()

@@ -1,0 +1,65 @@
+#include "core/emg/emg_calibration.h"
+
+#include <cmath>
+
+namespace acrl {
+
+std::string emgReductionName(EmgReduction reduction) {
+  switch (reduction) {
+    case EmgReduction::kContrast:
+      return "contrast";
+    case EmgReduction::kPrincipal:
+      return "principal";
+    case EmgReduction::kMean:
+      return "mean";
+  }
+  return "mean";
+}
+
+std::optional<EmgReduction> parseEmgReduction(const std::string& name) {
+  for (const EmgReduction r :
+       {EmgReduction::kContrast, EmgReduction::kPrincipal, EmgReduction::kMean})
+    if (emgReductionName(r) == name) return r;
+  return std::nullopt;
+}
+
+JsonValue EmgCalibration::toJson() const {
+  JsonValue json = JsonValue::object();
+  JsonValue w = JsonValue::array();
+  for (const double v : weights) w.push(v);
+  json["weights"] = w;
+  json["rest"] = rest;
+  json["flex"] = flex;
+  json["dead_zone"] = deadZone;
+  json["method"] = method;
+  json["derived_from"] = derivedFrom;
+  json["rest_samples"] = restSamples;
+  json["flex_samples"] = flexSamples;
+  return json;
+}
+
+EmgCalibration EmgCalibration::fromJson(const JsonValue& json) {
+  EmgCalibration c;
+  try {
+    const JsonValue::Array& w = json.at("weights").asArray();
+    if (w.size() != c.weights.size())
+      throw EmgCalibrationError("EMG calibration: \"weights\" must hold 8 numbers");
+    for (std::size_t i = 0; i < w.size(); ++i) c.weights[i] = w[i].asNumber();
+    c.rest = json.at("rest").asNumber();
+    c.flex = json.at("flex").asNumber();
+    c.deadZone = json.at("dead_zone").asNumber();
+    c.method = json.at("method").asString();
+    c.derivedFrom = json.at("derived_from").asString();
+    c.restSamples = static_cast<int>(json.at("rest_samples").asNumber());
+    c.flexSamples = static_cast<int>(json.at("flex_samples").asNumber());
+  } catch (const JsonError& e) {
+    throw EmgCalibrationError(std::string("EMG calibration: ") + e.what());
+  }
+  if (!std::isfinite(c.rest) || !std::isfinite(c.flex) || !(c.flex > c.rest))
+    throw EmgCalibrationError("EMG calibration: flex must be a number above rest");
+  if (!(c.deadZone >= 0.0 && c.deadZone < 1.0))
+    throw EmgCalibrationError("EMG calibration: dead_zone must be in [0, 1)");
+  return c;
+}
+
+}  // namespace acrl
