@@ -2,9 +2,14 @@
 
 namespace acrl {
 
-void PressQueue::push(double value, Clock::time_point at) {
-  const double timeS = std::chrono::duration<double>(at - m_start).count();
+void PressQueue::restartClock(Clock::time_point sessionStart) {
   const std::lock_guard<std::mutex> lock(m_mutex);
+  m_start = sessionStart;
+}
+
+void PressQueue::push(double value, Clock::time_point at) {
+  const std::lock_guard<std::mutex> lock(m_mutex);
+  const double timeS = std::chrono::duration<double>(at - m_start).count();
   m_pending.push_back(PressEvent{value, timeS, -1, false});
 }
 

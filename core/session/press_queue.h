@@ -27,6 +27,9 @@ class PressQueue {
 
   explicit PressQueue(Clock::time_point sessionStart = Clock::now()) : m_start(sessionStart) {}
 
+  /// Press times count from `sessionStart` from now on (the moment the session starts).
+  void restartClock(Clock::time_point sessionStart = Clock::now());
+
   /// A press of `value` made at `at`. It counts on the next step the runner takes.
   void push(double value, Clock::time_point at = Clock::now());
 
@@ -35,8 +38,8 @@ class PressQueue {
   Presses take(std::int64_t step, std::vector<PressEvent>& applied);
 
  private:
-  const Clock::time_point m_start;
   std::mutex m_mutex;
+  Clock::time_point m_start;          // guarded by m_mutex
   std::vector<PressEvent> m_pending;  // guarded by m_mutex
 };
 

@@ -6,6 +6,8 @@
 #include <chrono>
 #include <thread>
 
+#include "core/session/live_control.h"
+#include "core/session/live_metrics.h"
 #include "core/session/press_queue.h"
 #include "core/session/session_log.h"
 #include "core/session/session_runner.h"
@@ -219,6 +221,69 @@ TEST(SessionRunner, HumanControlWithoutASourceIsRefused) {
   SessionLog log(10);
   EXPECT_THROW(SessionRunner runner(shortRun(10), *findCondition("C"), 1, nullptr, presses, log),
                RunError);
+}
+
+}  // namespace
+}  // namespace acrl
+
+namespace acrl {
+namespace {
+
+StepRecord withError(std::int64_t t, double errorRad, int presses = 0) {
+  StepRecord r;
+  r.step = t;
+  r.errorRad = errorRad;
+  r.pressCount = presses;
+  return r;
+}
+
+TEST(LiveMetrics, MaeSoFarAndOverTheLastWindow) {
+  LiveMetrics m(4);
+  EXPECT_EQ(m.maeSoFar(), 0.0);
+  EXPECT_EQ(m.maeLastWindow(), 0.0);
+  // |errors| 1, 2, 3, 4, 5, 6 (signs alternate): so far (21/6), last four (3+4+5+6)/4
+  for (int t = 0; t < 6; ++t) m.add(withError(t, (t % 2 ? -1.0 : 1.0) * (t + 1), t == 2 ? 2 : 0));
+  EXPECT_DOUBLE_EQ(m.maeSoFar(), 21.0 / 6.0);
+  EXPECT_DOUBLE_EQ(m.maeLastWindow(), 4.5);
+  EXPECT_EQ(m.feedbackCount(), 2);
+  EXPECT_EQ(m.steps(), 6);
+}
+
+TEST(LiveMetrics, AShortStartAveragesWhatThereIs) {
+  LiveMetrics m(800);
+  m.add(withError(0, 0.2));
+  m.add(withError(1, 0.4));
+  EXPECT_DOUBLE_EQ(m.maeLastWindow(), 0.3);
+  m.reset();
+  EXPECT_EQ(m.steps(), 0);
+  EXPECT_EQ(m.maeLastWindow(), 0.0);
+}
+
+}  // namespace
+}  // namespace acrl
+
+namespace acrl {
+namespace {
+
+TEST(LiveControl, StepsReadTheNewestValueClipped) {
+  LiveControl control("myo");
+  EXPECT_EQ(control.signal(0), 0.0);
+  control.set(0.25);
+  control.set(0.75);
+  EXPECT_EQ(control.signal(1), 0.75);
+  control.set(1.5);
+  EXPECT_EQ(control.signal(2), 1.0);
+  control.set(-3.0);
+  EXPECT_EQ(control.signal(3), 0.0);
+}
+
+TEST(LiveControl, AFaultIsReportedUntilCleared) {
+  LiveControl control("myo");
+  EXPECT_FALSE(control.fault());
+  control.setFault("no EMG for 1 s");
+  EXPECT_EQ(control.fault().value_or(""), "no EMG for 1 s");
+  control.clearFault();
+  EXPECT_FALSE(control.fault());
 }
 
 }  // namespace

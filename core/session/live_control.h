@@ -1,0 +1,41 @@
+#pragma once
+
+#include <atomic>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "core/signals/control_source.h"
+
+namespace acrl {
+
+/// A control signal fed live from another thread: the Myo's processed EMG, or a recording
+/// replayed in real time. The feeder sets the latest value (and a fault while the link is
+/// down); each control step reads whatever is latest. This is the resampling to the 30 ms
+/// control step of a live source: a step takes the newest value.
+///
+/// Thread contract: set()/setFault()/clearFault() from the feeding thread; signal()/fault()
+/// from the session runner. The value is an atomic; the fault text is guarded by a mutex.
+class LiveControl final : public ControlSource {
+ public:
+  explicit LiveControl(std::string name) : m_name(std::move(name)) {}
+
+  /// The newest control value, clipped to [0, 1].
+  void set(double value);
+  /// The source cannot supply a signal (a lost link): the session pauses on its next step.
+  void setFault(std::string why);
+  void clearFault();
+
+  double signal(std::int64_t step) override;
+  std::string name() const override { return m_name; }
+  std::optional<std::string> fault() const override;
+
+ private:
+  const std::string m_name;
+  std::atomic<double> m_value{0.0};
+  std::atomic<bool> m_faulty{false};
+  mutable std::mutex m_mutex;
+  std::string m_fault;  // guarded by m_mutex
+};
+
+}  // namespace acrl
