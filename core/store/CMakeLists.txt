@@ -1,4 +1,4 @@
-#The study database : SQLite through QtSql(QtCore + QtSql only, no widgets).The schema and its
-#migrations live in schema.cc.
+# The study database: SQLite through QtSql (QtCore + QtSql only, no widgets). The schema and its
+# migrations live in schema.cc.
 add_library(acrl_store STATIC schema.cc study_database.cc database_writer.cc)
-    target_link_libraries(acrl_store PUBLIC acrl_options acrl_session Qt6::Core Qt6::Sql)
+target_link_libraries(acrl_store PUBLIC acrl_options acrl_session Qt6::Core Qt6::Sql)
