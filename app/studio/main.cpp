@@ -1,0 +1,22 @@
+// acrl-studio: the interactive-RL user-study application.
+#include <QApplication>
+#include <cstdio>
+
+#include "app/studio/studio.h"
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("acrl");
+  QApplication::setApplicationName("acrl-studio");
+  QApplication::setApplicationDisplayName("ACRL Studio");
+  QApplication::setApplicationVersion(ACRL_VERSION);
+
+  QString error;
+  const auto options = acrl::studio::parseStudioOptions(QApplication::arguments(), &error);
+  if (!options) {
+    std::fprintf(stderr, "acrl-studio: %s\n", qPrintable(error));
+    return 2;
+  }
+  acrl::studio::installTranslations(acrl::studio::chosenLanguage(*options));
+  return acrl::studio::runStudio(*options);
+}

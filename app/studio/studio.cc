@@ -1,0 +1,96 @@
+#include "app/studio/studio.h"
+
+#include <QApplication>
+#include <QLibraryInfo>
+#include <QMessageBox>
+#include <QSettings>
+#include <QTimer>
+#include <QTranslator>
+#include <cstdio>
+
+#include "core/io/text_file.h"
+#include "core/store/study_database.h"
+#include "ui/emg_source/emg_source_panel.h"
+#include "ui/main_window/main_window.h"
+
+namespace acrl::studio {
+
+void installTranslations(const QString& language) {
+  if (language.isEmpty() || language == "en") return;
+  auto* app = new QTranslator(qApp);
+  if (app->load(":/i18n/acrl_" + language + ".qm"))
+    QCoreApplication::installTranslator(app);
+  else
+    std::fprintf(stderr, "acrl-studio: no translation for \"%s\"; using English\n",
+                 qPrintable(language));
+  auto* qt = new QTranslator(qApp);
+  if (qt->load("qtbase_" + language, QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+    QCoreApplication::installTranslator(qt);
+}
+
+int runStudio(const StudioOptions& options) {
+  ui::MainWindowOptions windowOptions;
+  windowOptions.conditionCode = options.conditionCode;
+  windowOptions.seed = options.seed;
+  windowOptions.version = QCoreApplication::applicationVersion();
+  try {
+    if (!options.paramsFile.isEmpty()) {
+      const std::string text = readTextFile(options.paramsFile.toStdString());
+      windowOptions.params = text.find('{') != std::string::npos
+                                 ? Parameters::fromJson(parseJson(text))
+                                 : Parameters::fromKeyValue(text);
+    }
+  } catch (const std::exception& e) {
+    QMessageBox::critical(nullptr, QObject::tr("ACRL Studio"),
+                          QObject::tr("Cannot use the parameters file %1:\n%2")
+                              .arg(options.paramsFile, QString::fromStdString(e.what())));
+    return 1;
+  }
+  const QSettings settings;
+  windowOptions.rewardKey = QKeySequence(
+      settings.value("feedback/rewardKey", windowOptions.rewardKey.toString()).toString());
+  windowOptions.punishKey = QKeySequence(
+      settings.value("feedback/punishKey", windowOptions.punishKey.toString()).toString());
+
+  std::unique_ptr<store::StudyDatabase> database;
+  int interrupted = 0;
+  try {
+    database = std::make_unique<store::StudyDatabase>(options.databasePath.toStdString());
+    interrupted = database->markInterruptedRuns();
+  } catch (const store::StoreError& e) {
+    QMessageBox::critical(
+        nullptr, QObject::tr("ACRL Studio"),
+        QObject::tr("Cannot open the study database:\n%1").arg(QString::fromStdString(e.what())));
+    return 1;
+  }
+
+  auto* emgPanel = new ui::EmgSourcePanel(options.emgSource);
+  ui::MainWindow window(*database, emgPanel, windowOptions);
+  window.show();
+  if (interrupted > 0)
+    QMessageBox::information(
+        &window, QObject::tr("Interrupted runs"),
+        QObject::tr("%n run(s) ended without being closed (the application stopped during "
+                    "them). They are marked interrupted; their steps up to the last "
+                    "second are kept.",
+                    nullptr, interrupted));
+  if (options.participantWindow) window.showParticipantWindow();
+  if (options.autostart) QTimer::singleShot(0, &window, [&window] { window.startSession(); });
+  if (options.quitAfterS > 0) {
+    QTimer::singleShot(static_cast<int>(options.quitAfterS * 1000), &window, [&window, &options] {
+      if (!options.screenshotPath.isEmpty() && !window.grab().save(options.screenshotPath))
+        std::fprintf(stderr, "acrl-studio: cannot save %s\n", qPrintable(options.screenshotPath));
+      window.controller().stop();
+      QApplication::quit();
+    });
+  }
+  const int code = QApplication::exec();
+  if (options.printTiming) {
+    const StepTimingSummary t = window.controller().timing();
+    std::printf("steps %lld  |start - deadline|  p50 %.3f ms  p99 %.3f ms  max %.3f ms\n",
+                static_cast<long long>(t.steps), t.p50Ms, t.p99Ms, t.maxMs);
+  }
+  return code;
+}
+
+}  // namespace acrl::studio

@@ -1,0 +1,97 @@
+#include "ui/feedback_pad/feedback_pad.h"
+
+#include <QHBoxLayout>
+#include <chrono>
+
+namespace acrl::ui {
+namespace {
+
+constexpr int kFlashMs = 150;
+
+QString buttonStyle(const char* colour, bool lit) {
+  // lit: the flash, a much lighter face with a white rim
+  return QString(
+             "QPushButton { background: %1; color: white; border-radius: 14px; border: %2; "
+             "font-size: 28pt; font-weight: bold; padding: 12px; }"
+             "QPushButton:disabled { background: #9e9e9e; color: #eeeeee; }")
+      .arg(lit ? QString("white") : QString(colour),
+           lit ? QString("6px solid %1").arg(colour) : "none");
+}
+
+}  // namespace
+
+FeedbackPad::FeedbackPad(QWidget* parent)
+    : QWidget(parent),
+      m_reward(new QPushButton(tr("REWARD"), this)),
+      m_punish(new QPushButton(tr("PUNISH"), this)),
+      m_rewardKey(new QShortcut(defaultRewardKey(), this)),
+      m_punishKey(new QShortcut(defaultPunishKey(), this)) {
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(24);
+  for (QPushButton* b : {m_reward, m_punish}) {
+    b->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+    b->setMinimumSize(160, 90);
+    b->setFocusPolicy(Qt::NoFocus);  // the keys are shortcuts, never a focused button's Space
+    layout->addWidget(b, 1);
+  }
+  m_reward->setObjectName("rewardButton");
+  m_punish->setObjectName("punishButton");
+  // down, not clicked: a press counts when the button goes down
+  connect(m_reward, &QPushButton::pressed, this, [this] { fire(Button::kReward); });
+  connect(m_punish, &QPushButton::pressed, this, [this] { fire(Button::kPunish); });
+  for (QShortcut* s : {m_rewardKey, m_punishKey}) {
+    s->setContext(Qt::WindowShortcut);
+    s->setAutoRepeat(false);  // holding a key is one press
+  }
+  connect(m_rewardKey, &QShortcut::activated, this, [this] {
+    if (m_reward->isEnabled()) fire(Button::kReward);
+  });
+  connect(m_punishKey, &QShortcut::activated, this, [this] {
+    if (m_punish->isEnabled()) fire(Button::kPunish);
+  });
+  for (QTimer* t : {&m_rewardFlash, &m_punishFlash}) {
+    t->setSingleShot(true);
+    t->setInterval(kFlashMs);
+    connect(t, &QTimer::timeout, this, &FeedbackPad::restyle);
+  }
+  setShortcuts(defaultRewardKey(), defaultPunishKey());
+  restyle();
+}
+
+void FeedbackPad::setShortcuts(const QKeySequence& reward, const QKeySequence& punish) {
+  m_rewardKey->setKey(reward);
+  m_punishKey->setKey(punish);
+  m_reward->setToolTip(
+      tr("Reward the robot (+). Shortcut: %1").arg(reward.toString(QKeySequence::NativeText)));
+  m_punish->setToolTip(
+      tr("Punish the robot (−). Shortcut: %1").arg(punish.toString(QKeySequence::NativeText)));
+}
+
+void FeedbackPad::setFeedbackEnabled(bool enabled, const QString& why) {
+  m_reward->setEnabled(enabled);
+  m_punish->setEnabled(enabled);
+  m_rewardKey->setEnabled(enabled);
+  m_punishKey->setEnabled(enabled);
+  setToolTip(enabled ? QString() : why);
+}
+
+void FeedbackPad::flash(Button button) {
+  (button == Button::kReward ? m_rewardFlash : m_punishFlash).start();
+  restyle();
+}
+
+void FeedbackPad::fire(Button button) {
+  const qint64 now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                         std::chrono::steady_clock::now().time_since_epoch())
+                         .count();
+  emit pressed(button, now);
+  flash(button);
+}
+
+void FeedbackPad::restyle() {
+  m_reward->setStyleSheet(buttonStyle("#2e7d32", m_rewardFlash.isActive()));
+  m_punish->setStyleSheet(buttonStyle("#c62828", m_punishFlash.isActive()));
+}
+
+}  // namespace acrl::ui

@@ -1,0 +1,366 @@
+#include "ui/main_window/main_window.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QKeySequenceEdit>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+#include "ui/about/about_dialog.h"
+#include "ui/emg_source/emg_source_panel.h"
+#include "ui/live_plots.h"
+
+namespace acrl::ui {
+namespace {
+
+QString clock(double seconds) {
+  const int s = static_cast<int>(seconds + 0.5);
+  return QString("%1:%2").arg(s / 60, 2, 10, QChar('0')).arg(s % 60, 2, 10, QChar('0'));
+}
+
+QString conditionName(const Condition& c) {
+  return QString::fromUtf8(c.label.data(), int(c.label.size()));
+}
+
+}  // namespace
+
+MainWindow::MainWindow(store::StudyDatabase& database, EmgSourcePanel* emgPanel,
+                       const MainWindowOptions& options, QWidget* parent)
+    : QMainWindow(parent),
+      m_options(options),
+      m_database(database),
+      m_controller(database, this),
+      m_emgPanel(emgPanel),
+      m_armView(new ArmView(ArmModel::nao(), this)),
+      m_plots(new LivePlots(this)),
+      m_pad(new FeedbackPad(this)),
+      m_condition(new QComboBox(this)) {
+  setWindowTitle(tr("ACRL Studio"));
+  m_pad->setShortcuts(options.rewardKey, options.punishKey);
+  m_plots->setThreshold(options.params.task.reward.thresholdRad);
+  m_plots->setAngleRange(options.params.task.joint.minRad, options.params.task.joint.maxRad);
+  for (const Condition& c : allConditions())
+    m_condition->addItem(conditionName(c), QString::fromUtf8(c.code.data(), int(c.code.size())));
+  m_condition->setCurrentIndex(std::max(0, m_condition->findData(options.conditionCode)));
+  m_condition->setToolTip(tr("The condition of the next session"));
+
+  buildActions();
+  buildLayout();
+
+  connect(&m_controller, &SessionController::batch, this, &MainWindow::onBatch);
+  connect(&m_controller, &SessionController::stateChanged, this, &MainWindow::onState);
+  connect(m_pad, &FeedbackPad::pressed, this, &MainWindow::onPress);
+  connect(m_condition, &QComboBox::currentIndexChanged, this, &MainWindow::conditionChanged);
+  if (m_emgPanel)
+    connect(m_emgPanel, &EmgSourcePanel::healthChanged, this, &MainWindow::refreshStatus);
+  m_statusTimer.setInterval(250);
+  connect(&m_statusTimer, &QTimer::timeout, this, &MainWindow::refreshStatus);
+  m_statusTimer.start();
+
+  conditionChanged();
+  onState(SessionState::kReady);
+  statusBar()->showMessage(
+      tr("Ready: press Start (F5) to run a %1 session.").arg(m_condition->currentText()));
+  resize(1400, 860);
+}
+
+MainWindow::~MainWindow() {
+  if (m_participant) m_participant->close();
+}
+
+void MainWindow::buildActions() {
+  m_start = new QAction(tr("&Start"), this);
+  m_start->setShortcut(Qt::Key_F5);
+  m_start->setToolTip(tr("Start a new session (F5)"));
+  connect(m_start, &QAction::triggered, this, &MainWindow::startSession);
+
+  m_pause = new QAction(tr("&Pause"), this);
+  m_pause->setShortcut(Qt::Key_F6);
+  connect(m_pause, &QAction::triggered, this, &MainWindow::togglePause);
+
+  m_stop = new QAction(tr("S&top"), this);
+  m_stop->setShortcut(Qt::SHIFT | Qt::Key_F5);
+  m_stop->setToolTip(tr("End the session early (Shift+F5)"));
+  connect(m_stop, &QAction::triggered, this, &MainWindow::stopSession);
+
+  m_participantAction = new QAction(tr("&Participant window"), this);
+  m_participantAction->setShortcut(Qt::Key_F11);
+  connect(m_participantAction, &QAction::triggered, this, &MainWindow::showParticipantWindow);
+
+  QMenu* session = menuBar()->addMenu(tr("&Session"));
+  session->addAction(m_start);
+  session->addAction(m_pause);
+  session->addAction(m_stop);
+  session->addSeparator();
+  QAction* quit = session->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(m_participantAction);
+  QMenu* settings = menuBar()->addMenu(tr("S&ettings"));
+  settings->addAction(tr("&Preferences…"), this, &MainWindow::editPreferences);
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About ACRL Studio"), this,
+                  [this] { AboutDialog(m_options.version, this).exec(); });
+
+  QToolBar* bar = addToolBar(tr("Session"));
+  bar->setObjectName("sessionToolBar");
+  bar->setMovable(false);
+  bar->addWidget(new QLabel(tr("Condition: "), this));
+  bar->addWidget(m_condition);
+  bar->addSeparator();
+  bar->addAction(m_start);
+  bar->addAction(m_pause);
+  bar->addAction(m_stop);
+  bar->addSeparator();
+  bar->addAction(m_participantAction);
+}
+
+void MainWindow::buildLayout() {
+  auto* left = new QWidget(this);
+  auto* leftLayout = new QVBoxLayout(left);
+  leftLayout->setContentsMargins(8, 8, 8, 8);
+  leftLayout->addWidget(m_armView, 3);
+  leftLayout->addWidget(m_pad, 1);
+  if (m_emgPanel) {
+    m_emgPanel->setParent(left);
+    leftLayout->addWidget(m_emgPanel);
+  }
+
+  auto* split = new QSplitter(Qt::Horizontal, this);
+  split->addWidget(left);
+  split->addWidget(m_plots);
+  split->setStretchFactor(0, 2);
+  split->setStretchFactor(1, 3);
+  setCentralWidget(split);
+
+  m_conditionLabel = new QLabel(this);
+  m_stepLabel = new QLabel(this);
+  m_timeLabel = new QLabel(this);
+  m_maeLabel = new QLabel(this);
+  m_feedbackLabel = new QLabel(this);
+  m_emgLabel = new QLabel(this);
+  m_storeLabel = new QLabel(this);
+  for (QLabel* l : {m_conditionLabel, m_stepLabel, m_timeLabel, m_maeLabel, m_feedbackLabel,
+                    m_emgLabel, m_storeLabel})
+    statusBar()->addPermanentWidget(l);
+}
+
+bool MainWindow::startSession() {
+  const SessionState state = m_controller.status().state;
+  if (m_controller.hasSession() &&
+      (state == SessionState::kRunning || state == SessionState::kPaused))
+    return false;
+  const Condition* condition = findCondition(m_condition->currentData().toString().toStdString());
+  SessionSetup setup;
+  setup.params = m_options.params;
+  setup.condition = condition;
+  setup.seed = m_options.seed;
+  setup.softwareVersion = m_options.version.toStdString();
+  QString error;
+  if (condition && condition->control == ControlKind::kHuman) {
+    if (!m_emgPanel || !m_emgPanel->fillSetup(setup, &error)) {
+      QMessageBox::warning(this, tr("Cannot start"),
+                           error.isEmpty() ? tr("No EMG source is ready.") : error);
+      return false;
+    }
+  }
+  if (!m_controller.prepare(std::move(setup), &error)) {
+    QMessageBox::warning(this, tr("Cannot start"), error);
+    return false;
+  }
+  m_plots->clear();
+  m_controller.start();
+  ++m_options.seed;  // the next session learns from scratch with a fresh seed
+  return true;
+}
+
+void MainWindow::togglePause() {
+  const SessionState state = m_controller.status().state;
+  if (state == SessionState::kRunning) {
+    m_controller.pause();
+  } else if (state == SessionState::kPaused && !m_controller.resume()) {
+    QMessageBox::information(this, tr("Still paused"),
+                             tr("The EMG source is not back yet: %1")
+                                 .arg(QString::fromStdString(m_controller.status().pauseReason)));
+  }
+}
+
+void MainWindow::stopSession() {
+  const SessionState state = m_controller.status().state;
+  if (state != SessionState::kRunning && state != SessionState::kPaused) return;
+  if (QMessageBox::question(this, tr("Stop the session?"),
+                            tr("The run will be saved as aborted. Stop it?")) == QMessageBox::Yes)
+    m_controller.stop();
+}
+
+void MainWindow::showParticipantWindow() {
+  if (!m_participant) {
+    m_participant = new ParticipantWindow(ArmModel::nao());
+    m_participant->setAttribute(Qt::WA_DeleteOnClose);
+    m_participant->pad()->setShortcuts(m_options.rewardKey, m_options.punishKey);
+    connect(m_participant->pad(), &FeedbackPad::pressed, this, &MainWindow::onPress);
+    conditionChanged();
+  }
+  m_participant->showOnBestScreen();
+}
+
+void MainWindow::onPress(FeedbackPad::Button button, qint64 steadyNs) {
+  const FeedbackConfig& f =
+      m_controller.hasSession() ? m_controller.params().feedback : m_options.params.feedback;
+  m_controller.press(button == FeedbackPad::Button::kReward ? f.rewardValue : f.punishValue,
+                     steadyNs);
+  // the press shows on both windows' pads
+  FeedbackPad* other = sender() == m_pad ? (m_participant ? m_participant->pad() : nullptr) : m_pad;
+  if (other) other->flash(button);
+}
+
+void MainWindow::onBatch(const std::vector<StepRecord>& records,
+                         const std::vector<PressEvent>& presses) {
+  m_plots->append(records, presses);
+  for (const PressEvent& p : presses) {
+    if (!p.simulated) continue;  // the participant's own presses flashed when made
+    const auto button = p.value > 0 ? FeedbackPad::Button::kReward : FeedbackPad::Button::kPunish;
+    m_pad->flash(button);
+    if (m_participant) m_participant->pad()->flash(button);
+  }
+  if (records.empty()) return;
+  const StepRecord& last = records.back();
+  ArmScene scene;
+  scene.leftFlexionRad = last.learnerRad;
+  scene.rightFlexionRad = last.targetRad;
+  scene.targetFlexionRad = last.targetRad;
+  scene.thresholdRad = m_controller.params().task.reward.thresholdRad;
+  ArmOverlay overlay;
+  overlay.step = last.step + 1;
+  overlay.totalSteps = m_controller.params().steps;
+  overlay.condition = m_condition->currentText();
+  m_armView->setScene(scene);
+  m_armView->setOverlay(overlay);
+  if (m_participant) m_participant->armView()->setScene(scene);
+}
+
+void MainWindow::onState(SessionState state) {
+  const bool live = state == SessionState::kRunning || state == SessionState::kPaused;
+  m_start->setEnabled(!live);
+  m_pause->setEnabled(live);
+  m_pause->setText(state == SessionState::kPaused ? tr("&Resume") : tr("&Pause"));
+  m_pause->setToolTip(state == SessionState::kPaused ? tr("Resume the session (F6)")
+                                                     : tr("Pause the session (F6)"));
+  m_stop->setEnabled(live);
+  m_condition->setEnabled(!live);
+  if (m_emgPanel) m_emgPanel->setSessionLive(live);
+  const SessionStatus s = m_controller.status();
+  switch (state) {
+    case SessionState::kPaused:
+      statusBar()->showMessage(
+          s.pauseReason.empty() ? tr("Paused.")
+                                : tr("Paused by itself: %1. Resume (F6) once the source is back.")
+                                      .arg(QString::fromStdString(s.pauseReason)));
+      break;
+    case SessionState::kFinished:
+      statusBar()->showMessage(tr("Session complete: saved."));
+      break;
+    case SessionState::kStopped:
+      statusBar()->showMessage(tr("Session stopped: saved as aborted."));
+      break;
+    case SessionState::kFailed:
+      statusBar()->showMessage(tr("Session failed: %1").arg(QString::fromStdString(s.error)));
+      break;
+    case SessionState::kRunning:
+      statusBar()->clearMessage();
+      break;
+    case SessionState::kReady:
+      break;
+  }
+  refreshStatus();
+}
+
+void MainWindow::conditionChanged() {
+  const Condition* c = findCondition(m_condition->currentData().toString().toStdString());
+  // sim(C+F): the simulated trainer gives feedback, and the person at the screen may join in
+  const bool feedback = c && c->feedback != FeedbackKind::kNone;
+  const QString why = tr("This condition takes no feedback.");
+  m_pad->setFeedbackEnabled(feedback, why);
+  if (m_participant) m_participant->pad()->setFeedbackEnabled(feedback, why);
+  if (m_emgPanel) m_emgPanel->setNeeded(c && c->control == ControlKind::kHuman);
+  refreshStatus();
+}
+
+void MainWindow::refreshStatus() {
+  const SessionStatus s = m_controller.status();
+  const Condition* c = m_controller.hasSession()
+                           ? m_controller.condition()
+                           : findCondition(m_condition->currentData().toString().toStdString());
+  m_conditionLabel->setText(c ? tr("Condition: %1").arg(conditionName(*c)) : QString());
+  const std::int64_t steps = m_controller.hasSession() ? s.steps : m_options.params.steps;
+  m_stepLabel->setText(tr("Step %1/%2").arg(s.step).arg(steps));
+  const double stepS = m_options.params.stepMs / 1000.0;
+  m_timeLabel->setText(
+      tr("%1 elapsed, %2 left").arg(clock(s.step * stepS), clock((steps - s.step) * stepS)));
+  const LiveMetrics& m = m_controller.metrics();
+  m_maeLabel->setText(tr("MAE %1 rad (last window %2)")
+                          .arg(m.maeSoFar(), 0, 'f', 3)
+                          .arg(m.maeLastWindow(), 0, 'f', 3));
+  m_feedbackLabel->setText(tr("Feedback: %1").arg(m.feedbackCount()));
+  const bool simulated = !c || c->control == ControlKind::kSimulated;
+  m_emgLabel->setText(simulated ? tr("EMG: simulated")
+                                : (m_emgPanel ? m_emgPanel->healthText() : tr("EMG: none")));
+  const store::WriterStatus w = m_controller.writerStatus();
+  m_storeLabel->setText(w.lastError.empty() ? tr("Saved: %1 steps").arg(w.stepsCommitted)
+                                            : tr("NOT SAVING: %1 (retrying; nothing is lost)")
+                                                  .arg(QString::fromStdString(w.lastError)));
+  m_storeLabel->setStyleSheet(w.lastError.empty() ? QString()
+                                                  : QString("color: #c62828; font-weight: bold;"));
+}
+
+void MainWindow::editPreferences() {
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Preferences"));
+  auto* form = new QFormLayout(&dialog);
+  auto* reward = new QKeySequenceEdit(m_options.rewardKey, &dialog);
+  auto* punish = new QKeySequenceEdit(m_options.punishKey, &dialog);
+  form->addRow(tr("REWARD shortcut:"), reward);
+  form->addRow(tr("PUNISH shortcut:"), punish);
+  form->addRow(
+      new QLabel(tr("Study database: %1").arg(QString::fromStdString(m_database.path())), &dialog));
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  form->addRow(buttons);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  if (dialog.exec() != QDialog::Accepted) return;
+  if (!reward->keySequence().isEmpty()) m_options.rewardKey = reward->keySequence();
+  if (!punish->keySequence().isEmpty()) m_options.punishKey = punish->keySequence();
+  m_pad->setShortcuts(m_options.rewardKey, m_options.punishKey);
+  if (m_participant) m_participant->pad()->setShortcuts(m_options.rewardKey, m_options.punishKey);
+  QSettings settings;
+  settings.setValue("feedback/rewardKey", m_options.rewardKey.toString());
+  settings.setValue("feedback/punishKey", m_options.punishKey.toString());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  const SessionState state = m_controller.status().state;
+  if (m_controller.hasSession() &&
+      (state == SessionState::kRunning || state == SessionState::kPaused)) {
+    if (QMessageBox::question(this, tr("Quit during a session?"),
+                              tr("The session will be stopped and saved as aborted. Quit?")) !=
+        QMessageBox::Yes) {
+      event->ignore();
+      return;
+    }
+    m_controller.stop();
+  }
+  if (m_participant) m_participant->close();
+  event->accept();
+}
+
+}  // namespace acrl::ui

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <QWidget>
+
+#include "ui/arm_view/arm_view.h"
+#include "ui/feedback_pad/feedback_pad.h"
+
+namespace acrl::ui {
+
+/// What the participant sees, on a second screen or full screen: the robot and the two
+/// buttons, with none of the experimenter's figures. Its presses count like the main window's.
+/// GUI thread only.
+class ParticipantWindow : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ParticipantWindow(const ArmModel& model, QWidget* parent = nullptr);
+
+  ArmView* armView() const { return m_armView; }
+  FeedbackPad* pad() const { return m_pad; }
+
+  /// Full screen on the second screen when there is one, else a normal window.
+  void showOnBestScreen();
+
+ signals:
+  void closed();
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  ArmView* m_armView;
+  FeedbackPad* m_pad;
+};
+
+}  // namespace acrl::ui

@@ -1,0 +1,103 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/session/live_metrics.h"
+#include "core/session/press_queue.h"
+#include "core/session/session_log.h"
+#include "core/session/session_runner.h"
+#include "core/store/database_writer.h"
+#include "core/store/study_database.h"
+
+namespace acrl {
+class ControlSource;
+}
+
+namespace acrl::ui {
+
+/// What a live session is made of.
+struct SessionSetup {
+  Parameters params;
+  const Condition* condition = nullptr;
+  std::uint64_t seed = 1;
+  /// The participant's control signal, for conditions with human control (C, C+F); the
+  /// session takes it over. Conditions that simulate the control signal ignore it.
+  std::unique_ptr<ControlSource> control;
+  std::string emgSourceName;   ///< recorded with the run: "simulated", "myo", "file:NAME"
+  std::string deviceFirmware;  ///< with a Myo
+  int deviceBatteryPercent = -1;
+  std::string calibrationJson;  ///< with a calibrated EMG pipeline
+  std::string softwareVersion;
+};
+
+/// Glue between the session core and the windows: builds the runner, the database writer and
+/// the session log for one run, forwards presses, and hands the GUI the new records in
+/// batches, at most 30 times a second, through `batch`. Each batch is exactly the records
+/// since the previous one. The controller holds no learning logic.
+///
+/// Thread contract: GUI thread only. The runner and the writer run on threads of their own.
+class SessionController : public QObject {
+  Q_OBJECT
+
+ public:
+  /// `database` is the application's connection (GUI thread); the writer opens its own.
+  explicit SessionController(store::StudyDatabase& database, QObject* parent = nullptr);
+  ~SessionController() override;
+
+  /// Prepares a new run (recorded as 'running' once started). Returns false and sets `error`
+  /// if the session cannot be built (invalid parameters, no control source).
+  bool prepare(SessionSetup setup, QString* error);
+  bool hasSession() const { return m_runner != nullptr; }
+
+  void start();
+  void pause();
+  /// False while the control source is still at fault (the reason is in status()).
+  bool resume();
+  void stop();
+
+  /// A press from either window: counts on the next step if the condition takes feedback.
+  void press(double value, qint64 steadyNs);
+
+  SessionStatus status() const;
+  const LiveMetrics& metrics() const { return m_metrics; }
+  const Parameters& params() const { return m_params; }
+  const Condition* condition() const { return m_condition; }
+  std::int64_t runId() const { return m_runId; }
+  store::WriterStatus writerStatus() const;
+  StepTimingSummary timing() const;
+  std::string controlName() const;
+
+ signals:
+  /// New records and presses, in step order, none repeated or skipped.
+  void batch(const std::vector<acrl::StepRecord>& records,
+             const std::vector<acrl::PressEvent>& presses);
+  /// The session's state changed (started, paused, resumed, finished, ...).
+  void stateChanged(acrl::SessionState state);
+
+ private:
+  void poll();
+  void end();
+
+  store::StudyDatabase& m_database;
+  Parameters m_params;
+  const Condition* m_condition = nullptr;
+  std::unique_ptr<ControlSource> m_control;
+  std::unique_ptr<PressQueue> m_presses;
+  std::unique_ptr<SessionLog> m_log;
+  std::unique_ptr<SessionRunner> m_runner;
+  std::unique_ptr<store::DatabaseWriter> m_writer;
+  store::RunInfo m_runInfo;
+  std::string m_calibrationJson;
+  std::int64_t m_runId = 0;
+  int m_guiReader = -1;
+  LiveMetrics m_metrics;
+  SessionState m_lastState = SessionState::kReady;
+  QTimer m_timer;
+};
+
+}  // namespace acrl::ui
