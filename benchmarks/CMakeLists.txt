@@ -7,3 +7,7 @@ target_link_libraries(acrl-bench-render PRIVATE acrl_options acrl_render benchma
 
 add_executable(acrl-bench-robot bench_robot.cc)
 target_link_libraries(acrl-bench-robot PRIVATE acrl_options acrl_robot_simbody acrl_task acrl_random benchmark::benchmark)
+
+add_executable(acrl-bench-emg bench_emg.cc)
+target_link_libraries(acrl-bench-emg PRIVATE acrl_options acrl_emg benchmark::benchmark)
+target_compile_definitions(acrl-bench-emg PRIVATE ACRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,7 +3,7 @@ add_library(acrl_cli_commands STATIC arguments.cc progress_bar.cc batch_command.
             emg_command.cc myo_command.cc)
 target_link_libraries(acrl_cli_commands PUBLIC acrl_options acrl_batch acrl_render acrl_ui_arm_overlay)
 # acrl-cli emg
-target_link_libraries(acrl_cli_commands PUBLIC acrl_device_protocol)
+target_link_libraries(acrl_cli_commands PUBLIC acrl_emg)
 # acrl-cli myo
 target_link_libraries(acrl_cli_commands PUBLIC acrl_device_protocol)
 

@@ -4,8 +4,11 @@
 
 #include "app/cli/arguments.h"
 #include "app/cli/commands.h"
+#include "app/cli/emg_options.h"
 #include "app/cli/progress_bar.h"
 #include "core/batch/batch_runner.h"
+#include "core/emg/emg_calibrator.h"
+#include "core/emg/recorded_emg_control.h"
 #include "core/io/csv.h"
 #include "core/io/number_format.h"
 #include "core/io/text_file.h"
@@ -36,7 +39,16 @@ ArgumentParser batchParser() {
       .option({"presses", "FILE",
                "CSV with columns step,button (reward|punish): the participant's presses\n"
                "                            for CF and F"})
+      .option({"emg", "file:PATH",
+               "a recorded participant (myo-readings or raw-EMG log) through the EMG\n"
+               "                            pipeline: the control signal for C and CF"})
+      .option({"emg-format", "FORMAT", "myo-readings, raw, or auto (default)"})
+      .option({"emg-calibrate-seconds", "S",
+               "the recording's first S s calibrate the pipeline; the run replays\n"
+               "                            what follows. Default 10"})
+      .option({"emg-loop", "", "repeat the recording when it is shorter than the run"})
       .option({"no-steps", "", "skip the per-step CSVs (metrics and summaries only)"});
+  addEmgPipelineOptions(p, "emg-");
   return p;
 }
 
@@ -87,6 +99,51 @@ std::vector<ScriptedPress> readPresses(const std::string& path) {
   return presses;
 }
 
+// --emg file:PATH: the recording, calibrated on its first seconds, replayed from there through
+// the pipeline for params.steps steps; the calibration goes into summary.json
+void readEmgControl(const Arguments& a, BatchOptions& o) {
+  const std::string spec = a.value("emg");
+  if (spec.rfind("file:", 0) != 0 || spec.size() == 5)
+    throw UsageError("--emg expects file:PATH, not \"" + spec + "\"");
+  if (a.has("control-script")) throw UsageError("--emg and --control-script both give the control signal");
+  const std::string path = spec.substr(5);
+  const std::optional<EmgFileFormat> format = emgFormatOption(a, "emg-format");
+  const double calibrateS = numberOption(a, "emg-calibrate-seconds", 10.0, 0.1, 3600.0);
+  const bool loop = a.has("emg-loop");
+  EmgPipelineConfig config = emgPipelineConfig(a, "emg-");
+  config.stepMs = o.params.stepMs;
+
+  const EmgRecording rec = readEmgRecording(path, format);
+  config.sampleRateHz = rec.sampleRateHz();
+  const EmgCalibration cal = calibrateFromRecording(rec, config, calibrateS);
+  const auto start = static_cast<std::int64_t>(std::llround(calibrateS * rec.sampleRateHz()));
+  const double availableS = static_cast<double>(rec.spanSamples() - start) / rec.sampleRateHz();
+  const double neededS = static_cast<double>(o.params.steps) * o.params.stepMs / 1000.0;
+  if (start >= rec.spanSamples())
+    throw UsageError(path + " holds nothing after the " + formatDouble(calibrateS) +
+                     " s of calibration");
+  const EmgStepClock clock(config.stepMs, rec.sampleRateHz());
+  if (!loop && clock.stepsIn(rec.spanSamples() - start) < o.params.steps)
+    throw UsageError(path + " holds " + formatDouble(availableS) + " s after the " +
+                     formatDouble(calibrateS) + " s of calibration; a run of " +
+                     std::to_string(o.params.steps) + " steps needs " + formatDouble(neededS) +
+                     " s. Pass --emg-loop to repeat the recording, or fewer --steps");
+  o.inputs.control = recordedControlSignal(rec, config, cal, start, o.params.steps, loop);
+  o.inputs.controlName = recordedControlName(rec);
+
+  JsonValue emg = JsonValue::object();
+  emg["file"] = path;
+  emg["format"] = rec.format;
+  emg["calibrate_seconds"] = calibrateS;
+  emg["loop"] = loop;
+  emg["recording_seconds"] = static_cast<double>(rec.spanSamples()) / rec.sampleRateHz();
+  emg["missing_samples"] = static_cast<double>(rec.missingSamples());
+  emg["pipeline"] = config.toJson();
+  emg["calibration"] = cal.toJson();
+  o.summaryExtra = JsonValue::object();
+  o.summaryExtra["emg"] = emg;
+}
+
 BatchOptions parseBatchOptions(const Arguments& a) {
   BatchOptions o;
   if (!a.has("conditions")) throw UsageError("--conditions is required");
@@ -126,6 +183,12 @@ BatchOptions parseBatchOptions(const Arguments& a) {
   }
   const std::vector<std::string> errors = o.params.validate();
   if (!errors.empty()) throw UsageError("invalid parameter " + errors.front());
+  if (a.has("emg")) {
+    readEmgControl(a, o);
+  } else {
+    for (const char* name : {"emg-format", "emg-calibrate-seconds", "emg-loop"})
+      if (a.has(name)) throw UsageError(std::string("--") + name + " needs --emg");
+  }
   if (a.has("control-script")) o.inputs.control = readControlScript(a.value("control-script"));
   if (a.has("presses")) o.inputs.presses = readPresses(a.value("presses"));
   return o;

@@ -125,6 +125,12 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
   JsonValue codes = JsonValue::array();
   for (const Condition* c : options.conditions) codes.push(std::string(c->code));
   extra["conditions_run"] = codes;
+  for (const Condition* c : options.conditions)
+    if (c->control == ControlKind::kHuman)
+      extra["control_source"] =
+          options.inputs.controlName.empty() ? "scripted" : options.inputs.controlName;
+  if (options.summaryExtra.isObject())
+    for (const auto& [key, value] : options.summaryExtra.asObject()) extra[key] = value;
   writeBatchFiles(options.outDir, result.rows, options.params, result.seconds, extra);
   return result;
 }
@@ -184,6 +190,9 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
         if (!c) throw BatchError("unknown condition \"" + code.asString() + "\"");
         conditions.push_back(c);
       }
+      // a recorded control signal's source and calibration hold for the whole sweep
+      for (const char* key : {"control_source", "emg"})
+        if (summary.contains(key)) extra[key] = summary.at(key);
       const std::string conditionList = summary.at("conditions_run").dump(0);
       if (conditionsKey.empty()) conditionsKey = conditionList;
       if (conditionList != conditionsKey)

@@ -25,6 +25,9 @@ struct BatchOptions {
   bool force = false;          ///< allow an existing outDir
   bool writeSteps = true;      ///< write each run's per-step CSV under runs/
   RunInputs inputs;            ///< streams for the participant conditions, shared by all runs
+  /// Members merged into summary.json at the top level (e.g. how a recorded control signal
+  /// was calibrated); ignored unless an object.
+  JsonValue summaryExtra;
 };
 
 /// Called from the worker threads, serialised by the runner: runs finished so far, and total.
@@ -37,7 +40,8 @@ struct BatchResult {
 };
 
 /// Runs every task of the plan on `jobs` threads and writes, in outDir: runs/<condition>-seed<N>.csv
-/// (one per run), runs.csv, summary.csv, summary.json and parameters.txt. The result does not
+/// (one per run), runs.csv, summary.csv, summary.json and parameters.txt. When a condition takes
+/// the participant's control signal, summary.json records its source as "control_source". The result does not
 /// depend on `jobs`. Throws BatchError if outDir exists and force is off, RunError for bad
 /// parameters or inputs (before any run starts), and FileError if a file cannot be written;
 /// the runs written before a failure stay on disk.

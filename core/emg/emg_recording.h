@@ -23,6 +23,7 @@ struct RawEmgHeader {
 /// timeline, and the cue labels where the format has them.
 struct EmgRecording {
   std::string source;   ///< the file it was read from
+  std::string format;   ///< "myo-readings" or "raw" (emgFileFormatName of its reader)
   RawEmgHeader header;  ///< for myo-readings files: the defaults, emgMode "raw"
   std::vector<myo::EmgSample> samples;
   /// sampleIndices[i] is the timeline position of samples[i] (time_s = index / sampleRateHz);

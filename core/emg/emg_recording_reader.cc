@@ -2,6 +2,7 @@
 
 #include "core/emg/myo_readings_file.h"
 #include "core/emg/raw_emg_file.h"
+#include "core/io/text_file.h"
 
 namespace acrl {
 
@@ -15,8 +16,14 @@ std::string emgFileFormatName(EmgFileFormat format) {
   return format == EmgFileFormat::kRaw ? "raw" : "myo-readings";
 }
 
-EmgRecording readEmgRecording(const std::string& path, EmgFileFormat format) {
-  return format == EmgFileFormat::kRaw ? readRawEmgFile(path) : readMyoReadingsFile(path);
+EmgFileFormat detectEmgFileFormat(const std::string& text) {
+  return text.rfind("# acrl raw-emg", 0) == 0 ? EmgFileFormat::kRaw : EmgFileFormat::kMyoReadings;
+}
+
+EmgRecording readEmgRecording(const std::string& path, std::optional<EmgFileFormat> format) {
+  const std::string text = readTextFile(path);
+  if (!format) format = detectEmgFileFormat(text);
+  return *format == EmgFileFormat::kRaw ? parseRawEmg(text, path) : parseMyoReadings(text, path);
 }
 
 }  // namespace acrl

@@ -14,7 +14,12 @@ enum class EmgFileFormat { kMyoReadings, kRaw };
 std::optional<EmgFileFormat> parseEmgFileFormat(const std::string& name);
 std::string emgFileFormatName(EmgFileFormat format);
 
-/// Reads a recording in `format`. Throws acrl::FileError or EmgFileError (see the readers).
-EmgRecording readEmgRecording(const std::string& path, EmgFileFormat format);
+/// The format of a recording's text: kRaw if it starts with the raw-EMG log's first line,
+/// else kMyoReadings.
+EmgFileFormat detectEmgFileFormat(const std::string& text);
+
+/// Reads a recording in `format`, or in the format detectEmgFileFormat() finds if nullopt.
+/// Throws acrl::FileError or EmgFileError (see the readers).
+EmgRecording readEmgRecording(const std::string& path, std::optional<EmgFileFormat> format);
 
 }  // namespace acrl

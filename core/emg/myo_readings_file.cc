@@ -10,6 +10,7 @@ EmgRecording parseMyoReadings(const std::string& text, const std::string& source
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) in.failFile("empty file");
   EmgRecording rec;
   rec.source = sourceName;
+  rec.format = "myo-readings";
   rec.header.emgMode = "raw";
   const std::size_t expected = text.size() / 20 + 1;
   rec.samples.reserve(expected);

@@ -102,6 +102,7 @@ EmgRecording parseRawEmg(const std::string& text, const std::string& sourceName)
 
   EmgRecording rec;
   rec.source = sourceName;
+  rec.format = "raw";
   rec.header.emgMode.clear();
   // "# key: value" lines, then the column header
   while (true) {

@@ -147,6 +147,20 @@ std::unique_ptr<Arm> makeArm(const Parameters& params) {
 namespace {
 
 // The checks of checkRunInputs() other than the robot model's, which makeArm() makes anyway.
+// A caller-supplied stream under the name of where it came from.
+class NamedScriptedControl final : public ControlSource {
+ public:
+  NamedScriptedControl(std::vector<double> values, std::string name)
+      : m_inner(std::move(values)), m_name(std::move(name)) {}
+  double signal(std::int64_t step) override { return m_inner.signal(step); }
+  std::optional<std::int64_t> length() const override { return m_inner.length(); }
+  std::string name() const override { return m_name; }
+
+ private:
+  ScriptedControl m_inner;
+  std::string m_name;
+};
+
 void checkStreams(const Parameters& params, const Condition& condition, const RunInputs& inputs) {
   checked(params);
   if (params.arm != "simbody" && !params.armModel.empty())
@@ -180,7 +194,8 @@ RunResult simulateRun(const Parameters& params, const Condition& condition, std:
   if (condition.control == ControlKind::kSimulated) {
     control = std::make_unique<SimulatedEmg>(params.emg, params.task.trajectory, seed);
   } else {
-    control = std::make_unique<ScriptedControl>(*inputs.control);
+    control = std::make_unique<NamedScriptedControl>(
+        *inputs.control, inputs.controlName.empty() ? "scripted" : inputs.controlName);
   }
 
   std::unique_ptr<FeedbackSource> feedback;

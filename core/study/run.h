@@ -75,6 +75,9 @@ class Run {
 /// Caller-supplied streams for the conditions a participant takes part in.
 struct RunInputs {
   std::optional<std::vector<double>> control;        ///< per-step control signal (C, C+F)
+  /// Where `control` came from, recorded as the run's control source (e.g. "file:pilot.csv");
+  /// empty: "scripted".
+  std::string controlName;
   std::optional<std::vector<ScriptedPress>> presses;  ///< button presses (C+F, F)
 };
 

@@ -3,3 +3,5 @@ foreach(name high_pass_filter moving_window emg_calibration emg_calibrator emg_p
         recorded_emg_control raw_emg_file myo_readings_file emg_recordings)
   acrl_add_test(test_${name} SOURCES test_${name}.cc LIBS acrl_emg LABELS core)
 endforeach()
+acrl_add_test(test_cli_emg SOURCES test_cli_emg.cc LIBS acrl_emg LABELS cli)
+add_dependencies(test_cli_emg acrl-cli)

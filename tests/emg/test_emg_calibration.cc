@@ -2,16 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/emg/emg_test_support.h"
+
 namespace acrl {
 namespace {
 
-EmgCalibration calibration(double rest, double flex, double deadZone) {
-  EmgCalibration c;
-  c.rest = rest;
-  c.flex = flex;
-  c.deadZone = deadZone;
-  return c;
-}
+using test::levels;
 
 TEST(EmgCalibration, DefaultReducesToTheChannelMean) {
   const EmgCalibration c;
@@ -25,20 +21,20 @@ TEST(EmgCalibration, ReduceIsTheWeightedSum) {
 }
 
 TEST(EmgCalibration, NormaliseMapsRestToZeroAndFlexToOne) {
-  const EmgCalibration c = calibration(2.0, 12.0, 0.0);
+  const EmgCalibration c = levels(2.0, 12.0, 0.0);
   EXPECT_DOUBLE_EQ(c.normalise(2.0), 0.0);
   EXPECT_DOUBLE_EQ(c.normalise(7.0), 0.5);
   EXPECT_DOUBLE_EQ(c.normalise(12.0), 1.0);
 }
 
 TEST(EmgCalibration, NormaliseClipsOutsideTheRange) {
-  const EmgCalibration c = calibration(2.0, 12.0, 0.0);
+  const EmgCalibration c = levels(2.0, 12.0, 0.0);
   EXPECT_DOUBLE_EQ(c.normalise(-5.0), 0.0);
   EXPECT_DOUBLE_EQ(c.normalise(40.0), 1.0);
 }
 
 TEST(EmgCalibration, DeadZoneReadsSmallValuesAsRestAndStaysContinuous) {
-  const EmgCalibration c = calibration(0.0, 10.0, 0.2);
+  const EmgCalibration c = levels(0.0, 10.0, 0.2);
   EXPECT_DOUBLE_EQ(c.normalise(1.0), 0.0);  // u = 0.1 inside the dead zone
   EXPECT_DOUBLE_EQ(c.normalise(2.0), 0.0);  // u = 0.2 at its edge
   EXPECT_DOUBLE_EQ(c.normalise(6.0), 0.5);  // (0.6 - 0.2) / 0.8
@@ -46,7 +42,7 @@ TEST(EmgCalibration, DeadZoneReadsSmallValuesAsRestAndStaysContinuous) {
 }
 
 TEST(EmgCalibration, JsonRoundTrip) {
-  EmgCalibration c = calibration(1.25, 17.5, 0.05);
+  EmgCalibration c = levels(1.25, 17.5, 0.05);
   c.weights = {0.5, 0.1, 0.1, 0.1, 0.1, 0.1, 0, 0};
   c.method = "contrast";
   c.derivedFrom = "labels";
@@ -64,7 +60,7 @@ TEST(EmgCalibration, JsonRoundTrip) {
 }
 
 TEST(EmgCalibration, FromJsonRejectsFlexNotAboveRest) {
-  JsonValue json = calibration(5.0, 5.0, 0.0).toJson();
+  JsonValue json = levels(5.0, 5.0, 0.0).toJson();
   EXPECT_THROW(EmgCalibration::fromJson(json), EmgCalibrationError);
 }
 

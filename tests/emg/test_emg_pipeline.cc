@@ -7,6 +7,7 @@
 
 #include "core/emg/high_pass_filter.h"
 #include "core/emg/moving_window.h"
+#include "tests/emg/emg_test_support.h"
 
 namespace acrl {
 namespace {
@@ -17,13 +18,7 @@ myo::EmgSample alternating(int n, int amplitude) {
   return s;
 }
 
-EmgCalibration levels(double rest, double flex, double deadZone) {
-  EmgCalibration c;
-  c.rest = rest;
-  c.flex = flex;
-  c.deadZone = deadZone;
-  return c;
-}
+using test::levels;
 
 TEST(EmgPipelineConfig, WindowSamplesRoundsTheWindowToSamples) {
   EmgPipelineConfig c;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/emg/emg_test_support.h"
+
 #include <string>
 
 #include "core/emg/emg_recording_reader.h"
@@ -11,12 +13,7 @@ namespace acrl {
 namespace {
 
 std::string parseError(const std::string& text) {
-  try {
-    parseMyoReadings(text, "1.txt");
-  } catch (const EmgFileError& e) {
-    return e.what();
-  }
-  return "";
+  return test::emgFileErrorOf([&] { parseMyoReadings(text, "1.txt"); });
 }
 
 TEST(MyoReadingsFile, ParsesChannelsLabelsAndNumbersTheSamples) {
@@ -92,6 +89,11 @@ TEST(EmgFileFormat, NamesRoundTrip) {
   EXPECT_EQ(parseEmgFileFormat("myo-readings"), EmgFileFormat::kMyoReadings);
   EXPECT_FALSE(parseEmgFileFormat("csv"));
   EXPECT_EQ(emgFileFormatName(EmgFileFormat::kRaw), "raw");
+}
+
+TEST(EmgFileFormat, DetectsTheRawLogByItsFirstLine) {
+  EXPECT_EQ(detectEmgFileFormat("# acrl raw-emg 1\n"), EmgFileFormat::kRaw);
+  EXPECT_EQ(detectEmgFileFormat("1,2,3,4,5,6,7,8,0\n"), EmgFileFormat::kMyoReadings);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/emg/emg_test_support.h"
+
 #include <filesystem>
 #include <string>
 
@@ -11,6 +13,10 @@
 
 namespace acrl {
 namespace {
+
+std::string parseError(const std::string& text) {
+  return test::emgFileErrorOf([&] { parseRawEmg(text, "rec.csv"); });
+}
 namespace fs = std::filesystem;
 
 myo::EmgSample sampleOf(int base) {
@@ -32,16 +38,6 @@ RawEmgHeader header() {
 const std::string kHead =
     "# acrl raw-emg 1\n# emg_mode: raw\n# sample_rate_hz: 200\n"
     "sample_index,time_s,ch0,ch1,ch2,ch3,ch4,ch5,ch6,ch7\n";
-
-// the message of the EmgFileError that parsing `text` throws, or "" if it parses
-std::string parseError(const std::string& text) {
-  try {
-    parseRawEmg(text, "rec.csv");
-  } catch (const EmgFileError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(RawEmgFile, RoundTripKeepsHeaderSamplesAndGap) {
   test::TempDir dir;
