@@ -5,515 +5,518 @@
     <name>AboutDialog</name>
     <message>
         <source>About ACRL Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>Über ACRL Studio</translation>
     </message>
     <message>
         <source>&lt;h2&gt;ACRL Studio %1&lt;/h2&gt;&lt;p&gt;Interactive reinforcement-learning user studies: an actor-critic agent learns to move a simulated Nao robot&apos;s left elbow to mirror the right, from a participant&apos;s EMG control signal and their REWARD and PUNISH presses.&lt;/p&gt;&lt;p&gt;Reproduces Mathewson &amp;amp; Pilarski (2017), &lt;i&gt;Actor-Critic Reinforcement Learning with Simultaneous Human Control and Feedback&lt;/i&gt;.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;ACRL Studio %1&lt;/h2&gt;&lt;p&gt;Nutzerstudien zu interaktivem Reinforcement Learning: Ein Actor-Critic-Agent lernt, den linken Ellbogen eines simulierten Nao-Roboters spiegelbildlich zum rechten zu bewegen – anhand des EMG-Steuersignals eines Teilnehmers und seiner Eingaben über BELOHNUNG und BESTRAFUNG.&lt;/p&gt;&lt;p&gt;Reproduziert Mathewson &amp;amp; Pilarski (2017), &lt;i&gt;Actor-Critic Reinforcement Learning with Simultaneous Human Control and Feedback&lt;/i&gt;.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Built with&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;Qt %1 (Widgets, Bluetooth, SQL): LGPL-3.0&lt;/li&gt;&lt;li&gt;QCustomPlot: GPL-3.0&lt;/li&gt;&lt;li&gt;Simbody: Apache-2.0&lt;/li&gt;&lt;li&gt;Eigen: MPL-2.0&lt;/li&gt;&lt;li&gt;Mesa OSMesa: MIT&lt;/li&gt;&lt;li&gt;SQLite: public domain&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Data&lt;/h3&gt;&lt;p&gt;The robot model&apos;s Nao V5 arm values come from the Nao V5 URDF (the ROS nao_description package).&lt;/p&gt;&lt;p&gt;The test suite ships four recordings from the myo-readings-dataset, copyright (c) 2021 Aljaž Frančič, under the MIT licence.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;Erstellt mit&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;Qt %1 (Widgets, Bluetooth, SQL): LGPL-3.0&lt;/li&gt;&lt;li&gt;QCustomPlot: GPL-3.0&lt;/li&gt;&lt;li&gt;Simbody: Apache-2.0&lt;/li&gt;&lt;li&gt;Eigen: MPL-2.0&lt;/li&gt;&lt;li&gt;Mesa OSMesa: MIT&lt;/li&gt;&lt;li&gt;SQLite: gemeinfrei&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Daten&lt;/h3&gt;&lt;p&gt;Die Armwerte des Nao V5 im Robotermodell stammen aus dem URDF des Nao V5 (ROS-Paket nao_description).&lt;/p&gt;&lt;p&gt;Die Testsuite enthält vier Aufzeichnungen aus dem myo-readings-dataset, Copyright (c) 2021 Aljaž Frančič, unter der MIT-Lizenz.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
     <name>ArmOverlay</name>
     <message>
         <source>step %1 / %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1 / %2</translation>
     </message>
     <message>
         <source>step %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1</translation>
     </message>
 </context>
 <context>
     <name>ArmView</name>
     <message>
         <source>The arm view cannot be drawn: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Armansicht kann nicht gezeichnet werden: %1</translation>
     </message>
 </context>
 <context>
     <name>EmgSourcePanel</name>
     <message>
         <source>Simulated participant</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulierter Teilnehmer</translation>
     </message>
     <message>
         <source>Replay a recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufzeichnung wiedergeben</translation>
     </message>
     <message>
         <source>Myo armband</source>
-        <translation type="unfinished"></translation>
+        <translation>Myo-Armband</translation>
     </message>
     <message>
         <source>Browse…</source>
-        <translation type="unfinished"></translation>
+        <translation>Durchsuchen…</translation>
     </message>
     <message>
         <source>Scan</source>
-        <translation type="unfinished"></translation>
+        <translation>Suchen</translation>
     </message>
     <message>
         <source>Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbinden</translation>
     </message>
     <message>
         <source>Calibrate</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrieren</translation>
     </message>
     <message>
         <source>Disconnect</source>
-        <translation type="unfinished"></translation>
+        <translation>Trennen</translation>
     </message>
     <message>
         <source>Not connected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht verbunden.</translation>
     </message>
     <message>
         <source>EMG source (conditions C and C+F)</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG-Quelle (Bedingungen C und C+F)</translation>
     </message>
     <message>
         <source>myo-readings .txt or raw-EMG .csv file</source>
-        <translation type="unfinished"></translation>
+        <translation>Datei: myo-readings (.txt) oder Roh-EMG (.csv)</translation>
     </message>
     <message>
         <source>EMG recording</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG-Aufzeichnung</translation>
     </message>
     <message>
         <source>EMG recordings (*.txt *.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG-Aufzeichnungen (*.txt *.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>%1  %2  (%3 dBm)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1  %2  (%3 dBm)</translation>
     </message>
     <message numerus="yes">
         <source>%n armband(s) found.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Armband gefunden.</numerusform>
+            <numerusform>%n Armbänder gefunden.</numerusform>
         </translation>
     </message>
     <message>
         <source>the Myo panel closed</source>
-        <translation type="unfinished"></translation>
+        <translation>das Myo-Bedienfeld wurde geschlossen</translation>
     </message>
     <message>
         <source>Scanning for Myo armbands…</source>
-        <translation type="unfinished"></translation>
+        <translation>Suche nach Myo-Armbändern…</translation>
     </message>
     <message>
         <source>Streaming.</source>
-        <translation type="unfinished"></translation>
+        <translation>Datenübertragung läuft.</translation>
     </message>
     <message>
         <source>Streaming. Calibrate before a session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Datenübertragung läuft. Vor einer Sitzung kalibrieren.</translation>
     </message>
     <message>
         <source>Link lost (%1); reconnecting…</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung unterbrochen (%1); wird wiederhergestellt…</translation>
     </message>
     <message>
         <source>Streaming again: resume the session (F6).</source>
-        <translation type="unfinished"></translation>
+        <translation>Datenübertragung läuft wieder: Sitzung fortsetzen (F6).</translation>
     </message>
     <message>
         <source>Disconnected; the armband was left as found.</source>
-        <translation type="unfinished"></translation>
+        <translation>Getrennt; das Armband wurde im vorgefundenen Zustand belassen.</translation>
     </message>
     <message>
         <source>Connecting to %1…</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung mit %1 wird hergestellt…</translation>
     </message>
     <message>
         <source>the Myo was disconnected</source>
-        <translation type="unfinished"></translation>
+        <translation>das Myo wurde getrennt</translation>
     </message>
     <message>
         <source>Relax your forearm… 5</source>
-        <translation type="unfinished"></translation>
+        <translation>Entspannen Sie Ihren Unterarm… 5</translation>
     </message>
     <message>
         <source>Relax your forearm… %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Entspannen Sie Ihren Unterarm… %1</translation>
     </message>
     <message>
         <source>Flex your wrist and hold… %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Beugen Sie das Handgelenk und halten Sie… %1</translation>
     </message>
     <message>
         <source>Calibrated: rest %1, flexion %2. Ready.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibriert: Ruhe %1, Beugung %2. Bereit.</translation>
     </message>
     <message>
         <source>Calibration failed: %1. Try again.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrierung fehlgeschlagen: %1. Bitte erneut versuchen.</translation>
     </message>
     <message>
         <source>Choose a recording to replay.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie eine Aufzeichnung zur Wiedergabe aus.</translation>
     </message>
     <message>
         <source>Cannot replay %1:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht wiedergegeben werden:
+%2</translation>
     </message>
     <message>
         <source>Connect the Myo armband first (Scan, then Connect).</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbinden Sie zuerst das Myo-Armband (Suchen, dann Verbinden).</translation>
     </message>
     <message>
         <source>Calibrate the Myo armband first (5 s relaxed, then 5 s flexed).</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrieren Sie zuerst das Myo-Armband (5 s entspannt, dann 5 s gebeugt).</translation>
     </message>
     <message>
         <source>EMG: simulated participant</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG: simulierter Teilnehmer</translation>
     </message>
     <message>
         <source>EMG: recording %1</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG: Aufzeichnung %1</translation>
     </message>
     <message>
         <source>EMG: Myo not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG: Myo nicht verbunden</translation>
     </message>
     <message>
         <source>streaming</source>
-        <translation type="unfinished"></translation>
+        <translation>überträgt</translation>
     </message>
     <message>
         <source>reconnecting</source>
-        <translation type="unfinished"></translation>
+        <translation>verbindet neu</translation>
     </message>
     <message>
         <source>connecting</source>
-        <translation type="unfinished"></translation>
+        <translation>verbindet</translation>
     </message>
     <message>
         <source>disconnected</source>
-        <translation type="unfinished"></translation>
+        <translation>getrennt</translation>
     </message>
     <message>
         <source>EMG: Myo %1, battery %2, %3 Hz, %4 lost, %5</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG: Myo %1, Akku %2, %3 Hz, %4 verloren, %5</translation>
     </message>
     <message>
         <source>unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannt</translation>
     </message>
 </context>
 <context>
     <name>FeedbackPad</name>
     <message>
         <source>REWARD</source>
-        <translation type="unfinished"></translation>
+        <translation>BELOHNUNG</translation>
     </message>
     <message>
         <source>PUNISH</source>
-        <translation type="unfinished"></translation>
+        <translation>BESTRAFUNG</translation>
     </message>
     <message>
         <source>Reward the robot (+). Shortcut: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Roboter belohnen (+). Tastenkürzel: %1</translation>
     </message>
     <message>
         <source>Punish the robot (−). Shortcut: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Roboter bestrafen (−). Tastenkürzel: %1</translation>
     </message>
 </context>
 <context>
     <name>LivePlots</name>
     <message>
         <source>angle (rad)</source>
-        <translation type="unfinished"></translation>
+        <translation>Winkel (rad)</translation>
     </message>
     <message>
         <source>EMG (0–1)</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG (0–1)</translation>
     </message>
     <message>
         <source>reward</source>
-        <translation type="unfinished"></translation>
+        <translation>Belohnung</translation>
     </message>
     <message>
         <source>step</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt</translation>
     </message>
     <message>
         <source>target ± threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziel ± Schwelle</translation>
     </message>
     <message>
         <source>target (right elbow)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziel (rechter Ellbogen)</translation>
     </message>
     <message>
         <source>learner (left elbow)</source>
-        <translation type="unfinished"></translation>
+        <translation>Lerner (linker Ellbogen)</translation>
     </message>
     <message>
         <source>in use</source>
-        <translation type="unfinished"></translation>
+        <translation>verwendet</translation>
     </message>
     <message>
         <source>ideal</source>
-        <translation type="unfinished"></translation>
+        <translation>ideal</translation>
     </message>
     <message>
         <source>Myo envelope</source>
-        <translation type="unfinished"></translation>
+        <translation>Myo-Hüllkurve</translation>
     </message>
     <message>
         <source>MDP reward</source>
-        <translation type="unfinished"></translation>
+        <translation>MDP-Belohnung</translation>
     </message>
     <message>
         <source>human reward (smeared)</source>
-        <translation type="unfinished"></translation>
+        <translation>menschliche Belohnung (zeitlich verteilt)</translation>
     </message>
     <message>
         <source>+ press</source>
-        <translation type="unfinished"></translation>
+        <translation>Eingabe +</translation>
     </message>
     <message>
         <source>− press</source>
-        <translation type="unfinished"></translation>
+        <translation>Eingabe −</translation>
     </message>
 </context>
 <context>
     <name>MainWindow</name>
     <message>
         <source>ACRL Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>ACRL Studio</translation>
     </message>
     <message>
         <source>The condition of the next session</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Bedingung der nächsten Sitzung</translation>
     </message>
     <message>
         <source>Ready: press Start (F5) to run a %1 session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bereit: Drücken Sie Starten (F5), um eine %1-Sitzung zu beginnen.</translation>
     </message>
     <message>
         <source>&amp;Start</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Starten</translation>
     </message>
     <message>
         <source>Start a new session (F5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Neue Sitzung starten (F5)</translation>
     </message>
     <message>
         <source>&amp;Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pausieren</translation>
     </message>
     <message>
         <source>S&amp;top</source>
-        <translation type="unfinished"></translation>
+        <translation>S&amp;toppen</translation>
     </message>
     <message>
         <source>End the session early (Shift+F5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung vorzeitig beenden (Umschalt+F5)</translation>
     </message>
     <message>
         <source>&amp;Participant window</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Teilnehmerfenster</translation>
     </message>
     <message>
         <source>&amp;Session</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Sitzung</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Beenden</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ansicht</translation>
     </message>
     <message>
         <source>S&amp;ettings</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Einstellungen</translation>
     </message>
     <message>
         <source>&amp;Preferences…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Voreinstellungen…</translation>
     </message>
     <message>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Hilfe</translation>
     </message>
     <message>
         <source>&amp;About ACRL Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>Ü&amp;ber ACRL Studio</translation>
     </message>
     <message>
         <source>Session</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung</translation>
     </message>
     <message>
         <source>Condition: </source>
-        <translation type="unfinished"></translation>
+        <translation>Bedingung: </translation>
     </message>
     <message>
         <source>Cannot start</source>
-        <translation type="unfinished"></translation>
+        <translation>Start nicht möglich</translation>
     </message>
     <message>
         <source>No EMG source is ready.</source>
-        <translation type="unfinished"></translation>
+        <translation>Es ist keine EMG-Quelle bereit.</translation>
     </message>
     <message>
         <source>Still paused</source>
-        <translation type="unfinished"></translation>
+        <translation>Weiterhin pausiert</translation>
     </message>
     <message>
         <source>The EMG source is not back yet: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die EMG-Quelle ist noch nicht wieder verfügbar: %1</translation>
     </message>
     <message>
         <source>Stop the session?</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung stoppen?</translation>
     </message>
     <message>
         <source>The run will be saved as aborted. Stop it?</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Durchgang wird als abgebrochen gespeichert. Stoppen?</translation>
     </message>
     <message>
         <source>&amp;Resume</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Fortsetzen</translation>
     </message>
     <message>
         <source>Resume the session (F6)</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung fortsetzen (F6)</translation>
     </message>
     <message>
         <source>Pause the session (F6)</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung pausieren (F6)</translation>
     </message>
     <message>
         <source>Paused.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pausiert.</translation>
     </message>
     <message>
         <source>Paused by itself: %1. Resume (F6) once the source is back.</source>
-        <translation type="unfinished"></translation>
+        <translation>Automatisch pausiert: %1. Fortsetzen (F6), sobald die Quelle wieder verfügbar ist.</translation>
     </message>
     <message>
         <source>Session complete: saved.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung abgeschlossen: gespeichert.</translation>
     </message>
     <message>
         <source>Session stopped: saved as aborted.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung gestoppt: als abgebrochen gespeichert.</translation>
     </message>
     <message>
         <source>Session failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung fehlgeschlagen: %1</translation>
     </message>
     <message>
         <source>This condition takes no feedback.</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Bedingung sieht kein Feedback vor.</translation>
     </message>
     <message>
         <source>Condition: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Bedingung: %1</translation>
     </message>
     <message>
         <source>Step %1/%2</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1/%2</translation>
     </message>
     <message>
         <source>%1 elapsed, %2 left</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 vergangen, %2 verbleibend</translation>
     </message>
     <message>
         <source>MAE %1 rad (last window %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>MAE %1 rad (letztes Fenster %2)</translation>
     </message>
     <message>
         <source>Feedback: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Feedback: %1</translation>
     </message>
     <message>
         <source>EMG: simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG: simuliert</translation>
     </message>
     <message>
         <source>EMG: none</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG: keine Quelle</translation>
     </message>
     <message>
         <source>Saved: %1 steps</source>
-        <translation type="unfinished"></translation>
+        <translation>Gespeichert: %1 Schritte</translation>
     </message>
     <message>
         <source>NOT SAVING: %1 (retrying; nothing is lost)</source>
-        <translation type="unfinished"></translation>
+        <translation>SPEICHERN FEHLGESCHLAGEN: %1 (neuer Versuch läuft; nichts geht verloren)</translation>
     </message>
     <message>
         <source>Preferences</source>
-        <translation type="unfinished"></translation>
+        <translation>Voreinstellungen</translation>
     </message>
     <message>
         <source>REWARD shortcut:</source>
-        <translation type="unfinished"></translation>
+        <translation>Tastenkürzel BELOHNUNG:</translation>
     </message>
     <message>
         <source>PUNISH shortcut:</source>
-        <translation type="unfinished"></translation>
+        <translation>Tastenkürzel BESTRAFUNG:</translation>
     </message>
     <message>
         <source>Study database: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Studiendatenbank: %1</translation>
     </message>
     <message>
         <source>Quit during a session?</source>
-        <translation type="unfinished"></translation>
+        <translation>Während einer Sitzung beenden?</translation>
     </message>
     <message>
         <source>The session will be stopped and saved as aborted. Quit?</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sitzung wird gestoppt und als abgebrochen gespeichert. Beenden?</translation>
     </message>
 </context>
 <context>
     <name>ParticipantWindow</name>
     <message>
         <source>Robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter</translation>
     </message>
 </context>
 <context>
     <name>QObject</name>
     <message>
         <source>ACRL Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>ACRL Studio</translation>
     </message>
     <message>
         <source>Cannot use the parameters file %1:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Parameterdatei %1 kann nicht verwendet werden:
+%2</translation>
     </message>
     <message>
         <source>Cannot open the study database:
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Studiendatenbank kann nicht geöffnet werden:
+%1</translation>
     </message>
     <message>
         <source>Interrupted runs</source>
-        <translation type="unfinished"></translation>
+        <translation>Unterbrochene Durchgänge</translation>
     </message>
     <message numerus="yes">
         <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Durchgang wurde nicht ordnungsgemäß abgeschlossen (die Anwendung wurde währenddessen beendet). Er ist als unterbrochen markiert; seine Schritte bis zur letzten Sekunde bleiben erhalten.</numerusform>
+            <numerusform>%n Durchgänge wurden nicht ordnungsgemäß abgeschlossen (die Anwendung wurde währenddessen beendet). Sie sind als unterbrochen markiert; ihre Schritte bis zur letzten Sekunde bleiben erhalten.</numerusform>
         </translation>
     </message>
 </context>
@@ -521,129 +524,129 @@
     <name>SessionController</name>
     <message>
         <source>No condition chosen.</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Bedingung ausgewählt.</translation>
     </message>
 </context>
 <context>
     <name>StudioOptions</name>
     <message>
         <source>Interactive actor-critic RL user studies: a learning robot arm, live plots, and the participant&apos;s EMG control and REWARD/PUNISH feedback.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nutzerstudien zu interaktivem Actor-Critic-RL: ein lernender Roboterarm, Live-Diagramme sowie EMG-Steuerung und BELOHNUNG/BESTRAFUNG-Feedback des Teilnehmers.</translation>
     </message>
     <message>
         <source>Study database file.</source>
-        <translation type="unfinished"></translation>
+        <translation>Datei der Studiendatenbank.</translation>
     </message>
     <message>
         <source>Condition to preselect: C, CF, F, simCF, simC.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorauszuwählende Bedingung: C, CF, F, simCF, simC.</translation>
     </message>
     <message>
         <source>EMG source: simulated, myo or file:PATH.</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG-Quelle: simulated, myo oder file:PFAD.</translation>
     </message>
     <message>
         <source>Language: en, fr or de.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sprache: en, fr oder de.</translation>
     </message>
     <message>
         <source>Seed of the first session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zufallsstartwert (Seed) der ersten Sitzung.</translation>
     </message>
     <message>
         <source>Parameters file (key=value or JSON).</source>
-        <translation type="unfinished"></translation>
+        <translation>Parameterdatei (Schlüssel=Wert oder JSON).</translation>
     </message>
     <message>
         <source>Open the participant&apos;s window.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Teilnehmerfenster öffnen.</translation>
     </message>
     <message>
         <source>Start the preselected session at once.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die vorausgewählte Sitzung sofort starten.</translation>
     </message>
     <message>
         <source>Quit this many seconds after starting.</source>
-        <translation type="unfinished"></translation>
+        <translation>So viele Sekunden nach dem Start beenden.</translation>
     </message>
     <message>
         <source>Save the main window to this PNG before quitting.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Hauptfenster vor dem Beenden in diese PNG-Datei speichern.</translation>
     </message>
     <message>
         <source>Print the step-timing summary when quitting.</source>
-        <translation type="unfinished"></translation>
+        <translation>Beim Beenden die Übersicht der Schrittzeiten ausgeben.</translation>
     </message>
     <message>
         <source>unknown condition &quot;%1&quot; (use one of %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannte Bedingung „%1“ (verwenden Sie eine von: %2)</translation>
     </message>
     <message>
         <source>unknown EMG source &quot;%1&quot; (use simulated, myo or file:PATH)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannte EMG-Quelle „%1“ (verwenden Sie simulated, myo oder file:PFAD)</translation>
     </message>
     <message>
         <source>unknown language &quot;%1&quot; (use en, fr or de)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannte Sprache „%1“ (verwenden Sie en, fr oder de)</translation>
     </message>
     <message>
         <source>--seed wants a whole number, not &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>--seed erwartet eine ganze Zahl, nicht „%1“</translation>
     </message>
     <message>
         <source>--quit-after wants a positive number of seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>--quit-after erwartet eine positive Anzahl Sekunden</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui</name>
     <message>
         <source>No error.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Fehler.</translation>
     </message>
     <message>
         <source>This computer has no Bluetooth adapter.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dieser Computer hat keinen Bluetooth-Adapter.</translation>
     </message>
     <message>
         <source>Bluetooth is switched off. Switch it on and try again.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bluetooth ist ausgeschaltet. Schalten Sie es ein und versuchen Sie es erneut.</translation>
     </message>
     <message>
         <source>The Bluetooth adapter could not scan.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Bluetooth-Adapter konnte keine Gerätesuche durchführen.</translation>
     </message>
     <message>
         <source>This program may not use Bluetooth (permission denied).</source>
-        <translation type="unfinished"></translation>
+        <translation>Dieses Programm darf Bluetooth nicht verwenden (Zugriff verweigert).</translation>
     </message>
     <message>
         <source>No Myo armband found. Is it charged and near?</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Myo-Armband gefunden. Ist es geladen und in der Nähe?</translation>
     </message>
     <message>
         <source>The armband refused the connection.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Armband hat die Verbindung abgelehnt.</translation>
     </message>
     <message>
         <source>Connecting to the armband took too long.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Verbindungsaufbau zum Armband hat zu lange gedauert.</translation>
     </message>
     <message>
         <source>The device does not offer the Myo&apos;s services.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Gerät bietet die Myo-Dienste nicht an.</translation>
     </message>
     <message>
         <source>The armband did not confirm a command.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Armband hat einen Befehl nicht bestätigt.</translation>
     </message>
     <message>
         <source>The link to the armband was lost.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Verbindung zum Armband ist abgebrochen.</translation>
     </message>
     <message>
         <source>Unknown Bluetooth error.</source>
-        <translation type="unfinished"></translation>
+        <translation>Unbekannter Bluetooth-Fehler.</translation>
     </message>
 </context>
 </TS>

@@ -5,515 +5,518 @@
     <name>AboutDialog</name>
     <message>
         <source>About ACRL Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>À propos d&apos;ACRL Studio</translation>
     </message>
     <message>
         <source>&lt;h2&gt;ACRL Studio %1&lt;/h2&gt;&lt;p&gt;Interactive reinforcement-learning user studies: an actor-critic agent learns to move a simulated Nao robot&apos;s left elbow to mirror the right, from a participant&apos;s EMG control signal and their REWARD and PUNISH presses.&lt;/p&gt;&lt;p&gt;Reproduces Mathewson &amp;amp; Pilarski (2017), &lt;i&gt;Actor-Critic Reinforcement Learning with Simultaneous Human Control and Feedback&lt;/i&gt;.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;ACRL Studio %1&lt;/h2&gt;&lt;p&gt;Études utilisateur en apprentissage par renforcement interactif&#xa0;: un agent acteur-critique apprend à bouger le coude gauche d&apos;un robot Nao simulé en miroir du coude droit, à partir du signal de commande EMG d&apos;un participant et de ses appuis sur RÉCOMPENSE et PUNITION.&lt;/p&gt;&lt;p&gt;Reproduit Mathewson &amp;amp; Pilarski (2017), &lt;i&gt;Actor-Critic Reinforcement Learning with Simultaneous Human Control and Feedback&lt;/i&gt;.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Built with&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;Qt %1 (Widgets, Bluetooth, SQL): LGPL-3.0&lt;/li&gt;&lt;li&gt;QCustomPlot: GPL-3.0&lt;/li&gt;&lt;li&gt;Simbody: Apache-2.0&lt;/li&gt;&lt;li&gt;Eigen: MPL-2.0&lt;/li&gt;&lt;li&gt;Mesa OSMesa: MIT&lt;/li&gt;&lt;li&gt;SQLite: public domain&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Data&lt;/h3&gt;&lt;p&gt;The robot model&apos;s Nao V5 arm values come from the Nao V5 URDF (the ROS nao_description package).&lt;/p&gt;&lt;p&gt;The test suite ships four recordings from the myo-readings-dataset, copyright (c) 2021 Aljaž Frančič, under the MIT licence.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;Réalisé avec&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;Qt %1 (Widgets, Bluetooth, SQL)&#xa0;: LGPL-3.0&lt;/li&gt;&lt;li&gt;QCustomPlot&#xa0;: GPL-3.0&lt;/li&gt;&lt;li&gt;Simbody&#xa0;: Apache-2.0&lt;/li&gt;&lt;li&gt;Eigen&#xa0;: MPL-2.0&lt;/li&gt;&lt;li&gt;Mesa OSMesa&#xa0;: MIT&lt;/li&gt;&lt;li&gt;SQLite&#xa0;: domaine public&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Données&lt;/h3&gt;&lt;p&gt;Les valeurs du bras Nao V5 du modèle de robot proviennent de l&apos;URDF du Nao V5 (paquet ROS nao_description).&lt;/p&gt;&lt;p&gt;La suite de tests inclut quatre enregistrements du myo-readings-dataset, copyright (c) 2021 Aljaž Frančič, sous licence MIT.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
     <name>ArmOverlay</name>
     <message>
         <source>step %1 / %2</source>
-        <translation type="unfinished"></translation>
+        <translation>pas %1 / %2</translation>
     </message>
     <message>
         <source>step %1</source>
-        <translation type="unfinished"></translation>
+        <translation>pas %1</translation>
     </message>
 </context>
 <context>
     <name>ArmView</name>
     <message>
         <source>The arm view cannot be drawn: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;afficher la vue du bras&#xa0;: %1</translation>
     </message>
 </context>
 <context>
     <name>EmgSourcePanel</name>
     <message>
         <source>Simulated participant</source>
-        <translation type="unfinished"></translation>
+        <translation>Participant simulé</translation>
     </message>
     <message>
         <source>Replay a recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Rejouer un enregistrement</translation>
     </message>
     <message>
         <source>Myo armband</source>
-        <translation type="unfinished"></translation>
+        <translation>Bracelet Myo</translation>
     </message>
     <message>
         <source>Browse…</source>
-        <translation type="unfinished"></translation>
+        <translation>Parcourir…</translation>
     </message>
     <message>
         <source>Scan</source>
-        <translation type="unfinished"></translation>
+        <translation>Rechercher</translation>
     </message>
     <message>
         <source>Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>Connecter</translation>
     </message>
     <message>
         <source>Calibrate</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibrer</translation>
     </message>
     <message>
         <source>Disconnect</source>
-        <translation type="unfinished"></translation>
+        <translation>Déconnecter</translation>
     </message>
     <message>
         <source>Not connected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Non connecté.</translation>
     </message>
     <message>
         <source>EMG source (conditions C and C+F)</source>
-        <translation type="unfinished"></translation>
+        <translation>Source EMG (conditions C et C+F)</translation>
     </message>
     <message>
         <source>myo-readings .txt or raw-EMG .csv file</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier myo-readings (.txt) ou EMG brut (.csv)</translation>
     </message>
     <message>
         <source>EMG recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrement EMG</translation>
     </message>
     <message>
         <source>EMG recordings (*.txt *.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrements EMG (*.txt *.csv);;Tous les fichiers (*)</translation>
     </message>
     <message>
         <source>%1  %2  (%3 dBm)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1  %2  (%3 dBm)</translation>
     </message>
     <message numerus="yes">
         <source>%n armband(s) found.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n bracelet trouvé.</numerusform>
+            <numerusform>%n bracelets trouvés.</numerusform>
         </translation>
     </message>
     <message>
         <source>the Myo panel closed</source>
-        <translation type="unfinished"></translation>
+        <translation>le panneau Myo a été fermé</translation>
     </message>
     <message>
         <source>Scanning for Myo armbands…</source>
-        <translation type="unfinished"></translation>
+        <translation>Recherche de bracelets Myo…</translation>
     </message>
     <message>
         <source>Streaming.</source>
-        <translation type="unfinished"></translation>
+        <translation>Acquisition en cours.</translation>
     </message>
     <message>
         <source>Streaming. Calibrate before a session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Acquisition en cours. Calibrez avant une session.</translation>
     </message>
     <message>
         <source>Link lost (%1); reconnecting…</source>
-        <translation type="unfinished"></translation>
+        <translation>Liaison perdue (%1)&#xa0;; reconnexion…</translation>
     </message>
     <message>
         <source>Streaming again: resume the session (F6).</source>
-        <translation type="unfinished"></translation>
+        <translation>Acquisition rétablie&#xa0;: reprenez la session (F6).</translation>
     </message>
     <message>
         <source>Disconnected; the armband was left as found.</source>
-        <translation type="unfinished"></translation>
+        <translation>Déconnecté&#xa0;; le bracelet a été laissé dans son état initial.</translation>
     </message>
     <message>
         <source>Connecting to %1…</source>
-        <translation type="unfinished"></translation>
+        <translation>Connexion à %1…</translation>
     </message>
     <message>
         <source>the Myo was disconnected</source>
-        <translation type="unfinished"></translation>
+        <translation>le Myo a été déconnecté</translation>
     </message>
     <message>
         <source>Relax your forearm… 5</source>
-        <translation type="unfinished"></translation>
+        <translation>Relâchez votre avant-bras… 5</translation>
     </message>
     <message>
         <source>Relax your forearm… %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Relâchez votre avant-bras… %1</translation>
     </message>
     <message>
         <source>Flex your wrist and hold… %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Fléchissez le poignet et maintenez… %1</translation>
     </message>
     <message>
         <source>Calibrated: rest %1, flexion %2. Ready.</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibré&#xa0;: repos %1, flexion %2. Prêt.</translation>
     </message>
     <message>
         <source>Calibration failed: %1. Try again.</source>
-        <translation type="unfinished"></translation>
+        <translation>Échec de la calibration&#xa0;: %1. Réessayez.</translation>
     </message>
     <message>
         <source>Choose a recording to replay.</source>
-        <translation type="unfinished"></translation>
+        <translation>Choisissez un enregistrement à rejouer.</translation>
     </message>
     <message>
         <source>Cannot replay %1:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible de rejouer %1&#xa0;:
+%2</translation>
     </message>
     <message>
         <source>Connect the Myo armband first (Scan, then Connect).</source>
-        <translation type="unfinished"></translation>
+        <translation>Connectez d&apos;abord le bracelet Myo (Rechercher, puis Connecter).</translation>
     </message>
     <message>
         <source>Calibrate the Myo armband first (5 s relaxed, then 5 s flexed).</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibrez d&apos;abord le bracelet Myo (5 s relâché, puis 5 s fléchi).</translation>
     </message>
     <message>
         <source>EMG: simulated participant</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG&#xa0;: participant simulé</translation>
     </message>
     <message>
         <source>EMG: recording %1</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG&#xa0;: enregistrement %1</translation>
     </message>
     <message>
         <source>EMG: Myo not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG&#xa0;: Myo non connecté</translation>
     </message>
     <message>
         <source>streaming</source>
-        <translation type="unfinished"></translation>
+        <translation>acquisition</translation>
     </message>
     <message>
         <source>reconnecting</source>
-        <translation type="unfinished"></translation>
+        <translation>reconnexion</translation>
     </message>
     <message>
         <source>connecting</source>
-        <translation type="unfinished"></translation>
+        <translation>connexion</translation>
     </message>
     <message>
         <source>disconnected</source>
-        <translation type="unfinished"></translation>
+        <translation>déconnecté</translation>
     </message>
     <message>
         <source>EMG: Myo %1, battery %2, %3 Hz, %4 lost, %5</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG&#xa0;: Myo %1, batterie %2, %3 Hz, %4 perdus, %5</translation>
     </message>
     <message>
         <source>unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>inconnue</translation>
     </message>
 </context>
 <context>
     <name>FeedbackPad</name>
     <message>
         <source>REWARD</source>
-        <translation type="unfinished"></translation>
+        <translation>RÉCOMPENSE</translation>
     </message>
     <message>
         <source>PUNISH</source>
-        <translation type="unfinished"></translation>
+        <translation>PUNITION</translation>
     </message>
     <message>
         <source>Reward the robot (+). Shortcut: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Récompenser le robot (+). Raccourci&#xa0;: %1</translation>
     </message>
     <message>
         <source>Punish the robot (−). Shortcut: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Punir le robot (−). Raccourci&#xa0;: %1</translation>
     </message>
 </context>
 <context>
     <name>LivePlots</name>
     <message>
         <source>angle (rad)</source>
-        <translation type="unfinished"></translation>
+        <translation>angle (rad)</translation>
     </message>
     <message>
         <source>EMG (0–1)</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG (0–1)</translation>
     </message>
     <message>
         <source>reward</source>
-        <translation type="unfinished"></translation>
+        <translation>récompense</translation>
     </message>
     <message>
         <source>step</source>
-        <translation type="unfinished"></translation>
+        <translation>pas</translation>
     </message>
     <message>
         <source>target ± threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>cible ± seuil</translation>
     </message>
     <message>
         <source>target (right elbow)</source>
-        <translation type="unfinished"></translation>
+        <translation>cible (coude droit)</translation>
     </message>
     <message>
         <source>learner (left elbow)</source>
-        <translation type="unfinished"></translation>
+        <translation>apprenant (coude gauche)</translation>
     </message>
     <message>
         <source>in use</source>
-        <translation type="unfinished"></translation>
+        <translation>utilisé</translation>
     </message>
     <message>
         <source>ideal</source>
-        <translation type="unfinished"></translation>
+        <translation>idéal</translation>
     </message>
     <message>
         <source>Myo envelope</source>
-        <translation type="unfinished"></translation>
+        <translation>enveloppe Myo</translation>
     </message>
     <message>
         <source>MDP reward</source>
-        <translation type="unfinished"></translation>
+        <translation>récompense MDP</translation>
     </message>
     <message>
         <source>human reward (smeared)</source>
-        <translation type="unfinished"></translation>
+        <translation>récompense humaine (étalée dans le temps)</translation>
     </message>
     <message>
         <source>+ press</source>
-        <translation type="unfinished"></translation>
+        <translation>appui +</translation>
     </message>
     <message>
         <source>− press</source>
-        <translation type="unfinished"></translation>
+        <translation>appui −</translation>
     </message>
 </context>
 <context>
     <name>MainWindow</name>
     <message>
         <source>ACRL Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>ACRL Studio</translation>
     </message>
     <message>
         <source>The condition of the next session</source>
-        <translation type="unfinished"></translation>
+        <translation>La condition de la prochaine session</translation>
     </message>
     <message>
         <source>Ready: press Start (F5) to run a %1 session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prêt&#xa0;: appuyez sur Démarrer (F5) pour lancer une session %1.</translation>
     </message>
     <message>
         <source>&amp;Start</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Démarrer</translation>
     </message>
     <message>
         <source>Start a new session (F5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Démarrer une nouvelle session (F5)</translation>
     </message>
     <message>
         <source>&amp;Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Pause</translation>
     </message>
     <message>
         <source>S&amp;top</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Arrêter</translation>
     </message>
     <message>
         <source>End the session early (Shift+F5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrêter la session prématurément (Maj+F5)</translation>
     </message>
     <message>
         <source>&amp;Participant window</source>
-        <translation type="unfinished"></translation>
+        <translation>Fenêtre du &amp;participant</translation>
     </message>
     <message>
         <source>&amp;Session</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Session</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quitter</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>A&amp;ffichage</translation>
     </message>
     <message>
         <source>S&amp;ettings</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Paramètres</translation>
     </message>
     <message>
         <source>&amp;Preferences…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Préférences…</translation>
     </message>
     <message>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Aide</translation>
     </message>
     <message>
         <source>&amp;About ACRL Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>À &amp;propos d&apos;ACRL Studio</translation>
     </message>
     <message>
         <source>Session</source>
-        <translation type="unfinished"></translation>
+        <translation>Session</translation>
     </message>
     <message>
         <source>Condition: </source>
-        <translation type="unfinished"></translation>
+        <translation>Condition&#xa0;: </translation>
     </message>
     <message>
         <source>Cannot start</source>
-        <translation type="unfinished"></translation>
+        <translation>Démarrage impossible</translation>
     </message>
     <message>
         <source>No EMG source is ready.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune source EMG n&apos;est prête.</translation>
     </message>
     <message>
         <source>Still paused</source>
-        <translation type="unfinished"></translation>
+        <translation>Toujours en pause</translation>
     </message>
     <message>
         <source>The EMG source is not back yet: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>La source EMG n&apos;est toujours pas rétablie&#xa0;: %1</translation>
     </message>
     <message>
         <source>Stop the session?</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrêter la session&#xa0;?</translation>
     </message>
     <message>
         <source>The run will be saved as aborted. Stop it?</source>
-        <translation type="unfinished"></translation>
+        <translation>La passation sera enregistrée comme abandonnée. L&apos;arrêter&#xa0;?</translation>
     </message>
     <message>
         <source>&amp;Resume</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Reprendre</translation>
     </message>
     <message>
         <source>Resume the session (F6)</source>
-        <translation type="unfinished"></translation>
+        <translation>Reprendre la session (F6)</translation>
     </message>
     <message>
         <source>Pause the session (F6)</source>
-        <translation type="unfinished"></translation>
+        <translation>Mettre la session en pause (F6)</translation>
     </message>
     <message>
         <source>Paused.</source>
-        <translation type="unfinished"></translation>
+        <translation>En pause.</translation>
     </message>
     <message>
         <source>Paused by itself: %1. Resume (F6) once the source is back.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pause automatique&#xa0;: %1. Reprenez (F6) dès que la source est rétablie.</translation>
     </message>
     <message>
         <source>Session complete: saved.</source>
-        <translation type="unfinished"></translation>
+        <translation>Session terminée&#xa0;: enregistrée.</translation>
     </message>
     <message>
         <source>Session stopped: saved as aborted.</source>
-        <translation type="unfinished"></translation>
+        <translation>Session arrêtée&#xa0;: enregistrée comme abandonnée.</translation>
     </message>
     <message>
         <source>Session failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Échec de la session&#xa0;: %1</translation>
     </message>
     <message>
         <source>This condition takes no feedback.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cette condition ne prévoit pas de rétroaction.</translation>
     </message>
     <message>
         <source>Condition: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Condition&#xa0;: %1</translation>
     </message>
     <message>
         <source>Step %1/%2</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas %1/%2</translation>
     </message>
     <message>
         <source>%1 elapsed, %2 left</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 écoulé, %2 restant</translation>
     </message>
     <message>
         <source>MAE %1 rad (last window %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>MAE %1 rad (dernière fenêtre %2)</translation>
     </message>
     <message>
         <source>Feedback: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Rétroactions&#xa0;: %1</translation>
     </message>
     <message>
         <source>EMG: simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG&#xa0;: simulé</translation>
     </message>
     <message>
         <source>EMG: none</source>
-        <translation type="unfinished"></translation>
+        <translation>EMG&#xa0;: aucune source</translation>
     </message>
     <message>
         <source>Saved: %1 steps</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistré&#xa0;: %1 pas</translation>
     </message>
     <message>
         <source>NOT SAVING: %1 (retrying; nothing is lost)</source>
-        <translation type="unfinished"></translation>
+        <translation>ENREGISTREMENT IMPOSSIBLE&#xa0;: %1 (nouvelle tentative&#xa0;; rien n&apos;est perdu)</translation>
     </message>
     <message>
         <source>Preferences</source>
-        <translation type="unfinished"></translation>
+        <translation>Préférences</translation>
     </message>
     <message>
         <source>REWARD shortcut:</source>
-        <translation type="unfinished"></translation>
+        <translation>Raccourci RÉCOMPENSE&#xa0;:</translation>
     </message>
     <message>
         <source>PUNISH shortcut:</source>
-        <translation type="unfinished"></translation>
+        <translation>Raccourci PUNITION&#xa0;:</translation>
     </message>
     <message>
         <source>Study database: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Base de données de l&apos;étude&#xa0;: %1</translation>
     </message>
     <message>
         <source>Quit during a session?</source>
-        <translation type="unfinished"></translation>
+        <translation>Quitter pendant une session&#xa0;?</translation>
     </message>
     <message>
         <source>The session will be stopped and saved as aborted. Quit?</source>
-        <translation type="unfinished"></translation>
+        <translation>La session sera arrêtée et enregistrée comme abandonnée. Quitter&#xa0;?</translation>
     </message>
 </context>
 <context>
     <name>ParticipantWindow</name>
     <message>
         <source>Robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Robot</translation>
     </message>
 </context>
 <context>
     <name>QObject</name>
     <message>
         <source>ACRL Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>ACRL Studio</translation>
     </message>
     <message>
         <source>Cannot use the parameters file %1:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;utiliser le fichier de paramètres %1&#xa0;:
+%2</translation>
     </message>
     <message>
         <source>Cannot open the study database:
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;ouvrir la base de données de l&apos;étude&#xa0;:
+%1</translation>
     </message>
     <message>
         <source>Interrupted runs</source>
-        <translation type="unfinished"></translation>
+        <translation>Passations interrompues</translation>
     </message>
     <message numerus="yes">
         <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n passation s&apos;est terminée sans être clôturée (l&apos;application s&apos;est arrêtée pendant son déroulement). Elle est marquée comme interrompue&#xa0;; ses pas jusqu&apos;à la dernière seconde sont conservés.</numerusform>
+            <numerusform>%n passations se sont terminées sans être clôturées (l&apos;application s&apos;est arrêtée pendant leur déroulement). Elles sont marquées comme interrompues&#xa0;; leurs pas jusqu&apos;à la dernière seconde sont conservés.</numerusform>
         </translation>
     </message>
 </context>
@@ -521,129 +524,129 @@
     <name>SessionController</name>
     <message>
         <source>No condition chosen.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune condition choisie.</translation>
     </message>
 </context>
 <context>
     <name>StudioOptions</name>
     <message>
         <source>Interactive actor-critic RL user studies: a learning robot arm, live plots, and the participant&apos;s EMG control and REWARD/PUNISH feedback.</source>
-        <translation type="unfinished"></translation>
+        <translation>Études utilisateur en apprentissage par renforcement acteur-critique interactif&#xa0;: un bras robotique qui apprend, des courbes en direct, ainsi que la commande EMG et la rétroaction RÉCOMPENSE/PUNITION du participant.</translation>
     </message>
     <message>
         <source>Study database file.</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier de la base de données de l&apos;étude.</translation>
     </message>
     <message>
         <source>Condition to preselect: C, CF, F, simCF, simC.</source>
-        <translation type="unfinished"></translation>
+        <translation>Condition à présélectionner&#xa0;: C, CF, F, simCF, simC.</translation>
     </message>
     <message>
         <source>EMG source: simulated, myo or file:PATH.</source>
-        <translation type="unfinished"></translation>
+        <translation>Source EMG&#xa0;: simulated, myo ou file:CHEMIN.</translation>
     </message>
     <message>
         <source>Language: en, fr or de.</source>
-        <translation type="unfinished"></translation>
+        <translation>Langue&#xa0;: en, fr ou de.</translation>
     </message>
     <message>
         <source>Seed of the first session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Graine aléatoire de la première session.</translation>
     </message>
     <message>
         <source>Parameters file (key=value or JSON).</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier de paramètres (clé=valeur ou JSON).</translation>
     </message>
     <message>
         <source>Open the participant&apos;s window.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ouvrir la fenêtre du participant.</translation>
     </message>
     <message>
         <source>Start the preselected session at once.</source>
-        <translation type="unfinished"></translation>
+        <translation>Démarrer immédiatement la session présélectionnée.</translation>
     </message>
     <message>
         <source>Quit this many seconds after starting.</source>
-        <translation type="unfinished"></translation>
+        <translation>Quitter ce nombre de secondes après le démarrage.</translation>
     </message>
     <message>
         <source>Save the main window to this PNG before quitting.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer la fenêtre principale dans ce fichier PNG avant de quitter.</translation>
     </message>
     <message>
         <source>Print the step-timing summary when quitting.</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher le récapitulatif des durées de pas en quittant.</translation>
     </message>
     <message>
         <source>unknown condition &quot;%1&quot; (use one of %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>condition inconnue «&#xa0;%1&#xa0;» (utilisez l&apos;une des suivantes&#xa0;: %2)</translation>
     </message>
     <message>
         <source>unknown EMG source &quot;%1&quot; (use simulated, myo or file:PATH)</source>
-        <translation type="unfinished"></translation>
+        <translation>source EMG inconnue «&#xa0;%1&#xa0;» (utilisez simulated, myo ou file:CHEMIN)</translation>
     </message>
     <message>
         <source>unknown language &quot;%1&quot; (use en, fr or de)</source>
-        <translation type="unfinished"></translation>
+        <translation>langue inconnue «&#xa0;%1&#xa0;» (utilisez en, fr ou de)</translation>
     </message>
     <message>
         <source>--seed wants a whole number, not &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>--seed attend un nombre entier, pas «&#xa0;%1&#xa0;»</translation>
     </message>
     <message>
         <source>--quit-after wants a positive number of seconds</source>
-        <translation type="unfinished"></translation>
+        <translation>--quit-after attend un nombre de secondes positif</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui</name>
     <message>
         <source>No error.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune erreur.</translation>
     </message>
     <message>
         <source>This computer has no Bluetooth adapter.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cet ordinateur n&apos;a pas d&apos;adaptateur Bluetooth.</translation>
     </message>
     <message>
         <source>Bluetooth is switched off. Switch it on and try again.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le Bluetooth est désactivé. Activez-le et réessayez.</translation>
     </message>
     <message>
         <source>The Bluetooth adapter could not scan.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;adaptateur Bluetooth n&apos;a pas pu lancer la recherche.</translation>
     </message>
     <message>
         <source>This program may not use Bluetooth (permission denied).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce programme n&apos;est pas autorisé à utiliser le Bluetooth (permission refusée).</translation>
     </message>
     <message>
         <source>No Myo armband found. Is it charged and near?</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun bracelet Myo trouvé. Est-il chargé et à proximité&#xa0;?</translation>
     </message>
     <message>
         <source>The armband refused the connection.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le bracelet a refusé la connexion.</translation>
     </message>
     <message>
         <source>Connecting to the armband took too long.</source>
-        <translation type="unfinished"></translation>
+        <translation>La connexion au bracelet a pris trop de temps.</translation>
     </message>
     <message>
         <source>The device does not offer the Myo&apos;s services.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;appareil ne propose pas les services du Myo.</translation>
     </message>
     <message>
         <source>The armband did not confirm a command.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le bracelet n&apos;a pas confirmé une commande.</translation>
     </message>
     <message>
         <source>The link to the armband was lost.</source>
-        <translation type="unfinished"></translation>
+        <translation>La liaison avec le bracelet a été perdue.</translation>
     </message>
     <message>
         <source>Unknown Bluetooth error.</source>
-        <translation type="unfinished"></translation>
+        <translation>Erreur Bluetooth inconnue.</translation>
     </message>
 </context>
 </TS>
