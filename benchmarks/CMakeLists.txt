@@ -11,3 +11,6 @@ target_link_libraries(acrl-bench-robot PRIVATE acrl_options acrl_robot_simbody a
 add_executable(acrl-bench-emg bench_emg.cc)
 target_link_libraries(acrl-bench-emg PRIVATE acrl_options acrl_emg benchmark::benchmark)
 target_compile_definitions(acrl-bench-emg PRIVATE ACRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(acrl-bench-plots bench_plots.cc)
+target_link_libraries(acrl-bench-plots PRIVATE acrl_options acrl_ui_live_plots benchmark::benchmark)

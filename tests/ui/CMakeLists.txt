@@ -10,3 +10,4 @@ function(acrl_add_qt_test name)
 endfunction()
 
 acrl_add_qt_test(test_arm_view acrl_ui_arm_view)
+acrl_add_qt_test(test_live_plots acrl_ui_live_plots)
