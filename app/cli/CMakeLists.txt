@@ -5,7 +5,7 @@ target_link_libraries(acrl_cli_commands PUBLIC acrl_options acrl_batch acrl_rend
 # acrl-cli emg
 target_link_libraries(acrl_cli_commands PUBLIC acrl_emg)
 # acrl-cli myo
-target_link_libraries(acrl_cli_commands PUBLIC acrl_device_protocol)
+target_link_libraries(acrl_cli_commands PUBLIC acrl_device_myo acrl_emg)
 
 add_executable(acrl-cli main.cpp)
 target_link_libraries(acrl-cli PRIVATE acrl_cli_commands)

@@ -26,3 +26,20 @@ if(ACRL_CLANGXX)
 else()
   message(WARNING "clang++ not found: the Myo protocol fuzz test is not built (dev.sh installs clang)")
 endif()
+
+# The Bluetooth LE client. test_myo_no_adapter runs it on this computer as it is (no adapter);
+# test_myo_mock_bluez runs it, and acrl-cli myo, over QtBluetooth's BlueZ D-Bus backend against
+# mock_bluez.py on a private dbus-daemon (see README.md here). Label "device"; each test runs
+# in its own process (Qt opens the system bus once per process), a few seconds each.
+function(acrl_add_device_test name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE acrl_options acrl_device_myo acrl_emg acrl_io Qt6::Test
+                        GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ACRL_CLI_PATH="$<TARGET_FILE:acrl-cli>"
+                             ACRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  add_dependencies(${name} acrl-cli)
+  gtest_discover_tests(${name} PROPERTIES LABELS device TIMEOUT 90 DISCOVERY_TIMEOUT 60)
+endfunction()
+acrl_add_device_test(test_myo_no_adapter)
+acrl_add_device_test(test_myo_mock_bluez)
