@@ -2,7 +2,170 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
-    <name>AboutDialog</name>
+    <name>ArmOverlay</name>
+    <message>
+        <source>step %1 / %2</source>
+        <translation>Schritt %1 / %2</translation>
+    </message>
+    <message>
+        <source>step %1</source>
+        <translation>Schritt %1</translation>
+    </message>
+</context>
+<context>
+    <name>MyoError</name>
+    <message>
+        <source>No error.</source>
+        <translation>Kein Fehler.</translation>
+    </message>
+    <message>
+        <source>This computer has no Bluetooth adapter.</source>
+        <translation>Dieser Computer hat keinen Bluetooth-Adapter.</translation>
+    </message>
+    <message>
+        <source>Bluetooth is switched off. Switch it on and try again.</source>
+        <translation>Bluetooth ist ausgeschaltet. Schalten Sie es ein und versuchen Sie es erneut.</translation>
+    </message>
+    <message>
+        <source>The Bluetooth adapter could not scan.</source>
+        <translation>Der Bluetooth-Adapter konnte keine Gerätesuche durchführen.</translation>
+    </message>
+    <message>
+        <source>This program may not use Bluetooth (permission denied).</source>
+        <translation>Dieses Programm darf Bluetooth nicht verwenden (Zugriff verweigert).</translation>
+    </message>
+    <message>
+        <source>No Myo armband found. Is it charged and near?</source>
+        <translation>Kein Myo-Armband gefunden. Ist es geladen und in der Nähe?</translation>
+    </message>
+    <message>
+        <source>The armband refused the connection.</source>
+        <translation>Das Armband hat die Verbindung abgelehnt.</translation>
+    </message>
+    <message>
+        <source>Connecting to the armband took too long.</source>
+        <translation>Der Verbindungsaufbau zum Armband hat zu lange gedauert.</translation>
+    </message>
+    <message>
+        <source>The device does not offer the Myo&apos;s services.</source>
+        <translation>Das Gerät bietet die Myo-Dienste nicht an.</translation>
+    </message>
+    <message>
+        <source>The armband did not confirm a command.</source>
+        <translation>Das Armband hat einen Befehl nicht bestätigt.</translation>
+    </message>
+    <message>
+        <source>The link to the armband was lost.</source>
+        <translation>Die Verbindung zum Armband ist abgebrochen.</translation>
+    </message>
+    <message>
+        <source>Unknown Bluetooth error.</source>
+        <translation>Unbekannter Bluetooth-Fehler.</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>ACRL Studio</source>
+        <translation>ACRL Studio</translation>
+    </message>
+    <message>
+        <source>Cannot use the parameters file %1:
+%2</source>
+        <translation>Die Parameterdatei %1 kann nicht verwendet werden:
+%2</translation>
+    </message>
+    <message>
+        <source>Cannot open the study database:
+%1</source>
+        <translation>Die Studiendatenbank kann nicht geöffnet werden:
+%1</translation>
+    </message>
+    <message>
+        <source>Interrupted runs</source>
+        <translation>Unterbrochene Durchgänge</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
+        <translation>
+            <numerusform>%n Durchgang wurde nicht ordnungsgemäß abgeschlossen (die Anwendung wurde währenddessen beendet). Er ist als unterbrochen markiert; seine Schritte bis zur letzten Sekunde bleiben erhalten.</numerusform>
+            <numerusform>%n Durchgänge wurden nicht ordnungsgemäß abgeschlossen (die Anwendung wurde währenddessen beendet). Sie sind als unterbrochen markiert; ihre Schritte bis zur letzten Sekunde bleiben erhalten.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>StudioOptions</name>
+    <message>
+        <source>Interactive actor-critic RL user studies: a learning robot arm, live plots, and the participant&apos;s EMG control and REWARD/PUNISH feedback.</source>
+        <translation>Nutzerstudien zu interaktivem Actor-Critic-RL: ein lernender Roboterarm, Live-Diagramme sowie EMG-Steuerung und BELOHNUNG/BESTRAFUNG-Feedback des Teilnehmers.</translation>
+    </message>
+    <message>
+        <source>Study database file.</source>
+        <translation>Datei der Studiendatenbank.</translation>
+    </message>
+    <message>
+        <source>Condition to preselect: C, CF, F, simCF, simC.</source>
+        <translation>Vorauszuwählende Bedingung: C, CF, F, simCF, simC.</translation>
+    </message>
+    <message>
+        <source>EMG source: simulated, myo or file:PATH.</source>
+        <translation>EMG-Quelle: simulated, myo oder file:PFAD.</translation>
+    </message>
+    <message>
+        <source>Language: en, fr or de.</source>
+        <translation>Sprache: en, fr oder de.</translation>
+    </message>
+    <message>
+        <source>Seed of the first session.</source>
+        <translation>Zufallsstartwert (Seed) der ersten Sitzung.</translation>
+    </message>
+    <message>
+        <source>Parameters file (key=value or JSON).</source>
+        <translation>Parameterdatei (Schlüssel=Wert oder JSON).</translation>
+    </message>
+    <message>
+        <source>Open the participant&apos;s window.</source>
+        <translation>Das Teilnehmerfenster öffnen.</translation>
+    </message>
+    <message>
+        <source>Start the preselected session at once.</source>
+        <translation>Die vorausgewählte Sitzung sofort starten.</translation>
+    </message>
+    <message>
+        <source>Quit this many seconds after starting.</source>
+        <translation>So viele Sekunden nach dem Start beenden.</translation>
+    </message>
+    <message>
+        <source>Save the main window to this PNG before quitting.</source>
+        <translation>Das Hauptfenster vor dem Beenden in diese PNG-Datei speichern.</translation>
+    </message>
+    <message>
+        <source>Print the step-timing summary when quitting.</source>
+        <translation>Beim Beenden die Übersicht der Schrittzeiten ausgeben.</translation>
+    </message>
+    <message>
+        <source>unknown condition &quot;%1&quot; (use one of %2)</source>
+        <translation>unbekannte Bedingung „%1“ (verwenden Sie eine von: %2)</translation>
+    </message>
+    <message>
+        <source>unknown EMG source &quot;%1&quot; (use simulated, myo or file:PATH)</source>
+        <translation>unbekannte EMG-Quelle „%1“ (verwenden Sie simulated, myo oder file:PFAD)</translation>
+    </message>
+    <message>
+        <source>unknown language &quot;%1&quot; (use en, fr or de)</source>
+        <translation>unbekannte Sprache „%1“ (verwenden Sie en, fr oder de)</translation>
+    </message>
+    <message>
+        <source>--seed wants a whole number, not &quot;%1&quot;</source>
+        <translation>--seed erwartet eine ganze Zahl, nicht „%1“</translation>
+    </message>
+    <message>
+        <source>--quit-after wants a positive number of seconds</source>
+        <translation>--quit-after erwartet eine positive Anzahl Sekunden</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::AboutDialog</name>
     <message>
         <source>About ACRL Studio</source>
         <translation>Über ACRL Studio</translation>
@@ -17,25 +180,14 @@
     </message>
 </context>
 <context>
-    <name>ArmOverlay</name>
-    <message>
-        <source>step %1 / %2</source>
-        <translation>Schritt %1 / %2</translation>
-    </message>
-    <message>
-        <source>step %1</source>
-        <translation>Schritt %1</translation>
-    </message>
-</context>
-<context>
-    <name>ArmView</name>
+    <name>acrl::ui::ArmView</name>
     <message>
         <source>The arm view cannot be drawn: %1</source>
         <translation>Die Armansicht kann nicht gezeichnet werden: %1</translation>
     </message>
 </context>
 <context>
-    <name>EmgSourcePanel</name>
+    <name>acrl::ui::EmgSourcePanel</name>
     <message>
         <source>Simulated participant</source>
         <translation>Simulierter Teilnehmer</translation>
@@ -211,7 +363,7 @@
     </message>
 </context>
 <context>
-    <name>FeedbackPad</name>
+    <name>acrl::ui::FeedbackPad</name>
     <message>
         <source>REWARD</source>
         <translation>BELOHNUNG</translation>
@@ -230,7 +382,7 @@
     </message>
 </context>
 <context>
-    <name>LivePlots</name>
+    <name>acrl::ui::LivePlots</name>
     <message>
         <source>angle (rad)</source>
         <translation>Winkel (rad)</translation>
@@ -289,7 +441,7 @@
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
+    <name>acrl::ui::MainWindow</name>
     <message>
         <source>ACRL Studio</source>
         <translation>ACRL Studio</translation>
@@ -484,169 +636,17 @@
     </message>
 </context>
 <context>
-    <name>ParticipantWindow</name>
+    <name>acrl::ui::ParticipantWindow</name>
     <message>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
 </context>
 <context>
-    <name>QObject</name>
-    <message>
-        <source>ACRL Studio</source>
-        <translation>ACRL Studio</translation>
-    </message>
-    <message>
-        <source>Cannot use the parameters file %1:
-%2</source>
-        <translation>Die Parameterdatei %1 kann nicht verwendet werden:
-%2</translation>
-    </message>
-    <message>
-        <source>Cannot open the study database:
-%1</source>
-        <translation>Die Studiendatenbank kann nicht geöffnet werden:
-%1</translation>
-    </message>
-    <message>
-        <source>Interrupted runs</source>
-        <translation>Unterbrochene Durchgänge</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
-        <translation>
-            <numerusform>%n Durchgang wurde nicht ordnungsgemäß abgeschlossen (die Anwendung wurde währenddessen beendet). Er ist als unterbrochen markiert; seine Schritte bis zur letzten Sekunde bleiben erhalten.</numerusform>
-            <numerusform>%n Durchgänge wurden nicht ordnungsgemäß abgeschlossen (die Anwendung wurde währenddessen beendet). Sie sind als unterbrochen markiert; ihre Schritte bis zur letzten Sekunde bleiben erhalten.</numerusform>
-        </translation>
-    </message>
-</context>
-<context>
-    <name>SessionController</name>
+    <name>acrl::ui::SessionController</name>
     <message>
         <source>No condition chosen.</source>
         <translation>Keine Bedingung ausgewählt.</translation>
-    </message>
-</context>
-<context>
-    <name>StudioOptions</name>
-    <message>
-        <source>Interactive actor-critic RL user studies: a learning robot arm, live plots, and the participant&apos;s EMG control and REWARD/PUNISH feedback.</source>
-        <translation>Nutzerstudien zu interaktivem Actor-Critic-RL: ein lernender Roboterarm, Live-Diagramme sowie EMG-Steuerung und BELOHNUNG/BESTRAFUNG-Feedback des Teilnehmers.</translation>
-    </message>
-    <message>
-        <source>Study database file.</source>
-        <translation>Datei der Studiendatenbank.</translation>
-    </message>
-    <message>
-        <source>Condition to preselect: C, CF, F, simCF, simC.</source>
-        <translation>Vorauszuwählende Bedingung: C, CF, F, simCF, simC.</translation>
-    </message>
-    <message>
-        <source>EMG source: simulated, myo or file:PATH.</source>
-        <translation>EMG-Quelle: simulated, myo oder file:PFAD.</translation>
-    </message>
-    <message>
-        <source>Language: en, fr or de.</source>
-        <translation>Sprache: en, fr oder de.</translation>
-    </message>
-    <message>
-        <source>Seed of the first session.</source>
-        <translation>Zufallsstartwert (Seed) der ersten Sitzung.</translation>
-    </message>
-    <message>
-        <source>Parameters file (key=value or JSON).</source>
-        <translation>Parameterdatei (Schlüssel=Wert oder JSON).</translation>
-    </message>
-    <message>
-        <source>Open the participant&apos;s window.</source>
-        <translation>Das Teilnehmerfenster öffnen.</translation>
-    </message>
-    <message>
-        <source>Start the preselected session at once.</source>
-        <translation>Die vorausgewählte Sitzung sofort starten.</translation>
-    </message>
-    <message>
-        <source>Quit this many seconds after starting.</source>
-        <translation>So viele Sekunden nach dem Start beenden.</translation>
-    </message>
-    <message>
-        <source>Save the main window to this PNG before quitting.</source>
-        <translation>Das Hauptfenster vor dem Beenden in diese PNG-Datei speichern.</translation>
-    </message>
-    <message>
-        <source>Print the step-timing summary when quitting.</source>
-        <translation>Beim Beenden die Übersicht der Schrittzeiten ausgeben.</translation>
-    </message>
-    <message>
-        <source>unknown condition &quot;%1&quot; (use one of %2)</source>
-        <translation>unbekannte Bedingung „%1“ (verwenden Sie eine von: %2)</translation>
-    </message>
-    <message>
-        <source>unknown EMG source &quot;%1&quot; (use simulated, myo or file:PATH)</source>
-        <translation>unbekannte EMG-Quelle „%1“ (verwenden Sie simulated, myo oder file:PFAD)</translation>
-    </message>
-    <message>
-        <source>unknown language &quot;%1&quot; (use en, fr or de)</source>
-        <translation>unbekannte Sprache „%1“ (verwenden Sie en, fr oder de)</translation>
-    </message>
-    <message>
-        <source>--seed wants a whole number, not &quot;%1&quot;</source>
-        <translation>--seed erwartet eine ganze Zahl, nicht „%1“</translation>
-    </message>
-    <message>
-        <source>--quit-after wants a positive number of seconds</source>
-        <translation>--quit-after erwartet eine positive Anzahl Sekunden</translation>
-    </message>
-</context>
-<context>
-    <name>acrl::ui</name>
-    <message>
-        <source>No error.</source>
-        <translation>Kein Fehler.</translation>
-    </message>
-    <message>
-        <source>This computer has no Bluetooth adapter.</source>
-        <translation>Dieser Computer hat keinen Bluetooth-Adapter.</translation>
-    </message>
-    <message>
-        <source>Bluetooth is switched off. Switch it on and try again.</source>
-        <translation>Bluetooth ist ausgeschaltet. Schalten Sie es ein und versuchen Sie es erneut.</translation>
-    </message>
-    <message>
-        <source>The Bluetooth adapter could not scan.</source>
-        <translation>Der Bluetooth-Adapter konnte keine Gerätesuche durchführen.</translation>
-    </message>
-    <message>
-        <source>This program may not use Bluetooth (permission denied).</source>
-        <translation>Dieses Programm darf Bluetooth nicht verwenden (Zugriff verweigert).</translation>
-    </message>
-    <message>
-        <source>No Myo armband found. Is it charged and near?</source>
-        <translation>Kein Myo-Armband gefunden. Ist es geladen und in der Nähe?</translation>
-    </message>
-    <message>
-        <source>The armband refused the connection.</source>
-        <translation>Das Armband hat die Verbindung abgelehnt.</translation>
-    </message>
-    <message>
-        <source>Connecting to the armband took too long.</source>
-        <translation>Der Verbindungsaufbau zum Armband hat zu lange gedauert.</translation>
-    </message>
-    <message>
-        <source>The device does not offer the Myo&apos;s services.</source>
-        <translation>Das Gerät bietet die Myo-Dienste nicht an.</translation>
-    </message>
-    <message>
-        <source>The armband did not confirm a command.</source>
-        <translation>Das Armband hat einen Befehl nicht bestätigt.</translation>
-    </message>
-    <message>
-        <source>The link to the armband was lost.</source>
-        <translation>Die Verbindung zum Armband ist abgebrochen.</translation>
-    </message>
-    <message>
-        <source>Unknown Bluetooth error.</source>
-        <translation>Unbekannter Bluetooth-Fehler.</translation>
     </message>
 </context>
 </TS>

@@ -2,7 +2,168 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
-    <name>AboutDialog</name>
+    <name>ArmOverlay</name>
+    <message>
+        <source>step %1 / %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>MyoError</name>
+    <message>
+        <source>No error.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This computer has no Bluetooth adapter.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bluetooth is switched off. Switch it on and try again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Bluetooth adapter could not scan.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This program may not use Bluetooth (permission denied).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No Myo armband found. Is it charged and near?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The armband refused the connection.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connecting to the armband took too long.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The device does not offer the Myo&apos;s services.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The armband did not confirm a command.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The link to the armband was lost.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown Bluetooth error.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>ACRL Studio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot use the parameters file %1:
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the study database:
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interrupted runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>StudioOptions</name>
+    <message>
+        <source>Interactive actor-critic RL user studies: a learning robot arm, live plots, and the participant&apos;s EMG control and REWARD/PUNISH feedback.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study database file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Condition to preselect: C, CF, F, simCF, simC.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EMG source: simulated, myo or file:PATH.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Language: en, fr or de.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed of the first session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameters file (key=value or JSON).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open the participant&apos;s window.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start the preselected session at once.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quit this many seconds after starting.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the main window to this PNG before quitting.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print the step-timing summary when quitting.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown condition &quot;%1&quot; (use one of %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown EMG source &quot;%1&quot; (use simulated, myo or file:PATH)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown language &quot;%1&quot; (use en, fr or de)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--seed wants a whole number, not &quot;%1&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--quit-after wants a positive number of seconds</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::AboutDialog</name>
     <message>
         <source>About ACRL Studio</source>
         <translation type="unfinished"></translation>
@@ -17,25 +178,14 @@
     </message>
 </context>
 <context>
-    <name>ArmOverlay</name>
-    <message>
-        <source>step %1 / %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>step %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>ArmView</name>
+    <name>acrl::ui::ArmView</name>
     <message>
         <source>The arm view cannot be drawn: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
-    <name>EmgSourcePanel</name>
+    <name>acrl::ui::EmgSourcePanel</name>
     <message>
         <source>Simulated participant</source>
         <translation type="unfinished"></translation>
@@ -210,7 +360,7 @@
     </message>
 </context>
 <context>
-    <name>FeedbackPad</name>
+    <name>acrl::ui::FeedbackPad</name>
     <message>
         <source>REWARD</source>
         <translation type="unfinished"></translation>
@@ -229,7 +379,7 @@
     </message>
 </context>
 <context>
-    <name>LivePlots</name>
+    <name>acrl::ui::LivePlots</name>
     <message>
         <source>angle (rad)</source>
         <translation type="unfinished"></translation>
@@ -288,7 +438,7 @@
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
+    <name>acrl::ui::MainWindow</name>
     <message>
         <source>ACRL Studio</source>
         <translation type="unfinished"></translation>
@@ -483,166 +633,16 @@
     </message>
 </context>
 <context>
-    <name>ParticipantWindow</name>
+    <name>acrl::ui::ParticipantWindow</name>
     <message>
         <source>Robot</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
-    <name>QObject</name>
-    <message>
-        <source>ACRL Studio</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot use the parameters file %1:
-%2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot open the study database:
-%1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Interrupted runs</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message numerus="yes">
-        <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-        </translation>
-    </message>
-</context>
-<context>
-    <name>SessionController</name>
+    <name>acrl::ui::SessionController</name>
     <message>
         <source>No condition chosen.</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>StudioOptions</name>
-    <message>
-        <source>Interactive actor-critic RL user studies: a learning robot arm, live plots, and the participant&apos;s EMG control and REWARD/PUNISH feedback.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Study database file.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Condition to preselect: C, CF, F, simCF, simC.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>EMG source: simulated, myo or file:PATH.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Language: en, fr or de.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Seed of the first session.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Parameters file (key=value or JSON).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Open the participant&apos;s window.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Start the preselected session at once.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Quit this many seconds after starting.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save the main window to this PNG before quitting.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Print the step-timing summary when quitting.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>unknown condition &quot;%1&quot; (use one of %2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>unknown EMG source &quot;%1&quot; (use simulated, myo or file:PATH)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>unknown language &quot;%1&quot; (use en, fr or de)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>--seed wants a whole number, not &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>--quit-after wants a positive number of seconds</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>acrl::ui</name>
-    <message>
-        <source>No error.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>This computer has no Bluetooth adapter.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Bluetooth is switched off. Switch it on and try again.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The Bluetooth adapter could not scan.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>This program may not use Bluetooth (permission denied).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>No Myo armband found. Is it charged and near?</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The armband refused the connection.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Connecting to the armband took too long.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The device does not offer the Myo&apos;s services.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The armband did not confirm a command.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The link to the armband was lost.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Unknown Bluetooth error.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

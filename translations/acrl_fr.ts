@@ -2,7 +2,170 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
-    <name>AboutDialog</name>
+    <name>ArmOverlay</name>
+    <message>
+        <source>step %1 / %2</source>
+        <translation>pas %1 / %2</translation>
+    </message>
+    <message>
+        <source>step %1</source>
+        <translation>pas %1</translation>
+    </message>
+</context>
+<context>
+    <name>MyoError</name>
+    <message>
+        <source>No error.</source>
+        <translation>Aucune erreur.</translation>
+    </message>
+    <message>
+        <source>This computer has no Bluetooth adapter.</source>
+        <translation>Cet ordinateur n&apos;a pas d&apos;adaptateur Bluetooth.</translation>
+    </message>
+    <message>
+        <source>Bluetooth is switched off. Switch it on and try again.</source>
+        <translation>Le Bluetooth est désactivé. Activez-le et réessayez.</translation>
+    </message>
+    <message>
+        <source>The Bluetooth adapter could not scan.</source>
+        <translation>L&apos;adaptateur Bluetooth n&apos;a pas pu lancer la recherche.</translation>
+    </message>
+    <message>
+        <source>This program may not use Bluetooth (permission denied).</source>
+        <translation>Ce programme n&apos;est pas autorisé à utiliser le Bluetooth (permission refusée).</translation>
+    </message>
+    <message>
+        <source>No Myo armband found. Is it charged and near?</source>
+        <translation>Aucun bracelet Myo trouvé. Est-il chargé et à proximité&#xa0;?</translation>
+    </message>
+    <message>
+        <source>The armband refused the connection.</source>
+        <translation>Le bracelet a refusé la connexion.</translation>
+    </message>
+    <message>
+        <source>Connecting to the armband took too long.</source>
+        <translation>La connexion au bracelet a pris trop de temps.</translation>
+    </message>
+    <message>
+        <source>The device does not offer the Myo&apos;s services.</source>
+        <translation>L&apos;appareil ne propose pas les services du Myo.</translation>
+    </message>
+    <message>
+        <source>The armband did not confirm a command.</source>
+        <translation>Le bracelet n&apos;a pas confirmé une commande.</translation>
+    </message>
+    <message>
+        <source>The link to the armband was lost.</source>
+        <translation>La liaison avec le bracelet a été perdue.</translation>
+    </message>
+    <message>
+        <source>Unknown Bluetooth error.</source>
+        <translation>Erreur Bluetooth inconnue.</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>ACRL Studio</source>
+        <translation>ACRL Studio</translation>
+    </message>
+    <message>
+        <source>Cannot use the parameters file %1:
+%2</source>
+        <translation>Impossible d&apos;utiliser le fichier de paramètres %1&#xa0;:
+%2</translation>
+    </message>
+    <message>
+        <source>Cannot open the study database:
+%1</source>
+        <translation>Impossible d&apos;ouvrir la base de données de l&apos;étude&#xa0;:
+%1</translation>
+    </message>
+    <message>
+        <source>Interrupted runs</source>
+        <translation>Passations interrompues</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
+        <translation>
+            <numerusform>%n passation s&apos;est terminée sans être clôturée (l&apos;application s&apos;est arrêtée pendant son déroulement). Elle est marquée comme interrompue&#xa0;; ses pas jusqu&apos;à la dernière seconde sont conservés.</numerusform>
+            <numerusform>%n passations se sont terminées sans être clôturées (l&apos;application s&apos;est arrêtée pendant leur déroulement). Elles sont marquées comme interrompues&#xa0;; leurs pas jusqu&apos;à la dernière seconde sont conservés.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>StudioOptions</name>
+    <message>
+        <source>Interactive actor-critic RL user studies: a learning robot arm, live plots, and the participant&apos;s EMG control and REWARD/PUNISH feedback.</source>
+        <translation>Études utilisateur en apprentissage par renforcement acteur-critique interactif&#xa0;: un bras robotique qui apprend, des courbes en direct, ainsi que la commande EMG et la rétroaction RÉCOMPENSE/PUNITION du participant.</translation>
+    </message>
+    <message>
+        <source>Study database file.</source>
+        <translation>Fichier de la base de données de l&apos;étude.</translation>
+    </message>
+    <message>
+        <source>Condition to preselect: C, CF, F, simCF, simC.</source>
+        <translation>Condition à présélectionner&#xa0;: C, CF, F, simCF, simC.</translation>
+    </message>
+    <message>
+        <source>EMG source: simulated, myo or file:PATH.</source>
+        <translation>Source EMG&#xa0;: simulated, myo ou file:CHEMIN.</translation>
+    </message>
+    <message>
+        <source>Language: en, fr or de.</source>
+        <translation>Langue&#xa0;: en, fr ou de.</translation>
+    </message>
+    <message>
+        <source>Seed of the first session.</source>
+        <translation>Graine aléatoire de la première session.</translation>
+    </message>
+    <message>
+        <source>Parameters file (key=value or JSON).</source>
+        <translation>Fichier de paramètres (clé=valeur ou JSON).</translation>
+    </message>
+    <message>
+        <source>Open the participant&apos;s window.</source>
+        <translation>Ouvrir la fenêtre du participant.</translation>
+    </message>
+    <message>
+        <source>Start the preselected session at once.</source>
+        <translation>Démarrer immédiatement la session présélectionnée.</translation>
+    </message>
+    <message>
+        <source>Quit this many seconds after starting.</source>
+        <translation>Quitter ce nombre de secondes après le démarrage.</translation>
+    </message>
+    <message>
+        <source>Save the main window to this PNG before quitting.</source>
+        <translation>Enregistrer la fenêtre principale dans ce fichier PNG avant de quitter.</translation>
+    </message>
+    <message>
+        <source>Print the step-timing summary when quitting.</source>
+        <translation>Afficher le récapitulatif des durées de pas en quittant.</translation>
+    </message>
+    <message>
+        <source>unknown condition &quot;%1&quot; (use one of %2)</source>
+        <translation>condition inconnue «&#xa0;%1&#xa0;» (utilisez l&apos;une des suivantes&#xa0;: %2)</translation>
+    </message>
+    <message>
+        <source>unknown EMG source &quot;%1&quot; (use simulated, myo or file:PATH)</source>
+        <translation>source EMG inconnue «&#xa0;%1&#xa0;» (utilisez simulated, myo ou file:CHEMIN)</translation>
+    </message>
+    <message>
+        <source>unknown language &quot;%1&quot; (use en, fr or de)</source>
+        <translation>langue inconnue «&#xa0;%1&#xa0;» (utilisez en, fr ou de)</translation>
+    </message>
+    <message>
+        <source>--seed wants a whole number, not &quot;%1&quot;</source>
+        <translation>--seed attend un nombre entier, pas «&#xa0;%1&#xa0;»</translation>
+    </message>
+    <message>
+        <source>--quit-after wants a positive number of seconds</source>
+        <translation>--quit-after attend un nombre de secondes positif</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::AboutDialog</name>
     <message>
         <source>About ACRL Studio</source>
         <translation>À propos d&apos;ACRL Studio</translation>
@@ -17,25 +180,14 @@
     </message>
 </context>
 <context>
-    <name>ArmOverlay</name>
-    <message>
-        <source>step %1 / %2</source>
-        <translation>pas %1 / %2</translation>
-    </message>
-    <message>
-        <source>step %1</source>
-        <translation>pas %1</translation>
-    </message>
-</context>
-<context>
-    <name>ArmView</name>
+    <name>acrl::ui::ArmView</name>
     <message>
         <source>The arm view cannot be drawn: %1</source>
         <translation>Impossible d&apos;afficher la vue du bras&#xa0;: %1</translation>
     </message>
 </context>
 <context>
-    <name>EmgSourcePanel</name>
+    <name>acrl::ui::EmgSourcePanel</name>
     <message>
         <source>Simulated participant</source>
         <translation>Participant simulé</translation>
@@ -211,7 +363,7 @@
     </message>
 </context>
 <context>
-    <name>FeedbackPad</name>
+    <name>acrl::ui::FeedbackPad</name>
     <message>
         <source>REWARD</source>
         <translation>RÉCOMPENSE</translation>
@@ -230,7 +382,7 @@
     </message>
 </context>
 <context>
-    <name>LivePlots</name>
+    <name>acrl::ui::LivePlots</name>
     <message>
         <source>angle (rad)</source>
         <translation>angle (rad)</translation>
@@ -289,7 +441,7 @@
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
+    <name>acrl::ui::MainWindow</name>
     <message>
         <source>ACRL Studio</source>
         <translation>ACRL Studio</translation>
@@ -484,169 +636,17 @@
     </message>
 </context>
 <context>
-    <name>ParticipantWindow</name>
+    <name>acrl::ui::ParticipantWindow</name>
     <message>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
 </context>
 <context>
-    <name>QObject</name>
-    <message>
-        <source>ACRL Studio</source>
-        <translation>ACRL Studio</translation>
-    </message>
-    <message>
-        <source>Cannot use the parameters file %1:
-%2</source>
-        <translation>Impossible d&apos;utiliser le fichier de paramètres %1&#xa0;:
-%2</translation>
-    </message>
-    <message>
-        <source>Cannot open the study database:
-%1</source>
-        <translation>Impossible d&apos;ouvrir la base de données de l&apos;étude&#xa0;:
-%1</translation>
-    </message>
-    <message>
-        <source>Interrupted runs</source>
-        <translation>Passations interrompues</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
-        <translation>
-            <numerusform>%n passation s&apos;est terminée sans être clôturée (l&apos;application s&apos;est arrêtée pendant son déroulement). Elle est marquée comme interrompue&#xa0;; ses pas jusqu&apos;à la dernière seconde sont conservés.</numerusform>
-            <numerusform>%n passations se sont terminées sans être clôturées (l&apos;application s&apos;est arrêtée pendant leur déroulement). Elles sont marquées comme interrompues&#xa0;; leurs pas jusqu&apos;à la dernière seconde sont conservés.</numerusform>
-        </translation>
-    </message>
-</context>
-<context>
-    <name>SessionController</name>
+    <name>acrl::ui::SessionController</name>
     <message>
         <source>No condition chosen.</source>
         <translation>Aucune condition choisie.</translation>
-    </message>
-</context>
-<context>
-    <name>StudioOptions</name>
-    <message>
-        <source>Interactive actor-critic RL user studies: a learning robot arm, live plots, and the participant&apos;s EMG control and REWARD/PUNISH feedback.</source>
-        <translation>Études utilisateur en apprentissage par renforcement acteur-critique interactif&#xa0;: un bras robotique qui apprend, des courbes en direct, ainsi que la commande EMG et la rétroaction RÉCOMPENSE/PUNITION du participant.</translation>
-    </message>
-    <message>
-        <source>Study database file.</source>
-        <translation>Fichier de la base de données de l&apos;étude.</translation>
-    </message>
-    <message>
-        <source>Condition to preselect: C, CF, F, simCF, simC.</source>
-        <translation>Condition à présélectionner&#xa0;: C, CF, F, simCF, simC.</translation>
-    </message>
-    <message>
-        <source>EMG source: simulated, myo or file:PATH.</source>
-        <translation>Source EMG&#xa0;: simulated, myo ou file:CHEMIN.</translation>
-    </message>
-    <message>
-        <source>Language: en, fr or de.</source>
-        <translation>Langue&#xa0;: en, fr ou de.</translation>
-    </message>
-    <message>
-        <source>Seed of the first session.</source>
-        <translation>Graine aléatoire de la première session.</translation>
-    </message>
-    <message>
-        <source>Parameters file (key=value or JSON).</source>
-        <translation>Fichier de paramètres (clé=valeur ou JSON).</translation>
-    </message>
-    <message>
-        <source>Open the participant&apos;s window.</source>
-        <translation>Ouvrir la fenêtre du participant.</translation>
-    </message>
-    <message>
-        <source>Start the preselected session at once.</source>
-        <translation>Démarrer immédiatement la session présélectionnée.</translation>
-    </message>
-    <message>
-        <source>Quit this many seconds after starting.</source>
-        <translation>Quitter ce nombre de secondes après le démarrage.</translation>
-    </message>
-    <message>
-        <source>Save the main window to this PNG before quitting.</source>
-        <translation>Enregistrer la fenêtre principale dans ce fichier PNG avant de quitter.</translation>
-    </message>
-    <message>
-        <source>Print the step-timing summary when quitting.</source>
-        <translation>Afficher le récapitulatif des durées de pas en quittant.</translation>
-    </message>
-    <message>
-        <source>unknown condition &quot;%1&quot; (use one of %2)</source>
-        <translation>condition inconnue «&#xa0;%1&#xa0;» (utilisez l&apos;une des suivantes&#xa0;: %2)</translation>
-    </message>
-    <message>
-        <source>unknown EMG source &quot;%1&quot; (use simulated, myo or file:PATH)</source>
-        <translation>source EMG inconnue «&#xa0;%1&#xa0;» (utilisez simulated, myo ou file:CHEMIN)</translation>
-    </message>
-    <message>
-        <source>unknown language &quot;%1&quot; (use en, fr or de)</source>
-        <translation>langue inconnue «&#xa0;%1&#xa0;» (utilisez en, fr ou de)</translation>
-    </message>
-    <message>
-        <source>--seed wants a whole number, not &quot;%1&quot;</source>
-        <translation>--seed attend un nombre entier, pas «&#xa0;%1&#xa0;»</translation>
-    </message>
-    <message>
-        <source>--quit-after wants a positive number of seconds</source>
-        <translation>--quit-after attend un nombre de secondes positif</translation>
-    </message>
-</context>
-<context>
-    <name>acrl::ui</name>
-    <message>
-        <source>No error.</source>
-        <translation>Aucune erreur.</translation>
-    </message>
-    <message>
-        <source>This computer has no Bluetooth adapter.</source>
-        <translation>Cet ordinateur n&apos;a pas d&apos;adaptateur Bluetooth.</translation>
-    </message>
-    <message>
-        <source>Bluetooth is switched off. Switch it on and try again.</source>
-        <translation>Le Bluetooth est désactivé. Activez-le et réessayez.</translation>
-    </message>
-    <message>
-        <source>The Bluetooth adapter could not scan.</source>
-        <translation>L&apos;adaptateur Bluetooth n&apos;a pas pu lancer la recherche.</translation>
-    </message>
-    <message>
-        <source>This program may not use Bluetooth (permission denied).</source>
-        <translation>Ce programme n&apos;est pas autorisé à utiliser le Bluetooth (permission refusée).</translation>
-    </message>
-    <message>
-        <source>No Myo armband found. Is it charged and near?</source>
-        <translation>Aucun bracelet Myo trouvé. Est-il chargé et à proximité&#xa0;?</translation>
-    </message>
-    <message>
-        <source>The armband refused the connection.</source>
-        <translation>Le bracelet a refusé la connexion.</translation>
-    </message>
-    <message>
-        <source>Connecting to the armband took too long.</source>
-        <translation>La connexion au bracelet a pris trop de temps.</translation>
-    </message>
-    <message>
-        <source>The device does not offer the Myo&apos;s services.</source>
-        <translation>L&apos;appareil ne propose pas les services du Myo.</translation>
-    </message>
-    <message>
-        <source>The armband did not confirm a command.</source>
-        <translation>Le bracelet n&apos;a pas confirmé une commande.</translation>
-    </message>
-    <message>
-        <source>The link to the armband was lost.</source>
-        <translation>La liaison avec le bracelet a été perdue.</translation>
-    </message>
-    <message>
-        <source>Unknown Bluetooth error.</source>
-        <translation>Erreur Bluetooth inconnue.</translation>
     </message>
 </context>
 </TS>

@@ -8,7 +8,36 @@ target_link_libraries(acrl_ui_arm_overlay PUBLIC acrl_options Qt6::Gui)
 add_library(acrl_ui_arm_view STATIC arm_view/arm_view_worker.cc arm_view/arm_view.cc)
 target_link_libraries(acrl_ui_arm_view PUBLIC acrl_ui_arm_overlay acrl_render Qt6::Widgets)
 
+add_library(acrl_ui_feedback_pad STATIC feedback_pad/feedback_pad.cc)
+target_link_libraries(acrl_ui_feedback_pad PUBLIC acrl_options Qt6::Widgets)
+
+add_library(acrl_ui_session STATIC session/session_controller.cc)
+target_link_libraries(acrl_ui_session PUBLIC acrl_options acrl_session acrl_store Qt6::Core)
+
 # the experimenter's live plots: angle, EMG and reward over the last target window
-add_library(acrl_ui_live_plots STATIC live_plots.cc)
+add_library(acrl_ui_live_plots STATIC live_plots/live_plots.cc)
 target_link_libraries(acrl_ui_live_plots PUBLIC acrl_options acrl_session Qt6::Widgets
                       QCustomPlotQt6::QCustomPlotQt6)
+
+# the participant's control signal: simulated, a recording, or the Myo with its calibration
+add_library(acrl_ui_emg_source STATIC emg_source/emg_source_panel.cc emg_source/myo_error_text.cc)
+target_link_libraries(acrl_ui_emg_source PUBLIC acrl_ui_session acrl_emg acrl_device_myo Qt6::Widgets)
+
+# the experimenter's and the participant's windows, and the About dialog
+add_library(acrl_ui_main_window STATIC main_window/main_window.cc main_window/participant_window.cc
+            about/about_dialog.cc)
+target_link_libraries(acrl_ui_main_window PUBLIC acrl_ui_arm_view acrl_ui_feedback_pad acrl_ui_session
+                      acrl_ui_live_plots acrl_ui_emg_source Qt6::Widgets)
+
+# English, French and German; the .qm files are built in as resources under :/i18n. lupdate
+# reads every widget's and the application's sources for the strings.
+add_library(acrl_ui_i18n STATIC i18n/translations.cc)
+target_link_libraries(acrl_ui_i18n PUBLIC acrl_options Qt6::Core)
+file(GLOB_RECURSE acrl_i18n_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/ui/*.cc
+     ${PROJECT_SOURCE_DIR}/ui/*.h ${PROJECT_SOURCE_DIR}/app/studio/*.cc ${PROJECT_SOURCE_DIR}/app/studio/*.h)
+qt_add_translations(acrl_ui_i18n
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/acrl_en.ts ${PROJECT_SOURCE_DIR}/translations/acrl_fr.ts
+           ${PROJECT_SOURCE_DIR}/translations/acrl_de.ts
+  SOURCES ${acrl_i18n_sources}
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
+  LUPDATE_OPTIONS -no-obsolete -locations none)

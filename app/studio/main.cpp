@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/studio/studio.h"
+#include "ui/i18n/translations.h"
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
@@ -17,6 +18,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "acrl-studio: %s\n", qPrintable(error));
     return 2;
   }
-  acrl::studio::installTranslations(acrl::studio::chosenLanguage(*options));
+  const QString language = acrl::studio::chosenLanguage(*options);
+  if (!acrl::ui::installTranslations(language) && !options->language.isEmpty())
+    std::fprintf(stderr, "acrl-studio: no translation for \"%s\"; using English\n",
+                 qPrintable(language));
   return acrl::studio::runStudio(*options);
 }

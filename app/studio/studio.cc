@@ -1,11 +1,11 @@
 #include "app/studio/studio.h"
 
+#include <time.h>
 #include <QApplication>
-#include <QLibraryInfo>
+#include <QElapsedTimer>
 #include <QMessageBox>
 #include <QSettings>
 #include <QTimer>
-#include <QTranslator>
 #include <cstdio>
 
 #include "core/io/text_file.h"
@@ -14,19 +14,6 @@
 #include "ui/main_window/main_window.h"
 
 namespace acrl::studio {
-
-void installTranslations(const QString& language) {
-  if (language.isEmpty() || language == "en") return;
-  auto* app = new QTranslator(qApp);
-  if (app->load(":/i18n/acrl_" + language + ".qm"))
-    QCoreApplication::installTranslator(app);
-  else
-    std::fprintf(stderr, "acrl-studio: no translation for \"%s\"; using English\n",
-                 qPrintable(language));
-  auto* qt = new QTranslator(qApp);
-  if (qt->load("qtbase_" + language, QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-    QCoreApplication::installTranslator(qt);
-}
 
 int runStudio(const StudioOptions& options) {
   ui::MainWindowOptions windowOptions;
@@ -84,11 +71,24 @@ int runStudio(const StudioOptions& options) {
       QApplication::quit();
     });
   }
+  QElapsedTimer wall;
+  wall.start();
   const int code = QApplication::exec();
   if (options.printTiming) {
+    timespec gui{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &gui);
+    const double guiCpuS =
+        static_cast<double>(gui.tv_sec) + 1e-9 * static_cast<double>(gui.tv_nsec);
+    const double wallS = static_cast<double>(wall.elapsed()) / 1000.0;
     const StepTimingSummary t = window.controller().timing();
-    std::printf("steps %lld  |start - deadline|  p50 %.3f ms  p99 %.3f ms  max %.3f ms\n",
-                static_cast<long long>(t.steps), t.p50Ms, t.p99Ms, t.maxMs);
+    std::printf(
+        "steps %lld in %.1f s; |step start - deadline|: p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
+        static_cast<long long>(t.steps), t.wallS, t.p50Ms, t.p99Ms, t.maxMs);
+    std::printf("presses %lld, longest press-to-step %.1f ms\n", static_cast<long long>(t.presses),
+                t.pressLatencyMaxMs);
+    std::printf("CPU: runner thread %.1f %% of one core, GUI thread %.1f %%\n",
+                t.wallS > 0 ? 100.0 * t.runnerCpuS / t.wallS : 0.0,
+                wallS > 0 ? 100.0 * guiCpuS / wallS : 0.0);
   }
   return code;
 }

@@ -4,9 +4,6 @@
 
 namespace acrl::studio {
 
-/// Loads the translations for `language` (the application's, and Qt's own where installed).
-void installTranslations(const QString& language);
-
 /// Opens the study database, builds the windows and runs the event loop. Returns the exit
 /// code: 0, or 1 when the database or the parameters cannot be used (after saying why).
 int runStudio(const StudioOptions& options);

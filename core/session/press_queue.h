@@ -14,7 +14,8 @@ struct PressEvent {
   double value = 0.0;       ///< +1 REWARD, -0.5 PUNISH by default (DESIGN.md section 2)
   double pressTimeS = 0.0;  ///< seconds since the session started, steady clock
   std::int64_t appliedStep = -1;
-  bool simulated = false;  ///< made by the simulated trainer, not a person
+  bool simulated = false;     ///< made by the simulated trainer, not a person
+  double appliedTimeS = 0.0;  ///< when the step that counted it took it (same clock)
 };
 
 /// Presses crossing from the GUI thread to the session runner.
@@ -33,9 +34,11 @@ class PressQueue {
   /// A press of `value` made at `at`. It counts on the next step the runner takes.
   void push(double value, Clock::time_point at = Clock::now());
 
-  /// Every press made since the last call, stamped with `step`, appended to `applied`. Returns
-  /// their sum and count. `applied` should have spare capacity, so the step does not allocate.
-  Presses take(std::int64_t step, std::vector<PressEvent>& applied);
+  /// Every press made since the last call, stamped with `step` and the time `now`, appended to
+  /// `applied`. Returns their sum and count. `applied` should have spare capacity, so the step
+  /// does not allocate.
+  Presses take(std::int64_t step, std::vector<PressEvent>& applied,
+               Clock::time_point now = Clock::now());
 
  private:
   std::mutex m_mutex;

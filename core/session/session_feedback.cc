@@ -15,7 +15,8 @@ Presses SessionFeedback::presses(std::int64_t step, const TrainerView& view) {
   if (m_simulated) {
     sum = m_simulated->presses(step, view);
     // the simulated trainer presses once per step at most, at the step's start
-    if (sum.count > 0) m_applied.push_back(PressEvent{sum.value, step * m_stepS, step, true});
+    if (sum.count > 0)
+      m_applied.push_back(PressEvent{sum.value, step * m_stepS, step, true, step * m_stepS});
   }
   if (!m_countLive) {
     m_dropped.clear();

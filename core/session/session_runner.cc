@@ -1,5 +1,7 @@
 #include "core/session/session_runner.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -99,9 +101,20 @@ std::string SessionRunner::controlName() const { return m_control->name(); }
 std::string SessionRunner::feedbackName() const { return m_feedback->name(); }
 std::string SessionRunner::armName() const { return m_arm->name(); }
 
+namespace {
+
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+}  // namespace
+
 void SessionRunner::loop() {
   std::unique_lock<std::mutex> lock(m_mutex);
-  Clock::time_point deadline = Clock::now();
+  const Clock::time_point begun = Clock::now();
+  Clock::time_point deadline = begun;
   while (true) {
     // paused: wait for resume() or stop(); a resume is granted only with a healthy source
     while (m_status.state == SessionState::kPaused) {
@@ -149,6 +162,13 @@ void SessionRunner::loop() {
       m_status.error = error;
       break;
     }
+    for (const PressEvent& p : m_feedback->lastStepPresses()) {
+      if (p.simulated) continue;
+      ++m_presses;
+      m_pressLatencyMaxMs = std::max(m_pressLatencyMaxMs, 1000.0 * (p.appliedTimeS - p.pressTimeS));
+    }
+    m_runnerCpuS = threadCpuSeconds();
+    m_wallS = std::chrono::duration<double>(Clock::now() - begun).count();
     const std::int64_t t = m_status.step++;
     m_deviationMs[static_cast<std::size_t>(t)] =
         static_cast<float>(std::chrono::duration<double, std::milli>(started - deadline).count());
@@ -169,6 +189,13 @@ StepTimingSummary SessionRunner::timing() const {
     deviations.assign(m_deviationMs.begin(), m_deviationMs.begin() + m_timedSteps);
   }
   StepTimingSummary out;
+  {
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    out.runnerCpuS = m_runnerCpuS;
+    out.wallS = m_wallS;
+    out.presses = m_presses;
+    out.pressLatencyMaxMs = m_pressLatencyMaxMs;
+  }
   out.steps = static_cast<std::int64_t>(deviations.size());
   if (deviations.empty()) return out;
   for (double& d : deviations) d = std::abs(d);

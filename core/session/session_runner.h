@@ -43,6 +43,10 @@ struct SessionStatus {
 struct StepTimingSummary {
   std::int64_t steps = 0;
   double p50Ms = 0.0, p99Ms = 0.0, maxMs = 0.0;  ///< |start - deadline|
+  double runnerCpuS = 0.0;                       ///< CPU time of the runner thread (user + system)
+  double wallS = 0.0;                            ///< from start() to the last step
+  std::int64_t presses = 0;                      ///< presses counted (participant's only)
+  double pressLatencyMaxMs = 0.0;  ///< the longest time from a press to the step that took it
 };
 
 /// A live session: one Run stepped on its own thread at the control period (30 ms), on a
@@ -109,9 +113,13 @@ class SessionRunner {
 
   mutable std::mutex m_mutex;
   mutable std::condition_variable m_wake;
-  SessionStatus m_status;          // guarded by m_mutex
-  bool m_resumeRequested = false;  // guarded by m_mutex
-  std::int64_t m_timedSteps = 0;   // guarded by m_mutex
+  SessionStatus m_status;            // guarded by m_mutex
+  bool m_resumeRequested = false;    // guarded by m_mutex
+  std::int64_t m_timedSteps = 0;     // guarded by m_mutex
+  double m_runnerCpuS = 0.0;         // guarded by m_mutex
+  double m_wallS = 0.0;              // guarded by m_mutex
+  std::int64_t m_presses = 0;        // guarded by m_mutex
+  double m_pressLatencyMaxMs = 0.0;  // guarded by m_mutex
   std::thread m_thread;
 };
 

@@ -55,6 +55,7 @@ const std::vector<Migration>& migrations() {
            " press_time_s REAL NOT NULL,"  // since the session started, steady clock
            " value REAL NOT NULL,"
            " applied_step INTEGER NOT NULL,"
+           " applied_time_s REAL NOT NULL,"  // when that step took it
            " simulated INTEGER NOT NULL)",
            "CREATE INDEX presses_by_run ON presses (run_id, applied_step)",
            emgTable(),

@@ -195,11 +195,13 @@ void StudyDatabase::append(std::int64_t runId, const std::vector<StepRecord>& st
   }
   if (!presses.empty()) {
     Statement s(db, m_path,
-                "INSERT INTO presses (run_id, press_time_s, value, applied_step, simulated) "
-                "VALUES (?, ?, ?, ?, ?)");
+                "INSERT INTO presses (run_id, press_time_s, value, applied_step, applied_time_s, "
+                "simulated) VALUES (?, ?, ?, ?, ?, ?)");
     for (const PressEvent& p : presses) {
       s.bind(QVariant::fromValue<qlonglong>(runId)).bind(p.pressTimeS).bind(p.value);
-      s.bind(QVariant::fromValue<qlonglong>(p.appliedStep)).bind(p.simulated ? 1 : 0);
+      s.bind(QVariant::fromValue<qlonglong>(p.appliedStep))
+          .bind(p.appliedTimeS)
+          .bind(p.simulated ? 1 : 0);
       s.run();
     }
   }
@@ -295,7 +297,8 @@ std::vector<StepRecord> StudyDatabase::steps(std::int64_t runId) const {
 
 std::vector<PressEvent> StudyDatabase::presses(std::int64_t runId) const {
   Statement s(QSqlDatabase::database(q(m_connection), false), m_path,
-              "SELECT value, press_time_s, applied_step, simulated FROM presses WHERE run_id = ? "
+              "SELECT value, press_time_s, applied_step, simulated, applied_time_s FROM presses "
+              "WHERE run_id = ? "
               "ORDER BY id");
   s.bind(QVariant::fromValue<qlonglong>(runId));
   s.run();
@@ -303,7 +306,7 @@ std::vector<PressEvent> StudyDatabase::presses(std::int64_t runId) const {
   QSqlQuery& r = s.query();
   while (r.next())
     out.push_back(PressEvent{r.value(0).toDouble(), r.value(1).toDouble(), r.value(2).toLongLong(),
-                             r.value(3).toInt() != 0});
+                             r.value(3).toInt() != 0, r.value(4).toDouble()});
   return out;
 }
 

@@ -11,3 +11,6 @@ endfunction()
 
 acrl_add_qt_test(test_arm_view acrl_ui_arm_view)
 acrl_add_qt_test(test_live_plots acrl_ui_live_plots)
+acrl_add_qt_test(test_main_window acrl_ui_main_window)
+target_compile_definitions(test_main_window PRIVATE ACRL_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")
+acrl_add_qt_test(test_translations acrl_ui_i18n acrl_ui_feedback_pad)

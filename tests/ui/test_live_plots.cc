@@ -7,7 +7,7 @@
 
 #include "core/study/conditions.h"
 #include "core/study/run.h"
-#include "ui/live_plots.h"
+#include "ui/live_plots/live_plots.h"
 
 using namespace acrl;
 

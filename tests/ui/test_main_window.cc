@@ -7,7 +7,7 @@
 
 #include "core/store/study_database.h"
 #include "ui/emg_source/emg_source_panel.h"
-#include "ui/live_plots.h"
+#include "ui/live_plots/live_plots.h"
 #include "ui/main_window/main_window.h"
 
 using namespace acrl;

@@ -6,7 +6,8 @@
 #include <QVBoxLayout>
 #include <QtGlobal>
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 AboutDialog::AboutDialog(const QString& version, QWidget* parent) : QDialog(parent) {
   setWindowTitle(tr("About ACRL Studio"));
@@ -48,4 +49,5 @@ AboutDialog::AboutDialog(const QString& version, QWidget* parent) : QDialog(pare
   resize(560, 520);
 }
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

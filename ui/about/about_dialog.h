@@ -2,7 +2,8 @@
 
 #include <QDialog>
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 /// Help > About: what the application is, its version, the versions of the libraries it runs
 /// on, and their licences.
@@ -13,4 +14,5 @@ class AboutDialog : public QDialog {
   explicit AboutDialog(const QString& version, QWidget* parent = nullptr);
 };
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

@@ -4,7 +4,8 @@
 #include <QFont>
 #include <QPainter>
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 void drawArmOverlay(QImage& image, const ArmOverlay& overlay) {
   if (overlay.step < 0 && overlay.condition.isEmpty()) return;
@@ -22,7 +23,9 @@ void drawArmOverlay(QImage& image, const ArmOverlay& overlay) {
   if (overlay.step >= 0) {
     const QString text =
         overlay.totalSteps > 0
-            ? QCoreApplication::translate("ArmOverlay", "step %1 / %2").arg(overlay.step).arg(overlay.totalSteps)
+            ? QCoreApplication::translate("ArmOverlay", "step %1 / %2")
+                  .arg(overlay.step)
+                  .arg(overlay.totalSteps)
             : QCoreApplication::translate("ArmOverlay", "step %1").arg(overlay.step);
     painter.drawText(area, Qt::AlignRight | Qt::AlignTop, text);
   }
@@ -32,4 +35,5 @@ QImage imageFromRgba(const unsigned char* rgba, int width, int height) {
   return QImage(rgba, width, height, width * 4, QImage::Format_RGBA8888).copy();
 }
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

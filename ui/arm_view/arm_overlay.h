@@ -3,7 +3,8 @@
 #include <QImage>
 #include <QString>
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 /// What the arm view writes over a frame; empty fields are left out.
 struct ArmOverlay {
@@ -18,4 +19,5 @@ void drawArmOverlay(QImage& image, const ArmOverlay& overlay);
 /// Wraps a renderer frame (RGBA8, top-down rows) in a QImage that owns a copy.
 QImage imageFromRgba(const unsigned char* rgba, int width, int height);
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

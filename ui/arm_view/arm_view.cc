@@ -2,7 +2,8 @@
 
 #include <QPainter>
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 namespace {
 
 constexpr int kFramePeriodMs = 33;  // at most 30 frames a second
@@ -76,9 +77,11 @@ void ArmView::paintEvent(QPaintEvent*) {
   if (m_frame.isNull()) return;
   // keep the frame's aspect ratio, centred
   QSizeF shown = QSizeF(m_frame.size()).scaled(QSizeF(size()), Qt::KeepAspectRatio);
-  const QRectF target(QPointF((width() - shown.width()) / 2, (height() - shown.height()) / 2), shown);
+  const QRectF target(QPointF((width() - shown.width()) / 2, (height() - shown.height()) / 2),
+                      shown);
   painter.setRenderHint(QPainter::SmoothPixmapTransform);
   painter.drawImage(target, m_frame);
 }
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

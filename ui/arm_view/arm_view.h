@@ -7,7 +7,8 @@
 
 #include "ui/arm_view/arm_view_worker.h"
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 /// Shows the offscreen-rendered arm view, scaled to the widget (high-DPI aware), at up to
 /// 30 frames a second. Frames are drawn on a worker thread (ArmViewWorker); the widget only
@@ -51,4 +52,5 @@ class ArmView : public QWidget {
   QString m_error;
 };
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

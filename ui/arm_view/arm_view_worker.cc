@@ -2,7 +2,8 @@
 
 #include <QMetaObject>
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 ArmViewWorker::ArmViewWorker(ArmModel model) : m_model(std::move(model)) {}
 
@@ -32,7 +33,8 @@ void ArmViewWorker::renderPending() {
     if (!m_renderer || m_renderer->width() != request.pixels.width() ||
         m_renderer->height() != request.pixels.height()) {
       m_renderer.reset();  // one context at a time on this thread
-      m_renderer = std::make_unique<ArmRenderer>(m_model, request.pixels.width(), request.pixels.height());
+      m_renderer =
+          std::make_unique<ArmRenderer>(m_model, request.pixels.width(), request.pixels.height());
     }
     const std::vector<std::uint8_t>& rgba = m_renderer->render(request.scene, request.options);
     QImage frame = imageFromRgba(rgba.data(), m_renderer->width(), m_renderer->height());
@@ -45,4 +47,5 @@ void ArmViewWorker::renderPending() {
   }
 }
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

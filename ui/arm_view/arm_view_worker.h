@@ -9,7 +9,8 @@
 #include "core/render/arm_renderer.h"
 #include "ui/arm_view/arm_overlay.h"
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 /// One frame to draw.
 struct ArmFrameRequest {
@@ -52,4 +53,5 @@ class ArmViewWorker : public QObject {
   bool m_failed = false;  // worker thread only
 };
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

@@ -13,7 +13,8 @@
 #include "core/signals/simulated_emg.h"
 #include "ui/emg_source/myo_error_text.h"
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 namespace {
 
 constexpr int kScanMs = 8000;
@@ -294,6 +295,13 @@ bool EmgSourcePanel::fillSetup(SessionSetup& setup, QString* error) {
   return true;
 }
 
+std::optional<double> EmgSourcePanel::envelope() const {
+  if (!m_myo->isChecked() || !m_client || m_client->state() != myo::MyoClient::State::kStreaming)
+    return std::nullopt;
+  const EmgCalibration& c = m_pipeline.calibration();
+  return (m_pipeline.activation() - c.rest) / (c.flex - c.rest);
+}
+
 QString EmgSourcePanel::healthText() const {
   if (m_simulated->isChecked()) return tr("EMG: simulated participant");
   if (m_file->isChecked()) return tr("EMG: recording %1").arg(QFileInfo(m_path->text()).fileName());
@@ -344,4 +352,5 @@ void EmgSourcePanel::updateButtons() {
   m_disconnect->setEnabled(busy && !m_sessionLive);
 }
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

@@ -19,7 +19,8 @@
 #include "core/store/study_database.h"
 #include "ui/session/session_controller.h"
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 /// The participant's control signal for conditions with human control (C, C+F): a simulated
 /// participant (for piloting), a recording replayed in real time, or a Myo armband, with its
@@ -41,6 +42,9 @@ class EmgSourcePanel : public QWidget {
   /// Returns false with `error` set when the chosen source is not ready.
   bool fillSetup(SessionSetup& setup, QString* error);
 
+  /// The Myo's calibrated activation before clipping, (e - rest) / (flex - rest), for the EMG
+  /// plot's raw envelope; nullopt without a streaming Myo.
+  std::optional<double> envelope() const;
   /// "EMG: ..." for the status bar: the source and its health.
   QString healthText() const;
   /// Greys the panel out while it is not needed (conditions that simulate the control).
@@ -94,4 +98,5 @@ class EmgSourcePanel : public QWidget {
   bool m_sessionLive = false;
 };
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

@@ -4,9 +4,11 @@
 
 #include "core/device/myo_error.h"
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 /// What the experimenter reads for each Myo error, translated.
 QString myoErrorText(myo::MyoError error);
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

@@ -3,7 +3,8 @@
 #include <QHBoxLayout>
 #include <chrono>
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 namespace {
 
 constexpr int kFlashMs = 150;
@@ -94,4 +95,5 @@ void FeedbackPad::restyle() {
   m_punish->setStyleSheet(buttonStyle("#c62828", m_punishFlash.isActive()));
 }
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

@@ -6,7 +6,8 @@
 #include <QTimer>
 #include <QWidget>
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 /// The participant's two big feedback buttons, REWARD (green) and PUNISH (red), each with a
 /// keyboard shortcut and a short flash when it fires. A press is reported the moment the button
@@ -54,4 +55,5 @@ class FeedbackPad : public QWidget {
   QTimer m_rewardFlash, m_punishFlash;
 };
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

@@ -1,4 +1,4 @@
-#include "ui/live_plots.h"
+#include "ui/live_plots/live_plots.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,8 @@
 #include <qcustomplot.h>
 #include <QVBoxLayout>
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 namespace {
 
 // The arm view's colours (core/render/arm_renderer.h), so that a curve and its arm match:
@@ -315,4 +316,5 @@ void LivePlots::redrawBand() {
   }
 }
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

@@ -13,7 +13,8 @@ class QCPGraph;
 class QCPLegend;
 class QCustomPlot;
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 /// The experimenter's live plots: three plots stacked on one shared step axis (x = step index),
 /// scrolling over the last windowSteps() steps.
@@ -105,4 +106,5 @@ class LivePlots : public QWidget {
   std::int64_t m_latestStep = -1;  // -1: nothing appended yet
 };
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

@@ -17,9 +17,10 @@
 
 #include "ui/about/about_dialog.h"
 #include "ui/emg_source/emg_source_panel.h"
-#include "ui/live_plots.h"
+#include "ui/live_plots/live_plots.h"
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 namespace {
 
 QString clock(double seconds) {
@@ -235,6 +236,8 @@ void MainWindow::onBatch(const std::vector<StepRecord>& records,
   }
   if (records.empty()) return;
   const StepRecord& last = records.back();
+  if (m_emgPanel && m_controller.condition()->control == ControlKind::kHuman)
+    if (const auto envelope = m_emgPanel->envelope()) m_plots->appendEnvelope(last.step, *envelope);
   ArmScene scene;
   scene.leftFlexionRad = last.learnerRad;
   scene.rightFlexionRad = last.targetRad;
@@ -363,4 +366,5 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   event->accept();
 }
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

@@ -15,7 +15,8 @@
 #include "ui/main_window/participant_window.h"
 #include "ui/session/session_controller.h"
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 class LivePlots;
 class EmgSourcePanel;
@@ -94,4 +95,5 @@ class MainWindow : public QMainWindow {
   QTimer m_statusTimer;
 };
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

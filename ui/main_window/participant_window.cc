@@ -5,7 +5,8 @@
 #include <QScreen>
 #include <QVBoxLayout>
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 ParticipantWindow::ParticipantWindow(const ArmModel& model, QWidget* parent)
     : QWidget(parent, Qt::Window),
@@ -37,4 +38,5 @@ void ParticipantWindow::closeEvent(QCloseEvent* event) {
   event->accept();
 }
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

@@ -5,7 +5,8 @@
 #include "ui/arm_view/arm_view.h"
 #include "ui/feedback_pad/feedback_pad.h"
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 /// What the participant sees, on a second screen or full screen: the robot and the two
 /// buttons, with none of the experimenter's figures. Its presses count like the main window's.
@@ -33,4 +34,5 @@ class ParticipantWindow : public QWidget {
   FeedbackPad* m_pad;
 };
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

@@ -5,7 +5,8 @@
 #include "core/signals/control_source.h"
 #include "core/study/run.h"
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 namespace {
 
 constexpr int kGuiPeriodMs = 33;  // at most 30 batches a second
@@ -102,6 +103,10 @@ void SessionController::press(double value, qint64 steadyNs) {
   m_presses->push(value, at);
 }
 
+void SessionController::pushEmg(const std::vector<store::EmgRow>& samples) {
+  if (m_writer) m_writer->pushEmg(samples);
+}
+
 SessionStatus SessionController::status() const {
   return m_runner ? m_runner->status() : SessionStatus{};
 }
@@ -146,4 +151,5 @@ void SessionController::end() {
   m_writer.reset();
 }
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl

@@ -18,7 +18,8 @@ namespace acrl {
 class ControlSource;
 }
 
-namespace acrl::ui {
+namespace acrl {
+namespace ui {
 
 /// What a live session is made of.
 struct SessionSetup {
@@ -62,6 +63,8 @@ class SessionController : public QObject {
 
   /// A press from either window: counts on the next step if the condition takes feedback.
   void press(double value, qint64 steadyNs);
+  /// Raw Myo samples, stored with the running run (dropped when no run is being written).
+  void pushEmg(const std::vector<store::EmgRow>& samples);
 
   SessionStatus status() const;
   const LiveMetrics& metrics() const { return m_metrics; }
@@ -100,4 +103,5 @@ class SessionController : public QObject {
   QTimer m_timer;
 };
 
-}  // namespace acrl::ui
+}  // namespace ui
+}  // namespace acrl
