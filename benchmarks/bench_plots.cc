@@ -10,7 +10,7 @@
 
 #include "core/study/conditions.h"
 #include "core/study/run.h"
-#include "ui/live_plots.h"
+#include "ui/live_plots/live_plots.h"
 
 namespace acrl {
 namespace {
