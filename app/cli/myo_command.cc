@@ -33,7 +33,7 @@ const char* const kExitCodesHelp =
     "  4  no Myo armband found\n"
     "  5  connecting failed or timed out, or the device lacks the Myo services\n"
     "  6  the link was lost mid-recording and reconnecting failed (the samples so far are\n"
-    "     kept in FILE)\n";
+    "     kept in FILE)";
 
 int exitCodeFor(MyoError error) {
   switch (error) {
@@ -96,7 +96,7 @@ std::string myoHelp() {
          "                           [--mode raw|filtered] [--force]\n\n"
          "Pilots and records with the Thalmic Myo armband over Bluetooth LE (BlueZ).\n"
          "'acrl-cli myo scan --help' and 'acrl-cli myo record --help' describe the options.\n\n" +
-         std::string(kExitCodesHelp);
+         std::string(kExitCodesHelp) + "\n";
 }
 
 // QtBluetooth needs an event loop; acrl-cli is otherwise a plain program. Qt's own Bluetooth
