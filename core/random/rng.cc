@@ -1,6 +1,7 @@
 #include "core/random/rng.h"
 
 #include <cmath>
+#include <limits>
 
 namespace acrl {
 
@@ -28,6 +29,16 @@ double Rng::normal() {
   m_spare = radius * std::sin(angle);
   m_hasSpare = true;
   return radius * std::cos(angle);
+}
+
+std::uint64_t Rng::below(std::uint64_t n) {
+  if (n <= 1) return 0;
+  // the largest multiple of n that fits, so that every residue is equally likely
+  const std::uint64_t limit =
+      std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
+  std::uint64_t x = m_engine();
+  while (x >= limit) x = m_engine();
+  return x % n;
 }
 
 }  // namespace acrl

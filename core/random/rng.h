@@ -7,7 +7,13 @@ namespace acrl {
 
 /// Streams of a run that draw random numbers. Each gets its own generator, so that, for
 /// example, switching the feedback source does not change the agent's exploration noise.
-enum class RngStream : std::uint64_t { kAgent = 1, kEmg = 2, kTrainer = 3 };
+enum class RngStream : std::uint64_t {
+  kAgent = 1,
+  kEmg = 2,
+  kTrainer = 3,
+  kRandomizer = 4,       ///< the condition order of a study's participants
+  kParticipantCode = 5,  ///< a study's pseudonymous participant codes
+};
 
 /// Deterministic random numbers for one stream of one run.
 ///
@@ -26,6 +32,8 @@ class Rng {
   double normal();
   /// True with probability p.
   bool bernoulli(double p) { return uniform() < p; }
+  /// Uniform on {0, ..., n - 1} for n >= 1, without modulo bias (rejection sampling).
+  std::uint64_t below(std::uint64_t n);
 
  private:
   std::mt19937_64 m_engine;
