@@ -1,2 +1,5 @@
-add_library(acrl_stats STATIC descriptive.cc roc.cc)
+add_library(acrl_stats STATIC
+  descriptive.cc roc.cc
+  ranks.cc sample_checks.cc chi_square.cc
+  friedman.cc wilcoxon.cc holm.cc pairwise.cc condition_table.cc)
 target_link_libraries(acrl_stats PUBLIC acrl_options)
