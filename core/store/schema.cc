@@ -23,6 +23,34 @@ std::string emgTable() {
   return sql + ", PRIMARY KEY (run_id, sample_index)) WITHOUT ROWID";
 }
 
+// The runs table from schema version 2 on.
+std::string runsTableV2(const std::string& name) {
+  return "CREATE TABLE " + name +
+         " ("
+         " id INTEGER PRIMARY KEY,"
+         " study_id INTEGER REFERENCES studies(id) ON DELETE CASCADE,"
+         " participant_id INTEGER REFERENCES participants(id) ON DELETE CASCADE,"
+         " order_position INTEGER,"  // 0..2 in the participant's order; NULL outside it
+         " kind TEXT NOT NULL DEFAULT 'session' CHECK (kind IN ('session', 'practice', "
+         "'simulated')),"
+         " condition TEXT NOT NULL,"
+         " seed INTEGER NOT NULL,"
+         " parameters TEXT NOT NULL,"
+         " parameters_version INTEGER,"  // the study's parameters version; NULL outside a study
+         " software_version TEXT NOT NULL,"
+         " arm TEXT NOT NULL,"
+         " emg_source TEXT NOT NULL,"
+         " feedback_source TEXT NOT NULL,"
+         " device_firmware TEXT,"
+         " device_battery_percent INTEGER,"
+         " steps_planned INTEGER NOT NULL,"
+         " started_utc TEXT,"  // NULL while planned
+         " ended_utc TEXT,"
+         " status TEXT NOT NULL CHECK (status IN"
+         "   ('planned', 'running', 'complete', 'aborted', 'interrupted')),"
+         " status_reason TEXT)";
+}
+
 }  // namespace
 
 const std::vector<Migration>& migrations() {
@@ -69,6 +97,52 @@ const std::vector<Migration>& migrations() {
            " run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE,"
            " created_utc TEXT NOT NULL,"
            " note TEXT NOT NULL)",
+       }},
+      {2,
+       {
+           // A study: its name, seed, consent form and parameters. Parameters are locked once
+           // the first participant starts; a change after that is a new version.
+           "CREATE TABLE studies ("
+           " id INTEGER PRIMARY KEY,"
+           " name TEXT NOT NULL UNIQUE,"
+           " seed INTEGER NOT NULL,"
+           " consent_form TEXT NOT NULL,"  // the form's resource name or file path
+           " created_utc TEXT NOT NULL,"
+           " locked_utc TEXT)",
+           "CREATE TABLE study_parameters ("
+           " study_id INTEGER NOT NULL REFERENCES studies(id) ON DELETE CASCADE,"
+           " version INTEGER NOT NULL,"
+           " parameters TEXT NOT NULL,"
+           " created_utc TEXT NOT NULL,"
+           " PRIMARY KEY (study_id, version)) WITHOUT ROWID",
+           // A participant is a pseudonymous code: no name, no initials. condition_order
+           // indexes the six orders of C, C+F and F (core/study/randomizer.h).
+           "CREATE TABLE participants ("
+           " id INTEGER PRIMARY KEY,"
+           " study_id INTEGER NOT NULL REFERENCES studies(id) ON DELETE CASCADE,"
+           " code TEXT NOT NULL UNIQUE,"
+           " enrol_index INTEGER NOT NULL,"
+           " condition_order INTEGER NOT NULL CHECK (condition_order BETWEEN 0 AND 5),"
+           " note TEXT,"      // must hold no identity; the UI says so
+           " comments TEXT,"  // the participant's closing comments
+           " status TEXT NOT NULL CHECK (status IN"
+           "   ('enrolled', 'active', 'complete', 'aborted', 'withdrawn')),"
+           " enrolled_utc TEXT NOT NULL,"
+           " UNIQUE (study_id, enrol_index))",
+           // runs gain their study, participant and place in the order, and a planned run
+           // has no start time yet: the table is rebuilt (SQLite cannot relax NOT NULL in
+           // place). Runs of v1 become sessions outside any study.
+           runsTableV2("runs_v2"),
+           "INSERT INTO runs_v2 (id, condition, seed, parameters, software_version, arm, "
+           "emg_source,"
+           " feedback_source, device_firmware, device_battery_percent, steps_planned, started_utc,"
+           " ended_utc, status, status_reason) SELECT id, condition, seed, parameters,"
+           " software_version, arm, emg_source, feedback_source, device_firmware,"
+           " device_battery_percent, steps_planned, started_utc, ended_utc, status, status_reason"
+           " FROM runs",
+           "DROP TABLE runs",
+           "ALTER TABLE runs_v2 RENAME TO runs",
+           "CREATE INDEX runs_by_participant ON runs (participant_id, order_position)",
        }},
   };
   return all;

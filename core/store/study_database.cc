@@ -1,129 +1,46 @@
 #include "core/store/study_database.h"
 
 #include <QDateTime>
-#include <QDir>
-#include <QFileInfo>
-#include <QSqlDatabase>
 #include <QSqlError>
-#include <QSqlQuery>
-#include <QVariant>
-#include <atomic>
+#include <algorithm>
+#include <set>
 
+#include "core/io/json.h"
+#include "core/random/rng.h"
 #include "core/store/schema.h"
+#include "core/store/sqlite_connection.h"
+#include "core/study/parameters.h"
+#include "core/study/participant_code.h"
+#include "core/study/randomizer.h"
 
 namespace acrl::store {
-namespace {
 
-std::string connectionName() {
-  static std::atomic<int> counter{0};
-  return "acrl-study-" + std::to_string(counter++);
-}
-
-QString q(const std::string& s) { return QString::fromStdString(s); }
-
-// A prepared statement that throws StoreError, naming the file, on any failure.
-class Statement {
- public:
-  Statement(const QSqlDatabase& db, const std::string& path, const QString& sql)
-      : m_query(db), m_path(path) {
-    if (!m_query.prepare(sql)) fail("prepare");
-  }
-  Statement& bind(const QVariant& value) {
-    m_query.addBindValue(value);
-    return *this;
-  }
-  void run() {
-    if (!m_query.exec()) fail("write");
-  }
-  QSqlQuery& query() { return m_query; }
-
- private:
-  [[noreturn]] void fail(const char* what) {
-    throw StoreError(m_path + ": cannot " + what + ": " + m_query.lastError().text().toStdString());
-  }
-  QSqlQuery m_query;
-  const std::string& m_path;
-};
-
-// Begins a transaction and rolls it back unless commit() is reached.
-class Transaction {
- public:
-  Transaction(QSqlDatabase db, const std::string& path) : m_db(std::move(db)), m_path(path) {
-    if (!m_db.transaction())
-      throw StoreError(path +
-                       ": cannot begin a transaction: " + m_db.lastError().text().toStdString());
-  }
-  ~Transaction() {
-    if (!m_done) m_db.rollback();
-  }
-  void commit() {
-    if (!m_db.commit())
-      throw StoreError(m_path + ": cannot commit: " + m_db.lastError().text().toStdString());
-    m_done = true;
-  }
-
- private:
-  QSqlDatabase m_db;
-  const std::string& m_path;
-  bool m_done = false;
-};
-
-}  // namespace
+using detail::q;
+using detail::Statement;
+using detail::Transaction;
 
 std::string utcNow() {
   return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString();
 }
 
 StudyDatabase::StudyDatabase(const std::string& path)
-    : m_path(path), m_connection(connectionName()) {
-  const QFileInfo file(q(path));
-  if (!QDir().mkpath(file.absolutePath()))
-    throw StoreError(path + ": cannot create the folder " + file.absolutePath().toStdString());
-  {
-    QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", q(m_connection));
-    db.setDatabaseName(file.absoluteFilePath());
-    db.setConnectOptions("QSQLITE_BUSY_TIMEOUT=5000");
-    if (!db.open()) {
-      const std::string why = db.lastError().text().toStdString();
-      db = QSqlDatabase();
-      QSqlDatabase::removeDatabase(q(m_connection));
-      throw StoreError(path + ": cannot open: " + why);
-    }
-  }
+    : m_path(path), m_connection(detail::openSqlite(path, "acrl-study")) {
   try {
-    // a file that is not SQLite fails here, on its first read
-    exec("PRAGMA foreign_keys = ON");
-    {
-      QSqlQuery mode(QSqlDatabase::database(q(m_connection), false));
-      if (!mode.exec("PRAGMA journal_mode = WAL") || !mode.next() ||
-          mode.value(0).toString().toLower() != "wal")
-        throw StoreError(path + ": cannot switch to write-ahead logging (is it a study database?)");
-    }
-    // WAL + NORMAL: a committed transaction survives the process being killed
-    exec("PRAGMA synchronous = NORMAL");
     migrate();
   } catch (...) {
-    QSqlDatabase::database(q(m_connection), false).close();
-    QSqlDatabase::removeDatabase(q(m_connection));
+    detail::closeSqlite(m_connection);
     throw;
   }
 }
 
-StudyDatabase::~StudyDatabase() {
-  {
-    QSqlDatabase db = QSqlDatabase::database(q(m_connection), false);
-    db.close();
-  }
-  QSqlDatabase::removeDatabase(q(m_connection));
-}
+StudyDatabase::~StudyDatabase() { detail::closeSqlite(m_connection); }
 
 void StudyDatabase::exec(const std::string& sql) const {
-  QSqlQuery query(QSqlDatabase::database(q(m_connection), false));
-  if (!query.exec(q(sql))) throw StoreError(m_path + ": " + query.lastError().text().toStdString());
+  detail::execSql(m_connection, m_path, sql);
 }
 
 int StudyDatabase::schemaVersion() const {
-  QSqlQuery query(QSqlDatabase::database(q(m_connection), false));
+  QSqlQuery query(detail::database(m_connection));
   if (!query.exec("PRAGMA user_version") || !query.next())
     throw StoreError(m_path +
                      ": cannot read the schema version: " + query.lastError().text().toStdString());
@@ -136,17 +53,25 @@ void StudyDatabase::migrate() {
     throw StoreError(m_path + ": written by a newer version of the application (schema " +
                      std::to_string(current) + ", this build knows up to " +
                      std::to_string(latestSchemaVersion()) + ")");
+  if (current == latestSchemaVersion()) return;
+  // a migration may rebuild a table that others reference: foreign keys are off while the
+  // migrations run (SQLite ignores the pragma inside a transaction), and checked afterwards
+  exec("PRAGMA foreign_keys = OFF");
   for (const Migration& m : migrations()) {
     if (m.version <= current) continue;
-    Transaction tx(QSqlDatabase::database(q(m_connection), false), m_path);
+    Transaction tx(detail::database(m_connection), m_path);
     for (const std::string& sql : m.statements) exec(sql);
     exec("PRAGMA user_version = " + std::to_string(m.version));
     tx.commit();
   }
+  exec("PRAGMA foreign_keys = ON");
+  QSqlQuery check(detail::database(m_connection));
+  if (!check.exec("PRAGMA foreign_key_check") || check.next())
+    throw StoreError(m_path + ": the migrated database has rows that reference missing ones");
 }
 
 int StudyDatabase::markInterruptedRuns() {
-  QSqlDatabase db = QSqlDatabase::database(q(m_connection), false);
+  QSqlDatabase db = detail::database(m_connection);
   Statement s(db, m_path,
               "UPDATE runs SET status = 'interrupted', status_reason = "
               "'the application ended during the run' WHERE status = 'running'");
@@ -154,17 +79,33 @@ int StudyDatabase::markInterruptedRuns() {
   return s.query().numRowsAffected();
 }
 
+namespace {
+
+QVariant idOrNull(std::int64_t id) {
+  return id > 0 ? QVariant::fromValue<qlonglong>(id) : QVariant();
+}
+QVariant intOrNull(int v, int none) { return v == none ? QVariant() : QVariant(v); }
+QVariant textOrNull(const std::string& t) { return t.empty() ? QVariant() : QVariant(q(t)); }
+
+}  // namespace
+
 std::int64_t StudyDatabase::createRun(const RunInfo& info) {
-  QSqlDatabase db = QSqlDatabase::database(q(m_connection), false);
+  QSqlDatabase db = detail::database(m_connection);
   Statement s(db, m_path,
-              "INSERT INTO runs (condition, seed, parameters, software_version, arm, emg_source, "
-              "feedback_source, device_firmware, device_battery_percent, steps_planned, "
-              "started_utc, status) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'running')");
-  s.bind(q(info.condition)).bind(QVariant::fromValue<qulonglong>(info.seed));
-  s.bind(q(info.parametersJson)).bind(q(info.softwareVersion)).bind(q(info.arm));
-  s.bind(q(info.emgSource)).bind(q(info.feedbackSource));
-  s.bind(info.deviceFirmware.empty() ? QVariant() : QVariant(q(info.deviceFirmware)));
-  s.bind(info.deviceBatteryPercent < 0 ? QVariant() : QVariant(info.deviceBatteryPercent));
+              "INSERT INTO runs (study_id, participant_id, order_position, kind, condition, seed, "
+              "parameters, parameters_version, software_version, arm, emg_source, feedback_source, "
+              "device_firmware, device_battery_percent, steps_planned, started_utc, status) "
+              "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'running')");
+  s.bind(idOrNull(info.studyId))
+      .bind(idOrNull(info.participantId))
+      .bind(intOrNull(info.orderPosition, -1));
+  s.bind(q(info.kind)).bind(q(info.condition)).bind(QVariant::fromValue<qulonglong>(info.seed));
+  s.bind(q(info.parametersJson)).bind(intOrNull(info.parametersVersion, 0));
+  s.bind(q(info.softwareVersion))
+      .bind(q(info.arm))
+      .bind(q(info.emgSource))
+      .bind(q(info.feedbackSource));
+  s.bind(textOrNull(info.deviceFirmware)).bind(intOrNull(info.deviceBatteryPercent, -1));
   s.bind(QVariant::fromValue<qlonglong>(info.stepsPlanned)).bind(q(utcNow()));
   s.run();
   return s.query().lastInsertId().toLongLong();
@@ -173,7 +114,7 @@ std::int64_t StudyDatabase::createRun(const RunInfo& info) {
 void StudyDatabase::append(std::int64_t runId, const std::vector<StepRecord>& steps,
                            const std::vector<PressEvent>& presses, const std::vector<EmgRow>& emg) {
   if (steps.empty() && presses.empty() && emg.empty()) return;
-  QSqlDatabase db = QSqlDatabase::database(q(m_connection), false);
+  QSqlDatabase db = detail::database(m_connection);
   Transaction tx(db, m_path);
   if (!steps.empty()) {
     QString sql = "INSERT INTO steps (run_id";
@@ -220,14 +161,14 @@ void StudyDatabase::append(std::int64_t runId, const std::vector<StepRecord>& st
 }
 
 void StudyDatabase::addCalibration(std::int64_t runId, const std::string& calibrationJson) {
-  Statement s(QSqlDatabase::database(q(m_connection), false), m_path,
+  Statement s(detail::database(m_connection), m_path,
               "INSERT INTO calibrations (run_id, created_utc, calibration) VALUES (?, ?, ?)");
   s.bind(QVariant::fromValue<qlonglong>(runId)).bind(q(utcNow())).bind(q(calibrationJson));
   s.run();
 }
 
 void StudyDatabase::addNote(std::int64_t runId, const std::string& note) {
-  Statement s(QSqlDatabase::database(q(m_connection), false), m_path,
+  Statement s(detail::database(m_connection), m_path,
               "INSERT INTO run_notes (run_id, created_utc, note) VALUES (?, ?, ?)");
   s.bind(QVariant::fromValue<qlonglong>(runId)).bind(q(utcNow())).bind(q(note));
   s.run();
@@ -237,19 +178,24 @@ void StudyDatabase::finishRun(std::int64_t runId, const std::string& status,
                               const std::string& reason) {
   if (status != "complete" && status != "aborted")
     throw StoreError(m_path + ": a run ends 'complete' or 'aborted', not '" + status + "'");
-  Statement s(QSqlDatabase::database(q(m_connection), false), m_path,
+  Statement s(detail::database(m_connection), m_path,
               "UPDATE runs SET status = ?, status_reason = ?, ended_utc = ? WHERE id = ?");
   s.bind(q(status)).bind(reason.empty() ? QVariant() : QVariant(q(reason))).bind(q(utcNow()));
   s.bind(QVariant::fromValue<qlonglong>(runId));
   s.run();
 }
 
-std::vector<RunRow> StudyDatabase::runs() const {
-  Statement s(QSqlDatabase::database(q(m_connection), false), m_path,
-              "SELECT id, condition, seed, parameters, software_version, arm, emg_source, "
-              "feedback_source, device_firmware, device_battery_percent, steps_planned, "
-              "started_utc, ended_utc, status, status_reason, "
-              "(SELECT COUNT(*) FROM steps WHERE steps.run_id = runs.id) FROM runs ORDER BY id");
+std::vector<RunRow> StudyDatabase::runs(std::int64_t studyId) const {
+  Statement s(
+      detail::database(m_connection), m_path,
+      QString("SELECT r.id, r.condition, r.seed, r.parameters, r.software_version, r.arm, "
+              "r.emg_source, r.feedback_source, r.device_firmware, r.device_battery_percent, "
+              "r.steps_planned, r.started_utc, r.ended_utc, r.status, r.status_reason, "
+              "(SELECT COUNT(*) FROM steps WHERE steps.run_id = r.id), r.study_id, "
+              "r.participant_id, r.order_position, r.kind, r.parameters_version, p.code "
+              "FROM runs r LEFT JOIN participants p ON p.id = r.participant_id ") +
+          (studyId > 0 ? "WHERE r.study_id = ? " : "") + "ORDER BY r.id");
+  if (studyId > 0) s.bind(QVariant::fromValue<qlonglong>(studyId));
   s.run();
   std::vector<RunRow> out;
   QSqlQuery& r = s.query();
@@ -271,9 +217,310 @@ std::vector<RunRow> StudyDatabase::runs() const {
     row.status = r.value(13).toString().toStdString();
     row.statusReason = r.value(14).toString().toStdString();
     row.stepsLogged = r.value(15).toLongLong();
+    row.info.studyId = r.value(16).toLongLong();
+    row.info.participantId = r.value(17).toLongLong();
+    row.info.orderPosition = r.value(18).isNull() ? -1 : r.value(18).toInt();
+    row.info.kind = r.value(19).toString().toStdString();
+    row.info.parametersVersion = r.value(20).toInt();
+    row.participantCode = r.value(21).toString().toStdString();
     out.push_back(std::move(row));
   }
   return out;
+}
+
+// ---- studies and participants ----
+
+std::int64_t StudyDatabase::createStudy(const std::string& name, std::uint64_t seed,
+                                        const std::string& parametersJson,
+                                        const std::string& consentForm) {
+  QSqlDatabase db = detail::database(m_connection);
+  Transaction tx(db, m_path);
+  Statement s(db, m_path,
+              "INSERT INTO studies (name, seed, consent_form, created_utc) VALUES (?, ?, ?, ?)");
+  s.bind(q(name))
+      .bind(QVariant::fromValue<qulonglong>(seed))
+      .bind(q(consentForm))
+      .bind(q(utcNow()));
+  s.run();
+  const std::int64_t id = s.query().lastInsertId().toLongLong();
+  Statement p(db, m_path,
+              "INSERT INTO study_parameters (study_id, version, parameters, created_utc) VALUES "
+              "(?, 1, ?, ?)");
+  p.bind(QVariant::fromValue<qlonglong>(id)).bind(q(parametersJson)).bind(q(utcNow()));
+  p.run();
+  tx.commit();
+  return id;
+}
+
+std::vector<StudyRow> StudyDatabase::studies() const {
+  Statement s(
+      detail::database(m_connection), m_path,
+      "SELECT s.id, s.name, s.seed, s.consent_form, s.created_utc, s.locked_utc, p.version, "
+      "p.parameters FROM studies s JOIN study_parameters p ON p.study_id = s.id AND p.version = "
+      "(SELECT MAX(version) FROM study_parameters WHERE study_id = s.id) ORDER BY s.id");
+  s.run();
+  std::vector<StudyRow> out;
+  QSqlQuery& r = s.query();
+  while (r.next()) {
+    StudyRow row;
+    row.id = r.value(0).toLongLong();
+    row.name = r.value(1).toString().toStdString();
+    row.seed = r.value(2).toULongLong();
+    row.consentForm = r.value(3).toString().toStdString();
+    row.createdUtc = r.value(4).toString().toStdString();
+    row.lockedUtc = r.value(5).toString().toStdString();
+    row.parametersVersion = r.value(6).toInt();
+    row.parametersJson = r.value(7).toString().toStdString();
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+StudyRow StudyDatabase::study(std::int64_t studyId) const {
+  for (StudyRow& row : studies())
+    if (row.id == studyId) return row;
+  throw StoreError(m_path + ": no study " + std::to_string(studyId));
+}
+
+int StudyDatabase::setStudyParameters(std::int64_t studyId, const std::string& parametersJson) {
+  const StudyRow current = study(studyId);
+  if (current.parametersJson == parametersJson) return current.parametersVersion;
+  QSqlDatabase db = detail::database(m_connection);
+  if (current.lockedUtc.empty()) {
+    Statement s(db, m_path,
+                "UPDATE study_parameters SET parameters = ?, created_utc = ? WHERE study_id = ? "
+                "AND version = ?");
+    s.bind(q(parametersJson)).bind(q(utcNow())).bind(QVariant::fromValue<qlonglong>(studyId));
+    s.bind(current.parametersVersion);
+    s.run();
+    return current.parametersVersion;
+  }
+  Statement s(db, m_path,
+              "INSERT INTO study_parameters (study_id, version, parameters, created_utc) VALUES "
+              "(?, ?, ?, ?)");
+  s.bind(QVariant::fromValue<qlonglong>(studyId)).bind(current.parametersVersion + 1);
+  s.bind(q(parametersJson)).bind(q(utcNow()));
+  s.run();
+  return current.parametersVersion + 1;
+}
+
+namespace {
+
+ParticipantRow participantFrom(QSqlQuery& r) {
+  ParticipantRow row;
+  row.id = r.value(0).toLongLong();
+  row.studyId = r.value(1).toLongLong();
+  row.code = r.value(2).toString().toStdString();
+  row.enrolIndex = r.value(3).toLongLong();
+  row.conditionOrder = r.value(4).toInt();
+  row.note = r.value(5).toString().toStdString();
+  row.comments = r.value(6).toString().toStdString();
+  row.status = r.value(7).toString().toStdString();
+  row.enrolledUtc = r.value(8).toString().toStdString();
+  return row;
+}
+
+constexpr const char* kParticipantColumns =
+    "SELECT id, study_id, code, enrol_index, condition_order, note, comments, status, enrolled_utc "
+    "FROM participants ";
+
+// The seed of one run of a study: from the study seed, the participant and the position,
+// kept below 2^53 so that CSV readers hold it exactly.
+std::uint64_t runSeed(std::uint64_t studySeed, std::int64_t enrolIndex, int position) {
+  return mixSeed(studySeed, static_cast<std::uint64_t>(enrolIndex) * 8 +
+                                static_cast<std::uint64_t>(position) + 1) >>
+         11;
+}
+
+}  // namespace
+
+std::vector<ParticipantRow> StudyDatabase::participants(std::int64_t studyId) const {
+  Statement s(detail::database(m_connection), m_path,
+              QString(kParticipantColumns) + "WHERE study_id = ? ORDER BY enrol_index");
+  s.bind(QVariant::fromValue<qlonglong>(studyId));
+  s.run();
+  std::vector<ParticipantRow> out;
+  while (s.query().next()) out.push_back(participantFrom(s.query()));
+  return out;
+}
+
+ParticipantRow StudyDatabase::participant(std::int64_t participantId) const {
+  Statement s(detail::database(m_connection), m_path,
+              QString(kParticipantColumns) + "WHERE id = ?");
+  s.bind(QVariant::fromValue<qlonglong>(participantId));
+  s.run();
+  if (!s.query().next())
+    throw StoreError(m_path + ": no participant " + std::to_string(participantId));
+  return participantFrom(s.query());
+}
+
+ParticipantRow StudyDatabase::enrolParticipant(std::int64_t studyId, const std::string& note) {
+  const StudyRow st = study(studyId);
+  const std::vector<ParticipantRow> existing = participants(studyId);
+  // the randomizer's counts: every order in use, aborted and withdrawn slots given back
+  ConditionRandomizer randomizer(st.seed);
+  std::array<std::int64_t, 6> usage{};
+  std::set<std::string> codes;
+  for (const ParticipantRow& p : existing) {
+    if (p.status != "aborted" && p.status != "withdrawn")
+      ++usage[static_cast<std::size_t>(p.conditionOrder)];
+  }
+  {
+    Statement all(detail::database(m_connection), m_path, "SELECT code FROM participants");
+    all.run();
+    while (all.query().next()) codes.insert(all.query().value(0).toString().toStdString());
+  }
+  randomizer.setUsage(usage);
+  ParticipantRow row;
+  row.studyId = studyId;
+  row.enrolIndex = static_cast<std::int64_t>(existing.size());
+  row.conditionOrder = randomizer.assign(row.enrolIndex);
+  for (int attempt = 0; row.code.empty() || codes.count(row.code); ++attempt)
+    row.code = participantCode(st.seed, row.enrolIndex, attempt);
+  row.note = note;
+  row.status = "enrolled";
+  row.enrolledUtc = utcNow();
+
+  QSqlDatabase db = detail::database(m_connection);
+  Transaction tx(db, m_path);
+  Statement s(
+      db, m_path,
+      "INSERT INTO participants (study_id, code, enrol_index, condition_order, note, status, "
+      "enrolled_utc) VALUES (?, ?, ?, ?, ?, ?, ?)");
+  s.bind(QVariant::fromValue<qlonglong>(studyId))
+      .bind(q(row.code))
+      .bind(QVariant::fromValue<qlonglong>(row.enrolIndex));
+  s.bind(row.conditionOrder).bind(textOrNull(note)).bind(q(row.status)).bind(q(row.enrolledUtc));
+  s.run();
+  row.id = s.query().lastInsertId().toLongLong();
+  const Parameters params = Parameters::fromJson(parseJson(st.parametersJson));
+  Statement planned(
+      db, m_path,
+      "INSERT INTO runs (study_id, participant_id, order_position, kind, condition, seed, "
+      "parameters, parameters_version, software_version, arm, emg_source, feedback_source, "
+      "steps_planned, status) VALUES (?, ?, ?, 'session', ?, ?, ?, ?, '', ?, '', '', ?, "
+      "'planned')");
+  for (int position = 0; position < 3; ++position) {
+    planned.bind(QVariant::fromValue<qlonglong>(studyId))
+        .bind(QVariant::fromValue<qlonglong>(row.id))
+        .bind(position);
+    planned.bind(conditionOrders()[static_cast<std::size_t>(row.conditionOrder)]
+                                  [static_cast<std::size_t>(position)]);
+    planned.bind(QVariant::fromValue<qulonglong>(runSeed(st.seed, row.enrolIndex, position)));
+    planned.bind(q(st.parametersJson)).bind(st.parametersVersion).bind(q(params.arm));
+    planned.bind(QVariant::fromValue<qlonglong>(params.steps));
+    planned.run();
+  }
+  tx.commit();
+  return row;
+}
+
+void StudyDatabase::setParticipantStatus(std::int64_t participantId, const std::string& status) {
+  Statement s(detail::database(m_connection), m_path,
+              "UPDATE participants SET status = ? WHERE id = ?");
+  s.bind(q(status)).bind(QVariant::fromValue<qlonglong>(participantId));
+  s.run();
+}
+
+void StudyDatabase::setParticipantComments(std::int64_t participantId,
+                                           const std::string& comments) {
+  Statement s(detail::database(m_connection), m_path,
+              "UPDATE participants SET comments = ? WHERE id = ?");
+  s.bind(textOrNull(comments)).bind(QVariant::fromValue<qlonglong>(participantId));
+  s.run();
+}
+
+int StudyDatabase::nextPosition(std::int64_t participantId) const {
+  for (int position = 0; position < 3; ++position) {
+    Statement s(detail::database(m_connection), m_path,
+                "SELECT COUNT(*) FROM runs WHERE participant_id = ? AND order_position = ? AND "
+                "status = 'complete'");
+    s.bind(QVariant::fromValue<qlonglong>(participantId)).bind(position);
+    s.run();
+    if (s.query().next() && s.query().value(0).toLongLong() == 0) return position;
+  }
+  return -1;
+}
+
+std::int64_t StudyDatabase::startParticipantRun(std::int64_t participantId, int position,
+                                                RunInfo info) {
+  const ParticipantRow p = participant(participantId);
+  const StudyRow st = study(p.studyId);
+  QSqlDatabase db = detail::database(m_connection);
+  Statement find(
+      db, m_path,
+      "SELECT id, condition, seed FROM runs WHERE participant_id = ? AND order_position = ? "
+      "ORDER BY id DESC LIMIT 1");
+  find.bind(QVariant::fromValue<qlonglong>(participantId)).bind(position);
+  find.run();
+  if (!find.query().next())
+    throw StoreError(m_path + ": no run planned at position " + std::to_string(position));
+  const std::int64_t lastId = find.query().value(0).toLongLong();
+  info.condition = find.query().value(1).toString().toStdString();
+  info.seed = find.query().value(2).toULongLong();
+  info.studyId = p.studyId;
+  info.participantId = participantId;
+  info.orderPosition = position;
+  info.parametersVersion = st.parametersVersion;
+  info.parametersJson = st.parametersJson;
+
+  Transaction tx(db, m_path);
+  std::int64_t id = 0;
+  const std::vector<RunRow> all = runs(p.studyId);
+  const auto last =
+      std::find_if(all.begin(), all.end(), [&](const RunRow& r) { return r.id == lastId; });
+  if (last != all.end() && last->status == "planned") {
+    Statement s(
+        db, m_path,
+        "UPDATE runs SET status = 'running', started_utc = ?, parameters = ?, parameters_version = "
+        "?, "
+        "software_version = ?, arm = ?, emg_source = ?, feedback_source = ?, device_firmware = ?, "
+        "device_battery_percent = ?, steps_planned = ? WHERE id = ?");
+    s.bind(q(utcNow()))
+        .bind(q(info.parametersJson))
+        .bind(info.parametersVersion)
+        .bind(q(info.softwareVersion));
+    s.bind(q(info.arm))
+        .bind(q(info.emgSource))
+        .bind(q(info.feedbackSource))
+        .bind(textOrNull(info.deviceFirmware));
+    s.bind(intOrNull(info.deviceBatteryPercent, -1))
+        .bind(QVariant::fromValue<qlonglong>(info.stepsPlanned));
+    s.bind(QVariant::fromValue<qlonglong>(lastId));
+    s.run();
+    id = lastId;
+  } else {
+    id = createRun(info);
+  }
+  if (st.lockedUtc.empty()) {
+    Statement lock(db, m_path, "UPDATE studies SET locked_utc = ? WHERE id = ?");
+    lock.bind(q(utcNow())).bind(QVariant::fromValue<qlonglong>(p.studyId));
+    lock.run();
+  }
+  if (p.status == "enrolled") {
+    Statement active(db, m_path, "UPDATE participants SET status = 'active' WHERE id = ?");
+    active.bind(QVariant::fromValue<qlonglong>(participantId));
+    active.run();
+  }
+  tx.commit();
+  return id;
+}
+
+void StudyDatabase::withdrawParticipant(std::int64_t participantId) {
+  QSqlDatabase db = detail::database(m_connection);
+  Transaction tx(db, m_path);
+  // the cascades take the runs' steps, presses, EMG, calibrations and notes with them
+  Statement runsOf(db, m_path, "DELETE FROM runs WHERE participant_id = ?");
+  runsOf.bind(QVariant::fromValue<qlonglong>(participantId));
+  runsOf.run();
+  Statement mark(
+      db, m_path,
+      "UPDATE participants SET status = 'withdrawn', note = NULL, comments = NULL WHERE id = ?");
+  mark.bind(QVariant::fromValue<qlonglong>(participantId));
+  mark.run();
+  if (mark.query().numRowsAffected() != 1)
+    throw StoreError(m_path + ": no participant " + std::to_string(participantId));
+  tx.commit();
 }
 
 std::vector<StepRecord> StudyDatabase::steps(std::int64_t runId) const {
@@ -281,7 +528,7 @@ std::vector<StepRecord> StudyDatabase::steps(std::int64_t runId) const {
   for (std::size_t i = 0; i < kStepRecordFields; ++i)
     sql += (i ? ", " : "") + q(stepRecordColumns()[i]);
   sql += " FROM steps WHERE run_id = ? ORDER BY step";
-  Statement s(QSqlDatabase::database(q(m_connection), false), m_path, sql);
+  Statement s(detail::database(m_connection), m_path, sql);
   s.bind(QVariant::fromValue<qlonglong>(runId));
   s.run();
   std::vector<StepRecord> out;
@@ -296,7 +543,7 @@ std::vector<StepRecord> StudyDatabase::steps(std::int64_t runId) const {
 }
 
 std::vector<PressEvent> StudyDatabase::presses(std::int64_t runId) const {
-  Statement s(QSqlDatabase::database(q(m_connection), false), m_path,
+  Statement s(detail::database(m_connection), m_path,
               "SELECT value, press_time_s, applied_step, simulated, applied_time_s FROM presses "
               "WHERE run_id = ? "
               "ORDER BY id");
@@ -311,7 +558,7 @@ std::vector<PressEvent> StudyDatabase::presses(std::int64_t runId) const {
 }
 
 std::vector<EmgRow> StudyDatabase::emg(std::int64_t runId) const {
-  Statement s(QSqlDatabase::database(q(m_connection), false), m_path,
+  Statement s(detail::database(m_connection), m_path,
               "SELECT sample_index, ch0, ch1, ch2, ch3, ch4, ch5, ch6, ch7 FROM emg_samples "
               "WHERE run_id = ? ORDER BY sample_index");
   s.bind(QVariant::fromValue<qlonglong>(runId));
@@ -328,7 +575,7 @@ std::vector<EmgRow> StudyDatabase::emg(std::int64_t runId) const {
 }
 
 std::vector<std::string> StudyDatabase::calibrations(std::int64_t runId) const {
-  Statement s(QSqlDatabase::database(q(m_connection), false), m_path,
+  Statement s(detail::database(m_connection), m_path,
               "SELECT calibration FROM calibrations WHERE run_id = ? ORDER BY id");
   s.bind(QVariant::fromValue<qlonglong>(runId));
   s.run();

@@ -7,15 +7,10 @@
 #include <vector>
 
 #include "core/session/press_queue.h"
+#include "core/store/store_error.h"
 #include "core/study/step_record.h"
 
 namespace acrl::store {
-
-/// A database that cannot be opened, read or written; the message names the file and the cause.
-class StoreError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// What is known of a run when it starts.
 struct RunInfo {
@@ -29,6 +24,36 @@ struct RunInfo {
   std::string deviceFirmware;  ///< empty without a Myo
   int deviceBatteryPercent = -1;
   std::int64_t stepsPlanned = 0;
+  std::int64_t studyId = 0;        ///< 0: outside any study (a demo or pilot session)
+  std::int64_t participantId = 0;  ///< 0: no participant (simulated runs, demos)
+  int orderPosition = -1;          ///< 0..2 in the participant's order; -1 outside it
+  int parametersVersion = 0;       ///< the study's parameters version; 0 outside a study
+  std::string kind = "session";    ///< session, practice or simulated
+};
+
+/// A study as stored.
+struct StudyRow {
+  std::int64_t id = 0;
+  std::string name;
+  std::uint64_t seed = 0;
+  std::string consentForm;  ///< the consent form's resource name or file path
+  std::string createdUtc;
+  std::string lockedUtc;       ///< empty until the first participant starts
+  int parametersVersion = 1;   ///< the current (latest) version
+  std::string parametersJson;  ///< the current version's parameters
+};
+
+/// A participant as stored: a pseudonymous code, never a name.
+struct ParticipantRow {
+  std::int64_t id = 0;
+  std::int64_t studyId = 0;
+  std::string code;             ///< e.g. "P-7KXR"
+  std::int64_t enrolIndex = 0;  ///< 0, 1, ... in the order of enrolment
+  int conditionOrder = 0;       ///< index into conditionOrders()
+  std::string note;             ///< free text without identity
+  std::string comments;         ///< the participant's closing comments
+  std::string status;           ///< enrolled, active, complete, aborted, withdrawn
+  std::string enrolledUtc;
 };
 
 /// A run as stored.
@@ -39,6 +64,7 @@ struct RunRow {
   std::string status;  ///< planned, running, complete, aborted, interrupted
   std::string statusReason;
   std::int64_t stepsLogged = 0;
+  std::string participantCode;  ///< empty outside a study
 };
 
 /// One raw 200 Hz Myo sample.
@@ -80,7 +106,39 @@ class StudyDatabase {
   /// Ends a run: status 'complete' or 'aborted' (with a reason).
   void finishRun(std::int64_t runId, const std::string& status, const std::string& reason = {});
 
-  std::vector<RunRow> runs() const;
+  // ---- studies and participants (schema version 2) ----
+
+  /// Creates a study with parameters version 1. Throws StoreError for a name already taken.
+  std::int64_t createStudy(const std::string& name, std::uint64_t seed,
+                           const std::string& parametersJson, const std::string& consentForm);
+  std::vector<StudyRow> studies() const;
+  StudyRow study(std::int64_t studyId) const;
+  /// Replaces the study's parameters; once the study is locked (its first participant has
+  /// started), the change becomes a new version instead. Returns the version now current.
+  int setStudyParameters(std::int64_t studyId, const std::string& parametersJson);
+
+  /// Enrols a participant: a fresh pseudonymous code, the condition order from the study's
+  /// randomizer (aborted and withdrawn participants' slots given back), and three planned runs,
+  /// one per condition in that order. `note` must hold no identity.
+  ParticipantRow enrolParticipant(std::int64_t studyId, const std::string& note = {});
+  std::vector<ParticipantRow> participants(std::int64_t studyId) const;
+  ParticipantRow participant(std::int64_t participantId) const;
+  void setParticipantStatus(std::int64_t participantId, const std::string& status);
+  void setParticipantComments(std::int64_t participantId, const std::string& comments);
+  /// The first position (0..2) in the participant's order without a complete run; -1 when
+  /// all three are complete. An interrupted participant resumes here.
+  int nextPosition(std::int64_t participantId) const;
+  /// Starts the run at `position` of the participant's order: the planned run if it is still
+  /// planned, else a new run for that condition (after an interrupted or aborted one). `info`
+  /// gives what is known at the start (arm, sources, device). Locks the study's parameters.
+  std::int64_t startParticipantRun(std::int64_t participantId, int position, RunInfo info);
+  /// Withdrawal: deletes every run of the participant, with its steps, presses, EMG,
+  /// calibrations and notes, in one transaction; keeps the code, marked 'withdrawn', so that it
+  /// is never given out again.
+  void withdrawParticipant(std::int64_t participantId);
+
+  /// Every run, or a study's runs (planned ones included), in id order.
+  std::vector<RunRow> runs(std::int64_t studyId = 0) const;
   std::vector<StepRecord> steps(std::int64_t runId) const;
   std::vector<PressEvent> presses(std::int64_t runId) const;
   std::vector<EmgRow> emg(std::int64_t runId) const;

@@ -5,3 +5,8 @@ set_target_properties(crash_writer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_B
 acrl_add_test(test_study_database SOURCES test_study_database.cc LIBS acrl_store LABELS store)
 target_compile_definitions(test_study_database PRIVATE ACRL_CRASH_WRITER="$<TARGET_FILE:crash_writer>")
 add_dependencies(test_study_database crash_writer)
+acrl_add_test(test_study_workflow SOURCES test_study_workflow.cc LIBS acrl_store LABELS store)
+add_executable(test_consent test_consent.cc)
+target_link_libraries(test_consent PRIVATE acrl_options acrl_store acrl_resources GTest::gtest)
+set_target_properties(test_consent PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+gtest_discover_tests(test_consent PROPERTIES LABELS store DISCOVERY_TIMEOUT 60)

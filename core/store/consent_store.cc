@@ -1,0 +1,119 @@
+#include "core/store/consent_store.h"
+
+#include <QSqlError>
+
+#include "core/io/json.h"
+#include "core/store/sqlite_connection.h"
+#include "core/store/study_database.h"
+
+namespace acrl::store {
+
+using detail::q;
+using detail::Statement;
+
+namespace {
+
+constexpr const char* kSchema =
+    "CREATE TABLE IF NOT EXISTS consents ("
+    " id INTEGER PRIMARY KEY,"
+    " participant_code TEXT NOT NULL,"
+    " full_name TEXT NOT NULL,"
+    " signed_utc TEXT NOT NULL,"
+    " form_version TEXT NOT NULL,"
+    " form_sha256 TEXT NOT NULL,"
+    " items_agreed TEXT NOT NULL,"  // JSON array of the items' text
+    " experimenter_confirmed INTEGER NOT NULL,"
+    " confirmed_utc TEXT NOT NULL,"
+    " withdrawn_utc TEXT)";
+
+ConsentRecord recordFrom(QSqlQuery& r) {
+  ConsentRecord c;
+  c.id = r.value(0).toLongLong();
+  c.participantCode = r.value(1).toString().toStdString();
+  c.fullName = r.value(2).toString().toStdString();
+  c.signedUtc = r.value(3).toString().toStdString();
+  c.formVersion = r.value(4).toString().toStdString();
+  c.formSha256 = r.value(5).toString().toStdString();
+  const JsonValue items = parseJson(r.value(6).toString().toStdString());
+  for (const JsonValue& item : items.asArray()) c.itemsAgreed.push_back(item.asString());
+  c.experimenterConfirmed = r.value(7).toInt() != 0;
+  c.confirmedUtc = r.value(8).toString().toStdString();
+  c.withdrawnUtc = r.value(9).toString().toStdString();
+  return c;
+}
+
+constexpr const char* kColumns =
+    "SELECT id, participant_code, full_name, signed_utc, form_version, form_sha256, items_agreed, "
+    "experimenter_confirmed, confirmed_utc, withdrawn_utc FROM consents ";
+
+}  // namespace
+
+ConsentStore::ConsentStore(const std::string& path)
+    : m_path(path), m_connection(detail::openSqlite(path, "acrl-consent")) {
+  try {
+    // a study database is not a consent store: refuse it rather than mix identities in
+    QSqlQuery probe(detail::database(m_connection));
+    if (probe.exec("SELECT 1 FROM sqlite_master WHERE name = 'runs'") && probe.next())
+      throw StoreError(path +
+                       ": this is a study database; consent records need a file of their own");
+    detail::execSql(m_connection, m_path, kSchema);
+  } catch (...) {
+    detail::closeSqlite(m_connection);
+    throw;
+  }
+}
+
+ConsentStore::~ConsentStore() { detail::closeSqlite(m_connection); }
+
+std::int64_t ConsentStore::record(const ConsentRecord& consent) {
+  if (consent.fullName.find_first_not_of(" \t") == std::string::npos)
+    throw StoreError(m_path + ": a consent needs the participant's name");
+  if (consent.itemsAgreed.empty()) throw StoreError(m_path + ": a consent needs the items agreed");
+  if (!consent.experimenterConfirmed)
+    throw StoreError(m_path + ": a consent needs the experimenter's confirmation");
+  JsonValue items = JsonValue::array();
+  for (const std::string& item : consent.itemsAgreed) items.push(JsonValue(item));
+  Statement s(
+      detail::database(m_connection), m_path,
+      "INSERT INTO consents (participant_code, full_name, signed_utc, form_version, form_sha256, "
+      "items_agreed, experimenter_confirmed, confirmed_utc) VALUES (?, ?, ?, ?, ?, ?, 1, ?)");
+  const std::string now = utcNow();
+  s.bind(q(consent.participantCode))
+      .bind(q(consent.fullName))
+      .bind(q(now))
+      .bind(q(consent.formVersion));
+  s.bind(q(consent.formSha256)).bind(q(items.dump(0))).bind(q(now));
+  s.run();
+  return s.query().lastInsertId().toLongLong();
+}
+
+std::optional<ConsentRecord> ConsentStore::validConsent(const std::string& participantCode,
+                                                        const std::string& formVersion) const {
+  Statement s(detail::database(m_connection), m_path,
+              QString(kColumns) +
+                  "WHERE participant_code = ? AND form_version = ? AND experimenter_confirmed = 1 "
+                  "AND withdrawn_utc IS NULL ORDER BY id DESC LIMIT 1");
+  s.bind(q(participantCode)).bind(q(formVersion));
+  s.run();
+  if (!s.query().next()) return std::nullopt;
+  return recordFrom(s.query());
+}
+
+int ConsentStore::markWithdrawn(const std::string& participantCode) {
+  Statement s(
+      detail::database(m_connection), m_path,
+      "UPDATE consents SET withdrawn_utc = ? WHERE participant_code = ? AND withdrawn_utc IS NULL");
+  s.bind(q(utcNow())).bind(q(participantCode));
+  s.run();
+  return s.query().numRowsAffected();
+}
+
+std::vector<ConsentRecord> ConsentStore::records() const {
+  Statement s(detail::database(m_connection), m_path, QString(kColumns) + "ORDER BY id");
+  s.run();
+  std::vector<ConsentRecord> out;
+  while (s.query().next()) out.push_back(recordFrom(s.query()));
+  return out;
+}
+
+}  // namespace acrl::store

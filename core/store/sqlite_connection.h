@@ -1,0 +1,64 @@
+#pragma once
+
+// What the study database and the consent store share: opening an SQLite file through QtSql,
+// and statements and transactions that throw StoreError naming the file. Internal to store/.
+
+#include <QSqlDatabase>
+#include <QSqlQuery>
+#include <QString>
+#include <QVariant>
+#include <string>
+
+#include "core/store/store_error.h"
+
+namespace acrl::store::detail {
+
+inline QString q(const std::string& s) { return QString::fromStdString(s); }
+
+/// Opens (creating, with its folder) the SQLite file `path` under a fresh connection name that
+/// starts with `prefix`, with foreign keys on, WAL journaling and synchronous = NORMAL (a
+/// committed transaction survives the process being killed). Returns the connection name.
+/// Throws StoreError for a file that cannot be opened or is not an SQLite database.
+std::string openSqlite(const std::string& path, const std::string& prefix);
+/// Closes and forgets a connection made by openSqlite().
+void closeSqlite(const std::string& connection);
+
+/// The connection's database handle.
+inline QSqlDatabase database(const std::string& connection) {
+  return QSqlDatabase::database(q(connection), false);
+}
+
+/// Runs one statement without results. Throws StoreError.
+void execSql(const std::string& connection, const std::string& path, const std::string& sql);
+
+/// A prepared statement with positional parameters.
+class Statement {
+ public:
+  Statement(const QSqlDatabase& db, const std::string& path, const QString& sql);
+  Statement& bind(const QVariant& value) {
+    m_query.addBindValue(value);
+    return *this;
+  }
+  void run();
+  QSqlQuery& query() { return m_query; }
+
+ private:
+  [[noreturn]] void fail(const char* what);
+  QSqlQuery m_query;
+  const std::string& m_path;
+};
+
+/// Begins a transaction and rolls it back unless commit() is reached.
+class Transaction {
+ public:
+  Transaction(QSqlDatabase db, const std::string& path);
+  ~Transaction();
+  void commit();
+
+ private:
+  QSqlDatabase m_db;
+  const std::string& m_path;
+  bool m_done = false;
+};
+
+}  // namespace acrl::store::detail
