@@ -41,3 +41,8 @@ qt_add_translations(acrl_ui_i18n
   SOURCES ${acrl_i18n_sources}
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
   LUPDATE_OPTIONS -no-obsolete -locations none)
+
+# the study runner: studies, participants, consent, the conditions in order, withdrawal
+add_library(acrl_ui_study STATIC study/consent_dialog.cc study/study_runner.cc)
+target_link_libraries(acrl_ui_study PUBLIC acrl_ui_main_window acrl_store Qt6::Widgets Qt6::Concurrent)
+

@@ -3,15 +3,19 @@
 #include <time.h>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QMenuBar>
 #include <QMessageBox>
+#include <QPointer>
 #include <QSettings>
 #include <QTimer>
 #include <cstdio>
 
 #include "core/io/text_file.h"
+#include "core/store/consent_store.h"
 #include "core/store/study_database.h"
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/main_window/main_window.h"
+#include "ui/study/study_runner.h"
 
 namespace acrl::studio {
 
@@ -51,8 +55,29 @@ int runStudio(const StudioOptions& options) {
     return 1;
   }
 
+  std::unique_ptr<store::ConsentStore> consent;
+  try {
+    consent = std::make_unique<store::ConsentStore>(options.consentPath.toStdString());
+  } catch (const store::StoreError& e) {
+    QMessageBox::critical(
+        nullptr, QObject::tr("ACRL Studio"),
+        QObject::tr("Cannot open the consent records:\n%1").arg(QString::fromStdString(e.what())));
+    return 1;
+  }
+
   auto* emgPanel = new ui::EmgSourcePanel(options.emgSource);
   ui::MainWindow window(*database, emgPanel, windowOptions);
+  // Study > Run a study...: the guided sequence, in a window of its own
+  QPointer<ui::StudyRunner> runner;
+  QMenu* studyMenu = window.menuBar()->addMenu(QObject::tr("S&tudy"));
+  studyMenu->addAction(QObject::tr("&Run a study…"), &window, [&] {
+    if (!runner) {
+      runner = new ui::StudyRunner(window, *consent, chosenLanguage(options));
+      runner->setAttribute(Qt::WA_DeleteOnClose);
+    }
+    runner->show();
+    runner->raise();
+  });
   window.show();
   if (interrupted > 0)
     QMessageBox::information(

@@ -3,6 +3,7 @@
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QDir>
+#include <QFileInfo>
 #include <QLocale>
 #include <QSettings>
 #include <QStandardPaths>
@@ -21,6 +22,11 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
   parser.addVersionOption();
   const QCommandLineOption database(
       "database", QCoreApplication::translate("StudioOptions", "Study database file."), "path");
+  const QCommandLineOption consent(
+      "consent",
+      QCoreApplication::translate("StudioOptions",
+                                  "Consent records file (kept apart from the study database)."),
+      "path");
   const QCommandLineOption condition(
       "condition",
       QCoreApplication::translate("StudioOptions",
@@ -55,8 +61,8 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
   const QCommandLineOption timing(
       "print-timing",
       QCoreApplication::translate("StudioOptions", "Print the step-timing summary when quitting."));
-  parser.addOptions({database, condition, emg, language, seed, params, participant, autostart,
-                     quitAfter, screenshot, timing});
+  parser.addOptions({database, consent, condition, emg, language, seed, params, participant,
+                     autostart, quitAfter, screenshot, timing});
   parser.process(arguments);  // --help and --version print and exit; unknown options too
 
   StudioOptions o;
@@ -66,6 +72,15 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
       parser.isSet(database)
           ? parser.value(database)
           : settings.value("storage/database", QDir(dataDir).filePath("study.sqlite")).toString();
+  o.consentPath =
+      parser.isSet(consent)
+          ? parser.value(consent)
+          : settings.value("storage/consent", QDir(dataDir).filePath("consent.sqlite")).toString();
+  if (QFileInfo(o.consentPath).absoluteFilePath() == QFileInfo(o.databasePath).absoluteFilePath()) {
+    *error = QCoreApplication::translate(
+        "StudioOptions", "the consent records need a file of their own, not the study database");
+    return std::nullopt;
+  }
   if (parser.isSet(condition)) {
     o.conditionCode = parser.value(condition);
     if (!findCondition(o.conditionCode.toStdString())) {

@@ -10,6 +10,7 @@ namespace acrl::studio {
 /// line wins over the settings.
 struct StudioOptions {
   QString databasePath;  ///< the study database (default: the per-user data folder)
+  QString consentPath;   ///< the consent records, a file apart from the study database
   QString conditionCode = "simCF";
   QString emgSource = "simulated";  ///< simulated | myo | file:PATH
   QString language;                 ///< en, fr, de; empty: the system's

@@ -157,18 +157,26 @@ void MainWindow::buildLayout() {
 }
 
 bool MainWindow::startSession() {
+  SessionSetup setup;
+  setup.params = m_options.params;
+  setup.condition = findCondition(m_condition->currentData().toString().toStdString());
+  setup.seed = m_options.seed;
+  if (!launch(std::move(setup))) return false;
+  ++m_options.seed;  // the next session learns from scratch with a fresh seed
+  return true;
+}
+
+bool MainWindow::launch(SessionSetup setup) {
   const SessionState state = m_controller.status().state;
   if (m_controller.hasSession() &&
       (state == SessionState::kRunning || state == SessionState::kPaused))
     return false;
-  const Condition* condition = findCondition(m_condition->currentData().toString().toStdString());
-  SessionSetup setup;
-  setup.params = m_options.params;
-  setup.condition = condition;
-  setup.seed = m_options.seed;
+  if (setup.condition)
+    m_condition->setCurrentIndex(m_condition->findData(QString::fromUtf8(
+        setup.condition->code.data(), static_cast<int>(setup.condition->code.size()))));
   setup.softwareVersion = m_options.version.toStdString();
   QString error;
-  if (condition && condition->control == ControlKind::kHuman) {
+  if (setup.condition && setup.condition->control == ControlKind::kHuman) {
     if (!m_emgPanel || !m_emgPanel->fillSetup(setup, &error)) {
       QMessageBox::warning(this, tr("Cannot start"),
                            error.isEmpty() ? tr("No EMG source is ready.") : error);
@@ -180,8 +188,8 @@ bool MainWindow::startSession() {
     return false;
   }
   m_plots->clear();
+  if (m_participant) m_participant->showRobot();
   m_controller.start();
-  ++m_options.seed;  // the next session learns from scratch with a fresh seed
   return true;
 }
 

@@ -52,6 +52,14 @@ class MainWindow : public QMainWindow {
 
   /// Builds a session for the chosen condition and source, and starts it.
   bool startSession();
+  /// Starts a session from a prepared setup (the study runner's): selects its condition, fills
+  /// in the EMG source where the condition needs the participant's control signal. Returns
+  /// false after telling the experimenter why.
+  bool launch(SessionSetup setup);
+  EmgSourcePanel* emgPanel() const { return m_emgPanel; }
+  /// The parameters sessions start with (from --params, or the defaults).
+  const Parameters& parameters() const { return m_options.params; }
+  store::StudyDatabase& database() { return m_database; }
   void togglePause();
   void stopSession();
   void showParticipantWindow();

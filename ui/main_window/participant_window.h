@@ -1,5 +1,7 @@
 #pragma once
 
+#include <QLabel>
+#include <QStackedWidget>
 #include <QWidget>
 
 #include "ui/arm_view/arm_view.h"
@@ -22,6 +24,12 @@ class ParticipantWindow : public QWidget {
 
   /// Full screen on the second screen when there is one, else a normal window.
   void showOnBestScreen();
+  /// A screen of text for the participant (a condition's instructions, a break) in place of
+  /// the robot, until showRobot().
+  void showMessage(const QString& title, const QString& text);
+  void showRobot();
+  bool showingMessage() const;
+  QString messageText() const;
 
  signals:
   void closed();
@@ -32,6 +40,9 @@ class ParticipantWindow : public QWidget {
  private:
   ArmView* m_armView;
   FeedbackPad* m_pad;
+  QStackedWidget* m_pages;
+  QLabel* m_title;
+  QLabel* m_text;
 };
 
 }  // namespace ui

@@ -63,6 +63,10 @@ bool SessionController::prepare(SessionSetup setup, QString* error) {
   m_runInfo.deviceBatteryPercent = setup.deviceBatteryPercent;
   m_runInfo.stepsPlanned = m_params.steps;
   m_calibrationJson = setup.calibrationJson;
+  m_runInfo.kind = setup.kind;
+  m_runInfo.studyId = setup.studyId;
+  m_participantId = setup.participantId;
+  m_orderPosition = setup.orderPosition;
   m_runId = 0;
   m_lastState = SessionState::kReady;
   emit stateChanged(m_lastState);
@@ -72,7 +76,11 @@ bool SessionController::prepare(SessionSetup setup, QString* error) {
 void SessionController::start() {
   if (!m_runner || m_runner->status().state != SessionState::kReady) return;
   // the run enters the database when it starts, so an unstarted setup leaves nothing behind
-  m_runId = m_database.createRun(m_runInfo);
+  // a run in a participant's order starts their planned run; a practice run is a run of its own
+  m_runInfo.participantId = m_participantId;
+  m_runId = m_orderPosition >= 0
+                ? m_database.startParticipantRun(m_participantId, m_orderPosition, m_runInfo)
+                : m_database.createRun(m_runInfo);
   if (!m_calibrationJson.empty()) m_database.addCalibration(m_runId, m_calibrationJson);
   m_writer = std::make_unique<store::DatabaseWriter>(m_database.path(), m_runId, *m_log);
   m_presses->restartClock();

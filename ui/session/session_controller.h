@@ -34,6 +34,12 @@ struct SessionSetup {
   int deviceBatteryPercent = -1;
   std::string calibrationJson;  ///< with a calibrated EMG pipeline
   std::string softwareVersion;
+  /// A run of a study participant: the planned run at `orderPosition` of their order is the
+  /// one started (see StudyDatabase::startParticipantRun). 0: a run outside any study.
+  std::int64_t participantId = 0;
+  int orderPosition = -1;
+  std::string kind = "session";  ///< session or practice
+  std::int64_t studyId = 0;      ///< for a practice run of a study
 };
 
 /// Glue between the session core and the windows: builds the runner, the database writer and
@@ -97,6 +103,8 @@ class SessionController : public QObject {
   store::RunInfo m_runInfo;
   std::string m_calibrationJson;
   std::int64_t m_runId = 0;
+  std::int64_t m_participantId = 0;
+  int m_orderPosition = -1;
   int m_guiReader = -1;
   LiveMetrics m_metrics;
   SessionState m_lastState = SessionState::kReady;
