@@ -15,5 +15,7 @@ int renderCommand(const std::vector<std::string>& args);
 int emgCommand(const std::vector<std::string>& args);
 /// `acrl-cli myo scan|record ...`: piloting and recording with the Myo armband.
 int myoCommand(const std::vector<std::string>& args);
+/// `acrl-cli export ...`: a study database as CSV files. Returns the exit code.
+int exportCommand(const std::vector<std::string>& args);
 
 }  // namespace acrl::cli

@@ -16,7 +16,8 @@ void printUsage(std::FILE* out) {
                "  merge   combine the shard folders of one batch sweep\n"
                "  render  draw the arm view to a PNG, at given angles or a logged step\n"
                "  emg     turn an EMG recording into the control signal, one row per step\n"
-               "  myo     scan for Myo armbands, or record EMG from one\n\n"
+               "  myo     scan for Myo armbands, or record EMG from one\n"
+               "  export  write a study database as CSV files for pandas and R\n\n"
                "'acrl-cli COMMAND --help' describes a command's options.\n");
 }
 
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   if (command == "render") return acrl::cli::renderCommand(rest);
   if (command == "emg") return acrl::cli::emgCommand(rest);
   if (command == "myo") return acrl::cli::myoCommand(rest);
+  if (command == "export") return acrl::cli::exportCommand(rest);
   if (command == "--help" || command == "-h" || command == "help") {
     printUsage(stdout);
     return acrl::cli::kExitOk;

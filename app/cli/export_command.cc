@@ -1,0 +1,94 @@
+// acrl-cli export: a study database as CSV files for pandas and R.
+#include <cmath>
+#include <cstdio>
+
+#include "app/cli/arguments.h"
+#include "app/cli/commands.h"
+#include "app/cli/progress_bar.h"
+#include "core/store/study_database.h"
+#include "core/store/study_export.h"
+
+namespace acrl::cli {
+namespace {
+
+const char* const kExitCodesHelp =
+    "Exit codes:\n"
+    "  0  done\n"
+    "  1  the database could not be read, or a file could not be written\n"
+    "  2  usage error (also: DIR exists, is not empty, and --force was not given)\n";
+
+ArgumentParser exportParser() {
+  ArgumentParser p("acrl-cli export --db STUDY.sqlite --out DIR [--study NAME] [--force]",
+                   "Writes a study database as CSV files into DIR: runs.csv, summary.csv,\n"
+                   "steps.csv, presses.csv, participants.csv, studies.csv,\n"
+                   "study_parameters.csv, and emg.csv when raw EMG was recorded. The consent\n"
+                   "store, and with it every participant's name, is never read.\n"
+                   "docs/export-columns.md describes every column.");
+  p.option({"db", "FILE", "the study database (an existing file; export never creates one)"})
+      .option({"out", "DIR", "output folder; must not exist or be empty unless --force"})
+      .option({"study", "NAME", "export this study only; default: every run in the database"})
+      .option({"force", "", "write into a non-empty folder, replacing its export files"});
+  return p;
+}
+
+std::int64_t studyNamed(const store::StudyDatabase& db, const std::string& name) {
+  std::string known;
+  for (const store::StudyRow& s : db.studies()) {
+    if (s.name == name) return s.id;
+    known += (known.empty() ? "" : ", ") + ("\"" + s.name + "\"");
+  }
+  throw UsageError(db.path() + " has no study \"" + name + "\"" +
+                   (known.empty() ? std::string(" (it holds no studies)") : "; it holds " + known));
+}
+
+std::string summaryLine(const store::ExportSummary& s, const std::string& outDir) {
+  std::string files;
+  for (const std::string& f : s.files) files += (files.empty() ? "" : ", ") + f;
+  return std::to_string(s.runs) + " runs (" + std::to_string(s.runsWithSteps) +
+         " with steps: " + std::to_string(s.steps) + " steps, " + std::to_string(s.presses) +
+         " presses, " + std::to_string(s.emgSamples) + " EMG samples), " +
+         std::to_string(s.participants) + " participants, " + std::to_string(s.studies) +
+         (s.studies == 1 ? " study" : " studies") + " -> " + outDir + ": " + files;
+}
+
+}  // namespace
+
+int exportCommand(const std::vector<std::string>& args) {
+  const ArgumentParser parser = exportParser();
+  ProgressBar bar("export");
+  try {
+    const Arguments a = parser.parse(args, false);
+    if (a.has("help")) {
+      std::printf("%s\n%s", parser.help().c_str(), kExitCodesHelp);
+      return kExitOk;
+    }
+    const std::string dbPath = a.value("db");
+    const std::string outDir = a.value("out");
+    if (dbPath.empty()) throw UsageError("--db is required and must name a study database");
+    if (outDir.empty()) throw UsageError("--out is required and must name a folder");
+    // both before the database is opened: StudyDatabase would create a missing file
+    store::checkExportDir(outDir, a.has("force"));
+    store::checkStudyDatabaseFile(dbPath);
+    const store::StudyDatabase db(dbPath);
+    const std::int64_t studyId = a.has("study") ? studyNamed(db, a.value("study")) : 0;
+    const store::ExportSummary summary =
+        store::exportStudy(db, studyId, outDir, a.has("force"), [&bar](double fraction) {
+          bar.update(static_cast<int>(std::lround(fraction * 100.0)), 100);
+        });
+    bar.finish();
+    std::printf("acrl-cli export: %s\n", summaryLine(summary, outDir).c_str());
+    return kExitOk;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "acrl-cli export: %s\nTry 'acrl-cli export --help'.\n", e.what());
+    return kExitUsage;
+  } catch (const store::ExportError& e) {  // the output folder is in use
+    std::fprintf(stderr, "acrl-cli export: %s\n", e.what());
+    return kExitUsage;
+  } catch (const std::exception& e) {  // StoreError or FileError, each naming its file
+    bar.finish();
+    std::fprintf(stderr, "acrl-cli export: %s\n", e.what());
+    return kExitFailure;
+  }
+}
+
+}  // namespace acrl::cli
