@@ -46,3 +46,9 @@ qt_add_translations(acrl_ui_i18n
 add_library(acrl_ui_study STATIC study/consent_dialog.cc study/study_runner.cc)
 target_link_libraries(acrl_ui_study PUBLIC acrl_ui_main_window acrl_store Qt6::Widgets Qt6::Concurrent)
 
+# the paper's Figures 1-6 as QCustomPlot figures, and their PNG/PDF export: the report
+# (acrl-cli report) draws them offscreen, the review window on screen
+add_library(acrl_ui_figures STATIC figures/figure_style.cc figures/study_figures.cc
+            figures/figure_export.cc)
+target_link_libraries(acrl_ui_figures PUBLIC acrl_options acrl_analysis Qt6::Widgets Qt6::PrintSupport
+                      QCustomPlotQt6::QCustomPlotQt6)

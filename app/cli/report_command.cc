@@ -1,0 +1,212 @@
+// acrl-cli report: the paper's figures, tables and tests of a study database or a batch folder.
+#include <QApplication>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include <qcustomplot.h>
+
+#include "app/cli/arguments.h"
+#include "app/cli/commands.h"
+#include "app/cli/progress_bar.h"
+#include "core/analysis/figure_data.h"
+#include "core/analysis/report_files.h"
+#include "core/analysis/study_loader.h"
+#include "core/analysis/study_statistics.h"
+#include "core/io/text_file.h"
+#include "core/store/study_database.h"
+#include "ui/figures/figure_export.h"
+#include "ui/figures/study_figures.h"
+
+namespace acrl::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+ArgumentParser reportParser() {
+  ArgumentParser p(
+      "acrl-cli report (--db STUDY.sqlite [--study NAME] | --batch FOLDER) --out DIR [--force]",
+      "Analyses a study (its complete C, C+F, F sessions and simulated runs) or a batch folder\n"
+      "and writes into DIR the paper's six figures as PNG and PDF, conditions_summary.csv\n"
+      "(median and IQR per condition and measure), statistics.csv (Friedman across C, C+F, F,\n"
+      "pairwise Wilcoxon with Holm), per_run.csv and summary.md. Needs no display.");
+  p.option({"db", "FILE", "study database to analyse (never created)"})
+      .option({"study", "NAME", "the study to analyse; needed when the database holds several"})
+      .option({"batch", "FOLDER", "an acrl-cli batch output folder to analyse instead"})
+      .option({"out", "DIR", "output folder; must not exist unless --force"})
+      .option({"force", "", "write into an existing output folder, replacing the report's files"});
+  return p;
+}
+
+struct ReportOptions {
+  std::string db;
+  std::string study;
+  std::string batch;
+  fs::path out;
+  bool force = false;
+};
+
+ReportOptions parseReportOptions(const Arguments& a) {
+  ReportOptions o;
+  o.db = a.value("db");
+  o.study = a.value("study");
+  o.batch = a.value("batch");
+  o.out = a.value("out");
+  o.force = a.has("force");
+  if (o.db.empty() == o.batch.empty()) throw UsageError("give either --db or --batch");
+  if (a.has("study") && o.db.empty()) throw UsageError("--study needs --db");
+  if (o.out.empty()) throw UsageError("--out is required and must name a folder");
+  std::error_code ec;
+  if (fs::exists(o.out, ec) && !o.force)
+    throw UsageError(o.out.string() + " already exists; pass --force to write into it");
+  return o;
+}
+
+// One figure of the report: its file stem, title, and how it is drawn.
+struct Figure {
+  const char* stem;
+  const char* title;
+  std::function<void(QCustomPlot&)> draw;
+};
+
+std::vector<Figure> reportFigures(const analysis::StudyData& data) {
+  using analysis::Measure;
+  using ui::StudyFigures;
+  return {
+      {"fig1_mae_over_time", "MAE over time",
+       [&](QCustomPlot& p) { StudyFigures::maeOverTime(p, analysis::maeOverTime(data)); }},
+      {"fig2_emg_window", "EMG over one window",
+       [&](QCustomPlot& p) { StudyFigures::emgWindow(p, analysis::emgWindow(data)); }},
+      {"fig3_feedback_timing", "Feedback timing",
+       [&](QCustomPlot& p) { StudyFigures::feedbackTiming(p, analysis::feedbackTiming(data)); }},
+      {"fig4_mae_by_condition", "MAE by condition",
+       [&](QCustomPlot& p) {
+         StudyFigures::maeByCondition(p, analysis::measureByCondition(data, Measure::kMae));
+       }},
+      {"fig5_emg_error", "EMG error by condition",
+       [&](QCustomPlot& p) {
+         StudyFigures::emgErrorByCondition(p,
+                                           analysis::measureByCondition(data, Measure::kEmgError));
+       }},
+      {"fig6_feedback_count", "Feedback count by condition",
+       [&](QCustomPlot& p) {
+         StudyFigures::feedbackCountByCondition(
+             p, analysis::measureByCondition(data, Measure::kFeedbackCount));
+       }},
+  };
+}
+
+const char* const kTableFiles[] = {"conditions_summary.csv", "statistics.csv", "per_run.csv",
+                                   "summary.md"};
+
+// Creates `out`; with --force into an existing one, removes only the files a report writes.
+void prepareReportDir(const fs::path& out, const std::vector<Figure>& figures) {
+  fs::create_directories(out);
+  std::vector<std::string> names(std::begin(kTableFiles), std::end(kTableFiles));
+  for (const Figure& f : figures)
+    for (const char* ext : {".png", ".pdf"}) names.push_back(std::string(f.stem) + ext);
+  for (const std::string& name : names) fs::remove(out / name);
+}
+
+std::int64_t selectStudy(const store::StudyDatabase& db, const std::string& name) {
+  const std::vector<store::StudyRow> studies = db.studies();
+  if (studies.empty()) throw analysis::AnalysisError(db.path() + ": holds no study");
+  if (name.empty() && studies.size() == 1) return studies.front().id;
+  std::string names;
+  for (const store::StudyRow& s : studies) {
+    if (s.name == name) return s.id;
+    names += (names.empty() ? "\"" : ", \"") + s.name + "\"";
+  }
+  if (name.empty())
+    throw UsageError(db.path() + " holds several studies; choose one with --study: " + names);
+  throw UsageError(db.path() + " has no study \"" + name + "\"; it has " + names);
+}
+
+analysis::StudyData loadData(const ReportOptions& o, const analysis::LoadProgress& progress) {
+  if (o.db.empty()) return analysis::loadBatchFolder(o.batch, progress);
+  // StudyDatabase creates a missing file: make sure it is there, and an SQLite file
+  std::error_code ec;
+  if (!fs::is_regular_file(o.db, ec))
+    throw analysis::AnalysisError(o.db + ": no such study database");
+  if (fs::file_size(o.db, ec) == 0)
+    throw analysis::AnalysisError(o.db + ": empty file, not a study database");
+  try {
+    store::StudyDatabase db(o.db);
+    return analysis::loadStudy(db, selectStudy(db, o.study), progress);
+  } catch (const store::StoreError& e) {
+    throw analysis::AnalysisError(e.what());
+  }
+}
+
+int writeReport(const ReportOptions& o) {
+  ProgressBar bar("report");
+  const int kSteps = 7;  // six figures and the tables, after the runs
+  int runs = 0;
+  const analysis::StudyData data = loadData(o, [&](int done, int total) {
+    runs = total;
+    bar.update(done, total + kSteps);
+  });
+  const std::vector<Figure> figures = reportFigures(data);
+  prepareReportDir(o.out, figures);
+
+  std::vector<analysis::FigureFile> files;
+  QCustomPlot plot;
+  plot.resize(ui::kFigureWidth, ui::kFigureHeight);
+  int done = runs;
+  for (const Figure& f : figures) {
+    f.draw(plot);
+    const std::string png = std::string(f.stem) + ".png", pdf = std::string(f.stem) + ".pdf";
+    ui::savePng(plot, o.out / png);
+    ui::savePdf(plot, o.out / pdf);
+    files.push_back({f.title, {png, pdf}});
+    bar.update(++done, runs + kSteps);
+  }
+  const auto statistics = analysis::studyStatistics(data);
+  writeTextFileAtomic(o.out / "conditions_summary.csv", analysis::conditionsSummaryCsv(statistics));
+  writeTextFileAtomic(o.out / "statistics.csv", analysis::statisticsCsv(statistics));
+  writeTextFileAtomic(o.out / "per_run.csv", analysis::perRunCsv(data));
+  writeTextFileAtomic(o.out / "summary.md", analysis::summaryMarkdown(data, statistics, files));
+  bar.update(++done, runs + kSteps);
+  bar.finish();
+  std::fprintf(stderr, "acrl-cli report: %zu runs analysed, %zu excluded -> %s\n", data.runs.size(),
+               data.excluded.size(), o.out.string().c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+int reportCommand(const std::vector<std::string>& args) {
+  const ArgumentParser parser = reportParser();
+  ReportOptions options;
+  try {
+    const Arguments a = parser.parse(args, false);
+    if (a.has("help")) {
+      std::printf("%s", parser.help().c_str());
+      return kExitOk;
+    }
+    options = parseReportOptions(a);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "acrl-cli report: %s\nTry 'acrl-cli report --help'.\n", e.what());
+    return kExitUsage;
+  }
+
+  // QCustomPlot is a widget; the offscreen platform needs no display
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  static int argc = 1;
+  static char name[] = "acrl-cli";
+  static char* argv[] = {name, nullptr};
+  QApplication app(argc, argv);
+  try {
+    return writeReport(options);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "\nacrl-cli report: %s\n", e.what());
+    return kExitUsage;
+  } catch (const std::exception& e) {  // unreadable input, or a file that cannot be written
+    std::fprintf(stderr, "\nacrl-cli report: %s\n", e.what());
+    return kExitFailure;
+  }
+}
+
+}  // namespace acrl::cli

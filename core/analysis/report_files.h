@@ -1,0 +1,36 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/analysis/study_data.h"
+#include "core/analysis/study_statistics.h"
+
+namespace acrl::analysis {
+
+/// conditions_summary.csv: one row per measure and condition, columns measure, condition,
+/// label, n, median, q1, q3, iqr, min, max, mean (type-7 quartiles).
+std::string conditionsSummaryCsv(const std::vector<MeasureStatistics>& statistics);
+
+/// statistics.csv: per measure, one Friedman row (conditions "C|CF|F") and one row per pairwise
+/// Wilcoxon test, with columns measure, test, conditions, n, statistic, df, p, p_exact, p_holm,
+/// kendall_w, z, r, rank_biserial, p_method, note. Fields that do not apply are empty; a
+/// measure that was not tested has one Friedman row with only the note.
+std::string statisticsCsv(const std::vector<MeasureStatistics>& statistics);
+
+/// per_run.csv: one row per analysed run: run_id, condition, label, participant, seed, steps,
+/// mae_rad, mae_first1000_rad, emg_error, feedback_count, convergence_step, source.
+std::string perRunCsv(const StudyData& data);
+
+/// One written figure, for summary.md.
+struct FigureFile {
+  std::string title;               ///< e.g. "MAE over time"
+  std::vector<std::string> files;  ///< file names relative to the report folder
+};
+
+/// summary.md: what was analysed, n per condition, the excluded runs and why, the median/IQR
+/// table, the test results with p-values and effect sizes, and the figure files.
+std::string summaryMarkdown(const StudyData& data, const std::vector<MeasureStatistics>& statistics,
+                            const std::vector<FigureFile>& figures);
+
+}  // namespace acrl::analysis

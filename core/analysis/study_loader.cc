@@ -1,0 +1,194 @@
+#include "core/analysis/study_loader.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <set>
+#include <utility>
+
+#include "core/batch/batch_summary.h"
+#include "core/io/csv.h"
+#include "core/io/json.h"
+#include "core/io/number_format.h"
+#include "core/io/text_file.h"
+#include "core/store/study_database.h"
+#include "core/study/conditions.h"
+
+namespace acrl::analysis {
+namespace {
+
+bool isSimulatedCondition(const std::string& code) { return code == "simC" || code == "simCF"; }
+
+// Why a stored run is left out, or empty when it is analysed (steps and window aside).
+std::string exclusionReason(const store::RunRow& run) {
+  if (run.status == "planned") return "planned, not run";
+  if (run.status == "running") return "still running (or the application stopped during it)";
+  if (run.status == "interrupted") return "interrupted: the application stopped during the run";
+  if (run.status == "aborted")
+    return run.statusReason.empty() ? "aborted" : "aborted: " + run.statusReason;
+  if (run.status != "complete") return "status " + run.status;
+  if (run.info.kind == "practice") return "practice run";
+  const std::string& code = run.info.condition;
+  if (run.info.kind == "session" && isHumanCondition(code)) return {};
+  if (run.info.kind == "simulated" && isSimulatedCondition(code)) return {};
+  return "a " + run.info.kind + " run of condition " + code + " is not part of the analyses";
+}
+
+// Excludes runs whose window length differs from the first analysed run's: figures 1-3 share
+// one window axis.
+void dropOtherWindows(StudyData& data,
+                      const std::vector<std::pair<AnalysedRun, std::string>>& loaded) {
+  for (const auto& [run, status] : loaded) {
+    if (run.windowSteps == data.params.task.trajectory.windowSteps) {
+      data.runs.push_back(run);
+      continue;
+    }
+    data.excluded.push_back({run.runId, run.condition, run.participant, status,
+                             "window of " + std::to_string(run.windowSteps) + " steps, not " +
+                                 std::to_string(data.params.task.trajectory.windowSteps)});
+  }
+}
+
+void keepParticipantsWithRuns(StudyData& data, const std::vector<std::string>& enrolled) {
+  for (const std::string& code : enrolled) {
+    const bool has = std::any_of(data.runs.begin(), data.runs.end(),
+                                 [&](const AnalysedRun& r) { return r.participant == code; });
+    if (has) data.participants.push_back(code);
+  }
+}
+
+// Per-step CSV of a batch run: every column of stepRecordColumns(), as StepRecords.
+std::vector<StepRecord> readStepCsv(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  const CsvTable table = readCsvFile(name);
+  std::array<std::size_t, kStepRecordFields> col{};
+  for (std::size_t i = 0; i < kStepRecordFields; ++i)
+    col[i] = table.column(stepRecordColumns()[i], name);
+  std::vector<StepRecord> records;
+  records.reserve(table.rows.size());
+  std::array<double, kStepRecordFields> values{};
+  for (std::size_t row = 0; row < table.rows.size(); ++row) {
+    for (std::size_t i = 0; i < kStepRecordFields; ++i) {
+      const auto v = parseDouble(table.rows[row][col[i]]);
+      if (!v || !std::isfinite(*v))
+        throw AnalysisError(name + " line " + std::to_string(table.lines[row]) + ": bad " +
+                            stepRecordColumns()[i]);
+      values[i] = *v;
+    }
+    records.push_back(stepRecordFromValues(values));
+    if (records.back().step < 0)
+      throw AnalysisError(name + " line " + std::to_string(table.lines[row]) + ": negative step");
+  }
+  return records;
+}
+
+}  // namespace
+
+StudyData loadStudy(const store::StudyDatabase& db, std::int64_t studyId,
+                    const LoadProgress& progress) {
+  try {
+    const store::StudyRow study = db.study(studyId);
+    StudyData data;
+    data.name = study.name;
+    data.source = db.path();
+    const std::vector<store::RunRow> runs = db.runs(studyId);
+    std::vector<std::pair<AnalysedRun, std::string>> loaded;
+    std::set<std::pair<std::string, std::string>> seen;  // (participant, condition) analysed
+    int done = 0;
+    for (const store::RunRow& row : runs) {
+      if (progress) progress(done++, static_cast<int>(runs.size()));
+      const auto exclude = [&](const std::string& why) {
+        data.excluded.push_back({row.id, row.info.condition, row.participantCode, row.status, why});
+      };
+      if (const std::string why = exclusionReason(row); !why.empty()) {
+        exclude(why);
+        continue;
+      }
+      if (row.stepsLogged == 0) {
+        exclude("no steps logged");
+        continue;
+      }
+      const bool human = isHumanCondition(row.info.condition);
+      if (human && !seen.insert({row.participantCode, row.info.condition}).second) {
+        exclude("a second complete run of this participant and condition; the first is analysed");
+        continue;
+      }
+      Parameters params;
+      try {
+        params = Parameters::fromJson(parseJson(row.info.parametersJson));
+      } catch (const std::exception& e) {
+        exclude(std::string("unreadable parameters: ") + e.what());
+        continue;
+      }
+      AnalysedRun run;
+      run.runId = row.id;
+      run.condition = row.info.condition;
+      run.participant = human ? row.participantCode : std::string();
+      run.seed = row.info.seed;
+      run.source = "run " + std::to_string(row.id);
+      analyseSteps(db.steps(row.id), params, run);
+      if (loaded.empty()) data.params = params;
+      loaded.emplace_back(std::move(run), row.status);
+    }
+    if (progress) progress(done, static_cast<int>(runs.size()));
+    dropOtherWindows(data, loaded);
+    std::vector<std::string> enrolled;
+    for (const store::ParticipantRow& p : db.participants(studyId)) enrolled.push_back(p.code);
+    keepParticipantsWithRuns(data, enrolled);
+    return data;
+  } catch (const store::StoreError& e) {
+    throw AnalysisError(e.what());
+  }
+}
+
+StudyData loadBatchFolder(const std::filesystem::path& dir, const LoadProgress& progress) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw AnalysisError(dir.string() + ": no such batch folder");
+  try {
+    StudyData data;
+    data.name =
+        dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string();
+    data.source = dir.string();
+    const Parameters params = Parameters::fromKeyValue(readTextFile(dir / "parameters.txt"));
+    data.params = params;
+    const std::filesystem::path runsFile = dir / "runs.csv";
+    const std::vector<RunRow> rows = parseRunsCsv(readTextFile(runsFile), runsFile.string());
+    std::vector<std::pair<AnalysedRun, std::string>> loaded;
+    int done = 0;
+    for (const RunRow& row : rows) {
+      if (progress) progress(done++, static_cast<int>(rows.size()));
+      const auto exclude = [&](const std::string& why) {
+        data.excluded.push_back({0, row.condition, {}, "complete", why});
+      };
+      if (!isSimulatedCondition(row.condition)) {
+        exclude("a participant condition run from scripted inputs, not a participant");
+        continue;
+      }
+      if (row.file.empty()) {
+        exclude("no per-step CSV (the batch ran with --no-steps)");
+        continue;
+      }
+      AnalysedRun run;
+      run.condition = row.condition;
+      run.seed = row.seed;
+      run.source = row.file;
+      const std::vector<StepRecord> records = readStepCsv(dir / row.file);
+      if (records.empty()) {
+        exclude("no steps in " + row.file);
+        continue;
+      }
+      analyseSteps(records, params, run);
+      loaded.emplace_back(std::move(run), "complete");
+    }
+    if (progress) progress(done, static_cast<int>(rows.size()));
+    dropOtherWindows(data, loaded);
+    return data;
+  } catch (const AnalysisError&) {
+    throw;
+  } catch (const std::exception& e) {  // FileError, CsvError, BatchError, ParameterError
+    throw AnalysisError(e.what());
+  }
+}
+
+}  // namespace acrl::analysis

@@ -1,0 +1,300 @@
+// core/analysis on a study database whose numbers the test chose (synthetic_study.h) and on a
+// small batch folder. Expected values are worked out by hand from those numbers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "core/analysis/figure_data.h"
+#include "core/analysis/report_files.h"
+#include "core/analysis/study_loader.h"
+#include "core/analysis/study_statistics.h"
+#include "core/batch/batch_runner.h"
+#include "core/io/text_file.h"
+#include "core/study/conditions.h"
+#include "tests/analysis/synthetic_study.h"
+#include "tests/io/temp_dir.h"
+
+namespace acrl::analysis {
+namespace {
+
+namespace fs = std::filesystem;
+
+class AnalysisTest : public ::testing::Test {
+ protected:
+  AnalysisTest() : m_db((m_dir / "study.sqlite").string()) {
+    m_study = test::createSyntheticStudy(m_db);
+    m_data = loadStudy(m_db, m_study.studyId);
+  }
+
+  const ConditionMeasure& row(Measure measure, const std::string& condition) {
+    m_statistics = studyStatistics(m_data);
+    for (const MeasureStatistics& s : m_statistics)
+      if (s.measure == measure)
+        for (const ConditionMeasure& c : s.table)
+          if (c.condition == condition) return c;
+    throw std::runtime_error("no row for " + condition);
+  }
+
+  test::TempDir m_dir{"acrl-analysis"};
+  store::StudyDatabase m_db;
+  test::SyntheticStudy m_study;
+  StudyData m_data;
+  std::vector<MeasureStatistics> m_statistics;
+};
+
+TEST_F(AnalysisTest, AnalysesTheCompleteSessionsAndTheSimulatedRuns) {
+  // P0-P2: three sessions each; P3: C only; two simulated runs
+  EXPECT_EQ(m_data.runs.size(), 12u);
+  EXPECT_EQ(m_data.name, "Synthetic");
+  EXPECT_EQ(m_data.participants, m_study.codes);
+  std::multiset<std::string> conditions;
+  for (const AnalysedRun& r : m_data.runs) {
+    conditions.insert(r.condition);
+    EXPECT_EQ(r.steps, 1600);
+    EXPECT_EQ(r.participant.empty(), r.condition == "simC") << r.condition;
+  }
+  EXPECT_EQ(conditions.count("C"), 4u);
+  EXPECT_EQ(conditions.count("CF"), 3u);
+  EXPECT_EQ(conditions.count("F"), 3u);
+  EXPECT_EQ(conditions.count("simC"), 2u);
+  EXPECT_EQ(conditionsPresent(m_data), (std::vector<std::string>{"C", "CF", "F", "simC"}));
+}
+
+TEST_F(AnalysisTest, ListsTheAbortedPlannedAndPracticeRunsAsExcludedWithTheirReasons) {
+  ASSERT_EQ(m_data.excluded.size(), 3u);
+  std::set<std::string> statuses;
+  for (const ExcludedRun& e : m_data.excluded) {
+    statuses.insert(e.status);
+    if (e.status == "aborted") {
+      EXPECT_EQ(e.condition, "CF");
+      EXPECT_EQ(e.participant, m_study.codes[3]);
+      EXPECT_NE(e.reason.find("participant felt unwell"), std::string::npos) << e.reason;
+    }
+    if (e.status == "planned") {
+      EXPECT_EQ(e.condition, "F");
+    }
+    if (e.status == "complete") {
+      EXPECT_EQ(e.reason, "practice run");
+    }
+  }
+  EXPECT_EQ(statuses, (std::set<std::string>{"aborted", "planned", "complete"}));
+}
+
+TEST_F(AnalysisTest, MaeMediansAndQuartilesAreTheHandComputedOnes) {
+  // C: 0.1875 0.25 0.3125 0.75; type 7: median (0.25 + 0.3125) / 2, Q1 at rank 0.75, Q3 at 2.25
+  const ConditionMeasure& c = row(Measure::kMae, "C");
+  EXPECT_EQ(c.summary.n, 4);
+  EXPECT_DOUBLE_EQ(c.summary.median, 0.28125);
+  EXPECT_DOUBLE_EQ(c.summary.q1, 0.1875 + 0.75 * 0.0625);
+  EXPECT_DOUBLE_EQ(c.summary.q3, 0.3125 + 0.25 * 0.4375);
+  // CF: 0.0625 0.125 0.25 -> median 0.125, Q1 halfway 0.0625..0.125, Q3 halfway 0.125..0.25
+  const ConditionMeasure& cf = row(Measure::kMae, "CF");
+  EXPECT_EQ(cf.summary.n, 3);
+  EXPECT_DOUBLE_EQ(cf.summary.median, 0.125);
+  EXPECT_DOUBLE_EQ(cf.summary.q1, 0.09375);
+  EXPECT_DOUBLE_EQ(cf.summary.q3, 0.1875);
+  EXPECT_DOUBLE_EQ(row(Measure::kMae, "F").summary.median, 0.4375);
+  EXPECT_DOUBLE_EQ(row(Measure::kMae, "simC").summary.median, (0.5 + 0.625) / 2);
+  EXPECT_EQ(row(Measure::kMae, "simC").summary.n, 2);
+}
+
+TEST_F(AnalysisTest, FeedbackCountAndEmgErrorMediansAreTheHandComputedOnes) {
+  EXPECT_DOUBLE_EQ(row(Measure::kFeedbackCount, "C").summary.median, 0.0);
+  EXPECT_DOUBLE_EQ(row(Measure::kFeedbackCount, "CF").summary.median, 30.0);  // 20 30 40
+  EXPECT_DOUBLE_EQ(row(Measure::kFeedbackCount, "F").summary.median, 50.0);   // 10 50 60
+  // EMG error = (low + high) / 2 per run. C: 0.1875 0.0625 0.25 0.5; CF: 0.09375 0.375 0.25
+  EXPECT_DOUBLE_EQ(row(Measure::kEmgError, "C").summary.median, (0.1875 + 0.25) / 2);
+  EXPECT_DOUBLE_EQ(row(Measure::kEmgError, "CF").summary.median, 0.25);
+  EXPECT_DOUBLE_EQ(row(Measure::kEmgError, "F").summary.median, 0.0);
+}
+
+TEST_F(AnalysisTest, FriedmanAndWilcoxonUseTheThreeParticipantsWithEveryConditionComplete) {
+  const std::vector<MeasureStatistics> stats = studyStatistics(m_data);
+  const MeasureStatistics& mae = stats.at(0);
+  ASSERT_EQ(mae.measure, Measure::kMae);
+  EXPECT_EQ(mae.completeParticipants,
+            (std::vector<std::string>{m_study.codes[0], m_study.codes[1], m_study.codes[2]}));
+  ASSERT_TRUE(mae.tested) << mae.note;
+  // every participant orders CF < C < F: rank sums 6, 3, 9; Q = 12/36 * 126 - 36 = 6; W = 1
+  EXPECT_EQ(mae.friedman.n, 3);
+  EXPECT_DOUBLE_EQ(mae.friedman.statistic, 6.0);
+  EXPECT_DOUBLE_EQ(mae.friedman.kendallW, 1.0);
+  EXPECT_NEAR(mae.friedman.p, std::exp(-3.0), 1e-12);  // chi-square(2) tail at 6
+  ASSERT_EQ(mae.pairwise.size(), 3u);
+  EXPECT_EQ(mae.pairwise[0].first, "C");
+  EXPECT_EQ(mae.pairwise[0].second, "CF");
+  // C - CF = 0.125, 0.125, 0.0625: all positive, so W- = 0 and the rank-biserial is 1
+  EXPECT_DOUBLE_EQ(mae.pairwise[0].wilcoxon.rankBiserial, 1.0);
+  for (const PairwiseComparison& c : mae.pairwise) EXPECT_GE(c.pHolm, c.wilcoxon.p);
+}
+
+TEST(AnalysisStatisticsTest, TooFewCompleteParticipantsIsReportedNotThrown) {
+  test::TempDir dir("acrl-analysis");
+  store::StudyDatabase db((dir / "one.sqlite").string());
+  const std::int64_t study =
+      db.createStudy("One", 1, test::syntheticParameters().toJson().dump(), "consent:default");
+  const std::string code = test::enrol(db, study);
+  for (const char* c : {"C", "CF", "F"})
+    test::addSession(db, study, code, {c, 0.5, 0.25, 0, 0, {}});
+  const std::vector<MeasureStatistics> stats = studyStatistics(loadStudy(db, study));
+  ASSERT_EQ(stats.size(), 3u);
+  for (const MeasureStatistics& s : stats) {
+    EXPECT_FALSE(s.tested);
+    EXPECT_NE(s.note.find("at least 2 participants"), std::string::npos) << s.note;
+    EXPECT_NE(s.note.find("has 1"), std::string::npos) << s.note;
+  }
+  EXPECT_NE(statisticsCsv(stats).find("at least 2 participants"), std::string::npos);
+}
+
+TEST_F(AnalysisTest, MaeOverTimeIsTheMeanAndSdOfEachWindowOverTheRuns) {
+  const MaeOverTime fig = maeOverTime(m_data);
+  EXPECT_EQ(fig.windowSteps, 800);
+  EXPECT_DOUBLE_EQ(fig.thresholdRad, 0.05);
+  ASSERT_EQ(fig.series.size(), 4u);
+  const MaeSeries& c = fig.series[0];
+  EXPECT_EQ(c.condition, "C");
+  ASSERT_EQ(c.mean.size(), 2u);
+  EXPECT_EQ(c.runs, (std::vector<int>{4, 4}));
+  const std::vector<double> first = {0.5, 0.25, 0.75, 1.0};  // the C runs' first windows
+  double mean = 0.0, ss = 0.0;
+  for (double v : first) mean += v / 4;
+  for (double v : first) ss += (v - mean) * (v - mean);
+  EXPECT_DOUBLE_EQ(c.mean[0], 0.625);
+  EXPECT_DOUBLE_EQ(c.sd[0], std::sqrt(ss / 3));
+  EXPECT_DOUBLE_EQ(c.mean[1], (0.25 + 0.1875 + 0.3125 + 0.75) / 4);
+}
+
+TEST_F(AnalysisTest, EmgWindowAveragesEachParticipantsHumanControlRunsByPosition) {
+  const EmgWindow fig = emgWindow(m_data);
+  ASSERT_EQ(fig.ideal.size(), 800u);
+  EXPECT_EQ(fig.ideal[399], 0.0);
+  EXPECT_EQ(fig.ideal[400], 1.0);
+  ASSERT_EQ(fig.curves.size(), 4u);  // P3's C run counts
+  const EmgCurve& p0 = fig.curves[0];
+  EXPECT_EQ(p0.label, m_study.codes[0]);
+  EXPECT_EQ(p0.participant, 0);
+  EXPECT_EQ(p0.runs, 2);  // C and CF; F's control signal is simulated
+  EXPECT_DOUBLE_EQ(p0.emg[0], (0.25 + 0.125) / 2);
+  EXPECT_DOUBLE_EQ(p0.emg[500], 1.0 - (0.125 + 0.0625) / 2);
+  EXPECT_EQ(fig.curves[3].runs, 1);
+}
+
+TEST_F(AnalysisTest, FeedbackTimingBinsEveryPressAndHighlightsTheMedianCfRun) {
+  const FeedbackTiming fig = feedbackTiming(m_data, 20);
+  ASSERT_EQ(fig.series.size(), 2u);  // CF and F; C has no feedback
+  EXPECT_EQ(fig.series[0].condition, "CF");
+  EXPECT_EQ(fig.series[0].runs, 3);
+  // a naive recount of the CF presses (synthetic_study.h) by 20-step bin of the window
+  std::vector<int> expected(40, 0);
+  for (auto [count, every] : {std::pair{40, 37}, {20, 41}, {30, 50}})
+    for (std::int64_t s : test::pressesEvery(count, every)) ++expected[(s % 800) / 20];
+  EXPECT_EQ(fig.series[0].counts, expected);
+  EXPECT_EQ(fig.exampleCondition, "CF");
+  EXPECT_EQ(fig.exampleLabel, m_study.codes[2]);  // 30 presses, between 20 and 40
+  EXPECT_EQ(fig.exampleTotal, 30);
+  ASSERT_EQ(fig.targetRad.size(), 800u);
+  EXPECT_DOUBLE_EQ(fig.targetRad[0], 1.22);  // a ramp down starts each later window
+  EXPECT_DOUBLE_EQ(fig.targetRad[300], 0.35);
+  EXPECT_DOUBLE_EQ(fig.targetRad[799], 1.22);
+}
+
+TEST(BoxStatsTest, WhiskersReachTheLastDatumWithinOneAndAHalfIqr) {
+  // type 7: Q1 = 2, Q3 = 4, IQR 2, fences -1 and 7
+  const BoxStats b = boxStats({4, 100, 1, 3, 2});
+  EXPECT_EQ(b.n, 5);
+  EXPECT_DOUBLE_EQ(b.q1, 2.0);
+  EXPECT_DOUBLE_EQ(b.median, 3.0);
+  EXPECT_DOUBLE_EQ(b.q3, 4.0);
+  EXPECT_DOUBLE_EQ(b.lowerWhisker, 1.0);
+  EXPECT_DOUBLE_EQ(b.upperWhisker, 4.0);
+  EXPECT_EQ(b.outliers, std::vector<double>{100.0});
+  EXPECT_THROW(boxStats({}), std::invalid_argument);
+}
+
+TEST_F(AnalysisTest, BoxFiguresCarryEachParticipantForTheLinesAcrossConditions) {
+  const MeasureByCondition fig = measureByCondition(m_data, Measure::kFeedbackCount);
+  ASSERT_EQ(fig.conditions.size(), 4u);
+  EXPECT_EQ(fig.participants, m_study.codes);
+  const ConditionBox& cf = fig.conditions[1];
+  EXPECT_EQ(cf.condition, "CF");
+  ASSERT_EQ(cf.points.size(), 3u);
+  EXPECT_EQ(cf.points[0].participant, 0);
+  EXPECT_DOUBLE_EQ(cf.points[0].value, 40.0);
+  EXPECT_DOUBLE_EQ(cf.box.median, 30.0);
+  for (const BoxPoint& p : fig.conditions[3].points) EXPECT_EQ(p.participant, -1);  // simC
+}
+
+// A tiny batch written by the batch runner itself.
+BatchResult tinyBatch(const fs::path& out, bool writeSteps) {
+  BatchOptions o;
+  o.params.steps = 900;
+  o.params.maeTailSteps = 400;
+  o.conditions = {findCondition("simC"), findCondition("simCF")};
+  o.runs = 2;
+  o.outDir = out;
+  o.writeSteps = writeSteps;
+  return runBatch(o);
+}
+
+TEST(BatchFolderTest, RecomputedMetricsMatchTheBatchsOwn) {
+  test::TempDir dir("acrl-analysis");
+  const BatchResult batch = tinyBatch(dir / "b", true);
+  const StudyData data = loadBatchFolder(dir / "b");
+  ASSERT_EQ(data.runs.size(), 4u);
+  EXPECT_TRUE(data.excluded.empty());
+  EXPECT_TRUE(data.participants.empty());
+  EXPECT_EQ(data.params.maeTailSteps, 400);
+  for (std::size_t i = 0; i < data.runs.size(); ++i) {
+    EXPECT_EQ(data.runs[i].condition, batch.rows[i].condition);
+    EXPECT_EQ(data.runs[i].steps, 900);
+    EXPECT_DOUBLE_EQ(data.runs[i].metrics.mae, batch.rows[i].mae);
+    EXPECT_EQ(data.runs[i].metrics.feedbackCount, batch.rows[i].feedbackCount);
+  }
+}
+
+TEST(BatchFolderTest, RunsWithoutStepCsvsAreExcluded) {
+  test::TempDir dir("acrl-analysis");
+  tinyBatch(dir / "b", false);
+  const StudyData data = loadBatchFolder(dir / "b");
+  EXPECT_TRUE(data.runs.empty());
+  ASSERT_EQ(data.excluded.size(), 4u);
+  EXPECT_NE(data.excluded[0].reason.find("--no-steps"), std::string::npos);
+}
+
+TEST(BatchFolderTest, AMissingFolderOrABrokenStepCsvIsAnErrorNamingIt) {
+  test::TempDir dir("acrl-analysis");
+  try {
+    loadBatchFolder(dir / "nowhere");
+    FAIL() << "no error";
+  } catch (const AnalysisError& e) {
+    EXPECT_NE(std::string(e.what()).find("nowhere"), std::string::npos) << e.what();
+  }
+  tinyBatch(dir / "b", true);
+  writeTextFileAtomic(dir / "b" / "runs" / "simC-seed2.csv", "step,error_rad\n1,x\n");
+  try {
+    loadBatchFolder(dir / "b");
+    FAIL() << "no error";
+  } catch (const AnalysisError& e) {
+    EXPECT_NE(std::string(e.what()).find("simC-seed2.csv"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(AnalysisTest, ReportTablesHaveOneRowPerConditionAndTest) {
+  const std::vector<MeasureStatistics> stats = studyStatistics(m_data);
+  const auto lines = [](const std::string& text) {
+    return std::count(text.begin(), text.end(), '\n');
+  };
+  EXPECT_EQ(lines(conditionsSummaryCsv(stats)), 1 + 3 * 4);  // header, 3 measures x 4 conditions
+  EXPECT_EQ(lines(statisticsCsv(stats)), 1 + 3 * 4);         // header, (Friedman + 3 pairs) x 3
+  EXPECT_EQ(lines(perRunCsv(m_data)), 1 + 12);
+  const std::string md = summaryMarkdown(m_data, stats, {{"MAE over time", {"fig1.png"}}});
+  EXPECT_NE(md.find("3 runs excluded"), std::string::npos);
+  EXPECT_NE(md.find("participant felt unwell"), std::string::npos);
+  EXPECT_NE(md.find("Kendall's W = 1.000"), std::string::npos);
+  EXPECT_NE(md.find("(fig1.png)"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace acrl::analysis
