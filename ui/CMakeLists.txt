@@ -52,3 +52,7 @@ add_library(acrl_ui_figures STATIC figures/figure_style.cc figures/study_figures
             figures/figure_export.cc)
 target_link_libraries(acrl_ui_figures PUBLIC acrl_options acrl_analysis Qt6::Widgets Qt6::PrintSupport
                       QCustomPlotQt6::QCustomPlotQt6)
+
+# offline review of a study database: runs with their metrics, and the replay of one run
+add_library(acrl_ui_review STATIC review/review_window.cc)
+target_link_libraries(acrl_ui_review PUBLIC acrl_ui_arm_view acrl_ui_live_plots acrl_ui_figures acrl_store Qt6::Widgets)

@@ -3,6 +3,7 @@
 #include <time.h>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QFileDialog>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPointer>
@@ -13,8 +14,10 @@
 #include "core/io/text_file.h"
 #include "core/store/consent_store.h"
 #include "core/store/study_database.h"
+#include "core/store/study_export.h"
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/main_window/main_window.h"
+#include "ui/review/review_window.h"
 #include "ui/study/study_runner.h"
 
 namespace acrl::studio {
@@ -78,7 +81,47 @@ int runStudio(const StudioOptions& options) {
     runner->show();
     runner->raise();
   });
+  QPointer<ui::ReviewWindow> review;
+  const auto openReview = [&](const QString& path) {
+    if (!review) {
+      review = new ui::ReviewWindow;
+      review->setAttribute(Qt::WA_DeleteOnClose);
+    }
+    review->show();
+    review->raise();
+    if (!path.isEmpty()) review->openDatabase(path);
+  };
+  studyMenu->addAction(QObject::tr("Re&view this database"), &window,
+                       [&] { openReview(QString::fromStdString(database->path())); });
+  studyMenu->addAction(QObject::tr("Review &another database…"), &window, [&] { openReview({}); });
+  studyMenu->addAction(QObject::tr("&Export to CSV…"), &window, [&] {
+    const QString dir =
+        QFileDialog::getExistingDirectory(&window, QObject::tr("Export the study database to"));
+    if (dir.isEmpty()) return;
+    bool force = false;
+    try {
+      store::checkExportDir(dir.toStdString(), false);
+    } catch (const std::exception&) {
+      force =
+          QMessageBox::question(
+              &window, QObject::tr("Export"),
+              QObject::tr("%1 already holds files. Replace the export files in it?").arg(dir)) ==
+          QMessageBox::Yes;
+      if (!force) return;
+    }
+    try {
+      const store::ExportSummary done = store::exportStudy(*database, 0, dir.toStdString(), force);
+      QMessageBox::information(&window, QObject::tr("Export"),
+                               QObject::tr("Exported %1 runs and %2 steps to %3.")
+                                   .arg(done.runs)
+                                   .arg(done.steps)
+                                   .arg(dir));
+    } catch (const std::exception& e) {
+      QMessageBox::warning(&window, QObject::tr("Export"), QString::fromStdString(e.what()));
+    }
+  });
   window.show();
+  if (!options.reviewPath.isEmpty()) openReview(options.reviewPath);
   if (interrupted > 0)
     QMessageBox::information(
         &window, QObject::tr("Interrupted runs"),

@@ -61,7 +61,12 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
   const QCommandLineOption timing(
       "print-timing",
       QCoreApplication::translate("StudioOptions", "Print the step-timing summary when quitting."));
-  parser.addOptions({database, consent, condition, emg, language, seed, params, participant,
+  const QCommandLineOption review(
+      "review",
+      QCoreApplication::translate("StudioOptions",
+                                  "Open this study database in the review window."),
+      "path");
+  parser.addOptions({review, database, consent, condition, emg, language, seed, params, participant,
                      autostart, quitAfter, screenshot, timing});
   parser.process(arguments);  // --help and --version print and exit; unknown options too
 
@@ -132,6 +137,7 @@ std::optional<StudioOptions> parseStudioOptions(const QStringList& arguments, QS
   o.autostart = parser.isSet(autostart);
   o.screenshotPath = parser.value(screenshot);
   o.printTiming = parser.isSet(timing);
+  o.reviewPath = parser.value(review);
   return o;
 }
 

@@ -21,6 +21,7 @@ struct StudioOptions {
   double quitAfterS = 0.0;   ///< > 0: quit that long after start (for timing runs and screenshots)
   QString screenshotPath;    ///< with quitAfterS: save the main window there before quitting
   bool printTiming = false;  ///< print the step-timing summary when quitting
+  QString reviewPath;        ///< open this study database in the review window at start
 };
 
 /// Parses the command line (QCommandLineParser: --help and --version exit here). Returns

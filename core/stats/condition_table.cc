@@ -4,8 +4,8 @@
 
 namespace acrl {
 
-std::vector<ConditionSummary> conditionTable(const std::vector<NamedSample>& conditions) {
-  std::vector<ConditionSummary> rows;
+std::vector<ConditionTableRow> conditionTable(const std::vector<NamedSample>& conditions) {
+  std::vector<ConditionTableRow> rows;
   rows.reserve(conditions.size());
   for (const NamedSample& c : conditions) {
     requireSample(c.values, 1, "conditionTable (" + c.name + ")");

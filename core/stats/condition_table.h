@@ -9,7 +9,7 @@
 namespace acrl {
 
 /// One row of a per-condition median/IQR table.
-struct ConditionSummary {
+struct ConditionTableRow {
   std::string name;
   Summary summary;  ///< n, min, Q1, median, Q3, max, mean (type-7 quartiles, see summarize())
   double iqr() const { return summary.q3 - summary.q1; }  ///< interquartile range Q3 − Q1
@@ -17,6 +17,6 @@ struct ConditionSummary {
 
 /// One row per condition, in input order, from summarize(). Throws std::invalid_argument for an
 /// empty sample or a NaN (summarize() would otherwise return zeros or order NaN arbitrarily).
-std::vector<ConditionSummary> conditionTable(const std::vector<NamedSample>& conditions);
+std::vector<ConditionTableRow> conditionTable(const std::vector<NamedSample>& conditions);
 
 }  // namespace acrl

@@ -12,7 +12,7 @@ namespace acrl {
 namespace {
 
 // every field of a row against hand values, IQR included
-void expectRow(const ConditionSummary& row, const std::string& name, const Summary& expected,
+void expectRow(const ConditionTableRow& row, const std::string& name, const Summary& expected,
                double iqr) {
   EXPECT_EQ(row.name, name);
   EXPECT_EQ(row.summary.n, expected.n);
@@ -30,7 +30,7 @@ TEST(ConditionTable, RowsMatchHandComputedType7Quartiles) {
   // C:   1 2 3 4, n = 4: Q1 at h = 0.75 -> 1.75, median at 1.5 -> 2.5, Q3 at 2.25 -> 3.25,
   //      IQR 1.5, mean 10 / 4
   // C+F: 1 5 7,   n = 3: Q1 at h = 0.5 -> 3, median at 1 -> 5, Q3 at 1.5 -> 6, IQR 3, mean 13 / 3
-  const std::vector<ConditionSummary> rows =
+  const std::vector<ConditionTableRow> rows =
       conditionTable({{"C", {4, 1, 3, 2}}, {"C+F", {7, 1, 5}}});
   ASSERT_EQ(rows.size(), 2u);
   // Summary fields: n, min, q1, median, q3, max, mean

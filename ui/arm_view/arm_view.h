@@ -27,6 +27,8 @@ class ArmView : public QWidget {
   void setOverlay(const ArmOverlay& overlay);
   void setOptions(const ArmViewOptions& options);
   const ArmViewOptions& options() const { return m_request.options; }
+  /// The scene last set (what the next frame shows).
+  const ArmScene& scene() const { return m_request.scene; }
 
   /// The last frame shown (for screenshots and tests).
   const QImage& lastFrame() const { return m_frame; }

@@ -1,0 +1,154 @@
+// The review window: scrubbing to step N shows step N's logged angles in the arm view and at
+// the plots' cursor; play advances at the chosen speed; unfinished runs are flagged; damaged
+// files give a message, and what can be read is shown.
+#include <qcustomplot.h>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <fstream>
+
+#include "core/store/study_database.h"
+#include "tests/analysis/synthetic_study.h"
+#include "ui/arm_view/arm_view.h"
+#include "ui/live_plots/live_plots.h"
+#include "ui/review/review_window.h"
+
+using namespace acrl;
+
+namespace {
+
+StepRecord recordAt(std::int64_t t) {
+  StepRecord r;
+  r.step = t;
+  r.timeS = 0.03 * static_cast<double>(t);
+  r.targetRad = 0.35 + 0.0001 * static_cast<double>(t);
+  r.learnerRad = 1.0 - 0.0002 * static_cast<double>(t % 1000);  // distinct per step
+  r.errorRad = r.learnerRad - r.targetRad;
+  r.emg = 0.5;
+  return r;
+}
+
+// Value of the named graph's last point (the cursor's).
+double lastValue(QCustomPlot* plot, const QString& name) {
+  for (int g = 0; g < plot->graphCount(); ++g)
+    if (plot->graph(g)->name() == name && !plot->graph(g)->data()->isEmpty())
+      return (plot->graph(g)->data()->constEnd() - 1)->value;
+  return std::nan("");
+}
+
+}  // namespace
+
+class ReviewWindowTest : public QObject {
+  Q_OBJECT
+
+ private:
+  QTemporaryDir m_dir;
+  QString m_path;
+  std::int64_t m_complete = 0, m_interrupted = 0;
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(m_dir.isValid());
+    m_path = m_dir.filePath("study.sqlite");
+    store::StudyDatabase db(m_path.toStdString());
+    store::RunInfo info;
+    info.condition = "simCF";
+    info.parametersJson = Parameters().toJson().dump();
+    info.softwareVersion = "test";
+    info.arm = "kinematic";
+    info.emgSource = "simulated";
+    info.feedbackSource = "simulated trainer";
+    info.stepsPlanned = 3000;
+    m_complete = db.createRun(info);
+    std::vector<StepRecord> steps;
+    for (int t = 0; t < 3000; ++t) steps.push_back(recordAt(t));
+    db.append(m_complete, steps, {{1.0, 0.3, 10, false, 0.31}}, {});
+    db.finishRun(m_complete, "complete");
+    m_interrupted = db.createRun(info);
+    db.append(m_interrupted, std::vector<StepRecord>(steps.begin(), steps.begin() + 500), {}, {});
+    db.markInterruptedRuns();
+  }
+
+  void scrubbingToAStepShowsItsLoggedAngles() {
+    ui::ReviewWindow w;
+    w.show();
+    QVERIFY(w.openDatabase(m_path));
+    QVERIFY(w.openRun(m_complete));
+    for (std::int64_t n : {0, 1234, 2999}) {
+      w.scrubTo(n);
+      QCOMPARE(w.cursor(), n);
+      const StepRecord expected = recordAt(n);
+      QCOMPARE(w.armView()->scene().leftFlexionRad, expected.learnerRad);
+      QCOMPARE(w.armView()->scene().rightFlexionRad, expected.targetRad);
+      QCOMPARE(lastValue(w.plots()->plot(), "learner (left elbow)"), expected.learnerRad);
+      QCOMPARE(lastValue(w.plots()->plot(), "target (right elbow)"), expected.targetRad);
+    }
+    w.scrubTo(99999);
+    QCOMPARE(w.cursor(), std::int64_t(2999));
+  }
+
+  void playAdvancesAtTheChosenSpeed() {
+    ui::ReviewWindow w;
+    QVERIFY(w.openDatabase(m_path));
+    QVERIFY(w.openRun(m_complete));
+    w.setSpeed(16);
+    w.setPlaying(true);
+    QTRY_VERIFY_WITH_TIMEOUT(w.cursor() >= 160, 5000);
+    w.setPlaying(false);
+    QCOMPARE(w.cursor() % 16, std::int64_t(0));  // 16 steps per tick
+  }
+
+  void anInterruptedRunOpensFlagged() {
+    ui::ReviewWindow w;
+    QVERIFY(w.openDatabase(m_path));
+    QVERIFY(w.openRun(m_interrupted));
+    QCOMPARE(w.records().size(), std::size_t(500));
+    QVERIFY(w.metricsLabel()->text().contains("interrupted"));
+  }
+
+  void aDamagedFileGivesAMessageAndShowsWhatCanBeRead() {
+    // a copy cut short: the first pages (the runs) are intact, the steps' later pages are gone
+    const QString damaged = m_dir.filePath("damaged.sqlite");
+    QFile::remove(damaged);
+    QVERIFY(QFile::copy(m_path, damaged));
+    {
+      store::StudyDatabase checkpoint(m_path.toStdString());  // fold the WAL into the copy's source
+    }
+    QFile::remove(damaged);
+    QVERIFY(QFile::copy(m_path, damaged));
+    QFile file(damaged);
+    QVERIFY(file.resize(file.size() / 2));
+    ui::ReviewWindow w;
+    const bool opened = w.openDatabase(damaged);
+    QVERIFY(!w.problems().isEmpty());
+    if (opened) QVERIFY(w.runList()->topLevelItemCount() > 0);
+  }
+
+  void theAnalysesTabDrawsTheSixFiguresAndTheStatistics() {
+    const QString path = m_dir.filePath("synthetic.sqlite");
+    {
+      store::StudyDatabase db(path.toStdString());
+      acrl::test::createSyntheticStudy(db);
+    }
+    ui::ReviewWindow w;
+    QVERIFY(w.openDatabase(path));
+    QCOMPARE(w.figures().size(), std::size_t(6));
+    for (QCustomPlot* plot : w.figures()) QVERIFY(plot->plottableCount() > 0);
+    QVERIFY(w.analysesText().contains("Friedman"));
+  }
+
+  void aFileThatIsNotADatabaseIsReportedAndLeftAlone() {
+    const QString notes = m_dir.filePath("notes.sqlite");
+    { std::ofstream(notes.toStdString()) << "my notes\n"; }
+    ui::ReviewWindow w;
+    QVERIFY(!w.openDatabase(notes));
+    QVERIFY(w.problems().join(" ").contains("notes.sqlite"));
+    QFile f(notes);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), QByteArray("my notes\n"));
+    QVERIFY(!w.openDatabase(m_dir.filePath("missing.sqlite")));
+    QVERIFY(!QFile::exists(m_dir.filePath("missing.sqlite")));
+  }
+};
+
+QTEST_MAIN(ReviewWindowTest)
+#include "test_review_window.moc"
