@@ -92,6 +92,48 @@
             <numerusform>%n Durchgänge wurden nicht ordnungsgemäß abgeschlossen (die Anwendung wurde währenddessen beendet). Sie sind als unterbrochen markiert; ihre Schritte bis zur letzten Sekunde bleiben erhalten.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Cannot open the consent records:
+%1</source>
+        <translation>Die Einwilligungsdatei kann nicht geöffnet werden:
+%1</translation>
+    </message>
+    <message>
+        <source>S&amp;tudy</source>
+        <translation>S&amp;tudie</translation>
+    </message>
+    <message>
+        <source>&amp;Run a study…</source>
+        <translation>Studie &amp;durchführen…</translation>
+    </message>
+    <message>
+        <source>Re&amp;view this database</source>
+        <translation>Diese Datenbank aus&amp;werten</translation>
+    </message>
+    <message>
+        <source>Review &amp;another database…</source>
+        <translation>&amp;Andere Datenbank auswerten…</translation>
+    </message>
+    <message>
+        <source>&amp;Export to CSV…</source>
+        <translation>Als CSV &amp;exportieren…</translation>
+    </message>
+    <message>
+        <source>Export the study database to</source>
+        <translation>Studiendatenbank exportieren nach</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Export</translation>
+    </message>
+    <message>
+        <source>%1 already holds files. Replace the export files in it?</source>
+        <translation>%1 enthält bereits Dateien. Die Exportdateien darin ersetzen?</translation>
+    </message>
+    <message>
+        <source>Exported %1 runs and %2 steps to %3.</source>
+        <translation>%1 Durchgänge und %2 Schritte nach %3 exportiert.</translation>
+    </message>
 </context>
 <context>
     <name>StudioOptions</name>
@@ -163,6 +205,113 @@
         <source>--quit-after wants a positive number of seconds</source>
         <translation>--quit-after erwartet eine positive Anzahl Sekunden</translation>
     </message>
+    <message>
+        <source>Consent records file (kept apart from the study database).</source>
+        <translation>Einwilligungsdatei (getrennt von der Studiendatenbank).</translation>
+    </message>
+    <message>
+        <source>Open this study database in the review window.</source>
+        <translation>Diese Studiendatenbank im Auswertungsfenster öffnen.</translation>
+    </message>
+    <message>
+        <source>the consent records need a file of their own, not the study database</source>
+        <translation>die Einwilligungen brauchen eine eigene Datei, nicht die Studiendatenbank</translation>
+    </message>
+</context>
+<context>
+    <name>StudyFigures</name>
+    <message>
+        <source>MAE over time</source>
+        <translation>MAE im Zeitverlauf</translation>
+    </message>
+    <message>
+        <source>window (%1 steps each)</source>
+        <translation>Fenster (je %1 Schritte)</translation>
+    </message>
+    <message>
+        <source>MAE per window (rad), mean ± SD</source>
+        <translation>MAE pro Fenster (rad), Mittelwert ± SD</translation>
+    </message>
+    <message>
+        <source>threshold %1 rad</source>
+        <translation>Schwelle %1 rad</translation>
+    </message>
+    <message>
+        <source>EMG over one window</source>
+        <translation>EMG über ein Fenster</translation>
+    </message>
+    <message>
+        <source>position k in the window (steps)</source>
+        <translation>Position k im Fenster (Schritte)</translation>
+    </message>
+    <message>
+        <source>EMG (0–1), mean over the run&apos;s windows</source>
+        <translation>EMG (0–1), Mittelwert über die Fenster des Durchgangs</translation>
+    </message>
+    <message>
+        <source>ideal EMG</source>
+        <translation>ideales EMG</translation>
+    </message>
+    <message>
+        <source>Feedback timing over the window</source>
+        <translation>Zeitliche Verteilung des Feedbacks im Fenster</translation>
+    </message>
+    <message>
+        <source>presses per run per %1-step bin</source>
+        <translation>Eingaben pro Durchgang je Intervall von %1 Schritten</translation>
+    </message>
+    <message>
+        <source>target angle (rad)</source>
+        <translation>Zielwinkel (rad)</translation>
+    </message>
+    <message>
+        <source>example run: %1 %2 (%3 presses)</source>
+        <translation>Beispieldurchgang: %1 %2 (%3 Eingaben)</translation>
+    </message>
+    <message>
+        <source>%1, all %2 runs</source>
+        <translation>%1, alle %2 Durchgänge</translation>
+    </message>
+    <message>
+        <source>target angle</source>
+        <translation>Zielwinkel</translation>
+    </message>
+    <message>
+        <source>MAE over the last steps of a run</source>
+        <translation>MAE über die letzten Schritte eines Durchgangs</translation>
+    </message>
+    <message>
+        <source>MAE (rad)</source>
+        <translation>MAE (rad)</translation>
+    </message>
+    <message>
+        <source>EMG error by condition</source>
+        <translation>EMG-Fehler nach Bedingung</translation>
+    </message>
+    <message>
+        <source>EMG error, mean |EMG − ideal| (0–1)</source>
+        <translation>EMG-Fehler, Mittelwert von |EMG − ideal| (0–1)</translation>
+    </message>
+    <message>
+        <source>Feedback count by condition</source>
+        <translation>Anzahl der Feedback-Eingaben nach Bedingung</translation>
+    </message>
+    <message>
+        <source>presses per run</source>
+        <translation>Eingaben pro Durchgang</translation>
+    </message>
+    <message>
+        <source>condition</source>
+        <translation>Bedingung</translation>
+    </message>
+    <message>
+        <source>median, quartiles, 1.5 IQR</source>
+        <translation>Median, Quartile, 1,5 IQR</translation>
+    </message>
+    <message>
+        <source>simulated run</source>
+        <translation>simulierter Durchgang</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::AboutDialog</name>
@@ -184,6 +333,37 @@
     <message>
         <source>The arm view cannot be drawn: %1</source>
         <translation>Die Armansicht kann nicht gezeichnet werden: %1</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::ConsentDialog</name>
+    <message>
+        <source>Consent: participant %1</source>
+        <translation>Einwilligung: Teilnehmer %1</translation>
+    </message>
+    <message>
+        <source>Participant: tick each item</source>
+        <translation>Teilnehmer: Bitte kreuzen Sie jeden Punkt an</translation>
+    </message>
+    <message>
+        <source>your full name</source>
+        <translation>Ihr vollständiger Name</translation>
+    </message>
+    <message>
+        <source>Participant&apos;s name:</source>
+        <translation>Name des Teilnehmers:</translation>
+    </message>
+    <message>
+        <source>I, the experimenter, confirm that the participant read the form, asked any questions, and gave consent freely.</source>
+        <translation>Ich als Versuchsleiter bestätige, dass der Teilnehmer das Formular gelesen hat, etwaige Fragen stellen konnte und freiwillig eingewilligt hat.</translation>
+    </message>
+    <message>
+        <source>The name is kept only in the consent file, never with the study data. Form version %1.</source>
+        <translation>Der Name wird nur in der Einwilligungsdatei gespeichert, niemals zusammen mit den Studiendaten. Formularversion %1.</translation>
+    </message>
+    <message>
+        <source>Record consent</source>
+        <translation>Einwilligung erfassen</translation>
     </message>
 </context>
 <context>
@@ -643,10 +823,484 @@
     </message>
 </context>
 <context>
+    <name>acrl::ui::ReviewWindow</name>
+    <message>
+        <source>Review</source>
+        <translation>Auswertung</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation>Abspielen</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;Open database…</source>
+        <translation>Datenbank ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Study database</source>
+        <translation>Studiendatenbank</translation>
+    </message>
+    <message>
+        <source>Study databases (*.sqlite *.db);;All files (*)</source>
+        <translation>Studiendatenbanken (*.sqlite *.db);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(keine)</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Schließen</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Durchgang</translation>
+    </message>
+    <message>
+        <source>Condition</source>
+        <translation>Bedingung</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <translation>Schritte</translation>
+    </message>
+    <message>
+        <source>MAE (rad)</source>
+        <translation>MAE (rad)</translation>
+    </message>
+    <message>
+        <source>EMG error</source>
+        <translation>EMG-Fehler</translation>
+    </message>
+    <message>
+        <source>Feedback</source>
+        <translation>Feedback</translation>
+    </message>
+    <message>
+        <source>Converged at</source>
+        <translation>Konvergiert bei Schritt</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Study:</source>
+        <translation>Studie:</translation>
+    </message>
+    <message>
+        <source>Runs and replay</source>
+        <translation>Durchgänge und Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Analyses</source>
+        <translation>Analysen</translation>
+    </message>
+    <message>
+        <source>%1 does not exist.</source>
+        <translation>%1 existiert nicht.</translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>%1 kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <source>%1
+
+The file may be damaged or not a study database.</source>
+        <translation>%1
+
+Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translation>
+    </message>
+    <message>
+        <source>Review: %1</source>
+        <translation>Auswertung: %1</translation>
+    </message>
+    <message>
+        <source>Studies: %1</source>
+        <translation>Studien: %1</translation>
+    </message>
+    <message>
+        <source>Parts of %1 cannot be read; the rest is shown.
+
+%2</source>
+        <translation>Teile von %1 können nicht gelesen werden; der Rest wird angezeigt.
+
+%2</translation>
+    </message>
+    <message>
+        <source>Simulated runs</source>
+        <translation>Simulierte Durchgänge</translation>
+    </message>
+    <message>
+        <source>Sessions outside a study</source>
+        <translation>Sitzungen außerhalb einer Studie</translation>
+    </message>
+    <message>
+        <source>Participant %1</source>
+        <translation>Teilnehmer %1</translation>
+    </message>
+    <message>
+        <source>#%1 (part %2)</source>
+        <translation>#%1 (Teil %2)</translation>
+    </message>
+    <message>
+        <source>#%1</source>
+        <translation>#%1</translation>
+    </message>
+    <message>
+        <source> (practice)</source>
+        <translation> (Übung)</translation>
+    </message>
+    <message>
+        <source>This run did not finish; what was logged is shown.</source>
+        <translation>Dieser Durchgang wurde nicht abgeschlossen; angezeigt wird, was aufgezeichnet wurde.</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>nie</translation>
+    </message>
+    <message>
+        <source>unreadable</source>
+        <translation>unlesbar</translation>
+    </message>
+    <message>
+        <source>Run %1: %2</source>
+        <translation>Durchgang %1: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s).</source>
+        <translation>
+            <numerusform>%n Durchgang.</numerusform>
+            <numerusform>%n Durchgänge.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n problem(s) while reading.</source>
+        <translation>
+            <numerusform>%n Problem beim Lesen.</numerusform>
+            <numerusform>%n Probleme beim Lesen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Run %1 cannot be read: %2</source>
+        <translation>Durchgang %1 kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <source>Run %1 has no logged steps (%2).</source>
+        <translation>Durchgang %1 enthält keine aufgezeichneten Schritte (%2).</translation>
+    </message>
+    <message>
+        <source>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</source>
+        <translation>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Run %1, %2, %3 steps. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
+        <translation>Durchgang %1, %2, %3 Schritte. MAE über die letzten 5000 Schritte: %4 rad; EMG-Fehler %5; Feedback %6; Konvergenz: %7.</translation>
+    </message>
+    <message>
+        <source>step %1</source>
+        <translation>Schritt %1</translation>
+    </message>
+    <message>
+        <source>step %1 / %2, %3 s</source>
+        <translation>Schritt %1 / %2, %3 s</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>This study cannot be analysed: %1</source>
+        <translation>Diese Studie kann nicht ausgewertet werden: %1</translation>
+    </message>
+</context>
+<context>
     <name>acrl::ui::SessionController</name>
     <message>
         <source>No condition chosen.</source>
         <translation>Keine Bedingung ausgewählt.</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::StudyRunner</name>
+    <message>
+        <source>Study runner</source>
+        <translation>Studienablauf</translation>
+    </message>
+    <message>
+        <source>1. Study</source>
+        <translation>1. Studie</translation>
+    </message>
+    <message>
+        <source>Choose the study, or create one. Its parameters are those of the main window, and are locked once the first participant starts.</source>
+        <translation>Wählen Sie die Studie aus oder legen Sie eine neue an. Sie übernimmt die Parameter des Hauptfensters; diese werden gesperrt, sobald der erste Teilnehmer beginnt.</translation>
+    </message>
+    <message>
+        <source>New study…</source>
+        <translation>Neue Studie…</translation>
+    </message>
+    <message>
+        <source>Run simulated conditions…</source>
+        <translation>Simulierte Bedingungen ausführen…</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation>Weiter</translation>
+    </message>
+    <message>
+        <source>New study</source>
+        <translation>Neue Studie</translation>
+    </message>
+    <message>
+        <source>built-in form</source>
+        <translation>integriertes Formular</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Consent form</source>
+        <translation>Einwilligungsformular</translation>
+    </message>
+    <message>
+        <source>Markdown (*.md);;All files (*)</source>
+        <translation>Markdown (*.md);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Name:</translation>
+    </message>
+    <message>
+        <source>Study seed:</source>
+        <translation>Zufallsstartwert der Studie:</translation>
+    </message>
+    <message>
+        <source>Consent form:</source>
+        <translation>Einwilligungsformular:</translation>
+    </message>
+    <message>
+        <source>Simulated conditions</source>
+        <translation>Simulierte Bedingungen</translation>
+    </message>
+    <message>
+        <source>Runs of sim(C+F) and of sim(C):</source>
+        <translation>Anzahl der Durchgänge von sim(C+F) und von sim(C):</translation>
+    </message>
+    <message>
+        <source>2. Participant</source>
+        <translation>2. Teilnehmer</translation>
+    </message>
+    <message>
+        <source>Enrol a new participant, or choose one to resume at their next unfinished condition. Participants are known by a generated code only.</source>
+        <translation>Nehmen Sie einen neuen Teilnehmer auf oder wählen Sie einen aus, um mit seiner nächsten offenen Bedingung fortzufahren. Teilnehmer werden ausschließlich unter einem generierten Code geführt.</translation>
+    </message>
+    <message>
+        <source>Enrol new participant…</source>
+        <translation>Neuen Teilnehmer aufnehmen…</translation>
+    </message>
+    <message>
+        <source>Withdraw…</source>
+        <translation>Rücktritt…</translation>
+    </message>
+    <message>
+        <source>Enrol participant</source>
+        <translation>Teilnehmer aufnehmen</translation>
+    </message>
+    <message>
+        <source>Optional note for the experimenter (for example the session slot).
+Never write a name, initials or anything that identifies the person.</source>
+        <translation>Optionale Notiz für den Versuchsleiter (zum Beispiel der Sitzungstermin).
+Notieren Sie niemals Namen, Initialen oder andere Angaben, die die Person identifizieren.</translation>
+    </message>
+    <message>
+        <source>3. Consent</source>
+        <translation>3. Einwilligung</translation>
+    </message>
+    <message>
+        <source>Show the consent form…</source>
+        <translation>Einwilligungsformular anzeigen…</translation>
+    </message>
+    <message>
+        <source>4. Armband</source>
+        <translation>4. Armband</translation>
+    </message>
+    <message>
+        <source>For C and C+F the participant controls the robot with the Myo: in the main window&apos;s EMG source panel, scan, connect, and calibrate (5 s relaxed, then 5 s flexed). Condition F uses simulated EMG and needs no armband.</source>
+        <translation>Bei C und C+F steuert der Teilnehmer den Roboter mit dem Myo: Klicken Sie im Bereich „EMG-Quelle“ des Hauptfensters nacheinander auf Suchen, Verbinden und Kalibrieren (5 s entspannt, dann 5 s gebeugt). Bedingung F verwendet simuliertes EMG und benötigt kein Armband.</translation>
+    </message>
+    <message>
+        <source>5. Practice (optional)</source>
+        <translation>5. Übung (optional)</translation>
+    </message>
+    <message>
+        <source>A two-minute C+F session to get used to the armband and the buttons. It is stored as a practice run and left out of the analyses.</source>
+        <translation>Eine zweiminütige C+F-Sitzung, um sich an das Armband und die Tasten zu gewöhnen. Sie wird als Übungsdurchgang gespeichert und nicht in die Analysen einbezogen.</translation>
+    </message>
+    <message>
+        <source>Run practice</source>
+        <translation>Übung starten</translation>
+    </message>
+    <message>
+        <source>Skip</source>
+        <translation>Überspringen</translation>
+    </message>
+    <message>
+        <source>Practice</source>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <source>6. Conditions</source>
+        <translation>6. Bedingungen</translation>
+    </message>
+    <message>
+        <source>Show instructions</source>
+        <translation>Anweisungen anzeigen</translation>
+    </message>
+    <message>
+        <source>Start condition</source>
+        <translation>Bedingung starten</translation>
+    </message>
+    <message>
+        <source>Part %1 of 3</source>
+        <translation>Teil %1 von 3</translation>
+    </message>
+    <message>
+        <source>7. Comments</source>
+        <translation>7. Kommentare</translation>
+    </message>
+    <message>
+        <source>The participant&apos;s comments on the study, in their own words (optional). Do not write names.</source>
+        <translation>Die Kommentare des Teilnehmers zur Studie, in seinen eigenen Worten (optional). Notieren Sie keine Namen.</translation>
+    </message>
+    <message>
+        <source>Save and finish</source>
+        <translation>Speichern und abschließen</translation>
+    </message>
+    <message>
+        <source>8. Done</source>
+        <translation>8. Fertig</translation>
+    </message>
+    <message>
+        <source>Thank the participant. Their data is saved under their code.</source>
+        <translation>Bedanken Sie sich beim Teilnehmer. Seine Daten sind unter seinem Code gespeichert.</translation>
+    </message>
+    <message>
+        <source>Next participant</source>
+        <translation>Nächster Teilnehmer</translation>
+    </message>
+    <message>
+        <source>%1 (seed %2, parameters v%3)</source>
+        <translation>%1 (Seed %2, Parameter v%3)</translation>
+    </message>
+    <message>
+        <source>%1   order %2   %3%4</source>
+        <translation>%1   Reihenfolge %2   %3%4</translation>
+    </message>
+    <message>
+        <source>, next: part %1</source>
+        <translation>, als Nächstes: Teil %1</translation>
+    </message>
+    <message>
+        <source>Selected: %1, order %2.</source>
+        <translation>Ausgewählt: %1, Reihenfolge %2.</translation>
+    </message>
+    <message>
+        <source>No participant selected.</source>
+        <translation>Kein Teilnehmer ausgewählt.</translation>
+    </message>
+    <message>
+        <source>Consent</source>
+        <translation>Einwilligung</translation>
+    </message>
+    <message>
+        <source>Consent recorded for %1 (form version %2).</source>
+        <translation>Einwilligung für %1 erfasst (Formularversion %2).</translation>
+    </message>
+    <message>
+        <source>No consent yet for the current form. Show the form to the participant; no run can start without it.</source>
+        <translation>Für das aktuelle Formular liegt noch keine Einwilligung vor. Zeigen Sie dem Teilnehmer das Formular; ohne Einwilligung kann kein Durchgang beginnen.</translation>
+    </message>
+    <message>
+        <source>Move the robot&apos;s left arm with your wrist. When the robot&apos;s right arm goes up, flex your wrist; when it goes down, relax. The robot learns to follow you. The buttons are off in this part.</source>
+        <translation>Bewegen Sie den linken Arm des Roboters mit Ihrem Handgelenk. Wenn der rechte Arm des Roboters nach oben geht, beugen Sie das Handgelenk; wenn er nach unten geht, entspannen Sie es. Der Roboter lernt, Ihnen zu folgen. Die Tasten sind in diesem Teil ausgeschaltet.</translation>
+    </message>
+    <message>
+        <source>Move the robot&apos;s left arm with your wrist, as before, and tell it how it is doing: press REWARD when it does well and PUNISH when it does badly.</source>
+        <translation>Bewegen Sie den linken Arm des Roboters wie zuvor mit Ihrem Handgelenk und zeigen Sie ihm, wie gut er es macht: Drücken Sie BELOHNUNG, wenn er es gut macht, und BESTRAFUNG, wenn er es schlecht macht.</translation>
+    </message>
+    <message>
+        <source>This time the robot gets its signal by itself: keep your wrist relaxed. Watch the robot and teach it with the buttons: REWARD when it does well, PUNISH when it does badly.</source>
+        <translation>Diesmal erhält der Roboter sein Signal von selbst: Halten Sie Ihr Handgelenk entspannt. Beobachten Sie den Roboter und trainieren Sie ihn mit den Tasten: BELOHNUNG, wenn er es gut macht, BESTRAFUNG, wenn er es schlecht macht.</translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation>abgeschlossen</translation>
+    </message>
+    <message>
+        <source>next</source>
+        <translation>als Nächstes</translation>
+    </message>
+    <message>
+        <source>to do</source>
+        <translation>ausstehend</translation>
+    </message>
+    <message>
+        <source>Part %1: %2 (%3)</source>
+        <translation>Teil %1: %2 (%3)</translation>
+    </message>
+    <message>
+        <source>Start part %1</source>
+        <translation>Teil %1 starten</translation>
+    </message>
+    <message>
+        <source>All parts done</source>
+        <translation>Alle Teile abgeschlossen</translation>
+    </message>
+    <message>
+        <source>Well done!</source>
+        <translation>Gut gemacht!</translation>
+    </message>
+    <message>
+        <source>This part is over. Take a short break; the experimenter will start the next part when you are ready.</source>
+        <translation>Dieser Teil ist beendet. Machen Sie eine kurze Pause; der Versuchsleiter startet den nächsten Teil, sobald Sie bereit sind.</translation>
+    </message>
+    <message>
+        <source>Withdraw participant</source>
+        <translation>Rücktritt des Teilnehmers</translation>
+    </message>
+    <message>
+        <source>Withdraw %1? All of their runs, steps, presses and EMG will be deleted from the study database. Their consent record is kept with the date of withdrawal.</source>
+        <translation>%1 aus der Studie nehmen? Alle Durchgänge, Schritte, Eingaben und EMG-Daten dieser Person werden aus der Studiendatenbank gelöscht. Der Einwilligungsdatensatz bleibt mit dem Datum des Rücktritts erhalten.</translation>
+    </message>
+    <message>
+        <source>This cannot be undone. Type the code %1 to confirm:</source>
+        <translation>Dies kann nicht rückgängig gemacht werden. Geben Sie zur Bestätigung den Code %1 ein:</translation>
+    </message>
+    <message>
+        <source>Running sim(C+F) and sim(C)…</source>
+        <translation>sim(C+F) und sim(C) werden ausgeführt…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Stopped after %1 runs: %2</source>
+        <translation>Nach %1 Durchgängen abgebrochen: %2</translation>
     </message>
 </context>
 </TS>

@@ -90,6 +90,47 @@
             <numerusform></numerusform>
         </translation>
     </message>
+    <message>
+        <source>Cannot open the consent records:
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>S&amp;tudy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Run a study…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re&amp;view this database</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Review &amp;another database…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Export to CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export the study database to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 already holds files. Replace the export files in it?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported %1 runs and %2 steps to %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>StudioOptions</name>
@@ -161,6 +202,113 @@
         <source>--quit-after wants a positive number of seconds</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Consent records file (kept apart from the study database).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open this study database in the review window.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the consent records need a file of their own, not the study database</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>StudyFigures</name>
+    <message>
+        <source>MAE over time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>window (%1 steps each)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAE per window (rad), mean ± SD</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>threshold %1 rad</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EMG over one window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>position k in the window (steps)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EMG (0–1), mean over the run&apos;s windows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ideal EMG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feedback timing over the window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>presses per run per %1-step bin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>target angle (rad)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>example run: %1 %2 (%3 presses)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, all %2 runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>target angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAE over the last steps of a run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAE (rad)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EMG error by condition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EMG error, mean |EMG − ideal| (0–1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feedback count by condition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>presses per run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>condition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>median, quartiles, 1.5 IQR</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulated run</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::AboutDialog</name>
@@ -181,6 +329,37 @@
     <name>acrl::ui::ArmView</name>
     <message>
         <source>The arm view cannot be drawn: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::ConsentDialog</name>
+    <message>
+        <source>Consent: participant %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Participant: tick each item</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>your full name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Participant&apos;s name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>I, the experimenter, confirm that the participant read the form, asked any questions, and gave consent freely.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The name is kept only in the consent file, never with the study data. Form version %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record consent</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -640,9 +819,478 @@
     </message>
 </context>
 <context>
+    <name>acrl::ui::ReviewWindow</name>
+    <message>
+        <source>Review</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Open database…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study database</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study databases (*.sqlite *.db);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Condition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAE (rad)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EMG error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feedback</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Converged at</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Runs and replay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Analyses</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 does not exist.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1
+
+The file may be damaged or not a study database.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Review: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Studies: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parts of %1 cannot be read; the rest is shown.
+
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sessions outside a study</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Participant %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#%1 (part %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (practice)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This run did not finish; what was logged is shown.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unreadable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n problem(s) while reading.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Run %1 cannot be read: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run %1 has no logged steps (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run %1, %2, %3 steps. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1 / %2, %3 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This study cannot be analysed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>acrl::ui::SessionController</name>
     <message>
         <source>No condition chosen.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::StudyRunner</name>
+    <message>
+        <source>Study runner</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1. Study</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose the study, or create one. Its parameters are those of the main window, and are locked once the first participant starts.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New study…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run simulated conditions…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New study</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>built-in form</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Consent form</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Markdown (*.md);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study seed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Consent form:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated conditions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Runs of sim(C+F) and of sim(C):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>2. Participant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enrol a new participant, or choose one to resume at their next unfinished condition. Participants are known by a generated code only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enrol new participant…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Withdraw…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enrol participant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Optional note for the experimenter (for example the session slot).
+Never write a name, initials or anything that identifies the person.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>3. Consent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the consent form…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>4. Armband</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>For C and C+F the participant controls the robot with the Myo: in the main window&apos;s EMG source panel, scan, connect, and calibrate (5 s relaxed, then 5 s flexed). Condition F uses simulated EMG and needs no armband.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>5. Practice (optional)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A two-minute C+F session to get used to the armband and the buttons. It is stored as a practice run and left out of the analyses.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run practice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skip</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Practice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>6. Conditions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show instructions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start condition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part %1 of 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>7. Comments</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The participant&apos;s comments on the study, in their own words (optional). Do not write names.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save and finish</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>8. Done</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thank the participant. Their data is saved under their code.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next participant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (seed %2, parameters v%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1   order %2   %3%4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, next: part %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Selected: %1, order %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No participant selected.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Consent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Consent recorded for %1 (form version %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No consent yet for the current form. Show the form to the participant; no run can start without it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the robot&apos;s left arm with your wrist. When the robot&apos;s right arm goes up, flex your wrist; when it goes down, relax. The robot learns to follow you. The buttons are off in this part.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the robot&apos;s left arm with your wrist, as before, and tell it how it is doing: press REWARD when it does well and PUNISH when it does badly.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This time the robot gets its signal by itself: keep your wrist relaxed. Watch the robot and teach it with the buttons: REWARD when it does well, PUNISH when it does badly.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>next</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>to do</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part %1: %2 (%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start part %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All parts done</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Well done!</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This part is over. Take a short break; the experimenter will start the next part when you are ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Withdraw participant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Withdraw %1? All of their runs, steps, presses and EMG will be deleted from the study database. Their consent record is kept with the date of withdrawal.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This cannot be undone. Type the code %1 to confirm:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Running sim(C+F) and sim(C)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped after %1 runs: %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -92,6 +92,48 @@
             <numerusform>%n passations se sont terminées sans être clôturées (l&apos;application s&apos;est arrêtée pendant leur déroulement). Elles sont marquées comme interrompues&#xa0;; leurs pas jusqu&apos;à la dernière seconde sont conservés.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Cannot open the consent records:
+%1</source>
+        <translation>Impossible d&apos;ouvrir le fichier des consentements&#xa0;:
+%1</translation>
+    </message>
+    <message>
+        <source>S&amp;tudy</source>
+        <translation>É&amp;tude</translation>
+    </message>
+    <message>
+        <source>&amp;Run a study…</source>
+        <translation>&amp;Lancer une étude…</translation>
+    </message>
+    <message>
+        <source>Re&amp;view this database</source>
+        <translation>&amp;Consulter cette base de données</translation>
+    </message>
+    <message>
+        <source>Review &amp;another database…</source>
+        <translation>Consulter une &amp;autre base de données…</translation>
+    </message>
+    <message>
+        <source>&amp;Export to CSV…</source>
+        <translation>&amp;Exporter en CSV…</translation>
+    </message>
+    <message>
+        <source>Export the study database to</source>
+        <translation>Exporter la base de données de l&apos;étude vers</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Exportation</translation>
+    </message>
+    <message>
+        <source>%1 already holds files. Replace the export files in it?</source>
+        <translation>%1 contient déjà des fichiers. Remplacer les fichiers d&apos;exportation qui s&apos;y trouvent&#xa0;?</translation>
+    </message>
+    <message>
+        <source>Exported %1 runs and %2 steps to %3.</source>
+        <translation>%1 passations et %2 pas exportés vers %3.</translation>
+    </message>
 </context>
 <context>
     <name>StudioOptions</name>
@@ -163,6 +205,113 @@
         <source>--quit-after wants a positive number of seconds</source>
         <translation>--quit-after attend un nombre de secondes positif</translation>
     </message>
+    <message>
+        <source>Consent records file (kept apart from the study database).</source>
+        <translation>Fichier des consentements (séparé de la base de données de l&apos;étude).</translation>
+    </message>
+    <message>
+        <source>Open this study database in the review window.</source>
+        <translation>Ouvrir cette base de données d&apos;étude dans la fenêtre de consultation.</translation>
+    </message>
+    <message>
+        <source>the consent records need a file of their own, not the study database</source>
+        <translation>le fichier des consentements doit être distinct de la base de données de l&apos;étude</translation>
+    </message>
+</context>
+<context>
+    <name>StudyFigures</name>
+    <message>
+        <source>MAE over time</source>
+        <translation>MAE au cours du temps</translation>
+    </message>
+    <message>
+        <source>window (%1 steps each)</source>
+        <translation>fenêtre (de %1 pas chacune)</translation>
+    </message>
+    <message>
+        <source>MAE per window (rad), mean ± SD</source>
+        <translation>MAE par fenêtre (rad), moyenne ± ET</translation>
+    </message>
+    <message>
+        <source>threshold %1 rad</source>
+        <translation>seuil %1 rad</translation>
+    </message>
+    <message>
+        <source>EMG over one window</source>
+        <translation>EMG sur une fenêtre</translation>
+    </message>
+    <message>
+        <source>position k in the window (steps)</source>
+        <translation>position k dans la fenêtre (pas)</translation>
+    </message>
+    <message>
+        <source>EMG (0–1), mean over the run&apos;s windows</source>
+        <translation>EMG (0–1), moyenne sur les fenêtres de la passation</translation>
+    </message>
+    <message>
+        <source>ideal EMG</source>
+        <translation>EMG idéal</translation>
+    </message>
+    <message>
+        <source>Feedback timing over the window</source>
+        <translation>Répartition des rétroactions dans la fenêtre</translation>
+    </message>
+    <message>
+        <source>presses per run per %1-step bin</source>
+        <translation>appuis par passation et par intervalle de %1 pas</translation>
+    </message>
+    <message>
+        <source>target angle (rad)</source>
+        <translation>angle cible (rad)</translation>
+    </message>
+    <message>
+        <source>example run: %1 %2 (%3 presses)</source>
+        <translation>passation d&apos;exemple&#xa0;: %1 %2 (%3 appuis)</translation>
+    </message>
+    <message>
+        <source>%1, all %2 runs</source>
+        <translation>%1, ensemble des %2 passations</translation>
+    </message>
+    <message>
+        <source>target angle</source>
+        <translation>angle cible</translation>
+    </message>
+    <message>
+        <source>MAE over the last steps of a run</source>
+        <translation>MAE sur les derniers pas d&apos;une passation</translation>
+    </message>
+    <message>
+        <source>MAE (rad)</source>
+        <translation>MAE (rad)</translation>
+    </message>
+    <message>
+        <source>EMG error by condition</source>
+        <translation>Erreur EMG par condition</translation>
+    </message>
+    <message>
+        <source>EMG error, mean |EMG − ideal| (0–1)</source>
+        <translation>erreur EMG, moyenne de |EMG − idéal| (0–1)</translation>
+    </message>
+    <message>
+        <source>Feedback count by condition</source>
+        <translation>Nombre de rétroactions par condition</translation>
+    </message>
+    <message>
+        <source>presses per run</source>
+        <translation>appuis par passation</translation>
+    </message>
+    <message>
+        <source>condition</source>
+        <translation>condition</translation>
+    </message>
+    <message>
+        <source>median, quartiles, 1.5 IQR</source>
+        <translation>médiane, quartiles, 1,5 EIQ</translation>
+    </message>
+    <message>
+        <source>simulated run</source>
+        <translation>passation simulée</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::AboutDialog</name>
@@ -184,6 +333,37 @@
     <message>
         <source>The arm view cannot be drawn: %1</source>
         <translation>Impossible d&apos;afficher la vue du bras&#xa0;: %1</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::ConsentDialog</name>
+    <message>
+        <source>Consent: participant %1</source>
+        <translation>Consentement&#xa0;: participant %1</translation>
+    </message>
+    <message>
+        <source>Participant: tick each item</source>
+        <translation>Participant&#xa0;: cochez chaque point</translation>
+    </message>
+    <message>
+        <source>your full name</source>
+        <translation>vos prénom et nom</translation>
+    </message>
+    <message>
+        <source>Participant&apos;s name:</source>
+        <translation>Nom du participant&#xa0;:</translation>
+    </message>
+    <message>
+        <source>I, the experimenter, confirm that the participant read the form, asked any questions, and gave consent freely.</source>
+        <translation>En tant qu&apos;expérimentateur, je confirme que le participant a lu le formulaire, a pu poser toutes ses questions et a donné librement son consentement.</translation>
+    </message>
+    <message>
+        <source>The name is kept only in the consent file, never with the study data. Form version %1.</source>
+        <translation>Le nom est conservé uniquement dans le fichier des consentements, jamais avec les données de l&apos;étude. Version du formulaire&#xa0;: %1.</translation>
+    </message>
+    <message>
+        <source>Record consent</source>
+        <translation>Enregistrer le consentement</translation>
     </message>
 </context>
 <context>
@@ -643,10 +823,484 @@
     </message>
 </context>
 <context>
+    <name>acrl::ui::ReviewWindow</name>
+    <message>
+        <source>Review</source>
+        <translation>Consultation</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation>Lecture</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Fichier</translation>
+    </message>
+    <message>
+        <source>&amp;Open database…</source>
+        <translation>&amp;Ouvrir une base de données…</translation>
+    </message>
+    <message>
+        <source>Study database</source>
+        <translation>Base de données de l&apos;étude</translation>
+    </message>
+    <message>
+        <source>Study databases (*.sqlite *.db);;All files (*)</source>
+        <translation>Bases de données d&apos;étude (*.sqlite *.db);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Open &amp;recent</source>
+        <translation>Ouvrir un fichier &amp;récent</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(aucun)</translation>
+    </message>
+    <message>
+        <source>&amp;Close</source>
+        <translation>&amp;Fermer</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Passation</translation>
+    </message>
+    <message>
+        <source>Condition</source>
+        <translation>Condition</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Statut</translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <translation>Pas</translation>
+    </message>
+    <message>
+        <source>MAE (rad)</source>
+        <translation>MAE (rad)</translation>
+    </message>
+    <message>
+        <source>EMG error</source>
+        <translation>Erreur EMG</translation>
+    </message>
+    <message>
+        <source>Feedback</source>
+        <translation>Rétroactions</translation>
+    </message>
+    <message>
+        <source>Converged at</source>
+        <translation>Convergence au pas</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Study:</source>
+        <translation>Étude&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Runs and replay</source>
+        <translation>Passations et relecture</translation>
+    </message>
+    <message>
+        <source>Analyses</source>
+        <translation>Analyses</translation>
+    </message>
+    <message>
+        <source>%1 does not exist.</source>
+        <translation>%1 n&apos;existe pas.</translation>
+    </message>
+    <message>
+        <source>Cannot read %1: %2</source>
+        <translation>Impossible de lire %1&#xa0;: %2</translation>
+    </message>
+    <message>
+        <source>%1
+
+The file may be damaged or not a study database.</source>
+        <translation>%1
+
+Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données d&apos;étude.</translation>
+    </message>
+    <message>
+        <source>Review: %1</source>
+        <translation>Consultation&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Studies: %1</source>
+        <translation>Études&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Parts of %1 cannot be read; the rest is shown.
+
+%2</source>
+        <translation>Certaines parties de %1 sont illisibles&#xa0;; le reste est affiché.
+
+%2</translation>
+    </message>
+    <message>
+        <source>Simulated runs</source>
+        <translation>Passations simulées</translation>
+    </message>
+    <message>
+        <source>Sessions outside a study</source>
+        <translation>Sessions hors étude</translation>
+    </message>
+    <message>
+        <source>Participant %1</source>
+        <translation>Participant %1</translation>
+    </message>
+    <message>
+        <source>#%1 (part %2)</source>
+        <translation>#%1 (partie %2)</translation>
+    </message>
+    <message>
+        <source>#%1</source>
+        <translation>#%1</translation>
+    </message>
+    <message>
+        <source> (practice)</source>
+        <translation> (entraînement)</translation>
+    </message>
+    <message>
+        <source>This run did not finish; what was logged is shown.</source>
+        <translation>Cette passation ne s&apos;est pas terminée&#xa0;; les données enregistrées sont affichées.</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>jamais</translation>
+    </message>
+    <message>
+        <source>unreadable</source>
+        <translation>illisible</translation>
+    </message>
+    <message>
+        <source>Run %1: %2</source>
+        <translation>Passation %1&#xa0;: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s).</source>
+        <translation>
+            <numerusform>%n passation.</numerusform>
+            <numerusform>%n passations.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n problem(s) while reading.</source>
+        <translation>
+            <numerusform>%n problème de lecture.</numerusform>
+            <numerusform>%n problèmes de lecture.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Run %1 cannot be read: %2</source>
+        <translation>La passation %1 est illisible&#xa0;: %2</translation>
+    </message>
+    <message>
+        <source>Run %1 has no logged steps (%2).</source>
+        <translation>La passation %1 ne contient aucun pas enregistré (%2).</translation>
+    </message>
+    <message>
+        <source>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</source>
+        <translation>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1&#xa0;: %2&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Run %1, %2, %3 steps. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
+        <translation>Passation %1, %2, %3 pas. MAE sur les 5000 derniers pas&#xa0;: %4 rad&#xa0;; erreur EMG %5&#xa0;; rétroactions %6&#xa0;; convergence&#xa0;: %7.</translation>
+    </message>
+    <message>
+        <source>step %1</source>
+        <translation>pas %1</translation>
+    </message>
+    <message>
+        <source>step %1 / %2, %3 s</source>
+        <translation>pas %1 / %2, %3 s</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>This study cannot be analysed: %1</source>
+        <translation>Cette étude ne peut pas être analysée&#xa0;: %1</translation>
+    </message>
+</context>
+<context>
     <name>acrl::ui::SessionController</name>
     <message>
         <source>No condition chosen.</source>
         <translation>Aucune condition choisie.</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::StudyRunner</name>
+    <message>
+        <source>Study runner</source>
+        <translation>Conduite de l&apos;étude</translation>
+    </message>
+    <message>
+        <source>1. Study</source>
+        <translation>1. Étude</translation>
+    </message>
+    <message>
+        <source>Choose the study, or create one. Its parameters are those of the main window, and are locked once the first participant starts.</source>
+        <translation>Choisissez l&apos;étude ou créez-en une. Ses paramètres sont ceux de la fenêtre principale&#xa0;; ils sont verrouillés dès que le premier participant commence.</translation>
+    </message>
+    <message>
+        <source>New study…</source>
+        <translation>Nouvelle étude…</translation>
+    </message>
+    <message>
+        <source>Run simulated conditions…</source>
+        <translation>Lancer les conditions simulées…</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation>Suivant</translation>
+    </message>
+    <message>
+        <source>New study</source>
+        <translation>Nouvelle étude</translation>
+    </message>
+    <message>
+        <source>built-in form</source>
+        <translation>formulaire intégré</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Parcourir…</translation>
+    </message>
+    <message>
+        <source>Consent form</source>
+        <translation>Formulaire de consentement</translation>
+    </message>
+    <message>
+        <source>Markdown (*.md);;All files (*)</source>
+        <translation>Markdown (*.md);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Nom&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Study seed:</source>
+        <translation>Graine aléatoire de l&apos;étude&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Consent form:</source>
+        <translation>Formulaire de consentement&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Simulated conditions</source>
+        <translation>Conditions simulées</translation>
+    </message>
+    <message>
+        <source>Runs of sim(C+F) and of sim(C):</source>
+        <translation>Nombre de passations de sim(C+F) et de sim(C)&#xa0;:</translation>
+    </message>
+    <message>
+        <source>2. Participant</source>
+        <translation>2. Participant</translation>
+    </message>
+    <message>
+        <source>Enrol a new participant, or choose one to resume at their next unfinished condition. Participants are known by a generated code only.</source>
+        <translation>Inscrivez un nouveau participant, ou choisissez-en un pour reprendre à sa prochaine condition non terminée. Les participants ne sont identifiés que par un code généré.</translation>
+    </message>
+    <message>
+        <source>Enrol new participant…</source>
+        <translation>Inscrire un nouveau participant…</translation>
+    </message>
+    <message>
+        <source>Withdraw…</source>
+        <translation>Retirer…</translation>
+    </message>
+    <message>
+        <source>Enrol participant</source>
+        <translation>Inscrire un participant</translation>
+    </message>
+    <message>
+        <source>Optional note for the experimenter (for example the session slot).
+Never write a name, initials or anything that identifies the person.</source>
+        <translation>Note facultative pour l&apos;expérimentateur (par exemple le créneau de la session).
+N&apos;écrivez jamais de nom, d&apos;initiales ni rien qui permette d&apos;identifier la personne.</translation>
+    </message>
+    <message>
+        <source>3. Consent</source>
+        <translation>3. Consentement</translation>
+    </message>
+    <message>
+        <source>Show the consent form…</source>
+        <translation>Afficher le formulaire de consentement…</translation>
+    </message>
+    <message>
+        <source>4. Armband</source>
+        <translation>4. Bracelet</translation>
+    </message>
+    <message>
+        <source>For C and C+F the participant controls the robot with the Myo: in the main window&apos;s EMG source panel, scan, connect, and calibrate (5 s relaxed, then 5 s flexed). Condition F uses simulated EMG and needs no armband.</source>
+        <translation>En C et C+F, le participant commande le robot avec le Myo&#xa0;: dans le panneau Source EMG de la fenêtre principale, cliquez successivement sur Rechercher, Connecter et Calibrer (5 s relâché, puis 5 s fléchi). La condition F utilise un EMG simulé et ne nécessite pas de bracelet.</translation>
+    </message>
+    <message>
+        <source>5. Practice (optional)</source>
+        <translation>5. Entraînement (facultatif)</translation>
+    </message>
+    <message>
+        <source>A two-minute C+F session to get used to the armband and the buttons. It is stored as a practice run and left out of the analyses.</source>
+        <translation>Une session C+F de deux minutes pour se familiariser avec le bracelet et les boutons. Elle est enregistrée comme passation d&apos;entraînement et exclue des analyses.</translation>
+    </message>
+    <message>
+        <source>Run practice</source>
+        <translation>Lancer l&apos;entraînement</translation>
+    </message>
+    <message>
+        <source>Skip</source>
+        <translation>Passer</translation>
+    </message>
+    <message>
+        <source>Practice</source>
+        <translation>Entraînement</translation>
+    </message>
+    <message>
+        <source>6. Conditions</source>
+        <translation>6. Conditions</translation>
+    </message>
+    <message>
+        <source>Show instructions</source>
+        <translation>Afficher les consignes</translation>
+    </message>
+    <message>
+        <source>Start condition</source>
+        <translation>Démarrer la condition</translation>
+    </message>
+    <message>
+        <source>Part %1 of 3</source>
+        <translation>Partie %1 sur 3</translation>
+    </message>
+    <message>
+        <source>7. Comments</source>
+        <translation>7. Commentaires</translation>
+    </message>
+    <message>
+        <source>The participant&apos;s comments on the study, in their own words (optional). Do not write names.</source>
+        <translation>Les commentaires du participant sur l&apos;étude, avec ses propres mots (facultatif). N&apos;écrivez aucun nom.</translation>
+    </message>
+    <message>
+        <source>Save and finish</source>
+        <translation>Enregistrer et terminer</translation>
+    </message>
+    <message>
+        <source>8. Done</source>
+        <translation>8. Terminé</translation>
+    </message>
+    <message>
+        <source>Thank the participant. Their data is saved under their code.</source>
+        <translation>Remerciez le participant. Ses données sont enregistrées sous son code.</translation>
+    </message>
+    <message>
+        <source>Next participant</source>
+        <translation>Participant suivant</translation>
+    </message>
+    <message>
+        <source>%1 (seed %2, parameters v%3)</source>
+        <translation>%1 (graine %2, paramètres v%3)</translation>
+    </message>
+    <message>
+        <source>%1   order %2   %3%4</source>
+        <translation>%1   ordre %2   %3%4</translation>
+    </message>
+    <message>
+        <source>, next: part %1</source>
+        <translation>, suivante&#xa0;: partie %1</translation>
+    </message>
+    <message>
+        <source>Selected: %1, order %2.</source>
+        <translation>Sélection&#xa0;: %1, ordre %2.</translation>
+    </message>
+    <message>
+        <source>No participant selected.</source>
+        <translation>Aucun participant sélectionné.</translation>
+    </message>
+    <message>
+        <source>Consent</source>
+        <translation>Consentement</translation>
+    </message>
+    <message>
+        <source>Consent recorded for %1 (form version %2).</source>
+        <translation>Consentement enregistré pour %1 (version du formulaire %2).</translation>
+    </message>
+    <message>
+        <source>No consent yet for the current form. Show the form to the participant; no run can start without it.</source>
+        <translation>Aucun consentement pour le formulaire actuel. Présentez le formulaire au participant&#xa0;; aucune passation ne peut démarrer sans son consentement.</translation>
+    </message>
+    <message>
+        <source>Move the robot&apos;s left arm with your wrist. When the robot&apos;s right arm goes up, flex your wrist; when it goes down, relax. The robot learns to follow you. The buttons are off in this part.</source>
+        <translation>Déplacez le bras gauche du robot avec votre poignet. Quand le bras droit du robot monte, fléchissez le poignet&#xa0;; quand il descend, relâchez-le. Le robot apprend à vous suivre. Les boutons sont désactivés dans cette partie.</translation>
+    </message>
+    <message>
+        <source>Move the robot&apos;s left arm with your wrist, as before, and tell it how it is doing: press REWARD when it does well and PUNISH when it does badly.</source>
+        <translation>Déplacez le bras gauche du robot avec votre poignet, comme avant, et indiquez-lui s&apos;il s&apos;y prend bien&#xa0;: appuyez sur RÉCOMPENSE quand il fait bien et sur PUNITION quand il fait mal.</translation>
+    </message>
+    <message>
+        <source>This time the robot gets its signal by itself: keep your wrist relaxed. Watch the robot and teach it with the buttons: REWARD when it does well, PUNISH when it does badly.</source>
+        <translation>Cette fois, le robot reçoit son signal tout seul&#xa0;: gardez le poignet relâché. Observez le robot et guidez son apprentissage avec les boutons&#xa0;: RÉCOMPENSE quand il fait bien, PUNITION quand il fait mal.</translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation>terminée</translation>
+    </message>
+    <message>
+        <source>next</source>
+        <translation>suivante</translation>
+    </message>
+    <message>
+        <source>to do</source>
+        <translation>à faire</translation>
+    </message>
+    <message>
+        <source>Part %1: %2 (%3)</source>
+        <translation>Partie %1&#xa0;: %2 (%3)</translation>
+    </message>
+    <message>
+        <source>Start part %1</source>
+        <translation>Démarrer la partie %1</translation>
+    </message>
+    <message>
+        <source>All parts done</source>
+        <translation>Toutes les parties sont terminées</translation>
+    </message>
+    <message>
+        <source>Well done!</source>
+        <translation>Bravo&#xa0;!</translation>
+    </message>
+    <message>
+        <source>This part is over. Take a short break; the experimenter will start the next part when you are ready.</source>
+        <translation>Cette partie est terminée. Faites une courte pause&#xa0;; l&apos;expérimentateur lancera la partie suivante dès que vous serez prêt(e).</translation>
+    </message>
+    <message>
+        <source>Withdraw participant</source>
+        <translation>Retrait du participant</translation>
+    </message>
+    <message>
+        <source>Withdraw %1? All of their runs, steps, presses and EMG will be deleted from the study database. Their consent record is kept with the date of withdrawal.</source>
+        <translation>Retirer %1 de l&apos;étude&#xa0;? Toutes ses passations, tous ses pas, appuis et données EMG seront supprimés de la base de données de l&apos;étude. Son consentement enregistré est conservé avec la date du retrait.</translation>
+    </message>
+    <message>
+        <source>This cannot be undone. Type the code %1 to confirm:</source>
+        <translation>Cette action est irréversible. Saisissez le code %1 pour confirmer&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Running sim(C+F) and sim(C)…</source>
+        <translation>Exécution de sim(C+F) et de sim(C)…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Stopped after %1 runs: %2</source>
+        <translation>Arrêt après %1 passations&#xa0;: %2</translation>
     </message>
 </context>
 </TS>
