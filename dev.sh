@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Set-up, build and test entry point for a fresh Debian 12 machine.
 #
-#   ./dev.sh start   install what is missing, build Release, start the application
+#   ./dev.sh start   install what is missing, build Release, start the application (with no
+#                    display: the simulated study headless, with its report)
 #   ./dev.sh test    install what is missing, build, run every test (ctest), then the core's
 #                    unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer
 #   ./dev.sh build   install and build only
@@ -68,15 +69,21 @@ run_tests() {
 
 start_app() {
   build_release
-  # Until the study window exists, "start" runs the paper's simulated study headless.
+  if [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
+    echo "dev.sh: starting ACRL Studio (build/bin/acrl-studio $*)"
+    exec build/bin/acrl-studio "$@"
+  fi
+  # no screen to show a window on: run the paper's simulated study headless instead
   local out="${ACRL_DATA_DIR:-$HOME/acrl-data}/batch-$(date +%Y%m%d-%H%M%S)"
-  echo "dev.sh: running sim(C) and sim(C+F), 30 seeds each, into $out"
+  echo "dev.sh: no display found, so no window can open; running sim(C) and sim(C+F) headless instead,"
+  echo "dev.sh: 30 seeds each, into $out (the report is written to $out/report)"
   build/bin/acrl-cli batch --conditions simC,simCF --runs 30 --seed 1 --jobs "$JOBS" --out "$out"
-  echo "dev.sh: per-run CSVs and summary.json are in $out"
+  build/bin/acrl-cli report --batch "$out" --out "$out/report"
+  echo "dev.sh: per-run CSVs, summary.json and the report are in $out"
 }
 
 case "${1:-}" in
-  start) install_missing; start_app ;;
+  start) shift; install_missing; start_app "$@" ;;
   test) install_missing; run_tests ;;
   build) install_missing; build_release ;;
   *) echo "usage: ./dev.sh start|test|build" >&2; exit 2 ;;

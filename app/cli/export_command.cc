@@ -23,7 +23,7 @@ ArgumentParser exportParser() {
                    "steps.csv, presses.csv, participants.csv, studies.csv,\n"
                    "study_parameters.csv, and emg.csv when raw EMG was recorded. The consent\n"
                    "store, and with it every participant's name, is never read.\n"
-                   "docs/export-columns.md describes every column.");
+                   "README.md, \"Exporting a study\", describes every column.");
   p.option({"db", "FILE", "the study database (an existing file; export never creates one)"})
       .option({"out", "DIR", "output folder; must not exist or be empty unless --force"})
       .option({"study", "NAME", "export this study only; default: every run in the database"})

@@ -72,7 +72,10 @@ int runStudio(const StudioOptions& options) {
   ui::MainWindow window(*database, emgPanel, windowOptions);
   // Study > Run a study...: the guided sequence, in a window of its own
   QPointer<ui::StudyRunner> runner;
-  QMenu* studyMenu = window.menuBar()->addMenu(QObject::tr("S&tudy"));
+  // before Help, which stays last
+  auto* studyMenu = new QMenu(QObject::tr("S&tudy"), &window);
+  const QList<QAction*> menus = window.menuBar()->actions();
+  window.menuBar()->insertMenu(menus.isEmpty() ? nullptr : menus.back(), studyMenu);
   studyMenu->addAction(QObject::tr("&Run a study…"), &window, [&] {
     if (!runner) {
       runner = new ui::StudyRunner(window, *consent, chosenLanguage(options));

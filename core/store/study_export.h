@@ -30,7 +30,7 @@ class ExportError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The names of every file exportStudy() may write; docs/export-columns.md describes them.
+/// The names of every file exportStudy() may write; README.md ("Exporting a study") describes them.
 const std::vector<std::string>& exportFileNames();
 
 /// Throws StoreError, naming `path`, unless it is an existing study database: checked before

@@ -26,7 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The documented columns of every file (docs/export-columns.md), written out here rather than
+// The documented columns of every file (README.md, "Exporting a study"), written out here rather than
 // taken from the exporter.
 const std::map<std::string, std::vector<std::string>>& documentedHeaders() {
   static const std::map<std::string, std::vector<std::string>> headers = {
@@ -216,7 +216,7 @@ TEST_F(StudyExportTest, EveryFileHasItsDocumentedHeader) {
 }
 
 TEST_F(StudyExportTest, TheColumnDocumentationNamesEveryFileAndColumn) {
-  const std::string docs = readTextFile(fs::path(ACRL_SOURCE_DIR) / "docs/export-columns.md");
+  const std::string docs = readTextFile(fs::path(ACRL_SOURCE_DIR) / "README.md");
   for (const auto& [file, header] : documentedHeaders()) {
     EXPECT_NE(docs.find("`" + file + "`"), std::string::npos) << file;
     for (const std::string& column : header)

@@ -130,10 +130,16 @@ class ReviewWindowTest : public QObject {
       acrl::test::createSyntheticStudy(db);
     }
     ui::ReviewWindow w;
+    w.resize(1400, 860);
+    w.show();
     QVERIFY(w.openDatabase(path));
     QCOMPARE(w.figures().size(), std::size_t(6));
     for (QCustomPlot* plot : w.figures()) QVERIFY(plot->plottableCount() > 0);
     QVERIFY(w.analysesText().contains("Friedman"));
+    // the README's picture of the analyses tab
+    w.findChild<QTabWidget*>()->setCurrentIndex(1);
+    QTest::qWait(50);
+    QVERIFY(w.grab().save(QString(ACRL_SCREENSHOT_DIR) + "/review-analyses.png"));
   }
 
   void aFileThatIsNotADatabaseIsReportedAndLeftAlone() {

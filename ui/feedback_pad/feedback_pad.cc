@@ -1,5 +1,6 @@
 #include "ui/feedback_pad/feedback_pad.h"
 
+#include <QColor>
 #include <QHBoxLayout>
 #include <chrono>
 
@@ -10,13 +11,16 @@ namespace {
 constexpr int kFlashMs = 150;
 
 QString buttonStyle(const char* colour, bool lit) {
-  // lit: the flash, a much lighter face with a white rim
+  // lit, the flash: a pale face in the button's colour, with the label and a thick rim in it
+  const QColor base(colour);
+  const QString face = lit ? base.lighter(185).name() : base.name();
+  const QString text = lit ? base.darker(130).name() : QString("white");
+  const QString rim = lit ? QString("6px solid %1").arg(base.name()) : QString("6px solid transparent");
   return QString(
-             "QPushButton { background: %1; color: white; border-radius: 14px; border: %2; "
+             "QPushButton { background: %1; color: %2; border-radius: 14px; border: %3; "
              "font-size: 28pt; font-weight: bold; padding: 12px; }"
              "QPushButton:disabled { background: #9e9e9e; color: #eeeeee; }")
-      .arg(lit ? QString("white") : QString(colour),
-           lit ? QString("6px solid %1").arg(colour) : "none");
+      .arg(face, text, rim);
 }
 
 }  // namespace

@@ -141,8 +141,7 @@ void ReviewWindow::buildUi() {
   chooser->addWidget(new QLabel(tr("Study:"), analyses));
   chooser->addWidget(m_studyBox, 1);
   al->addLayout(chooser);
-  auto* figureSplit = new QSplitter(Qt::Horizontal, analyses);
-  auto* grid = new QWidget(figureSplit);
+  auto* grid = new QWidget(analyses);
   auto* gl = new QGridLayout(grid);
   for (int i = 0; i < 6; ++i) {
     auto* plot = new QCustomPlot(grid);
@@ -150,18 +149,15 @@ void ReviewWindow::buildUi() {
     gl->addWidget(plot, i / 3, i % 3);
     m_figures.push_back(plot);
   }
-  figureSplit->addWidget(grid);
-  figureSplit->addWidget(m_statistics);
-  figureSplit->setStretchFactor(0, 3);
-  figureSplit->setStretchFactor(1, 1);
-  al->addWidget(figureSplit, 1);
+  al->addWidget(grid, 1);
   connect(m_studyBox, &QComboBox::activated, this, [this] {
     if (m_studyBox->currentIndex() >= 0) showAnalyses(m_studyBox->currentData().toLongLong());
   });
 
   auto* tabs = new QTabWidget(this);
   tabs->addTab(split, tr("Runs and replay"));
-  tabs->addTab(analyses, tr("Analyses"));
+  tabs->addTab(analyses, tr("Figures"));
+  tabs->addTab(m_statistics, tr("Statistics"));
   setCentralWidget(tabs);
 }
 
@@ -391,7 +387,16 @@ bool ReviewWindow::showAnalyses(std::int64_t studyId) {
         *m_figures[4], analysis::measureByCondition(study, analysis::Measure::kEmgError));
     StudyFigures::feedbackCountByCondition(
         *m_figures[5], analysis::measureByCondition(study, analysis::Measure::kFeedbackCount));
-    for (QCustomPlot* plot : m_figures) plot->replot();
+    for (QCustomPlot* plot : m_figures) {
+      // the report's figures are drawn for a page; on screen, six share the window
+      for (int i = 0; i < plot->plotLayout()->elementCount(); ++i)
+        if (auto* title = qobject_cast<QCPTextElement*>(plot->plotLayout()->elementAt(i))) {
+          QFont font = title->font();
+          font.setPointSizeF(std::min(font.pointSizeF(), 10.0));
+          title->setFont(font);
+        }
+      plot->replot();
+    }
     m_statistics->setMarkdown(
         qs(analysis::summaryMarkdown(study, analysis::studyStatistics(study), {})));
     return true;
