@@ -277,10 +277,6 @@
         <translation>Zielwinkel</translation>
     </message>
     <message>
-        <source>MAE over the last steps of a run</source>
-        <translation>MAE über die letzten Schritte eines Durchgangs</translation>
-    </message>
-    <message>
         <source>MAE (rad)</source>
         <translation>MAE (rad)</translation>
     </message>
@@ -311,6 +307,10 @@
     <message>
         <source>simulated run</source>
         <translation>simulierter Durchgang</translation>
+    </message>
+    <message>
+        <source>MAE over the last %1 steps of a run</source>
+        <translation>MAE über die letzten %1 Schritte eines Durchgangs</translation>
     </message>
 </context>
 <context>
@@ -905,10 +905,6 @@
         <translation>Durchgänge und Wiedergabe</translation>
     </message>
     <message>
-        <source>Analyses</source>
-        <translation>Analysen</translation>
-    </message>
-    <message>
         <source>%1 does not exist.</source>
         <translation>%1 existiert nicht.</translation>
     </message>
@@ -1025,6 +1021,14 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
     <message>
         <source>This study cannot be analysed: %1</source>
         <translation>Diese Studie kann nicht ausgewertet werden: %1</translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation>Abbildungen</translation>
+    </message>
+    <message>
+        <source>Statistics</source>
+        <translation>Statistik</translation>
     </message>
 </context>
 <context>

@@ -274,10 +274,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>MAE over the last steps of a run</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>MAE (rad)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -307,6 +303,10 @@
     </message>
     <message>
         <source>simulated run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAE over the last %1 steps of a run</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -901,10 +901,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Analyses</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1 does not exist.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1016,6 +1012,14 @@ The file may be damaged or not a study database.</source>
     </message>
     <message>
         <source>This study cannot be analysed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Statistics</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -277,10 +277,6 @@
         <translation>angle cible</translation>
     </message>
     <message>
-        <source>MAE over the last steps of a run</source>
-        <translation>MAE sur les derniers pas d&apos;une passation</translation>
-    </message>
-    <message>
         <source>MAE (rad)</source>
         <translation>MAE (rad)</translation>
     </message>
@@ -311,6 +307,10 @@
     <message>
         <source>simulated run</source>
         <translation>passation simulée</translation>
+    </message>
+    <message>
+        <source>MAE over the last %1 steps of a run</source>
+        <translation>MAE sur les %1 derniers pas d’une passation</translation>
     </message>
 </context>
 <context>
@@ -905,10 +905,6 @@
         <translation>Passations et relecture</translation>
     </message>
     <message>
-        <source>Analyses</source>
-        <translation>Analyses</translation>
-    </message>
-    <message>
         <source>%1 does not exist.</source>
         <translation>%1 n&apos;existe pas.</translation>
     </message>
@@ -1025,6 +1021,14 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
     <message>
         <source>This study cannot be analysed: %1</source>
         <translation>Cette étude ne peut pas être analysée&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation>Figures</translation>
+    </message>
+    <message>
+        <source>Statistics</source>
+        <translation>Statistiques</translation>
     </message>
 </context>
 <context>

@@ -15,6 +15,8 @@ int renderCommand(const std::vector<std::string>& args);
 int emgCommand(const std::vector<std::string>& args);
 /// `acrl-cli myo scan|record ...`: piloting and recording with the Myo armband.
 int myoCommand(const std::vector<std::string>& args);
+/// `acrl-cli demo-study ...`: a study database of simulated participants, for the review and report.
+int demoStudyCommand(const std::vector<std::string>& args);
 /// `acrl-cli report ...`: the paper's figures, tables and tests of a study or a batch folder.
 int reportCommand(const std::vector<std::string>& args);
 /// `acrl-cli export ...`: a study database as CSV files. Returns the exit code.

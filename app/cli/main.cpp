@@ -18,7 +18,8 @@ void printUsage(std::FILE* out) {
                "  emg     turn an EMG recording into the control signal, one row per step\n"
                "  myo     scan for Myo armbands, or record EMG from one\n"
                "  report  figures, tables and tests of a study database or a batch folder\n"
-               "  export  write a study database as CSV files for pandas and R\n\n"
+               "  export  write a study database as CSV files for pandas and R\n"
+               "  demo-study  a study database of simulated participants, to try the review\n\n"
                "'acrl-cli COMMAND --help' describes a command's options.\n");
 }
 
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   if (command == "render") return acrl::cli::renderCommand(rest);
   if (command == "emg") return acrl::cli::emgCommand(rest);
   if (command == "myo") return acrl::cli::myoCommand(rest);
+  if (command == "demo-study") return acrl::cli::demoStudyCommand(rest);
   if (command == "report") return acrl::cli::reportCommand(rest);
   if (command == "export") return acrl::cli::exportCommand(rest);
   if (command == "--help" || command == "-h" || command == "help") {

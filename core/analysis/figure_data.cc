@@ -181,6 +181,7 @@ MeasureByCondition measureByCondition(const StudyData& data, Measure measure) {
   MeasureByCondition fig;
   fig.measure = measure;
   fig.participants = data.participants;
+  fig.maeTailSteps = data.params.maeTailSteps;
   for (const std::string& code : conditionsPresent(data)) {
     ConditionBox c;
     c.condition = code;

@@ -105,6 +105,7 @@ struct MeasureByCondition {
   Measure measure = Measure::kMae;
   std::vector<std::string> participants;  ///< StudyData::participants
   std::vector<ConditionBox> conditions;
+  std::int64_t maeTailSteps = 5000;  ///< the MAE's tail: StudyData::params.maeTailSteps
 };
 MeasureByCondition measureByCondition(const StudyData& data, Measure measure);
 

@@ -6,3 +6,5 @@ acrl_add_test(test_cli_export SOURCES test_cli_export.cc LIBS acrl_store acrl_io
 add_dependencies(test_cli_export acrl-cli)
 acrl_add_test(test_cli_report SOURCES test_cli_report.cc LIBS acrl_store acrl_io Qt6::Gui LABELS cli)
 add_dependencies(test_cli_report acrl-cli)
+acrl_add_test(test_cli_demo SOURCES test_cli_demo.cc LIBS acrl_store acrl_io LABELS cli)
+add_dependencies(test_cli_demo acrl-cli)

@@ -163,7 +163,8 @@ void StudyFigures::feedbackTiming(QCustomPlot& plot, const analysis::FeedbackTim
 }
 
 void StudyFigures::maeByCondition(QCustomPlot& plot, const analysis::MeasureByCondition& data) {
-  boxFigure(plot, data, tr("MAE over the last steps of a run"), tr("MAE (rad)"));
+  boxFigure(plot, data, tr("MAE over the last %1 steps of a run").arg(data.maeTailSteps),
+            tr("MAE (rad)"));
 }
 
 void StudyFigures::emgErrorByCondition(QCustomPlot& plot,

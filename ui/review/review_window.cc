@@ -21,6 +21,7 @@
 #include "core/analysis/study_statistics.h"
 #include "core/io/json.h"
 #include "core/robot/arm_model.h"
+#include "core/store/run_results.h"
 #include "core/store/study_export.h"
 #include "ui/arm_view/arm_view.h"
 #include "ui/figures/study_figures.h"

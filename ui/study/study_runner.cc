@@ -15,6 +15,7 @@
 #include <QtConcurrent>
 #include <atomic>
 
+#include "core/store/run_results.h"
 #include "core/study/parameters.h"
 #include "core/study/randomizer.h"
 #include "core/study/run.h"

@@ -1,0 +1,20 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/session/press_queue.h"
+#include "core/store/study_database.h"
+#include "core/study/run.h"
+
+namespace acrl::store {
+
+/// The presses a run's records counted, as simulated presses at their steps' start (a simulated
+/// trainer presses at most once per step).
+std::vector<PressEvent> simulatedPresses(const std::vector<StepRecord>& records);
+
+/// Stores a finished simulated run in run `runId` (created or started by the caller): its
+/// records and presses in one transaction, then the run marked complete.
+void storeRunResult(StudyDatabase& db, std::int64_t runId, const RunResult& result);
+
+}  // namespace acrl::store
