@@ -13,21 +13,26 @@ endif()
 option(ACRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ACRL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ACRL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The sanitizer build of CI needs only the engine and its "core" tests: this leaves out the
+# widgets, the applications, the database and the tests that need them.
+option(ACRL_CORE_ONLY "Build only the engine (core/) and its core-labelled tests" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 include(cmake/CompileOptions.cmake)
 include(cmake/Dependencies.cmake)
 
-add_subdirectory(resources)
 add_subdirectory(core)
-add_subdirectory(ui)
-add_subdirectory(app)
+if(NOT ACRL_CORE_ONLY)
+  add_subdirectory(resources)
+  add_subdirectory(ui)
+  add_subdirectory(app)
+endif()
 
 if(ACRL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(ACRL_BUILD_BENCHMARKS)
+if(ACRL_BUILD_BENCHMARKS AND NOT ACRL_CORE_ONLY)
   add_subdirectory(benchmarks)
 endif()

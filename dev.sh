@@ -61,7 +61,7 @@ run_tests() {
   echo "dev.sh: Release tests"
   (cd build && ctest --output-on-failure -j "$JOBS")
   echo "dev.sh: core unit tests under AddressSanitizer + UBSan"
-  configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACRL_SANITIZE=ON -DACRL_BUILD_TESTS=ON -DACRL_BUILD_BENCHMARKS=OFF
+  configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACRL_SANITIZE=ON -DACRL_CORE_ONLY=ON -DACRL_BUILD_TESTS=ON -DACRL_BUILD_BENCHMARKS=OFF
   cmake --build build-asan -j "$JOBS"
   (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --output-on-failure -j "$JOBS" -L core)

@@ -2,6 +2,10 @@
 acrl_add_test(test_myo_protocol SOURCES test_myo_protocol.cc LIBS acrl_device_protocol LABELS core)
 acrl_add_test(test_emg_timeline SOURCES test_emg_timeline.cc LIBS acrl_device_protocol LABELS core)
 
+if(ACRL_CORE_ONLY)
+  return()
+endif()
+
 # The libFuzzer target is built with clang (Debian's clang + libclang-rt-14-dev), whatever
 # compiler builds the rest, straight from the parser sources; the test is a 15 s fuzz run that
 # starts from the seed inputs in fuzz_corpus/ (new inputs go to the build folder).

@@ -4,4 +4,6 @@ foreach(name high_pass_filter moving_window emg_calibration emg_calibrator emg_p
   acrl_add_test(test_${name} SOURCES test_${name}.cc LIBS acrl_emg LABELS core)
 endforeach()
 acrl_add_test(test_cli_emg SOURCES test_cli_emg.cc LIBS acrl_emg LABELS cli)
-add_dependencies(test_cli_emg acrl-cli)
+if(TARGET test_cli_emg)
+  add_dependencies(test_cli_emg acrl-cli)
+endif()
