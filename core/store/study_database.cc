@@ -1,6 +1,7 @@
 #include "core/store/study_database.h"
 
 #include <QDateTime>
+#include <QFile>
 #include <QSqlError>
 #include <algorithm>
 #include <set>
@@ -47,6 +48,17 @@ int StudyDatabase::schemaVersion() const {
   return query.value(0).toInt();
 }
 
+void StudyDatabase::backUpBeforeMigrating(int version) {
+  // the file as this version of the schema left it, beside it, before anything changes: fold
+  // the write-ahead log into the file first, so that the copy is whole
+  exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  const QString backup = q(m_path) + QString(".schema%1.bak").arg(version);
+  if (QFile::exists(backup)) return;  // an earlier attempt's copy is the older one: keep it
+  if (!QFile::copy(q(m_path), backup))
+    throw StoreError(m_path + ": cannot keep a copy of the file before upgrading it (" +
+                     backup.toStdString() + "); nothing was changed");
+}
+
 void StudyDatabase::migrate() {
   const int current = schemaVersion();
   if (current > latestSchemaVersion())
@@ -54,6 +66,7 @@ void StudyDatabase::migrate() {
                      std::to_string(current) + ", this build knows up to " +
                      std::to_string(latestSchemaVersion()) + ")");
   if (current == latestSchemaVersion()) return;
+  if (current > 0) backUpBeforeMigrating(current);
   // a migration may rebuild a table that others reference: foreign keys are off while the
   // migrations run (SQLite ignores the pragma inside a transaction), and checked afterwards
   exec("PRAGMA foreign_keys = OFF");

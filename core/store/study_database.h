@@ -81,7 +81,8 @@ struct EmgRow {
 /// that created it. Open one instance per thread on the same file.
 class StudyDatabase {
  public:
-  /// Opens `path`, creating it (and its folder) if needed, and brings the schema up to date.
+  /// Opens `path`, creating it (and its folder) if needed, and brings the schema up to date;
+  /// before upgrading a file of an older schema N it keeps a copy, `path.schemaN.bak`.
   /// Throws StoreError for a file that is not an SQLite database, cannot be written, or was
   /// written by a newer version of the application.
   explicit StudyDatabase(const std::string& path);
@@ -146,6 +147,7 @@ class StudyDatabase {
 
  private:
   void migrate();
+  void backUpBeforeMigrating(int version);
   void exec(const std::string& sql) const;
 
   std::string m_path;

@@ -189,6 +189,20 @@ TEST_F(StudyWorkflowTest, MigratingAVersionOneDatabaseKeepsItsData) {
 
   StudyDatabase db(m_path);
   EXPECT_EQ(db.schemaVersion(), latestSchemaVersion());
+  // the version-1 file was kept beside it, as it was
+  {
+    QSqlDatabase raw = QSqlDatabase::addDatabase("QSQLITE", "raw-backup");
+    raw.setDatabaseName(QString::fromStdString(m_path + ".schema1.bak"));
+    ASSERT_TRUE(fs::exists(m_path + ".schema1.bak"));
+    ASSERT_TRUE(raw.open());
+    QSqlQuery q(raw);
+    ASSERT_TRUE(q.exec("PRAGMA user_version") && q.next());
+    EXPECT_EQ(q.value(0).toInt(), 1);
+    ASSERT_TRUE(q.exec("SELECT COUNT(*) FROM steps") && q.next());
+    EXPECT_EQ(q.value(0).toInt(), 2);
+    raw.close();
+  }
+  QSqlDatabase::removeDatabase("raw-backup");
   const auto runs = db.runs();
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_EQ(runs[0].status, "complete");
