@@ -158,6 +158,7 @@ TEST(ArmModel, UnknownFormatIsRefused) {
 }
 
 TEST(ArmModel, BatchRefusesAModelWhoseRangeDiffersFromTheTasks) {
+  if (std::string(ACRL_CLI_PATH).empty()) GTEST_SKIP() << "acrl-cli is not built here (the core-only build)";
   const auto dir = std::filesystem::temp_directory_path() / ("acrl-range-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   {
@@ -179,6 +180,7 @@ TEST(ArmModel, FieldPathsHaveNoLeadingDot) {
 }
 
 TEST(ArmModel, BatchRefusesToStartWithABadModel) {
+  if (std::string(ACRL_CLI_PATH).empty()) GTEST_SKIP() << "acrl-cli is not built here (the core-only build)";
   const auto dir = std::filesystem::temp_directory_path() / ("acrl-model-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   {
