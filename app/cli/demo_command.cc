@@ -86,19 +86,8 @@ int demoStudyCommand(const std::vector<std::string>& args) {
       for (int k = 0; k < seeds; ++k) {
         const RunResult result =
             simulateRun(params, *findCondition(code), studySeed + static_cast<std::uint64_t>(k));
-        store::RunInfo info;
-        info.condition = code;
-        info.seed = studySeed + static_cast<std::uint64_t>(k);
-        info.parametersJson = json;
-        info.parametersVersion = 1;
-        info.softwareVersion = ACRL_VERSION;
-        info.arm = result.arm;
-        info.emgSource = result.controlSource;
-        info.feedbackSource = result.feedbackSource;
-        info.stepsPlanned = params.steps;
-        info.studyId = study;
-        info.kind = "simulated";
-        store::storeRunResult(db, db.createRun(info), result);
+        store::storeSimulatedRun(db, db.study(study), code,
+                                 studySeed + static_cast<std::uint64_t>(k), result, ACRL_VERSION);
         bar.update(++done, total);
       }
     }

@@ -14,4 +14,24 @@ void storeRunResult(StudyDatabase& db, std::int64_t runId, const RunResult& resu
   db.finishRun(runId, "complete");
 }
 
+std::int64_t storeSimulatedRun(StudyDatabase& db, const StudyRow& study,
+                               const std::string& condition, std::uint64_t seed,
+                               const RunResult& result, const std::string& softwareVersion) {
+  RunInfo info;
+  info.condition = condition;
+  info.seed = seed;
+  info.parametersJson = study.parametersJson;
+  info.parametersVersion = study.parametersVersion;
+  info.softwareVersion = softwareVersion;
+  info.arm = result.arm;
+  info.emgSource = result.controlSource;
+  info.feedbackSource = result.feedbackSource;
+  info.stepsPlanned = static_cast<std::int64_t>(result.records.size());
+  info.studyId = study.id;
+  info.kind = "simulated";
+  const std::int64_t id = db.createRun(info);
+  storeRunResult(db, id, result);
+  return id;
+}
+
 }  // namespace acrl::store

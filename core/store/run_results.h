@@ -17,4 +17,10 @@ std::vector<PressEvent> simulatedPresses(const std::vector<StepRecord>& records)
 /// records and presses in one transaction, then the run marked complete.
 void storeRunResult(StudyDatabase& db, std::int64_t runId, const RunResult& result);
 
+/// Stores a finished run of one of the simulated conditions (kind "simulated") with study
+/// `study`, under the study's current parameters; returns the run's id.
+std::int64_t storeSimulatedRun(StudyDatabase& db, const StudyRow& study,
+                               const std::string& condition, std::uint64_t seed,
+                               const RunResult& result, const std::string& softwareVersion);
+
 }  // namespace acrl::store

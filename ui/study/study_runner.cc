@@ -507,7 +507,6 @@ int StudyRunner::runSimulated(int seeds) {
   const store::StudyRow study = m_db.study(m_studyId);
   const Parameters params = Parameters::fromJson(parseJson(study.parametersJson));
   const std::string path = m_db.path();
-  const std::int64_t studyId = m_studyId;
   QProgressDialog progress(tr("Running sim(C+F) and sim(C)…"), tr("Cancel"), 0, 2 * seeds, this);
   progress.setWindowModality(Qt::WindowModal);
   progress.setMinimumDuration(0);
@@ -523,21 +522,8 @@ int StudyRunner::runSimulated(int seeds) {
         for (int k = 0; k < seeds && !cancel; ++k) {
           const std::uint64_t seed = study.seed * 1000 + static_cast<std::uint64_t>(k) + 1;
           const RunResult result = simulateRun(params, *findCondition(code), seed);
-          store::RunInfo info;
-          info.condition = code;
-          info.seed = seed;
-          info.parametersJson = study.parametersJson;
-          info.parametersVersion = study.parametersVersion;
-          info.softwareVersion = QCoreApplication::applicationVersion().toStdString();
-          info.arm = result.arm;
-          info.emgSource = result.controlSource;
-          info.feedbackSource = result.feedbackSource;
-          info.stepsPlanned = params.steps;
-          info.studyId = studyId;
-          info.kind = "simulated";
-          const std::int64_t id = db.createRun(info);
-          db.append(id, result.records, {}, {});
-          db.finishRun(id, "complete");
+          store::storeSimulatedRun(db, study, code, seed, result,
+                                   QCoreApplication::applicationVersion().toStdString());
           ++stored;
           ++done;
         }
