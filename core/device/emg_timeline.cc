@@ -9,10 +9,12 @@ namespace {
 
 constexpr int kRotation = static_cast<int>(kEmgCharacteristics.size());              // EmgData0..3
 constexpr double kNotificationPeriodS = kSamplesPerNotification / kEmgSampleRateHz;  // 10 ms
-// Bluetooth batches notifications into connection events, so arrivals jitter by up to a
-// connection interval (tens of ms). Below this silence the rotation alone says what was lost;
-// above it, the clock decides how many whole rotations went missing as well.
-constexpr double kLongSilenceS = 0.1;
+// Bluetooth batches notifications into connection events, and a busy host (BlueZ, D-Bus, the
+// GUI) can hold a backlog back for a few hundred ms and then deliver it at once: a silence
+// alone does not mean loss. Below this silence the rotation alone says what was lost; above it
+// (the watchdog's stale-link time: the link was as good as gone) the clock also counts whole
+// rotations.
+constexpr double kLongSilenceS = 1.0;
 
 }  // namespace
 

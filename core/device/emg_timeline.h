@@ -24,9 +24,10 @@ struct SampleGap {
 /// The Myo sends no timestamps. Each notification carries two samples 5 ms apart, and the four
 /// EmgData characteristics take turns (0, 1, 2, 3, 0, ...), so each one notifies at 25 Hz. The
 /// timeline numbers samples in arrival order and infers what was lost two ways: a skip in the
-/// characteristic rotation (one to three notifications lost), and, for longer silences, the
-/// arrival clock, rounded to whole turns of the rotation. Bluetooth delivers notifications in
-/// bursts, so arrival times alone are never used to move a sample.
+/// characteristic rotation (one to three notifications lost), and, after a silence of a second
+/// or more (the watchdog's stale link) or a reconnect, the arrival clock, rounded to whole turns
+/// of the rotation. Shorter silences are delays, not losses: Bluetooth and a busy host deliver
+/// notifications in bursts, so arrival times alone never move a sample.
 ///
 /// Not thread-safe: feed it from the thread that receives the notifications.
 class EmgTimeline {

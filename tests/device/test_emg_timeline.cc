@@ -60,12 +60,22 @@ TEST(EmgTimeline, ALongSilenceCountsWholeRotationsByTheClock) {
   EmgTimeline timeline;
   std::vector<TimedSample> out;
   for (int n = 0; n < 4; ++n) timeline.add(n % 4, packetTagged(0), n * kPeriodS, out);
-  // Notifications 4..13 lost (10 of them): the next is EmgData2 at 140 ms, within 15 ms of jitter.
-  timeline.add(2, packetTagged(0), 0.155, out);
+  // notifications 4..153 lost (150 of them, 1.5 s): the next is EmgData2 at 1.54 s, 15 ms late
+  timeline.add(2, packetTagged(0), 1.555, out);
   ASSERT_EQ(timeline.gaps().size(), 1u);
   EXPECT_EQ(timeline.gaps()[0].firstIndex, 8);
-  EXPECT_EQ(timeline.gaps()[0].count, 20);
-  EXPECT_EQ(out.back().index, 29);
+  EXPECT_EQ(timeline.gaps()[0].count, 300);
+  EXPECT_EQ(out.back().index, 309);
+}
+
+TEST(EmgTimeline, ADelayedBacklogIsNotALoss) {
+  // a busy host holds 40 notifications back for 400 ms, then delivers them at once
+  EmgTimeline timeline;
+  std::vector<TimedSample> out;
+  timeline.add(0, packetTagged(0), 0.0, out);
+  for (int n = 1; n <= 40; ++n) timeline.add(n % 4, packetTagged(0), 0.41 + 1e-4 * n, out);
+  EXPECT_TRUE(timeline.gaps().empty());
+  EXPECT_EQ(out.back().index, 81);
 }
 
 TEST(EmgTimeline, AfterAnInterruptionOnlyTheClockCounts) {
