@@ -126,13 +126,8 @@ std::int64_t selectStudy(const store::StudyDatabase& db, const std::string& name
 
 analysis::StudyData loadData(const ReportOptions& o, const analysis::LoadProgress& progress) {
   if (o.db.empty()) return analysis::loadBatchFolder(o.batch, progress);
-  // StudyDatabase creates a missing file: make sure it is there, and an SQLite file
-  std::error_code ec;
-  if (!fs::is_regular_file(o.db, ec))
-    throw analysis::AnalysisError(o.db + ": no such study database");
-  if (fs::file_size(o.db, ec) == 0)
-    throw analysis::AnalysisError(o.db + ": empty file, not a study database");
   try {
+    store::checkStudyDatabaseFile(o.db);  // StudyDatabase would create a missing file
     store::StudyDatabase db(o.db);
     return analysis::loadStudy(db, selectStudy(db, o.study), progress);
   } catch (const store::StoreError& e) {

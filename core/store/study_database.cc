@@ -3,7 +3,10 @@
 #include <QDateTime>
 #include <QFile>
 #include <QSqlError>
+#include <QSqlQuery>
 #include <algorithm>
+#include <atomic>
+#include <filesystem>
 #include <set>
 
 #include "core/io/json.h"
@@ -595,6 +598,39 @@ std::vector<std::string> StudyDatabase::calibrations(std::int64_t runId) const {
   std::vector<std::string> out;
   while (s.query().next()) out.push_back(s.query().value(0).toString().toStdString());
   return out;
+}
+
+void checkStudyDatabaseFile(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status))
+    throw StoreError(path + ": no such file (it is read as a study database, never created)");
+  if (!std::filesystem::is_regular_file(status)) throw StoreError(path + ": not a file");
+  if (std::filesystem::file_size(path, ec) == 0)
+    throw StoreError(path + ": empty, not a study database");
+
+  static std::atomic<int> counter{0};
+  const QString connection = "acrl-check-" + QString::number(counter++);
+  int schema = -1;
+  QString why;
+  {
+    QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", connection);
+    db.setDatabaseName(q(path));
+    db.setConnectOptions("QSQLITE_OPEN_READONLY;QSQLITE_BUSY_TIMEOUT=5000");
+    if (db.open()) {
+      QSqlQuery query(db);
+      if (query.exec("PRAGMA user_version") && query.next())
+        schema = query.value(0).toInt();
+      else
+        why = query.lastError().text();
+    } else {
+      why = db.lastError().text();
+    }
+  }
+  QSqlDatabase::removeDatabase(connection);
+  if (schema < 0)
+    throw StoreError(path + ": cannot be read as an SQLite database: " + why.toStdString());
+  if (schema == 0) throw StoreError(path + ": an SQLite file, but not a study database");
 }
 
 }  // namespace acrl::store

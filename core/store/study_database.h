@@ -154,6 +154,11 @@ class StudyDatabase {
   std::string m_connection;  // QSqlDatabase connection name, unique per instance
 };
 
+/// Throws StoreError, naming `path`, unless it is an existing study database: checked before
+/// StudyDatabase opens it, which would create a missing file and add its tables to any SQLite
+/// file (the consent store's among them). Reads it through a read-only connection.
+void checkStudyDatabaseFile(const std::string& path);
+
 /// Current UTC time as ISO 8601 with milliseconds, "2026-12-12T22:47:04.123Z".
 std::string utcNow();
 

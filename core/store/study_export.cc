@@ -441,38 +441,6 @@ const std::vector<std::string>& exportFileNames() {
   return names;
 }
 
-void checkStudyDatabaseFile(const std::string& path) {
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (!fs::exists(status))
-    throw StoreError(path + ": no such file (export reads a study database, never creates one)");
-  if (!fs::is_regular_file(status)) throw StoreError(path + ": not a file");
-  if (fs::file_size(path, ec) == 0) throw StoreError(path + ": empty, not a study database");
-
-  static std::atomic<int> counter{0};
-  const QString connection = "acrl-export-check-" + QString::number(counter++);
-  int schema = -1;
-  QString why;
-  {
-    QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", connection);
-    db.setDatabaseName(detail::q(path));
-    db.setConnectOptions("QSQLITE_OPEN_READONLY;QSQLITE_BUSY_TIMEOUT=5000");
-    if (db.open()) {
-      QSqlQuery query(db);
-      if (query.exec("PRAGMA user_version") && query.next())
-        schema = query.value(0).toInt();
-      else
-        why = query.lastError().text();
-    } else {
-      why = db.lastError().text();
-    }
-  }
-  QSqlDatabase::removeDatabase(connection);
-  if (schema < 0)
-    throw StoreError(path + ": cannot be read as an SQLite database: " + why.toStdString());
-  if (schema == 0) throw StoreError(path + ": an SQLite file, but not a study database");
-}
-
 void checkExportDir(const fs::path& outDir, bool force) {
   if (outDir.empty()) throw ExportError("no output folder given");
   std::error_code ec;

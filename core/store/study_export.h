@@ -33,11 +33,6 @@ class ExportError : public std::runtime_error {
 /// The names of every file exportStudy() may write; README.md ("Exporting a study") describes them.
 const std::vector<std::string>& exportFileNames();
 
-/// Throws StoreError, naming `path`, unless it is an existing study database: checked before
-/// StudyDatabase opens it, which would create a missing file and add its tables to any SQLite
-/// file (the consent store's among them). Reads it through a read-only connection.
-void checkStudyDatabaseFile(const std::string& path);
-
 /// Throws ExportError unless exportStudy() may write into `outDir`: it does not exist, is an
 /// empty folder, or is a folder and `force` is set. Touches nothing.
 void checkExportDir(const std::filesystem::path& outDir, bool force);
