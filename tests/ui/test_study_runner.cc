@@ -80,6 +80,8 @@ class StudyRunnerTest : public QObject {
     QVERIFY(m_runner->recordConsent(consentFor(p.code)));
     m_runner->goTo(ui::StudyRunner::kConditions);
     QCOMPARE(m_runner->page(), ui::StudyRunner::kConditions);
+    m_runner->show();
+    QVERIFY(m_runner->grab().save(QString(ACRL_SCREENSHOT_DIR) + "/study-runner.png"));
     for (int position = 0; position < 3; ++position) {
       QVERIFY(m_runner->startNextCondition());
       const std::string expected = conditionOrders()[p.conditionOrder][position];
@@ -144,6 +146,8 @@ class StudyRunnerTest : public QObject {
   void theConsentDialogWantsEveryItemTheNameAndTheExperimenter() {
     const store::ConsentForm form = store::ConsentForm::load(store::defaultConsentFormSource("en"));
     ui::ConsentDialog dialog(form, "P-7KXR");
+    dialog.show();
+    QVERIFY(dialog.grab().save(QString(ACRL_SCREENSHOT_DIR) + "/consent-dialog.png"));
     QVERIFY(!dialog.okButton()->isEnabled());
     for (QCheckBox* box : dialog.itemBoxes()) box->setChecked(true);
     QVERIFY(!dialog.okButton()->isEnabled());

@@ -240,6 +240,7 @@ void StudyRunner::buildPages() {
   auto* col = new QVBoxLayout(conditions);
   col->addWidget(heading(tr("6. Conditions"), conditions));
   m_conditionsLabel = paragraph({}, conditions);
+  m_conditionsLabel->setStyleSheet("font-size: 12pt;");
   col->addWidget(m_conditionsLabel);
   col->addStretch();
   auto* cob = new QHBoxLayout;
@@ -426,7 +427,10 @@ void StudyRunner::showParticipantScreen(const QString& title, const QString& tex
 void StudyRunner::refreshConditions() {
   if (!m_participant) return;
   const int next = m_db.nextPosition(m_participant->id);
-  QString text;
+  QString text =
+      tr("Selected: %1, order %2.")
+          .arg(qs(m_participant->code), qs(conditionOrderText(m_participant->conditionOrder))) +
+      "\n\n";
   for (int position = 0; position < 3; ++position) {
     const std::string code =
         conditionOrders()[static_cast<std::size_t>(m_participant->conditionOrder)]
@@ -434,7 +438,11 @@ void StudyRunner::refreshConditions() {
     const QString state = position < next || next < 0
                               ? tr("complete")
                               : (position == next ? tr("next") : tr("to do"));
-    text += tr("Part %1: %2 (%3)").arg(position + 1).arg(qs(code), state) + "\n";
+    const std::string_view label = findCondition(code)->label;
+    text += tr("Part %1: %2 (%3)")
+                .arg(position + 1)
+                .arg(QString::fromUtf8(label.data(), int(label.size())), state) +
+            "\n";
   }
   m_conditionsLabel->setText(text);
   m_startCondition->setEnabled(next >= 0 && !m_waitingForRun);
