@@ -814,6 +814,12 @@
         <source>The session will be stopped and saved as aborted. Quit?</source>
         <translation>Die Sitzung wird gestoppt und als abgebrochen gespeichert. Beenden?</translation>
     </message>
+    <message>
+        <source>The study database refused the run:
+%1</source>
+        <translation>Die Studiendatenbank hat den Durchgang abgelehnt:
+%1</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::ParticipantWindow</name>
@@ -1305,6 +1311,10 @@ Notieren Sie niemals Namen, Initialen oder andere Angaben, die die Person identi
     <message>
         <source>Stopped after %1 runs: %2</source>
         <translation>Nach %1 Durchgängen abgebrochen: %2</translation>
+    </message>
+    <message>
+        <source>Study database</source>
+        <translation>Studiendatenbank</translation>
     </message>
 </context>
 </TS>

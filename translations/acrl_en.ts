@@ -810,6 +810,11 @@
         <source>The session will be stopped and saved as aborted. Quit?</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The study database refused the run:
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::ParticipantWindow</name>
@@ -1295,6 +1300,10 @@ Never write a name, initials or anything that identifies the person.</source>
     </message>
     <message>
         <source>Stopped after %1 runs: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study database</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

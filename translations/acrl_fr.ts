@@ -814,6 +814,12 @@
         <source>The session will be stopped and saved as aborted. Quit?</source>
         <translation>La session sera arrêtée et enregistrée comme abandonnée. Quitter&#xa0;?</translation>
     </message>
+    <message>
+        <source>The study database refused the run:
+%1</source>
+        <translation>La base de données de l&apos;étude a refusé la passation&#xa0;:
+%1</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::ParticipantWindow</name>
@@ -1305,6 +1311,10 @@ N&apos;écrivez jamais de nom, d&apos;initiales ni rien qui permette d&apos;iden
     <message>
         <source>Stopped after %1 runs: %2</source>
         <translation>Arrêt après %1 passations&#xa0;: %2</translation>
+    </message>
+    <message>
+        <source>Study database</source>
+        <translation>Base de données de l&apos;étude</translation>
     </message>
 </context>
 </TS>

@@ -189,7 +189,11 @@ bool MainWindow::launch(SessionSetup setup) {
   }
   m_plots->clear();
   if (m_participant) m_participant->showRobot();
-  m_controller.start();
+  if (!m_controller.start(&error)) {
+    QMessageBox::warning(this, tr("Cannot start"),
+                         tr("The study database refused the run:\n%1").arg(error));
+    return false;
+  }
   return true;
 }
 

@@ -73,20 +73,26 @@ bool SessionController::prepare(SessionSetup setup, QString* error) {
   return true;
 }
 
-void SessionController::start() {
-  if (!m_runner || m_runner->status().state != SessionState::kReady) return;
+bool SessionController::start(QString* error) {
+  if (!m_runner || m_runner->status().state != SessionState::kReady) return false;
   // the run enters the database when it starts, so an unstarted setup leaves nothing behind
   // a run in a participant's order starts their planned run; a practice run is a run of its own
   m_runInfo.participantId = m_participantId;
-  m_runId = m_orderPosition >= 0
-                ? m_database.startParticipantRun(m_participantId, m_orderPosition, m_runInfo)
-                : m_database.createRun(m_runInfo);
-  if (!m_calibrationJson.empty()) m_database.addCalibration(m_runId, m_calibrationJson);
+  try {
+    m_runId = m_orderPosition >= 0
+                  ? m_database.startParticipantRun(m_participantId, m_orderPosition, m_runInfo)
+                  : m_database.createRun(m_runInfo);
+    if (!m_calibrationJson.empty()) m_database.addCalibration(m_runId, m_calibrationJson);
+  } catch (const std::exception& e) {  // a full disk, a locked or damaged file
+    if (error) *error = QString::fromStdString(e.what());
+    return false;
+  }
   m_writer = std::make_unique<store::DatabaseWriter>(m_database.path(), m_runId, *m_log);
   m_presses->restartClock();
   m_runner->start();
   m_timer.start();
   poll();
+  return true;
 }
 
 void SessionController::pause() {

@@ -61,7 +61,9 @@ class SessionController : public QObject {
   bool prepare(SessionSetup setup, QString* error);
   bool hasSession() const { return m_runner != nullptr; }
 
-  void start();
+  /// Records the run in the database and starts it. False, with `error` set, if the database
+  /// refuses the run (nothing starts then).
+  bool start(QString* error = nullptr);
   void pause();
   /// False while the control source is still at fault (the reason is in status()).
   bool resume();

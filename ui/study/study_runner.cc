@@ -158,7 +158,7 @@ void StudyRunner::buildPages() {
         tr("Optional note for the experimenter (for example the session slot).\n"
            "Never write a name, initials or anything that identifies the person."),
         QLineEdit::Normal, {}, &ok);
-    if (ok) enrol(note);
+    if (ok) attempt([&] { enrol(note); });
   });
   connect(withdrawButton, &QPushButton::clicked, this, [this] { withdraw(); });
   connect(m_participants, &QListWidget::currentRowChanged, this, [this](int row) {
@@ -275,10 +275,12 @@ void StudyRunner::buildPages() {
   cml->addWidget(save, 0, Qt::AlignRight);
   connect(save, &QPushButton::clicked, this, [this] {
     if (!m_participant) return;
-    m_db.setParticipantComments(m_participant->id,
-                                m_comments->toPlainText().trimmed().toStdString());
-    m_db.setParticipantStatus(m_participant->id, "complete");
-    goTo(kDone);
+    const bool saved = attempt([this] {
+      m_db.setParticipantComments(m_participant->id,
+                                  m_comments->toPlainText().trimmed().toStdString());
+      m_db.setParticipantStatus(m_participant->id, "complete");
+    });
+    if (saved) goTo(kDone);
   });
   m_pages->addWidget(comments);
 
@@ -296,6 +298,16 @@ void StudyRunner::buildPages() {
     goTo(kParticipant);
   });
   m_pages->addWidget(done);
+}
+
+bool StudyRunner::attempt(const std::function<void()>& action) {
+  try {
+    action();
+    return true;
+  } catch (const std::exception& e) {  // a full disk, a locked or damaged file: say so, keep going
+    QMessageBox::warning(this, tr("Study database"), qs(e.what()));
+    return false;
+  }
 }
 
 void StudyRunner::refreshStudies() {
@@ -504,8 +516,13 @@ bool StudyRunner::withdraw(bool confirmed) {
                               QLineEdit::Normal, {}, &ok);
     if (!ok || typed.trimmed() != code) return false;
   }
-  m_db.withdrawParticipant(m_participant->id);
-  m_consent.markWithdrawn(m_participant->code);
+  const std::int64_t id = m_participant->id;
+  const std::string participantCode = m_participant->code;
+  if (!attempt([&] {
+        m_db.withdrawParticipant(id);
+        m_consent.markWithdrawn(participantCode);
+      }))
+    return false;
   m_participant.reset();
   refreshParticipant();
   return true;

@@ -7,6 +7,7 @@
 #include <QPushButton>
 #include <QStackedWidget>
 #include <QWidget>
+#include <functional>
 #include <optional>
 
 #include "core/session/session_runner.h"
@@ -69,6 +70,8 @@ class StudyRunner : public QWidget {
   void showParticipantScreen(const QString& title, const QString& text);
   QString instructions(const std::string& condition) const;
   void takeConsent();
+  /// Runs a database action; on failure tells the experimenter and returns false.
+  bool attempt(const std::function<void()>& action);
 
   MainWindow& m_window;
   store::StudyDatabase& m_db;
