@@ -12,6 +12,7 @@
 
 #include "app/cli/arguments.h"
 #include "app/cli/commands.h"
+#include "app/cli/qt_application.h"
 #include "core/device/myo_client.h"
 #include "core/device/myo_scanner.h"
 #include "core/emg/raw_emg_file.h"
@@ -104,10 +105,7 @@ std::string myoHelp() {
 std::unique_ptr<QCoreApplication> makeApplication(bool verbose) {
   if (!verbose) QLoggingCategory::setFilterRules(QStringLiteral("qt.bluetooth*=false"));
   if (QCoreApplication::instance()) return nullptr;
-  static int argc = 1;
-  static char name[] = "acrl-cli";
-  static char* argv[] = {name, nullptr};
-  return std::make_unique<QCoreApplication>(argc, argv);
+  return makeQtApplication<QCoreApplication>(false);
 }
 
 std::atomic<bool> g_interrupted{false};

@@ -1,13 +1,14 @@
 // acrl-cli render: a PNG of the arm view at given angles, or at step N of a logged run.
+#include <QBuffer>
 #include <QGuiApplication>
 #include <QImage>
-#include <QBuffer>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "app/cli/arguments.h"
 #include "app/cli/commands.h"
+#include "app/cli/qt_application.h"
 #include "core/io/csv.h"
 #include "core/io/number_format.h"
 #include "core/io/text_file.h"
@@ -19,10 +20,12 @@ namespace acrl::cli {
 namespace {
 
 ArgumentParser renderParser() {
-  ArgumentParser p("acrl-cli render --out FILE.png (--left RAD [--right RAD] [--target RAD] | --run CSV --step N) [options]",
-                   "Draws the arm view (a front view of the Nao's upper body) to a PNG file:\n"
-                   "at the given elbow flexion angles, or at step N of a per-step run CSV\n"
-                   "(runs/<condition>-seed<N>.csv of a batch folder).");
+  ArgumentParser p(
+      "acrl-cli render --out FILE.png (--left RAD [--right RAD] [--target RAD] | --run CSV --step "
+      "N) [options]",
+      "Draws the arm view (a front view of the Nao's upper body) to a PNG file:\n"
+      "at the given elbow flexion angles, or at step N of a per-step run CSV\n"
+      "(runs/<condition>-seed<N>.csv of a batch folder).");
   p.option({"out", "FILE", "PNG file to write; an existing file is kept unless --force"})
       .option({"force", "", "overwrite an existing output file"})
       .option({"left", "RAD", "learner (left) elbow flexion"})
@@ -43,12 +46,14 @@ ArgumentParser renderParser() {
 
 double angleOption(const Arguments& a, const std::string& name) {
   const auto v = parseDouble(a.value(name));
-  if (!v || *v < -4.0 || *v > 4.0) throw UsageError("--" + name + " must be an angle in rad, not \"" + a.value(name) + "\"");
+  if (!v || *v < -4.0 || *v > 4.0)
+    throw UsageError("--" + name + " must be an angle in rad, not \"" + a.value(name) + "\"");
   return *v;
 }
 
 // Reads step `step` of a per-step CSV: learner and target angles.
-void sceneFromRun(const std::string& path, long long step, ArmScene& scene, ui::ArmOverlay& overlay) {
+void sceneFromRun(const std::string& path, long long step, ArmScene& scene,
+                  ui::ArmOverlay& overlay) {
   const CsvTable table = readCsvFile(path);
   const std::size_t stepCol = table.column("step", path);
   const std::size_t learnerCol = table.column("learner_rad", path);
@@ -99,7 +104,9 @@ int renderCommand(const std::vector<std::string>& args) {
     } else if (a.has("left")) {
       scene.leftFlexionRad = angleOption(a, "left");
       const bool hasRight = a.has("right"), hasTarget = a.has("target");
-      scene.rightFlexionRad = hasRight ? angleOption(a, "right") : hasTarget ? angleOption(a, "target") : scene.leftFlexionRad;
+      scene.rightFlexionRad = hasRight    ? angleOption(a, "right")
+                              : hasTarget ? angleOption(a, "target")
+                                          : scene.leftFlexionRad;
       scene.targetFlexionRad = hasTarget ? angleOption(a, "target") : scene.rightFlexionRad;
     } else {
       throw UsageError("give the angles (--left) or a logged run (--run and --step)");
@@ -119,11 +126,7 @@ int renderCommand(const std::vector<std::string>& args) {
   }
 
   // text needs a GUI application; the offscreen platform needs no display
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  static int argc = 1;
-  static char name[] = "acrl-cli";
-  static char* argv[] = {name, nullptr};
-  QGuiApplication app(argc, argv);
+  const auto app = makeQtApplication<QGuiApplication>(true);
   try {
     ArmRenderer renderer(model, width, height);
     QImage image = ui::imageFromRgba(renderer.render(scene, options).data(), width, height);
@@ -132,7 +135,8 @@ int renderCommand(const std::vector<std::string>& args) {
     QBuffer buffer(&png);
     buffer.open(QIODevice::WriteOnly);
     if (!image.save(&buffer, "PNG")) throw FileError("cannot encode the PNG");
-    writeTextFileAtomic(out, std::string_view(png.constData(), static_cast<std::size_t>(png.size())));
+    writeTextFileAtomic(out,
+                        std::string_view(png.constData(), static_cast<std::size_t>(png.size())));
     std::fprintf(stderr, "acrl-cli render: %dx%d -> %s\n", width, height, out.string().c_str());
     return kExitOk;
   } catch (const std::exception& e) {

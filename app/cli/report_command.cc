@@ -11,6 +11,7 @@
 #include "app/cli/arguments.h"
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
+#include "app/cli/qt_application.h"
 #include "core/analysis/figure_data.h"
 #include "core/analysis/report_files.h"
 #include "core/analysis/study_loader.h"
@@ -188,11 +189,7 @@ int reportCommand(const std::vector<std::string>& args) {
   }
 
   // QCustomPlot is a widget; the offscreen platform needs no display
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  static int argc = 1;
-  static char name[] = "acrl-cli";
-  static char* argv[] = {name, nullptr};
-  QApplication app(argc, argv);
+  const auto app = makeQtApplication<QApplication>(true);
   try {
     return writeReport(options);
   } catch (const UsageError& e) {
