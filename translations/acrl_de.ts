@@ -803,10 +803,6 @@
         <translation>Tastenkürzel BESTRAFUNG:</translation>
     </message>
     <message>
-        <source>Study database: %1</source>
-        <translation>Studiendatenbank: %1</translation>
-    </message>
-    <message>
         <source>Quit during a session?</source>
         <translation>Während einer Sitzung beenden?</translation>
     </message>
@@ -819,6 +815,26 @@
 %1</source>
         <translation>Die Studiendatenbank hat den Durchgang abgelehnt:
 %1</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Study database</source>
+        <translation>Studiendatenbank</translation>
+    </message>
+    <message>
+        <source>Study databases (*.sqlite *.db)</source>
+        <translation>Studiendatenbanken (*.sqlite *.db)</translation>
+    </message>
+    <message>
+        <source>Study database:</source>
+        <translation>Studiendatenbank:</translation>
+    </message>
+    <message>
+        <source>In use now: %1. A change applies from the next start.</source>
+        <translation>Derzeit verwendet: %1. Eine Änderung gilt ab dem nächsten Start.</translation>
     </message>
 </context>
 <context>

@@ -799,10 +799,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Study database: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Quit during a session?</source>
         <translation type="unfinished"></translation>
     </message>
@@ -813,6 +809,26 @@
     <message>
         <source>The study database refused the run:
 %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study database</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study databases (*.sqlite *.db)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study database:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>In use now: %1. A change applies from the next start.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -803,10 +803,6 @@
         <translation>Raccourci PUNITION&#xa0;:</translation>
     </message>
     <message>
-        <source>Study database: %1</source>
-        <translation>Base de données de l&apos;étude&#xa0;: %1</translation>
-    </message>
-    <message>
         <source>Quit during a session?</source>
         <translation>Quitter pendant une session&#xa0;?</translation>
     </message>
@@ -819,6 +815,26 @@
 %1</source>
         <translation>La base de données de l&apos;étude a refusé la passation&#xa0;:
 %1</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Parcourir…</translation>
+    </message>
+    <message>
+        <source>Study database</source>
+        <translation>Base de données de l&apos;étude</translation>
+    </message>
+    <message>
+        <source>Study databases (*.sqlite *.db)</source>
+        <translation>Bases de données d&apos;étude (*.sqlite *.db)</translation>
+    </message>
+    <message>
+        <source>Study database:</source>
+        <translation>Base de données de l&apos;étude&#xa0;:</translation>
+    </message>
+    <message>
+        <source>In use now: %1. A change applies from the next start.</source>
+        <translation>En cours d&apos;utilisation&#xa0;: %1. Une modification prend effet au prochain démarrage.</translation>
     </message>
 </context>
 <context>

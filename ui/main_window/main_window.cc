@@ -4,11 +4,14 @@
 #include <QCloseEvent>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QKeySequenceEdit>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -346,8 +349,25 @@ void MainWindow::editPreferences() {
   auto* punish = new QKeySequenceEdit(m_options.punishKey, &dialog);
   form->addRow(tr("REWARD shortcut:"), reward);
   form->addRow(tr("PUNISH shortcut:"), punish);
-  form->addRow(
-      new QLabel(tr("Study database: %1").arg(QString::fromStdString(m_database.path())), &dialog));
+  // the database in use stays until the next start; the setting says which one that opens
+  QSettings settings;
+  auto* databasePath = new QLineEdit(
+      settings.value("storage/database", QString::fromStdString(m_database.path())).toString(),
+      &dialog);
+  auto* browse = new QPushButton(tr("Browse…"), &dialog);
+  connect(browse, &QPushButton::clicked, &dialog, [&dialog, databasePath] {
+    const QString file = QFileDialog::getSaveFileName(
+        &dialog, tr("Study database"), databasePath->text(), tr("Study databases (*.sqlite *.db)"),
+        nullptr, QFileDialog::DontConfirmOverwrite);
+    if (!file.isEmpty()) databasePath->setText(file);
+  });
+  auto* databaseRow = new QHBoxLayout;
+  databaseRow->addWidget(databasePath, 1);
+  databaseRow->addWidget(browse);
+  form->addRow(tr("Study database:"), databaseRow);
+  form->addRow(new QLabel(tr("In use now: %1. A change applies from the next start.")
+                              .arg(QString::fromStdString(m_database.path())),
+                          &dialog));
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
   form->addRow(buttons);
   connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
@@ -357,7 +377,8 @@ void MainWindow::editPreferences() {
   if (!punish->keySequence().isEmpty()) m_options.punishKey = punish->keySequence();
   m_pad->setShortcuts(m_options.rewardKey, m_options.punishKey);
   if (m_participant) m_participant->pad()->setShortcuts(m_options.rewardKey, m_options.punishKey);
-  QSettings settings;
+  if (!databasePath->text().trimmed().isEmpty())
+    settings.setValue("storage/database", databasePath->text().trimmed());
   settings.setValue("feedback/rewardKey", m_options.rewardKey.toString());
   settings.setValue("feedback/punishKey", m_options.punishKey.toString());
 }
