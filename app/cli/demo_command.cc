@@ -70,11 +70,7 @@ int demoStudyCommand(const std::vector<std::string>& args) {
         info.feedbackSource = "simulated trainer";
         info.stepsPlanned = params.steps;
         const std::int64_t id = db.startParticipantRun(p.id, position, info);
-        const store::RunRow run = [&] {
-          for (const store::RunRow& r : db.runs(study))
-            if (r.id == id) return r;
-          return store::RunRow{};
-        }();
+        const store::RunRow run = db.run(id);
         store::storeRunResult(db, id,
                               simulateParticipantRun(params, *findCondition(run.info.condition),
                                                      person, run.info.seed));

@@ -202,6 +202,17 @@ void StudyDatabase::finishRun(std::int64_t runId, const std::string& status,
 }
 
 std::vector<RunRow> StudyDatabase::runs(std::int64_t studyId) const {
+  return selectRuns(studyId > 0 ? "r.study_id" : "", studyId);
+}
+
+RunRow StudyDatabase::run(std::int64_t runId) const {
+  const std::vector<RunRow> found = selectRuns("r.id", runId);
+  if (found.empty()) throw StoreError(m_path + ": no run " + std::to_string(runId));
+  return found.front();
+}
+
+std::vector<RunRow> StudyDatabase::selectRuns(const char* column, std::int64_t value) const {
+  const bool filtered = column[0] != '\0';
   Statement s(
       detail::database(m_connection), m_path,
       QString("SELECT r.id, r.condition, r.seed, r.parameters, r.software_version, r.arm, "
@@ -210,8 +221,8 @@ std::vector<RunRow> StudyDatabase::runs(std::int64_t studyId) const {
               "(SELECT COUNT(*) FROM steps WHERE steps.run_id = r.id), r.study_id, "
               "r.participant_id, r.order_position, r.kind, r.parameters_version, p.code "
               "FROM runs r LEFT JOIN participants p ON p.id = r.participant_id ") +
-          (studyId > 0 ? "WHERE r.study_id = ? " : "") + "ORDER BY r.id");
-  if (studyId > 0) s.bind(QVariant::fromValue<qlonglong>(studyId));
+          (filtered ? QString("WHERE %1 = ? ").arg(column) : QString()) + "ORDER BY r.id");
+  if (filtered) s.bind(QVariant::fromValue<qlonglong>(value));
   s.run();
   std::vector<RunRow> out;
   QSqlQuery& r = s.query();
@@ -463,10 +474,10 @@ std::int64_t StudyDatabase::startParticipantRun(std::int64_t participantId, int 
   const ParticipantRow p = participant(participantId);
   const StudyRow st = study(p.studyId);
   QSqlDatabase db = detail::database(m_connection);
-  Statement find(
-      db, m_path,
-      "SELECT id, condition, seed FROM runs WHERE participant_id = ? AND order_position = ? "
-      "ORDER BY id DESC LIMIT 1");
+  Statement find(db, m_path,
+                 "SELECT id, condition, seed, status FROM runs WHERE participant_id = ? AND "
+                 "order_position = ? "
+                 "ORDER BY id DESC LIMIT 1");
   find.bind(QVariant::fromValue<qlonglong>(participantId)).bind(position);
   find.run();
   if (!find.query().next())
@@ -474,6 +485,7 @@ std::int64_t StudyDatabase::startParticipantRun(std::int64_t participantId, int 
   const std::int64_t lastId = find.query().value(0).toLongLong();
   info.condition = find.query().value(1).toString().toStdString();
   info.seed = find.query().value(2).toULongLong();
+  const bool stillPlanned = find.query().value(3).toString() == "planned";
   info.studyId = p.studyId;
   info.participantId = participantId;
   info.orderPosition = position;
@@ -482,10 +494,7 @@ std::int64_t StudyDatabase::startParticipantRun(std::int64_t participantId, int 
 
   Transaction tx(db, m_path);
   std::int64_t id = 0;
-  const std::vector<RunRow> all = runs(p.studyId);
-  const auto last =
-      std::find_if(all.begin(), all.end(), [&](const RunRow& r) { return r.id == lastId; });
-  if (last != all.end() && last->status == "planned") {
+  if (stillPlanned) {
     Statement s(
         db, m_path,
         "UPDATE runs SET status = 'running', started_utc = ?, parameters = ?, parameters_version = "

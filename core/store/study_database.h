@@ -140,6 +140,12 @@ class StudyDatabase {
 
   /// Every run, or a study's runs (planned ones included), in id order.
   std::vector<RunRow> runs(std::int64_t studyId = 0) const;
+  /// A participant's runs (planned ones included), in id order.
+  std::vector<RunRow> participantRuns(std::int64_t participantId) const {
+    return selectRuns("r.participant_id", participantId);
+  }
+  /// One run. Throws StoreError for an id the file does not hold.
+  RunRow run(std::int64_t runId) const;
   std::vector<StepRecord> steps(std::int64_t runId) const;
   std::vector<PressEvent> presses(std::int64_t runId) const;
   std::vector<EmgRow> emg(std::int64_t runId) const;
@@ -147,6 +153,8 @@ class StudyDatabase {
 
  private:
   void migrate();
+  // runs whose `column` equals `value`, or every run for an empty column
+  std::vector<RunRow> selectRuns(const char* column, std::int64_t value) const;
   void backUpBeforeMigrating(int version);
   void exec(const std::string& sql) const;
 

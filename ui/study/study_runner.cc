@@ -468,8 +468,8 @@ bool StudyRunner::startNextCondition() {
   if (position < 0) return false;
   // the planned run fixes the condition and the seed; parameters are the study's current ones
   store::RunRow planned;
-  for (const store::RunRow& r : m_db.runs(m_studyId))
-    if (r.info.participantId == m_participant->id && r.info.orderPosition == position) planned = r;
+  for (const store::RunRow& r : m_db.participantRuns(m_participant->id))
+    if (r.info.orderPosition == position) planned = r;
   SessionSetup setup;
   setup.params = Parameters::fromJson(parseJson(m_db.study(m_studyId).parametersJson));
   setup.condition = findCondition(planned.info.condition);
