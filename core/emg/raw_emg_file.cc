@@ -1,7 +1,5 @@
 #include "core/emg/raw_emg_file.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -16,6 +14,12 @@
 namespace acrl {
 namespace {
 
+double checkedRate(double sampleRateHz) {
+  if (!(sampleRateHz > 0.0) || !std::isfinite(sampleRateHz))
+    throw std::invalid_argument("raw-EMG sample rate must be positive");
+  return sampleRateHz;
+}
+
 std::string headerField(const char* key, const std::string& value) {
   if (value.find_first_of("\r\n") != std::string::npos)
     throw std::invalid_argument(std::string("raw-EMG header field ") + key + " holds a line break");
@@ -25,9 +29,10 @@ std::string headerField(const char* key, const std::string& value) {
 }  // namespace
 
 RawEmgWriter::RawEmgWriter(const std::string& path, const RawEmgHeader& header)
-    : m_path(path), m_partPath(path + ".part"), m_sampleRateHz(header.sampleRateHz) {
-  if (!(m_sampleRateHz > 0.0) || !std::isfinite(m_sampleRateHz))
-    throw std::invalid_argument("raw-EMG sample rate must be positive");
+    : m_path(path),
+      m_partPath(path + ".part"),
+      m_sampleRateHz(checkedRate(header.sampleRateHz)),
+      m_file(path, ".part", /*keepUnfinished=*/true) {
   m_flushEvery = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(m_sampleRateHz)));
   std::string text = std::string(kRawEmgMagic) + "\n";
   text += headerField("emg_mode", header.emgMode);
@@ -36,27 +41,13 @@ RawEmgWriter::RawEmgWriter(const std::string& path, const RawEmgHeader& header)
   text += headerField("started_utc", header.startedUtc);
   text += headerField("sample_rate_hz", formatDouble(m_sampleRateHz));
   text += std::string(kRawEmgColumns) + "\n";
-  m_file = std::fopen(m_partPath.c_str(), "wb");
-  if (!m_file) fail("create", errno);
-  write(text);
-  if (std::fflush(m_file) != 0) fail("write", errno);
+  m_file.write(text);
+  m_file.flush();
   m_row.reserve(96);
 }
 
-RawEmgWriter::~RawEmgWriter() {
-  if (m_file) std::fclose(m_file);  // flushes what was appended; the .part file stays
-}
-
-void RawEmgWriter::write(const std::string& text) {
-  if (std::fwrite(text.data(), 1, text.size(), m_file) != text.size()) fail("write", errno);
-}
-
-void RawEmgWriter::fail(const char* action, int error) const {
-  throw FileError(std::string("cannot ") + action + " " + m_partPath + ": " + std::strerror(error));
-}
-
 void RawEmgWriter::append(std::int64_t sampleIndex, const myo::EmgSample& channels) {
-  if (!m_file) throw std::logic_error("RawEmgWriter::append() after finish()");
+  if (m_file.committed()) throw std::logic_error("RawEmgWriter::append() after finish()");
   if (sampleIndex < 0 || sampleIndex <= m_lastIndex)
     throw std::invalid_argument("raw-EMG sample index " + std::to_string(sampleIndex) +
                                 " does not follow " + std::to_string(m_lastIndex));
@@ -70,25 +61,18 @@ void RawEmgWriter::append(std::int64_t sampleIndex, const myo::EmgSample& channe
     m_row.append(number, static_cast<std::size_t>(n));
   }
   m_row += '\n';
-  write(m_row);
+  m_file.write(m_row);
   m_lastIndex = sampleIndex;
   ++m_written;
   if (++m_sinceFlush >= m_flushEvery) {
-    if (std::fflush(m_file) != 0) fail("write", errno);
+    m_file.flush();
     m_sinceFlush = 0;
   }
 }
 
 void RawEmgWriter::finish() {
-  if (!m_file) throw std::logic_error("RawEmgWriter::finish() called twice");
-  bool ok = std::fflush(m_file) == 0 && ::fsync(::fileno(m_file)) == 0;
-  const int error = errno;
-  ok = std::fclose(m_file) == 0 && ok;
-  m_file = nullptr;
-  if (!ok) fail("write", error != 0 ? error : errno);
-  std::error_code ec;
-  std::filesystem::rename(m_partPath, m_path, ec);
-  if (ec) throw FileError("cannot rename " + m_partPath + " to " + m_path + ": " + ec.message());
+  if (m_file.committed()) throw std::logic_error("RawEmgWriter::finish() called twice");
+  m_file.commit();
 }
 
 EmgRecording parseRawEmg(const std::string& text, const std::string& sourceName) {

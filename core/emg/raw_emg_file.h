@@ -25,6 +25,7 @@
 
 #include "core/device/myo_protocol.h"
 #include "core/emg/emg_recording.h"
+#include "core/io/atomic_file_writer.h"
 
 namespace acrl {
 
@@ -40,7 +41,7 @@ class RawEmgWriter {
   /// field holding a line break, or a sample rate that is not positive.
   RawEmgWriter(const std::string& path, const RawEmgHeader& header);
   /// Closes the .part file without renaming it: what was appended stays on disk.
-  ~RawEmgWriter();
+  ~RawEmgWriter() = default;
   RawEmgWriter(const RawEmgWriter&) = delete;
   RawEmgWriter& operator=(const RawEmgWriter&) = delete;
 
@@ -58,14 +59,11 @@ class RawEmgWriter {
   std::int64_t samplesWritten() const { return m_written; }
 
  private:
-  void write(const std::string& text);
-  [[noreturn]] void fail(const char* action, int error) const;
-
   std::string m_path;
   std::string m_partPath;
   double m_sampleRateHz;
   std::int64_t m_flushEvery;  // samples per flush: one second's worth
-  std::FILE* m_file = nullptr;
+  AtomicFileWriter m_file;    // the .part file, kept if never finished
   std::int64_t m_lastIndex = -1;
   std::int64_t m_written = 0;
   std::int64_t m_sinceFlush = 0;

@@ -1,2 +1,2 @@
-add_library(acrl_io STATIC number_format.cc json.cc csv.cc text_file.cc)
+add_library(acrl_io STATIC number_format.cc json.cc csv.cc text_file.cc atomic_file_writer.cc)
 target_link_libraries(acrl_io PUBLIC acrl_options)

@@ -1,17 +1,13 @@
 #include "core/store/study_export.h"
 
-#include <unistd.h>
-
 #include <QSqlError>
 #include <algorithm>
-#include <atomic>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <map>
 #include <optional>
 
+#include "core/io/atomic_file_writer.h"
 #include "core/io/csv.h"
 #include "core/io/json.h"
 #include "core/io/text_file.h"
@@ -34,19 +30,10 @@ constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
 // complete; the whole of steps.csv or emg.csv is never held in memory.
 class CsvFileOut {
  public:
-  CsvFileOut(fs::path path, const std::vector<std::string>& header)
-      : m_path(std::move(path)), m_temp(m_path.string() + ".partial") {
-    m_file = std::fopen(m_temp.c_str(), "wb");
-    if (!m_file) throw FileError("cannot create " + m_temp.string() + ": " + std::strerror(errno));
+  CsvFileOut(fs::path path, const std::vector<std::string>& header) : m_file(std::move(path)) {
     m_row.row(header);
     takeRow();
   }
-  ~CsvFileOut() {
-    if (m_file) std::fclose(m_file);
-    if (!m_committed) std::remove(m_temp.c_str());
-  }
-  CsvFileOut(const CsvFileOut&) = delete;
-  CsvFileOut& operator=(const CsvFileOut&) = delete;
 
   /// The record being built; endRow() writes it.
   CsvWriter& row() { return m_row; }
@@ -60,15 +47,7 @@ class CsvFileOut {
   /// Writes what is left, flushes it to the disk and renames the file into place.
   void commit() {
     flush();
-    // on the disk before the rename, so even a power cut leaves no half-written file
-    if (std::fflush(m_file) != 0 || ::fsync(::fileno(m_file)) != 0) fail(errno);
-    std::FILE* f = m_file;
-    m_file = nullptr;
-    if (std::fclose(f) != 0) fail(errno);
-    std::error_code ec;
-    fs::rename(m_temp, m_path, ec);
-    if (ec) throw FileError("cannot write " + m_path.string() + ": " + ec.message());
-    m_committed = true;
+    m_file.commit();
   }
 
  private:
@@ -80,20 +59,14 @@ class CsvFileOut {
     if (m_buffer.size() >= kFlushBytes) flush();
   }
   void flush() {
-    if (std::fwrite(m_buffer.data(), 1, m_buffer.size(), m_file) != m_buffer.size()) fail(errno);
+    m_file.write(m_buffer);
     m_buffer.clear();
   }
-  [[noreturn]] void fail(int error) {
-    throw FileError("cannot write " + m_path.string() + ": " + std::strerror(error));
-  }
 
-  fs::path m_path;
-  fs::path m_temp;
-  std::FILE* m_file = nullptr;
+  AtomicFileWriter m_file;
   CsvWriter m_row;
   std::string m_buffer;
   std::int64_t m_rows = 0;
-  bool m_committed = false;
 };
 
 // ---- fields: a missing value is an empty field, which pandas reads as NaN and R as NA ----
