@@ -14,9 +14,13 @@ target_link_libraries(acrl_ui_feedback_pad PUBLIC acrl_options Qt6::Widgets)
 add_library(acrl_ui_session STATIC session/session_controller.cc)
 target_link_libraries(acrl_ui_session PUBLIC acrl_options acrl_session acrl_store Qt6::Core)
 
+# the look of the QCustomPlot axes, shared by the live plots and the study figures
+add_library(acrl_ui_plot_style STATIC plot_style/axis_style.cc)
+target_link_libraries(acrl_ui_plot_style PUBLIC acrl_options Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6)
+
 # the experimenter's live plots: angle, EMG and reward over the last target window
 add_library(acrl_ui_live_plots STATIC live_plots/live_plots.cc)
-target_link_libraries(acrl_ui_live_plots PUBLIC acrl_options acrl_session Qt6::Widgets
+target_link_libraries(acrl_ui_live_plots PUBLIC acrl_options acrl_session acrl_ui_plot_style Qt6::Widgets
                       QCustomPlotQt6::QCustomPlotQt6)
 
 # the participant's control signal: simulated, a recording, or the Myo with its calibration
@@ -50,7 +54,7 @@ target_link_libraries(acrl_ui_study PUBLIC acrl_ui_main_window acrl_store Qt6::W
 # (acrl-cli report) draws them offscreen, the review window on screen
 add_library(acrl_ui_figures STATIC figures/figure_style.cc figures/study_figures.cc
             figures/figure_export.cc)
-target_link_libraries(acrl_ui_figures PUBLIC acrl_options acrl_analysis Qt6::Widgets Qt6::PrintSupport
+target_link_libraries(acrl_ui_figures PUBLIC acrl_options acrl_analysis acrl_ui_plot_style Qt6::Widgets Qt6::PrintSupport
                       QCustomPlotQt6::QCustomPlotQt6)
 
 # offline review of a study database: runs with their metrics, and the replay of one run

@@ -4,6 +4,8 @@
 
 #include <array>
 
+#include "ui/plot_style/axis_style.h"
+
 namespace acrl::ui::figure_style {
 namespace {
 
@@ -57,19 +59,13 @@ QCPAxisRect* setUpPlot(QCustomPlot& plot, const QString& title) {
 }
 
 void styleAxis(QCPAxis* axis, const QString& label) {
-  axis->setBasePen(QPen(kAxisColour));
-  axis->setTickPen(QPen(kAxisColour));
-  axis->setSubTickPen(QPen(kAxisColour));
-  axis->setTickLabelFont(font(kTickPt));
-  axis->setLabelFont(font(kLabelPt));
-  axis->setTickLabelColor(Qt::black);
-  axis->setLabelColor(Qt::black);
-  axis->setTickLengthIn(0);
-  axis->setTickLengthOut(5);
-  axis->setSubTickLengthIn(0);
-  axis->setSubTickLengthOut(2);
-  axis->grid()->setPen(QPen(kGridColour, 0));
-  axis->grid()->setZeroLinePen(QPen(kGridColour, 0));
+  AxisStyle style;
+  style.tickFont = font(kTickPt);
+  style.labelFont = font(kLabelPt);
+  style.axisColour = kAxisColour;
+  style.gridColour = style.zeroLineColour = kGridColour;
+  style.tickLengthPx = 5;
+  ui::styleAxis(axis, style);
   axis->setLabel(label);
 }
 

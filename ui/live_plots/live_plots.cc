@@ -6,6 +6,8 @@
 #include <qcustomplot.h>
 #include <QVBoxLayout>
 
+#include "ui/plot_style/axis_style.h"
+
 namespace acrl {
 namespace ui {
 namespace {
@@ -41,23 +43,15 @@ QCPRange paddedRange(double low, double high, double margin) {
   return QCPRange(low - margin, high + margin);
 }
 
-void styleAxis(QCPAxis* axis, const QFont& font) {
-  axis->setBasePen(QPen(kAxisColour));
-  axis->setTickPen(QPen(kAxisColour));
-  axis->setSubTickPen(QPen(kAxisColour));
-  axis->setTickLabelFont(font);
-  axis->setLabelFont(font);
-  axis->setTickLabelColor(Qt::black);
-  axis->setLabelColor(Qt::black);
-  axis->setTickLengthIn(0);
-  axis->setTickLengthOut(4);
-  axis->setSubTickLengthIn(0);
-  axis->setSubTickLengthOut(2);
-  axis->setLabelPadding(2);
-  axis->setPadding(0);
-  axis->grid()->setPen(QPen(kGridColour, 0));
-  axis->grid()->setZeroLinePen(QPen(kGridColour.darker(115), 0));
-  axis->grid()->setSubGridVisible(false);
+AxisStyle axisStyle(const QFont& font) {
+  AxisStyle style;
+  style.tickFont = style.labelFont = font;
+  style.axisColour = kAxisColour;
+  style.gridColour = kGridColour;
+  style.zeroLineColour = kGridColour.darker(115);
+  style.tickLengthPx = 4;
+  style.compact = true;
+  return style;
 }
 
 // Pen widths, px. Qt's raster engine draws a line of at most one pixel on a fast path; a wider
@@ -146,8 +140,8 @@ void LivePlots::setUpAxes() {
     rect->setMargins(QMargins(0, 2, 2, 0));
     QCPAxis* x = rect->axis(QCPAxis::atBottom);
     QCPAxis* y = rect->axis(QCPAxis::atLeft);
-    styleAxis(x, font);
-    styleAxis(y, font);
+    styleAxis(x, axisStyle(font));
+    styleAxis(y, axisStyle(font));
     y->setLabel(yLabels[row]);
     y->ticker()->setTickCount(4);
     // a shared step axis: only the bottom plot labels it
