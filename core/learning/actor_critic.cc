@@ -7,31 +7,36 @@
 namespace acrl {
 namespace {
 
-// Longest epoch over which rho^(-k) stays below 1e8, so that P(t) - P(s), scaled back up by
-// rho^(-s), keeps at least 8 significant digits of a tiny weight change: the weights then agree
-// with the dense algorithm to far better than 1e-12.
+// Longest epoch over which rho^(-k) stays below 1e8. A weight is w0 + k·P with k scaled up by
+// up to that much, so w0 and k·P may be up to 1e8 times the change they carry, and keep at
+// least 8 significant digits of it: the weights then agree with the dense algorithm to about
+// 1e-11 over 1000 steps (the tests allow 1e-9).
 int epochLengthFor(double rho) {
   constexpr double kMaxGrowth = 1e8;
   constexpr int kMaxLength = 64;
   int k = 1;
-  while (k < kMaxLength && rho > 0.0 && std::pow(rho, -(k + 1)) <= kMaxGrowth) ++k;
+  while (k < kMaxLength && std::pow(rho, -(k + 1)) <= kMaxGrowth) ++k;
   return k;
 }
+
+// The scaled traces need rho > 0. A decay of exactly 0 (gamma = 0 or lambda = 0) is run as
+// 1e-200: a trace is then 1e-200 of its value one step later, instead of 0, and is dropped at
+// the epoch's end, which with such a decay is every step.
+double scalableDecay(double rho) { return std::max(rho, 1e-200); }
 
 }  // namespace
 
 ActorCritic::ActorCritic(const ActorCriticConfig& config)
     : m_config(config),
-      m_rhoV(config.lambdaV * config.gamma),
-      m_rhoW(config.lambdaW) {
+      m_rhoV(scalableDecay(config.lambdaV * config.gamma)),
+      m_rhoW(scalableDecay(config.lambdaW)) {
   if (config.numFeatures <= 0) throw std::invalid_argument("actor-critic: numFeatures must be > 0");
   m_epochLength = std::min(epochLengthFor(m_rhoV), epochLengthFor(m_rhoW));
   for (int j = 0; j <= m_epochLength; ++j) {
     m_powV.push_back(std::pow(m_rhoV, double(j)));
     m_powW.push_back(std::pow(m_rhoW, double(j)));
-    // with rho = 0 a trace never outlives its step, so the scale is never read back
-    m_invPowV.push_back(m_powV.back() > 0.0 ? 1.0 / m_powV.back() : 0.0);
-    m_invPowW.push_back(m_powW.back() > 0.0 ? 1.0 / m_powW.back() : 0.0);
+    m_invPowV.push_back(1.0 / m_powV.back());
+    m_invPowW.push_back(1.0 / m_powW.back());
   }
   const auto n = static_cast<std::size_t>(config.numFeatures);
   m_features.resize(n);
@@ -40,29 +45,35 @@ ActorCritic::ActorCritic(const ActorCriticConfig& config)
 }
 
 inline ActorCritic::Weights ActorCritic::current(const Feature& f) const {
-  // the pending change alpha·e(s)·rho^(-s)·(P(now) - P(s)); exactly 0 for a fresh feature
-  const double pendingV = m_sumV - f.sumV;
-  const double pendingW = m_sumW - f.sumW;
-  return {f.v + m_config.alphaV * f.eV * pendingV,
-          f.wMu + m_config.alphaMu * f.eMu * pendingW,
-          f.wSigma + m_config.alphaSigma * f.eSigma * pendingW};
+  return {f.v0 + f.kV * m_sumV, f.wMu0 + f.kMu * m_sumW, f.wSigma0 + f.kSigma * m_sumW};
 }
 
 Policy ActorCritic::policy(const int* x, int n) const {
-  double v = 0.0, wMu = 0.0, wSigma = 0.0;
+  // sum w = sum w0 + P·sum k, for each of the three weight vectors
+  double v0 = 0.0, kV = 0.0, wMu0 = 0.0, kMu = 0.0, wSigma0 = 0.0, kSigma = 0.0;
   for (int i = 0; i < n; ++i) {
-    const Weights w = current(m_features[static_cast<std::size_t>(x[i])]);
-    v += w.v;
-    wMu += w.wMu;
-    wSigma += w.wSigma;
+    const Feature& f = m_features[static_cast<std::size_t>(x[i])];
+    v0 += f.v0;
+    kV += f.kV;
+    wMu0 += f.wMu0;
+    kMu += f.kMu;
+    wSigma0 += f.wSigma0;
+    kSigma += f.kSigma;
   }
-  return {wMu, std::clamp(std::exp(wSigma), m_config.sigmaFloor, m_config.sigmaCeiling), v};
+  const double mu = wMu0 + kMu * m_sumW;
+  const double wSigma = wSigma0 + kSigma * m_sumW;
+  return {mu, std::clamp(std::exp(wSigma), m_config.sigmaFloor, m_config.sigmaCeiling),
+          v0 + kV * m_sumV};
 }
 
 double ActorCritic::value(const int* x, int n) const {
-  double sum = 0.0;
-  for (int i = 0; i < n; ++i) sum += current(m_features[static_cast<std::size_t>(x[i])]).v;
-  return sum;
+  double v0 = 0.0, kV = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Feature& f = m_features[static_cast<std::size_t>(x[i])];
+    v0 += f.v0;
+    kV += f.kV;
+  }
+  return v0 + kV * m_sumV;
 }
 
 double ActorCritic::update(const int* x, int n, double a, const Policy& pi, double r,
@@ -70,71 +81,73 @@ double ActorCritic::update(const int* x, int n, double a, const Policy& pi, doub
   const ActorCriticConfig& c = m_config;
   const double delta = r + c.gamma * value(xNext, nNext) - pi.value;
 
-  // P(now + 1) carries this step's change for every live feature not in x(s)
+  // P(now + 1): this step's change, for every feature with traces, the ones of s included
   const int next = m_now + 1;
-  const double sumV = m_sumV + delta * m_powV[next];
-  const double sumW = m_sumW + delta * m_powW[next];
+  const double nowV = m_sumV, nowW = m_sumW;
+  m_sumV = nowV + delta * m_powV[static_cast<std::size_t>(next)];
+  m_sumW = nowW + delta * m_powW[static_cast<std::size_t>(next)];
 
-  // the features of s get Algorithm 1's updates explicitly; stored traces are scaled by
-  // rho^(-now), so rho^(now + 1) turns one into the decayed trace rho·e
+  // the features of s get their new traces, scaled by rho^(-(now + 1)):
+  //   critic  e_v = 1, so k_v = alphaV·rho^(-(now+1)) whatever it was;
+  //   actor   e += (a - mu)·x(s) and ((a - mu)^2 - sigma^2)·x(s) (after the decay that the
+  //           scaling already carries), so k_mu and k_sigma grow by the same amount for each.
+  // w0 -= (k_new - k_old)·P(now) keeps every weight as it was before this step's delta.
   const double gradMu = a - pi.mu;  // the actor traces use the sampled action a
   const double gradSigma = gradMu * gradMu - pi.sigma * pi.sigma;
-  const double decayV = m_powV[next], decayW = m_powW[next];
-  const double scaleV = m_invPowV[next], scaleW = m_invPowW[next];
-  // loop invariants in locals: the stores below could alias members as far as the compiler knows
-  const double alphaV = c.alphaV, alphaMu = c.alphaMu, alphaSigma = c.alphaSigma;
-  const double stepV = alphaV * delta, stepMu = alphaMu * delta, stepSigma = alphaSigma * delta;
-  const double nowV = m_sumV, nowW = m_sumW;
+  const double kV = c.alphaV * m_invPowV[static_cast<std::size_t>(next)];
+  const double dkMu = c.alphaMu * gradMu * m_invPowW[static_cast<std::size_t>(next)];
+  const double dkSigma = c.alphaSigma * gradSigma * m_invPowW[static_cast<std::size_t>(next)];
+  const double dMu0 = dkMu * nowW, dSigma0 = dkSigma * nowW;
   Feature* const features = m_features.data();
   int* const slots = m_slot.data();
   for (int i = 0; i < n; ++i) {
-    const auto k = static_cast<std::size_t>(x[i]);
-    if (slots[k] < 0) {
-      slots[k] = static_cast<int>(m_live.size());
+    const auto j = static_cast<std::size_t>(x[i]);
+    if (slots[j] < 0) {
+      slots[j] = static_cast<int>(m_live.size());
       m_live.push_back(x[i]);
     }
-    Feature& f = features[k];
-    const double pendingV = nowV - f.sumV, pendingW = nowW - f.sumW;  // as current()
-    const double eV = std::min(1.0, decayV * f.eV + 1.0);
-    const double eMu = decayW * f.eMu + gradMu;
-    const double eSigma = decayW * f.eSigma + gradSigma;
-    f.v += alphaV * f.eV * pendingV + stepV * eV;
-    f.wMu += alphaMu * f.eMu * pendingW + stepMu * eMu;
-    f.wSigma += alphaSigma * f.eSigma * pendingW + stepSigma * eSigma;
-    f.eV = eV * scaleV;
-    f.eMu = eMu * scaleW;
-    f.eSigma = eSigma * scaleW;
-    f.sumV = sumV;
-    f.sumW = sumW;
+    Feature& f = features[j];
+    f.v0 += (f.kV - kV) * nowV;
+    f.kV = kV;
+    f.wMu0 -= dMu0;
+    f.kMu += dkMu;
+    f.wSigma0 -= dSigma0;
+    f.kSigma += dkSigma;
   }
 
-  m_sumV = sumV;
-  m_sumW = sumW;
   m_now = next;
   if (m_now == m_epochLength) endEpoch();
   return delta;
 }
 
 void ActorCritic::endEpoch() {
-  // bring every live feature up to date and rescale its traces to the new epoch
-  const double eps = m_config.traceThreshold;
-  const double decayV = m_powV[m_now], decayW = m_powW[m_now];
-  std::size_t k = 0;
-  while (k < m_live.size()) {
-    const auto index = static_cast<std::size_t>(m_live[k]);
-    Feature& f = m_features[index];
+  // bring every live feature up to date, P back to 0, and rescale its traces to the new epoch;
+  // a trace is dropped once all three |e| = |k| / alpha are at or below the threshold
+  // (a step size of 0 leaves k at 0, which never holds a feature back)
+  const double decayV = m_powV[static_cast<std::size_t>(m_now)];
+  const double decayW = m_powW[static_cast<std::size_t>(m_now)];
+  const double dropV = m_config.alphaV * m_config.traceThreshold;
+  const double dropMu = m_config.alphaMu * m_config.traceThreshold;
+  const double dropSigma = m_config.alphaSigma * m_config.traceThreshold;
+  // the kept entries are compacted in place, in order, without a branch on the drop (which
+  // falls on about one entry in four, unpredictably)
+  int* const live = m_live.data();
+  int* const slots = m_slot.data();
+  Feature* const features = m_features.data();
+  const std::size_t count = m_live.size();
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const int index = live[k];
+    Feature& f = features[static_cast<std::size_t>(index)];
     const Weights w = current(f);
-    f = {w.v, w.wMu, w.wSigma, f.eV * decayV, f.eMu * decayW, f.eSigma * decayW, 0.0, 0.0};
-    if (std::abs(f.eV) < eps && std::abs(f.eMu) < eps && std::abs(f.eSigma) < eps) {
-      f.eV = f.eMu = f.eSigma = 0.0;
-      m_slot[index] = -1;
-      m_live[k] = m_live.back();
-      m_live.pop_back();
-      if (k < m_live.size()) m_slot[static_cast<std::size_t>(m_live[k])] = static_cast<int>(k);
-      continue;  // the entry moved into place k is visited next
-    }
-    ++k;
+    const double kV = f.kV * decayV, kMu = f.kMu * decayW, kSigma = f.kSigma * decayW;
+    const bool keep = std::abs(kV) > dropV || std::abs(kMu) > dropMu || std::abs(kSigma) > dropSigma;
+    f = {w.v, keep ? kV : 0.0, w.wMu, keep ? kMu : 0.0, w.wSigma, keep ? kSigma : 0.0};
+    live[kept] = index;
+    slots[index] = keep ? static_cast<int>(kept) : -1;
+    kept += keep ? 1 : 0;
   }
+  m_live.resize(kept);
   m_now = 0;
   m_sumV = m_sumW = 0.0;
 }

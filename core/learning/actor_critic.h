@@ -48,17 +48,24 @@ struct Policy {
 ///
 /// Features are binary, given as lists of active indices.
 ///
-/// Sparse traces. Written out, every step touches every weight. But between two steps on which
-/// feature i is active its traces only decay, e(t) = e(s)·rho^(t-s) (rho = lambdaV·gamma for the
-/// critic, lambdaW for the actor), so the weight change they cause over that stretch is
-///   alpha·e(s)·sum_{s<tau<=t} delta_tau·rho^(tau-s) = alpha·(e(s)·rho^(-s))·(P(t) - P(s)),
-/// with P the running sum of delta_tau·rho^tau. Each feature stores its trace scaled to the
-/// epoch's start, e·rho^(-s), and P(s); its weights are brought up to date when it is next
-/// active, or at the end of a short epoch (short enough that rho^(-s) stays well inside double
-/// range), when every live entry is rescaled and the ones that have decayed below
-/// traceThreshold are dropped. A step thus costs O(m) plus O(live entries / epoch length),
-/// not O(numFeatures), and gives the dense algorithm's weights to rounding (the tests check
-/// 1e-9 over 1000 steps).
+/// Sparse traces. Written out, every step touches every weight. But a trace only decays,
+/// e(t) = rho·e(t-1), except on the steps its feature is active (rho = lambdaV·gamma for the
+/// critic, lambdaW for the actor). Scale it to the start of a short epoch, E = e·rho^(-t), and
+/// keep the running sum P(t) = sum_{tau<=t} delta_tau·rho^tau over the epoch: then every weight
+/// is an affine function of P,
+///   w(t) = w0 + k·P(t),   k = alpha·E,
+/// in which w0 and k change only on the steps the feature is active. On such a step, setting the
+/// new trace gives a new k, and w0 takes up the difference, w0 -= (k_new - k_old)·P(t-1), so that
+/// the present step's own change alpha·delta·e arrives through P(t) like everyone else's. So the
+/// update of a feature of s is a handful of additions, and v·x(s) = sum w0 + P·sum k is a pair of
+/// sums. At the end of each epoch (short enough that rho^(-t) stays well inside double range),
+/// every feature with traces is brought up to date, w0 = w0 + k·P, k = k·rho^L, and dropped once
+/// |e_v|, |e_mu| and |e_sigma| have all decayed below traceThreshold. A step thus costs O(m)
+/// plus O(live entries / epoch length), not O(numFeatures), and gives the dense algorithm's
+/// weights to rounding (the tests check 1e-9 over 1000 steps).
+///
+/// Since features are binary and e_v >= 0, the replacing critic trace is exactly 1 on every
+/// step its feature is active.
 ///
 /// Nothing is allocated after construction. Not thread-safe; one agent belongs to one run.
 class ActorCritic {
@@ -87,12 +94,13 @@ class ActorCritic {
   const ActorCriticConfig& config() const { return m_config; }
 
  private:
-  // Weights of one feature, current as of the epoch step at which the running sums were
-  // sumV / sumW, and its traces scaled to the epoch's start (e·rho^(-stamp)). One cache line.
+  // One feature's three weights as w = w0 + k·P(now): k = alpha·(trace scaled to the epoch's
+  // start), with P the critic's running sum for v and the actor's for w_mu and w_sigma.
+  // Aligned to one cache line, which the policy's pass reads as three pairs.
   struct alignas(64) Feature {
-    double v = 0.0, wMu = 0.0, wSigma = 0.0;
-    double eV = 0.0, eMu = 0.0, eSigma = 0.0;
-    double sumV = 0.0, sumW = 0.0;
+    double v0 = 0.0, kV = 0.0;
+    double wMu0 = 0.0, kMu = 0.0;
+    double wSigma0 = 0.0, kSigma = 0.0;
   };
   struct Weights {
     double v, wMu, wSigma;

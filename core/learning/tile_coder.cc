@@ -53,13 +53,11 @@ void TileCoder::activeFeatures(double s0, double s1, int* active) const {
     const int step0 = n - (q0 - tile0 * n), step1 = n - (q1 - tile1 * n);  // first tiling past an edge
     const int area = side * side;
     const int first = m_offsets[j] + tile0 * side + tile1;  // tiling 0's feature
-    // the index is affine in t on each of three stretches: before either edge, between, after
-    const int lo = std::min(step0, step1), hi = std::max(step0, step1);
-    const int between = step0 < step1 ? side : 1;
-    int t = 0;
-    for (; t < lo; ++t) active[k + t] = first + t * area;
-    for (; t < hi; ++t) active[k + t] = first + t * area + between;
-    for (; t < n; ++t) active[k + t] = first + t * area + side + 1;
+    // tiling t steps over the edge along dimension d once t >= step_d: one row (side) in
+    // dimension 0, one column in dimension 1. Written without branches, so that the loop
+    // vectorises and no branch depends on where the state lies in its tile.
+    for (int t = 0; t < n; ++t)
+      active[k + t] = first + t * area + (t >= step0 ? side : 0) + (t >= step1 ? 1 : 0);
     k += n;
   }
   if (m_config.bias) active[k] = m_numFeatures - 1;

@@ -175,6 +175,50 @@ TEST(ActorCritic, ACoarseTraceThresholdIsDetectedByTheDenseComparison) {
   EXPECT_GT(sparseDenseGap(1e-2, 1000), 1e-6);
 }
 
+// Sparse against dense on random pairs of 6 features, for trace decays at the edges of their
+// range: 0 (no traces; the sparse form runs it as 1e-200) and 1 (traces that never decay).
+// Accumulating actor traces that never decay let w_sigma run away (to 1e5 here), so the gap is
+// taken relative to the largest weight once that exceeds 1.
+double randomPairsGap(const ActorCriticConfig& c, int steps) {
+  ActorCritic sparse(c);
+  DenseActorCritic dense(c, c.numFeatures);
+  Rng rng(9, RngStream::kAgent);
+  int x[2] = {0, 1}, xNext[2];
+  for (int t = 0; t < steps; ++t) {
+    xNext[0] = static_cast<int>(rng.below(3));
+    xNext[1] = 3 + static_cast<int>(rng.below(3));
+    const Policy pi = sparse.policy(x, 2);
+    const double a = pi.mu + pi.sigma * rng.normal();
+    const double r = rng.uniform() - 0.5;
+    sparse.update(x, 2, a, pi, r, xNext, 2);
+    const Eigen::VectorXd f = dense.features(x, 2);
+    dense.update(f, a, dense.policy(f), r, dense.features(xNext, 2));
+    std::copy(xNext, xNext + 2, x);
+  }
+  const double scale = std::max({1.0, dense.v_.cwiseAbs().maxCoeff(), dense.wMu_.cwiseAbs().maxCoeff(),
+                                 dense.wSigma_.cwiseAbs().maxCoeff()});
+  return std::max({(sparse.v() - dense.v_).cwiseAbs().maxCoeff(),
+                   (sparse.wMu() - dense.wMu_).cwiseAbs().maxCoeff(),
+                   (sparse.wSigma() - dense.wSigma_).cwiseAbs().maxCoeff()}) / scale;
+}
+
+TEST(ActorCritic, SparseTracesMatchTheDenseAlgorithmAtTheEdgesOfTheDecays) {
+  ActorCriticConfig c = smallConfig();
+  c.numFeatures = 6;
+  c.alphaV = 0.05;
+  c.alphaMu = c.alphaSigma = 0.005;
+  ActorCriticConfig noTraces = c;
+  noTraces.lambdaV = noTraces.lambdaW = 0.0;
+  EXPECT_LT(randomPairsGap(noTraces, 2000), 1e-9);
+  ActorCriticConfig noDiscount = c;
+  noDiscount.gamma = 0.0;
+  EXPECT_LT(randomPairsGap(noDiscount, 2000), 1e-9);
+  ActorCriticConfig fullTraces = c;
+  fullTraces.gamma = fullTraces.lambdaV = fullTraces.lambdaW = 1.0;
+  EXPECT_LT(randomPairsGap(fullTraces, 2000), 1e-9);
+  EXPECT_LT(randomPairsGap(c, 2000), 1e-9);
+}
+
 TEST(ActorCritic, DecayedTracesAreDropped) {
   ActorCritic agent(smallConfig());
   const int x[] = {0, 1}, y[] = {2};
