@@ -28,14 +28,16 @@ void runSteps(benchmark::State& state, ArmType& arm) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// A SimbodyArm that counts its integrator steps, for the mean per control step.
+// A SimbodyArm that counts its integrator steps and Simbody realisations, for the means per
+// control step.
 struct CountingSimbodyArm {
   SimbodyArm arm{ArmModel::nao()};
-  long substeps = 0, steps = 0;
+  long substeps = 0, realizations = 0, steps = 0;
   void reset(double l, double r) { arm.reset(l, r); }
   void step(double l, double r) {
     arm.step(l, r);
     substeps += arm.lastSubsteps();
+    realizations += arm.lastRealizations();
     ++steps;
   }
   double leftAngle() const { return arm.leftAngle(); }
@@ -45,6 +47,7 @@ void BM_SimbodyArmStep(benchmark::State& state) {
   CountingSimbodyArm arm;
   runSteps(state, arm);
   state.counters["substeps"] = double(arm.substeps) / std::max(1L, arm.steps);
+  state.counters["realizations"] = double(arm.realizations) / std::max(1L, arm.steps);
 }
 BENCHMARK(BM_SimbodyArmStep)->Unit(benchmark::kMicrosecond);
 

@@ -15,6 +15,7 @@ using SimTK::Real;
 // between steps, and the integrator is restarted from the current state each time.
 struct StepInputs {
   double leftCommand = 0.0;  // elbow roll, robot convention
+  double leftTorque = 0.0;   // the servo's torque, held over the present tick
   // the right elbow's segment over [t0, t0 + dt]: from q0 at speed v0 to q1 at speed v1
   double t0 = 0.0, dt = 1.0;
   double q0 = 0.0, q1 = 0.0, v0 = 0.0, v1 = 0.0;
@@ -58,29 +59,48 @@ class RightElbowMotion final : public SimTK::Motion::Custom::Implementation {
   const StepInputs* m_in;
 };
 
-// Left elbow servo (see SimbodyArmConfig).
-class LeftElbowServo final : public SimTK::Force::Custom::Implementation {
+// Left elbow servo (see SimbodyArmConfig): the torque it holds over the next tick, from the
+// angle and speed measured at the tick's start.
+struct ServoLaw {
+  double kd, timeConstant, torqueLimit, speedLimit;
+  double operator()(double command, double q, double u) const {
+    const double speed = std::clamp((command - q) / timeConstant, -speedLimit, speedLimit);
+    return std::clamp(kd * (speed - u), -torqueLimit, torqueLimit);
+  }
+};
+
+// The servo's motor: applies the held torque to the left elbow.
+class LeftElbowMotor final : public SimTK::Force::Custom::Implementation {
  public:
-  LeftElbowServo(const SimTK::MobilizedBody& pin, const StepInputs* in, double kp, double kd,
-                 double torqueLimit, double speedLimit)
-      : m_pin(pin), m_in(in), m_kp(kp), m_kd(kd), m_torqueLimit(torqueLimit),
-        m_speedLimit(speedLimit) {}
+  LeftElbowMotor(const SimTK::MobilizedBody& pin, const StepInputs* in) : m_pin(pin), m_in(in) {}
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
-    const double q = m_pin.getOneQ(s, SimTK::MobilizerQIndex(0));
-    const double u = m_pin.getOneU(s, SimTK::MobilizerUIndex(0));
-    const double speed = std::clamp(m_kp / m_kd * (m_in->leftCommand - q), -m_speedLimit, m_speedLimit);
-    const double torque = std::clamp(m_kd * (speed - u), -m_torqueLimit, m_torqueLimit);
-    m_pin.applyOneMobilityForce(s, SimTK::MobilizerUIndex(0), torque, mobilityForces);
+    m_pin.applyOneMobilityForce(s, SimTK::MobilizerUIndex(0), m_in->leftTorque, mobilityForces);
   }
   Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
 
  private:
   SimTK::MobilizedBody m_pin;
   const StepInputs* m_in;
-  double m_kp, m_kd, m_torqueLimit, m_speedLimit;
 };
+
+// Partial derivatives in q and u of Force::MobilityLinearStop's generalised force, from the law
+// in its documentation: f = min(0, -k·x·(1 + d·qdot)) above the upper bound (x = q - high),
+// max(0, -k·x·(1 - d·qdot)) below the lower one (x = q - low), 0 in between.
+struct StopSlope {
+  double dq = 0.0, du = 0.0;
+};
+StopSlope stopSlope(double q, double u, double low, double high, double k, double d) {
+  if (q > high) {
+    const double x = q - high;
+    if (-k * x * (1 + d * u) < 0) return {-k * (1 + d * u), -k * x * d};
+  } else if (q < low) {
+    const double x = q - low;
+    if (-k * x * (1 - d * u) > 0) return {-k * (1 - d * u), k * x * d};
+  }
+  return {};
+}
 
 SimTK::Transform toSimbody(const Eigen::Isometry3d& t) {
   const Eigen::Matrix3d r = t.rotation();
@@ -130,17 +150,29 @@ struct SimbodyArm::Impl {
   SimTK::GeneralForceSubsystem forces{system};
   SimTK::MobilizedBody::Pin leftElbow, rightElbow;  // handles into the matter subsystem
   SimTK::State initialState;
+  ServoLaw servo{};
+  double leftInertia = 0.0;  // the left pin's entry of the mass matrix, kg·m² (constant)
+  // kServoTick's state, realised through Position between control steps
+  SimTK::State state;
+  // Runge-Kutta-Merson: the integrator owns the state instead
   std::unique_ptr<SimTK::Integrator> integrator;
   int substeps = 0;
+  int realizations = 0;
+
+  const SimTK::State& current() const { return integrator ? integrator->getState() : state; }
+  // u-dot of the left elbow at (q, u) with the present inputs, realised by Simbody
+  double leftAcceleration(double q, double u);
 
   explicit Impl(const ArmModel& m) : model(m) {}
 };
 
 SimbodyArm::SimbodyArm(const ArmModel& model, const SimbodyArmConfig& config)
     : m_config(config), m_impl(std::make_unique<Impl>(model)) {
-  if (!(config.stepSeconds > 0 && config.servoStiffness > 0 && config.servoDamping > 0 &&
-        config.stopStiffness > 0 && config.stopDissipation >= 0 && config.accuracy > 0))
-    throw std::invalid_argument("simbody arm: step, gains, stop stiffness and accuracy must be positive");
+  if (!(config.stepSeconds > 0 && config.servoTicks > 0 && config.servoTimeConstant > 0 &&
+        config.servoSpeedGain > 0 && config.stopStiffness > 0 && config.stopDissipation >= 0 &&
+        config.accuracy > 0))
+    throw std::invalid_argument(
+        "simbody arm: step, servo ticks and gains, stop stiffness and accuracy must be positive");
   Impl& s = *m_impl;
   SimTK::Force::Gravity(s.forces, s.matter, SimTK::Vec3(0, 0, -config.gravity));
 
@@ -160,12 +192,26 @@ SimbodyArm::SimbodyArm(const ArmModel& model, const SimbodyArmConfig& config)
   buildSide(model.right, s.rightElbow);
 
   SimTK::Motion::Custom(s.rightElbow, new RightElbowMotion(&s.inputs));
-  SimTK::Force::Custom(s.forces, new LeftElbowServo(s.leftElbow, &s.inputs, config.servoStiffness,
-                                                    config.servoDamping, model.left.torqueLimitNm,
-                                                    model.left.speedLimitRadPerS));
+  SimTK::Force::Custom(s.forces, new LeftElbowMotor(s.leftElbow, &s.inputs));
   s.initialState = s.system.realizeTopology();
-  s.integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(s.system);
-  s.integrator->setAccuracy(config.accuracy);  // before initialize(): it is read there
+  {
+    SimTK::State probe = s.initialState;
+    s.system.realize(probe, SimTK::Stage::Position);
+    SimTK::Matrix m;
+    s.matter.calcM(probe, m);
+    const int i = s.leftElbow.getFirstUIndex(probe);
+    s.leftInertia = m(i, i);
+  }
+  const double tick = config.stepSeconds / config.servoTicks;
+  s.servo = {config.servoSpeedGain * s.leftInertia / tick, config.servoTimeConstant,
+             model.left.torqueLimitNm, model.left.speedLimitRadPerS};
+  if (config.stepper == SimbodyStepper::kRungeKuttaMerson) {
+    s.integrator = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(s.system);
+    s.integrator->setAccuracy(config.accuracy);  // before initialize(): it is read there
+    // stop on each tick exactly: the servo's torque changes there, and an interpolated state
+    // would start the next tick from a point the trajectory never passed
+    s.integrator->setAllowInterpolation(false);
+  }
   reset(0.35, 0.35);
 }
 
@@ -176,21 +222,24 @@ void SimbodyArm::reset(double leftRad, double rightRad) {
   const double leftRoll = std::clamp(s.model.left.rollFromFlexion(leftRad), s.model.left.elbowLowerRad,
                                      s.model.left.elbowUpperRad);
   const double rightRoll = s.model.right.rollFromFlexion(rightRad);
-  s.inputs = {leftRoll, 0.0, m_config.stepSeconds, rightRoll, rightRoll, 0.0, 0.0};
+  s.inputs = {leftRoll, 0.0, 0.0, m_config.stepSeconds, rightRoll, rightRoll, 0.0, 0.0};
   SimTK::State state = s.initialState;
   state.setTime(0.0);
   s.leftElbow.setOneQ(state, SimTK::MobilizerQIndex(0), leftRoll);
   s.leftElbow.setOneU(state, SimTK::MobilizerUIndex(0), 0.0);
+  s.system.prescribe(state);
   s.system.realize(state, SimTK::Stage::Position);
-  s.integrator->initialize(state);
+  if (s.integrator) s.integrator->initialize(state);
+  else s.state = state;
   s.substeps = 0;
+  s.realizations = 0;
 }
 
 void SimbodyArm::step(double leftCommandRad, double rightTargetRad) {
   Impl& s = *m_impl;
   const ArmSideModel& left = s.model.left;
   StepInputs& in = s.inputs;
-  const double t0 = s.integrator->getTime(), t1 = t0 + m_config.stepSeconds;
+  const double t0 = s.current().getTime(), t1 = t0 + m_config.stepSeconds;
   in.leftCommand =
       std::clamp(left.rollFromFlexion(leftCommandRad), left.elbowLowerRad, left.elbowUpperRad);
   in.q0 = in.q1;
@@ -199,9 +248,63 @@ void SimbodyArm::step(double leftCommandRad, double rightTargetRad) {
   in.v1 = (in.q1 - in.q0) / m_config.stepSeconds;
   in.t0 = t0;
   in.dt = m_config.stepSeconds;
+  const int ticks = m_config.servoTicks;
+  const double h = m_config.stepSeconds / ticks;
+  s.substeps = s.realizations = 0;
+  for (int i = 0; i < ticks; ++i) {
+    const SimTK::State& now = s.current();
+    in.leftTorque = s.servo(in.leftCommand, s.leftElbow.getOneQ(now, SimTK::MobilizerQIndex(0)),
+                            s.leftElbow.getOneU(now, SimTK::MobilizerUIndex(0)));
+    if (s.integrator) tickMerson(i + 1 < ticks ? t0 + (i + 1) * h : t1);
+    else tickFast(h);
+  }
+  if (!s.integrator) {
+    // the state the angles and body frames are read from: the right elbow's q and u at t1
+    s.state.setTime(t1);
+    s.system.prescribe(s.state);
+    ++s.realizations;
+  }
+}
+
+double SimbodyArm::Impl::leftAcceleration(double q, double u) {
+  // the right elbow is not advanced tick by tick: nothing couples it to the left, and it is
+  // put where its motion says at the end of the control step
+  leftElbow.setOneQ(state, SimTK::MobilizerQIndex(0), q);
+  leftElbow.setOneU(state, SimTK::MobilizerUIndex(0), u);
+  system.realize(state, SimTK::Stage::Acceleration);
+  ++realizations;
+  return leftElbow.getOneUDot(state, SimTK::MobilizerUIndex(0));
+}
+
+void SimbodyArm::tickFast(double h) {
+  // Over a tick the torque is held, so a = udot changes only through gravity and the stops.
+  // Newmark with beta = 1/2, gamma = 1, linearised about the tick's start:
+  //   dq = h·u + h²/2·(a + jq·dq + ju·du),  du = h·(a + jq·dq + ju·du),
+  // jq, ju the stops' slopes over the inertia (0 off the stops: then it is the exact
+  // constant-acceleration step). Unconditionally stable for the stiff stops (2·beta >= gamma).
+  Impl& s = *m_impl;
+  const ArmSideModel& left = s.model.left;
+  double q = s.leftElbow.getOneQ(s.state, SimTK::MobilizerQIndex(0));
+  double u = s.leftElbow.getOneU(s.state, SimTK::MobilizerUIndex(0));
+  const double a = s.leftAcceleration(q, u);
+  const StopSlope stop = stopSlope(q, u, left.elbowLowerRad, left.elbowUpperRad,
+                                   m_config.stopStiffness, m_config.stopDissipation);
+  const double jq = stop.dq / s.leftInertia, ju = stop.du / s.leftInertia;
+  // du·(1 - h²/2·jq - h·ju) = h·a + h²·jq·u, from substituting dq = h·u + h/2·du
+  const double du = (h * a + h * h * jq * u) / (1.0 - 0.5 * h * h * jq - h * ju);
+  q += h * u + 0.5 * h * du;
+  u += du;
+  s.leftElbow.setOneQ(s.state, SimTK::MobilizerQIndex(0), q);
+  s.leftElbow.setOneU(s.state, SimTK::MobilizerUIndex(0), u);
+  ++s.substeps;  // the state's time moves to the step's end once, in step()
+}
+
+void SimbodyArm::tickMerson(double t1) {
+  Impl& s = *m_impl;
   const int before = s.integrator->getNumStepsTaken();
+  const int realizationsBefore = s.integrator->getNumRealizations();
   // the step's start, in case the integrator has to be restarted from it
-  const SimTK::State& now = s.integrator->getState();
+  const SimTK::State& now = s.current();
   const double startTime = now.getTime();
   const double startQ = s.leftElbow.getOneQ(now, SimTK::MobilizerQIndex(0));
   const double startU = s.leftElbow.getOneU(now, SimTK::MobilizerUIndex(0));
@@ -221,7 +324,8 @@ void SimbodyArm::step(double leftCommandRad, double rightTargetRad) {
     s.integrator->initialize(start);
     advanceTo(t1);
   }
-  s.substeps = s.integrator->getNumStepsTaken() - before;
+  s.substeps += s.integrator->getNumStepsTaken() - before;
+  s.realizations += s.integrator->getNumRealizations() - realizationsBefore;
 }
 
 void SimbodyArm::advanceTo(double t1) {
@@ -235,17 +339,17 @@ void SimbodyArm::advanceTo(double t1) {
 
 double SimbodyArm::leftAngle() const {
   const Impl& s = *m_impl;
-  return s.model.left.flexionFromRoll(s.leftElbow.getOneQ(s.integrator->getState(), SimTK::MobilizerQIndex(0)));
+  return s.model.left.flexionFromRoll(s.leftElbow.getOneQ(s.current(), SimTK::MobilizerQIndex(0)));
 }
 
 double SimbodyArm::rightAngle() const {
   const Impl& s = *m_impl;
-  return s.model.right.flexionFromRoll(s.rightElbow.getOneQ(s.integrator->getState(), SimTK::MobilizerQIndex(0)));
+  return s.model.right.flexionFromRoll(s.rightElbow.getOneQ(s.current(), SimTK::MobilizerQIndex(0)));
 }
 
 double SimbodyArm::leftSpeed() const {
   const Impl& s = *m_impl;
-  return s.model.left.flexionFromRoll(s.leftElbow.getOneU(s.integrator->getState(), SimTK::MobilizerUIndex(0)));
+  return s.model.left.flexionFromRoll(s.leftElbow.getOneU(s.current(), SimTK::MobilizerUIndex(0)));
 }
 
 namespace {
@@ -264,14 +368,18 @@ ArmFrames framesOf(const SimTK::State& state, const ArmSideModel& side,
 
 ArmFrames SimbodyArm::leftFrames() const {
   const Impl& s = *m_impl;
-  return framesOf(s.integrator->getState(), s.model.left, s.leftElbow);
+  return framesOf(s.current(), s.model.left, s.leftElbow);
 }
 
 ArmFrames SimbodyArm::rightFrames() const {
   const Impl& s = *m_impl;
-  return framesOf(s.integrator->getState(), s.model.right, s.rightElbow);
+  return framesOf(s.current(), s.model.right, s.rightElbow);
 }
 
 int SimbodyArm::lastSubsteps() const { return m_impl->substeps; }
+
+int SimbodyArm::lastRealizations() const { return m_impl->realizations; }
+
+double SimbodyArm::servoStiffness() const { return m_impl->servo.kd / m_impl->servo.timeConstant; }
 
 }  // namespace acrl

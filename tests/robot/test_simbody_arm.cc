@@ -1,6 +1,8 @@
 #include "core/robot/simbody_arm.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include <gtest/gtest.h>
@@ -78,8 +80,8 @@ TEST(SimbodyArm, GravitySagStaysWithinTheServoBound) {
   const double xc = (mf * a.forearm.comM[0] + mh * (a.lowerArmLengthM + a.hand.comM[0])) / m;
   const double yc = (mf * a.forearm.comM[1] + mh * a.hand.comM[1]) / m;
   const SimbodyArmConfig config;
-  const double bound = m * config.gravity * std::hypot(xc, yc) / config.servoStiffness;
   SimbodyArm arm(ArmModel::nao(), config);
+  const double bound = m * config.gravity * std::hypot(xc, yc) / arm.servoStiffness();
   double largest = 0.0;
   for (double angle : {0.2, 0.6, 1.0, 1.4}) {
     settle(arm, angle, 20);
@@ -88,6 +90,42 @@ TEST(SimbodyArm, GravitySagStaysWithinTheServoBound) {
     largest = std::max(largest, sag);
   }
   EXPECT_GT(largest, bound * 0.1);  // gravity is really on
+}
+
+TEST(SimbodyArm, TheServoIsTunedToTheForearmsInertia) {
+  // kd = I / tick, stiffness = kd / time constant, with I = 1.73e-3 kg·m² (DESIGN.md) and the
+  // default 10 ticks of 3 ms and 7 ms: 1.73e-3 / 0.003 / 0.007 = 82 N·m/rad
+  SimbodyArm arm(ArmModel::nao());
+  EXPECT_NEAR(arm.servoStiffness(), 1.73e-3 / 0.003 / 0.007, 0.02 * 82.0);
+}
+
+// The fast stepper against Simbody's error-controlled Runge-Kutta-Merson at 1e-8, on the same
+// servo, under commands like a learning agent's (random moves of up to 0.1 rad a step, and
+// runs into both limits).
+TEST(SimbodyArm, ServoTicksAgreeWithSimbodysErrorControlledIntegrator) {
+  SimbodyArmConfig reference;
+  reference.stepper = SimbodyStepper::kRungeKuttaMerson;
+  reference.accuracy = 1e-8;
+  SimbodyArm fast(ArmModel::nao()), exact(ArmModel::nao(), reference);
+  fast.reset(0.35, 0.35);
+  exact.reset(0.35, 0.35);
+  double command = 0.35, largest = 0.0, sum = 0.0;
+  std::uint64_t lcg = 12345;
+  const int steps = 1000;
+  for (int k = 0; k < steps; ++k) {
+    lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double uniform = double(lcg >> 11) / double(1ULL << 53);
+    command = k % 200 < 20 ? (k % 400 < 200 ? 2.0 : -1.0) : std::clamp(command + 0.2 * uniform - 0.1, 0.0, 1.6);
+    fast.step(command, 0.35 + 0.001 * k);
+    exact.step(command, 0.35 + 0.001 * k);
+    const double gap = std::abs(fast.leftAngle() - exact.leftAngle());
+    largest = std::max(largest, gap);
+    sum += gap;
+  }
+  EXPECT_LT(largest, 2e-3);
+  EXPECT_LT(sum / steps, 1e-4);
+  EXPECT_EQ(fast.lastRealizations(), 11);  // one per tick, and one to place the right arm
+  EXPECT_GT(exact.lastRealizations(), 2 * fast.lastRealizations());
 }
 
 TEST(SimbodyArm, RightElbowFollowsItsTargets) {
