@@ -141,7 +141,8 @@ void ActorCritic::endEpoch() {
     Feature& f = features[static_cast<std::size_t>(index)];
     const Weights w = current(f);
     const double kV = f.kV * decayV, kMu = f.kMu * decayW, kSigma = f.kSigma * decayW;
-    const bool keep = std::abs(kV) > dropV || std::abs(kMu) > dropMu || std::abs(kSigma) > dropSigma;
+    const bool keep =
+        std::abs(kV) > dropV || std::abs(kMu) > dropMu || std::abs(kSigma) > dropSigma;
     f = {w.v, keep ? kV : 0.0, w.wMu, keep ? kMu : 0.0, w.wSigma, keep ? kSigma : 0.0};
     live[kept] = index;
     slots[index] = keep ? static_cast<int>(kept) : -1;

@@ -7,8 +7,8 @@
 
 namespace acrl {
 
-/// Step sizes and trace decays of Algorithm 1 (Mathewson & Pilarski 2017, after Pilarski et al. 2011).
-/// The step sizes here are per active feature: the caller passes alpha / m.
+/// Step sizes and trace decays of Algorithm 1 (Mathewson & Pilarski 2017, after Pilarski et al.
+/// 2011). The step sizes here are per active feature: the caller passes alpha / m.
 struct ActorCriticConfig {
   int numFeatures = 0;       ///< length of every weight and trace vector
   double alphaV = 0.0;       ///< critic step size (0.1 / m by default)
@@ -111,15 +111,15 @@ class ActorCritic {
   Eigen::VectorXd collect(double Weights::*member) const;
 
   ActorCriticConfig m_config;
-  double m_rhoV, m_rhoW;      // per-step trace decays: lambdaV·gamma and lambdaW
+  double m_rhoV, m_rhoW;  // per-step trace decays: lambdaV·gamma and lambdaW
   int m_epochLength = 1;
-  int m_now = 0;              // steps taken in this epoch
-  double m_sumV = 0.0, m_sumW = 0.0;        // P(now) = sum_{tau<=now} delta_tau·rho^tau
-  std::vector<double> m_powV, m_powW;       // rho^k, k = 0..epoch length
-  std::vector<double> m_invPowV, m_invPowW; // rho^(-k)
+  int m_now = 0;                             // steps taken in this epoch
+  double m_sumV = 0.0, m_sumW = 0.0;         // P(now) = sum_{tau<=now} delta_tau·rho^tau
+  std::vector<double> m_powV, m_powW;        // rho^k, k = 0..epoch length
+  std::vector<double> m_invPowV, m_invPowW;  // rho^(-k)
   std::vector<Feature> m_features;
-  std::vector<int> m_slot;    // feature -> position in m_live, or -1
-  std::vector<int> m_live;    // features with stored traces
+  std::vector<int> m_slot;  // feature -> position in m_live, or -1
+  std::vector<int> m_live;  // features with stored traces
 };
 
 }  // namespace acrl

@@ -24,15 +24,16 @@ TileCoder::TileCoder(TileCoderConfig config) : m_config(std::move(config)) {
     throw std::invalid_argument("tile coder: at least one resolution is needed");
   std::int64_t offset = 0;
   for (int r : m_config.resolutions) {
-    if (r <= 0 || r > 46340) throw std::invalid_argument("tile coder: resolutions must be in [1, 46340]");
+    if (r <= 0 || r > 46340)
+      throw std::invalid_argument("tile coder: resolutions must be in [1, 46340]");
     m_offsets.push_back(static_cast<int>(offset));
     offset += static_cast<std::int64_t>(m_config.numTilings) * (r + 1) * (r + 1);
     if (offset >= (std::int64_t{1} << 31) - 1)
       throw std::invalid_argument("tile coder: more features than an int can index");
   }
   m_numFeatures = static_cast<int>(offset) + (m_config.bias ? 1 : 0);
-  m_numActive = m_config.numTilings * static_cast<int>(m_config.resolutions.size()) +
-                (m_config.bias ? 1 : 0);
+  m_numActive =
+      m_config.numTilings * static_cast<int>(m_config.resolutions.size()) + (m_config.bias ? 1 : 0);
 }
 
 void TileCoder::activeFeatures(double s0, double s1, int* active) const {
@@ -50,7 +51,8 @@ void TileCoder::activeFeatures(double s0, double s1, int* active) const {
     const int q0 = static_cast<int>(s0 * r * n);  // s >= 0: truncation is floor
     const int q1 = static_cast<int>(s1 * r * n);
     const int tile0 = divide(q0, n, invN), tile1 = divide(q1, n, invN);
-    const int step0 = n - (q0 - tile0 * n), step1 = n - (q1 - tile1 * n);  // first tiling past an edge
+    const int step0 = n - (q0 - tile0 * n),
+              step1 = n - (q1 - tile1 * n);  // first tiling past an edge
     const int area = side * side;
     const int first = m_offsets[j] + tile0 * side + tile1;  // tiling 0's feature
     // tiling t steps over the edge along dimension d once t >= step_d: one row (side) in

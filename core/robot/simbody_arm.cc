@@ -219,8 +219,8 @@ SimbodyArm::~SimbodyArm() = default;
 
 void SimbodyArm::reset(double leftRad, double rightRad) {
   Impl& s = *m_impl;
-  const double leftRoll = std::clamp(s.model.left.rollFromFlexion(leftRad), s.model.left.elbowLowerRad,
-                                     s.model.left.elbowUpperRad);
+  const double leftRoll = std::clamp(s.model.left.rollFromFlexion(leftRad),
+                                     s.model.left.elbowLowerRad, s.model.left.elbowUpperRad);
   const double rightRoll = s.model.right.rollFromFlexion(rightRad);
   s.inputs = {leftRoll, 0.0, 0.0, m_config.stepSeconds, rightRoll, rightRoll, 0.0, 0.0};
   SimTK::State state = s.initialState;
@@ -229,8 +229,10 @@ void SimbodyArm::reset(double leftRad, double rightRad) {
   s.leftElbow.setOneU(state, SimTK::MobilizerUIndex(0), 0.0);
   s.system.prescribe(state);
   s.system.realize(state, SimTK::Stage::Position);
-  if (s.integrator) s.integrator->initialize(state);
-  else s.state = state;
+  if (s.integrator)
+    s.integrator->initialize(state);
+  else
+    s.state = state;
   s.substeps = 0;
   s.realizations = 0;
 }
@@ -255,8 +257,10 @@ void SimbodyArm::step(double leftCommandRad, double rightTargetRad) {
     const SimTK::State& now = s.current();
     in.leftTorque = s.servo(in.leftCommand, s.leftElbow.getOneQ(now, SimTK::MobilizerQIndex(0)),
                             s.leftElbow.getOneU(now, SimTK::MobilizerUIndex(0)));
-    if (s.integrator) tickMerson(i + 1 < ticks ? t0 + (i + 1) * h : t1);
-    else tickFast(h);
+    if (s.integrator)
+      tickMerson(i + 1 < ticks ? t0 + (i + 1) * h : t1);
+    else
+      tickFast(h);
   }
   if (!s.integrator) {
     // the state the angles and body frames are read from: the right elbow's q and u at t1
@@ -344,7 +348,8 @@ double SimbodyArm::leftAngle() const {
 
 double SimbodyArm::rightAngle() const {
   const Impl& s = *m_impl;
-  return s.model.right.flexionFromRoll(s.rightElbow.getOneQ(s.current(), SimTK::MobilizerQIndex(0)));
+  return s.model.right.flexionFromRoll(
+      s.rightElbow.getOneQ(s.current(), SimTK::MobilizerQIndex(0)));
 }
 
 double SimbodyArm::leftSpeed() const {

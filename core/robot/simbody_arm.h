@@ -33,20 +33,21 @@ struct SimbodyArmConfig {
   /// (I the forearm's inertia about the elbow, h the tick): at gain 1 the speed loop would
   /// reach its set-point in one tick. Unsaturated it is a PD law of stiffness
   /// kd / servoTimeConstant (SimbodyArm::servoStiffness()).
-  int servoTicks = 10;                ///< servo ticks per control step (3 ms at 30 ms)
-  double servoTimeConstant = 0.007;   ///< s, of the position loop
-  double servoSpeedGain = 1.0;        ///< fraction of the one-tick (dead-beat) speed-loop gain
-  double stopStiffness = 2000.0;      ///< joint stops, N·m/rad (Force::MobilityLinearStop)
-  double stopDissipation = 1.0;       ///< s/rad
+  int servoTicks = 10;               ///< servo ticks per control step (3 ms at 30 ms)
+  double servoTimeConstant = 0.007;  ///< s, of the position loop
+  double servoSpeedGain = 1.0;       ///< fraction of the one-tick (dead-beat) speed-loop gain
+  double stopStiffness = 2000.0;     ///< joint stops, N·m/rad (Force::MobilityLinearStop)
+  double stopDissipation = 1.0;      ///< s/rad
   SimbodyStepper stepper = SimbodyStepper::kServoTick;
-  double accuracy = 1e-2;             ///< Runge-Kutta-Merson accuracy, fixed at initialisation
-  double gravity = 9.81;              ///< m/s², along -Z of the torso
+  double accuracy = 1e-2;  ///< Runge-Kutta-Merson accuracy, fixed at initialisation
+  double gravity = 9.81;   ///< m/s², along -Z of the torso
 };
 
 /// The Nao's two elbows as a Simbody MultibodySystem: the torso welded to the ground; on each
 /// side the shoulder and elbow yaw are held in the model's posture (folded into the elbow's
 /// joint frame), the elbow roll is a pin joint carrying the forearm with the hand welded on
-/// (one rigid body with both links' mass properties). Gravity is on, and MobilityLinearStop forces hold the elbow limits.
+/// (one rigid body with both links' mass properties). Gravity is on, and MobilityLinearStop forces
+/// hold the elbow limits.
 ///
 /// The right elbow is prescribed (Motion::Custom, position level): over each step a cubic
 /// Hermite segment takes it from the previous target to the new one, with position and speed

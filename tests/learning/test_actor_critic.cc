@@ -93,7 +93,13 @@ TEST(ActorCritic, SigmaIsFlooredAndCapped) {
 class DenseActorCritic {
  public:
   DenseActorCritic(const ActorCriticConfig& c, int n)
-      : c_(c), v_(Eigen::VectorXd::Zero(n)), wMu_(v_), wSigma_(v_), eV_(v_), eMu_(v_), eSigma_(v_) {}
+      : c_(c),
+        v_(Eigen::VectorXd::Zero(n)),
+        wMu_(v_),
+        wSigma_(v_),
+        eV_(v_),
+        eMu_(v_),
+        eSigma_(v_) {}
 
   Eigen::VectorXd features(const int* x, int n) const {
     Eigen::VectorXd f = Eigen::VectorXd::Zero(v_.size());
@@ -195,11 +201,13 @@ double randomPairsGap(const ActorCriticConfig& c, int steps) {
     dense.update(f, a, dense.policy(f), r, dense.features(xNext, 2));
     std::copy(xNext, xNext + 2, x);
   }
-  const double scale = std::max({1.0, dense.v_.cwiseAbs().maxCoeff(), dense.wMu_.cwiseAbs().maxCoeff(),
-                                 dense.wSigma_.cwiseAbs().maxCoeff()});
+  const double scale =
+      std::max({1.0, dense.v_.cwiseAbs().maxCoeff(), dense.wMu_.cwiseAbs().maxCoeff(),
+                dense.wSigma_.cwiseAbs().maxCoeff()});
   return std::max({(sparse.v() - dense.v_).cwiseAbs().maxCoeff(),
                    (sparse.wMu() - dense.wMu_).cwiseAbs().maxCoeff(),
-                   (sparse.wSigma() - dense.wSigma_).cwiseAbs().maxCoeff()}) / scale;
+                   (sparse.wSigma() - dense.wSigma_).cwiseAbs().maxCoeff()}) /
+         scale;
 }
 
 TEST(ActorCritic, SparseTracesMatchTheDenseAlgorithmAtTheEdgesOfTheDecays) {

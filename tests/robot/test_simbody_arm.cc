@@ -115,7 +115,8 @@ TEST(SimbodyArm, ServoTicksAgreeWithSimbodysErrorControlledIntegrator) {
   for (int k = 0; k < steps; ++k) {
     lcg = lcg * 6364136223846793005ULL + 1442695040888963407ULL;
     const double uniform = double(lcg >> 11) / double(1ULL << 53);
-    command = k % 200 < 20 ? (k % 400 < 200 ? 2.0 : -1.0) : std::clamp(command + 0.2 * uniform - 0.1, 0.0, 1.6);
+    command = k % 200 < 20 ? (k % 400 < 200 ? 2.0 : -1.0)
+                           : std::clamp(command + 0.2 * uniform - 0.1, 0.0, 1.6);
     fast.step(command, 0.35 + 0.001 * k);
     exact.step(command, 0.35 + 0.001 * k);
     const double gap = std::abs(fast.leftAngle() - exact.leftAngle());
