@@ -10,7 +10,7 @@ namespace {
 // Longest epoch over which rho^(-k) stays below 1e8. A weight is w0 + k·P with k scaled up by
 // up to that much, so w0 and k·P may be up to 1e8 times the change they carry, and keep at
 // least 8 significant digits of it: the weights then agree with the dense algorithm to about
-// 1e-11 over 1000 steps (the tests allow 1e-9).
+// 5e-12 over 1000 steps (the tests allow 1e-9).
 int epochLengthFor(double rho) {
   constexpr double kMaxGrowth = 1e8;
   constexpr int kMaxLength = 64;
@@ -40,7 +40,7 @@ ActorCritic::ActorCritic(const ActorCriticConfig& config)
   }
   const auto n = static_cast<std::size_t>(config.numFeatures);
   m_features.resize(n);
-  m_slot.assign(n, -1);
+  m_isLive.assign(n, 0);
   m_live.reserve(n);
 }
 
@@ -99,11 +99,11 @@ double ActorCritic::update(const int* x, int n, double a, const Policy& pi, doub
   const double dkSigma = c.alphaSigma * gradSigma * m_invPowW[static_cast<std::size_t>(next)];
   const double dMu0 = dkMu * nowW, dSigma0 = dkSigma * nowW;
   Feature* const features = m_features.data();
-  int* const slots = m_slot.data();
+  unsigned char* const isLive = m_isLive.data();
   for (int i = 0; i < n; ++i) {
     const auto j = static_cast<std::size_t>(x[i]);
-    if (slots[j] < 0) {
-      slots[j] = static_cast<int>(m_live.size());
+    if (!isLive[j]) {
+      isLive[j] = 1;
       m_live.push_back(x[i]);
     }
     Feature& f = features[j];
@@ -132,7 +132,7 @@ void ActorCritic::endEpoch() {
   // the kept entries are compacted in place, in order, without a branch on the drop (which
   // falls on about one entry in four, unpredictably)
   int* const live = m_live.data();
-  int* const slots = m_slot.data();
+  unsigned char* const isLive = m_isLive.data();
   Feature* const features = m_features.data();
   const std::size_t count = m_live.size();
   std::size_t kept = 0;
@@ -145,7 +145,7 @@ void ActorCritic::endEpoch() {
         std::abs(kV) > dropV || std::abs(kMu) > dropMu || std::abs(kSigma) > dropSigma;
     f = {w.v, keep ? kV : 0.0, w.wMu, keep ? kMu : 0.0, w.wSigma, keep ? kSigma : 0.0};
     live[kept] = index;
-    slots[index] = keep ? static_cast<int>(kept) : -1;
+    isLive[index] = keep ? 1 : 0;
     kept += keep ? 1 : 0;
   }
   m_live.resize(kept);

@@ -26,7 +26,7 @@ struct ActorCriticConfig {
   /// this. The dense algorithm would go on adding alpha·delta·e·rho^k for ever; the sum of those
   /// is at most alpha·|delta|·threshold/(1 - rho) per dropped entry (about 1e-12 for 1e-9 and the
   /// default step sizes). Measured against the dense algorithm over 1000 steps of the task, the
-  /// largest weight difference is 3e-13 at 1e-12, 3e-12 at 1e-9 and 3e-11 at 1e-8.
+  /// largest weight difference is 5e-12 at 1e-12 (rounding), 4e-12 at 1e-9 and 3e-11 at 1e-8.
   double traceThreshold = 1e-9;
 };
 
@@ -118,8 +118,8 @@ class ActorCritic {
   std::vector<double> m_powV, m_powW;        // rho^k, k = 0..epoch length
   std::vector<double> m_invPowV, m_invPowW;  // rho^(-k)
   std::vector<Feature> m_features;
-  std::vector<int> m_slot;  // feature -> position in m_live, or -1
-  std::vector<int> m_live;  // features with stored traces
+  std::vector<unsigned char> m_isLive;  // feature -> 1 if it is in m_live
+  std::vector<int> m_live;              // features with stored traces
 };
 
 }  // namespace acrl

@@ -12,7 +12,8 @@ namespace {
 using SimTK::Real;
 
 // The inputs of one control step, shared with the force and motion elements. They change only
-// between steps, and the integrator is restarted from the current state each time.
+// between steps, except the servo's torque, which changes between ticks; Runge-Kutta-Merson is
+// restarted from the current state at each change.
 struct StepInputs {
   double leftCommand = 0.0;  // elbow roll, robot convention
   double leftTorque = 0.0;   // the servo's torque, held over the present tick
@@ -307,7 +308,7 @@ void SimbodyArm::tickMerson(double t1) {
   Impl& s = *m_impl;
   const int before = s.integrator->getNumStepsTaken();
   const int realizationsBefore = s.integrator->getNumRealizations();
-  // the step's start, in case the integrator has to be restarted from it
+  // the tick's start, in case the integrator has to be restarted from it
   const SimTK::State& now = s.current();
   const double startTime = now.getTime();
   const double startQ = s.leftElbow.getOneQ(now, SimTK::MobilizerQIndex(0));
