@@ -2,25 +2,31 @@
 #include <QApplication>
 #include <cstdio>
 
-#include "app/studio/studio.h"
-#include "ui/i18n/translations.h"
+#include "ui/application/studio_application.h"
+#include "ui/application/studio_options.h"
+
+namespace {
+
+QStringList argumentList(int argc, char** argv) {
+  QStringList list;
+  for (int i = 0; i < argc; ++i) list << QString::fromLocal8Bit(argv[i]);
+  return list;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("acrl");
-  QApplication::setApplicationName("acrl-studio");
-  QApplication::setApplicationDisplayName("ACRL Studio");
-  QApplication::setApplicationVersion(ACRL_VERSION);
-
-  QString error;
-  const auto options = acrl::studio::parseStudioOptions(QApplication::arguments(), &error);
-  if (!options) {
-    std::fprintf(stderr, "acrl-studio: %s\n", qPrintable(error));
-    return 2;
+  QCoreApplication::setOrganizationName("acrl");
+  QCoreApplication::setApplicationName("acrl-studio");
+  QCoreApplication::setApplicationVersion(ACRL_VERSION);
+  if (acrl::ui::asksForTextOnly(argc, argv)) {  // --help and --version need no display
+    QCoreApplication app(argc, argv);
+    return acrl::ui::printCommandLineText(argumentList(argc, argv));
   }
-  const QString language = acrl::studio::chosenLanguage(*options);
-  if (!acrl::ui::installTranslations(language) && !options->language.isEmpty())
-    std::fprintf(stderr, "acrl-studio: no translation for \"%s\"; using English\n",
-                 qPrintable(language));
-  return acrl::studio::runStudio(*options);
+  QApplication app(argc, argv);
+  QApplication::setApplicationDisplayName("ACRL Studio");
+  const acrl::ui::StudioCommandLine line = acrl::ui::readCommandLine(app.arguments());
+  if (!line.error.isEmpty()) return acrl::ui::refuseCommandLine(line.error);
+  acrl::ui::StudioApplication studio(line.options);
+  return studio.exec();
 }

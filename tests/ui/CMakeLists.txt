@@ -19,3 +19,16 @@ target_compile_definitions(test_study_runner PRIVATE ACRL_SCREENSHOT_DIR="${CMAK
 acrl_add_qt_test(test_review_window acrl_ui_review)
 target_include_directories(test_review_window PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_review_window PRIVATE ACRL_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")
+acrl_add_qt_test(test_studio_application acrl_ui_application)
+
+# --help and --version with no display at all (no DISPLAY, no platform plugin chosen): they
+# print and exit 0
+foreach(flag help version)
+  add_test(NAME studio_${flag}_without_display
+           COMMAND sh -c "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM \"$1\" --${flag} && echo EXIT-0"
+                   sh $<TARGET_FILE:acrl-studio>)
+endforeach()
+set_tests_properties(studio_help_without_display PROPERTIES LABELS ui
+                     PASS_REGULAR_EXPRESSION "--review.*--database.*EXIT-0")
+set_tests_properties(studio_version_without_display PROPERTIES LABELS ui
+                     PASS_REGULAR_EXPRESSION "acrl-studio 0\\.1\\.0.*EXIT-0")

@@ -108,6 +108,7 @@ void MainWindow::buildActions() {
   QAction* quit = session->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
 
+  buildStudyMenu();
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(m_participantAction);
   QMenu* settings = menuBar()->addMenu(tr("S&ettings"));
@@ -127,6 +128,15 @@ void MainWindow::buildActions() {
   bar->addAction(m_stop);
   bar->addSeparator();
   bar->addAction(m_participantAction);
+}
+
+void MainWindow::buildStudyMenu() {
+  QMenu* study = menuBar()->addMenu(tr("S&tudy"));
+  study->addAction(tr("&Run a study…"), this, &MainWindow::studyRunnerRequested);
+  study->addAction(tr("Re&view this database"), this,
+                   [this] { emit reviewRequested(QString::fromStdString(m_database.path())); });
+  study->addAction(tr("Review &another database…"), this, [this] { emit reviewRequested({}); });
+  study->addAction(tr("&Export to CSV…"), this, &MainWindow::exportRequested);
 }
 
 void MainWindow::buildLayout() {
@@ -214,9 +224,14 @@ void MainWindow::togglePause() {
 void MainWindow::stopSession() {
   const SessionState state = m_controller.status().state;
   if (state != SessionState::kRunning && state != SessionState::kPaused) return;
+  // the run waits while the experimenter reads the question
+  if (state == SessionState::kRunning) m_controller.pause();
   if (QMessageBox::question(this, tr("Stop the session?"),
-                            tr("The run will be saved as aborted. Stop it?")) == QMessageBox::Yes)
+                            tr("The run is paused while you decide. Stopping saves it as aborted, "
+                               "with every step taken so far. Stop it?")) == QMessageBox::Yes)
     m_controller.stop();
+  else if (state == SessionState::kRunning)
+    m_controller.resume();
 }
 
 void MainWindow::showParticipantWindow() {
@@ -381,22 +396,6 @@ void MainWindow::editPreferences() {
     settings.setValue("storage/database", databasePath->text().trimmed());
   settings.setValue("feedback/rewardKey", m_options.rewardKey.toString());
   settings.setValue("feedback/punishKey", m_options.punishKey.toString());
-}
-
-void MainWindow::closeEvent(QCloseEvent* event) {
-  const SessionState state = m_controller.status().state;
-  if (m_controller.hasSession() &&
-      (state == SessionState::kRunning || state == SessionState::kPaused)) {
-    if (QMessageBox::question(this, tr("Quit during a session?"),
-                              tr("The session will be stopped and saved as aborted. Quit?")) !=
-        QMessageBox::Yes) {
-      event->ignore();
-      return;
-    }
-    m_controller.stop();
-  }
-  if (m_participant) m_participant->close();
-  event->accept();
 }
 
 }  // namespace ui

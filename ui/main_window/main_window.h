@@ -64,11 +64,17 @@ class MainWindow : public QMainWindow {
   void stopSession();
   void showParticipantWindow();
 
- protected:
-  void closeEvent(QCloseEvent* event) override;
+ signals:
+  /// Study > Run a study…
+  void studyRunnerRequested();
+  /// Study > Review this database (its path) or Review another database… (empty).
+  void reviewRequested(const QString& path);
+  /// Study > Export to CSV…
+  void exportRequested();
 
  private:
   void buildActions();
+  void buildStudyMenu();
   void buildLayout();
   void onBatch(const std::vector<StepRecord>& records, const std::vector<PressEvent>& presses);
   void onState(SessionState state);

@@ -68,6 +68,7 @@ bool SessionController::prepare(SessionSetup setup, QString* error) {
   m_participantId = setup.participantId;
   m_orderPosition = setup.orderPosition;
   m_runId = 0;
+  m_endedWriterStatus = {};
   m_lastState = SessionState::kReady;
   emit stateChanged(m_lastState);
   return true;
@@ -126,7 +127,7 @@ SessionStatus SessionController::status() const {
 }
 
 store::WriterStatus SessionController::writerStatus() const {
-  return m_writer ? m_writer->status() : store::WriterStatus{};
+  return m_writer ? m_writer->status() : m_endedWriterStatus;
 }
 
 StepTimingSummary SessionController::timing() const {
@@ -162,6 +163,7 @@ void SessionController::end() {
     m_writer->finish("aborted", s.error);
   else
     m_writer->finish("aborted", "stopped by the experimenter at step " + std::to_string(s.step));
+  m_endedWriterStatus = m_writer->status();  // what the ended run left in the database
   m_writer.reset();
 }
 

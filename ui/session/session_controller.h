@@ -79,6 +79,8 @@ class SessionController : public QObject {
   const Parameters& params() const { return m_params; }
   const Condition* condition() const { return m_condition; }
   std::int64_t runId() const { return m_runId; }
+  /// What the current run's writer has committed; after the run ended, what it committed in
+  /// all (the run's steps, presses and EMG in the database).
   store::WriterStatus writerStatus() const;
   StepTimingSummary timing() const;
   std::string controlName() const;
@@ -102,6 +104,7 @@ class SessionController : public QObject {
   std::unique_ptr<SessionLog> m_log;
   std::unique_ptr<SessionRunner> m_runner;
   std::unique_ptr<store::DatabaseWriter> m_writer;
+  store::WriterStatus m_endedWriterStatus;  // the last run's, once its writer has finished
   store::RunInfo m_runInfo;
   std::string m_calibrationJson;
   std::int64_t m_runId = 0;

@@ -1,0 +1,316 @@
+#include "ui/application/studio_application.h"
+
+#include <time.h>
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QTimer>
+#include <cstdio>
+
+#include "core/io/json.h"
+#include "core/io/text_file.h"
+#include "core/store/consent_store.h"
+#include "core/store/study_database.h"
+#include "core/store/study_export.h"
+#include "ui/emg_source/emg_source_panel.h"
+#include "ui/i18n/translations.h"
+#include "ui/main_window/main_window.h"
+#include "ui/review/review_window.h"
+#include "ui/study/study_runner.h"
+
+namespace acrl {
+namespace ui {
+
+StudioApplication::StudioApplication(StudioOptions options, QObject* parent)
+    : QObject(parent), m_options(std::move(options)) {
+  QApplication::setQuitOnLastWindowClosed(false);  // this object decides when the session ends
+}
+
+StudioApplication::~StudioApplication() { closeEverything(); }
+
+bool StudioApplication::failStart(const QString& message) {
+  std::fprintf(stderr, "acrl-studio: %s\n", qPrintable(message));
+  QMessageBox::critical(nullptr, tr("ACRL Studio"), message);
+  return false;
+}
+
+bool StudioApplication::start() {
+  m_wall.start();
+  if (!m_options.reviewPath.isEmpty()) {
+    openReview(m_options.reviewPath);
+    return true;
+  }
+  MainWindowOptions windowOptions;
+  if (!loadParameters(windowOptions) || !openStores()) return false;
+  windowOptions.conditionCode = m_options.conditionCode;
+  windowOptions.seed = m_options.seed;
+  windowOptions.version = QCoreApplication::applicationVersion();
+  const QSettings settings;
+  windowOptions.rewardKey = QKeySequence(
+      settings.value("feedback/rewardKey", windowOptions.rewardKey.toString()).toString());
+  windowOptions.punishKey = QKeySequence(
+      settings.value("feedback/punishKey", windowOptions.punishKey.toString()).toString());
+  m_main = std::make_unique<MainWindow>(*m_database, new EmgSourcePanel(m_options.emgSource),
+                                        windowOptions);
+  buildMainWindow();
+  showStartMessages(m_interrupted);
+  scheduleTimedQuit();
+  return true;
+}
+
+bool StudioApplication::loadParameters(MainWindowOptions& windowOptions) {
+  QString source = m_options.paramsFile;
+  try {
+    if (!m_options.paramsFile.isEmpty()) {
+      const std::string text = readTextFile(m_options.paramsFile.toStdString());
+      windowOptions.params = text.find('{') != std::string::npos
+                                 ? Parameters::fromJson(parseJson(text))
+                                 : Parameters::fromKeyValue(text);
+    }
+    for (const QString& kv : m_options.parameterSets) {
+      source = "--set " + kv;
+      const qsizetype eq = kv.indexOf('=');
+      windowOptions.params.set(kv.left(eq).toStdString(), kv.mid(eq + 1).toStdString());
+    }
+    const std::vector<std::string> problems = windowOptions.params.validate();
+    if (problems.empty()) return true;
+    QString text;
+    for (const std::string& p : problems) text += QString::fromStdString(p) + '\n';
+    return failStart(tr("The parameters cannot be used:\n%1").arg(text.trimmed()));
+  } catch (const std::exception& e) {
+    return failStart(
+        tr("Cannot use the parameters (%1):\n%2")
+            .arg(source.isEmpty() ? tr("defaults") : source, QString::fromStdString(e.what())));
+  }
+}
+
+bool StudioApplication::openStores() {
+  try {
+    m_database = std::make_unique<store::StudyDatabase>(m_options.databasePath.toStdString());
+    m_interrupted = m_database->markInterruptedRuns();
+  } catch (const std::exception& e) {
+    return failStart(tr("Cannot open the study database %1:\n%2")
+                         .arg(m_options.databasePath, QString::fromStdString(e.what())));
+  }
+  try {
+    m_consent = std::make_unique<store::ConsentStore>(m_options.consentPath.toStdString());
+  } catch (const std::exception& e) {
+    return failStart(tr("Cannot open the consent records %1:\n%2")
+                         .arg(m_options.consentPath, QString::fromStdString(e.what())));
+  }
+  return true;
+}
+
+void StudioApplication::buildMainWindow() {
+  MainWindow* window = m_main.get();
+  window->installEventFilter(this);
+  connect(window, &MainWindow::studyRunnerRequested, this, &StudioApplication::openStudyRunner);
+  connect(window, &MainWindow::reviewRequested, this, &StudioApplication::openReview);
+  connect(window, &MainWindow::exportRequested, this, &StudioApplication::exportToCsv);
+  window->show();
+  if (m_options.participantWindow) window->showParticipantWindow();
+  if (m_options.autostart) QTimer::singleShot(0, window, [window] { window->startSession(); });
+}
+
+void StudioApplication::showStartMessages(int interrupted) {
+  if (interrupted <= 0) return;
+  auto* box = new QMessageBox(
+      QMessageBox::Information, tr("Interrupted runs"),
+      tr("%n run(s) ended without being closed (the application stopped during them). They are "
+         "marked interrupted; their steps up to the last second are kept.",
+         nullptr, interrupted),
+      QMessageBox::Ok, m_main.get());
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();  // not modal to the event loop: a timed run or a test goes on behind it
+}
+
+void StudioApplication::scheduleTimedQuit() {
+  if (m_options.quitAfterS <= 0) return;
+  QTimer::singleShot(static_cast<int>(m_options.quitAfterS * 1000), this, [this] {
+    if (!m_options.screenshotPath.isEmpty() && !m_main->grab().save(m_options.screenshotPath))
+      std::fprintf(stderr, "acrl-studio: cannot save %s\n", qPrintable(m_options.screenshotPath));
+    m_main->controller().stop();
+    closeEverything();
+  });
+}
+
+void StudioApplication::openStudyRunner() {
+  if (!m_main) return;
+  if (!m_runner) {
+    m_runner = new StudyRunner(*m_main, *m_consent, chosenLanguage(m_options));
+    m_runner->setAttribute(Qt::WA_DeleteOnClose);
+    m_runner->installEventFilter(this);
+  }
+  m_runner->show();
+  m_runner->raise();
+  m_runner->activateWindow();
+}
+
+void StudioApplication::openReview(const QString& path) {
+  if (!m_review) {
+    m_review = new ReviewWindow;
+    m_review->setAttribute(Qt::WA_DeleteOnClose);
+    m_review->installEventFilter(this);
+  }
+  m_review->show();
+  m_review->raise();
+  if (!path.isEmpty()) m_review->openDatabase(path);
+}
+
+void StudioApplication::exportToCsv() {
+  QWidget* parent = m_main.get();
+  const QString dir = QFileDialog::getExistingDirectory(parent, tr("Export the study database to"));
+  if (dir.isEmpty() || !m_database) return;
+  bool force = false;
+  try {
+    store::checkExportDir(dir.toStdString(), false);
+  } catch (const std::exception&) {
+    if (QMessageBox::question(
+            parent, tr("Export"),
+            tr("%1 already holds files. Replace the export files in it?").arg(dir)) !=
+        QMessageBox::Yes)
+      return;
+    force = true;
+  }
+  try {
+    const store::ExportSummary done = store::exportStudy(*m_database, 0, dir.toStdString(), force);
+    QMessageBox::information(
+        parent, tr("Export"),
+        tr("Exported %1 runs and %2 steps to %3.").arg(done.runs).arg(done.steps).arg(dir));
+  } catch (const std::exception& e) {
+    QMessageBox::warning(parent, tr("Export"), QString::fromStdString(e.what()));
+  }
+}
+
+bool StudioApplication::confirmStoppingLiveRun(const QString& title, const QString& question) {
+  SessionController& controller = m_main->controller();
+  const SessionState state = controller.status().state;
+  if (!controller.hasSession() ||
+      (state != SessionState::kRunning && state != SessionState::kPaused))
+    return true;
+  // the run must not go on unseen while the experimenter reads the question
+  const bool wasRunning = state == SessionState::kRunning;
+  if (wasRunning) controller.pause();
+  QMessageBox box(QMessageBox::Warning, title, question, QMessageBox::NoButton, m_main.get());
+  QPushButton* stop = box.addButton(tr("Stop the run"), QMessageBox::DestructiveRole);
+  QPushButton* keep = box.addButton(tr("Keep running"), QMessageBox::RejectRole);
+  box.setDefaultButton(keep);
+  box.exec();
+  if (box.clickedButton() != stop) {
+    if (wasRunning) controller.resume();
+    return false;
+  }
+  controller.stop();
+  return true;
+}
+
+QString StudioApplication::participantLeftText() const {
+  if (!m_runner || m_runner->participantId() == 0) return {};
+  const int next = m_database->nextPosition(m_runner->participantId());
+  if (next < 0) return {};
+  return tr("\n\nParticipant %1 can resume later at part %2 of 3.")
+      .arg(QString::fromStdString(m_database->participant(m_runner->participantId()).code))
+      .arg(next + 1);
+}
+
+bool StudioApplication::mayQuit() {
+  if (!m_main) return true;
+  return confirmStoppingLiveRun(
+      tr("Quit during a run?"),
+      tr("A run is live; it is paused while you decide. Quitting stops it and saves it as "
+         "aborted, with every step taken so far.") +
+          participantLeftText());
+}
+
+bool StudioApplication::mayCloseRunner() {
+  if (!m_main) return true;
+  return confirmStoppingLiveRun(
+      tr("Close the study runner during a part?"),
+      tr("A part is live; it is paused while you decide. Closing the study runner stops it and "
+         "saves it as aborted, with every step taken so far.") +
+          participantLeftText());
+}
+
+bool StudioApplication::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() != QEvent::Close || m_ending) return QObject::eventFilter(watched, event);
+  const bool isMain = m_main && watched == m_main.get();
+  const bool isRunner = m_runner && watched == m_runner.data();
+  const bool isLoneReview = !m_main && m_review && watched == m_review.data();
+  if ((isMain && !mayQuit()) || (isRunner && !mayCloseRunner())) {
+    event->ignore();
+    return true;
+  }
+  if (isMain || isLoneReview) QTimer::singleShot(0, this, &StudioApplication::closeEverything);
+  return QObject::eventFilter(watched, event);
+}
+
+void StudioApplication::closeEverything() {
+  if (m_ending) return;
+  m_ending = true;
+  if (m_main) m_main->controller().stop();
+  if (m_runner) delete m_runner.data();
+  if (m_review) delete m_review.data();
+  if (m_main) {
+    if (m_main->participantWindow()) m_main->participantWindow()->close();
+    m_main->hide();
+  }
+  emit finished();
+  QCoreApplication::quit();
+}
+
+int StudioApplication::exec() {
+  if (!start()) return 1;
+  const int code = QApplication::exec();
+  if (m_options.printTiming && m_main) printTiming();
+  return code;
+}
+
+void StudioApplication::printTiming() const {
+  timespec gui{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &gui);
+  const double guiCpuS = static_cast<double>(gui.tv_sec) + 1e-9 * static_cast<double>(gui.tv_nsec);
+  const double wallS = static_cast<double>(m_wall.elapsed()) / 1000.0;
+  const StepTimingSummary t = m_main->controller().timing();
+  std::printf(
+      "steps %lld in %.1f s; |step start - deadline|: p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
+      static_cast<long long>(t.steps), t.wallS, t.p50Ms, t.p99Ms, t.maxMs);
+  std::printf("presses %lld, longest press-to-step %.1f ms\n", static_cast<long long>(t.presses),
+              t.pressLatencyMaxMs);
+  std::printf("CPU: runner thread %.1f %% of one core, GUI thread %.1f %%\n",
+              t.wallS > 0 ? 100.0 * t.runnerCpuS / t.wallS : 0.0,
+              wallS > 0 ? 100.0 * guiCpuS / wallS : 0.0);
+}
+
+StudioCommandLine readCommandLine(const QStringList& arguments) {
+  // the language first, so that the help and the errors are in it
+  const StudioCommandLine first = parseStudioCommandLine(arguments);
+  const QString language = chosenLanguage(first.options);
+  if (!installTranslations(language) && !first.options.language.isEmpty())
+    std::fprintf(stderr, "acrl-studio: no translation for \"%s\"; using English\n",
+                 qPrintable(language));
+  return parseStudioCommandLine(arguments);
+}
+
+int printCommandLineText(const QStringList& arguments) {
+  const StudioCommandLine line = readCommandLine(arguments);
+  if (!line.error.isEmpty()) {
+    std::fprintf(stderr, "acrl-studio: %s\n", qPrintable(line.error));
+    return 2;
+  }
+  std::fputs(qPrintable(line.text), stdout);
+  return 0;
+}
+
+int refuseCommandLine(const QString& error) {
+  std::fprintf(stderr, "acrl-studio: %s\n", qPrintable(error));
+  QMessageBox::critical(nullptr, QObject::tr("ACRL Studio"),
+                        QObject::tr("ACRL Studio cannot start:\n%1").arg(error));
+  return 2;
+}
+
+}  // namespace ui
+}  // namespace acrl
