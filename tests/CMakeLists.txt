@@ -42,3 +42,12 @@ endif()
 if(NOT ACRL_CORE_ONLY)
   add_subdirectory(analysis)
 endif()
+
+# Style: no function of the widgets (ui/) or the applications (app/) is longer than 80 lines.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND NOT ACRL_CORE_ONLY)
+  add_test(NAME style_function_length
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/long_functions.py --max 80
+                   ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/app)
+  set_tests_properties(style_function_length PROPERTIES LABELS style)
+endif()
