@@ -27,11 +27,18 @@ target_link_libraries(acrl_ui_live_plots PUBLIC acrl_options acrl_session acrl_u
 add_library(acrl_ui_emg_source STATIC emg_source/emg_source_panel.cc emg_source/myo_error_text.cc)
 target_link_libraries(acrl_ui_emg_source PUBLIC acrl_ui_session acrl_emg acrl_device_myo Qt6::Widgets)
 
+# Preferences: the feedback keys' rule, the one-key capture field, and the settings, which store
+# only what the user chose
+add_library(acrl_ui_preferences STATIC preferences/feedback_keys.cc preferences/key_capture_edit.cc
+            preferences/studio_settings.cc preferences/preferences_dialog.cc)
+target_link_libraries(acrl_ui_preferences PUBLIC acrl_options acrl_ui_feedback_pad Qt6::Widgets)
+
 # the experimenter's and the participant's windows, and the About dialog
 add_library(acrl_ui_main_window STATIC main_window/main_window.cc main_window/participant_window.cc
             about/about_dialog.cc)
 target_link_libraries(acrl_ui_main_window PUBLIC acrl_ui_arm_view acrl_ui_feedback_pad acrl_ui_session
                       acrl_ui_live_plots acrl_ui_emg_source Qt6::Widgets)
+target_link_libraries(acrl_ui_main_window PUBLIC acrl_ui_preferences)
 
 # English, French and German; the .qm files are built in as resources under :/i18n. lupdate
 # reads every widget's and the application's sources for the strings.

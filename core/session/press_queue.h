@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdint>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "core/signals/feedback_source.h"
@@ -18,32 +19,70 @@ struct PressEvent {
   double appliedTimeS = 0.0;  ///< when the step that counted it took it (same clock)
 };
 
-/// Presses crossing from the GUI thread to the session runner.
+/// What became of a participant's press.
+enum class PressOutcome {
+  kAccepted,           ///< queued: it counts on the next step the runner takes
+  kRefusedPaused,      ///< the session was paused: the press is dropped, not kept for resume
+  kRefusedNoFeedback,  ///< the condition takes no human feedback (C, sim(C))
+  kRefusedNoSession,   ///< no run was live: not started yet, or already ended
+};
+
+/// Presses crossing from the GUI thread to the session runner. The queue takes a press only
+/// while it is admitting presses (setAdmission(kAccepted)); otherwise push() refuses it and
+/// says why, so a refused press can never reach a step. The runner switches the admission
+/// together with its own state (running, paused, ended), so "was the session running when the
+/// press was made" is decided once, under this queue's mutex, with the enqueue.
 ///
-/// Thread contract: push() from any thread (the GUI's); take() from the runner thread only.
-/// One mutex guards the pending list; each call holds it for a copy of a few entries.
+/// Thread contract: push(), sessionTimeS() and setAdmission() from any thread (the GUI's and
+/// the runner's); take() from the runner thread only. One mutex guards every member; each call
+/// holds it for a copy of a few entries.
 class PressQueue {
  public:
   using Clock = std::chrono::steady_clock;
 
+  /// A new queue refuses presses (kRefusedNoSession) until the runner admits them.
   explicit PressQueue(Clock::time_point sessionStart = Clock::now()) : m_start(sessionStart) {}
 
   /// Press times count from `sessionStart` from now on (the moment the session starts).
   void restartClock(Clock::time_point sessionStart = Clock::now());
 
-  /// A press of `value` made at `at`. It counts on the next step the runner takes.
-  void push(double value, Clock::time_point at = Clock::now());
+  /// Every press pushed from now on gets `outcome`; only kAccepted queues presses. Opening
+  /// the queue (kAccepted after a refusal) at `since` also refuses, with the refusal that was
+  /// in force, any later-pushed press stamped before `since`: a press made while paused stays
+  /// refused however late it arrives.
+  void setAdmission(PressOutcome outcome, Clock::time_point since = Clock::now());
 
-  /// Every press made since the last call, stamped with `step` and the time `now`, appended to
-  /// `applied`. Returns their sum and count. `applied` should have spare capacity, so the step
-  /// does not allocate.
+  /// A press of `value` made at `at`. Accepted, it counts on the next step the runner takes;
+  /// refused, it is dropped, and the outcome says why.
+  PressOutcome push(double value, Clock::time_point at = Clock::now());
+
+  /// `at` in seconds since the session started (the clock of PressEvent::pressTimeS).
+  double sessionTimeS(Clock::time_point at) const;
+
+  /// Every press accepted since the last call, stamped with `step` and the time `now`,
+  /// appended to `applied`. Returns their sum and count. `applied` should have spare capacity,
+  /// so the step does not allocate.
   Presses take(std::int64_t step, std::vector<PressEvent>& applied,
                Clock::time_point now = Clock::now());
 
  private:
-  std::mutex m_mutex;
-  Clock::time_point m_start;          // guarded by m_mutex
-  std::vector<PressEvent> m_pending;  // guarded by m_mutex
+  mutable std::mutex m_mutex;
+  Clock::time_point m_start;                                              // guarded by m_mutex
+  PressOutcome m_admission = PressOutcome::kRefusedNoSession;             // guarded by m_mutex
+  Clock::time_point m_openedAt;                                           // guarded by m_mutex
+  PressOutcome m_refusedBeforeOpening = PressOutcome::kRefusedNoSession;  // guarded by m_mutex
+  std::vector<PressEvent> m_pending;                                      // guarded by m_mutex
 };
+
+/// "accepted", "paused", "no feedback", "no session": for logs.
+const char* pressOutcomeName(PressOutcome outcome);
+
+/// The run note that records a refused press (the study database's run_notes): "press
+/// refused while paused: value +1, press_time_s 77.000". Every such note starts with
+/// kRefusedPressNotePrefix; press_time_s is on the presses table's clock.
+std::string refusedPressNote(PressOutcome outcome, double value, double pressTimeS);
+
+/// The start of every note made by refusedPressNote().
+inline constexpr const char* kRefusedPressNotePrefix = "press refused";
 
 }  // namespace acrl

@@ -20,6 +20,8 @@ SessionRunner::SessionRunner(const Parameters& params, const Condition& conditio
     : m_params(params),
       m_condition(condition),
       m_period(std::chrono::microseconds(std::llround(params.stepMs * 1000.0))),
+      m_takesFeedback(condition.feedback != FeedbackKind::kNone),
+      m_presses(presses),
       m_log(log),
       m_control(control) {
   if (const std::vector<std::string> errors = params.validate(); !errors.empty())
@@ -36,8 +38,7 @@ SessionRunner::SessionRunner(const Parameters& params, const Condition& conditio
     trainer = std::make_unique<SimulatedTrainer>(params.trainer, params.feedback,
                                                  params.task.reward.thresholdRad, seed);
   // in sim(C+F) the person at the screen may click along with the simulated trainer
-  const bool countLive = condition.feedback != FeedbackKind::kNone;
-  m_feedback = std::make_unique<SessionFeedback>(presses, countLive, std::move(trainer),
+  m_feedback = std::make_unique<SessionFeedback>(presses, m_takesFeedback, std::move(trainer),
                                                  params.stepMs / 1000.0);
   m_arm = makeArm(params);
   m_run = std::make_unique<Run>(m_params, *m_arm, *m_control, *m_feedback, seed);
@@ -54,6 +55,7 @@ void SessionRunner::start() {
   const std::lock_guard<std::mutex> lock(m_mutex);
   if (m_status.state != SessionState::kReady) return;
   m_status.state = SessionState::kRunning;
+  admitPresses();
   m_thread = std::thread([this] { loop(); });
 }
 
@@ -62,6 +64,7 @@ void SessionRunner::pause() {
   if (m_status.state != SessionState::kRunning) return;
   m_status.state = SessionState::kPaused;
   m_status.pauseReason.clear();
+  admitPresses();
   m_wake.notify_all();
 }
 
@@ -79,12 +82,25 @@ void SessionRunner::stop() {
   const std::lock_guard<std::mutex> lock(m_mutex);
   if (ended()) return;
   m_status.state = SessionState::kStopped;
+  admitPresses();
   m_wake.notify_all();
 }
 
 bool SessionRunner::ended() const {
   return m_status.state == SessionState::kFinished || m_status.state == SessionState::kStopped ||
          m_status.state == SessionState::kFailed;
+}
+
+void SessionRunner::admitPresses() {
+  // one place decides, with the state it follows, so no press can slip between the two
+  PressOutcome outcome = PressOutcome::kRefusedNoSession;
+  if (!m_takesFeedback && !ended())
+    outcome = PressOutcome::kRefusedNoFeedback;
+  else if (m_status.state == SessionState::kRunning)
+    outcome = PressOutcome::kAccepted;
+  else if (m_status.state == SessionState::kPaused)
+    outcome = PressOutcome::kRefusedPaused;
+  m_presses.setAdmission(outcome);
 }
 
 SessionStatus SessionRunner::status() const {
@@ -127,6 +143,7 @@ void SessionRunner::loop() {
         } else {
           m_status.state = SessionState::kRunning;
           m_status.pauseReason.clear();
+          admitPresses();
           deadline = Clock::now() + m_period;  // the frozen clock restarts one period later
         }
         m_wake.notify_all();
@@ -143,6 +160,7 @@ void SessionRunner::loop() {
     if (const auto fault = m_control->fault()) {
       m_status.state = SessionState::kPaused;
       m_status.pauseReason = *fault;
+      admitPresses();
       m_wake.notify_all();
       continue;
     }
@@ -160,11 +178,12 @@ void SessionRunner::loop() {
     if (!error.empty()) {
       m_status.state = SessionState::kFailed;
       m_status.error = error;
+      admitPresses();
       break;
     }
     for (const PressEvent& p : m_feedback->lastStepPresses()) {
       if (p.simulated) continue;
-      ++m_presses;
+      ++m_pressCount;
       m_pressLatencyMaxMs = std::max(m_pressLatencyMaxMs, 1000.0 * (p.appliedTimeS - p.pressTimeS));
     }
     m_runnerCpuS = threadCpuSeconds();
@@ -176,6 +195,7 @@ void SessionRunner::loop() {
     deadline += m_period;
     if (m_run->done()) {
       m_status.state = SessionState::kFinished;
+      admitPresses();
       break;
     }
   }
@@ -193,7 +213,7 @@ StepTimingSummary SessionRunner::timing() const {
     const std::lock_guard<std::mutex> lock(m_mutex);
     out.runnerCpuS = m_runnerCpuS;
     out.wallS = m_wallS;
-    out.presses = m_presses;
+    out.presses = m_pressCount;
     out.pressLatencyMaxMs = m_pressLatencyMaxMs;
   }
   out.steps = static_cast<std::int64_t>(deviations.size());

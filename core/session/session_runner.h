@@ -56,6 +56,13 @@ struct StepTimingSummary {
 /// Each step reads the control source, takes the presses made since the previous step, steps
 /// the environment and the agent, and appends the record to the SessionLog.
 ///
+/// Presses: the runner sets the PressQueue's admission with every change of its state, under
+/// its mutex: the queue accepts presses only while the session is running in a condition with
+/// human feedback, and refuses them (kRefusedPaused, kRefusedNoFeedback, kRefusedNoSession)
+/// otherwise. A press made while paused is therefore never applied, not even after resume. A
+/// press accepted just before a pause counts on the first step after resume: the pause froze
+/// the environment, so that is the step that follows the moment it judged.
+///
 /// A pause freezes the step counter, and with it the target trajectory and the environment
 /// clock: resuming continues at the next step, one period after resume(). If the control source
 /// reports a fault (a lost Myo link), the runner pauses itself and says why; resume() is refused
@@ -96,11 +103,14 @@ class SessionRunner {
  private:
   using Clock = std::chrono::steady_clock;
   void loop();
-  bool ended() const;  // m_mutex held
+  bool ended() const;   // m_mutex held
+  void admitPresses();  // m_mutex held: the press queue's admission for m_status.state
 
   const Parameters m_params;
   const Condition m_condition;
   const std::chrono::microseconds m_period;
+  const bool m_takesFeedback;  // the condition counts the participant's presses
+  PressQueue& m_presses;
   SessionLog& m_log;
 
   // used only on the runner thread after start()
@@ -118,7 +128,7 @@ class SessionRunner {
   std::int64_t m_timedSteps = 0;     // guarded by m_mutex
   double m_runnerCpuS = 0.0;         // guarded by m_mutex
   double m_wallS = 0.0;              // guarded by m_mutex
-  std::int64_t m_presses = 0;        // guarded by m_mutex
+  std::int64_t m_pressCount = 0;     // guarded by m_mutex
   double m_pressLatencyMaxMs = 0.0;  // guarded by m_mutex
   std::thread m_thread;
 };

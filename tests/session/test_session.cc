@@ -1,5 +1,6 @@
-// The live session: presses count once on the next step, pause/resume keeps the step indices
-// contiguous, a faulty control source pauses the run, and every reader sees each record once.
+// The live session: presses count once on the next step, presses made while paused are refused
+// and never applied, pause/resume keeps the step indices contiguous, a faulty control source
+// pauses the run, and every reader sees each record once.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -55,8 +56,9 @@ std::vector<StepRecord> readAll(SessionLog& log, int reader,
 
 TEST(PressQueue, TakeReturnsEachPressOnceStampedWithTheStep) {
   PressQueue queue;
-  queue.push(1.0);
-  queue.push(-0.5);
+  queue.setAdmission(PressOutcome::kAccepted);
+  EXPECT_EQ(queue.push(1.0), PressOutcome::kAccepted);
+  EXPECT_EQ(queue.push(-0.5), PressOutcome::kAccepted);
   std::vector<PressEvent> applied;
   const Presses first = queue.take(7, applied);
   EXPECT_EQ(first.count, 2);
@@ -71,10 +73,58 @@ TEST(PressQueue, TakeReturnsEachPressOnceStampedWithTheStep) {
 TEST(PressQueue, PressTimeIsMeasuredFromTheSessionStart) {
   const auto start = std::chrono::steady_clock::now();
   PressQueue queue(start);
+  queue.setAdmission(PressOutcome::kAccepted, start);
   queue.push(1.0, start + 1500ms);
   std::vector<PressEvent> applied;
   queue.take(0, applied);
   EXPECT_DOUBLE_EQ(applied.at(0).pressTimeS, 1.5);
+}
+
+TEST(PressQueue, ANewQueueRefusesPressesUntilTheRunAdmitsThem) {
+  PressQueue queue;
+  EXPECT_EQ(queue.push(1.0), PressOutcome::kRefusedNoSession);
+  std::vector<PressEvent> applied;
+  EXPECT_EQ(queue.take(0, applied).count, 0);
+  EXPECT_TRUE(applied.empty());
+}
+
+TEST(PressQueue, APressRefusedWhilePausedIsNotKeptForTheResume) {
+  const auto start = std::chrono::steady_clock::now();
+  PressQueue queue(start);
+  queue.setAdmission(PressOutcome::kAccepted, start);
+  queue.setAdmission(PressOutcome::kRefusedPaused, start + 1s);
+  EXPECT_EQ(queue.push(1.0, start + 2s), PressOutcome::kRefusedPaused);
+  EXPECT_EQ(queue.push(-0.5, start + 3s), PressOutcome::kRefusedPaused);
+  queue.setAdmission(PressOutcome::kAccepted, start + 10s);
+  std::vector<PressEvent> applied;
+  EXPECT_EQ(queue.take(300, applied).count, 0);
+  EXPECT_TRUE(applied.empty());
+}
+
+TEST(PressQueue, APressStampedInThePauseStaysRefusedAfterTheResume) {
+  // made at 5 s, in the pause from 1 s to 10 s, but pushed only after the resume
+  const auto start = std::chrono::steady_clock::now();
+  PressQueue queue(start);
+  queue.setAdmission(PressOutcome::kAccepted, start);
+  queue.setAdmission(PressOutcome::kRefusedPaused, start + 1s);
+  queue.setAdmission(PressOutcome::kAccepted, start + 10s);
+  EXPECT_EQ(queue.push(1.0, start + 5s), PressOutcome::kRefusedPaused);
+  EXPECT_EQ(queue.push(-0.5, start + 11s), PressOutcome::kAccepted);
+  std::vector<PressEvent> applied;
+  const Presses taken = queue.take(4, applied);
+  EXPECT_EQ(taken.count, 1);
+  EXPECT_DOUBLE_EQ(taken.value, -0.5);
+  EXPECT_DOUBLE_EQ(applied.at(0).pressTimeS, 11.0);
+}
+
+TEST(PressQueue, ARefusedPressIsNotedWithItsReasonValueAndTime) {
+  EXPECT_EQ(refusedPressNote(PressOutcome::kRefusedPaused, 1.0, 77.0),
+            "press refused while paused: value +1, press_time_s 77.000");
+  EXPECT_EQ(refusedPressNote(PressOutcome::kRefusedNoFeedback, -0.5, 12.3456),
+            "press refused (the condition takes no feedback): value -0.5, press_time_s 12.346");
+  EXPECT_EQ(
+      refusedPressNote(PressOutcome::kRefusedPaused, 1.0, 1.0).rfind(kRefusedPressNotePrefix, 0),
+      0u);
 }
 
 TEST(SessionLog, EveryReaderGetsEachRecordExactlyOnce) {
@@ -129,7 +179,7 @@ TEST(SessionRunner, APressCountsOnExactlyOneStep) {
   runner.start();
   ASSERT_TRUE(waitFor([&] { return log.size() >= 10; }));
   const std::int64_t before = log.size();
-  presses.push(1.0);
+  EXPECT_EQ(presses.push(1.0), PressOutcome::kAccepted);
   ASSERT_TRUE(waitFor([&] { return log.size() >= before + 5; }));
   runner.stop();
   ASSERT_TRUE(runner.waitUntilDone(5s));
@@ -164,8 +214,8 @@ TEST(SessionRunner, PressesDoNotCountInConditionsWithoutFeedback) {
   SessionRunner runner(shortRun(30), *findCondition("C"), 3, &control, presses, log);
   runner.start();
   ASSERT_TRUE(waitFor([&] { return log.size() >= 5; }));
-  presses.push(1.0);
-  presses.push(-0.5);
+  EXPECT_EQ(presses.push(1.0), PressOutcome::kRefusedNoFeedback);
+  EXPECT_EQ(presses.push(-0.5), PressOutcome::kRefusedNoFeedback);
   ASSERT_TRUE(runner.waitUntilDone(10s));
   std::vector<PressEvent> pressLog;
   for (const StepRecord& r : readAll(log, reader, &pressLog)) EXPECT_EQ(r.pressCount, 0);
@@ -214,6 +264,125 @@ TEST(SessionRunner, ALostSourcePausesWithAReasonAndResumesOnlyWhenBack) {
   runner.stop();
   ASSERT_TRUE(runner.waitUntilDone(5s));
   EXPECT_EQ(runner.status().state, SessionState::kStopped);
+}
+
+TEST(SessionRunner, PressesWhilePausedAreRefusedAndNeverApplied) {
+  // F: simulated control, the participant's feedback only, so h comes from presses alone
+  PressQueue presses;
+  SessionLog log(400);
+  const int reader = log.addReader();
+  SessionRunner runner(shortRun(400), *findCondition("F"), 4, nullptr, presses, log);
+  EXPECT_EQ(presses.push(1.0), PressOutcome::kRefusedNoSession);  // not started yet
+  runner.start();
+  ASSERT_TRUE(waitFor([&] { return log.size() >= 20; }));
+  runner.pause();
+  std::this_thread::sleep_for(50ms);  // let a step in flight land
+  const std::int64_t frozen = log.size();
+  EXPECT_EQ(presses.push(1.0), PressOutcome::kRefusedPaused);
+  EXPECT_EQ(presses.push(1.0), PressOutcome::kRefusedPaused);
+  std::this_thread::sleep_for(100ms);
+  ASSERT_TRUE(runner.resume());
+  ASSERT_TRUE(waitFor([&] { return log.size() >= frozen + 20; }));
+  runner.stop();
+  ASSERT_TRUE(runner.waitUntilDone(5s));
+
+  std::vector<PressEvent> pressLog;
+  const auto records = readAll(log, reader, &pressLog);
+  EXPECT_TRUE(pressLog.empty());
+  EXPECT_EQ(runner.timing().presses, 0);
+  // no press anywhere: h_t = presses_t + smear * h_(t-1) stays 0, the first step after the
+  // resume (the step "frozen") included, where the old queue put a +2 spike
+  ASSERT_GT(records.size(), static_cast<std::size_t>(frozen + 1));
+  for (const StepRecord& r : records) {
+    EXPECT_EQ(r.pressCount, 0) << "step " << r.step;
+    EXPECT_EQ(r.presses, 0.0) << "step " << r.step;
+    EXPECT_EQ(r.rewardHuman, 0.0) << "step " << r.step;
+  }
+}
+
+TEST(SessionRunner, APressAfterTheResumeCountsOnceAsBefore) {
+  PressQueue presses;
+  SessionLog log(400);
+  const int reader = log.addReader();
+  SessionRunner runner(shortRun(400), *findCondition("F"), 4, nullptr, presses, log);
+  runner.start();
+  ASSERT_TRUE(waitFor([&] { return log.size() >= 10; }));
+  runner.pause();
+  EXPECT_EQ(presses.push(-0.5), PressOutcome::kRefusedPaused);
+  ASSERT_TRUE(runner.resume());
+  const std::int64_t resumedAt = log.size();  // the first step after the resume, to come
+  EXPECT_EQ(presses.push(1.0), PressOutcome::kAccepted);
+  ASSERT_TRUE(waitFor([&] { return log.size() >= resumedAt + 5; }));
+  runner.stop();
+  ASSERT_TRUE(runner.waitUntilDone(5s));
+  std::vector<PressEvent> pressLog;
+  const auto records = readAll(log, reader, &pressLog);
+  ASSERT_EQ(pressLog.size(), 1u);
+  EXPECT_DOUBLE_EQ(pressLog[0].value, 1.0);
+  // pushed after resume() returned, before or during the first step after it
+  EXPECT_GE(pressLog[0].appliedStep, resumedAt);
+  EXPECT_LE(pressLog[0].appliedStep, resumedAt + 1);
+  EXPECT_EQ(records.at(static_cast<std::size_t>(pressLog[0].appliedStep)).presses, 1.0);
+}
+
+TEST(SessionRunner, ASelfPauseRefusesPressesFromTheMomentItShows) {
+  PressQueue presses;
+  SessionLog log(400);
+  const int reader = log.addReader();
+  SwitchableControl control;
+  SessionRunner runner(shortRun(400), *findCondition("CF"), 9, &control, presses, log);
+  runner.start();
+  ASSERT_TRUE(waitFor([&] { return log.size() >= 5; }));
+  control.broken = true;
+  ASSERT_TRUE(waitFor([&] { return runner.status().state == SessionState::kPaused; }));
+  // the runner changed its state and the queue's admission in one step: no window between
+  EXPECT_EQ(presses.push(1.0), PressOutcome::kRefusedPaused);
+  control.broken = false;
+  ASSERT_TRUE(runner.resume());
+  const std::int64_t resumedAt = log.size();
+  ASSERT_TRUE(waitFor([&] { return log.size() >= resumedAt + 5; }));
+  runner.stop();
+  ASSERT_TRUE(runner.waitUntilDone(5s));
+  std::vector<PressEvent> pressLog;
+  for (const StepRecord& r : readAll(log, reader, &pressLog)) EXPECT_EQ(r.pressCount, 0);
+  EXPECT_TRUE(pressLog.empty());
+}
+
+TEST(SessionRunner, EveryAcceptedPressIsAppliedOnceAndNoRefusedOneEver) {
+  // a press thread races pauses and resumes: each press carries its own value, so the log
+  // shows exactly which ones were applied
+  PressQueue presses;
+  SessionLog log(2000);
+  const int reader = log.addReader();
+  SessionRunner runner(shortRun(2000), *findCondition("F"), 2, nullptr, presses, log);
+  runner.start();
+  std::atomic<bool> pressing{true};
+  std::vector<double> accepted, refused;
+  std::thread presser([&] {
+    for (int n = 1; pressing; ++n) {
+      (presses.push(n) == PressOutcome::kAccepted ? accepted : refused).push_back(n);
+      std::this_thread::sleep_for(1ms);
+    }
+  });
+  for (int cycle = 0; cycle < 8; ++cycle) {
+    std::this_thread::sleep_for(40ms);
+    runner.pause();
+    std::this_thread::sleep_for(40ms);
+    ASSERT_TRUE(runner.resume());
+  }
+  pressing = false;
+  presser.join();
+  const std::int64_t last = log.size();
+  ASSERT_TRUE(waitFor([&] { return log.size() >= last + 3; }));  // the last accepted ones land
+  runner.stop();
+  ASSERT_TRUE(runner.waitUntilDone(5s));
+  std::vector<PressEvent> pressLog;
+  readAll(log, reader, &pressLog);
+  std::vector<double> applied;
+  for (const PressEvent& p : pressLog) applied.push_back(p.value);
+  EXPECT_EQ(applied, accepted);  // in order, none lost, none twice
+  EXPECT_FALSE(refused.empty()) << "the pauses refused nothing: the test did not race";
+  EXPECT_FALSE(accepted.empty());
 }
 
 TEST(SessionRunner, HumanControlWithoutASourceIsRefused) {

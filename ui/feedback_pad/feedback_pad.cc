@@ -15,7 +15,8 @@ QString buttonStyle(const char* colour, bool lit) {
   const QColor base(colour);
   const QString face = lit ? base.lighter(185).name() : base.name();
   const QString text = lit ? base.darker(130).name() : QString("white");
-  const QString rim = lit ? QString("6px solid %1").arg(base.name()) : QString("6px solid transparent");
+  const QString rim =
+      lit ? QString("6px solid %1").arg(base.name()) : QString("6px solid transparent");
   return QString(
              "QPushButton { background: %1; color: %2; border-radius: 14px; border: %3; "
              "font-size: 28pt; font-weight: bold; padding: 12px; }"
@@ -86,12 +87,15 @@ void FeedbackPad::flash(Button button) {
   restyle();
 }
 
+bool FeedbackPad::isLit(Button button) const {
+  return (button == Button::kReward ? m_rewardFlash : m_punishFlash).isActive();
+}
+
 void FeedbackPad::fire(Button button) {
   const qint64 now = std::chrono::duration_cast<std::chrono::nanoseconds>(
                          std::chrono::steady_clock::now().time_since_epoch())
                          .count();
   emit pressed(button, now);
-  flash(button);
 }
 
 void FeedbackPad::restyle() {

@@ -10,11 +10,13 @@ namespace acrl {
 namespace ui {
 
 /// The participant's two big feedback buttons, REWARD (green) and PUNISH (red), each with a
-/// keyboard shortcut and a short flash when it fires. A press is reported the moment the button
-/// goes down (not on release), stamped with the steady clock, so that it counts on the very
-/// next control step.
+/// keyboard shortcut and a short flash. A press is reported the moment the button goes down
+/// (not on release), stamped with the steady clock, so that it counts on the very next control
+/// step.
 ///
-/// The pad decides nothing: what a press is worth, and whether it counts, is the session's.
+/// The pad decides nothing: what a press is worth, and whether it counts, is the session's. So
+/// it does not flash on its own press: whoever learns that the press counted calls flash(), and
+/// a refused press (while paused, say) leaves the button dark.
 /// Thread contract: GUI thread only.
 class FeedbackPad : public QWidget {
   Q_OBJECT
@@ -32,8 +34,10 @@ class FeedbackPad : public QWidget {
   void setShortcuts(const QKeySequence& reward, const QKeySequence& punish);
   /// Disabled in conditions without human feedback; `why` becomes the tooltip.
   void setFeedbackEnabled(bool enabled, const QString& why = {});
-  /// Flashes a button without a press, e.g. to show the simulated trainer's feedback.
+  /// Flashes a button: a press that counted, or the simulated trainer's feedback.
   void flash(Button button);
+  /// True while `button` shows its flash.
+  bool isLit(Button button) const;
 
   QPushButton* rewardButton() const { return m_reward; }
   QPushButton* punishButton() const { return m_punish; }

@@ -3,16 +3,8 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDialog>
-#include <QDialogButtonBox>
-#include <QFileDialog>
-#include <QFormLayout>
-#include <QHBoxLayout>
-#include <QKeySequenceEdit>
-#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QPushButton>
-#include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
@@ -21,6 +13,7 @@
 #include "ui/about/about_dialog.h"
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/live_plots/live_plots.h"
+#include "ui/preferences/preferences_dialog.h"
 
 namespace acrl {
 namespace ui {
@@ -233,11 +226,13 @@ void MainWindow::showParticipantWindow() {
 void MainWindow::onPress(FeedbackPad::Button button, qint64 steadyNs) {
   const FeedbackConfig& f =
       m_controller.hasSession() ? m_controller.params().feedback : m_options.params.feedback;
-  m_controller.press(button == FeedbackPad::Button::kReward ? f.rewardValue : f.punishValue,
-                     steadyNs);
-  // the press shows on both windows' pads
-  FeedbackPad* other = sender() == m_pad ? (m_participant ? m_participant->pad() : nullptr) : m_pad;
-  if (other) other->flash(button);
+  const PressOutcome outcome = m_controller.press(
+      button == FeedbackPad::Button::kReward ? f.rewardValue : f.punishValue, steadyNs);
+  // only a press that counts lights the pads, on both windows; a refused one (paused, no
+  // live run) leaves them dark, and a live run's record lists it
+  if (outcome != PressOutcome::kAccepted) return;
+  m_pad->flash(button);
+  if (m_participant) m_participant->pad()->flash(button);
 }
 
 void MainWindow::onBatch(const std::vector<StepRecord>& records,
@@ -342,45 +337,14 @@ void MainWindow::refreshStatus() {
 }
 
 void MainWindow::editPreferences() {
-  QDialog dialog(this);
-  dialog.setWindowTitle(tr("Preferences"));
-  auto* form = new QFormLayout(&dialog);
-  auto* reward = new QKeySequenceEdit(m_options.rewardKey, &dialog);
-  auto* punish = new QKeySequenceEdit(m_options.punishKey, &dialog);
-  form->addRow(tr("REWARD shortcut:"), reward);
-  form->addRow(tr("PUNISH shortcut:"), punish);
-  // the database in use stays until the next start; the setting says which one that opens
-  QSettings settings;
-  auto* databasePath = new QLineEdit(
-      settings.value("storage/database", QString::fromStdString(m_database.path())).toString(),
-      &dialog);
-  auto* browse = new QPushButton(tr("Browse…"), &dialog);
-  connect(browse, &QPushButton::clicked, &dialog, [&dialog, databasePath] {
-    const QString file = QFileDialog::getSaveFileName(
-        &dialog, tr("Study database"), databasePath->text(), tr("Study databases (*.sqlite *.db)"),
-        nullptr, QFileDialog::DontConfirmOverwrite);
-    if (!file.isEmpty()) databasePath->setText(file);
-  });
-  auto* databaseRow = new QHBoxLayout;
-  databaseRow->addWidget(databasePath, 1);
-  databaseRow->addWidget(browse);
-  form->addRow(tr("Study database:"), databaseRow);
-  form->addRow(new QLabel(tr("In use now: %1. A change applies from the next start.")
-                              .arg(QString::fromStdString(m_database.path())),
-                          &dialog));
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-  form->addRow(buttons);
-  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  StudioSettings settings;
+  PreferencesDialog dialog(settings, QString::fromStdString(m_database.path()),
+                           FeedbackKeys::reservedBy(*this), this);
   if (dialog.exec() != QDialog::Accepted) return;
-  if (!reward->keySequence().isEmpty()) m_options.rewardKey = reward->keySequence();
-  if (!punish->keySequence().isEmpty()) m_options.punishKey = punish->keySequence();
+  m_options.rewardKey = dialog.rewardKey();
+  m_options.punishKey = dialog.punishKey();
   m_pad->setShortcuts(m_options.rewardKey, m_options.punishKey);
   if (m_participant) m_participant->pad()->setShortcuts(m_options.rewardKey, m_options.punishKey);
-  if (!databasePath->text().trimmed().isEmpty())
-    settings.setValue("storage/database", databasePath->text().trimmed());
-  settings.setValue("feedback/rewardKey", m_options.rewardKey.toString());
-  settings.setValue("feedback/punishKey", m_options.punishKey.toString());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

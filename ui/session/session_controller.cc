@@ -68,6 +68,7 @@ bool SessionController::prepare(SessionSetup setup, QString* error) {
   m_participantId = setup.participantId;
   m_orderPosition = setup.orderPosition;
   m_runId = 0;
+  m_unsavedNotes.clear();
   m_lastState = SessionState::kReady;
   emit stateChanged(m_lastState);
   return true;
@@ -111,10 +112,30 @@ void SessionController::stop() {
   poll();
 }
 
-void SessionController::press(double value, qint64 steadyNs) {
-  if (!m_presses) return;
+PressOutcome SessionController::press(double value, qint64 steadyNs) {
+  if (!m_presses) return PressOutcome::kRefusedNoSession;
   const PressQueue::Clock::time_point at{std::chrono::nanoseconds(steadyNs)};
-  m_presses->push(value, at);
+  // the queue decides, atomically with the runner's state: no press made while paused can wait
+  // for the resume
+  const PressOutcome outcome = m_presses->push(value, at);
+  const bool live = m_writer != nullptr;  // the run is in the database and not ended
+  if (live &&
+      (outcome == PressOutcome::kRefusedPaused || outcome == PressOutcome::kRefusedNoFeedback)) {
+    m_unsavedNotes.push_back(refusedPressNote(outcome, value, m_presses->sessionTimeS(at)));
+    saveNotes();
+  }
+  return outcome;
+}
+
+void SessionController::saveNotes() {
+  try {
+    while (!m_unsavedNotes.empty()) {
+      m_database.addNote(m_runId, m_unsavedNotes.front());
+      m_unsavedNotes.erase(m_unsavedNotes.begin());
+    }
+  } catch (const std::exception&) {
+    // a locked or full disk: the notes wait for the next poll, as the writer's rows do
+  }
 }
 
 void SessionController::pushEmg(const std::vector<store::EmgRow>& samples) {
@@ -139,6 +160,7 @@ std::string SessionController::controlName() const {
 
 void SessionController::poll() {
   if (!m_runner) return;
+  if (!m_unsavedNotes.empty()) saveNotes();
   SessionBatch fresh = m_log->read(m_guiReader);
   for (const StepRecord& r : fresh.records) m_metrics.add(r);
   if (!fresh.records.empty() || !fresh.presses.empty()) emit batch(fresh.records, fresh.presses);
@@ -155,6 +177,7 @@ void SessionController::poll() {
 void SessionController::end() {
   m_timer.stop();
   if (!m_writer) return;
+  saveNotes();
   const SessionStatus s = m_runner->status();
   if (s.state == SessionState::kFinished)
     m_writer->finish("complete");

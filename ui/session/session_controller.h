@@ -69,8 +69,13 @@ class SessionController : public QObject {
   bool resume();
   void stop();
 
-  /// A press from either window: counts on the next step if the condition takes feedback.
-  void press(double value, qint64 steadyNs);
+  /// A press of `value` from either window, made at `steadyNs` (steady_clock's time since its
+  /// epoch). Accepted only while the run is running in a condition with human feedback: it
+  /// then counts on the next step. Otherwise it is dropped, never kept for later, and the
+  /// outcome says why; a press refused while a run is live (paused, or a condition without
+  /// feedback) goes on the run's record as a run note (refusedPressNote(): "press refused
+  /// while paused: value +1, press_time_s 77.000").
+  PressOutcome press(double value, qint64 steadyNs);
   /// Raw Myo samples, stored with the running run (dropped when no run is being written).
   void pushEmg(const std::vector<store::EmgRow>& samples);
 
@@ -93,6 +98,7 @@ class SessionController : public QObject {
  private:
   void poll();
   void end();
+  void saveNotes();  // writes m_unsavedNotes to the run; what fails waits for the next poll
 
   store::StudyDatabase& m_database;
   Parameters m_params;
@@ -108,6 +114,7 @@ class SessionController : public QObject {
   std::int64_t m_participantId = 0;
   int m_orderPosition = -1;
   int m_guiReader = -1;
+  std::vector<std::string> m_unsavedNotes;  // refused presses not yet in the database
   LiveMetrics m_metrics;
   SessionState m_lastState = SessionState::kReady;
   QTimer m_timer;
