@@ -19,3 +19,4 @@ target_compile_definitions(test_study_runner PRIVATE ACRL_SCREENSHOT_DIR="${CMAK
 acrl_add_qt_test(test_review_window acrl_ui_review)
 target_include_directories(test_review_window PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_review_window PRIVATE ACRL_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")
+acrl_add_qt_test(test_preferences acrl_ui_preferences acrl_ui_main_window)

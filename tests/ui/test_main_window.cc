@@ -2,8 +2,11 @@
 // press to the next step's record, the buttons follow the condition, pause/resume keeps the
 // step indices contiguous, and a screenshot of a running demo session is saved.
 #include <QSignalSpy>
+#include <QSqlDatabase>
+#include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <chrono>
 
 #include "core/store/study_database.h"
 #include "ui/emg_source/emg_source_panel.h"
@@ -56,6 +59,27 @@ class MainWindowTest : public QObject {
     for (const StepRecord& r : records)
       if (r.pressCount > 0) steps.push_back(r.step);
     return steps;
+  }
+
+  // The run's notes, as an export reader finds them in the study database.
+  QStringList runNotes(std::int64_t runId) {
+    QStringList notes;
+    {
+      QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", "notes-reader");
+      db.setDatabaseName(m_dir.filePath("study.sqlite"));
+      if (!db.open()) return notes;
+      QSqlQuery q(db);
+      q.prepare("SELECT note FROM run_notes WHERE run_id = ? ORDER BY id");
+      q.addBindValue(QVariant::fromValue<qlonglong>(runId));
+      q.exec();
+      while (q.next()) notes << q.value(0).toString();
+    }
+    QSqlDatabase::removeDatabase("notes-reader");
+    return notes;
+  }
+
+  static double secondsSince(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   }
 
   void checkOnePressOnTheNextStep(double value, const std::function<void()>& press) {
@@ -145,6 +169,71 @@ class MainWindowTest : public QObject {
     m_window->controller().stop();
     for (std::size_t t = 0; t < m_seen.records.size(); ++t)
       QCOMPARE(m_seen.records[t].step, static_cast<std::int64_t>(t));
+  }
+
+  void pressesWhilePausedAreRefusedUnlitUncountedAndNoted() {
+    open("F");
+    const auto started = std::chrono::steady_clock::now();
+    QVERIFY(m_window->startSession());
+    waitForSteps(10);
+    m_window->togglePause();
+    QTRY_VERIFY(m_window->controller().status().state == SessionState::kPaused);
+    QTest::qWait(60);  // the last batch before the pause
+    const double pausedAfterS = 0.030 * static_cast<double>(m_window->controller().status().step);
+    ui::FeedbackPad* pad = m_window->pad();
+    for (int n = 0; n < 2; ++n) {
+      QTest::mouseClick(pad->rewardButton(), Qt::LeftButton);
+      QVERIFY2(!pad->isLit(ui::FeedbackPad::Button::kReward), "a refused press flashed");
+    }
+    const double pressedBeforeS = secondsSince(started);
+    QTest::qWait(100);
+    m_window->togglePause();
+    QTRY_VERIFY(m_window->controller().status().state == SessionState::kRunning);
+    const std::size_t resumedAt = m_seen.records.size();
+    waitForSteps(resumedAt + 20);
+    m_window->controller().stop();
+    QTRY_VERIFY(m_window->controller().status().state == SessionState::kStopped);
+    QTest::qWait(60);
+    // not applied at the resume, not counted, not in the presses
+    QVERIFY(stepsWithPresses(m_seen.records).empty());
+    for (const StepRecord& r : m_seen.records) QCOMPARE(r.rewardHuman, 0.0);
+    QVERIFY(m_seen.presses.empty());
+    QCOMPARE(m_window->controller().metrics().feedbackCount(), std::int64_t(0));
+    // on the run's record: two refused presses, each with its time in the pause
+    const QStringList notes = runNotes(m_window->controller().runId());
+    QCOMPARE(notes.size(), 2);
+    for (const QString& note : notes) {
+      QVERIFY2(note.startsWith("press refused while paused: value +1, press_time_s "),
+               qPrintable(note));
+      const double timeS = note.section(' ', -1).toDouble();
+      QVERIFY2(timeS >= pausedAfterS && timeS <= pressedBeforeS, qPrintable(note));
+    }
+  }
+
+  void aPressAfterTheResumeLightsThePadAndCounts() {
+    open("F");
+    QVERIFY(m_window->startSession());
+    waitForSteps(5);
+    m_window->togglePause();
+    QTRY_VERIFY(m_window->controller().status().state == SessionState::kPaused);
+    m_window->togglePause();
+    QTRY_VERIFY(m_window->controller().status().state == SessionState::kRunning);
+    QTest::mouseClick(m_window->pad()->punishButton(), Qt::LeftButton);
+    QVERIFY(m_window->pad()->isLit(ui::FeedbackPad::Button::kPunish));
+    QVERIFY(!m_window->pad()->isLit(ui::FeedbackPad::Button::kReward));
+    waitForSteps(m_seen.records.size() + 5);
+    m_window->controller().stop();
+    QTRY_VERIFY(m_window->controller().status().state == SessionState::kStopped);
+    QTest::qWait(60);
+    QCOMPARE(stepsWithPresses(m_seen.records).size(), std::size_t(1));
+    QVERIFY(runNotes(m_window->controller().runId()).isEmpty());
+  }
+
+  void aPressWithNoLiveRunIsRefusedAndUnlit() {
+    open("F");
+    QCOMPARE(m_window->controller().press(1.0, 0), PressOutcome::kRefusedNoSession);
+    QTest::mouseClick(m_window->pad()->rewardButton(), Qt::LeftButton);
+    QVERIFY(!m_window->pad()->isLit(ui::FeedbackPad::Button::kReward));
   }
 
   void aRunningDemoSessionIsSavedAsAScreenshot() {

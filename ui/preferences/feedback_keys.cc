@@ -14,7 +14,7 @@ std::optional<KeyClash> checkOne(FeedbackPad::Button button, const QKeySequence&
                                  const QList<ReservedKey>& reserved) {
   if (!FeedbackKeys::isOneKey(key)) return KeyClash{KeyClash::Kind::kNotOneKey, button, key, {}};
   for (const ReservedKey& r : reserved)
-    if (r.key.matches(key) != QKeySequence::NoMatch)
+    if (key.matches(r.key) != QKeySequence::NoMatch)  // equal, or a chord's first key
       return KeyClash{KeyClash::Kind::kApplicationKey, button, key, r.owner};
   return std::nullopt;
 }
