@@ -32,3 +32,4 @@ set_tests_properties(studio_help_without_display PROPERTIES LABELS ui
                      PASS_REGULAR_EXPRESSION "--review.*--database.*EXIT-0")
 set_tests_properties(studio_version_without_display PROPERTIES LABELS ui
                      PASS_REGULAR_EXPRESSION "acrl-studio 0\\.1\\.0.*EXIT-0")
+acrl_add_qt_test(test_preferences acrl_ui_preferences acrl_ui_main_window)
