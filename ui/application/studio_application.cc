@@ -7,9 +7,9 @@
 #include <QFileDialog>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QSettings>
 #include <QTimer>
 #include <cstdio>
+#include <tuple>
 
 #include "core/io/json.h"
 #include "core/io/text_file.h"
@@ -19,6 +19,7 @@
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/i18n/translations.h"
 #include "ui/main_window/main_window.h"
+#include "ui/preferences/studio_settings.h"
 #include "ui/review/review_window.h"
 #include "ui/study/study_runner.h"
 
@@ -49,11 +50,8 @@ bool StudioApplication::start() {
   windowOptions.conditionCode = m_options.conditionCode;
   windowOptions.seed = m_options.seed;
   windowOptions.version = QCoreApplication::applicationVersion();
-  const QSettings settings;
-  windowOptions.rewardKey = QKeySequence(
-      settings.value("feedback/rewardKey", windowOptions.rewardKey.toString()).toString());
-  windowOptions.punishKey = QKeySequence(
-      settings.value("feedback/punishKey", windowOptions.punishKey.toString()).toString());
+  std::tie(windowOptions.rewardKey, windowOptions.punishKey) =
+      StudioSettings().feedbackKeysOrDefault();
   m_main = std::make_unique<MainWindow>(*m_database, new EmgSourcePanel(m_options.emgSource),
                                         windowOptions);
   buildMainWindow();

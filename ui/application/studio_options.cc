@@ -5,11 +5,10 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QLocale>
-#include <QSettings>
-#include <QStandardPaths>
 #include <cstring>
 
 #include "core/study/conditions.h"
+#include "ui/preferences/studio_settings.h"
 
 namespace acrl {
 namespace ui {
@@ -77,16 +76,11 @@ struct OptionSet {
 
 // The stores: the command line's paths, else the settings', else the per-user data folder.
 QString checkStores(const QCommandLineParser& parser, const OptionSet& set, StudioOptions& o) {
-  const QSettings settings;
-  const QString dataDir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+  const StudioSettings settings;
   o.databasePath =
-      parser.isSet(set.database)
-          ? parser.value(set.database)
-          : settings.value("storage/database", QDir(dataDir).filePath("study.sqlite")).toString();
+      parser.isSet(set.database) ? parser.value(set.database) : settings.databasePathOrDefault();
   o.consentPath =
-      parser.isSet(set.consent)
-          ? parser.value(set.consent)
-          : settings.value("storage/consent", QDir(dataDir).filePath("consent.sqlite")).toString();
+      parser.isSet(set.consent) ? parser.value(set.consent) : settings.consentPathOrDefault();
   if (QFileInfo(o.consentPath).absoluteFilePath() == QFileInfo(o.databasePath).absoluteFilePath())
     return QCoreApplication::translate(
                "StudioOptions",
@@ -183,7 +177,7 @@ bool asksForTextOnly(int argc, char** argv) {
 
 QString chosenLanguage(const StudioOptions& options) {
   if (!options.language.isEmpty()) return options.language;
-  const QString saved = QSettings().value("ui/language").toString();
+  const QString saved = StudioSettings().language();
   if (!saved.isEmpty()) return saved;
   return QLocale::system().name().left(2);
 }

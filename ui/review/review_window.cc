@@ -8,7 +8,6 @@
 #include <QHeaderView>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -26,6 +25,7 @@
 #include "ui/arm_view/arm_view.h"
 #include "ui/figures/study_figures.h"
 #include "ui/live_plots/live_plots.h"
+#include "ui/preferences/studio_settings.h"
 
 namespace acrl {
 namespace ui {
@@ -162,9 +162,7 @@ void ReviewWindow::buildUi() {
   setCentralWidget(tabs);
 }
 
-QStringList ReviewWindow::recentDatabases() {
-  return QSettings().value("review/recent").toStringList();
-}
+QStringList ReviewWindow::recentDatabases() { return StudioSettings().recentReviews(); }
 
 void ReviewWindow::rememberRecent(const QString& path) {
   QStringList recent = recentDatabases();
@@ -172,7 +170,7 @@ void ReviewWindow::rememberRecent(const QString& path) {
   recent.removeAll(absolute);
   recent.prepend(absolute);
   while (recent.size() > kMaxRecent) recent.removeLast();
-  QSettings().setValue("review/recent", recent);
+  StudioSettings().setRecentReviews(recent);
 }
 
 bool ReviewWindow::openDatabase(const QString& path) {
