@@ -1,8 +1,18 @@
 #include "core/emg/emg_calibration.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace acrl {
+namespace {
+
+std::string twoDecimals(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", value);
+  return text;
+}
+
+}  // namespace
 
 std::string emgReductionName(EmgReduction reduction) {
   switch (reduction) {
@@ -35,6 +45,7 @@ JsonValue EmgCalibration::toJson() const {
   json["derived_from"] = derivedFrom;
   json["rest_samples"] = restSamples;
   json["flex_samples"] = flexSamples;
+  json["separation"] = separation;
   return json;
 }
 
@@ -52,6 +63,8 @@ EmgCalibration EmgCalibration::fromJson(const JsonValue& json) {
     c.derivedFrom = json.at("derived_from").asString();
     c.restSamples = static_cast<int>(json.at("rest_samples").asNumber());
     c.flexSamples = static_cast<int>(json.at("flex_samples").asNumber());
+    // calibrations stored before the separation was measured have none
+    if (json.contains("separation")) c.separation = json.at("separation").asNumber();
   } catch (const JsonError& e) {
     throw EmgCalibrationError(std::string("EMG calibration: ") + e.what());
   }
@@ -61,5 +74,14 @@ EmgCalibration EmgCalibration::fromJson(const JsonValue& json) {
     throw EmgCalibrationError("EMG calibration: dead_zone must be in [0, 1)");
   return c;
 }
+
+EmgSeparationError::EmgSeparationError(const EmgCalibration& refused, double minSeparation)
+    : EmgCalibrationError("EMG calibration: flexion does not separate from rest (separation d = " +
+                          twoDecimals(refused.separation) + ", at least " +
+                          twoDecimals(minSeparation) + " needed; rest " +
+                          twoDecimals(refused.rest) + ", flexion " + twoDecimals(refused.flex) +
+                          " counts); relax fully, then flex the wrist firmly, and calibrate again"),
+      m_refused(refused),
+      m_minSeparation(minSeparation) {}
 
 }  // namespace acrl

@@ -21,7 +21,8 @@ std::string emgReductionName(EmgReduction reduction);
 std::optional<EmgReduction> parseEmgReduction(const std::string& name);
 
 /// A calibration that cannot be made or read: no rest or no flexion data, flexion no stronger
-/// than rest, or a malformed stored calibration.
+/// than rest, flexion that does not separate from rest (EmgSeparationError), or a malformed
+/// stored calibration.
 class EmgCalibrationError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -44,6 +45,10 @@ struct EmgCalibration {
   std::string derivedFrom = "default";  ///< "labels", "percentiles P..Q", or "default"
   int restSamples = 0;                  ///< samples the rest level was taken from
   int flexSamples = 0;                  ///< samples the flexion level was taken from
+  /// How far flexion stands out from rest: d = (mean flexion − mean rest) / pooled SD of the
+  /// reduced activation over the calibration's rest and flexion samples (Cohen's d); 0 where
+  /// it was not measured (percentiles, the default).
+  double separation = 0.0;
 
   /// Stage 4: the weighted sum of the channels' window statistics (counts).
   double reduce(const EmgChannels& features) const {
@@ -62,6 +67,20 @@ struct EmgCalibration {
   JsonValue toJson() const;
   /// Reads toJson()'s form. Throws EmgCalibrationError for a missing or invalid field.
   static EmgCalibration fromJson(const JsonValue& json);
+};
+
+/// A calibration refused because its flexion does not separate from rest: its separation is
+/// below EmgPipelineConfig::minSeparation. refused() holds what was measured (weights, levels,
+/// separation), for a message that says what to do.
+class EmgSeparationError : public EmgCalibrationError {
+ public:
+  EmgSeparationError(const EmgCalibration& refused, double minSeparation);
+  const EmgCalibration& refused() const { return m_refused; }
+  double minSeparation() const { return m_minSeparation; }
+
+ private:
+  EmgCalibration m_refused;
+  double m_minSeparation;
 };
 
 }  // namespace acrl

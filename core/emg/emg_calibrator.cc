@@ -85,6 +85,20 @@ std::vector<double> reduced(const EmgCalibration& c, const std::vector<EmgChanne
   return out;
 }
 
+// The least pooled SD (counts) the separation divides by: a quarter of one count, the Myo's
+// resolution, so a noiseless synthetic envelope gets a large, finite d instead of a division by 0.
+constexpr double kMinPooledSd = 0.25;
+
+// (median flexion - median rest) / pooled robust SD of the reduced activation. Medians and
+// MADs, as for the levels: a cue followed late contaminates a phase with the other's samples,
+// which would widen a plain SD far more than it moves the levels. Each side needs two samples.
+double separation(const std::vector<double>& rest, const std::vector<double>& flex) {
+  if (rest.size() < 2 || flex.size() < 2) return 0.0;
+  const double r = robustSd(rest), f = robustSd(flex);
+  const double pooled = std::sqrt(0.5 * (r * r + f * f));
+  return (median(flex) - median(rest)) / std::max(pooled, kMinPooledSd);
+}
+
 }  // namespace
 
 EmgCalibrator::EmgCalibrator(const EmgPipelineConfig& config)
@@ -152,8 +166,10 @@ EmgCalibration EmgCalibrator::finish(
       cal.rest = quantile(all, streamQuantiles->first);
       cal.flex = quantile(all, streamQuantiles->second);
     } else {
-      cal.rest = median(reduced(cal, rest));
-      cal.flex = median(reduced(cal, flex));
+      const std::vector<double> r = reduced(cal, rest), f = reduced(cal, flex);
+      cal.rest = median(r);
+      cal.flex = median(f);
+      cal.separation = separation(r, f);
     }
     return cal.flex - cal.rest > 1e-9 * std::max(1.0, std::abs(cal.rest));
   };
@@ -176,7 +192,9 @@ EmgCalibration EmgCalibrator::fromLabels() const {
     throw EmgCalibrationError(
         "EMG calibration: no " + std::string(m_rest.empty() ? "rest" : "flexion") +
         " samples (each cue's first " + formatDouble(m_config.onsetSkipS) + " s are dropped)");
-  return finish(m_rest, m_flex, std::nullopt, "labels");
+  const EmgCalibration c = finish(m_rest, m_flex, std::nullopt, "labels");
+  if (c.separation < m_config.minSeparation) throw EmgSeparationError(c, m_config.minSeparation);
+  return c;
 }
 
 EmgCalibration EmgCalibrator::fromPercentiles() const {

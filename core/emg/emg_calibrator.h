@@ -32,9 +32,11 @@ class EmgCalibrator {
   void restart();
 
   /// Calibration from the cued samples: weights by the config's reduction, rest and flex as
-  /// the medians of the reduced activation. Falls back to the channel mean when the weights
-  /// are degenerate (no channel stronger at flexion). Throws EmgCalibrationError if rest or
-  /// flexion has no samples, or flexion is not stronger than rest.
+  /// the medians of the reduced activation, and their separation d = (flex - rest) / pooled
+  /// robust SD (1.4826 MAD) of the reduced activation, the SD floored at 0.25 count. Falls
+  /// back to the channel mean when the weights are degenerate (no channel stronger at
+  /// flexion). Throws EmgCalibrationError if rest or flexion has no samples or flexion is not
+  /// stronger than rest, and EmgSeparationError if d < the config's minSeparation.
   EmgCalibration fromLabels() const;
   /// Calibration from every sample added, cued or not: samples whose channel mean lies at or
   /// below the restPercentile are taken as rest, at or above the flexPercentile as flexion;

@@ -31,6 +31,8 @@ void EmgPipelineConfig::validate() const {
   check(onsetSkipS >= 0.0 && std::isfinite(onsetSkipS), "the onset skip must be >= 0 s");
   check(restPercentile >= 0.0 && flexPercentile <= 100.0 && restPercentile < flexPercentile,
         "the percentiles must satisfy 0 <= rest < flex <= 100");
+  check(minSeparation >= 0.0 && std::isfinite(minSeparation),
+        "the least separation must be a number >= 0");
 }
 
 JsonValue EmgPipelineConfig::toJson() const {
@@ -45,6 +47,7 @@ JsonValue EmgPipelineConfig::toJson() const {
   json["onset_skip_s"] = onsetSkipS;
   json["rest_percentile"] = restPercentile;
   json["flex_percentile"] = flexPercentile;
+  json["min_separation"] = minSeparation;
   return json;
 }
 

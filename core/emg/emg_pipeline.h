@@ -32,6 +32,15 @@ struct EmgPipelineConfig {
   /// Calibration without labels: the lower and upper percentiles taken as rest and flexion.
   double restPercentile = 10.0;
   double flexPercentile = 90.0;
+  /// Calibration from cues: the least separation d accepted (EmgCalibration::separation, the
+  /// level difference over the envelope's pooled robust SD). At d = 3.5 the midpoint between
+  /// the levels lies 1.75 SD from each, so under 5 % of a normal envelope's samples fall on
+  /// the wrong side. On the myo-readings recordings, 5 s rest then 5 s of the cued contraction
+  /// gave d of 6.0 to 14.1 (contrast reduction; >= 4.1 with any reduction) in all 20
+  /// calibrations of both participants, flexion (1.txt) and extension (2.txt); rest-only
+  /// streams (0.txt) gave d <= 2.69 (<= 3.26 with any reduction) at all 402 offsets, 0.25 s
+  /// apart (tests/emg/test_emg_recordings.cc).
+  double minSeparation = 3.5;
 
   /// Samples in the moving window: round(windowMs · rate / 1000), at least 1.
   int windowSamples() const;

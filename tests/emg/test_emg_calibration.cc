@@ -48,6 +48,7 @@ TEST(EmgCalibration, JsonRoundTrip) {
   c.derivedFrom = "labels";
   c.restSamples = 860;
   c.flexSamples = 860;
+  c.separation = 6.25;
   const EmgCalibration back = EmgCalibration::fromJson(parseJson(c.toJson().dump()));
   EXPECT_EQ(back.weights, c.weights);
   EXPECT_EQ(back.rest, 1.25);
@@ -57,6 +58,14 @@ TEST(EmgCalibration, JsonRoundTrip) {
   EXPECT_EQ(back.derivedFrom, "labels");
   EXPECT_EQ(back.restSamples, 860);
   EXPECT_EQ(back.flexSamples, 860);
+  EXPECT_EQ(back.separation, 6.25);
+}
+
+TEST(EmgCalibration, FromJsonReadsACalibrationStoredWithoutSeparation) {
+  // runs recorded before the separation was measured
+  JsonValue::Object o = levels(1.0, 9.0, 0.0).toJson().asObject();
+  o.erase("separation");
+  EXPECT_EQ(EmgCalibration::fromJson(JsonValue(o)).separation, 0.0);
 }
 
 TEST(EmgCalibration, FromJsonRejectsFlexNotAboveRest) {

@@ -112,6 +112,7 @@ TEST(EmgCalibrator, MeanFallbackIsTakenAndNamed) {
   config.reduction = EmgReduction::kPrincipal;
   config.windowMs = 5.0;  // one sample: the features are |x|
   config.onsetSkipS = 0.0;
+  config.minSeparation = 0.0;  // channel 0's swing hides the small contrast: d is about 0.02
   EmgCalibrator cal(config);
   for (int n = 0; n < 802; ++n) {
     myo::EmgSample s{};
@@ -123,6 +124,59 @@ TEST(EmgCalibrator, MeanFallbackIsTakenAndNamed) {
   EXPECT_EQ(c.method, "mean (fallback from principal)");
   EXPECT_NEAR(c.rest, 51.0 / 8, 1e-9);
   EXPECT_NEAR(c.flex, 53.0 / 8, 1e-9);
+}
+
+// One-sample window, no high-pass, no onset skip: the features are |x|, the same on every
+// channel, and the first sample of each phase is dropped (the window's one sample). Each phase
+// cycles base, base + 2, base + 4: its median is base + 2 and its MAD 2.
+EmgCalibrator cycledPhases(int restBase, int flexBase) {
+  EmgPipelineConfig config = plainConfig();
+  config.windowMs = 5.0;
+  config.onsetSkipS = 0.0;
+  EmgCalibrator cal(config);
+  for (const auto& [base, flex] : {std::make_pair(restBase, false), std::make_pair(flexBase, true)})
+    for (int i = 0; i <= 300; ++i) {
+      myo::EmgSample s;
+      s.fill(static_cast<std::int8_t>(base + 2 * (i % 3)));
+      cal.add(s, flex);
+    }
+  return cal;
+}
+
+TEST(EmgCalibrator, SeparationIsTheLevelDifferenceOverThePooledRobustSd) {
+  // rest median 4, flexion median 16, both MADs 2: d = 12 / (1.4826 · 2) = 4.0469
+  const EmgCalibration c = cycledPhases(2, 14).fromLabels();
+  EXPECT_NEAR(c.rest, 4.0, 1e-12);
+  EXPECT_NEAR(c.flex, 16.0, 1e-12);
+  EXPECT_NEAR(c.separation, 12.0 / (1.4826 * 2.0), 1e-9);
+  EXPECT_EQ(c.restSamples, 300);
+}
+
+TEST(EmgCalibrator, FlexionThatDoesNotSeparateFromRestIsRefused) {
+  // rest median 4, flexion median 12, MADs 2: d = 8 / 2.9652 = 2.698, below the 3.5 required,
+  // although flexion is plainly stronger than rest
+  const EmgCalibrator cal = cycledPhases(2, 10);
+  try {
+    cal.fromLabels();
+    FAIL() << "a calibration with d = 2.7 was accepted";
+  } catch (const EmgSeparationError& e) {
+    EXPECT_NEAR(e.refused().separation, 8.0 / (1.4826 * 2.0), 1e-9);
+    EXPECT_NEAR(e.refused().rest, 4.0, 1e-12);
+    EXPECT_NEAR(e.refused().flex, 12.0, 1e-12);
+    EXPECT_EQ(e.minSeparation(), 3.5);
+    EXPECT_NE(std::string(e.what()).find("separation d = 2.70, at least 3.50 needed"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(EmgCalibrator, NoiselessPhasesGetALargeFiniteSeparation) {
+  // both phases constant: the SD is floored at 0.25 count, so d = (21 - 1) / 0.25
+  EmgCalibrator cal(plainConfig());
+  int n = 0;
+  for (; n < 1000; ++n) cal.add(alternating(n, 1), false);
+  for (; n < 2000; ++n) cal.add(alternating(n, 21), true);
+  EXPECT_NEAR(cal.fromLabels().separation, 80.0, 1e-9);
 }
 
 TEST(EmgCalibrator, NoFlexionSamplesThrows) {

@@ -3,6 +3,7 @@
 // rest of the file, and read the rest-only file as rest.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 #include <string>
 #include <tuple>
@@ -88,6 +89,56 @@ TEST_P(EmgRecordings, RestOnlyRecordingReadsAsRest) {
             << " % of steps below 0.5\n";
   RecordProperty("rest_fraction", std::to_string(fraction));
   EXPECT_GE(fraction, 0.9);
+}
+
+// The study window's calibration (5 s relaxed, then 5 s flexed, cued by time) on the samples
+// [first, first + 2000) of a recording; throws as EmgCalibrator::fromLabels() does.
+EmgCalibration calibrateCued(const EmgRecording& rec, std::size_t first,
+                             const EmgPipelineConfig& config) {
+  EmgCalibrator cal(config);
+  for (std::size_t i = first; i < first + 2000 && i < rec.samples.size(); ++i)
+    cal.add(rec.samples[i], i - first >= 1000);
+  return cal.fromLabels();
+}
+
+TEST_P(EmgRecordings, EveryCuedCalibrationOfTheFlexionFilePassesComfortably) {
+  // 1.txt alternates rest and flexion about every 5 s from rest: a calibration starts at each
+  // rest cue that has 10 s of recording after it
+  const EmgRecording rec = readMyoReadingsFile(dataFile(GetParam(), "1.txt"));
+  const EmgPipelineConfig config;
+  int calibrations = 0;
+  for (std::size_t first = 0; first + 2000 <= rec.samples.size(); ++first) {
+    if (rec.labels[first] != 0 || (first > 0 && rec.labels[first - 1] == 0)) continue;
+    const EmgCalibration c = calibrateCued(rec, first, config);
+    std::cout << "[ SEPARATE ] " << GetParam() << "/1.txt from " << first / 200.0
+              << " s: d = " << c.separation << "\n";
+    EXPECT_GE(c.separation, 1.5 * config.minSeparation) << "from sample " << first;
+    ++calibrations;
+  }
+  EXPECT_EQ(calibrations, 5);
+}
+
+TEST_P(EmgRecordings, RestOnlyStreamIsRefusedAtEveryOffset) {
+  // the complaint: "rest 33.9, flexion 34.1. Ready." on a stream with no rest/flex contrast
+  const EmgRecording rec = readMyoReadingsFile(dataFile(GetParam(), "0.txt"));
+  const EmgPipelineConfig config;
+  int refused = 0, tried = 0;
+  double worst = 0.0;
+  for (std::size_t first = 0; first + 2000 <= rec.samples.size(); first += 50, ++tried) {
+    try {
+      const EmgCalibration c = calibrateCued(rec, first, config);
+      ADD_FAILURE() << "accepted from sample " << first << " with d = " << c.separation;
+    } catch (const EmgSeparationError& e) {
+      ++refused;
+      worst = std::max(worst, e.refused().separation);
+    } catch (const EmgCalibrationError&) {
+      ++refused;  // flexion no stronger than rest at all
+    }
+  }
+  std::cout << "[ SEPARATE ] " << GetParam() << "/0.txt: " << refused << " of " << tried
+            << " refused, largest d " << worst << "\n";
+  EXPECT_EQ(refused, tried);
+  EXPECT_GE(tried, 200);
 }
 
 INSTANTIATE_TEST_SUITE_P(MyoReadings, EmgRecordings, ::testing::Values("21547-1", "78945-1"),
