@@ -193,7 +193,9 @@ void MyoClient::readsDone() {
   for (const QBluetoothUuid& u : emgUuids())
     steps.push_back({Step::Kind::kEnableNotify, Which::kEmg, u, toQBytes(kNotificationsOn), false});
   steps.back().acceptEmgAfter = true;
-  steps.push_back(command(vibrateShort()));
+  // a vibration mid-session would startle the participant: only the first connection greets
+  if (m_config.vibrateOnConnect && m_state == State::kConnecting)
+    steps.push_back(command(vibrateShort()));
   runSteps(std::move(steps), m_config.commandTimeoutMs, &MyoClient::startupDone);
 }
 

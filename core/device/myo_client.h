@@ -35,6 +35,10 @@ struct MyoClientConfig {
   int reconnectAttempts = 4;         ///< after a stale or lost link
   int firstBackoffMs = 250;          ///< before the first reconnect; doubles each attempt
   int maxBackoffMs = 4000;
+  /// A short vibration ends the first connection's start-up, so the participant feels which
+  /// armband is in use; reconnects never vibrate (they happen mid-session). Off for a client
+  /// that connects to an armband this application already greeted.
+  bool vibrateOnConnect = true;
 };
 
 /// What the armband said about itself; read once per connection.
@@ -50,8 +54,8 @@ struct ArmbandStatus {
 /// start() connects, discovers the services and looks every characteristic up by UUID (BlueZ
 /// handles are synthetic), reads the firmware version and battery level, then runs the
 /// start-up sequence one confirmed write at a time: sleep mode never, set_mode (the configured
-/// EMG mode, IMU and classifier off), notifications on for all four EMG characteristics, a
-/// short vibration. EMG counts from the moment all four characteristics notify (what arrives
+/// EMG mode, IMU and classifier off), notifications on for all four EMG characteristics, and on
+/// the first connection only (and only with vibrateOnConnect) a short vibration. EMG counts from the moment all four characteristics notify (what arrives
 /// while they are being subscribed is dropped, so the timeline starts whole); it goes through an
 /// EmgTimeline and comes out as samplesReceived(). No EMG for staleAfterMs, or a disconnect while
 /// streaming, emits linkStalled() and starts bounded reconnects with back-off; the first EMG after

@@ -291,6 +291,8 @@ class MockBluezTest : public ::testing::Test {
 };
 
 const std::vector<std::string> kStartup = {"090101", "0103030000", "030101"};
+// a reconnect repeats the start-up without the vibration (030101)
+const std::vector<std::string> kReconnect = {"090101", "0103030000"};
 const std::vector<std::string> kShutdown = {"0103000000", "090100"};
 
 std::vector<std::string> concat(std::initializer_list<std::vector<std::string>> parts) {
@@ -358,7 +360,7 @@ TEST_F(MockBluezTest, StaleLinkTriggersTheWatchdogThenReconnectsAndStreamsAgain)
   EXPECT_NE(log.detail.indexOf("no EMG"), -1) << log.detail.toStdString();
   EXPECT_EQ(client.reconnects(), 1);
   EXPECT_EQ(mock().count("connect", m_from), 2);
-  EXPECT_EQ(commandWrites(), concat({kStartup, kStartup, kShutdown}));
+  EXPECT_EQ(commandWrites(), concat({kStartup, kReconnect, kShutdown}));
   expectDelivered(log.samples, log.connectionStarts);
 }
 
@@ -368,8 +370,35 @@ TEST_F(MockBluezTest, DroppedLinkIsReportedAtOnceAndReconnected) {
   log.attach(client);
   EXPECT_LT(interruptAndResume(client, log, "drop", 100), 0.9) << "a disconnect needs no watchdog";
   EXPECT_EQ(client.reconnects(), 1);
-  EXPECT_EQ(commandWrites(), concat({kStartup, kStartup, kShutdown}));
+  EXPECT_EQ(commandWrites(), concat({kStartup, kReconnect, kShutdown}));
   expectDelivered(log.samples, log.connectionStarts);
+}
+
+TEST_F(MockBluezTest, ArmbandVibratesOnlyOnTheFirstOfSeveralReconnects) {
+  myo::MyoClient client(fastConfig());
+  ClientLog log;
+  log.attach(client);
+  startAndStream(client, log, 50);
+  for (int drop = 1; drop <= 2; ++drop) {
+    ASSERT_TRUE(mock().command(QStringLiteral("drop")));
+    ASSERT_TRUE(waitFor([&] { return log.resumes == drop; })) << myo::myoErrorName(log.failure);
+  }
+  stopAndWait(client, log);
+  EXPECT_EQ(mock().count("connect", m_from), 3);
+  const std::vector<std::string> writes = commandWrites();
+  EXPECT_EQ(std::count(writes.begin(), writes.end(), "030101"), 1);
+  EXPECT_EQ(writes, concat({kStartup, kReconnect, kReconnect, kShutdown}));
+}
+
+TEST_F(MockBluezTest, ClientToldNotToVibrateStartsWithoutTheVibration) {
+  myo::MyoClientConfig config = fastConfig();
+  config.vibrateOnConnect = false;
+  myo::MyoClient client(config);
+  ClientLog log;
+  log.attach(client);
+  startAndStream(client, log, 20);
+  stopAndWait(client, log);
+  EXPECT_EQ(commandWrites(), concat({kReconnect, kShutdown}));
 }
 
 TEST_F(MockBluezTest, ReconnectingGivesUpAfterTheBoundedAttempts) {
