@@ -55,12 +55,13 @@ struct ArmbandStatus {
 /// handles are synthetic), reads the firmware version and battery level, then runs the
 /// start-up sequence one confirmed write at a time: sleep mode never, set_mode (the configured
 /// EMG mode, IMU and classifier off), notifications on for all four EMG characteristics, and on
-/// the first connection only (and only with vibrateOnConnect) a short vibration. EMG counts from the moment all four characteristics notify (what arrives
-/// while they are being subscribed is dropped, so the timeline starts whole); it goes through an
-/// EmgTimeline and comes out as samplesReceived(). No EMG for staleAfterMs, or a disconnect while
-/// streaming, emits linkStalled() and starts bounded reconnects with back-off; the first EMG after
-/// a reconnect emits streamingResumed(). stop() writes set_mode none and sleep mode normal (each
-/// confirmed or timed out) and disconnects, then emits stopped().
+/// the first connection only (and only with vibrateOnConnect) a short vibration. EMG counts from
+/// the moment all four characteristics notify (what arrives while they are being subscribed is
+/// dropped, so the timeline starts whole); it goes through an EmgTimeline and comes out as
+/// samplesReceived(). No EMG for staleAfterMs, or a disconnect while streaming, emits linkStalled()
+/// and starts bounded reconnects with back-off; the first EMG after a reconnect emits
+/// streamingResumed(). stop() writes set_mode none and sleep mode normal (each confirmed or timed
+/// out) and disconnects, then emits stopped().
 ///
 /// Thread contract: lives on the thread that created it, which must run a Qt event loop;
 /// every signal is emitted on that thread, and nothing blocks. Not thread-safe: call it from

@@ -25,7 +25,10 @@ Commands:
   hide-emg on|off                export the GATT tree without the EMG service
   hide-device on|off             the armband stops (or starts again) advertising
   deny on|off                    method calls are refused as a D-Bus policy would (AccessDenied)
-  reset          back to the start: adapter present and on, armband advertising, disconnected
+  seek L         the next notification carries lines L and L + 1 of the recording (L even)
+  load PATH      stream the recording at PATH from its first line from now on
+  reset          back to the start: adapter present and on, armband advertising, disconnected,
+                 streaming the recording it was started with
   quit
 Each command is answered with {"event": "done", "command": ...} once it took effect.
 """
@@ -301,10 +304,6 @@ class Myo:
     def __init__(self, bus, data_path):
         self.bus = bus
         self.lines = []
-        with open(data_path) as f:
-            for row in f:
-                if row.strip():
-                    self.lines.append([int(v) for v in row.strip().split(",")[:8]])
         self.root = Root(bus, self)
         self.adapter = None
         self.device = None
@@ -322,8 +321,25 @@ class Myo:
         self.segment_first = None  # first line of the run of delivered notifications
         self.stream_start_s = 0.0
         self.sent = 0
+        self.first_path = self.path = data_path
+        self.load(data_path)
         self.add_adapter()
         GLib.timeout_add(4, self.tick)
+
+    def load(self, data_path):
+        lines = []
+        with open(data_path) as f:
+            for row in f:
+                if row.strip():
+                    lines.append([int(v) for v in row.strip().split(",")[:8]])
+        self.end_segment()
+        self.path = data_path
+        self.lines = lines
+        self.cursor = 0
+
+    def seek(self, line):
+        self.end_segment()
+        self.cursor = max(0, min(line - line % 2, len(self.lines) - 2))
 
     # ---- adapter and device -------------------------------------------------------------------
     def add_adapter(self):
@@ -344,6 +360,8 @@ class Myo:
                 name="org.freedesktop.DBus.Error.AccessDenied")
 
     def reset(self):
+        if self.path != self.first_path:
+            self.load(self.first_path)
         self.refuse = self.hang = 0
         self.hide_emg = self.hide_device = self.deny = False
         self.disconnect("device")
@@ -513,6 +531,10 @@ def handle_command(mock, line, loop):
             mock.remove_device()
     elif name == "deny":
         mock.deny = arg == "on"
+    elif name == "seek":
+        mock.seek(int(arg))
+    elif name == "load":
+        mock.load(line.split(None, 1)[1])
     elif name == "reset":
         mock.reset()
     elif name == "quit":

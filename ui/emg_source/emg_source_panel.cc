@@ -1,5 +1,6 @@
 #include "ui/emg_source/emg_source_panel.h"
 
+#include <QBluetoothDeviceInfo>
 #include <QButtonGroup>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -56,6 +57,8 @@ class RecordingControl final : public ControlSource {
 
 EmgSourcePanel::EmgSourcePanel(const QString& initial, QWidget* parent)
     : QWidget(parent),
+      m_box(new QGroupBox(tr("EMG source (conditions C and C+F)"), this)),
+      m_notNeeded(new QLabel(this)),
       m_simulated(new QRadioButton(tr("Simulated participant"), this)),
       m_file(new QRadioButton(tr("Replay a recording"), this)),
       m_myo(new QRadioButton(tr("Myo armband"), this)),
@@ -69,11 +72,51 @@ EmgSourcePanel::EmgSourcePanel(const QString& initial, QWidget* parent)
       m_myoStatus(new QLabel(tr("Not connected."), this)),
       m_instruction(new QLabel(this)),
       m_pipeline(m_pipelineConfig) {
-  auto* box = new QGroupBox(tr("EMG source (conditions C and C+F)"), this);
+  buildLayout();
+  if (initial.startsWith("file:")) {
+    m_file->setChecked(true);
+    m_path->setText(initial.mid(5));
+  } else if (initial == "myo") {
+    m_myo->setChecked(true);
+  } else {
+    m_simulated->setChecked(true);
+  }
+  connect(m_browse, &QPushButton::clicked, this, [this] {
+    const QString file =
+        QFileDialog::getOpenFileName(this, tr("EMG recording"), m_path->text(),
+                                     tr("EMG recordings (*.txt *.csv);;All files (*)"));
+    if (!file.isEmpty()) {
+      m_path->setText(file);
+      m_file->setChecked(true);
+    }
+  });
+  connect(m_scan, &QPushButton::clicked, this, &EmgSourcePanel::scan);
+  connect(m_connect, &QPushButton::clicked, this, &EmgSourcePanel::connectMyo);
+  connect(m_disconnect, &QPushButton::clicked, this, &EmgSourcePanel::disconnectMyo);
+  connect(m_calibrate, &QPushButton::clicked, this, &EmgSourcePanel::calibrate);
+  connectScanner();
+  m_calibrationTimer.setInterval(100);
+  connect(&m_calibrationTimer, &QTimer::timeout, this, &EmgSourcePanel::calibrationTick);
+  updateButtons();
+}
+
+EmgSourcePanel::~EmgSourcePanel() {
+  if (m_live) m_live->setFault(tr("the Myo panel closed").toStdString());
+}
+
+void EmgSourcePanel::buildLayout() {
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 0);
-  outer->addWidget(box);
-  auto* grid = new QGridLayout(box);
+  // outside the group box, so it stays readable while the box is greyed out
+  m_notNeeded->setObjectName("emgNotNeeded");
+  m_notNeeded->setWordWrap(true);
+  m_notNeeded->setText(
+      tr("The EMG source is used in C and C+F only: choose one of them as the "
+         "condition to use the armband or a recording."));
+  m_notNeeded->setVisible(false);
+  outer->addWidget(m_notNeeded);
+  outer->addWidget(m_box);
+  auto* grid = new QGridLayout(m_box);
   auto* group = new QButtonGroup(this);
   for (QRadioButton* r : {m_simulated, m_file, m_myo}) group->addButton(r);
   grid->addWidget(m_simulated, 0, 0, 1, 4);
@@ -94,37 +137,33 @@ EmgSourcePanel::EmgSourcePanel(const QString& initial, QWidget* parent)
   m_instruction->setStyleSheet("font-size: 20pt; font-weight: bold; color: #1565c0;");
   m_instruction->setVisible(false);
   grid->addWidget(m_instruction, 5, 0, 1, 4);
-
-  if (initial.startsWith("file:")) {
-    m_file->setChecked(true);
-    m_path->setText(initial.mid(5));
-  } else if (initial == "myo") {
-    m_myo->setChecked(true);
-  } else {
-    m_simulated->setChecked(true);
-  }
-
+  const std::pair<QWidget*, const char*> names[] = {{m_simulated, "emgSimulated"},
+                                                    {m_file, "emgFile"},
+                                                    {m_myo, "emgMyo"},
+                                                    {m_path, "emgPath"},
+                                                    {m_browse, "emgBrowse"},
+                                                    {m_scan, "myoScan"},
+                                                    {m_devices, "myoDevices"},
+                                                    {m_connect, "myoConnect"},
+                                                    {m_calibrate, "myoCalibrate"},
+                                                    {m_disconnect, "myoDisconnect"},
+                                                    {m_myoStatus, "myoStatus"},
+                                                    {m_instruction, "emgInstruction"}};
+  for (const auto& [widget, name] : names) widget->setObjectName(name);
   connect(group, &QButtonGroup::buttonToggled, this, [this] {
     updateButtons();
     emit healthChanged();
   });
-  connect(m_browse, &QPushButton::clicked, this, [this] {
-    const QString file =
-        QFileDialog::getOpenFileName(this, tr("EMG recording"), m_path->text(),
-                                     tr("EMG recordings (*.txt *.csv);;All files (*)"));
-    if (!file.isEmpty()) {
-      m_path->setText(file);
-      m_file->setChecked(true);
-    }
-  });
-  connect(m_scan, &QPushButton::clicked, this, &EmgSourcePanel::scan);
-  connect(m_connect, &QPushButton::clicked, this, &EmgSourcePanel::connectMyo);
-  connect(m_disconnect, &QPushButton::clicked, this, &EmgSourcePanel::disconnectMyo);
-  connect(m_calibrate, &QPushButton::clicked, this, &EmgSourcePanel::calibrate);
+}
+
+void EmgSourcePanel::connectScanner() {
   connect(&m_scanner, &myo::MyoScanner::deviceFound, this, [this](const myo::MyoDeviceInfo& d) {
     m_devices->addItem(tr("%1  %2  (%3 dBm)").arg(d.name, d.address).arg(d.rssiDbm), d.address);
+    setMyoStatus(tr("Found %1; Connect now, or wait for the scan to list others.").arg(d.address));
+    updateButtons();
   });
   connect(&m_scanner, &myo::MyoScanner::finished, this, [this] {
+    if (m_client) return;  // Connect ended the scan; the connection's messages follow
     setMyoStatus(m_scanner.devices().empty() ? myoErrorText(myo::MyoError::kNoDeviceFound)
                                              : tr("%n armband(s) found.", nullptr,
                                                   static_cast<int>(m_scanner.devices().size())));
@@ -132,20 +171,13 @@ EmgSourcePanel::EmgSourcePanel(const QString& initial, QWidget* parent)
   });
   connect(&m_scanner, &myo::MyoScanner::failed, this,
           [this](myo::MyoError e, const QString& detail) {
-            setMyoStatus(myoErrorText(e) + (detail.isEmpty() ? QString() : " (" + detail + ")"));
+            setMyoStatus(myoErrorText(e, detail));
             updateButtons();
           });
-  m_calibrationTimer.setInterval(100);
-  connect(&m_calibrationTimer, &QTimer::timeout, this, &EmgSourcePanel::calibrationTick);
-  updateButtons();
-}
-
-EmgSourcePanel::~EmgSourcePanel() {
-  if (m_live) m_live->setFault(tr("the Myo panel closed").toStdString());
 }
 
 void EmgSourcePanel::setMyoStatus(const QString& text) {
-  m_lastError = text;
+  m_askingResume = false;
   m_myoStatus->setText(text);
   emit healthChanged();
 }
@@ -160,40 +192,59 @@ void EmgSourcePanel::scan() {
 void EmgSourcePanel::connectMyo() {
   const int index = m_devices->currentIndex();
   if (index < 0 || index >= static_cast<int>(m_scanner.devices().size())) return;
+  const QBluetoothDeviceInfo device = m_scanner.devices()[static_cast<std::size_t>(index)].info;
   m_myo->setChecked(true);
   myo::MyoClientConfig config;
+  config.vibrateOnConnect = !m_greeted;
   m_client = std::make_unique<myo::MyoClient>(config);
+  m_scanner.stop();  // the armband is chosen: the rest of the scan would only compete with it
   m_live = std::make_shared<LiveControl>("myo");
   m_pipeline.reset();
+  connectClient();
+  setMyoStatus(tr("Connecting to %1…").arg(m_devices->currentData().toString()));
+  m_client->start(device);
+  updateButtons();
+}
+
+void EmgSourcePanel::connectClient() {
   connect(m_client.get(), &myo::MyoClient::samplesReceived, this, &EmgSourcePanel::onSamples);
-  connect(m_client.get(), &myo::MyoClient::progress, this,
-          [this](const QString& m) { m_myoStatus->setText(m); });
+  // the first connection's steps show; a reconnect's would hide why the link is down
+  connect(m_client.get(), &myo::MyoClient::progress, this, [this](const QString& m) {
+    if (m_client->state() == myo::MyoClient::State::kConnecting) m_myoStatus->setText(m);
+  });
   connect(m_client.get(), &myo::MyoClient::streamingStarted, this, [this] {
+    m_greeted = true;
     setMyoStatus(m_calibration ? tr("Streaming.") : tr("Streaming. Calibrate before a session."));
     updateButtons();
   });
   connect(m_client.get(), &myo::MyoClient::linkStalled, this,
           [this](myo::MyoError e, const QString& detail) {
             m_live->setFault(myoErrorText(e).toStdString());
-            setMyoStatus(tr("Link lost (%1); reconnecting…").arg(detail));
+            setMyoStatus(m_sessionLive ? tr("%1 The session paused itself; once the armband "
+                                            "streams again, resume it (F6). Reconnecting…")
+                                             .arg(myoErrorText(e, detail))
+                                       : tr("%1 Reconnecting…").arg(myoErrorText(e, detail)));
           });
   connect(m_client.get(), &myo::MyoClient::streamingResumed, this, [this] {
     m_live->clearFault();
-    setMyoStatus(tr("Streaming again: resume the session (F6)."));
+    const bool ask = m_sessionLive && m_sessionPaused;
+    setMyoStatus(ask ? tr("Streaming again: resume the session (F6).") : tr("Streaming again."));
+    m_askingResume = ask;
   });
   connect(m_client.get(), &myo::MyoClient::failed, this,
           [this](myo::MyoError e, const QString& detail) {
             if (m_live) m_live->setFault(myoErrorText(e).toStdString());
-            setMyoStatus(myoErrorText(e) + (detail.isEmpty() ? QString() : " (" + detail + ")"));
+            // the session holds this connection's signal: a new one cannot take it over
+            setMyoStatus(m_sessionLive ? tr("%1 Stop the session (Shift+F5), then connect the "
+                                            "armband again.")
+                                             .arg(myoErrorText(e, detail))
+                                       : myoErrorText(e, detail));
             updateButtons();
           });
   connect(m_client.get(), &myo::MyoClient::stopped, this, [this] {
     setMyoStatus(tr("Disconnected; the armband was left as found."));
     updateButtons();
   });
-  setMyoStatus(tr("Connecting to %1…").arg(m_devices->currentData().toString()));
-  m_client->start(m_scanner.devices()[static_cast<std::size_t>(index)].info);
-  updateButtons();
 }
 
 void EmgSourcePanel::disconnectMyo() {
@@ -205,34 +256,52 @@ void EmgSourcePanel::disconnectMyo() {
 
 void EmgSourcePanel::calibrate() {
   m_calibrator = std::make_unique<EmgCalibrator>(m_pipelineConfig);
-  m_calibrationElapsedMs = 0;
-  m_instruction->setText(tr("Relax your forearm… 5"));
+  m_calibrationClock.start();
+  m_instruction->setText(tr("Relax your forearm… %1").arg(kCalibrationPhaseMs / 1000));
   m_instruction->setVisible(true);
   m_calibrationTimer.start();
   updateButtons();
 }
 
 void EmgSourcePanel::calibrationTick() {
-  m_calibrationElapsedMs += m_calibrationTimer.interval();
-  const int left = (2 * kCalibrationPhaseMs - m_calibrationElapsedMs + 999) / 1000;
-  if (m_calibrationElapsedMs < kCalibrationPhaseMs) {
-    m_instruction->setText(tr("Relax your forearm… %1").arg(left - 5));
-    return;
-  }
-  if (m_calibrationElapsedMs < 2 * kCalibrationPhaseMs) {
+  const qint64 elapsedMs = m_calibrationClock.elapsed();
+  const qint64 left = (2 * kCalibrationPhaseMs - elapsedMs + 999) / 1000;
+  if (elapsedMs < kCalibrationPhaseMs) {
+    m_instruction->setText(tr("Relax your forearm… %1").arg(left - kCalibrationPhaseMs / 1000));
+  } else if (elapsedMs < 2 * kCalibrationPhaseMs) {
     m_instruction->setText(tr("Flex your wrist and hold… %1").arg(left));
-    return;
+  } else {
+    finishCalibration();
   }
+}
+
+void EmgSourcePanel::finishCalibration() {
   m_calibrationTimer.stop();
   m_instruction->setVisible(false);
   try {
     const EmgCalibration calibration = m_calibrator->fromLabels();
     m_calibration = calibration;
     m_pipeline.setCalibration(calibration);
-    setMyoStatus(tr("Calibrated: rest %1, flexion %2. Ready.")
+    setMyoStatus(tr("Calibrated: rest %1, flexion %2 counts, separation d = %3. Ready.")
                      .arg(calibration.rest, 0, 'f', 1)
-                     .arg(calibration.flex, 0, 'f', 1));
+                     .arg(calibration.flex, 0, 'f', 1)
+                     .arg(calibration.separation, 0, 'f', 1));
+  } catch (const EmgSeparationError& e) {
+    // a refused calibration must not leave the previous one (of another fit) in use
+    m_calibration.reset();
+    m_pipeline.setCalibration(EmgCalibration{});
+    const EmgCalibration& r = e.refused();
+    setMyoStatus(tr("Calibration refused: flexion does not stand out from rest (separation d = "
+                    "%1, at least %2 needed; rest %3, flexion %4 counts). Check that the "
+                    "armband sits snugly on the upper forearm, then calibrate again: relax "
+                    "completely while it says Relax, then flex the wrist firmly and hold.")
+                     .arg(r.separation, 0, 'f', 2)
+                     .arg(e.minSeparation(), 0, 'f', 1)
+                     .arg(r.rest, 0, 'f', 1)
+                     .arg(r.flex, 0, 'f', 1));
   } catch (const std::exception& e) {
+    m_calibration.reset();
+    m_pipeline.setCalibration(EmgCalibration{});
     setMyoStatus(tr("Calibration failed: %1. Try again.").arg(QString::fromStdString(e.what())));
   }
   m_calibrator.reset();
@@ -242,8 +311,9 @@ void EmgSourcePanel::calibrationTick() {
 void EmgSourcePanel::onSamples(const std::vector<myo::TimedSample>& samples) {
   std::vector<store::EmgRow> rows;
   rows.reserve(samples.size());
+  const bool flexPhase = m_calibrator && m_calibrationClock.elapsed() >= kCalibrationPhaseMs;
   for (const myo::TimedSample& s : samples) {
-    if (m_calibrator) m_calibrator->add(s.channels, m_calibrationElapsedMs >= kCalibrationPhaseMs);
+    if (m_calibrator) m_calibrator->add(s.channels, flexPhase);
     m_pipeline.push(s.channels);
     rows.push_back(store::EmgRow{s.index, s.channels});
   }
@@ -330,26 +400,46 @@ QString EmgSourcePanel::healthText() const {
       .arg(link);
 }
 
-void EmgSourcePanel::setNeeded(bool needed) { setEnabled(needed || m_client != nullptr); }
+void EmgSourcePanel::setNeeded(bool needed) {
+  m_needed = needed;
+  updateButtons();
+}
 
-void EmgSourcePanel::setSessionLive(bool live) {
+void EmgSourcePanel::setSessionLive(bool live, bool paused) {
   m_sessionLive = live;
+  m_sessionPaused = live && paused;
+  // "resume the session" is done (or moot) once the session runs again or has ended
+  if (m_askingResume && !m_sessionPaused) setMyoStatus(tr("Streaming."));
   updateButtons();
 }
 
 void EmgSourcePanel::updateButtons() {
-  const bool streaming = m_client && m_client->state() == myo::MyoClient::State::kStreaming;
-  const bool busy = m_client && (m_client->state() == myo::MyoClient::State::kConnecting ||
-                                 m_client->state() == myo::MyoClient::State::kStreaming ||
-                                 m_client->state() == myo::MyoClient::State::kReconnecting);
+  using State = myo::MyoClient::State;
+  const State state = m_client ? m_client->state() : State::kIdle;
+  const bool streaming = state == State::kStreaming;
+  const bool busy =
+      state == State::kConnecting || state == State::kStreaming || state == State::kReconnecting;
+  const bool usable = m_needed || busy;  // a connected armband can still be disconnected
+  m_box->setEnabled(usable);
+  m_notNeeded->setVisible(!usable);
+  m_box->setToolTip(usable ? QString() : m_notNeeded->text());
   for (QRadioButton* r : {m_simulated, m_file, m_myo}) r->setEnabled(!m_sessionLive);
   m_path->setEnabled(!m_sessionLive);
   m_browse->setEnabled(!m_sessionLive);
-  m_scan->setEnabled(!m_scanner.isActive() && !busy);
-  m_devices->setEnabled(!busy);
-  m_connect->setEnabled(!busy && m_devices->count() > 0);
-  m_calibrate->setEnabled(streaming && !m_calibrationTimer.isActive() && !m_sessionLive);
-  m_disconnect->setEnabled(busy && !m_sessionLive);
+  const QString running = tr("Not while a session runs: stop it first.");
+  // each button: whether it may be pressed, and else why not
+  const auto offer = [&running, this](QPushButton* b, bool enabled, const QString& why) {
+    b->setEnabled(enabled && !m_sessionLive);
+    b->setToolTip(m_sessionLive ? running : (enabled ? QString() : why));
+  };
+  offer(m_scan, !m_scanner.isActive() && !busy,
+        m_scanner.isActive() ? tr("Scanning…") : tr("Disconnect the armband first."));
+  m_devices->setEnabled(!busy && !m_sessionLive);
+  offer(m_connect, !busy && m_devices->count() > 0,
+        busy ? tr("An armband is connected.") : tr("Scan first: Connect needs a listed armband."));
+  offer(m_calibrate, streaming && !m_calibrationTimer.isActive(),
+        m_calibrationTimer.isActive() ? tr("Calibrating…") : tr("Connect the armband first."));
+  offer(m_disconnect, busy, tr("No armband is connected."));
 }
 
 }  // namespace ui

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <QComboBox>
+#include <QElapsedTimer>
+#include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -28,6 +30,17 @@ namespace ui {
 /// disconnect. The Myo's samples go through the EMG pipeline into a LiveControl that the
 /// session reads each step; a stalled link puts a fault on it, and the session pauses.
 ///
+/// The armband vibrates once per application run, on its first connection: reconnects and later
+/// connections do not. Connect is possible as soon as a scan lists an armband (it ends the
+/// scan). A calibration whose flexion does not separate from rest is refused, with the figures
+/// and what to do. While a session runs the source is locked and Scan, Connect, Calibrate and
+/// Disconnect are off, each with a tooltip that says why.
+///
+/// The buttons have object names for tests and automation: emgSimulated, emgFile, emgMyo,
+/// emgPath, emgBrowse, myoScan, myoDevices, myoConnect, myoCalibrate, myoDisconnect, myoStatus
+/// (the status line), emgInstruction (the calibration cue) and emgNotNeeded (why the panel is
+/// greyed out).
+///
 /// The panel shows state and forwards actions; the protocol, the pipeline and the calibration
 /// are core's. GUI thread only (the Myo client lives on it).
 class EmgSourcePanel : public QWidget {
@@ -47,10 +60,17 @@ class EmgSourcePanel : public QWidget {
   std::optional<double> envelope() const;
   /// "EMG: ..." for the status bar: the source and its health.
   QString healthText() const;
-  /// Greys the panel out while it is not needed (conditions that simulate the control).
+  /// Greys the panel out while it is not needed (conditions that simulate the control), with
+  /// a line that says why and what to do; a connected armband keeps it usable.
   void setNeeded(bool needed);
-  /// Locks the source choice while a session runs.
-  void setSessionLive(bool live);
+  /// Locks the source choice and the armband's buttons while a session runs (`live`); `paused`
+  /// says the session is paused, so a link that comes back asks for the session's resume, and
+  /// the request goes once the session runs again or ends.
+  void setSessionLive(bool live, bool paused = false);
+  /// The status line's text: the armband's state, or why the session paused itself, in full.
+  QString statusText() const { return m_myoStatus->text(); }
+  /// The Myo's accepted calibration; nullopt before one, or after one was refused.
+  const std::optional<EmgCalibration>& calibration() const { return m_calibration; }
 
   QRadioButton* simulatedChoice() const { return m_simulated; }
   QRadioButton* fileChoice() const { return m_file; }
@@ -69,9 +89,15 @@ class EmgSourcePanel : public QWidget {
   void calibrate();
   void calibrationTick();
   void onSamples(const std::vector<myo::TimedSample>& samples);
+  void buildLayout();
+  void connectScanner();
+  void connectClient();
+  void finishCalibration();
   void updateButtons();
   void setMyoStatus(const QString& text);
 
+  QGroupBox* m_box;
+  QLabel* m_notNeeded;
   QRadioButton* m_simulated;
   QRadioButton* m_file;
   QRadioButton* m_myo;
@@ -91,11 +117,14 @@ class EmgSourcePanel : public QWidget {
   EmgPipeline m_pipeline;
   std::optional<EmgCalibration> m_calibration;
   std::unique_ptr<EmgCalibrator> m_calibrator;
-  QTimer m_calibrationTimer;
-  int m_calibrationElapsedMs = 0;
+  QTimer m_calibrationTimer;            // ticks the countdown
+  QElapsedTimer m_calibrationClock;     // the phases follow it, not the ticks, which run late
   std::shared_ptr<LiveControl> m_live;  // shared with the running session
-  QString m_lastError;
+  bool m_needed = true;
   bool m_sessionLive = false;
+  bool m_sessionPaused = false;
+  bool m_askingResume = false;  // the status asks to resume the paused session
+  bool m_greeted = false;       // the armband vibrated on this application run's first connection
 };
 
 }  // namespace ui

@@ -37,5 +37,13 @@ QString myoErrorText(myo::MyoError error) {
   return QCoreApplication::translate("MyoError", "Unknown Bluetooth error.");
 }
 
+QString myoErrorText(myo::MyoError error, const QString& detail) {
+  QString text = myoErrorText(error);
+  if (detail.isEmpty()) return text;
+  const qsizetype end = text.indexOf(QLatin1Char('.'));
+  const QString bracket = QStringLiteral(" (") + detail + QLatin1Char(')');
+  return end < 0 ? text + bracket : text.insert(end, bracket);
+}
+
 }  // namespace ui
 }  // namespace acrl

@@ -70,10 +70,8 @@ MainWindow::MainWindow(store::StudyDatabase& database, EmgSourcePanel* emgPanel,
   connect(&m_statusTimer, &QTimer::timeout, this, &MainWindow::refreshStatus);
   m_statusTimer.start();
 
-  conditionChanged();
+  conditionChanged();  // says what Start will run
   onState(SessionState::kReady);
-  statusBar()->showMessage(
-      tr("Ready: press Start (F5) to run a %1 session.").arg(m_condition->currentText()));
   resize(1400, 860);
 }
 
@@ -276,14 +274,14 @@ void MainWindow::onState(SessionState state) {
                                                      : tr("Pause the session (F6)"));
   m_stop->setEnabled(live);
   m_condition->setEnabled(!live);
-  if (m_emgPanel) m_emgPanel->setSessionLive(live);
+  if (m_emgPanel) m_emgPanel->setSessionLive(live, state == SessionState::kPaused);
   const SessionStatus s = m_controller.status();
   switch (state) {
     case SessionState::kPaused:
-      statusBar()->showMessage(
-          s.pauseReason.empty() ? tr("Paused.")
-                                : tr("Paused by itself: %1. Resume (F6) once the source is back.")
-                                      .arg(QString::fromStdString(s.pauseReason)));
+      // beside its figures the status bar has room for a few words only: the EMG source
+      // panel, whose source paused the run, says why in full and what to do
+      statusBar()->showMessage(s.pauseReason.empty() ? tr("Paused.")
+                                                     : tr("Paused: see the EMG panel."));
       break;
     case SessionState::kFinished:
       statusBar()->showMessage(tr("Session complete: saved."));
@@ -310,7 +308,15 @@ void MainWindow::conditionChanged() {
   const QString why = tr("This condition takes no feedback.");
   m_pad->setFeedbackEnabled(feedback, why);
   if (m_participant) m_participant->pad()->setFeedbackEnabled(feedback, why);
-  if (m_emgPanel) m_emgPanel->setNeeded(c && c->control == ControlKind::kHuman);
+  const bool human = c && c->control == ControlKind::kHuman;
+  if (m_emgPanel) m_emgPanel->setNeeded(human);
+  // the ready message names the condition Start will run (a session's messages replace it)
+  const SessionState state = m_controller.status().state;
+  if (c && state != SessionState::kRunning && state != SessionState::kPaused)
+    statusBar()->showMessage(
+        human ? tr("Ready: set up the EMG source, then press Start (F5) to run a %1 session.")
+                    .arg(conditionName(*c))
+              : tr("Ready: press Start (F5) to run a %1 session.").arg(conditionName(*c)));
   refreshStatus();
 }
 
