@@ -20,7 +20,10 @@ ArgumentParser batchParser() {
   ArgumentParser p("acrl-cli batch --conditions LIST --out DIR [options]",
                    "Runs the listed conditions headless, --runs seeds each, and writes per-run\n"
                    "CSVs, runs.csv, summary.csv, summary.json and parameters.txt into DIR.\n"
-                   "Run r of every condition uses seed (--seed + r).");
+                   "Run r of every condition uses seed (--seed + r).\n"
+                   "Batch runs and sweeps use the kinematic arm (an ideal servo) unless told\n"
+                   "otherwise; acrl-studio's live sessions and studies run the simbody arm\n"
+                   "(the simulated Nao): pass --arm simbody to match them.");
   p.option({"conditions", "LIST", "comma-separated: C, CF, F, simCF, simC"})
       .option({"runs", "N", "runs (seeds) per condition, default 30"})
       .option({"seed", "N", "first seed, default 1"})
@@ -29,7 +32,9 @@ ArgumentParser batchParser() {
       .option({"force", "", "write into an existing output folder, replacing its batch files"})
       .option({"shard", "I/N", "run only shard I of N (1-based) of the seeds"})
       .option({"steps", "N", "steps per run (same as --set steps=N), default 10400"})
-      .option({"arm", "KIND", "kinematic (ideal servo, default) or simbody (physics)"})
+      .option({"arm", "KIND",
+               "kinematic (ideal servo, the batch default) or simbody (physics, the\n"
+               "                            studio's default)"})
       .option({"model", "FILE", "robot model file for the simbody arm (default: built-in Nao)"})
       .option({"set", "KEY=VALUE", "override a parameter, e.g. smear=0.99", true})
       .option({"params", "FILE", "read parameters from a parameters.txt (key=value) file"})
@@ -236,6 +241,10 @@ int batchCommand(const std::vector<std::string>& args) {
                static_cast<unsigned long long>(options.seed + options.runs - 1),
                options.shard.whole() ? "" : (", shard " + options.shard.toString()).c_str(),
                options.jobs, options.jobs == 1 ? "" : "s", options.outDir.string().c_str());
+  if (options.params.arm == "kinematic")
+    std::fprintf(stderr,
+                 "acrl-cli batch: the kinematic arm is the batch default; acrl-studio's sessions "
+                 "run the simbody arm (--arm simbody to match them)\n");
 
   ProgressBar bar("runs");
   int finished = 0;

@@ -166,8 +166,9 @@ int writeReport(const ReportOptions& o) {
   writeTextFileAtomic(o.out / "summary.md", analysis::summaryMarkdown(data, statistics, files));
   bar.update(++done, runs + kSteps);
   bar.finish();
-  std::fprintf(stderr, "acrl-cli report: %zu runs analysed, %zu excluded -> %s\n", data.runs.size(),
-               data.excluded.size(), o.out.string().c_str());
+  std::fprintf(stderr, "acrl-cli report: %zu runs analysed, %zu excluded -> %s\n%s\n",
+               data.runs.size(), data.excluded.size(), o.out.string().c_str(),
+               analysis::armsLine(data).c_str());
   return kExitOk;
 }
 

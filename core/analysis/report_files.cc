@@ -1,5 +1,6 @@
 #include "core/analysis/report_files.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -89,7 +90,8 @@ std::string statisticsCsv(const std::vector<MeasureStatistics>& statistics) {
 std::string perRunCsv(const StudyData& data) {
   CsvWriter csv;
   csv.row({"run_id", "condition", "label", "participant", "seed", "steps", "mae_rad",
-           "mae_first1000_rad", "emg_error", "feedback_count", "convergence_step", "source"});
+           "mae_first1000_rad", "emg_error", "feedback_count", "convergence_step", "source",
+           "arm"});
   for (const AnalysedRun& r : data.runs) {
     const RunMetrics& m = r.metrics;
     csv.field(static_cast<long long>(r.runId))
@@ -97,9 +99,40 @@ std::string perRunCsv(const StudyData& data) {
         .field(conditionLabel(r.condition));
     csv.field(r.participant).field(std::to_string(r.seed)).field(static_cast<long long>(r.steps));
     csv.field(m.mae).field(m.maeFirst1000).field(m.emgError).field(m.feedbackCount);
-    csv.field(static_cast<long long>(m.convergenceStep)).field(r.source).endRow();
+    csv.field(static_cast<long long>(m.convergenceStep)).field(r.source).field(r.arm).endRow();
   }
   return csv.take();
+}
+
+std::string armsLine(const StudyData& data) {
+  // arms in the order first met, each with its run count and its conditions
+  std::vector<std::pair<std::string, int>> arms;
+  std::map<std::string, std::vector<std::string>> conditions;
+  for (const AnalysedRun& r : data.runs) {
+    const std::string arm = r.arm.empty() ? "unrecorded" : r.arm;
+    auto it = std::find_if(arms.begin(), arms.end(), [&](const auto& a) { return a.first == arm; });
+    if (it == arms.end()) it = arms.insert(arms.end(), {arm, 0});
+    ++it->second;
+    std::vector<std::string>& c = conditions[arm];
+    if (std::find(c.begin(), c.end(), r.condition) == c.end()) c.push_back(r.condition);
+  }
+  if (arms.empty()) return "Arm: no runs analysed.";
+  const auto runs = [](int n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); };
+  if (arms.size() == 1)
+    return "Arm: " + arms[0].first + (arms[0].first == "simbody" ? " (the simulated Nao)" : "") +
+           " in all " + runs(arms[0].second) + ".";
+  std::string line = "Arms:";
+  for (std::size_t i = 0; i < arms.size(); ++i) {
+    std::string names;
+    for (const std::string& code : conditionsPresent(data)) {
+      const std::vector<std::string>& c = conditions[arms[i].first];
+      if (std::find(c.begin(), c.end(), code) != c.end())
+        names += (names.empty() ? "" : ", ") + conditionLabel(code);
+    }
+    line += std::string(i ? ";" : "") + " " + arms[i].first + " in " + runs(arms[i].second) + " (" +
+            names + ")";
+  }
+  return line + ".";
 }
 
 std::string summaryMarkdown(const StudyData& data, const std::vector<MeasureStatistics>& statistics,
@@ -115,6 +148,7 @@ std::string summaryMarkdown(const StudyData& data, const std::vector<MeasureStat
         " steps of a run; the EMG error is the mean "
         "|EMG − ideal EMG| over the run; the feedback count is the presses of the run. Quartiles "
         "are type 7 (R's default).\n\n";
+  md += armsLine(data) + "\n\n";
   md += "| condition | runs | participants |\n|---|---:|---:|\n";
   for (const std::string& code : conditionsPresent(data)) {
     int runs = 0, people = 0;

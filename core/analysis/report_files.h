@@ -19,7 +19,7 @@ std::string conditionsSummaryCsv(const std::vector<MeasureStatistics>& statistic
 std::string statisticsCsv(const std::vector<MeasureStatistics>& statistics);
 
 /// per_run.csv: one row per analysed run: run_id, condition, label, participant, seed, steps,
-/// mae_rad, mae_first1000_rad, emg_error, feedback_count, convergence_step, source.
+/// mae_rad, mae_first1000_rad, emg_error, feedback_count, convergence_step, source, arm.
 std::string perRunCsv(const StudyData& data);
 
 /// One written figure, for summary.md.
@@ -28,8 +28,15 @@ struct FigureFile {
   std::vector<std::string> files;  ///< file names relative to the report folder
 };
 
-/// summary.md: what was analysed, n per condition, the excluded runs and why, the median/IQR
-/// table, the test results with p-values and effect sizes, and the figure files.
+/// The arms the analysed runs ran, one line: "Arm: simbody (the simulated Nao) in all 12 runs."
+/// or, when they differ, each arm's runs with their conditions ("Arms: simbody in 10 runs (C,
+/// C+F, F); kinematic in 2 runs (sim(C)).") in the order the runs first use them, the
+/// conditions in the paper's order.
+std::string armsLine(const StudyData& data);
+
+/// summary.md: what was analysed (the arms included), n per condition, the excluded runs and
+/// why, the median/IQR table, the test results with p-values and effect sizes, and the figure
+/// files.
 std::string summaryMarkdown(const StudyData& data, const std::vector<MeasureStatistics>& statistics,
                             const std::vector<FigureFile>& figures);
 

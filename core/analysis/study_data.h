@@ -16,6 +16,9 @@ struct AnalysedRun {
   std::string condition;    ///< condition code: C, CF, F, simCF, simC
   std::string participant;  ///< pseudonymous code; empty for a simulated run
   std::uint64_t seed = 0;
+  /// The arm it ran: "simbody" (the simulated Nao) or "kinematic" (the ideal servo); a study
+  /// run's recorded arm (RunInfo::arm), a batch run's parameters' arm
+  std::string arm;
   std::string source;      ///< where its steps came from ("run 12", "runs/simC-seed1.csv")
   std::int64_t steps = 0;  ///< steps logged
   int windowSteps = 800;   ///< the trajectory's window length, steps

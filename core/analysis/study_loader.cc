@@ -125,6 +125,7 @@ StudyData loadStudy(const store::StudyDatabase& db, std::int64_t studyId,
       run.condition = row.info.condition;
       run.participant = human ? row.participantCode : std::string();
       run.seed = row.info.seed;
+      run.arm = row.info.arm;
       run.source = "run " + std::to_string(row.id);
       analyseSteps(db.steps(row.id), params, run);
       if (loaded.empty()) data.params = params;
@@ -172,6 +173,7 @@ StudyData loadBatchFolder(const std::filesystem::path& dir, const LoadProgress& 
       AnalysedRun run;
       run.condition = row.condition;
       run.seed = row.seed;
+      run.arm = params.arm;
       run.source = row.file;
       const std::vector<StepRecord> records = readStepCsv(dir / row.file);
       if (records.empty()) {

@@ -89,7 +89,9 @@ inline std::int64_t addSession(store::StudyDatabase& db, std::int64_t study,
         if (row.code == code) return row;
       return store::ParticipantRow{};
     }();
-    const std::int64_t id = db.startParticipantRun(p.id, r.info.orderPosition, sessionInfo());
+    store::RunInfo info = sessionInfo();
+    info.arm = "simbody";  // as the studio runs participants' sessions
+    const std::int64_t id = db.startParticipantRun(p.id, r.info.orderPosition, info);
     db.append(id, syntheticSteps(run), syntheticPresses(run), {});
     db.finishRun(id, status, status == "aborted" ? "participant felt unwell" : "");
     return id;
@@ -125,6 +127,7 @@ inline std::vector<std::int64_t> pressesEvery(int count, int every, int first = 
 ///   P2: C 0.3125, CF 0.25, F 0.4375; feedback CF 30, F 50
 ///   P3: C 0.75 complete, CF aborted, F never run (planned)
 ///   two simulated runs (simC 0.5, 0.625) and one complete practice run (excluded)
+/// The sessions record the simbody arm, the simulated and practice runs the kinematic one.
 /// EMG offsets (low, high) per human-control run: P0 C (0.25, 0.125), CF (0.125, 0.0625);
 /// P1 C (0.0625, 0.0625), CF (0.5, 0.25); P2 C (0.125, 0.375), CF (0.25, 0.25);
 /// P3 C (0.5, 0.5); F and the simulated runs follow the ideal signal exactly.

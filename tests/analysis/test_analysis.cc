@@ -62,6 +62,20 @@ TEST_F(AnalysisTest, AnalysesTheCompleteSessionsAndTheSimulatedRuns) {
   EXPECT_EQ(conditionsPresent(m_data), (std::vector<std::string>{"C", "CF", "F", "simC"}));
 }
 
+TEST_F(AnalysisTest, EachRunCarriesTheArmItRecorded) {
+  for (const AnalysedRun& r : m_data.runs)
+    EXPECT_EQ(r.arm, isHumanCondition(r.condition) ? "simbody" : "kinematic") << r.source;
+}
+
+TEST_F(AnalysisTest, ArmsLineCountsEachArmsRunsAndConditions) {
+  // 10 sessions (C x4, CF x3, F x3) on the simbody arm, 2 simC runs on the kinematic one
+  EXPECT_EQ(armsLine(m_data),
+            "Arms: simbody in 10 runs (C, C+F, F); kinematic in 2 runs (sim(C)).");
+  StudyData one = m_data;
+  for (AnalysedRun& r : one.runs) r.arm = "simbody";
+  EXPECT_EQ(armsLine(one), "Arm: simbody (the simulated Nao) in all 12 runs.");
+}
+
 TEST_F(AnalysisTest, ListsTheAbortedPlannedAndPracticeRunsAsExcludedWithTheirReasons) {
   ASSERT_EQ(m_data.excluded.size(), 3u);
   std::set<std::string> statuses;
@@ -251,6 +265,7 @@ TEST(BatchFolderTest, RecomputedMetricsMatchTheBatchsOwn) {
     EXPECT_EQ(data.runs[i].steps, 900);
     EXPECT_DOUBLE_EQ(data.runs[i].metrics.mae, batch.rows[i].mae);
     EXPECT_EQ(data.runs[i].metrics.feedbackCount, batch.rows[i].feedbackCount);
+    EXPECT_EQ(data.runs[i].arm, "kinematic");  // batch's default
   }
 }
 
@@ -289,8 +304,21 @@ TEST_F(AnalysisTest, ReportTablesHaveOneRowPerConditionAndTest) {
   EXPECT_EQ(lines(conditionsSummaryCsv(stats)), 1 + 3 * 4);  // header, 3 measures x 4 conditions
   EXPECT_EQ(lines(statisticsCsv(stats)), 1 + 3 * 4);         // header, (Friedman + 3 pairs) x 3
   EXPECT_EQ(lines(perRunCsv(m_data)), 1 + 12);
+  // the last column names each run's arm (CSV lines end in CRLF)
+  const std::string perRun = perRunCsv(m_data);
+  EXPECT_NE(perRun.find(",source,arm\r\n"), std::string::npos);
+  std::size_t simbodyRows = 0, kinematicRows = 0;
+  for (std::size_t at = perRun.find(",simbody\r\n"); at != std::string::npos;
+       at = perRun.find(",simbody\r\n", at + 1))
+    ++simbodyRows;
+  for (std::size_t at = perRun.find(",kinematic\r\n"); at != std::string::npos;
+       at = perRun.find(",kinematic\r\n", at + 1))
+    ++kinematicRows;
+  EXPECT_EQ(kinematicRows, 2u);
+  EXPECT_EQ(simbodyRows, 10u);
   const std::string md = summaryMarkdown(m_data, stats, {{"MAE over time", {"fig1.png"}}});
   EXPECT_NE(md.find("3 runs excluded"), std::string::npos);
+  EXPECT_NE(md.find("Arms: simbody in 10 runs"), std::string::npos);
   EXPECT_NE(md.find("participant felt unwell"), std::string::npos);
   EXPECT_NE(md.find("Kendall's W = 1.000"), std::string::npos);
   EXPECT_NE(md.find("(fig1.png)"), std::string::npos);

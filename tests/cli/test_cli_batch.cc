@@ -432,5 +432,22 @@ TEST_F(CliTest, ControlScriptWithoutSignalColumnExitsWithUsageError) {
   EXPECT_TRUE(contains(r.err, "signal")) << r.err;
 }
 
+TEST_F(CliTest, BatchSaysTheKinematicArmIsItsDefaultAndTheStudiosIsSimbody) {
+  const CliResult help = cli("batch --help");
+  EXPECT_TRUE(contains(help.out, "use the kinematic arm")) << help.out;
+  EXPECT_TRUE(contains(help.out, "run the simbody arm")) << help.out;
+  const CliResult r =
+      cli("batch --conditions simC --runs 1 --steps 50 --no-steps --out " + arg("k"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "kinematic arm is the batch default")) << r.err;
+  EXPECT_EQ(
+      parseJson(readTextFile(path("k") / "summary.json")).at("parameters").at("arm").asString(),
+      "kinematic");
+  const CliResult s =
+      cli("batch --conditions simC --runs 1 --steps 50 --no-steps --arm simbody --out " + arg("s"));
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_FALSE(contains(s.err, "batch default")) << s.err;
+}
+
 }  // namespace
 }  // namespace acrl

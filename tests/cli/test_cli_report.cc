@@ -79,6 +79,12 @@ TEST_F(CliReportTest, ConditionsSummaryCarriesTheHandComputedMediansAndCounts) {
   const std::string md = readTextFile(path("r") / "summary.md");
   EXPECT_NE(md.find("3 runs excluded"), std::string::npos) << md;
   EXPECT_NE(md.find("Friedman: n = 3"), std::string::npos) << md;
+  // the arm each run ran: the sessions on the simulated Nao, the simulated runs on the servo
+  EXPECT_NE(md.find("Arms: simbody in 10 runs (C, C+F, F); kinematic in 2 runs (sim(C))."),
+            std::string::npos)
+      << md;
+  EXPECT_NE(m_err.find("Arms: simbody in 10 runs"), std::string::npos) << m_err;
+  EXPECT_NE(readTextFile(path("r") / "per_run.csv").find(",source,arm"), std::string::npos);
   const std::string stats = readTextFile(path("r") / "statistics.csv");
   EXPECT_NE(stats.find("mae_rad,friedman,C|CF|F,3,6,2,"), std::string::npos) << stats;
 }
@@ -116,6 +122,7 @@ TEST_F(CliReportTest, AReportOfABatchFolder) {
       EXPECT_TRUE(fs::is_regular_file(path("r") / (std::string(stem) + ext))) << stem << ext;
   const std::string md = readTextFile(path("r") / "summary.md");
   EXPECT_NE(md.find("not tested"), std::string::npos);  // no participants: says so, no failure
+  EXPECT_NE(md.find("Arm: kinematic in all 4 runs."), std::string::npos) << md;
 }
 
 TEST_F(CliReportTest, RefusesAnExistingOutputFolderWithoutForce) {

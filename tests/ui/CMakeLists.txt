@@ -26,3 +26,5 @@ set_tests_properties(test_emg_source_panel PROPERTIES LABELS "ui;device" TIMEOUT
 acrl_add_qt_test(test_main_window_status acrl_ui_main_window)
 target_compile_definitions(test_main_window_status PRIVATE ACRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_tests_properties(test_main_window_status PROPERTIES LABELS "ui;device" TIMEOUT 180)
+# the studio's live defaults run the Simbody arm; each run records its arm, and review shows it
+acrl_add_qt_test(test_live_arm acrl_ui_main_window acrl_ui_review)

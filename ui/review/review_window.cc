@@ -33,6 +33,7 @@ namespace {
 
 constexpr int kTickMs = 30;  // one logged step per tick at 1x: the run's own pace
 constexpr int kMaxRecent = 8;
+constexpr int kArmColumn = 8;  // the last column of the run list
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 
@@ -92,9 +93,10 @@ void ReviewWindow::buildUi() {
   file->addSeparator();
   file->addAction(tr("&Close"), this, &QWidget::close);
 
-  m_runs->setColumnCount(8);
   m_runs->setHeaderLabels({tr("Run"), tr("Condition"), tr("Status"), tr("Steps"), tr("MAE (rad)"),
-                           tr("EMG error"), tr("Feedback"), tr("Converged at")});
+                           tr("EMG error"), tr("Feedback"), tr("Converged at"), tr("Arm")});
+  m_runs->headerItem()->setToolTip(kArmColumn, tr("The arm the run really ran: simbody (the "
+                                                  "simulated Nao) or kinematic (the ideal servo)"));
   m_runs->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
   connect(m_runs, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
     if (item && item->data(0, Qt::UserRole).isValid())
@@ -241,8 +243,9 @@ void ReviewWindow::fillRuns() {
     item->setText(2,
                   qs(r.status) + (r.statusReason.empty() ? QString() : ": " + qs(r.statusReason)));
     item->setText(3, QString::number(r.stepsLogged));
+    item->setText(kArmColumn, qs(r.info.arm));
     if (r.status == "interrupted" || r.status == "aborted") {
-      for (int c = 0; c < 8; ++c) item->setForeground(c, QColor("#b71c1c"));
+      for (int c = 0; c < m_runs->columnCount(); ++c) item->setForeground(c, QColor("#b71c1c"));
       item->setToolTip(2, tr("This run did not finish; what was logged is shown."));
     }
     if (r.stepsLogged == 0) continue;
@@ -290,15 +293,16 @@ bool ReviewWindow::openRun(std::int64_t runId) {
   if (run->status == "interrupted" || run->status == "aborted")
     flag = tr("  <b style='color:#b71c1c'>%1: %2</b>").arg(qs(run->status), qs(run->statusReason));
   m_metrics->setText(
-      tr("Run %1, %2, %3 steps. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; "
-         "converged at %7.")
+      tr("Run %1, %2, %3 steps on the %8 arm. MAE over the last 5000 steps %4 rad; EMG error "
+         "%5; feedback %6; converged at %7.")
           .arg(runId)
           .arg(qs(run->info.condition))
           .arg(m_records.size())
           .arg(m.mae, 0, 'f', 4)
           .arg(m.emgError, 0, 'f', 3)
           .arg(m.feedbackCount)
-          .arg(m.convergenceStep < 0 ? tr("never") : tr("step %1").arg(m.convergenceStep)) +
+          .arg(m.convergenceStep < 0 ? tr("never") : tr("step %1").arg(m.convergenceStep))
+          .arg(run->info.arm.empty() ? tr("unrecorded") : qs(run->info.arm)) +
       flag);
   {
     const QSignalBlocker block(m_slider);
