@@ -33,3 +33,12 @@ set_tests_properties(studio_help_without_display PROPERTIES LABELS ui
 set_tests_properties(studio_version_without_display PROPERTIES LABELS ui
                      PASS_REGULAR_EXPRESSION "acrl-studio 0\\.1\\.0.*EXIT-0")
 acrl_add_qt_test(test_preferences acrl_ui_preferences acrl_ui_main_window)
+# the EMG source panel against the mock armband (tests/device/mock_armband.h)
+acrl_add_qt_test(test_emg_source_panel acrl_ui_emg_source)
+target_compile_definitions(test_emg_source_panel PRIVATE ACRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_tests_properties(test_emg_source_panel PROPERTIES LABELS "ui;device" TIMEOUT 240)
+acrl_add_qt_test(test_main_window_status acrl_ui_main_window)
+target_compile_definitions(test_main_window_status PRIVATE ACRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_tests_properties(test_main_window_status PROPERTIES LABELS "ui;device" TIMEOUT 180)
+# the studio's live defaults run the Simbody arm; each run records its arm, and review shows it
+acrl_add_qt_test(test_live_arm acrl_ui_main_window acrl_ui_review)
