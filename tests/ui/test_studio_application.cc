@@ -207,6 +207,37 @@ class StudioApplicationTest : public QObject {
     QVERIFY2(shown.contains("consent records need a file of their own"), qPrintable(shown));
   }
 
+  // The Simbody item: the application's sessions run the simulated Nao unless told otherwise,
+  // and --set changes a parameter for this start only.
+  void sessionsRunTheSimbodyArmUnlessTheParametersChooseAnother() {
+    {
+      ui::StudioApplication app(options());
+      QVERIFY(app.start());
+      QCOMPARE(app.mainWindow()->parameters().arm, std::string("simbody"));
+    }
+    ui::StudioOptions o = options();
+    o.parameterSets = {"arm=kinematic", "steps=300"};
+    ui::StudioApplication app(o);
+    QVERIFY(app.start());
+    QCOMPARE(app.mainWindow()->parameters().arm, std::string("kinematic"));
+    QCOMPARE(app.mainWindow()->parameters().steps, std::int64_t(300));
+    QVERIFY(app.mainWindow()->startSession());
+    waitForSteps(*app.mainWindow(), 3);
+    app.mainWindow()->controller().stop();
+    QCOMPARE(app.database()->runs(0).at(0).info.arm, std::string("kinematic"));
+  }
+
+  // A --set that the parameters refuse stops the start with a message.
+  void anUnusableSetIsRefusedWithAMessage() {
+    ui::StudioOptions o = options();
+    o.parameterSets = {"steps=-5"};
+    QString shown;
+    answerNextBox("OK", [&](QMessageBox& box) { shown = box.text(); });
+    ui::StudioApplication app(o);
+    QVERIFY(!app.start());
+    QVERIFY2(shown.contains("steps"), qPrintable(shown));
+  }
+
   // Item 9: --help and --version are text only.
   void helpAndVersionAskForTextOnly() {
     const ui::StudioCommandLine help = ui::parseStudioCommandLine({"acrl-studio", "--help"});

@@ -11,11 +11,11 @@
 #include <cstdio>
 #include <tuple>
 
-#include "core/io/json.h"
 #include "core/io/text_file.h"
 #include "core/store/consent_store.h"
 #include "core/store/study_database.h"
 #include "core/store/study_export.h"
+#include "core/study/live_parameters.h"
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/i18n/translations.h"
 #include "ui/main_window/main_window.h"
@@ -63,12 +63,10 @@ bool StudioApplication::start() {
 bool StudioApplication::loadParameters(MainWindowOptions& windowOptions) {
   QString source = m_options.paramsFile;
   try {
-    if (!m_options.paramsFile.isEmpty()) {
-      const std::string text = readTextFile(m_options.paramsFile.toStdString());
-      windowOptions.params = text.find('{') != std::string::npos
-                                 ? Parameters::fromJson(parseJson(text))
-                                 : Parameters::fromKeyValue(text);
-    }
+    // sessions people watch run the Simbody arm unless the file chooses another
+    windowOptions.params = m_options.paramsFile.isEmpty()
+                               ? liveDefaults()
+                               : liveParameters(readTextFile(m_options.paramsFile.toStdString()));
     for (const QString& kv : m_options.parameterSets) {
       source = "--set " + kv;
       const qsizetype eq = kv.indexOf('=');
