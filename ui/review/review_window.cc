@@ -77,6 +77,23 @@ ReviewWindow::ReviewWindow(QWidget* parent)
 ReviewWindow::~ReviewWindow() = default;
 
 void ReviewWindow::buildUi() {
+  buildMenu();
+  buildControls();
+  auto* split = new QSplitter(Qt::Vertical, this);
+  split->addWidget(m_runs);
+  split->addWidget(buildReplay());
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 3);
+
+  QWidget* analyses = buildAnalyses();
+  auto* tabs = new QTabWidget(this);
+  tabs->addTab(split, tr("Runs and replay"));
+  tabs->addTab(analyses, tr("Figures"));
+  tabs->addTab(m_statistics, tr("Statistics"));
+  setCentralWidget(tabs);
+}
+
+void ReviewWindow::buildMenu() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open database…"), this, [this] {
     const QString path = QFileDialog::getOpenFileName(
@@ -92,7 +109,10 @@ void ReviewWindow::buildUi() {
   });
   file->addSeparator();
   file->addAction(tr("&Close"), this, &QWidget::close);
+}
 
+// the run list and the replay's transport
+void ReviewWindow::buildControls() {
   m_runs->setHeaderLabels({tr("Run"), tr("Condition"), tr("Status"), tr("Steps"), tr("MAE (rad)"),
                            tr("EMG error"), tr("Feedback"), tr("Converged at"), tr("Arm")});
   m_runs->headerItem()->setToolTip(kArmColumn, tr("The arm the run really ran: simbody (the "
@@ -113,7 +133,9 @@ void ReviewWindow::buildUi() {
   for (int f : {1, 4, 16}) m_speedBox->addItem(tr("%1×").arg(f), f);
   connect(m_speedBox, &QComboBox::currentIndexChanged, this,
           [this] { setSpeed(m_speedBox->currentData().toInt()); });
+}
 
+QWidget* ReviewWindow::buildReplay() {
   auto* replay = new QWidget(this);
   auto* rl = new QVBoxLayout(replay);
   auto* views = new QSplitter(Qt::Horizontal, replay);
@@ -130,13 +152,10 @@ void ReviewWindow::buildUi() {
   rl->addLayout(transport);
   m_metrics->setWordWrap(true);
   rl->addWidget(m_metrics);
+  return replay;
+}
 
-  auto* split = new QSplitter(Qt::Vertical, this);
-  split->addWidget(m_runs);
-  split->addWidget(replay);
-  split->setStretchFactor(0, 1);
-  split->setStretchFactor(1, 3);
-
+QWidget* ReviewWindow::buildAnalyses() {
   // the analyses: the paper's six figures and the statistics, for one study of the file
   auto* analyses = new QWidget(this);
   auto* al = new QVBoxLayout(analyses);
@@ -156,12 +175,7 @@ void ReviewWindow::buildUi() {
   connect(m_studyBox, &QComboBox::activated, this, [this] {
     if (m_studyBox->currentIndex() >= 0) showAnalyses(m_studyBox->currentData().toLongLong());
   });
-
-  auto* tabs = new QTabWidget(this);
-  tabs->addTab(split, tr("Runs and replay"));
-  tabs->addTab(analyses, tr("Figures"));
-  tabs->addTab(m_statistics, tr("Statistics"));
-  setCentralWidget(tabs);
+  return analyses;
 }
 
 QStringList ReviewWindow::recentDatabases() { return StudioSettings().recentReviews(); }

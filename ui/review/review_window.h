@@ -69,6 +69,10 @@ class ReviewWindow : public QMainWindow {
 
  private:
   void buildUi();
+  void buildMenu();
+  void buildControls();
+  QWidget* buildReplay();
+  QWidget* buildAnalyses();
   void fillRuns();
   void showCursor();
   void tick();
