@@ -1,4 +1,4 @@
 add_library(acrl_study STATIC parameters.cc conditions.cc step_record.cc metrics.cc run.cc
-            randomizer.cc participant_code.cc simulated_participant.cc)
+            randomizer.cc participant_code.cc simulated_participant.cc study_workflow.cc)
 target_link_libraries(acrl_study PUBLIC acrl_options acrl_learning acrl_task acrl_robot acrl_robot_simbody
                       acrl_signals acrl_random acrl_io)

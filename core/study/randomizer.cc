@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/random/rng.h"
+#include "core/study/conditions.h"
 
 namespace acrl {
 
@@ -23,6 +24,15 @@ const std::array<ConditionOrder, 6>& conditionOrders() {
 std::string conditionOrderText(int order) {
   const ConditionOrder& o = conditionOrders().at(static_cast<std::size_t>(order));
   return std::string(o[0]) + ", " + o[1] + ", " + o[2];
+}
+
+std::string conditionOrderLabels(int order) {
+  std::string out;
+  for (const char* code : conditionOrders().at(static_cast<std::size_t>(order))) {
+    if (!out.empty()) out += ", ";
+    out += findCondition(code)->label;
+  }
+  return out;
 }
 
 int ConditionRandomizer::assign(std::int64_t participantIndex) {

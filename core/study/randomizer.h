@@ -12,8 +12,10 @@ using ConditionOrder = std::array<const char*, 3>;
 /// The six orders of C, C+F and F, in a fixed sequence; an order is stored by its index.
 const std::array<ConditionOrder, 6>& conditionOrders();
 
-/// "C, CF, F" for an order index.
+/// "C, CF, F" for an order index: the condition codes, as the CSV export writes them.
 std::string conditionOrderText(int order);
+/// "C, C+F, F" for an order index: the conditions' labels, for people to read.
+std::string conditionOrderLabels(int order);
 
 /// Counterbalances the human conditions across a study's participants over all six orders.
 /// Each new participant gets one of the orders used the fewest times so far; a tie is broken

@@ -31,6 +31,12 @@ TEST(ConditionOrders, AreTheSixPermutationsOfTheHumanConditions) {
   EXPECT_EQ(conditionOrderText(3), "CF, F, C");
 }
 
+TEST(ConditionOrders, ArePrintedForPeopleWithTheConditionsLabels) {
+  EXPECT_EQ(conditionOrderLabels(0), "C, C+F, F");
+  EXPECT_EQ(conditionOrderLabels(3), "C+F, F, C");
+  EXPECT_EQ(conditionOrderLabels(5), "F, C+F, C");
+}
+
 TEST(ConditionRandomizer, SixThousandParticipantsUseEachOrderAThousandTimes) {
   const std::vector<int> orders = enrol(2017, 6000);
   std::map<int, int> perOrder;
