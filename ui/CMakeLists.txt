@@ -47,7 +47,11 @@ qt_add_translations(acrl_ui_i18n
   LUPDATE_OPTIONS -no-obsolete -locations none)
 
 # the study runner: studies, participants, consent, the conditions in order, withdrawal
-add_library(acrl_ui_study STATIC study/consent_dialog.cc study/study_runner.cc)
+add_library(acrl_ui_study STATIC study/consent_dialog.cc study/study_runner.cc study/runner_page.cc
+            study/study_labels.cc study/study_page.cc study/new_study_dialog.cc
+            study/participant_page.cc study/consent_page.cc study/armband_page.cc
+            study/practice_page.cc study/part_page.cc study/comments_page.cc study/done_page.cc
+            study/simulated_runs.cc)
 target_link_libraries(acrl_ui_study PUBLIC acrl_ui_main_window acrl_store Qt6::Widgets Qt6::Concurrent)
 
 # the paper's Figures 1-6 as QCustomPlot figures, and their PNG/PDF export: the report

@@ -94,9 +94,13 @@ Refusal StudyWorkflow::refusal(WorkflowAction action) const {
       return nextRefusal();
     case A::kBack:
       return backRefusal();
+    case A::kNewStudy:
+      return m_state == S::kStudy ? Refusal::kNone : Refusal::kNotInThisState;
     case A::kRunSimulated:
       if (m_state != S::kStudy) return Refusal::kNotInThisState;
       return m_study ? Refusal::kNone : Refusal::kNoStudy;
+    case A::kEnrol:
+      return m_state == S::kParticipant ? Refusal::kNone : Refusal::kNotInThisState;
     case A::kRunPractice:
       if (m_state != S::kPractice && m_state != S::kPracticeDone) return Refusal::kNotInThisState;
       return runRefusal(*findCondition("CF"));
@@ -172,8 +176,10 @@ Refusal StudyWorkflow::apply(WorkflowAction action) {
     case A::kBack:
       back();
       break;
+    case A::kNewStudy:
     case A::kRunSimulated:
-      break;  // stays on the study step
+    case A::kEnrol:
+      break;  // the step stays; a new study or participant is then selected
     case A::kRunPractice:
       ++m_practicesRun;
       m_state = S::kPracticeRunning;
@@ -251,6 +257,20 @@ PlannedRun StudyWorkflow::plannedPractice() const {
   return run;
 }
 
+std::vector<PlannedRun> StudyWorkflow::plannedSimulatedRuns(const StudyFacts& study, int seeds) {
+  std::vector<PlannedRun> runs;
+  for (const char* code : {"simCF", "simC"}) {
+    for (int k = 0; k < seeds; ++k) {
+      PlannedRun run;
+      run.condition = findCondition(code);
+      run.seed = study.seed * 1000 + static_cast<std::uint64_t>(k) + 1;
+      run.steps = study.partSteps;
+      runs.push_back(run);
+    }
+  }
+  return runs;
+}
+
 bool StudyWorkflow::armbandNeeded() const {
   if (!m_participant) return false;
   for (int p = m_next; p < kParts; ++p)
@@ -266,6 +286,7 @@ const Condition* StudyWorkflow::armbandCondition() const {
 }
 
 ParticipantScreen StudyWorkflow::participantScreen() const {
+  if (m_outsideRunLive) return ParticipantScreen::kRobot;  // whoever started the run
   switch (m_state) {
     case S::kPractice:
       return ParticipantScreen::kPracticeInstructions;

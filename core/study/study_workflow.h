@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/study/conditions.h"
 
@@ -31,7 +32,9 @@ enum class WorkflowState {
 enum class WorkflowAction {
   kNext,              ///< on from the study, participant, consent or armband step
   kBack,              ///< to the step before, where that is safe
+  kNewStudy,          ///< a new study
   kRunSimulated,      ///< the study's simulated conditions (headless, no participant)
+  kEnrol,             ///< a new participant
   kRunPractice,       ///< a practice run (again, after one)
   kContinue,          ///< from the practice step to the first part left
   kShowInstructions,  ///< the part's instructions on the participant's window
@@ -63,7 +66,8 @@ enum class ParticipantScreen {
   kWelcome,               ///< a welcome screen: nothing to do yet
   kPracticeInstructions,  ///< what the practice is (it is C+F)
   kInstructions,          ///< the instructions of the part's condition (screenCondition())
-  kRobot,                 ///< the robot and the buttons: whenever a run is live
+  kRobot,                 ///< the robot and the buttons: whenever a run is live, the study's
+                          ///< or one started outside it
   kPracticeOver,          ///< a practice ended
   kBreak,                 ///< a part ended and another is left
   kThanks,                ///< every part is done
@@ -186,6 +190,9 @@ class StudyWorkflow {
   /// Requires a study and a participant; throws std::logic_error otherwise.
   PlannedRun plannedPractice() const;
   int practicesRun() const { return m_practicesRun; }
+  /// The study's simulated conditions: `seeds` runs of sim(C+F), then as many of sim(C), the
+  /// k-th of each (k = 0, 1, ...) with seed studySeed * 1000 + k + 1, so that the two pair up.
+  static std::vector<PlannedRun> plannedSimulatedRuns(const StudyFacts& study, int seeds);
 
   /// Whether a part left needs the participant's control signal (C or C+F): the armband
   /// step asks for a ready source only then. The practice, optional, asks for its own.

@@ -87,6 +87,18 @@ TEST(StudyWorkflow, SimulatedConditionsNeedAStudy) {
   EXPECT_EQ(w.state(), S::kStudy);
 }
 
+TEST(StudyWorkflow, TheSimulatedConditionsPairTheirSeeds) {
+  const std::vector<PlannedRun> runs = StudyWorkflow::plannedSimulatedRuns(study(40), 2);
+  ASSERT_EQ(runs.size(), 4u);
+  const char* codes[] = {"simCF", "simCF", "simC", "simC"};
+  const std::uint64_t seeds[] = {2017001, 2017002, 2017001, 2017002};
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(runs[k].condition->code, codes[k]);
+    EXPECT_EQ(runs[k].seed, seeds[k]);
+    EXPECT_EQ(runs[k].steps, 40);
+  }
+}
+
 TEST(StudyWorkflow, TheStudyAndTheParticipantAreChosenOnlyInTheirSteps) {
   StudyWorkflow w;
   EXPECT_EQ(w.selectParticipant(participant(0)), R::kNotInThisState);
@@ -239,8 +251,10 @@ TEST(StudyWorkflow, ARunStartedOutsideTheStudyBlocksTheStudysRuns) {
   StudyWorkflow w = atInstructions(participant(0));
   w.setOutsideRunLive(true);
   EXPECT_EQ(w.refusal(A::kStartPart), R::kRunLive);
+  EXPECT_EQ(w.participantScreen(), ParticipantScreen::kRobot);  // not the instructions
   w.setOutsideRunLive(false);
   EXPECT_EQ(w.refusal(A::kStartPart), R::kNone);
+  EXPECT_EQ(w.participantScreen(), ParticipantScreen::kInstructions);
 }
 
 TEST(StudyWorkflow, APartStartsOnlyAfterItsInstructionsWereShown) {
@@ -419,8 +433,9 @@ TEST(StudyWorkflow, RefusalsAndStatesHaveTheirEnumeratorsNames) {
 std::set<A> legalIn(S s) {
   switch (s) {
     case S::kStudy:
-      return {A::kNext, A::kRunSimulated};
+      return {A::kNext, A::kNewStudy, A::kRunSimulated};
     case S::kParticipant:
+      return {A::kNext, A::kBack, A::kEnrol, A::kWithdraw};
     case S::kConsent:
     case S::kArmband:
       return {A::kNext, A::kBack, A::kWithdraw};

@@ -1,0 +1,17 @@
+#include "ui/study/comments_page.h"
+
+namespace acrl {
+namespace ui {
+
+CommentsPage::CommentsPage(const StudyWorkflow& workflow, QWidget* parent)
+    : RunnerPage(workflow, tr("7. Comments"), parent), m_comments(new QPlainTextEdit(this)) {
+  addParagraph(
+      tr("The participant's comments on the study, in their own words (optional). Do not "
+         "write names."));
+  m_comments->setObjectName("comments");
+  body()->addWidget(m_comments, 1);
+  addActionButton(WorkflowAction::kSaveComments, tr("Save and finish"), "saveComments");
+}
+
+}  // namespace ui
+}  // namespace acrl
