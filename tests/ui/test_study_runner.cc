@@ -3,6 +3,9 @@
 // as long as a run is live, practice, Back, the reasons of disabled buttons, the labels, the
 // armband page and the EMG panel, the study's arm, resuming, withdrawal, the simulated
 // conditions on a worker, and a screenshot of every page.
+#include <QApplication>
+#include <QComboBox>
+#include <QInputDialog>
 #include <QListWidget>
 #include <QPlainTextEdit>
 #include <QRegularExpression>
@@ -360,16 +363,26 @@ class StudyRunnerTest : public QObject {
 
   // the Simbody item: a study offers the arm, stores it, and its pages show it
   void theStudysArmIsChosenAndStored() {
-    ui::NewStudyDialog dialog(1);
-    QCOMPARE(dialog.arm(), QString("simbody"));  // the default for studies
     const auto armOf = [this](std::int64_t id) {
       return Parameters::fromJson(parseJson(m_db->study(id).parametersJson)).arm;
     };
-    QCOMPARE(armOf(m_study), std::string("simbody"));
+    QCOMPARE(armOf(m_study), std::string("simbody"));  // the default for studies
+    QCOMPARE(ui::NewStudyDialog(1).arm(), QString("simbody"));
     m_runner->request(WorkflowAction::kBack);
-    const std::int64_t fast = m_runner->createStudy("Fast study", 3, {}, "kinematic");
+    // New study…: the dialog, filled in as the experimenter would, with the kinematic arm
+    QTimer::singleShot(0, this, [] {
+      auto* dialog = qobject_cast<ui::NewStudyDialog*>(QApplication::activeModalWidget());
+      QVERIFY(dialog);
+      QTest::keyClicks(dialog->nameEdit(), "Fast study");
+      dialog->armBox()->setCurrentIndex(dialog->armBox()->findData("kinematic"));
+      dialog->okButton()->click();
+    });
+    QVERIFY(click("newStudy"));
+    const std::int64_t fast =
+        m_runner->currentPage()->findChild<QComboBox*>("studies")->currentData().toLongLong();
+    QCOMPARE(m_db->study(fast).name, std::string("Fast study"));
     QCOMPARE(armOf(fast), std::string("kinematic"));
-    QVERIFY(m_runner->chooseStudy(fast));
+    QVERIFY(click("studyNext"));
     toParts();
     bool shown = false;
     for (QLabel* label : m_runner->currentPage()->findChildren<QLabel*>())
@@ -455,7 +468,15 @@ class StudyRunnerTest : public QObject {
     QCOMPARE(m_runner->page(), ui::StudyRunner::kStudy);
     screenshot("study");
     QVERIFY(click("studyNext"));
-    m_runner->enrol("afternoon slot");
+    QTimer::singleShot(0, this, [] {  // the enrolment's note
+      auto* note = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
+      QVERIFY(note);
+      note->setTextValue("afternoon slot");
+      note->accept();
+    });
+    QVERIFY(click("enrol"));
+    QVERIFY(m_runner->participantId() != 0);
+    QCOMPARE(m_db->participant(m_runner->participantId()).note, std::string("afternoon slot"));
     screenshot("participant");
     const store::ParticipantRow p = m_db->participant(m_runner->participantId());
     QVERIFY(click("participantNext"));

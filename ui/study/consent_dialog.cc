@@ -32,6 +32,7 @@ ConsentDialog::ConsentDialog(const store::ConsentForm& form, const QString& part
   auto* itemLayout = new QVBoxLayout(items);
   for (const std::string& item : form.items) {
     auto* box = new QCheckBox(QString::fromStdString(item), items);
+    box->setObjectName(QString("consentItem%1").arg(m_items.size()));
     box->setFont(readable);
     connect(box, &QCheckBox::toggled, this, &ConsentDialog::update);
     itemLayout->addWidget(box);
@@ -40,9 +41,11 @@ ConsentDialog::ConsentDialog(const store::ConsentForm& form, const QString& part
   layout->addWidget(items);
 
   auto* form2 = new QFormLayout;
+  m_name->setObjectName("consentName");
   m_name->setPlaceholderText(tr("your full name"));
   connect(m_name, &QLineEdit::textChanged, this, &ConsentDialog::update);
   form2->addRow(tr("Participant's name:"), m_name);
+  m_experimenter->setObjectName("consentExperimenter");
   m_experimenter->setText(
       tr("I, the experimenter, confirm that the participant read the form, asked any "
          "questions, and gave consent freely."));
@@ -58,6 +61,7 @@ ConsentDialog::ConsentDialog(const store::ConsentForm& form, const QString& part
   layout->addLayout(form2);
 
   okButton()->setText(tr("Record consent"));
+  okButton()->setObjectName("consentOk");
   connect(m_buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(m_buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   layout->addWidget(m_buttons);

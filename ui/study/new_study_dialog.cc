@@ -37,9 +37,10 @@ NewStudyDialog::NewStudyDialog(quint64 seed, QWidget* parent)
   fileRow->addWidget(browse);
   form->addRow(tr("Consent form:"), fileRow);
   // a study is what people watch: the physics by default, the fast servo for sweeps
-  m_arm->addItem(StudyLabels::arm("simbody") + tr(" (the Nao's forearm, torque-limited)"),
+  m_arm->addItem(tr("%1 (the Nao's forearm, torque-limited)").arg(StudyLabels::arm("simbody")),
                  "simbody");
-  m_arm->addItem(StudyLabels::arm("kinematic") + tr(" (fast, as in batch sweeps)"), "kinematic");
+  m_arm->addItem(tr("%1 (fast, as in batch sweeps)").arg(StudyLabels::arm("kinematic")),
+                 "kinematic");
   form->addRow(tr("Arm:"), m_arm);
   m_why->setObjectName("newStudyWhy");
   m_why->setStyleSheet("color: #6d4c00;");

@@ -14,8 +14,7 @@ ParticipantPage::ParticipantPage(const StudyWorkflow& workflow, QWidget* parent)
   body()->addWidget(m_list, 1);
   m_selected = addParagraph();
   addBackButton();
-  connect(addPlainButton(tr("Enrol new participant…"), "enrol"), &QPushButton::clicked, this,
-          &ParticipantPage::enrolRequested);
+  addActionButton(WorkflowAction::kEnrol, tr("Enrol new participant…"), "enrol", Side::kLeft);
   addActionButton(WorkflowAction::kWithdraw, tr("Withdraw…"), "withdraw", Side::kLeft);
   addActionButton(WorkflowAction::kNext, tr("Next"), "participantNext");
   connect(m_list, &QListWidget::currentRowChanged, this, [this](int row) {

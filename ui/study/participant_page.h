@@ -29,7 +29,6 @@ class ParticipantPage : public RunnerPage {
 
  signals:
   void participantChosen(qint64 participantId);
-  void enrolRequested();
 
  private:
   QListWidget* m_list;

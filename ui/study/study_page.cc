@@ -14,8 +14,7 @@ StudyPage::StudyPage(const StudyWorkflow& workflow, QWidget* parent)
   body()->addWidget(m_studies);
   m_details = addParagraph();
   body()->addStretch();
-  connect(addPlainButton(tr("New study…"), "newStudy"), &QPushButton::clicked, this,
-          &StudyPage::newStudyRequested);
+  addActionButton(WorkflowAction::kNewStudy, tr("New study…"), "newStudy", Side::kLeft);
   addActionButton(WorkflowAction::kRunSimulated, tr("Run simulated conditions…"), "runSimulated",
                   Side::kLeft);
   addActionButton(WorkflowAction::kNext, tr("Next"), "studyNext");

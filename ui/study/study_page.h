@@ -26,7 +26,6 @@ class StudyPage : public RunnerPage {
  signals:
   /// The selection changed; 0: none.
   void studySelected(qint64 studyId);
-  void newStudyRequested();
 
  private:
   QComboBox* m_studies;
