@@ -308,9 +308,14 @@ ParticipantScreen StudyWorkflow::participantScreen() const {
 }
 
 const Condition* StudyWorkflow::screenCondition() const {
-  if (m_state == S::kPractice) return findCondition("CF");
-  if (m_state == S::kInstructions) return &partCondition(m_next);
-  return nullptr;
+  switch (participantScreen()) {
+    case ParticipantScreen::kPracticeInstructions:
+      return findCondition("CF");
+    case ParticipantScreen::kInstructions:
+      return &partCondition(m_next);
+    default:
+      return nullptr;
+  }
 }
 
 QuitMeaning StudyWorkflow::quitMeaning() const {

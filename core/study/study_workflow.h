@@ -202,9 +202,11 @@ class StudyWorkflow {
   /// (the practice's) when none is left. nullptr without a participant.
   const Condition* armbandCondition() const;
 
+  /// What the participant's window shows now: the robot whenever a run is live (the study's
+  /// or an outside one), so never instructions then.
   ParticipantScreen participantScreen() const;
-  /// The condition the instructions are for: the part's in kInstructions, C+F for the
-  /// practice instructions; nullptr on other screens.
+  /// The condition the instructions on the participant's window are for: the part's, or C+F
+  /// for the practice instructions; nullptr on the other screens.
   const Condition* screenCondition() const;
 
   /// What quitting would cost now. The application asks this before it closes the study

@@ -252,6 +252,7 @@ TEST(StudyWorkflow, ARunStartedOutsideTheStudyBlocksTheStudysRuns) {
   w.setOutsideRunLive(true);
   EXPECT_EQ(w.refusal(A::kStartPart), R::kRunLive);
   EXPECT_EQ(w.participantScreen(), ParticipantScreen::kRobot);  // not the instructions
+  EXPECT_EQ(w.screenCondition(), nullptr);
   w.setOutsideRunLive(false);
   EXPECT_EQ(w.refusal(A::kStartPart), R::kNone);
   EXPECT_EQ(w.participantScreen(), ParticipantScreen::kInstructions);
