@@ -19,7 +19,7 @@ target_compile_definitions(test_study_runner PRIVATE ACRL_SCREENSHOT_DIR="${CMAK
 acrl_add_qt_test(test_review_window acrl_ui_review)
 target_include_directories(test_review_window PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_review_window PRIVATE ACRL_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")
-acrl_add_qt_test(test_studio_application acrl_ui_application)
+acrl_add_qt_test(test_studio_application acrl_ui_application acrl_resources)
 
 # --help and --version with no display at all (no DISPLAY, no platform plugin chosen): they
 # print and exit 0
@@ -42,3 +42,9 @@ target_compile_definitions(test_main_window_status PRIVATE ACRL_SOURCE_DIR="${PR
 set_tests_properties(test_main_window_status PROPERTIES LABELS "ui;device" TIMEOUT 180)
 # the studio's live defaults run the Simbody arm; each run records its arm, and review shows it
 acrl_add_qt_test(test_live_arm acrl_ui_main_window acrl_ui_review)
+# one whole participant through the real application, with the mock armband, and the faults
+# that used to ruin a session replayed
+acrl_add_qt_test(test_walkthrough acrl_ui_application acrl_resources)
+target_compile_definitions(test_walkthrough PRIVATE ACRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           ACRL_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")
+set_tests_properties(test_walkthrough PROPERTIES LABELS "ui;device;walkthrough" TIMEOUT 300)

@@ -182,12 +182,13 @@ void StudioApplication::exportToCsv() {
   }
 }
 
-bool StudioApplication::confirmStoppingLiveRun(const QString& title, const QString& question) {
+StudioApplication::LiveRun StudioApplication::confirmStoppingLiveRun(const QString& title,
+                                                                     const QString& question) {
   SessionController& controller = m_main->controller();
   const SessionState state = controller.status().state;
   if (!controller.hasSession() ||
       (state != SessionState::kRunning && state != SessionState::kPaused))
-    return true;
+    return LiveRun::kNone;
   // the run must not go on unseen while the experimenter reads the question
   const bool wasRunning = state == SessionState::kRunning;
   if (wasRunning) controller.pause();
@@ -198,10 +199,10 @@ bool StudioApplication::confirmStoppingLiveRun(const QString& title, const QStri
   box.exec();
   if (box.clickedButton() != stop) {
     if (wasRunning) controller.resume();
-    return false;
+    return LiveRun::kKept;
   }
   controller.stop();
-  return true;
+  return LiveRun::kStopped;
 }
 
 QString StudioApplication::participantLeftText() const {
@@ -215,20 +216,30 @@ QString StudioApplication::participantLeftText() const {
 
 bool StudioApplication::mayQuit() {
   if (!m_main) return true;
-  return confirmStoppingLiveRun(
+  const LiveRun run = confirmStoppingLiveRun(
       tr("Quit during a run?"),
       tr("A run is live; it is paused while you decide. Quitting stops it and saves it as "
          "aborted, with every step taken so far.") +
           participantLeftText());
+  if (run != LiveRun::kNone) return run == LiveRun::kStopped;
+  // between parts nothing is lost, but the participant is left part-way: say so once
+  if (!m_runner ||
+      m_runner->workflow().quitMeaning() != QuitMeaning::kLeavesParticipantUnfinished ||
+      participantLeftText().isEmpty())
+    return true;
+  return QMessageBox::question(m_main.get(), tr("Quit during a participant's session?"),
+                               tr("Quit ACRL Studio now?") + participantLeftText(),
+                               QMessageBox::Yes | QMessageBox::No,
+                               QMessageBox::No) == QMessageBox::Yes;
 }
 
 bool StudioApplication::mayCloseRunner() {
   if (!m_main) return true;
   return confirmStoppingLiveRun(
-      tr("Close the study runner during a part?"),
-      tr("A part is live; it is paused while you decide. Closing the study runner stops it and "
-         "saves it as aborted, with every step taken so far.") +
-          participantLeftText());
+             tr("Close the study runner during a part?"),
+             tr("A part is live; it is paused while you decide. Closing the study runner stops "
+                "it and saves it as aborted, with every step taken so far.") +
+                 participantLeftText()) != LiveRun::kKept;
 }
 
 bool StudioApplication::eventFilter(QObject* watched, QEvent* event) {

@@ -79,8 +79,9 @@ class StudioApplication : public QObject {
   void buildMainWindow();
   void showStartMessages(int interrupted);
   void scheduleTimedQuit();
-  /// Pauses a live run, asks `question`, and stops the run on yes or resumes it on no.
-  bool confirmStoppingLiveRun(const QString& title, const QString& question);
+  enum class LiveRun { kNone, kStopped, kKept };
+  /// With a live run: pauses it, asks `question`, and stops it or resumes it as answered.
+  LiveRun confirmStoppingLiveRun(const QString& title, const QString& question);
   QString participantLeftText() const;
   void closeEverything();
   void printTiming() const;
