@@ -186,6 +186,7 @@ Refusal StudyWorkflow::apply(WorkflowAction action) {
       break;
     case A::kContinue:
       m_state = S::kPartReady;
+      m_lastRunEnd.reset();  // the practice's end says nothing of the parts
       break;
     case A::kShowInstructions:
       m_state = S::kInstructions;

@@ -172,7 +172,8 @@ class StudyWorkflow {
   bool consentValid() const { return m_consentValid; }
   const ArmbandFacts& armband() const { return m_armband; }
   bool runLive() const;
-  /// How the last run ended; nullopt before the first run of this participant.
+  /// How the last run of the step at hand ended: the practice's while practising, the parts'
+  /// after it; nullopt before the first run of either.
   std::optional<RunEnd> lastRunEnd() const { return m_lastRunEnd; }
 
   /// The part at hand (0..2): the one to run next or running. -1 without a participant or

@@ -237,6 +237,19 @@ TEST(StudyWorkflow, APracticeCanBeRepeatedThenTheSessionContinues) {
   EXPECT_EQ(w.position(), 0);
 }
 
+TEST(StudyWorkflow, AStoppedPracticeSaysNothingOfTheFirstPart) {
+  StudyWorkflow w = atArmband(participant(0));
+  w.setArmband(myo());
+  w.apply(A::kNext);
+  w.apply(A::kRunPractice);
+  w.runEnded(RunEnd::kStopped);
+  EXPECT_EQ(w.lastRunEnd(), RunEnd::kStopped);
+  w.apply(A::kContinue);
+  w.apply(A::kShowInstructions);
+  EXPECT_EQ(w.state(), S::kInstructions);
+  EXPECT_EQ(w.lastRunEnd(), std::nullopt);  // part 1 has not run, so it did not end early
+}
+
 TEST(StudyWorkflow, NoPracticeStartsWhileARunIsLive) {
   StudyWorkflow w = atArmband(participant(0));
   w.setArmband(myo());

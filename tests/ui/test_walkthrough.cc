@@ -121,6 +121,7 @@ class WalkthroughTest : public QObject {
 
   // Saves the runner, the main window and the participant's window as they are now.
   void screenshot(const QString& name) {
+    QTest::qWait(100);  // the layouts and the plots catch up with the last change, as on screen
     const QString prefix = QString(ACRL_SCREENSHOT_DIR "/walkthrough-%1-%2")
                                .arg(++m_shot, 2, 10, QChar('0'))
                                .arg(name);
@@ -249,6 +250,7 @@ class WalkthroughTest : public QObject {
     auto* partState = child<QLabel>(runner().currentPage(), "partState");
     QTRY_VERIFY(partState->text().contains("left"));
     if (duringRun) duringRun();
+    QTest::qWait(1500);  // a second and a half of the part on every window
     screenshot(QString("part%1-running").arg(position + 1));
     QTRY_VERIFY_WITH_TIMEOUT(state() == SessionState::kFinished, 30000);
     if (position < 2) {
