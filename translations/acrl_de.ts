@@ -13,6 +13,37 @@
     </message>
 </context>
 <context>
+    <name>FeedbackKeys</name>
+    <message>
+        <source>%1 has no key: press one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 cannot be the %2 key: choose one key, not Esc, Tab or a modifier alone.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>REWARD and PUNISH cannot share %1: neither would record a press. Choose another key for one of them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is already the shortcut of &quot;%2&quot;: choose another key for %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a field and press one key (Ctrl, Alt or Shift may be held with it). The two buttons need different keys, and not one of the application&apos;s shortcuts (%1). Backspace returns a field to its default; Tab moves on; Esc cancels.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>REWARD</source>
+        <translation type="unfinished">BELOHNUNG</translation>
+    </message>
+    <message>
+        <source>PUNISH</source>
+        <translation type="unfinished">BESTRAFUNG</translation>
+    </message>
+</context>
+<context>
     <name>MyoError</name>
     <message>
         <source>No error.</source>
@@ -70,69 +101,9 @@
         <translation>ACRL Studio</translation>
     </message>
     <message>
-        <source>Cannot use the parameters file %1:
-%2</source>
-        <translation>Die Parameterdatei %1 kann nicht verwendet werden:
-%2</translation>
-    </message>
-    <message>
-        <source>Cannot open the study database:
+        <source>ACRL Studio cannot start:
 %1</source>
-        <translation>Die Studiendatenbank kann nicht geöffnet werden:
-%1</translation>
-    </message>
-    <message>
-        <source>Interrupted runs</source>
-        <translation>Unterbrochene Durchgänge</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
-        <translation>
-            <numerusform>%n Durchgang wurde nicht ordnungsgemäß abgeschlossen (die Anwendung wurde währenddessen beendet). Er ist als unterbrochen markiert; seine Schritte bis zur letzten Sekunde bleiben erhalten.</numerusform>
-            <numerusform>%n Durchgänge wurden nicht ordnungsgemäß abgeschlossen (die Anwendung wurde währenddessen beendet). Sie sind als unterbrochen markiert; ihre Schritte bis zur letzten Sekunde bleiben erhalten.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Cannot open the consent records:
-%1</source>
-        <translation>Die Einwilligungsdatei kann nicht geöffnet werden:
-%1</translation>
-    </message>
-    <message>
-        <source>S&amp;tudy</source>
-        <translation>S&amp;tudie</translation>
-    </message>
-    <message>
-        <source>&amp;Run a study…</source>
-        <translation>Studie &amp;durchführen…</translation>
-    </message>
-    <message>
-        <source>Re&amp;view this database</source>
-        <translation>Diese Datenbank aus&amp;werten</translation>
-    </message>
-    <message>
-        <source>Review &amp;another database…</source>
-        <translation>&amp;Andere Datenbank auswerten…</translation>
-    </message>
-    <message>
-        <source>&amp;Export to CSV…</source>
-        <translation>Als CSV &amp;exportieren…</translation>
-    </message>
-    <message>
-        <source>Export the study database to</source>
-        <translation>Studiendatenbank exportieren nach</translation>
-    </message>
-    <message>
-        <source>Export</source>
-        <translation>Export</translation>
-    </message>
-    <message>
-        <source>%1 already holds files. Replace the export files in it?</source>
-        <translation>%1 enthält bereits Dateien. Die Exportdateien darin ersetzen?</translation>
-    </message>
-    <message>
-        <source>Exported %1 runs and %2 steps to %3.</source>
-        <translation>%1 Durchgänge und %2 Schritte nach %3 exportiert.</translation>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -210,12 +181,20 @@
         <translation>Einwilligungsdatei (getrennt von der Studiendatenbank).</translation>
     </message>
     <message>
-        <source>Open this study database in the review window.</source>
-        <translation>Diese Studiendatenbank im Auswertungsfenster öffnen.</translation>
+        <source>Open this study database in the review window only.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>the consent records need a file of their own, not the study database</source>
-        <translation>die Einwilligungen brauchen eine eigene Datei, nicht die Studiendatenbank</translation>
+        <source>Override a parameter for this start, e.g. steps=300 (repeatable).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The consent records need a file of their own, not the study database (%1). Give --consent another file, or choose another one in Preferences.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--set wants KEY=VALUE, not &quot;%1&quot;</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -314,6 +293,17 @@
     </message>
 </context>
 <context>
+    <name>StudyLabels</name>
+    <message>
+        <source>Simbody physics</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>kinematic ideal servo</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>acrl::ui::AboutDialog</name>
     <message>
         <source>About ACRL Studio</source>
@@ -333,6 +323,48 @@
     <message>
         <source>The arm view cannot be drawn: %1</source>
         <translation>Die Armansicht kann nicht gezeichnet werden: %1</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::ArmbandPage</name>
+    <message>
+        <source>4. Armband</source>
+        <translation type="unfinished">4. Armband</translation>
+    </message>
+    <message>
+        <source>For C and C+F the participant controls the robot with the Myo: in the main window&apos;s EMG source panel, scan, connect, and calibrate (5 s relaxed, then 5 s flexed). Condition F uses simulated EMG and needs no armband.</source>
+        <translation type="unfinished">Bei C und C+F steuert der Teilnehmer den Roboter mit dem Myo: Klicken Sie im Bereich „EMG-Quelle“ des Hauptfensters nacheinander auf Suchen, Verbinden und Kalibrieren (5 s entspannt, dann 5 s gebeugt). Bedingung F verwendet simuliertes EMG und benötigt kein Armband.</translation>
+    </message>
+    <message>
+        <source>Not a real participant signal: a simulated or recorded source is for piloting only. Choose the Myo armband for a participant.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished">Weiter</translation>
+    </message>
+    <message>
+        <source>The main window is set to %1, this participant&apos;s first part with their own control, so that its EMG source panel is in use.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only F is left for this participant: no armband is needed (a practice would need one).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::CommentsPage</name>
+    <message>
+        <source>7. Comments</source>
+        <translation type="unfinished">7. Kommentare</translation>
+    </message>
+    <message>
+        <source>The participant&apos;s comments on the study, in their own words (optional). Do not write names.</source>
+        <translation type="unfinished">Die Kommentare des Teilnehmers zur Studie, in seinen eigenen Worten (optional). Notieren Sie keine Namen.</translation>
+    </message>
+    <message>
+        <source>Save and finish</source>
+        <translation type="unfinished">Speichern und abschließen</translation>
     </message>
 </context>
 <context>
@@ -364,6 +396,48 @@
     <message>
         <source>Record consent</source>
         <translation>Einwilligung erfassen</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::ConsentPage</name>
+    <message>
+        <source>3. Consent</source>
+        <translation type="unfinished">3. Einwilligung</translation>
+    </message>
+    <message>
+        <source>Show the consent form…</source>
+        <translation type="unfinished">Einwilligungsformular anzeigen…</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished">Weiter</translation>
+    </message>
+    <message>
+        <source>Consent recorded for %1 (form version %2).</source>
+        <translation type="unfinished">Einwilligung für %1 erfasst (Formularversion %2).</translation>
+    </message>
+    <message>
+        <source>No consent yet for the current form. Show the form to the participant; no run can start without it.</source>
+        <translation type="unfinished">Für das aktuelle Formular liegt noch keine Einwilligung vor. Zeigen Sie dem Teilnehmer das Formular; ohne Einwilligung kann kein Durchgang beginnen.</translation>
+    </message>
+    <message>
+        <source>The study&apos;s consent form cannot be read.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::DonePage</name>
+    <message>
+        <source>8. Done</source>
+        <translation type="unfinished">8. Fertig</translation>
+    </message>
+    <message>
+        <source>Thank the participant. Their data is saved under their code.</source>
+        <translation type="unfinished">Bedanken Sie sich beim Teilnehmer. Seine Daten sind unter seinem Code gespeichert.</translation>
+    </message>
+    <message>
+        <source>Next participant</source>
+        <translation type="unfinished">Nächster Teilnehmer</translation>
     </message>
 </context>
 <context>
@@ -448,10 +522,6 @@
         <translation>Datenübertragung läuft. Vor einer Sitzung kalibrieren.</translation>
     </message>
     <message>
-        <source>Link lost (%1); reconnecting…</source>
-        <translation>Verbindung unterbrochen (%1); wird wiederhergestellt…</translation>
-    </message>
-    <message>
         <source>Streaming again: resume the session (F6).</source>
         <translation>Datenübertragung läuft wieder: Sitzung fortsetzen (F6).</translation>
     </message>
@@ -468,20 +538,12 @@
         <translation>das Myo wurde getrennt</translation>
     </message>
     <message>
-        <source>Relax your forearm… 5</source>
-        <translation>Entspannen Sie Ihren Unterarm… 5</translation>
-    </message>
-    <message>
         <source>Relax your forearm… %1</source>
         <translation>Entspannen Sie Ihren Unterarm… %1</translation>
     </message>
     <message>
         <source>Flex your wrist and hold… %1</source>
         <translation>Beugen Sie das Handgelenk und halten Sie… %1</translation>
-    </message>
-    <message>
-        <source>Calibrated: rest %1, flexion %2. Ready.</source>
-        <translation>Kalibriert: Ruhe %1, Beugung %2. Bereit.</translation>
     </message>
     <message>
         <source>Calibration failed: %1. Try again.</source>
@@ -540,6 +602,70 @@
     <message>
         <source>unknown</source>
         <translation>unbekannt</translation>
+    </message>
+    <message>
+        <source>The EMG source is used in C and C+F only: choose one of them as the condition to use the armband or a recording.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Found %1; Connect now, or wait for the scan to list others.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 The session paused itself; once the armband streams again, resume it (F6). Reconnecting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 Reconnecting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Streaming again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 Stop the session (Shift+F5), then connect the armband again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrated: rest %1, flexion %2 counts, separation d = %3. Ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration refused: flexion does not stand out from rest (separation d = %1, at least %2 needed; rest %3, flexion %4 counts). Check that the armband sits snugly on the upper forearm, then calibrate again: relax completely while it says Relax, then flex the wrist firmly and hold.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not while a session runs: stop it first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scanning…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Disconnect the armband first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An armband is connected.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scan first: Connect needs a listed armband.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrating…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connect the armband first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No armband is connected.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -715,10 +841,6 @@
         <translation>Sitzung stoppen?</translation>
     </message>
     <message>
-        <source>The run will be saved as aborted. Stop it?</source>
-        <translation>Der Durchgang wird als abgebrochen gespeichert. Stoppen?</translation>
-    </message>
-    <message>
         <source>&amp;Resume</source>
         <translation>&amp;Fortsetzen</translation>
     </message>
@@ -733,10 +855,6 @@
     <message>
         <source>Paused.</source>
         <translation>Pausiert.</translation>
-    </message>
-    <message>
-        <source>Paused by itself: %1. Resume (F6) once the source is back.</source>
-        <translation>Automatisch pausiert: %1. Fortsetzen (F6), sobald die Quelle wieder verfügbar ist.</translation>
     </message>
     <message>
         <source>Session complete: saved.</source>
@@ -791,50 +909,211 @@
         <translation>SPEICHERN FEHLGESCHLAGEN: %1 (neuer Versuch läuft; nichts geht verloren)</translation>
     </message>
     <message>
-        <source>Preferences</source>
-        <translation>Voreinstellungen</translation>
-    </message>
-    <message>
-        <source>REWARD shortcut:</source>
-        <translation>Tastenkürzel BELOHNUNG:</translation>
-    </message>
-    <message>
-        <source>PUNISH shortcut:</source>
-        <translation>Tastenkürzel BESTRAFUNG:</translation>
-    </message>
-    <message>
-        <source>Quit during a session?</source>
-        <translation>Während einer Sitzung beenden?</translation>
-    </message>
-    <message>
-        <source>The session will be stopped and saved as aborted. Quit?</source>
-        <translation>Die Sitzung wird gestoppt und als abgebrochen gespeichert. Beenden?</translation>
-    </message>
-    <message>
         <source>The study database refused the run:
 %1</source>
         <translation>Die Studiendatenbank hat den Durchgang abgelehnt:
 %1</translation>
     </message>
     <message>
+        <source>S&amp;tudy</source>
+        <translation type="unfinished">S&amp;tudie</translation>
+    </message>
+    <message>
+        <source>&amp;Run a study…</source>
+        <translation type="unfinished">Studie &amp;durchführen…</translation>
+    </message>
+    <message>
+        <source>Re&amp;view this database</source>
+        <translation type="unfinished">Diese Datenbank aus&amp;werten</translation>
+    </message>
+    <message>
+        <source>Review &amp;another database…</source>
+        <translation type="unfinished">&amp;Andere Datenbank auswerten…</translation>
+    </message>
+    <message>
+        <source>&amp;Export to CSV…</source>
+        <translation type="unfinished">Als CSV &amp;exportieren…</translation>
+    </message>
+    <message>
+        <source>The run is paused while you decide. Stopping saves it as aborted, with every step taken so far. Stop it?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paused: see the EMG panel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ready: set up the EMG source, then press Start (F5) to run a %1 session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::NewStudyDialog</name>
+    <message>
+        <source>New study</source>
+        <translation type="unfinished">Neue Studie</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation type="unfinished">Name:</translation>
+    </message>
+    <message>
+        <source>Study seed:</source>
+        <translation type="unfinished">Zufallsstartwert der Studie:</translation>
+    </message>
+    <message>
+        <source>built-in form</source>
+        <translation type="unfinished">integriertes Formular</translation>
+    </message>
+    <message>
         <source>Browse…</source>
-        <translation>Durchsuchen…</translation>
+        <translation type="unfinished">Durchsuchen…</translation>
     </message>
     <message>
-        <source>Study database</source>
-        <translation>Studiendatenbank</translation>
+        <source>Consent form</source>
+        <translation type="unfinished">Einwilligungsformular</translation>
     </message>
     <message>
-        <source>Study databases (*.sqlite *.db)</source>
-        <translation>Studiendatenbanken (*.sqlite *.db)</translation>
+        <source>Markdown (*.md);;All files (*)</source>
+        <translation type="unfinished">Markdown (*.md);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <source>Study database:</source>
-        <translation>Studiendatenbank:</translation>
+        <source>Consent form:</source>
+        <translation type="unfinished">Einwilligungsformular:</translation>
     </message>
     <message>
-        <source>In use now: %1. A change applies from the next start.</source>
-        <translation>Derzeit verwendet: %1. Eine Änderung gilt ab dem nächsten Start.</translation>
+        <source>%1 (the Nao&apos;s forearm, torque-limited)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (fast, as in batch sweeps)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arm:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Type a name for the study.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The study seed must be a whole number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::PartPage</name>
+    <message>
+        <source>6. Parts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show instructions</source>
+        <translation type="unfinished">Anweisungen anzeigen</translation>
+    </message>
+    <message>
+        <source>Start part</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation type="unfinished">abgeschlossen</translation>
+    </message>
+    <message>
+        <source>to do</source>
+        <translation type="unfinished">ausstehend</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>next</source>
+        <translation type="unfinished">als Nächstes</translation>
+    </message>
+    <message>
+        <source>Part %1: %2 (%3)</source>
+        <translation type="unfinished">Teil %1: %2 (%3)</translation>
+    </message>
+    <message>
+        <source>Show the instructions of part %1 on the participant&apos;s window, then start it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part %1 ended early; its run is saved as aborted. Its instructions are back on the participant&apos;s window: start it again when they are ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The instructions are on the participant&apos;s window. Start part %1 when they are ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part %1 done: the participant&apos;s window shows a break. Show the instructions of part %2 when they are ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start part %1</source>
+        <translation type="unfinished">Teil %1 starten</translation>
+    </message>
+    <message>
+        <source>Part %1 of %2: %3, %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arm: %1 (the study&apos;s parameters).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part %1 running: %2 left of %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::ParticipantPage</name>
+    <message>
+        <source>2. Participant</source>
+        <translation type="unfinished">2. Teilnehmer</translation>
+    </message>
+    <message>
+        <source>Enrol a new participant, or choose one to resume at their next unfinished part. Participants are known by a generated code only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enrol new participant…</source>
+        <translation type="unfinished">Neuen Teilnehmer aufnehmen…</translation>
+    </message>
+    <message>
+        <source>Withdraw…</source>
+        <translation type="unfinished">Rücktritt…</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished">Weiter</translation>
+    </message>
+    <message>
+        <source>%1   order %2   %3%4</source>
+        <translation type="unfinished">%1   Reihenfolge %2   %3%4</translation>
+    </message>
+    <message>
+        <source>, next: part %1</source>
+        <translation type="unfinished">, als Nächstes: Teil %1</translation>
+    </message>
+    <message>
+        <source>No participant selected.</source>
+        <translation type="unfinished">Kein Teilnehmer ausgewählt.</translation>
+    </message>
+    <message>
+        <source>Selected: %1, withdrawn.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Selected: %1, order %2: every part done.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Selected: %1, order %2, next: part %3.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -842,6 +1121,88 @@
     <message>
         <source>Robot</source>
         <translation>Roboter</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::PracticePage</name>
+    <message>
+        <source>5. Practice (optional)</source>
+        <translation type="unfinished">5. Übung (optional)</translation>
+    </message>
+    <message>
+        <source>Run practice</source>
+        <translation type="unfinished">Übung starten</translation>
+    </message>
+    <message>
+        <source>Run practice again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skip practice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A C+F session of %1 (%2 steps) to get used to the armband and the buttons. It is stored as a practice run and left out of the analyses.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The practice instructions are on the participant&apos;s window.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Practice %1 done. Run it again, or continue.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Practice %1 ended early. Run it again, or continue.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Practice %1 running: %2 left.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::PreferencesDialog</name>
+    <message>
+        <source>the default: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preferences</source>
+        <translation type="unfinished">Voreinstellungen</translation>
+    </message>
+    <message>
+        <source>REWARD key:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PUNISH key:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation type="unfinished">Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Study database</source>
+        <translation type="unfinished">Studiendatenbank</translation>
+    </message>
+    <message>
+        <source>Study databases (*.sqlite *.db)</source>
+        <translation type="unfinished">Studiendatenbanken (*.sqlite *.db)</translation>
+    </message>
+    <message>
+        <source>Study database at start:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>In use now: %1. A change applies from the next start; an empty field opens the default.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1025,10 +1386,6 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
         <translation>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</translation>
     </message>
     <message>
-        <source>Run %1, %2, %3 steps. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
-        <translation>Durchgang %1, %2, %3 Schritte. MAE über die letzten 5000 Schritte: %4 rad; EMG-Fehler %5; Feedback %6; Konvergenz: %7.</translation>
-    </message>
-    <message>
         <source>step %1</source>
         <translation>Schritt %1</translation>
     </message>
@@ -1052,6 +1409,77 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
         <source>Statistics</source>
         <translation>Statistik</translation>
     </message>
+    <message>
+        <source>Arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The arm the run really ran: simbody (the simulated Nao) or kinematic (the ideal servo)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run %1, %2, %3 steps on the %8 arm. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unrecorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::RunnerPage</name>
+    <message>
+        <source>‹ Back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not at this step.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This is the first step.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a study first, or create one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enrol a participant, or choose one from the list, first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This participant has withdrawn.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No valid consent for this study&apos;s form: show the consent form first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The EMG source is not ready: connect and calibrate the Myo in the main window&apos;s EMG source panel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A run is live: wait for it to end, or stop it in the main window.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No run is live.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show this part&apos;s instructions to the participant first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The part before is recorded: it cannot be run again from here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This participant&apos;s session is complete.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::SessionController</name>
@@ -1061,62 +1489,160 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
     </message>
 </context>
 <context>
+    <name>acrl::ui::SimulatedRuns</name>
+    <message>
+        <source>Running sim(C+F) and sim(C)…</source>
+        <translation type="unfinished">sim(C+F) und sim(C) werden ausgeführt…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished">Abbrechen</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::StudioApplication</name>
+    <message>
+        <source>ACRL Studio</source>
+        <translation type="unfinished">ACRL Studio</translation>
+    </message>
+    <message>
+        <source>The parameters cannot be used:
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot use the parameters (%1):
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>defaults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the study database %1:
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the consent records %1:
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interrupted runs</source>
+        <translation type="unfinished">Unterbrochene Durchgänge</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
+        <translation type="unfinished">
+            <numerusform>%n Durchgang wurde nicht ordnungsgemäß abgeschlossen (die Anwendung wurde währenddessen beendet). Er ist als unterbrochen markiert; seine Schritte bis zur letzten Sekunde bleiben erhalten.</numerusform>
+            <numerusform>%n Durchgänge wurden nicht ordnungsgemäß abgeschlossen (die Anwendung wurde währenddessen beendet). Sie sind als unterbrochen markiert; ihre Schritte bis zur letzten Sekunde bleiben erhalten.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export the study database to</source>
+        <translation type="unfinished">Studiendatenbank exportieren nach</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation type="unfinished">Export</translation>
+    </message>
+    <message>
+        <source>%1 already holds files. Replace the export files in it?</source>
+        <translation type="unfinished">%1 enthält bereits Dateien. Die Exportdateien darin ersetzen?</translation>
+    </message>
+    <message>
+        <source>Exported %1 runs and %2 steps to %3.</source>
+        <translation type="unfinished">%1 Durchgänge und %2 Schritte nach %3 exportiert.</translation>
+    </message>
+    <message>
+        <source>Stop the run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keep running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>
+
+Participant %1 can resume later at part %2 of 3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quit during a run?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A run is live; it is paused while you decide. Quitting stops it and saves it as aborted, with every step taken so far.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quit during a participant&apos;s session?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quit ACRL Studio now?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Close the study runner during a part?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A part is live; it is paused while you decide. Closing the study runner stops it and saves it as aborted, with every step taken so far.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::StudyPage</name>
+    <message>
+        <source>1. Study</source>
+        <translation type="unfinished">1. Studie</translation>
+    </message>
+    <message>
+        <source>Choose the study, or create one. Its parameters are those of the main window, and are locked once the first participant starts.</source>
+        <translation type="unfinished">Wählen Sie die Studie aus oder legen Sie eine neue an. Sie übernimmt die Parameter des Hauptfensters; diese werden gesperrt, sobald der erste Teilnehmer beginnt.</translation>
+    </message>
+    <message>
+        <source>New study…</source>
+        <translation type="unfinished">Neue Studie…</translation>
+    </message>
+    <message>
+        <source>Run simulated conditions…</source>
+        <translation type="unfinished">Simulierte Bedingungen ausführen…</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished">Weiter</translation>
+    </message>
+    <message>
+        <source>%1 (seed %2, parameters v%3)</source>
+        <translation type="unfinished">%1 (Seed %2, Parameter v%3)</translation>
+    </message>
+    <message>
+        <source>Each part: %1 steps of %2 ms (%3). Arm: %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No study yet: create one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>acrl::ui::StudyRunner</name>
     <message>
         <source>Study runner</source>
         <translation>Studienablauf</translation>
     </message>
     <message>
-        <source>1. Study</source>
-        <translation>1. Studie</translation>
-    </message>
-    <message>
-        <source>Choose the study, or create one. Its parameters are those of the main window, and are locked once the first participant starts.</source>
-        <translation>Wählen Sie die Studie aus oder legen Sie eine neue an. Sie übernimmt die Parameter des Hauptfensters; diese werden gesperrt, sobald der erste Teilnehmer beginnt.</translation>
-    </message>
-    <message>
-        <source>New study…</source>
-        <translation>Neue Studie…</translation>
-    </message>
-    <message>
-        <source>Run simulated conditions…</source>
-        <translation>Simulierte Bedingungen ausführen…</translation>
-    </message>
-    <message>
-        <source>Next</source>
-        <translation>Weiter</translation>
-    </message>
-    <message>
         <source>New study</source>
         <translation>Neue Studie</translation>
     </message>
     <message>
-        <source>built-in form</source>
-        <translation>integriertes Formular</translation>
-    </message>
-    <message>
-        <source>Browse…</source>
-        <translation>Durchsuchen…</translation>
-    </message>
-    <message>
         <source>Consent form</source>
         <translation>Einwilligungsformular</translation>
-    </message>
-    <message>
-        <source>Markdown (*.md);;All files (*)</source>
-        <translation>Markdown (*.md);;Alle Dateien (*)</translation>
-    </message>
-    <message>
-        <source>Name:</source>
-        <translation>Name:</translation>
-    </message>
-    <message>
-        <source>Study seed:</source>
-        <translation>Zufallsstartwert der Studie:</translation>
-    </message>
-    <message>
-        <source>Consent form:</source>
-        <translation>Einwilligungsformular:</translation>
     </message>
     <message>
         <source>Simulated conditions</source>
@@ -1125,22 +1651,6 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
     <message>
         <source>Runs of sim(C+F) and of sim(C):</source>
         <translation>Anzahl der Durchgänge von sim(C+F) und von sim(C):</translation>
-    </message>
-    <message>
-        <source>2. Participant</source>
-        <translation>2. Teilnehmer</translation>
-    </message>
-    <message>
-        <source>Enrol a new participant, or choose one to resume at their next unfinished condition. Participants are known by a generated code only.</source>
-        <translation>Nehmen Sie einen neuen Teilnehmer auf oder wählen Sie einen aus, um mit seiner nächsten offenen Bedingung fortzufahren. Teilnehmer werden ausschließlich unter einem generierten Code geführt.</translation>
-    </message>
-    <message>
-        <source>Enrol new participant…</source>
-        <translation>Neuen Teilnehmer aufnehmen…</translation>
-    </message>
-    <message>
-        <source>Withdraw…</source>
-        <translation>Rücktritt…</translation>
     </message>
     <message>
         <source>Enrol participant</source>
@@ -1153,112 +1663,16 @@ Never write a name, initials or anything that identifies the person.</source>
 Notieren Sie niemals Namen, Initialen oder andere Angaben, die die Person identifizieren.</translation>
     </message>
     <message>
-        <source>3. Consent</source>
-        <translation>3. Einwilligung</translation>
-    </message>
-    <message>
-        <source>Show the consent form…</source>
-        <translation>Einwilligungsformular anzeigen…</translation>
-    </message>
-    <message>
-        <source>4. Armband</source>
-        <translation>4. Armband</translation>
-    </message>
-    <message>
-        <source>For C and C+F the participant controls the robot with the Myo: in the main window&apos;s EMG source panel, scan, connect, and calibrate (5 s relaxed, then 5 s flexed). Condition F uses simulated EMG and needs no armband.</source>
-        <translation>Bei C und C+F steuert der Teilnehmer den Roboter mit dem Myo: Klicken Sie im Bereich „EMG-Quelle“ des Hauptfensters nacheinander auf Suchen, Verbinden und Kalibrieren (5 s entspannt, dann 5 s gebeugt). Bedingung F verwendet simuliertes EMG und benötigt kein Armband.</translation>
-    </message>
-    <message>
-        <source>5. Practice (optional)</source>
-        <translation>5. Übung (optional)</translation>
-    </message>
-    <message>
-        <source>A two-minute C+F session to get used to the armband and the buttons. It is stored as a practice run and left out of the analyses.</source>
-        <translation>Eine zweiminütige C+F-Sitzung, um sich an das Armband und die Tasten zu gewöhnen. Sie wird als Übungsdurchgang gespeichert und nicht in die Analysen einbezogen.</translation>
-    </message>
-    <message>
-        <source>Run practice</source>
-        <translation>Übung starten</translation>
-    </message>
-    <message>
-        <source>Skip</source>
-        <translation>Überspringen</translation>
-    </message>
-    <message>
         <source>Practice</source>
         <translation>Übung</translation>
-    </message>
-    <message>
-        <source>6. Conditions</source>
-        <translation>6. Bedingungen</translation>
-    </message>
-    <message>
-        <source>Show instructions</source>
-        <translation>Anweisungen anzeigen</translation>
-    </message>
-    <message>
-        <source>Start condition</source>
-        <translation>Bedingung starten</translation>
     </message>
     <message>
         <source>Part %1 of 3</source>
         <translation>Teil %1 von 3</translation>
     </message>
     <message>
-        <source>7. Comments</source>
-        <translation>7. Kommentare</translation>
-    </message>
-    <message>
-        <source>The participant&apos;s comments on the study, in their own words (optional). Do not write names.</source>
-        <translation>Die Kommentare des Teilnehmers zur Studie, in seinen eigenen Worten (optional). Notieren Sie keine Namen.</translation>
-    </message>
-    <message>
-        <source>Save and finish</source>
-        <translation>Speichern und abschließen</translation>
-    </message>
-    <message>
-        <source>8. Done</source>
-        <translation>8. Fertig</translation>
-    </message>
-    <message>
-        <source>Thank the participant. Their data is saved under their code.</source>
-        <translation>Bedanken Sie sich beim Teilnehmer. Seine Daten sind unter seinem Code gespeichert.</translation>
-    </message>
-    <message>
-        <source>Next participant</source>
-        <translation>Nächster Teilnehmer</translation>
-    </message>
-    <message>
-        <source>%1 (seed %2, parameters v%3)</source>
-        <translation>%1 (Seed %2, Parameter v%3)</translation>
-    </message>
-    <message>
-        <source>%1   order %2   %3%4</source>
-        <translation>%1   Reihenfolge %2   %3%4</translation>
-    </message>
-    <message>
-        <source>, next: part %1</source>
-        <translation>, als Nächstes: Teil %1</translation>
-    </message>
-    <message>
-        <source>Selected: %1, order %2.</source>
-        <translation>Ausgewählt: %1, Reihenfolge %2.</translation>
-    </message>
-    <message>
-        <source>No participant selected.</source>
-        <translation>Kein Teilnehmer ausgewählt.</translation>
-    </message>
-    <message>
         <source>Consent</source>
         <translation>Einwilligung</translation>
-    </message>
-    <message>
-        <source>Consent recorded for %1 (form version %2).</source>
-        <translation>Einwilligung für %1 erfasst (Formularversion %2).</translation>
-    </message>
-    <message>
-        <source>No consent yet for the current form. Show the form to the participant; no run can start without it.</source>
-        <translation>Für das aktuelle Formular liegt noch keine Einwilligung vor. Zeigen Sie dem Teilnehmer das Formular; ohne Einwilligung kann kein Durchgang beginnen.</translation>
     </message>
     <message>
         <source>Move the robot&apos;s left arm with your wrist. When the robot&apos;s right arm goes up, flex your wrist; when it goes down, relax. The robot learns to follow you. The buttons are off in this part.</source>
@@ -1271,30 +1685,6 @@ Notieren Sie niemals Namen, Initialen oder andere Angaben, die die Person identi
     <message>
         <source>This time the robot gets its signal by itself: keep your wrist relaxed. Watch the robot and teach it with the buttons: REWARD when it does well, PUNISH when it does badly.</source>
         <translation>Diesmal erhält der Roboter sein Signal von selbst: Halten Sie Ihr Handgelenk entspannt. Beobachten Sie den Roboter und trainieren Sie ihn mit den Tasten: BELOHNUNG, wenn er es gut macht, BESTRAFUNG, wenn er es schlecht macht.</translation>
-    </message>
-    <message>
-        <source>complete</source>
-        <translation>abgeschlossen</translation>
-    </message>
-    <message>
-        <source>next</source>
-        <translation>als Nächstes</translation>
-    </message>
-    <message>
-        <source>to do</source>
-        <translation>ausstehend</translation>
-    </message>
-    <message>
-        <source>Part %1: %2 (%3)</source>
-        <translation>Teil %1: %2 (%3)</translation>
-    </message>
-    <message>
-        <source>Start part %1</source>
-        <translation>Teil %1 starten</translation>
-    </message>
-    <message>
-        <source>All parts done</source>
-        <translation>Alle Teile abgeschlossen</translation>
     </message>
     <message>
         <source>Well done!</source>
@@ -1317,20 +1707,48 @@ Notieren Sie niemals Namen, Initialen oder andere Angaben, die die Person identi
         <translation>Dies kann nicht rückgängig gemacht werden. Geben Sie zur Bestätigung den Code %1 ein:</translation>
     </message>
     <message>
-        <source>Running sim(C+F) and sim(C)…</source>
-        <translation>sim(C+F) und sim(C) werden ausgeführt…</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Abbrechen</translation>
-    </message>
-    <message>
         <source>Stopped after %1 runs: %2</source>
         <translation>Nach %1 Durchgängen abgebrochen: %2</translation>
     </message>
     <message>
         <source>Study database</source>
         <translation>Studiendatenbank</translation>
+    </message>
+    <message>
+        <source>This window has no EMG source panel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>   Participant: %1, order %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Practice over</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thank you!</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Welcome</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The practice is over. The experimenter will tell you what comes next.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All three parts are done. Thank you for taking part!</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The experimenter will start in a moment.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>

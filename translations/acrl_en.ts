@@ -13,6 +13,37 @@
     </message>
 </context>
 <context>
+    <name>FeedbackKeys</name>
+    <message>
+        <source>%1 has no key: press one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 cannot be the %2 key: choose one key, not Esc, Tab or a modifier alone.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>REWARD and PUNISH cannot share %1: neither would record a press. Choose another key for one of them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is already the shortcut of &quot;%2&quot;: choose another key for %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a field and press one key (Ctrl, Alt or Shift may be held with it). The two buttons need different keys, and not one of the application&apos;s shortcuts (%1). Backspace returns a field to its default; Tab moves on; Esc cancels.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>REWARD</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PUNISH</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>MyoError</name>
     <message>
         <source>No error.</source>
@@ -70,65 +101,8 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Cannot use the parameters file %1:
-%2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot open the study database:
+        <source>ACRL Studio cannot start:
 %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Interrupted runs</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message numerus="yes">
-        <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Cannot open the consent records:
-%1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>S&amp;tudy</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Run a study…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Re&amp;view this database</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Review &amp;another database…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Export to CSV…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export the study database to</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Export</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 already holds files. Replace the export files in it?</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Exported %1 runs and %2 steps to %3.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -207,11 +181,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Open this study database in the review window.</source>
+        <source>Open this study database in the review window only.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>the consent records need a file of their own, not the study database</source>
+        <source>Override a parameter for this start, e.g. steps=300 (repeatable).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The consent records need a file of their own, not the study database (%1). Give --consent another file, or choose another one in Preferences.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--set wants KEY=VALUE, not &quot;%1&quot;</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -311,6 +293,17 @@
     </message>
 </context>
 <context>
+    <name>StudyLabels</name>
+    <message>
+        <source>Simbody physics</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>kinematic ideal servo</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>acrl::ui::AboutDialog</name>
     <message>
         <source>About ACRL Studio</source>
@@ -329,6 +322,48 @@
     <name>acrl::ui::ArmView</name>
     <message>
         <source>The arm view cannot be drawn: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::ArmbandPage</name>
+    <message>
+        <source>4. Armband</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>For C and C+F the participant controls the robot with the Myo: in the main window&apos;s EMG source panel, scan, connect, and calibrate (5 s relaxed, then 5 s flexed). Condition F uses simulated EMG and needs no armband.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not a real participant signal: a simulated or recorded source is for piloting only. Choose the Myo armband for a participant.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The main window is set to %1, this participant&apos;s first part with their own control, so that its EMG source panel is in use.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only F is left for this participant: no armband is needed (a practice would need one).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::CommentsPage</name>
+    <message>
+        <source>7. Comments</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The participant&apos;s comments on the study, in their own words (optional). Do not write names.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save and finish</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -360,6 +395,48 @@
     </message>
     <message>
         <source>Record consent</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::ConsentPage</name>
+    <message>
+        <source>3. Consent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the consent form…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Consent recorded for %1 (form version %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No consent yet for the current form. Show the form to the participant; no run can start without it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The study&apos;s consent form cannot be read.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::DonePage</name>
+    <message>
+        <source>8. Done</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thank the participant. Their data is saved under their code.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next participant</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -445,10 +522,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Link lost (%1); reconnecting…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Streaming again: resume the session (F6).</source>
         <translation type="unfinished"></translation>
     </message>
@@ -465,19 +538,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Relax your forearm… 5</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Relax your forearm… %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Flex your wrist and hold… %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Calibrated: rest %1, flexion %2. Ready.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -535,6 +600,70 @@
     </message>
     <message>
         <source>unknown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The EMG source is used in C and C+F only: choose one of them as the condition to use the armband or a recording.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Found %1; Connect now, or wait for the scan to list others.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 The session paused itself; once the armband streams again, resume it (F6). Reconnecting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 Reconnecting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Streaming again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 Stop the session (Shift+F5), then connect the armband again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrated: rest %1, flexion %2 counts, separation d = %3. Ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration refused: flexion does not stand out from rest (separation d = %1, at least %2 needed; rest %3, flexion %4 counts). Check that the armband sits snugly on the upper forearm, then calibrate again: relax completely while it says Relax, then flex the wrist firmly and hold.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not while a session runs: stop it first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scanning…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Disconnect the armband first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An armband is connected.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scan first: Connect needs a listed armband.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrating…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connect the armband first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No armband is connected.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -711,10 +840,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The run will be saved as aborted. Stop it?</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>&amp;Resume</source>
         <translation type="unfinished"></translation>
     </message>
@@ -728,10 +853,6 @@
     </message>
     <message>
         <source>Paused.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Paused by itself: %1. Resume (F6) once the source is back.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -787,28 +908,278 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>The study database refused the run:
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>S&amp;tudy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Run a study…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re&amp;view this database</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Review &amp;another database…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Export to CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The run is paused while you decide. Stopping saves it as aborted, with every step taken so far. Stop it?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paused: see the EMG panel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ready: set up the EMG source, then press Start (F5) to run a %1 session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::NewStudyDialog</name>
+    <message>
+        <source>New study</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study seed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>built-in form</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Consent form</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Markdown (*.md);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Consent form:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (the Nao&apos;s forearm, torque-limited)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (fast, as in batch sweeps)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arm:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Type a name for the study.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The study seed must be a whole number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::PartPage</name>
+    <message>
+        <source>6. Parts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show instructions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start part</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>to do</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>next</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part %1: %2 (%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the instructions of part %1 on the participant&apos;s window, then start it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part %1 ended early; its run is saved as aborted. Its instructions are back on the participant&apos;s window: start it again when they are ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The instructions are on the participant&apos;s window. Start part %1 when they are ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part %1 done: the participant&apos;s window shows a break. Show the instructions of part %2 when they are ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start part %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part %1 of %2: %3, %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arm: %1 (the study&apos;s parameters).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part %1 running: %2 left of %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::ParticipantPage</name>
+    <message>
+        <source>2. Participant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enrol a new participant, or choose one to resume at their next unfinished part. Participants are known by a generated code only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enrol new participant…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Withdraw…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1   order %2   %3%4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, next: part %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No participant selected.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Selected: %1, withdrawn.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Selected: %1, order %2: every part done.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Selected: %1, order %2, next: part %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::ParticipantWindow</name>
+    <message>
+        <source>Robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::PracticePage</name>
+    <message>
+        <source>5. Practice (optional)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run practice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run practice again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skip practice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A C+F session of %1 (%2 steps) to get used to the armband and the buttons. It is stored as a practice run and left out of the analyses.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The practice instructions are on the participant&apos;s window.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Practice %1 done. Run it again, or continue.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Practice %1 ended early. Run it again, or continue.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Practice %1 running: %2 left.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::PreferencesDialog</name>
+    <message>
+        <source>the default: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Preferences</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>REWARD shortcut:</source>
+        <source>REWARD key:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>PUNISH shortcut:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Quit during a session?</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The session will be stopped and saved as aborted. Quit?</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The study database refused the run:
-%1</source>
+        <source>PUNISH key:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -824,18 +1195,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Study database:</source>
+        <source>Study database at start:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>In use now: %1. A change applies from the next start.</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>acrl::ui::ParticipantWindow</name>
-    <message>
-        <source>Robot</source>
+        <source>In use now: %1. A change applies from the next start; an empty field opens the default.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1016,10 +1380,6 @@ The file may be damaged or not a study database.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Run %1, %2, %3 steps. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>step %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1043,6 +1403,77 @@ The file may be damaged or not a study database.</source>
         <source>Statistics</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The arm the run really ran: simbody (the simulated Nao) or kinematic (the ideal servo)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run %1, %2, %3 steps on the %8 arm. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unrecorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::RunnerPage</name>
+    <message>
+        <source>‹ Back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not at this step.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This is the first step.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a study first, or create one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enrol a participant, or choose one from the list, first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This participant has withdrawn.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No valid consent for this study&apos;s form: show the consent form first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The EMG source is not ready: connect and calibrate the Myo in the main window&apos;s EMG source panel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A run is live: wait for it to end, or stop it in the main window.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No run is live.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show this part&apos;s instructions to the participant first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The part before is recorded: it cannot be run again from here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This participant&apos;s session is complete.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::SessionController</name>
@@ -1052,11 +1483,114 @@ The file may be damaged or not a study database.</source>
     </message>
 </context>
 <context>
-    <name>acrl::ui::StudyRunner</name>
+    <name>acrl::ui::SimulatedRuns</name>
     <message>
-        <source>Study runner</source>
+        <source>Running sim(C+F) and sim(C)…</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::StudioApplication</name>
+    <message>
+        <source>ACRL Studio</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The parameters cannot be used:
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot use the parameters (%1):
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>defaults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the study database %1:
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the consent records %1:
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interrupted runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export the study database to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 already holds files. Replace the export files in it?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exported %1 runs and %2 steps to %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop the run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keep running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>
+
+Participant %1 can resume later at part %2 of 3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quit during a run?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A run is live; it is paused while you decide. Quitting stops it and saves it as aborted, with every step taken so far.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quit during a participant&apos;s session?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quit ACRL Studio now?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Close the study runner during a part?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A part is live; it is paused while you decide. Closing the study runner stops it and saves it as aborted, with every step taken so far.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::StudyPage</name>
     <message>
         <source>1. Study</source>
         <translation type="unfinished"></translation>
@@ -1078,35 +1612,30 @@ The file may be damaged or not a study database.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>%1 (seed %2, parameters v%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each part: %1 steps of %2 ms (%3). Arm: %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No study yet: create one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::StudyRunner</name>
+    <message>
+        <source>Study runner</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>New study</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>built-in form</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Browse…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Consent form</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Markdown (*.md);;All files (*)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Name:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Study seed:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Consent form:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1115,22 +1644,6 @@ The file may be damaged or not a study database.</source>
     </message>
     <message>
         <source>Runs of sim(C+F) and of sim(C):</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>2. Participant</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Enrol a new participant, or choose one to resume at their next unfinished condition. Participants are known by a generated code only.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Enrol new participant…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Withdraw…</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1143,51 +1656,7 @@ Never write a name, initials or anything that identifies the person.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>3. Consent</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Show the consent form…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>4. Armband</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>For C and C+F the participant controls the robot with the Myo: in the main window&apos;s EMG source panel, scan, connect, and calibrate (5 s relaxed, then 5 s flexed). Condition F uses simulated EMG and needs no armband.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>5. Practice (optional)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>A two-minute C+F session to get used to the armband and the buttons. It is stored as a practice run and left out of the analyses.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Run practice</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Skip</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Practice</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>6. Conditions</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Show instructions</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Start condition</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1195,59 +1664,7 @@ Never write a name, initials or anything that identifies the person.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>7. Comments</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The participant&apos;s comments on the study, in their own words (optional). Do not write names.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save and finish</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>8. Done</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Thank the participant. Their data is saved under their code.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Next participant</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 (seed %2, parameters v%3)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1   order %2   %3%4</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>, next: part %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Selected: %1, order %2.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>No participant selected.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Consent</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Consent recorded for %1 (form version %2).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>No consent yet for the current form. Show the form to the participant; no run can start without it.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1260,30 +1677,6 @@ Never write a name, initials or anything that identifies the person.</source>
     </message>
     <message>
         <source>This time the robot gets its signal by itself: keep your wrist relaxed. Watch the robot and teach it with the buttons: REWARD when it does well, PUNISH when it does badly.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>complete</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>next</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>to do</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Part %1: %2 (%3)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Start part %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>All parts done</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1307,19 +1700,47 @@ Never write a name, initials or anything that identifies the person.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Running sim(C+F) and sim(C)…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Stopped after %1 runs: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Study database</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This window has no EMG source panel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>   Participant: %1, order %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Practice over</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thank you!</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Welcome</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The practice is over. The experimenter will tell you what comes next.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All three parts are done. Thank you for taking part!</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The experimenter will start in a moment.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -13,6 +13,37 @@
     </message>
 </context>
 <context>
+    <name>FeedbackKeys</name>
+    <message>
+        <source>%1 has no key: press one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 cannot be the %2 key: choose one key, not Esc, Tab or a modifier alone.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>REWARD and PUNISH cannot share %1: neither would record a press. Choose another key for one of them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is already the shortcut of &quot;%2&quot;: choose another key for %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a field and press one key (Ctrl, Alt or Shift may be held with it). The two buttons need different keys, and not one of the application&apos;s shortcuts (%1). Backspace returns a field to its default; Tab moves on; Esc cancels.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>REWARD</source>
+        <translation type="unfinished">RÉCOMPENSE</translation>
+    </message>
+    <message>
+        <source>PUNISH</source>
+        <translation type="unfinished">PUNITION</translation>
+    </message>
+</context>
+<context>
     <name>MyoError</name>
     <message>
         <source>No error.</source>
@@ -70,69 +101,9 @@
         <translation>ACRL Studio</translation>
     </message>
     <message>
-        <source>Cannot use the parameters file %1:
-%2</source>
-        <translation>Impossible d&apos;utiliser le fichier de paramètres %1&#xa0;:
-%2</translation>
-    </message>
-    <message>
-        <source>Cannot open the study database:
+        <source>ACRL Studio cannot start:
 %1</source>
-        <translation>Impossible d&apos;ouvrir la base de données de l&apos;étude&#xa0;:
-%1</translation>
-    </message>
-    <message>
-        <source>Interrupted runs</source>
-        <translation>Passations interrompues</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
-        <translation>
-            <numerusform>%n passation s&apos;est terminée sans être clôturée (l&apos;application s&apos;est arrêtée pendant son déroulement). Elle est marquée comme interrompue&#xa0;; ses pas jusqu&apos;à la dernière seconde sont conservés.</numerusform>
-            <numerusform>%n passations se sont terminées sans être clôturées (l&apos;application s&apos;est arrêtée pendant leur déroulement). Elles sont marquées comme interrompues&#xa0;; leurs pas jusqu&apos;à la dernière seconde sont conservés.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>Cannot open the consent records:
-%1</source>
-        <translation>Impossible d&apos;ouvrir le fichier des consentements&#xa0;:
-%1</translation>
-    </message>
-    <message>
-        <source>S&amp;tudy</source>
-        <translation>É&amp;tude</translation>
-    </message>
-    <message>
-        <source>&amp;Run a study…</source>
-        <translation>&amp;Lancer une étude…</translation>
-    </message>
-    <message>
-        <source>Re&amp;view this database</source>
-        <translation>&amp;Consulter cette base de données</translation>
-    </message>
-    <message>
-        <source>Review &amp;another database…</source>
-        <translation>Consulter une &amp;autre base de données…</translation>
-    </message>
-    <message>
-        <source>&amp;Export to CSV…</source>
-        <translation>&amp;Exporter en CSV…</translation>
-    </message>
-    <message>
-        <source>Export the study database to</source>
-        <translation>Exporter la base de données de l&apos;étude vers</translation>
-    </message>
-    <message>
-        <source>Export</source>
-        <translation>Exportation</translation>
-    </message>
-    <message>
-        <source>%1 already holds files. Replace the export files in it?</source>
-        <translation>%1 contient déjà des fichiers. Remplacer les fichiers d&apos;exportation qui s&apos;y trouvent&#xa0;?</translation>
-    </message>
-    <message>
-        <source>Exported %1 runs and %2 steps to %3.</source>
-        <translation>%1 passations et %2 pas exportés vers %3.</translation>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -210,12 +181,20 @@
         <translation>Fichier des consentements (séparé de la base de données de l&apos;étude).</translation>
     </message>
     <message>
-        <source>Open this study database in the review window.</source>
-        <translation>Ouvrir cette base de données d&apos;étude dans la fenêtre de consultation.</translation>
+        <source>Open this study database in the review window only.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>the consent records need a file of their own, not the study database</source>
-        <translation>le fichier des consentements doit être distinct de la base de données de l&apos;étude</translation>
+        <source>Override a parameter for this start, e.g. steps=300 (repeatable).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The consent records need a file of their own, not the study database (%1). Give --consent another file, or choose another one in Preferences.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--set wants KEY=VALUE, not &quot;%1&quot;</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -314,6 +293,17 @@
     </message>
 </context>
 <context>
+    <name>StudyLabels</name>
+    <message>
+        <source>Simbody physics</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>kinematic ideal servo</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>acrl::ui::AboutDialog</name>
     <message>
         <source>About ACRL Studio</source>
@@ -333,6 +323,48 @@
     <message>
         <source>The arm view cannot be drawn: %1</source>
         <translation>Impossible d&apos;afficher la vue du bras&#xa0;: %1</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::ArmbandPage</name>
+    <message>
+        <source>4. Armband</source>
+        <translation type="unfinished">4. Bracelet</translation>
+    </message>
+    <message>
+        <source>For C and C+F the participant controls the robot with the Myo: in the main window&apos;s EMG source panel, scan, connect, and calibrate (5 s relaxed, then 5 s flexed). Condition F uses simulated EMG and needs no armband.</source>
+        <translation type="unfinished">En C et C+F, le participant commande le robot avec le Myo&#xa0;: dans le panneau Source EMG de la fenêtre principale, cliquez successivement sur Rechercher, Connecter et Calibrer (5 s relâché, puis 5 s fléchi). La condition F utilise un EMG simulé et ne nécessite pas de bracelet.</translation>
+    </message>
+    <message>
+        <source>Not a real participant signal: a simulated or recorded source is for piloting only. Choose the Myo armband for a participant.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished">Suivant</translation>
+    </message>
+    <message>
+        <source>The main window is set to %1, this participant&apos;s first part with their own control, so that its EMG source panel is in use.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only F is left for this participant: no armband is needed (a practice would need one).</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::CommentsPage</name>
+    <message>
+        <source>7. Comments</source>
+        <translation type="unfinished">7. Commentaires</translation>
+    </message>
+    <message>
+        <source>The participant&apos;s comments on the study, in their own words (optional). Do not write names.</source>
+        <translation type="unfinished">Les commentaires du participant sur l&apos;étude, avec ses propres mots (facultatif). N&apos;écrivez aucun nom.</translation>
+    </message>
+    <message>
+        <source>Save and finish</source>
+        <translation type="unfinished">Enregistrer et terminer</translation>
     </message>
 </context>
 <context>
@@ -364,6 +396,48 @@
     <message>
         <source>Record consent</source>
         <translation>Enregistrer le consentement</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::ConsentPage</name>
+    <message>
+        <source>3. Consent</source>
+        <translation type="unfinished">3. Consentement</translation>
+    </message>
+    <message>
+        <source>Show the consent form…</source>
+        <translation type="unfinished">Afficher le formulaire de consentement…</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished">Suivant</translation>
+    </message>
+    <message>
+        <source>Consent recorded for %1 (form version %2).</source>
+        <translation type="unfinished">Consentement enregistré pour %1 (version du formulaire %2).</translation>
+    </message>
+    <message>
+        <source>No consent yet for the current form. Show the form to the participant; no run can start without it.</source>
+        <translation type="unfinished">Aucun consentement pour le formulaire actuel. Présentez le formulaire au participant&#xa0;; aucune passation ne peut démarrer sans son consentement.</translation>
+    </message>
+    <message>
+        <source>The study&apos;s consent form cannot be read.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::DonePage</name>
+    <message>
+        <source>8. Done</source>
+        <translation type="unfinished">8. Terminé</translation>
+    </message>
+    <message>
+        <source>Thank the participant. Their data is saved under their code.</source>
+        <translation type="unfinished">Remerciez le participant. Ses données sont enregistrées sous son code.</translation>
+    </message>
+    <message>
+        <source>Next participant</source>
+        <translation type="unfinished">Participant suivant</translation>
     </message>
 </context>
 <context>
@@ -448,10 +522,6 @@
         <translation>Acquisition en cours. Calibrez avant une session.</translation>
     </message>
     <message>
-        <source>Link lost (%1); reconnecting…</source>
-        <translation>Liaison perdue (%1)&#xa0;; reconnexion…</translation>
-    </message>
-    <message>
         <source>Streaming again: resume the session (F6).</source>
         <translation>Acquisition rétablie&#xa0;: reprenez la session (F6).</translation>
     </message>
@@ -468,20 +538,12 @@
         <translation>le Myo a été déconnecté</translation>
     </message>
     <message>
-        <source>Relax your forearm… 5</source>
-        <translation>Relâchez votre avant-bras… 5</translation>
-    </message>
-    <message>
         <source>Relax your forearm… %1</source>
         <translation>Relâchez votre avant-bras… %1</translation>
     </message>
     <message>
         <source>Flex your wrist and hold… %1</source>
         <translation>Fléchissez le poignet et maintenez… %1</translation>
-    </message>
-    <message>
-        <source>Calibrated: rest %1, flexion %2. Ready.</source>
-        <translation>Calibré&#xa0;: repos %1, flexion %2. Prêt.</translation>
     </message>
     <message>
         <source>Calibration failed: %1. Try again.</source>
@@ -540,6 +602,70 @@
     <message>
         <source>unknown</source>
         <translation>inconnue</translation>
+    </message>
+    <message>
+        <source>The EMG source is used in C and C+F only: choose one of them as the condition to use the armband or a recording.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Found %1; Connect now, or wait for the scan to list others.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 The session paused itself; once the armband streams again, resume it (F6). Reconnecting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 Reconnecting…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Streaming again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 Stop the session (Shift+F5), then connect the armband again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrated: rest %1, flexion %2 counts, separation d = %3. Ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibration refused: flexion does not stand out from rest (separation d = %1, at least %2 needed; rest %3, flexion %4 counts). Check that the armband sits snugly on the upper forearm, then calibrate again: relax completely while it says Relax, then flex the wrist firmly and hold.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not while a session runs: stop it first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scanning…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Disconnect the armband first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An armband is connected.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scan first: Connect needs a listed armband.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrating…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connect the armband first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No armband is connected.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -715,10 +841,6 @@
         <translation>Arrêter la session&#xa0;?</translation>
     </message>
     <message>
-        <source>The run will be saved as aborted. Stop it?</source>
-        <translation>La passation sera enregistrée comme abandonnée. L&apos;arrêter&#xa0;?</translation>
-    </message>
-    <message>
         <source>&amp;Resume</source>
         <translation>&amp;Reprendre</translation>
     </message>
@@ -733,10 +855,6 @@
     <message>
         <source>Paused.</source>
         <translation>En pause.</translation>
-    </message>
-    <message>
-        <source>Paused by itself: %1. Resume (F6) once the source is back.</source>
-        <translation>Pause automatique&#xa0;: %1. Reprenez (F6) dès que la source est rétablie.</translation>
     </message>
     <message>
         <source>Session complete: saved.</source>
@@ -791,50 +909,211 @@
         <translation>ENREGISTREMENT IMPOSSIBLE&#xa0;: %1 (nouvelle tentative&#xa0;; rien n&apos;est perdu)</translation>
     </message>
     <message>
-        <source>Preferences</source>
-        <translation>Préférences</translation>
-    </message>
-    <message>
-        <source>REWARD shortcut:</source>
-        <translation>Raccourci RÉCOMPENSE&#xa0;:</translation>
-    </message>
-    <message>
-        <source>PUNISH shortcut:</source>
-        <translation>Raccourci PUNITION&#xa0;:</translation>
-    </message>
-    <message>
-        <source>Quit during a session?</source>
-        <translation>Quitter pendant une session&#xa0;?</translation>
-    </message>
-    <message>
-        <source>The session will be stopped and saved as aborted. Quit?</source>
-        <translation>La session sera arrêtée et enregistrée comme abandonnée. Quitter&#xa0;?</translation>
-    </message>
-    <message>
         <source>The study database refused the run:
 %1</source>
         <translation>La base de données de l&apos;étude a refusé la passation&#xa0;:
 %1</translation>
     </message>
     <message>
+        <source>S&amp;tudy</source>
+        <translation type="unfinished">É&amp;tude</translation>
+    </message>
+    <message>
+        <source>&amp;Run a study…</source>
+        <translation type="unfinished">&amp;Lancer une étude…</translation>
+    </message>
+    <message>
+        <source>Re&amp;view this database</source>
+        <translation type="unfinished">&amp;Consulter cette base de données</translation>
+    </message>
+    <message>
+        <source>Review &amp;another database…</source>
+        <translation type="unfinished">Consulter une &amp;autre base de données…</translation>
+    </message>
+    <message>
+        <source>&amp;Export to CSV…</source>
+        <translation type="unfinished">&amp;Exporter en CSV…</translation>
+    </message>
+    <message>
+        <source>The run is paused while you decide. Stopping saves it as aborted, with every step taken so far. Stop it?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paused: see the EMG panel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ready: set up the EMG source, then press Start (F5) to run a %1 session.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::NewStudyDialog</name>
+    <message>
+        <source>New study</source>
+        <translation type="unfinished">Nouvelle étude</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation type="unfinished">Nom&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Study seed:</source>
+        <translation type="unfinished">Graine aléatoire de l&apos;étude&#xa0;:</translation>
+    </message>
+    <message>
+        <source>built-in form</source>
+        <translation type="unfinished">formulaire intégré</translation>
+    </message>
+    <message>
         <source>Browse…</source>
-        <translation>Parcourir…</translation>
+        <translation type="unfinished">Parcourir…</translation>
     </message>
     <message>
-        <source>Study database</source>
-        <translation>Base de données de l&apos;étude</translation>
+        <source>Consent form</source>
+        <translation type="unfinished">Formulaire de consentement</translation>
     </message>
     <message>
-        <source>Study databases (*.sqlite *.db)</source>
-        <translation>Bases de données d&apos;étude (*.sqlite *.db)</translation>
+        <source>Markdown (*.md);;All files (*)</source>
+        <translation type="unfinished">Markdown (*.md);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <source>Study database:</source>
-        <translation>Base de données de l&apos;étude&#xa0;:</translation>
+        <source>Consent form:</source>
+        <translation type="unfinished">Formulaire de consentement&#xa0;:</translation>
     </message>
     <message>
-        <source>In use now: %1. A change applies from the next start.</source>
-        <translation>En cours d&apos;utilisation&#xa0;: %1. Une modification prend effet au prochain démarrage.</translation>
+        <source>%1 (the Nao&apos;s forearm, torque-limited)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (fast, as in batch sweeps)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arm:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Type a name for the study.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The study seed must be a whole number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::PartPage</name>
+    <message>
+        <source>6. Parts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show instructions</source>
+        <translation type="unfinished">Afficher les consignes</translation>
+    </message>
+    <message>
+        <source>Start part</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation type="unfinished">terminée</translation>
+    </message>
+    <message>
+        <source>to do</source>
+        <translation type="unfinished">à faire</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>next</source>
+        <translation type="unfinished">suivante</translation>
+    </message>
+    <message>
+        <source>Part %1: %2 (%3)</source>
+        <translation type="unfinished">Partie %1&#xa0;: %2 (%3)</translation>
+    </message>
+    <message>
+        <source>Show the instructions of part %1 on the participant&apos;s window, then start it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part %1 ended early; its run is saved as aborted. Its instructions are back on the participant&apos;s window: start it again when they are ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The instructions are on the participant&apos;s window. Start part %1 when they are ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part %1 done: the participant&apos;s window shows a break. Show the instructions of part %2 when they are ready.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start part %1</source>
+        <translation type="unfinished">Démarrer la partie %1</translation>
+    </message>
+    <message>
+        <source>Part %1 of %2: %3, %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arm: %1 (the study&apos;s parameters).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Part %1 running: %2 left of %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::ParticipantPage</name>
+    <message>
+        <source>2. Participant</source>
+        <translation type="unfinished">2. Participant</translation>
+    </message>
+    <message>
+        <source>Enrol a new participant, or choose one to resume at their next unfinished part. Participants are known by a generated code only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enrol new participant…</source>
+        <translation type="unfinished">Inscrire un nouveau participant…</translation>
+    </message>
+    <message>
+        <source>Withdraw…</source>
+        <translation type="unfinished">Retirer…</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished">Suivant</translation>
+    </message>
+    <message>
+        <source>%1   order %2   %3%4</source>
+        <translation type="unfinished">%1   ordre %2   %3%4</translation>
+    </message>
+    <message>
+        <source>, next: part %1</source>
+        <translation type="unfinished">, suivante&#xa0;: partie %1</translation>
+    </message>
+    <message>
+        <source>No participant selected.</source>
+        <translation type="unfinished">Aucun participant sélectionné.</translation>
+    </message>
+    <message>
+        <source>Selected: %1, withdrawn.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Selected: %1, order %2: every part done.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Selected: %1, order %2, next: part %3.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -842,6 +1121,88 @@
     <message>
         <source>Robot</source>
         <translation>Robot</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::PracticePage</name>
+    <message>
+        <source>5. Practice (optional)</source>
+        <translation type="unfinished">5. Entraînement (facultatif)</translation>
+    </message>
+    <message>
+        <source>Run practice</source>
+        <translation type="unfinished">Lancer l&apos;entraînement</translation>
+    </message>
+    <message>
+        <source>Run practice again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skip practice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A C+F session of %1 (%2 steps) to get used to the armband and the buttons. It is stored as a practice run and left out of the analyses.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The practice instructions are on the participant&apos;s window.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Practice %1 done. Run it again, or continue.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Practice %1 ended early. Run it again, or continue.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Practice %1 running: %2 left.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::PreferencesDialog</name>
+    <message>
+        <source>the default: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Preferences</source>
+        <translation type="unfinished">Préférences</translation>
+    </message>
+    <message>
+        <source>REWARD key:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PUNISH key:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation type="unfinished">Parcourir…</translation>
+    </message>
+    <message>
+        <source>Study database</source>
+        <translation type="unfinished">Base de données de l&apos;étude</translation>
+    </message>
+    <message>
+        <source>Study databases (*.sqlite *.db)</source>
+        <translation type="unfinished">Bases de données d&apos;étude (*.sqlite *.db)</translation>
+    </message>
+    <message>
+        <source>Study database at start:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>In use now: %1. A change applies from the next start; an empty field opens the default.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1025,10 +1386,6 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
         <translation>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1&#xa0;: %2&lt;/b&gt;</translation>
     </message>
     <message>
-        <source>Run %1, %2, %3 steps. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
-        <translation>Passation %1, %2, %3 pas. MAE sur les 5000 derniers pas&#xa0;: %4 rad&#xa0;; erreur EMG %5&#xa0;; rétroactions %6&#xa0;; convergence&#xa0;: %7.</translation>
-    </message>
-    <message>
         <source>step %1</source>
         <translation>pas %1</translation>
     </message>
@@ -1052,6 +1409,77 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
         <source>Statistics</source>
         <translation>Statistiques</translation>
     </message>
+    <message>
+        <source>Arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The arm the run really ran: simbody (the simulated Nao) or kinematic (the ideal servo)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run %1, %2, %3 steps on the %8 arm. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unrecorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::RunnerPage</name>
+    <message>
+        <source>‹ Back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not at this step.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This is the first step.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a study first, or create one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enrol a participant, or choose one from the list, first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This participant has withdrawn.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No valid consent for this study&apos;s form: show the consent form first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The EMG source is not ready: connect and calibrate the Myo in the main window&apos;s EMG source panel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A run is live: wait for it to end, or stop it in the main window.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No run is live.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show this part&apos;s instructions to the participant first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The part before is recorded: it cannot be run again from here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This participant&apos;s session is complete.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::SessionController</name>
@@ -1061,62 +1489,160 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
     </message>
 </context>
 <context>
+    <name>acrl::ui::SimulatedRuns</name>
+    <message>
+        <source>Running sim(C+F) and sim(C)…</source>
+        <translation type="unfinished">Exécution de sim(C+F) et de sim(C)…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished">Annuler</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::StudioApplication</name>
+    <message>
+        <source>ACRL Studio</source>
+        <translation type="unfinished">ACRL Studio</translation>
+    </message>
+    <message>
+        <source>The parameters cannot be used:
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot use the parameters (%1):
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>defaults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the study database %1:
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot open the consent records %1:
+%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interrupted runs</source>
+        <translation type="unfinished">Passations interrompues</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
+        <translation type="unfinished">
+            <numerusform>%n passation s&apos;est terminée sans être clôturée (l&apos;application s&apos;est arrêtée pendant son déroulement). Elle est marquée comme interrompue&#xa0;; ses pas jusqu&apos;à la dernière seconde sont conservés.</numerusform>
+            <numerusform>%n passations se sont terminées sans être clôturées (l&apos;application s&apos;est arrêtée pendant leur déroulement). Elles sont marquées comme interrompues&#xa0;; leurs pas jusqu&apos;à la dernière seconde sont conservés.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Export the study database to</source>
+        <translation type="unfinished">Exporter la base de données de l&apos;étude vers</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation type="unfinished">Exportation</translation>
+    </message>
+    <message>
+        <source>%1 already holds files. Replace the export files in it?</source>
+        <translation type="unfinished">%1 contient déjà des fichiers. Remplacer les fichiers d&apos;exportation qui s&apos;y trouvent&#xa0;?</translation>
+    </message>
+    <message>
+        <source>Exported %1 runs and %2 steps to %3.</source>
+        <translation type="unfinished">%1 passations et %2 pas exportés vers %3.</translation>
+    </message>
+    <message>
+        <source>Stop the run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keep running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>
+
+Participant %1 can resume later at part %2 of 3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quit during a run?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A run is live; it is paused while you decide. Quitting stops it and saves it as aborted, with every step taken so far.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quit during a participant&apos;s session?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quit ACRL Studio now?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Close the study runner during a part?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A part is live; it is paused while you decide. Closing the study runner stops it and saves it as aborted, with every step taken so far.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::StudyPage</name>
+    <message>
+        <source>1. Study</source>
+        <translation type="unfinished">1. Étude</translation>
+    </message>
+    <message>
+        <source>Choose the study, or create one. Its parameters are those of the main window, and are locked once the first participant starts.</source>
+        <translation type="unfinished">Choisissez l&apos;étude ou créez-en une. Ses paramètres sont ceux de la fenêtre principale&#xa0;; ils sont verrouillés dès que le premier participant commence.</translation>
+    </message>
+    <message>
+        <source>New study…</source>
+        <translation type="unfinished">Nouvelle étude…</translation>
+    </message>
+    <message>
+        <source>Run simulated conditions…</source>
+        <translation type="unfinished">Lancer les conditions simulées…</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <translation type="unfinished">Suivant</translation>
+    </message>
+    <message>
+        <source>%1 (seed %2, parameters v%3)</source>
+        <translation type="unfinished">%1 (graine %2, paramètres v%3)</translation>
+    </message>
+    <message>
+        <source>Each part: %1 steps of %2 ms (%3). Arm: %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No study yet: create one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>acrl::ui::StudyRunner</name>
     <message>
         <source>Study runner</source>
         <translation>Conduite de l&apos;étude</translation>
     </message>
     <message>
-        <source>1. Study</source>
-        <translation>1. Étude</translation>
-    </message>
-    <message>
-        <source>Choose the study, or create one. Its parameters are those of the main window, and are locked once the first participant starts.</source>
-        <translation>Choisissez l&apos;étude ou créez-en une. Ses paramètres sont ceux de la fenêtre principale&#xa0;; ils sont verrouillés dès que le premier participant commence.</translation>
-    </message>
-    <message>
-        <source>New study…</source>
-        <translation>Nouvelle étude…</translation>
-    </message>
-    <message>
-        <source>Run simulated conditions…</source>
-        <translation>Lancer les conditions simulées…</translation>
-    </message>
-    <message>
-        <source>Next</source>
-        <translation>Suivant</translation>
-    </message>
-    <message>
         <source>New study</source>
         <translation>Nouvelle étude</translation>
     </message>
     <message>
-        <source>built-in form</source>
-        <translation>formulaire intégré</translation>
-    </message>
-    <message>
-        <source>Browse…</source>
-        <translation>Parcourir…</translation>
-    </message>
-    <message>
         <source>Consent form</source>
         <translation>Formulaire de consentement</translation>
-    </message>
-    <message>
-        <source>Markdown (*.md);;All files (*)</source>
-        <translation>Markdown (*.md);;Tous les fichiers (*)</translation>
-    </message>
-    <message>
-        <source>Name:</source>
-        <translation>Nom&#xa0;:</translation>
-    </message>
-    <message>
-        <source>Study seed:</source>
-        <translation>Graine aléatoire de l&apos;étude&#xa0;:</translation>
-    </message>
-    <message>
-        <source>Consent form:</source>
-        <translation>Formulaire de consentement&#xa0;:</translation>
     </message>
     <message>
         <source>Simulated conditions</source>
@@ -1125,22 +1651,6 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
     <message>
         <source>Runs of sim(C+F) and of sim(C):</source>
         <translation>Nombre de passations de sim(C+F) et de sim(C)&#xa0;:</translation>
-    </message>
-    <message>
-        <source>2. Participant</source>
-        <translation>2. Participant</translation>
-    </message>
-    <message>
-        <source>Enrol a new participant, or choose one to resume at their next unfinished condition. Participants are known by a generated code only.</source>
-        <translation>Inscrivez un nouveau participant, ou choisissez-en un pour reprendre à sa prochaine condition non terminée. Les participants ne sont identifiés que par un code généré.</translation>
-    </message>
-    <message>
-        <source>Enrol new participant…</source>
-        <translation>Inscrire un nouveau participant…</translation>
-    </message>
-    <message>
-        <source>Withdraw…</source>
-        <translation>Retirer…</translation>
     </message>
     <message>
         <source>Enrol participant</source>
@@ -1153,112 +1663,16 @@ Never write a name, initials or anything that identifies the person.</source>
 N&apos;écrivez jamais de nom, d&apos;initiales ni rien qui permette d&apos;identifier la personne.</translation>
     </message>
     <message>
-        <source>3. Consent</source>
-        <translation>3. Consentement</translation>
-    </message>
-    <message>
-        <source>Show the consent form…</source>
-        <translation>Afficher le formulaire de consentement…</translation>
-    </message>
-    <message>
-        <source>4. Armband</source>
-        <translation>4. Bracelet</translation>
-    </message>
-    <message>
-        <source>For C and C+F the participant controls the robot with the Myo: in the main window&apos;s EMG source panel, scan, connect, and calibrate (5 s relaxed, then 5 s flexed). Condition F uses simulated EMG and needs no armband.</source>
-        <translation>En C et C+F, le participant commande le robot avec le Myo&#xa0;: dans le panneau Source EMG de la fenêtre principale, cliquez successivement sur Rechercher, Connecter et Calibrer (5 s relâché, puis 5 s fléchi). La condition F utilise un EMG simulé et ne nécessite pas de bracelet.</translation>
-    </message>
-    <message>
-        <source>5. Practice (optional)</source>
-        <translation>5. Entraînement (facultatif)</translation>
-    </message>
-    <message>
-        <source>A two-minute C+F session to get used to the armband and the buttons. It is stored as a practice run and left out of the analyses.</source>
-        <translation>Une session C+F de deux minutes pour se familiariser avec le bracelet et les boutons. Elle est enregistrée comme passation d&apos;entraînement et exclue des analyses.</translation>
-    </message>
-    <message>
-        <source>Run practice</source>
-        <translation>Lancer l&apos;entraînement</translation>
-    </message>
-    <message>
-        <source>Skip</source>
-        <translation>Passer</translation>
-    </message>
-    <message>
         <source>Practice</source>
         <translation>Entraînement</translation>
-    </message>
-    <message>
-        <source>6. Conditions</source>
-        <translation>6. Conditions</translation>
-    </message>
-    <message>
-        <source>Show instructions</source>
-        <translation>Afficher les consignes</translation>
-    </message>
-    <message>
-        <source>Start condition</source>
-        <translation>Démarrer la condition</translation>
     </message>
     <message>
         <source>Part %1 of 3</source>
         <translation>Partie %1 sur 3</translation>
     </message>
     <message>
-        <source>7. Comments</source>
-        <translation>7. Commentaires</translation>
-    </message>
-    <message>
-        <source>The participant&apos;s comments on the study, in their own words (optional). Do not write names.</source>
-        <translation>Les commentaires du participant sur l&apos;étude, avec ses propres mots (facultatif). N&apos;écrivez aucun nom.</translation>
-    </message>
-    <message>
-        <source>Save and finish</source>
-        <translation>Enregistrer et terminer</translation>
-    </message>
-    <message>
-        <source>8. Done</source>
-        <translation>8. Terminé</translation>
-    </message>
-    <message>
-        <source>Thank the participant. Their data is saved under their code.</source>
-        <translation>Remerciez le participant. Ses données sont enregistrées sous son code.</translation>
-    </message>
-    <message>
-        <source>Next participant</source>
-        <translation>Participant suivant</translation>
-    </message>
-    <message>
-        <source>%1 (seed %2, parameters v%3)</source>
-        <translation>%1 (graine %2, paramètres v%3)</translation>
-    </message>
-    <message>
-        <source>%1   order %2   %3%4</source>
-        <translation>%1   ordre %2   %3%4</translation>
-    </message>
-    <message>
-        <source>, next: part %1</source>
-        <translation>, suivante&#xa0;: partie %1</translation>
-    </message>
-    <message>
-        <source>Selected: %1, order %2.</source>
-        <translation>Sélection&#xa0;: %1, ordre %2.</translation>
-    </message>
-    <message>
-        <source>No participant selected.</source>
-        <translation>Aucun participant sélectionné.</translation>
-    </message>
-    <message>
         <source>Consent</source>
         <translation>Consentement</translation>
-    </message>
-    <message>
-        <source>Consent recorded for %1 (form version %2).</source>
-        <translation>Consentement enregistré pour %1 (version du formulaire %2).</translation>
-    </message>
-    <message>
-        <source>No consent yet for the current form. Show the form to the participant; no run can start without it.</source>
-        <translation>Aucun consentement pour le formulaire actuel. Présentez le formulaire au participant&#xa0;; aucune passation ne peut démarrer sans son consentement.</translation>
     </message>
     <message>
         <source>Move the robot&apos;s left arm with your wrist. When the robot&apos;s right arm goes up, flex your wrist; when it goes down, relax. The robot learns to follow you. The buttons are off in this part.</source>
@@ -1271,30 +1685,6 @@ N&apos;écrivez jamais de nom, d&apos;initiales ni rien qui permette d&apos;iden
     <message>
         <source>This time the robot gets its signal by itself: keep your wrist relaxed. Watch the robot and teach it with the buttons: REWARD when it does well, PUNISH when it does badly.</source>
         <translation>Cette fois, le robot reçoit son signal tout seul&#xa0;: gardez le poignet relâché. Observez le robot et guidez son apprentissage avec les boutons&#xa0;: RÉCOMPENSE quand il fait bien, PUNITION quand il fait mal.</translation>
-    </message>
-    <message>
-        <source>complete</source>
-        <translation>terminée</translation>
-    </message>
-    <message>
-        <source>next</source>
-        <translation>suivante</translation>
-    </message>
-    <message>
-        <source>to do</source>
-        <translation>à faire</translation>
-    </message>
-    <message>
-        <source>Part %1: %2 (%3)</source>
-        <translation>Partie %1&#xa0;: %2 (%3)</translation>
-    </message>
-    <message>
-        <source>Start part %1</source>
-        <translation>Démarrer la partie %1</translation>
-    </message>
-    <message>
-        <source>All parts done</source>
-        <translation>Toutes les parties sont terminées</translation>
     </message>
     <message>
         <source>Well done!</source>
@@ -1317,20 +1707,48 @@ N&apos;écrivez jamais de nom, d&apos;initiales ni rien qui permette d&apos;iden
         <translation>Cette action est irréversible. Saisissez le code %1 pour confirmer&#xa0;:</translation>
     </message>
     <message>
-        <source>Running sim(C+F) and sim(C)…</source>
-        <translation>Exécution de sim(C+F) et de sim(C)…</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Annuler</translation>
-    </message>
-    <message>
         <source>Stopped after %1 runs: %2</source>
         <translation>Arrêt après %1 passations&#xa0;: %2</translation>
     </message>
     <message>
         <source>Study database</source>
         <translation>Base de données de l&apos;étude</translation>
+    </message>
+    <message>
+        <source>This window has no EMG source panel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>   Participant: %1, order %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Practice over</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Thank you!</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Welcome</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The practice is over. The experimenter will tell you what comes next.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All three parts are done. Thank you for taking part!</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The experimenter will start in a moment.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>
