@@ -48,3 +48,9 @@ acrl_add_qt_test(test_walkthrough acrl_ui_application acrl_resources)
 target_compile_definitions(test_walkthrough PRIVATE ACRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            ACRL_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")
 set_tests_properties(test_walkthrough PROPERTIES LABELS "ui;device;walkthrough" TIMEOUT 300)
+# the same participant in French and in German (the faults are language-blind)
+foreach(language fr de)
+  add_test(NAME test_walkthrough_${language} COMMAND test_walkthrough aWholeParticipant)
+  set_tests_properties(test_walkthrough_${language} PROPERTIES LABELS "ui;device;walkthrough" TIMEOUT 300
+                       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ACRL_WALKTHROUGH_LANGUAGE=${language}")
+endforeach()

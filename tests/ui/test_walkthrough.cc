@@ -31,6 +31,7 @@
 #include "ui/application/studio_application.h"
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/feedback_pad/feedback_pad.h"
+#include "ui/i18n/translations.h"
 #include "ui/main_window/main_window.h"
 #include "ui/preferences/key_capture_edit.h"
 #include "ui/preferences/preferences_dialog.h"
@@ -78,16 +79,22 @@ void watchForUnexpectedBoxes() {
   watch->start();
 }
 
-// Clicks the button whose text (without the mnemonic) is `text` on a message box.
-void clickBoxButton(QWidget& modal, const QString& text) {
+// Clicks the button of `role` on a message box (by role, so that any language will do).
+void clickBoxButton(QWidget& modal, QMessageBox::ButtonRole role) {
   auto* box = qobject_cast<QMessageBox*>(&modal);
   QVERIFY2(box, "a message box was expected");
   for (QAbstractButton* b : box->buttons())
-    if (b->text().remove('&') == text) {
+    if (box->buttonRole(b) == role) {
       b->click();
       return;
     }
-  QFAIL(qPrintable("no button " + text + " on: " + box->text()));
+  QFAIL(qPrintable("no button of that role on: " + box->text()));
+}
+
+// The language of the walk: ACRL_WALKTHROUGH_LANGUAGE (en, fr, de), English by default.
+QString walkLanguage() {
+  const QString chosen = qEnvironmentVariable("ACRL_WALKTHROUGH_LANGUAGE");
+  return chosen.isEmpty() ? QString("en") : chosen;
 }
 
 template <typename T>
@@ -95,12 +102,6 @@ T* child(QWidget* parent, const char* name) {
   T* found = parent ? parent->findChild<T*>(QString::fromLatin1(name)) : nullptr;
   if (!found) qWarning("no %s named %s", T::staticMetaObject.className(), name);
   return found;
-}
-
-QAction* actionNamed(QWidget& window, const QString& text) {
-  for (QAction* a : window.findChildren<QAction*>())
-    if (a->text().remove('&') == text) return a;
-  return nullptr;
 }
 
 }  // namespace
@@ -122,7 +123,8 @@ class WalkthroughTest : public QObject {
   // Saves the runner, the main window and the participant's window as they are now.
   void screenshot(const QString& name) {
     QTest::qWait(100);  // the layouts and the plots catch up with the last change, as on screen
-    const QString prefix = QString(ACRL_SCREENSHOT_DIR "/walkthrough-%1-%2")
+    const QString prefix = QString(ACRL_SCREENSHOT_DIR "/walkthrough-%1-%2-%3")
+                               .arg(walkLanguage())
                                .arg(++m_shot, 2, 10, QChar('0'))
                                .arg(name);
     QVERIFY(runner().grab().save(prefix + "-runner.png"));
@@ -150,12 +152,12 @@ class WalkthroughTest : public QObject {
     o.databasePath = m_dir.filePath("study.sqlite");
     o.consentPath = m_dir.filePath("consent.sqlite");
     o.emgSource = "myo";
-    o.language = "en";
+    o.language = walkLanguage();
     o.parameterSets = {QString("steps=%1").arg(kPartSteps)};
     m_app = std::make_unique<ui::StudioApplication>(o);
     QVERIFY(m_app->start());
     QVERIFY(QTest::qWaitForWindowExposed(&main()));
-    QAction* runStudy = actionNamed(main(), "Run a study…");
+    auto* runStudy = main().findChild<QAction*>("runStudyAction");
     QVERIFY(runStudy);
     runStudy->trigger();
     QVERIFY(m_app->studyRunner() && runner().isVisible());
@@ -227,7 +229,7 @@ class WalkthroughTest : public QObject {
     QTest::qWait(1500);
     screenshot("practice-running");
     // the experimenter ends the practice early; the question holds the run
-    whenModal([](QWidget& box) { clickBoxButton(box, "Yes"); });
+    whenModal([](QWidget& box) { clickBoxButton(box, QMessageBox::YesRole); });
     main().stopSession();
     QTRY_COMPARE(state(), SessionState::kStopped);
     QTRY_VERIFY(enabled("practiceAgain") && enabled("practiceContinue"));
@@ -248,7 +250,7 @@ class WalkthroughTest : public QObject {
     QVERIFY(!participant()->showingMessage());
     QVERIFY(participant()->armView()->isVisible());
     auto* partState = child<QLabel>(runner().currentPage(), "partState");
-    QTRY_VERIFY(partState->text().contains("left"));
+    QTRY_VERIFY(partState->text().contains(':'));  // the time left, m:ss
     if (duringRun) duringRun();
     QTest::qWait(1500);  // a second and a half of the part on every window
     screenshot(QString("part%1-running").arg(position + 1));
@@ -263,7 +265,7 @@ class WalkthroughTest : public QObject {
   void instructionsCannotCoverALiveRun() {
     QVERIFY(!enabled("showInstructions"));
     QVERIFY(!runner().showInstructions());
-    QAction* f11 = actionNamed(main(), "Participant window");
+    auto* f11 = main().findChild<QAction*>("participantWindowAction");
     QVERIFY(f11);
     f11->trigger();
     main().togglePause();
@@ -294,6 +296,7 @@ class WalkthroughTest : public QObject {
   void initTestCase() {
     QStandardPaths::setTestModeEnabled(true);
     QSettings().clear();
+    QVERIFY(ui::installTranslations(walkLanguage()));
     if (const QString why = test::MockArmband::unavailable(); !why.isEmpty()) {
       if (qEnvironmentVariableIsSet("CI")) QFAIL(qPrintable("the mock armband " + why));
       QSKIP(qPrintable("the mock armband " + why));
@@ -350,7 +353,7 @@ class WalkthroughTest : public QObject {
 
   // Fault 3: Preferences refuses the same key for REWARD and PUNISH, and Esc is no shortcut.
   void aDuplicateShortcutIsRefused() {
-    QAction* preferences = actionNamed(main(), "Preferences…");
+    auto* preferences = main().findChild<QAction*>("preferencesAction");
     QVERIFY(preferences);
     QString problem;
     bool okEnabled = true;
@@ -368,7 +371,9 @@ class WalkthroughTest : public QObject {
     });
     preferences->trigger();
     QVERIFY(okEnabled);
-    QVERIFY2(problem.contains("REWARD") && problem.contains("PUNISH"), qPrintable(problem));
+    QVERIFY(!problem.isEmpty());
+    if (walkLanguage() == "en")
+      QVERIFY2(problem.contains("REWARD") && problem.contains("PUNISH"), qPrintable(problem));
     QCOMPARE(QSettings().value("feedback/punishKey").toString(), QString());
   }
 
@@ -389,14 +394,14 @@ class WalkthroughTest : public QObject {
     SessionState whileAsked = SessionState::kReady;
     whenModal([&](QWidget& box) {
       whileAsked = state();
-      clickBoxButton(box, "Keep running");
+      clickBoxButton(box, QMessageBox::RejectRole);  // keep running
     });
     QVERIFY(!main().close());
     QCOMPARE(whileAsked, SessionState::kPaused);
     QCOMPARE(state(), SessionState::kRunning);
     QPointer<ui::StudyRunner> runnerWindow = m_app->studyRunner();
     QSignalSpy finished(m_app.get(), &ui::StudioApplication::finished);
-    whenModal([](QWidget& box) { clickBoxButton(box, "Stop the run"); });
+    whenModal([](QWidget& box) { clickBoxButton(box, QMessageBox::DestructiveRole); });  // stop
     QVERIFY(main().close());
     QTRY_COMPARE(finished.count(), 1);
     QVERIFY(runnerWindow.isNull());

@@ -88,6 +88,7 @@ void MainWindow::buildActions() {
   connect(m_stop, &QAction::triggered, this, &MainWindow::stopSession);
 
   m_participantAction = new QAction(tr("&Participant window"), this);
+  m_participantAction->setObjectName("participantWindowAction");
   m_participantAction->setShortcut(Qt::Key_F11);
   connect(m_participantAction, &QAction::triggered, this, &MainWindow::showParticipantWindow);
 
@@ -103,7 +104,8 @@ void MainWindow::buildActions() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(m_participantAction);
   QMenu* settings = menuBar()->addMenu(tr("S&ettings"));
-  settings->addAction(tr("&Preferences…"), this, &MainWindow::editPreferences);
+  settings->addAction(tr("&Preferences…"), this, &MainWindow::editPreferences)
+      ->setObjectName("preferencesAction");
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About ACRL Studio"), this,
                   [this] { AboutDialog(m_options.version, this).exec(); });
@@ -123,7 +125,8 @@ void MainWindow::buildActions() {
 
 void MainWindow::buildStudyMenu() {
   QMenu* study = menuBar()->addMenu(tr("S&tudy"));
-  study->addAction(tr("&Run a study…"), this, &MainWindow::studyRunnerRequested);
+  study->addAction(tr("&Run a study…"), this, &MainWindow::studyRunnerRequested)
+      ->setObjectName("runStudyAction");
   study->addAction(tr("Re&view this database"), this,
                    [this] { emit reviewRequested(QString::fromStdString(m_database.path())); });
   study->addAction(tr("Review &another database…"), this, [this] { emit reviewRequested({}); });
