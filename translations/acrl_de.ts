@@ -16,31 +16,31 @@
     <name>FeedbackKeys</name>
     <message>
         <source>%1 has no key: press one.</source>
-        <translation type="unfinished"></translation>
+        <translation>Für %1 ist keine Taste festgelegt: Drücken Sie eine Taste.</translation>
     </message>
     <message>
         <source>%1 cannot be the %2 key: choose one key, not Esc, Tab or a modifier alone.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht die Taste für %2 sein: Wählen Sie eine einzelne Taste, nicht Esc, Tab oder eine Zusatztaste allein.</translation>
     </message>
     <message>
         <source>REWARD and PUNISH cannot share %1: neither would record a press. Choose another key for one of them.</source>
-        <translation type="unfinished"></translation>
+        <translation>BELOHNUNG und BESTRAFUNG können sich %1 nicht teilen: Keine der beiden würde eine Eingabe erfassen. Wählen Sie für eine von beiden eine andere Taste.</translation>
     </message>
     <message>
         <source>%1 is already the shortcut of &quot;%2&quot;: choose another key for %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ist bereits das Tastenkürzel von „%2“: Wählen Sie eine andere Taste für %3.</translation>
     </message>
     <message>
         <source>Click a field and press one key (Ctrl, Alt or Shift may be held with it). The two buttons need different keys, and not one of the application&apos;s shortcuts (%1). Backspace returns a field to its default; Tab moves on; Esc cancels.</source>
-        <translation type="unfinished"></translation>
+        <translation>Klicken Sie in ein Feld und drücken Sie eine Taste (Strg, Alt oder Umschalt dürfen dabei gehalten werden). Die beiden Schaltflächen brauchen verschiedene Tasten, und keine davon darf ein Tastenkürzel der Anwendung sein (%1). Die Rücktaste setzt ein Feld auf den Standardwert zurück; Tab geht weiter; Esc bricht ab.</translation>
     </message>
     <message>
         <source>REWARD</source>
-        <translation type="unfinished">BELOHNUNG</translation>
+        <translation>BELOHNUNG</translation>
     </message>
     <message>
         <source>PUNISH</source>
-        <translation type="unfinished">BESTRAFUNG</translation>
+        <translation>BESTRAFUNG</translation>
     </message>
 </context>
 <context>
@@ -103,7 +103,8 @@
     <message>
         <source>ACRL Studio cannot start:
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ACRL Studio kann nicht starten:
+%1</translation>
     </message>
 </context>
 <context>
@@ -182,19 +183,19 @@
     </message>
     <message>
         <source>Open this study database in the review window only.</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Studiendatenbank nur im Auswertungsfenster öffnen.</translation>
     </message>
     <message>
         <source>Override a parameter for this start, e.g. steps=300 (repeatable).</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen Parameter für diesen Start überschreiben, z.&#xa0;B. steps=300 (wiederholbar).</translation>
     </message>
     <message>
         <source>The consent records need a file of their own, not the study database (%1). Give --consent another file, or choose another one in Preferences.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Einwilligungen brauchen eine eigene Datei, nicht die Studiendatenbank (%1). Geben Sie bei --consent eine andere Datei an oder wählen Sie in den Voreinstellungen eine andere.</translation>
     </message>
     <message>
         <source>--set wants KEY=VALUE, not &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>--set erwartet SCHLÜSSEL=WERT, nicht „%1“</translation>
     </message>
 </context>
 <context>
@@ -296,11 +297,11 @@
     <name>StudyLabels</name>
     <message>
         <source>Simbody physics</source>
-        <translation type="unfinished"></translation>
+        <translation>Simbody-Physik</translation>
     </message>
     <message>
         <source>kinematic ideal servo</source>
-        <translation type="unfinished"></translation>
+        <translation>idealer kinematischer Servo</translation>
     </message>
 </context>
 <context>
@@ -329,42 +330,42 @@
     <name>acrl::ui::ArmbandPage</name>
     <message>
         <source>4. Armband</source>
-        <translation type="unfinished">4. Armband</translation>
+        <translation>4. Armband</translation>
     </message>
     <message>
         <source>For C and C+F the participant controls the robot with the Myo: in the main window&apos;s EMG source panel, scan, connect, and calibrate (5 s relaxed, then 5 s flexed). Condition F uses simulated EMG and needs no armband.</source>
-        <translation type="unfinished">Bei C und C+F steuert der Teilnehmer den Roboter mit dem Myo: Klicken Sie im Bereich „EMG-Quelle“ des Hauptfensters nacheinander auf Suchen, Verbinden und Kalibrieren (5 s entspannt, dann 5 s gebeugt). Bedingung F verwendet simuliertes EMG und benötigt kein Armband.</translation>
+        <translation>Bei C und C+F steuert der Teilnehmer den Roboter mit dem Myo: Klicken Sie im Bereich „EMG-Quelle“ des Hauptfensters nacheinander auf Suchen, Verbinden und Kalibrieren (5 s entspannt, dann 5 s gebeugt). Bedingung F verwendet simuliertes EMG und benötigt kein Armband.</translation>
     </message>
     <message>
         <source>Not a real participant signal: a simulated or recorded source is for piloting only. Choose the Myo armband for a participant.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein echtes Teilnehmersignal: Eine simulierte oder aufgezeichnete Quelle ist nur für Pilotversuche gedacht. Wählen Sie für einen Teilnehmer das Myo-Armband.</translation>
     </message>
     <message>
         <source>Next</source>
-        <translation type="unfinished">Weiter</translation>
+        <translation>Weiter</translation>
     </message>
     <message>
         <source>The main window is set to %1, this participant&apos;s first part with their own control, so that its EMG source panel is in use.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Hauptfenster ist auf %1 eingestellt, den ersten Teil dieses Teilnehmers mit eigener Steuerung, damit sein Bereich „EMG-Quelle“ aktiv ist.</translation>
     </message>
     <message>
         <source>Only F is left for this participant: no armband is needed (a practice would need one).</source>
-        <translation type="unfinished"></translation>
+        <translation>Für diesen Teilnehmer bleibt nur F: Es wird kein Armband benötigt (eine Übung würde eines benötigen).</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::CommentsPage</name>
     <message>
         <source>7. Comments</source>
-        <translation type="unfinished">7. Kommentare</translation>
+        <translation>7. Kommentare</translation>
     </message>
     <message>
         <source>The participant&apos;s comments on the study, in their own words (optional). Do not write names.</source>
-        <translation type="unfinished">Die Kommentare des Teilnehmers zur Studie, in seinen eigenen Worten (optional). Notieren Sie keine Namen.</translation>
+        <translation>Die Kommentare des Teilnehmers zur Studie, in seinen eigenen Worten (optional). Notieren Sie keine Namen.</translation>
     </message>
     <message>
         <source>Save and finish</source>
-        <translation type="unfinished">Speichern und abschließen</translation>
+        <translation>Speichern und abschließen</translation>
     </message>
 </context>
 <context>
@@ -402,42 +403,42 @@
     <name>acrl::ui::ConsentPage</name>
     <message>
         <source>3. Consent</source>
-        <translation type="unfinished">3. Einwilligung</translation>
+        <translation>3. Einwilligung</translation>
     </message>
     <message>
         <source>Show the consent form…</source>
-        <translation type="unfinished">Einwilligungsformular anzeigen…</translation>
+        <translation>Einwilligungsformular anzeigen…</translation>
     </message>
     <message>
         <source>Next</source>
-        <translation type="unfinished">Weiter</translation>
+        <translation>Weiter</translation>
     </message>
     <message>
         <source>Consent recorded for %1 (form version %2).</source>
-        <translation type="unfinished">Einwilligung für %1 erfasst (Formularversion %2).</translation>
+        <translation>Einwilligung für %1 erfasst (Formularversion %2).</translation>
     </message>
     <message>
         <source>No consent yet for the current form. Show the form to the participant; no run can start without it.</source>
-        <translation type="unfinished">Für das aktuelle Formular liegt noch keine Einwilligung vor. Zeigen Sie dem Teilnehmer das Formular; ohne Einwilligung kann kein Durchgang beginnen.</translation>
+        <translation>Für das aktuelle Formular liegt noch keine Einwilligung vor. Zeigen Sie dem Teilnehmer das Formular; ohne Einwilligung kann kein Durchgang beginnen.</translation>
     </message>
     <message>
         <source>The study&apos;s consent form cannot be read.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Einwilligungsformular der Studie kann nicht gelesen werden.</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::DonePage</name>
     <message>
         <source>8. Done</source>
-        <translation type="unfinished">8. Fertig</translation>
+        <translation>8. Fertig</translation>
     </message>
     <message>
         <source>Thank the participant. Their data is saved under their code.</source>
-        <translation type="unfinished">Bedanken Sie sich beim Teilnehmer. Seine Daten sind unter seinem Code gespeichert.</translation>
+        <translation>Bedanken Sie sich beim Teilnehmer. Seine Daten sind unter seinem Code gespeichert.</translation>
     </message>
     <message>
         <source>Next participant</source>
-        <translation type="unfinished">Nächster Teilnehmer</translation>
+        <translation>Nächster Teilnehmer</translation>
     </message>
 </context>
 <context>
@@ -605,67 +606,67 @@
     </message>
     <message>
         <source>The EMG source is used in C and C+F only: choose one of them as the condition to use the armband or a recording.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die EMG-Quelle wird nur bei C und C+F verwendet: Wählen Sie eine dieser Bedingungen, um das Armband oder eine Aufzeichnung zu verwenden.</translation>
     </message>
     <message>
         <source>Found %1; Connect now, or wait for the scan to list others.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gefunden: %1; klicken Sie jetzt auf Verbinden oder warten Sie, bis die Suche weitere findet.</translation>
     </message>
     <message>
         <source>%1 The session paused itself; once the armband streams again, resume it (F6). Reconnecting…</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Die Sitzung wurde automatisch pausiert; sobald das Armband wieder Daten überträgt, setzen Sie sie fort (F6). Verbindung wird wiederhergestellt…</translation>
     </message>
     <message>
         <source>%1 Reconnecting…</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Verbindung wird wiederhergestellt…</translation>
     </message>
     <message>
         <source>Streaming again.</source>
-        <translation type="unfinished"></translation>
+        <translation>Datenübertragung läuft wieder.</translation>
     </message>
     <message>
         <source>%1 Stop the session (Shift+F5), then connect the armband again.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Stoppen Sie die Sitzung (Umschalt+F5) und verbinden Sie dann das Armband erneut.</translation>
     </message>
     <message>
         <source>Calibrated: rest %1, flexion %2 counts, separation d = %3. Ready.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibriert: Ruhe %1, Beugung %2 Counts, Trennung d = %3. Bereit.</translation>
     </message>
     <message>
         <source>Calibration refused: flexion does not stand out from rest (separation d = %1, at least %2 needed; rest %3, flexion %4 counts). Check that the armband sits snugly on the upper forearm, then calibrate again: relax completely while it says Relax, then flex the wrist firmly and hold.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrierung abgelehnt: Die Beugung hebt sich nicht von der Ruhe ab (Trennung d = %1, mindestens %2 erforderlich; Ruhe %3, Beugung %4 Counts). Prüfen Sie, ob das Armband fest am oberen Unterarm sitzt, und kalibrieren Sie dann erneut: Entspannen Sie vollständig, solange „Entspannen“ angezeigt wird, beugen Sie dann das Handgelenk kräftig und halten Sie.</translation>
     </message>
     <message>
         <source>Not while a session runs: stop it first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht während einer Sitzung: Stoppen Sie sie zuerst.</translation>
     </message>
     <message>
         <source>Scanning…</source>
-        <translation type="unfinished"></translation>
+        <translation>Suche läuft…</translation>
     </message>
     <message>
         <source>Disconnect the armband first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Trennen Sie zuerst das Armband.</translation>
     </message>
     <message>
         <source>An armband is connected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Armband ist verbunden.</translation>
     </message>
     <message>
         <source>Scan first: Connect needs a listed armband.</source>
-        <translation type="unfinished"></translation>
+        <translation>Suchen Sie zuerst: Verbinden erfordert ein Armband aus der Liste.</translation>
     </message>
     <message>
         <source>Calibrating…</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrierung läuft…</translation>
     </message>
     <message>
         <source>Connect the armband first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbinden Sie zuerst das Armband.</translation>
     </message>
     <message>
         <source>No armband is connected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Es ist kein Armband verbunden.</translation>
     </message>
 </context>
 <context>
@@ -916,204 +917,204 @@
     </message>
     <message>
         <source>S&amp;tudy</source>
-        <translation type="unfinished">S&amp;tudie</translation>
+        <translation>S&amp;tudie</translation>
     </message>
     <message>
         <source>&amp;Run a study…</source>
-        <translation type="unfinished">Studie &amp;durchführen…</translation>
+        <translation>Studie &amp;durchführen…</translation>
     </message>
     <message>
         <source>Re&amp;view this database</source>
-        <translation type="unfinished">Diese Datenbank aus&amp;werten</translation>
+        <translation>Diese Datenbank aus&amp;werten</translation>
     </message>
     <message>
         <source>Review &amp;another database…</source>
-        <translation type="unfinished">&amp;Andere Datenbank auswerten…</translation>
+        <translation>&amp;Andere Datenbank auswerten…</translation>
     </message>
     <message>
         <source>&amp;Export to CSV…</source>
-        <translation type="unfinished">Als CSV &amp;exportieren…</translation>
+        <translation>Als CSV &amp;exportieren…</translation>
     </message>
     <message>
         <source>The run is paused while you decide. Stopping saves it as aborted, with every step taken so far. Stop it?</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Durchgang ist pausiert, während Sie entscheiden. Beim Stoppen wird er als abgebrochen gespeichert, mit allen bisherigen Schritten. Stoppen?</translation>
     </message>
     <message>
         <source>Paused: see the EMG panel.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pausiert: siehe EMG-Bereich.</translation>
     </message>
     <message>
         <source>Ready: set up the EMG source, then press Start (F5) to run a %1 session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bereit: Richten Sie die EMG-Quelle ein und drücken Sie dann Starten (F5), um eine %1-Sitzung zu beginnen.</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::NewStudyDialog</name>
     <message>
         <source>New study</source>
-        <translation type="unfinished">Neue Studie</translation>
+        <translation>Neue Studie</translation>
     </message>
     <message>
         <source>Name:</source>
-        <translation type="unfinished">Name:</translation>
+        <translation>Name:</translation>
     </message>
     <message>
         <source>Study seed:</source>
-        <translation type="unfinished">Zufallsstartwert der Studie:</translation>
+        <translation>Zufallsstartwert der Studie:</translation>
     </message>
     <message>
         <source>built-in form</source>
-        <translation type="unfinished">integriertes Formular</translation>
+        <translation>integriertes Formular</translation>
     </message>
     <message>
         <source>Browse…</source>
-        <translation type="unfinished">Durchsuchen…</translation>
+        <translation>Durchsuchen…</translation>
     </message>
     <message>
         <source>Consent form</source>
-        <translation type="unfinished">Einwilligungsformular</translation>
+        <translation>Einwilligungsformular</translation>
     </message>
     <message>
         <source>Markdown (*.md);;All files (*)</source>
-        <translation type="unfinished">Markdown (*.md);;Alle Dateien (*)</translation>
+        <translation>Markdown (*.md);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Consent form:</source>
-        <translation type="unfinished">Einwilligungsformular:</translation>
+        <translation>Einwilligungsformular:</translation>
     </message>
     <message>
         <source>%1 (the Nao&apos;s forearm, torque-limited)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (der Unterarm des Nao, drehmomentbegrenzt)</translation>
     </message>
     <message>
         <source>%1 (fast, as in batch sweeps)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (schnell, wie bei Batch-Sweeps)</translation>
     </message>
     <message>
         <source>Arm:</source>
-        <translation type="unfinished"></translation>
+        <translation>Arm:</translation>
     </message>
     <message>
         <source>Type a name for the study.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie einen Namen für die Studie ein.</translation>
     </message>
     <message>
         <source>The study seed must be a whole number.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Zufallsstartwert der Studie muss eine ganze Zahl sein.</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::PartPage</name>
     <message>
         <source>6. Parts</source>
-        <translation type="unfinished"></translation>
+        <translation>6. Teile</translation>
     </message>
     <message>
         <source>Show instructions</source>
-        <translation type="unfinished">Anweisungen anzeigen</translation>
+        <translation>Anweisungen anzeigen</translation>
     </message>
     <message>
         <source>Start part</source>
-        <translation type="unfinished"></translation>
+        <translation>Teil starten</translation>
     </message>
     <message>
         <source>complete</source>
-        <translation type="unfinished">abgeschlossen</translation>
+        <translation>abgeschlossen</translation>
     </message>
     <message>
         <source>to do</source>
-        <translation type="unfinished">ausstehend</translation>
+        <translation>ausstehend</translation>
     </message>
     <message>
         <source>running</source>
-        <translation type="unfinished"></translation>
+        <translation>läuft</translation>
     </message>
     <message>
         <source>next</source>
-        <translation type="unfinished">als Nächstes</translation>
+        <translation>als Nächstes</translation>
     </message>
     <message>
         <source>Part %1: %2 (%3)</source>
-        <translation type="unfinished">Teil %1: %2 (%3)</translation>
+        <translation>Teil %1: %2 (%3)</translation>
     </message>
     <message>
         <source>Show the instructions of part %1 on the participant&apos;s window, then start it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeigen Sie die Anweisungen für Teil %1 im Teilnehmerfenster an und starten Sie ihn dann.</translation>
     </message>
     <message>
         <source>Part %1 ended early; its run is saved as aborted. Its instructions are back on the participant&apos;s window: start it again when they are ready.</source>
-        <translation type="unfinished"></translation>
+        <translation>Teil %1 wurde vorzeitig beendet; sein Durchgang ist als abgebrochen gespeichert. Seine Anweisungen werden wieder im Teilnehmerfenster angezeigt: Starten Sie ihn erneut, sobald der Teilnehmer bereit ist.</translation>
     </message>
     <message>
         <source>The instructions are on the participant&apos;s window. Start part %1 when they are ready.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Anweisungen werden im Teilnehmerfenster angezeigt. Starten Sie Teil %1, sobald der Teilnehmer bereit ist.</translation>
     </message>
     <message>
         <source>Part %1 done: the participant&apos;s window shows a break. Show the instructions of part %2 when they are ready.</source>
-        <translation type="unfinished"></translation>
+        <translation>Teil %1 abgeschlossen: Das Teilnehmerfenster zeigt eine Pause an. Zeigen Sie die Anweisungen für Teil %2 an, sobald der Teilnehmer bereit ist.</translation>
     </message>
     <message>
         <source>Start part %1</source>
-        <translation type="unfinished">Teil %1 starten</translation>
+        <translation>Teil %1 starten</translation>
     </message>
     <message>
         <source>Part %1 of %2: %3, %4</source>
-        <translation type="unfinished"></translation>
+        <translation>Teil %1 von %2: %3, %4</translation>
     </message>
     <message>
         <source>Arm: %1 (the study&apos;s parameters).</source>
-        <translation type="unfinished"></translation>
+        <translation>Arm: %1 (Parameter der Studie).</translation>
     </message>
     <message>
         <source>Part %1 running: %2 left of %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Teil %1 läuft: noch %2 von %3.</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::ParticipantPage</name>
     <message>
         <source>2. Participant</source>
-        <translation type="unfinished">2. Teilnehmer</translation>
+        <translation>2. Teilnehmer</translation>
     </message>
     <message>
         <source>Enrol a new participant, or choose one to resume at their next unfinished part. Participants are known by a generated code only.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nehmen Sie einen neuen Teilnehmer auf oder wählen Sie einen aus, um mit seinem nächsten offenen Teil fortzufahren. Teilnehmer werden ausschließlich unter einem generierten Code geführt.</translation>
     </message>
     <message>
         <source>Enrol new participant…</source>
-        <translation type="unfinished">Neuen Teilnehmer aufnehmen…</translation>
+        <translation>Neuen Teilnehmer aufnehmen…</translation>
     </message>
     <message>
         <source>Withdraw…</source>
-        <translation type="unfinished">Rücktritt…</translation>
+        <translation>Rücktritt…</translation>
     </message>
     <message>
         <source>Next</source>
-        <translation type="unfinished">Weiter</translation>
+        <translation>Weiter</translation>
     </message>
     <message>
         <source>%1   order %2   %3%4</source>
-        <translation type="unfinished">%1   Reihenfolge %2   %3%4</translation>
+        <translation>%1   Reihenfolge %2   %3%4</translation>
     </message>
     <message>
         <source>, next: part %1</source>
-        <translation type="unfinished">, als Nächstes: Teil %1</translation>
+        <translation>, als Nächstes: Teil %1</translation>
     </message>
     <message>
         <source>No participant selected.</source>
-        <translation type="unfinished">Kein Teilnehmer ausgewählt.</translation>
+        <translation>Kein Teilnehmer ausgewählt.</translation>
     </message>
     <message>
         <source>Selected: %1, withdrawn.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgewählt: %1, zurückgetreten.</translation>
     </message>
     <message>
         <source>Selected: %1, order %2: every part done.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgewählt: %1, Reihenfolge %2: alle Teile abgeschlossen.</translation>
     </message>
     <message>
         <source>Selected: %1, order %2, next: part %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgewählt: %1, Reihenfolge %2, als Nächstes: Teil %3.</translation>
     </message>
 </context>
 <context>
@@ -1127,82 +1128,82 @@
     <name>acrl::ui::PracticePage</name>
     <message>
         <source>5. Practice (optional)</source>
-        <translation type="unfinished">5. Übung (optional)</translation>
+        <translation>5. Übung (optional)</translation>
     </message>
     <message>
         <source>Run practice</source>
-        <translation type="unfinished">Übung starten</translation>
+        <translation>Übung starten</translation>
     </message>
     <message>
         <source>Run practice again</source>
-        <translation type="unfinished"></translation>
+        <translation>Übung wiederholen</translation>
     </message>
     <message>
         <source>Continue</source>
-        <translation type="unfinished"></translation>
+        <translation>Weiter</translation>
     </message>
     <message>
         <source>Skip practice</source>
-        <translation type="unfinished"></translation>
+        <translation>Übung überspringen</translation>
     </message>
     <message>
         <source>A C+F session of %1 (%2 steps) to get used to the armband and the buttons. It is stored as a practice run and left out of the analyses.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine C+F-Sitzung von %1 (%2 Schritte), um sich an das Armband und die Tasten zu gewöhnen. Sie wird als Übungsdurchgang gespeichert und nicht in die Analysen einbezogen.</translation>
     </message>
     <message>
         <source>The practice instructions are on the participant&apos;s window.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Anweisungen für die Übung werden im Teilnehmerfenster angezeigt.</translation>
     </message>
     <message>
         <source>Practice %1 done. Run it again, or continue.</source>
-        <translation type="unfinished"></translation>
+        <translation>Übung %1 abgeschlossen. Wiederholen Sie sie oder fahren Sie fort.</translation>
     </message>
     <message>
         <source>Practice %1 ended early. Run it again, or continue.</source>
-        <translation type="unfinished"></translation>
+        <translation>Übung %1 vorzeitig beendet. Wiederholen Sie sie oder fahren Sie fort.</translation>
     </message>
     <message>
         <source>Practice %1 running: %2 left.</source>
-        <translation type="unfinished"></translation>
+        <translation>Übung %1 läuft: noch %2.</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::PreferencesDialog</name>
     <message>
         <source>the default: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Standard: %1</translation>
     </message>
     <message>
         <source>Preferences</source>
-        <translation type="unfinished">Voreinstellungen</translation>
+        <translation>Voreinstellungen</translation>
     </message>
     <message>
         <source>REWARD key:</source>
-        <translation type="unfinished"></translation>
+        <translation>Taste BELOHNUNG:</translation>
     </message>
     <message>
         <source>PUNISH key:</source>
-        <translation type="unfinished"></translation>
+        <translation>Taste BESTRAFUNG:</translation>
     </message>
     <message>
         <source>Browse…</source>
-        <translation type="unfinished">Durchsuchen…</translation>
+        <translation>Durchsuchen…</translation>
     </message>
     <message>
         <source>Study database</source>
-        <translation type="unfinished">Studiendatenbank</translation>
+        <translation>Studiendatenbank</translation>
     </message>
     <message>
         <source>Study databases (*.sqlite *.db)</source>
-        <translation type="unfinished">Studiendatenbanken (*.sqlite *.db)</translation>
+        <translation>Studiendatenbanken (*.sqlite *.db)</translation>
     </message>
     <message>
         <source>Study database at start:</source>
-        <translation type="unfinished"></translation>
+        <translation>Studiendatenbank beim Start:</translation>
     </message>
     <message>
         <source>In use now: %1. A change applies from the next start; an empty field opens the default.</source>
-        <translation type="unfinished"></translation>
+        <translation>Derzeit verwendet: %1. Eine Änderung gilt ab dem nächsten Start; ein leeres Feld öffnet die Standarddatenbank.</translation>
     </message>
 </context>
 <context>
@@ -1411,74 +1412,74 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
     </message>
     <message>
         <source>Arm</source>
-        <translation type="unfinished"></translation>
+        <translation>Arm</translation>
     </message>
     <message>
         <source>The arm the run really ran: simbody (the simulated Nao) or kinematic (the ideal servo)</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Arm, mit dem der Durchgang tatsächlich lief: simbody (der simulierte Nao) oder kinematic (der ideale Servo)</translation>
     </message>
     <message>
         <source>Run %1, %2, %3 steps on the %8 arm. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
-        <translation type="unfinished"></translation>
+        <translation>Durchgang %1, %2, %3 Schritte (Arm: %8). MAE über die letzten 5000 Schritte: %4 rad; EMG-Fehler %5; Feedback %6; Konvergenz: %7.</translation>
     </message>
     <message>
         <source>unrecorded</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht erfasst</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::RunnerPage</name>
     <message>
         <source>‹ Back</source>
-        <translation type="unfinished"></translation>
+        <translation>‹ Zurück</translation>
     </message>
     <message>
         <source>Not at this step.</source>
-        <translation type="unfinished"></translation>
+        <translation>In diesem Schritt nicht möglich.</translation>
     </message>
     <message>
         <source>This is the first step.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dies ist der erste Schritt.</translation>
     </message>
     <message>
         <source>Choose a study first, or create one.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie zuerst eine Studie aus oder legen Sie eine an.</translation>
     </message>
     <message>
         <source>Enrol a participant, or choose one from the list, first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nehmen Sie zuerst einen Teilnehmer auf oder wählen Sie einen aus der Liste.</translation>
     </message>
     <message>
         <source>This participant has withdrawn.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dieser Teilnehmer ist zurückgetreten.</translation>
     </message>
     <message>
         <source>No valid consent for this study&apos;s form: show the consent form first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine gültige Einwilligung für das Formular dieser Studie: Zeigen Sie zuerst das Einwilligungsformular an.</translation>
     </message>
     <message>
         <source>The EMG source is not ready: connect and calibrate the Myo in the main window&apos;s EMG source panel.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die EMG-Quelle ist nicht bereit: Verbinden und kalibrieren Sie das Myo im Bereich „EMG-Quelle“ des Hauptfensters.</translation>
     </message>
     <message>
         <source>A run is live: wait for it to end, or stop it in the main window.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Durchgang läuft: Warten Sie, bis er endet, oder stoppen Sie ihn im Hauptfenster.</translation>
     </message>
     <message>
         <source>No run is live.</source>
-        <translation type="unfinished"></translation>
+        <translation>Es läuft kein Durchgang.</translation>
     </message>
     <message>
         <source>Show this part&apos;s instructions to the participant first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeigen Sie dem Teilnehmer zuerst die Anweisungen für diesen Teil.</translation>
     </message>
     <message>
         <source>The part before is recorded: it cannot be run again from here.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der vorherige Teil ist gespeichert: Er kann von hier aus nicht erneut durchgeführt werden.</translation>
     </message>
     <message>
         <source>This participant&apos;s session is complete.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sitzung dieses Teilnehmers ist abgeschlossen.</translation>
     </message>
 </context>
 <context>
@@ -1492,142 +1493,148 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
     <name>acrl::ui::SimulatedRuns</name>
     <message>
         <source>Running sim(C+F) and sim(C)…</source>
-        <translation type="unfinished">sim(C+F) und sim(C) werden ausgeführt…</translation>
+        <translation>sim(C+F) und sim(C) werden ausgeführt…</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished">Abbrechen</translation>
+        <translation>Abbrechen</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::StudioApplication</name>
     <message>
         <source>ACRL Studio</source>
-        <translation type="unfinished">ACRL Studio</translation>
+        <translation>ACRL Studio</translation>
     </message>
     <message>
         <source>The parameters cannot be used:
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Parameter können nicht verwendet werden:
+%1</translation>
     </message>
     <message>
         <source>Cannot use the parameters (%1):
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Parameter (%1) können nicht verwendet werden:
+%2</translation>
     </message>
     <message>
         <source>defaults</source>
-        <translation type="unfinished"></translation>
+        <translation>Standardwerte</translation>
     </message>
     <message>
         <source>Cannot open the study database %1:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Studiendatenbank %1 kann nicht geöffnet werden:
+%2</translation>
     </message>
     <message>
         <source>Cannot open the consent records %1:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Einwilligungsdatei %1 kann nicht geöffnet werden:
+%2</translation>
     </message>
     <message>
         <source>Interrupted runs</source>
-        <translation type="unfinished">Unterbrochene Durchgänge</translation>
+        <translation>Unterbrochene Durchgänge</translation>
     </message>
     <message numerus="yes">
         <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
-        <translation type="unfinished">
+        <translation>
             <numerusform>%n Durchgang wurde nicht ordnungsgemäß abgeschlossen (die Anwendung wurde währenddessen beendet). Er ist als unterbrochen markiert; seine Schritte bis zur letzten Sekunde bleiben erhalten.</numerusform>
             <numerusform>%n Durchgänge wurden nicht ordnungsgemäß abgeschlossen (die Anwendung wurde währenddessen beendet). Sie sind als unterbrochen markiert; ihre Schritte bis zur letzten Sekunde bleiben erhalten.</numerusform>
         </translation>
     </message>
     <message>
         <source>Export the study database to</source>
-        <translation type="unfinished">Studiendatenbank exportieren nach</translation>
+        <translation>Studiendatenbank exportieren nach</translation>
     </message>
     <message>
         <source>Export</source>
-        <translation type="unfinished">Export</translation>
+        <translation>Export</translation>
     </message>
     <message>
         <source>%1 already holds files. Replace the export files in it?</source>
-        <translation type="unfinished">%1 enthält bereits Dateien. Die Exportdateien darin ersetzen?</translation>
+        <translation>%1 enthält bereits Dateien. Die Exportdateien darin ersetzen?</translation>
     </message>
     <message>
         <source>Exported %1 runs and %2 steps to %3.</source>
-        <translation type="unfinished">%1 Durchgänge und %2 Schritte nach %3 exportiert.</translation>
+        <translation>%1 Durchgänge und %2 Schritte nach %3 exportiert.</translation>
     </message>
     <message>
         <source>Stop the run</source>
-        <translation type="unfinished"></translation>
+        <translation>Durchgang stoppen</translation>
     </message>
     <message>
         <source>Keep running</source>
-        <translation type="unfinished"></translation>
+        <translation>Weiterlaufen lassen</translation>
     </message>
     <message>
         <source>
 
 Participant %1 can resume later at part %2 of 3.</source>
-        <translation type="unfinished"></translation>
+        <translation>
+
+Teilnehmer %1 kann später mit Teil %2 von 3 fortfahren.</translation>
     </message>
     <message>
         <source>Quit during a run?</source>
-        <translation type="unfinished"></translation>
+        <translation>Während eines Durchgangs beenden?</translation>
     </message>
     <message>
         <source>A run is live; it is paused while you decide. Quitting stops it and saves it as aborted, with every step taken so far.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Durchgang läuft; er ist pausiert, während Sie entscheiden. Beim Beenden wird er gestoppt und als abgebrochen gespeichert, mit allen bisherigen Schritten.</translation>
     </message>
     <message>
         <source>Quit during a participant&apos;s session?</source>
-        <translation type="unfinished"></translation>
+        <translation>Während der Sitzung eines Teilnehmers beenden?</translation>
     </message>
     <message>
         <source>Quit ACRL Studio now?</source>
-        <translation type="unfinished"></translation>
+        <translation>ACRL Studio jetzt beenden?</translation>
     </message>
     <message>
         <source>Close the study runner during a part?</source>
-        <translation type="unfinished"></translation>
+        <translation>Studienablauf während eines Teils schließen?</translation>
     </message>
     <message>
         <source>A part is live; it is paused while you decide. Closing the study runner stops it and saves it as aborted, with every step taken so far.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Teil läuft; er ist pausiert, während Sie entscheiden. Beim Schließen des Studienablaufs wird er gestoppt und als abgebrochen gespeichert, mit allen bisherigen Schritten.</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::StudyPage</name>
     <message>
         <source>1. Study</source>
-        <translation type="unfinished">1. Studie</translation>
+        <translation>1. Studie</translation>
     </message>
     <message>
         <source>Choose the study, or create one. Its parameters are those of the main window, and are locked once the first participant starts.</source>
-        <translation type="unfinished">Wählen Sie die Studie aus oder legen Sie eine neue an. Sie übernimmt die Parameter des Hauptfensters; diese werden gesperrt, sobald der erste Teilnehmer beginnt.</translation>
+        <translation>Wählen Sie die Studie aus oder legen Sie eine neue an. Sie übernimmt die Parameter des Hauptfensters; diese werden gesperrt, sobald der erste Teilnehmer beginnt.</translation>
     </message>
     <message>
         <source>New study…</source>
-        <translation type="unfinished">Neue Studie…</translation>
+        <translation>Neue Studie…</translation>
     </message>
     <message>
         <source>Run simulated conditions…</source>
-        <translation type="unfinished">Simulierte Bedingungen ausführen…</translation>
+        <translation>Simulierte Bedingungen ausführen…</translation>
     </message>
     <message>
         <source>Next</source>
-        <translation type="unfinished">Weiter</translation>
+        <translation>Weiter</translation>
     </message>
     <message>
         <source>%1 (seed %2, parameters v%3)</source>
-        <translation type="unfinished">%1 (Seed %2, Parameter v%3)</translation>
+        <translation>%1 (Seed %2, Parameter v%3)</translation>
     </message>
     <message>
         <source>Each part: %1 steps of %2 ms (%3). Arm: %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeder Teil: %1 Schritte zu je %2 ms (%3). Arm: %4.</translation>
     </message>
     <message>
         <source>No study yet: create one.</source>
-        <translation type="unfinished"></translation>
+        <translation>Noch keine Studie: Legen Sie eine an.</translation>
     </message>
 </context>
 <context>
@@ -1716,39 +1723,39 @@ Notieren Sie niemals Namen, Initialen oder andere Angaben, die die Person identi
     </message>
     <message>
         <source>This window has no EMG source panel.</source>
-        <translation type="unfinished"></translation>
+        <translation>Dieses Fenster hat keinen Bereich „EMG-Quelle“.</translation>
     </message>
     <message>
         <source>Study: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Studie: %1</translation>
     </message>
     <message>
         <source>   Participant: %1, order %2</source>
-        <translation type="unfinished"></translation>
+        <translation>   Teilnehmer: %1, Reihenfolge %2</translation>
     </message>
     <message>
         <source>Practice over</source>
-        <translation type="unfinished"></translation>
+        <translation>Übung beendet</translation>
     </message>
     <message>
         <source>Thank you!</source>
-        <translation type="unfinished"></translation>
+        <translation>Vielen Dank!</translation>
     </message>
     <message>
         <source>Welcome</source>
-        <translation type="unfinished"></translation>
+        <translation>Willkommen</translation>
     </message>
     <message>
         <source>The practice is over. The experimenter will tell you what comes next.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Übung ist beendet. Der Versuchsleiter sagt Ihnen, wie es weitergeht.</translation>
     </message>
     <message>
         <source>All three parts are done. Thank you for taking part!</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle drei Teile sind geschafft. Vielen Dank für Ihre Teilnahme!</translation>
     </message>
     <message>
         <source>The experimenter will start in a moment.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Versuchsleiter beginnt gleich.</translation>
     </message>
 </context>
 </TS>

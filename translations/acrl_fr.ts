@@ -16,31 +16,31 @@
     <name>FeedbackKeys</name>
     <message>
         <source>%1 has no key: press one.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune touche pour %1&#xa0;: appuyez sur une touche.</translation>
     </message>
     <message>
         <source>%1 cannot be the %2 key: choose one key, not Esc, Tab or a modifier alone.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ne peut pas être la touche %2&#xa0;: choisissez une seule touche, ni Esc, ni Tab, ni une touche de modification seule.</translation>
     </message>
     <message>
         <source>REWARD and PUNISH cannot share %1: neither would record a press. Choose another key for one of them.</source>
-        <translation type="unfinished"></translation>
+        <translation>RÉCOMPENSE et PUNITION ne peuvent pas partager %1&#xa0;: aucun des deux n&apos;enregistrerait d&apos;appui. Choisissez une autre touche pour l&apos;un d&apos;eux.</translation>
     </message>
     <message>
         <source>%1 is already the shortcut of &quot;%2&quot;: choose another key for %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 est déjà le raccourci de «&#xa0;%2&#xa0;»&#xa0;: choisissez une autre touche pour %3.</translation>
     </message>
     <message>
         <source>Click a field and press one key (Ctrl, Alt or Shift may be held with it). The two buttons need different keys, and not one of the application&apos;s shortcuts (%1). Backspace returns a field to its default; Tab moves on; Esc cancels.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquez dans un champ et appuyez sur une touche (Ctrl, Alt ou Maj peuvent être maintenues en même temps). Les deux boutons doivent avoir des touches différentes, qui ne soient pas des raccourcis de l&apos;application (%1). Retour arrière rétablit la valeur par défaut d&apos;un champ&#xa0;; Tab passe au suivant&#xa0;; Esc annule.</translation>
     </message>
     <message>
         <source>REWARD</source>
-        <translation type="unfinished">RÉCOMPENSE</translation>
+        <translation>RÉCOMPENSE</translation>
     </message>
     <message>
         <source>PUNISH</source>
-        <translation type="unfinished">PUNITION</translation>
+        <translation>PUNITION</translation>
     </message>
 </context>
 <context>
@@ -103,7 +103,8 @@
     <message>
         <source>ACRL Studio cannot start:
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ACRL Studio ne peut pas démarrer&#xa0;:
+%1</translation>
     </message>
 </context>
 <context>
@@ -182,19 +183,19 @@
     </message>
     <message>
         <source>Open this study database in the review window only.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ouvrir cette base de données d&apos;étude dans la fenêtre de consultation uniquement.</translation>
     </message>
     <message>
         <source>Override a parameter for this start, e.g. steps=300 (repeatable).</source>
-        <translation type="unfinished"></translation>
+        <translation>Remplacer un paramètre pour ce démarrage, p.&#xa0;ex. steps=300 (répétable).</translation>
     </message>
     <message>
         <source>The consent records need a file of their own, not the study database (%1). Give --consent another file, or choose another one in Preferences.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le fichier des consentements doit être distinct de la base de données de l&apos;étude (%1). Indiquez un autre fichier avec --consent, ou choisissez-en un autre dans les Préférences.</translation>
     </message>
     <message>
         <source>--set wants KEY=VALUE, not &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>--set attend CLÉ=VALEUR, pas «&#xa0;%1&#xa0;»</translation>
     </message>
 </context>
 <context>
@@ -296,11 +297,11 @@
     <name>StudyLabels</name>
     <message>
         <source>Simbody physics</source>
-        <translation type="unfinished"></translation>
+        <translation>physique Simbody</translation>
     </message>
     <message>
         <source>kinematic ideal servo</source>
-        <translation type="unfinished"></translation>
+        <translation>servo cinématique idéal</translation>
     </message>
 </context>
 <context>
@@ -329,42 +330,42 @@
     <name>acrl::ui::ArmbandPage</name>
     <message>
         <source>4. Armband</source>
-        <translation type="unfinished">4. Bracelet</translation>
+        <translation>4. Bracelet</translation>
     </message>
     <message>
         <source>For C and C+F the participant controls the robot with the Myo: in the main window&apos;s EMG source panel, scan, connect, and calibrate (5 s relaxed, then 5 s flexed). Condition F uses simulated EMG and needs no armband.</source>
-        <translation type="unfinished">En C et C+F, le participant commande le robot avec le Myo&#xa0;: dans le panneau Source EMG de la fenêtre principale, cliquez successivement sur Rechercher, Connecter et Calibrer (5 s relâché, puis 5 s fléchi). La condition F utilise un EMG simulé et ne nécessite pas de bracelet.</translation>
+        <translation>En C et C+F, le participant commande le robot avec le Myo&#xa0;: dans le panneau Source EMG de la fenêtre principale, cliquez successivement sur Rechercher, Connecter et Calibrer (5 s relâché, puis 5 s fléchi). La condition F utilise un EMG simulé et ne nécessite pas de bracelet.</translation>
     </message>
     <message>
         <source>Not a real participant signal: a simulated or recorded source is for piloting only. Choose the Myo armband for a participant.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce n&apos;est pas le signal d&apos;un vrai participant&#xa0;: une source simulée ou enregistrée ne sert qu&apos;aux essais pilotes. Choisissez le bracelet Myo pour un participant.</translation>
     </message>
     <message>
         <source>Next</source>
-        <translation type="unfinished">Suivant</translation>
+        <translation>Suivant</translation>
     </message>
     <message>
         <source>The main window is set to %1, this participant&apos;s first part with their own control, so that its EMG source panel is in use.</source>
-        <translation type="unfinished"></translation>
+        <translation>La fenêtre principale est réglée sur %1, la première partie de ce participant où il commande lui-même le robot, afin que son panneau Source EMG soit actif.</translation>
     </message>
     <message>
         <source>Only F is left for this participant: no armband is needed (a practice would need one).</source>
-        <translation type="unfinished"></translation>
+        <translation>Il ne reste que F pour ce participant&#xa0;: aucun bracelet n&apos;est nécessaire (un entraînement en nécessiterait un).</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::CommentsPage</name>
     <message>
         <source>7. Comments</source>
-        <translation type="unfinished">7. Commentaires</translation>
+        <translation>7. Commentaires</translation>
     </message>
     <message>
         <source>The participant&apos;s comments on the study, in their own words (optional). Do not write names.</source>
-        <translation type="unfinished">Les commentaires du participant sur l&apos;étude, avec ses propres mots (facultatif). N&apos;écrivez aucun nom.</translation>
+        <translation>Les commentaires du participant sur l&apos;étude, avec ses propres mots (facultatif). N&apos;écrivez aucun nom.</translation>
     </message>
     <message>
         <source>Save and finish</source>
-        <translation type="unfinished">Enregistrer et terminer</translation>
+        <translation>Enregistrer et terminer</translation>
     </message>
 </context>
 <context>
@@ -402,42 +403,42 @@
     <name>acrl::ui::ConsentPage</name>
     <message>
         <source>3. Consent</source>
-        <translation type="unfinished">3. Consentement</translation>
+        <translation>3. Consentement</translation>
     </message>
     <message>
         <source>Show the consent form…</source>
-        <translation type="unfinished">Afficher le formulaire de consentement…</translation>
+        <translation>Afficher le formulaire de consentement…</translation>
     </message>
     <message>
         <source>Next</source>
-        <translation type="unfinished">Suivant</translation>
+        <translation>Suivant</translation>
     </message>
     <message>
         <source>Consent recorded for %1 (form version %2).</source>
-        <translation type="unfinished">Consentement enregistré pour %1 (version du formulaire %2).</translation>
+        <translation>Consentement enregistré pour %1 (version du formulaire %2).</translation>
     </message>
     <message>
         <source>No consent yet for the current form. Show the form to the participant; no run can start without it.</source>
-        <translation type="unfinished">Aucun consentement pour le formulaire actuel. Présentez le formulaire au participant&#xa0;; aucune passation ne peut démarrer sans son consentement.</translation>
+        <translation>Aucun consentement pour le formulaire actuel. Présentez le formulaire au participant&#xa0;; aucune passation ne peut démarrer sans son consentement.</translation>
     </message>
     <message>
         <source>The study&apos;s consent form cannot be read.</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible de lire le formulaire de consentement de l&apos;étude.</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::DonePage</name>
     <message>
         <source>8. Done</source>
-        <translation type="unfinished">8. Terminé</translation>
+        <translation>8. Terminé</translation>
     </message>
     <message>
         <source>Thank the participant. Their data is saved under their code.</source>
-        <translation type="unfinished">Remerciez le participant. Ses données sont enregistrées sous son code.</translation>
+        <translation>Remerciez le participant. Ses données sont enregistrées sous son code.</translation>
     </message>
     <message>
         <source>Next participant</source>
-        <translation type="unfinished">Participant suivant</translation>
+        <translation>Participant suivant</translation>
     </message>
 </context>
 <context>
@@ -605,67 +606,67 @@
     </message>
     <message>
         <source>The EMG source is used in C and C+F only: choose one of them as the condition to use the armband or a recording.</source>
-        <translation type="unfinished"></translation>
+        <translation>La source EMG ne sert qu&apos;en C et C+F&#xa0;: choisissez l&apos;une de ces conditions pour utiliser le bracelet ou un enregistrement.</translation>
     </message>
     <message>
         <source>Found %1; Connect now, or wait for the scan to list others.</source>
-        <translation type="unfinished"></translation>
+        <translation>Trouvé&#xa0;: %1&#xa0;; cliquez sur Connecter maintenant, ou attendez que la recherche en trouve d&apos;autres.</translation>
     </message>
     <message>
         <source>%1 The session paused itself; once the armband streams again, resume it (F6). Reconnecting…</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 La session s&apos;est mise en pause&#xa0;; dès que le bracelet transmet à nouveau, reprenez-la (F6). Reconnexion…</translation>
     </message>
     <message>
         <source>%1 Reconnecting…</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Reconnexion…</translation>
     </message>
     <message>
         <source>Streaming again.</source>
-        <translation type="unfinished"></translation>
+        <translation>Acquisition rétablie.</translation>
     </message>
     <message>
         <source>%1 Stop the session (Shift+F5), then connect the armband again.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Arrêtez la session (Maj+F5), puis reconnectez le bracelet.</translation>
     </message>
     <message>
         <source>Calibrated: rest %1, flexion %2 counts, separation d = %3. Ready.</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibré&#xa0;: repos %1, flexion %2 unités brutes, séparation d = %3. Prêt.</translation>
     </message>
     <message>
         <source>Calibration refused: flexion does not stand out from rest (separation d = %1, at least %2 needed; rest %3, flexion %4 counts). Check that the armband sits snugly on the upper forearm, then calibrate again: relax completely while it says Relax, then flex the wrist firmly and hold.</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibration refusée&#xa0;: la flexion ne se distingue pas du repos (séparation d = %1, au moins %2 requis&#xa0;; repos %3, flexion %4 unités brutes). Vérifiez que le bracelet est bien ajusté sur le haut de l&apos;avant-bras, puis calibrez à nouveau&#xa0;: relâchez complètement tant que «&#xa0;Relâchez&#xa0;» s&apos;affiche, puis fléchissez fermement le poignet et maintenez.</translation>
     </message>
     <message>
         <source>Not while a session runs: stop it first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible pendant une session&#xa0;: arrêtez-la d&apos;abord.</translation>
     </message>
     <message>
         <source>Scanning…</source>
-        <translation type="unfinished"></translation>
+        <translation>Recherche en cours…</translation>
     </message>
     <message>
         <source>Disconnect the armband first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Déconnectez d&apos;abord le bracelet.</translation>
     </message>
     <message>
         <source>An armband is connected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un bracelet est connecté.</translation>
     </message>
     <message>
         <source>Scan first: Connect needs a listed armband.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lancez d&apos;abord une recherche&#xa0;: Connecter nécessite un bracelet de la liste.</translation>
     </message>
     <message>
         <source>Calibrating…</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibration en cours…</translation>
     </message>
     <message>
         <source>Connect the armband first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Connectez d&apos;abord le bracelet.</translation>
     </message>
     <message>
         <source>No armband is connected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun bracelet n&apos;est connecté.</translation>
     </message>
 </context>
 <context>
@@ -916,204 +917,204 @@
     </message>
     <message>
         <source>S&amp;tudy</source>
-        <translation type="unfinished">É&amp;tude</translation>
+        <translation>É&amp;tude</translation>
     </message>
     <message>
         <source>&amp;Run a study…</source>
-        <translation type="unfinished">&amp;Lancer une étude…</translation>
+        <translation>&amp;Lancer une étude…</translation>
     </message>
     <message>
         <source>Re&amp;view this database</source>
-        <translation type="unfinished">&amp;Consulter cette base de données</translation>
+        <translation>&amp;Consulter cette base de données</translation>
     </message>
     <message>
         <source>Review &amp;another database…</source>
-        <translation type="unfinished">Consulter une &amp;autre base de données…</translation>
+        <translation>Consulter une &amp;autre base de données…</translation>
     </message>
     <message>
         <source>&amp;Export to CSV…</source>
-        <translation type="unfinished">&amp;Exporter en CSV…</translation>
+        <translation>&amp;Exporter en CSV…</translation>
     </message>
     <message>
         <source>The run is paused while you decide. Stopping saves it as aborted, with every step taken so far. Stop it?</source>
-        <translation type="unfinished"></translation>
+        <translation>La passation est en pause le temps de votre décision. Si vous l&apos;arrêtez, elle sera enregistrée comme abandonnée, avec tous les pas effectués jusqu&apos;ici. L&apos;arrêter&#xa0;?</translation>
     </message>
     <message>
         <source>Paused: see the EMG panel.</source>
-        <translation type="unfinished"></translation>
+        <translation>En pause&#xa0;: voir le panneau EMG.</translation>
     </message>
     <message>
         <source>Ready: set up the EMG source, then press Start (F5) to run a %1 session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prêt&#xa0;: configurez la source EMG, puis appuyez sur Démarrer (F5) pour lancer une session %1.</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::NewStudyDialog</name>
     <message>
         <source>New study</source>
-        <translation type="unfinished">Nouvelle étude</translation>
+        <translation>Nouvelle étude</translation>
     </message>
     <message>
         <source>Name:</source>
-        <translation type="unfinished">Nom&#xa0;:</translation>
+        <translation>Nom&#xa0;:</translation>
     </message>
     <message>
         <source>Study seed:</source>
-        <translation type="unfinished">Graine aléatoire de l&apos;étude&#xa0;:</translation>
+        <translation>Graine aléatoire de l&apos;étude&#xa0;:</translation>
     </message>
     <message>
         <source>built-in form</source>
-        <translation type="unfinished">formulaire intégré</translation>
+        <translation>formulaire intégré</translation>
     </message>
     <message>
         <source>Browse…</source>
-        <translation type="unfinished">Parcourir…</translation>
+        <translation>Parcourir…</translation>
     </message>
     <message>
         <source>Consent form</source>
-        <translation type="unfinished">Formulaire de consentement</translation>
+        <translation>Formulaire de consentement</translation>
     </message>
     <message>
         <source>Markdown (*.md);;All files (*)</source>
-        <translation type="unfinished">Markdown (*.md);;Tous les fichiers (*)</translation>
+        <translation>Markdown (*.md);;Tous les fichiers (*)</translation>
     </message>
     <message>
         <source>Consent form:</source>
-        <translation type="unfinished">Formulaire de consentement&#xa0;:</translation>
+        <translation>Formulaire de consentement&#xa0;:</translation>
     </message>
     <message>
         <source>%1 (the Nao&apos;s forearm, torque-limited)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (l&apos;avant-bras du Nao, couple limité)</translation>
     </message>
     <message>
         <source>%1 (fast, as in batch sweeps)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (rapide, comme pour les balayages en lot)</translation>
     </message>
     <message>
         <source>Arm:</source>
-        <translation type="unfinished"></translation>
+        <translation>Bras&#xa0;:</translation>
     </message>
     <message>
         <source>Type a name for the study.</source>
-        <translation type="unfinished"></translation>
+        <translation>Saisissez un nom pour l&apos;étude.</translation>
     </message>
     <message>
         <source>The study seed must be a whole number.</source>
-        <translation type="unfinished"></translation>
+        <translation>La graine aléatoire de l&apos;étude doit être un nombre entier.</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::PartPage</name>
     <message>
         <source>6. Parts</source>
-        <translation type="unfinished"></translation>
+        <translation>6. Parties</translation>
     </message>
     <message>
         <source>Show instructions</source>
-        <translation type="unfinished">Afficher les consignes</translation>
+        <translation>Afficher les consignes</translation>
     </message>
     <message>
         <source>Start part</source>
-        <translation type="unfinished"></translation>
+        <translation>Démarrer la partie</translation>
     </message>
     <message>
         <source>complete</source>
-        <translation type="unfinished">terminée</translation>
+        <translation>terminée</translation>
     </message>
     <message>
         <source>to do</source>
-        <translation type="unfinished">à faire</translation>
+        <translation>à faire</translation>
     </message>
     <message>
         <source>running</source>
-        <translation type="unfinished"></translation>
+        <translation>en cours</translation>
     </message>
     <message>
         <source>next</source>
-        <translation type="unfinished">suivante</translation>
+        <translation>suivante</translation>
     </message>
     <message>
         <source>Part %1: %2 (%3)</source>
-        <translation type="unfinished">Partie %1&#xa0;: %2 (%3)</translation>
+        <translation>Partie %1&#xa0;: %2 (%3)</translation>
     </message>
     <message>
         <source>Show the instructions of part %1 on the participant&apos;s window, then start it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Affichez les consignes de la partie %1 dans la fenêtre du participant, puis démarrez-la.</translation>
     </message>
     <message>
         <source>Part %1 ended early; its run is saved as aborted. Its instructions are back on the participant&apos;s window: start it again when they are ready.</source>
-        <translation type="unfinished"></translation>
+        <translation>La partie %1 s&apos;est terminée prématurément&#xa0;; sa passation est enregistrée comme abandonnée. Ses consignes sont de nouveau affichées dans la fenêtre du participant&#xa0;: relancez-la quand le participant est prêt.</translation>
     </message>
     <message>
         <source>The instructions are on the participant&apos;s window. Start part %1 when they are ready.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les consignes sont affichées dans la fenêtre du participant. Démarrez la partie %1 quand il est prêt.</translation>
     </message>
     <message>
         <source>Part %1 done: the participant&apos;s window shows a break. Show the instructions of part %2 when they are ready.</source>
-        <translation type="unfinished"></translation>
+        <translation>Partie %1 terminée&#xa0;: la fenêtre du participant affiche une pause. Affichez les consignes de la partie %2 quand il est prêt.</translation>
     </message>
     <message>
         <source>Start part %1</source>
-        <translation type="unfinished">Démarrer la partie %1</translation>
+        <translation>Démarrer la partie %1</translation>
     </message>
     <message>
         <source>Part %1 of %2: %3, %4</source>
-        <translation type="unfinished"></translation>
+        <translation>Partie %1 sur %2&#xa0;: %3, %4</translation>
     </message>
     <message>
         <source>Arm: %1 (the study&apos;s parameters).</source>
-        <translation type="unfinished"></translation>
+        <translation>Bras&#xa0;: %1 (paramètres de l&apos;étude).</translation>
     </message>
     <message>
         <source>Part %1 running: %2 left of %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Partie %1 en cours&#xa0;: reste %2 sur %3.</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::ParticipantPage</name>
     <message>
         <source>2. Participant</source>
-        <translation type="unfinished">2. Participant</translation>
+        <translation>2. Participant</translation>
     </message>
     <message>
         <source>Enrol a new participant, or choose one to resume at their next unfinished part. Participants are known by a generated code only.</source>
-        <translation type="unfinished"></translation>
+        <translation>Inscrivez un nouveau participant, ou choisissez-en un pour reprendre à sa prochaine partie non terminée. Les participants ne sont identifiés que par un code généré.</translation>
     </message>
     <message>
         <source>Enrol new participant…</source>
-        <translation type="unfinished">Inscrire un nouveau participant…</translation>
+        <translation>Inscrire un nouveau participant…</translation>
     </message>
     <message>
         <source>Withdraw…</source>
-        <translation type="unfinished">Retirer…</translation>
+        <translation>Retirer…</translation>
     </message>
     <message>
         <source>Next</source>
-        <translation type="unfinished">Suivant</translation>
+        <translation>Suivant</translation>
     </message>
     <message>
         <source>%1   order %2   %3%4</source>
-        <translation type="unfinished">%1   ordre %2   %3%4</translation>
+        <translation>%1   ordre %2   %3%4</translation>
     </message>
     <message>
         <source>, next: part %1</source>
-        <translation type="unfinished">, suivante&#xa0;: partie %1</translation>
+        <translation>, suivante&#xa0;: partie %1</translation>
     </message>
     <message>
         <source>No participant selected.</source>
-        <translation type="unfinished">Aucun participant sélectionné.</translation>
+        <translation>Aucun participant sélectionné.</translation>
     </message>
     <message>
         <source>Selected: %1, withdrawn.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sélection&#xa0;: %1, retiré de l&apos;étude.</translation>
     </message>
     <message>
         <source>Selected: %1, order %2: every part done.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sélection&#xa0;: %1, ordre %2&#xa0;: toutes les parties sont terminées.</translation>
     </message>
     <message>
         <source>Selected: %1, order %2, next: part %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sélection&#xa0;: %1, ordre %2, suivante&#xa0;: partie %3.</translation>
     </message>
 </context>
 <context>
@@ -1127,82 +1128,82 @@
     <name>acrl::ui::PracticePage</name>
     <message>
         <source>5. Practice (optional)</source>
-        <translation type="unfinished">5. Entraînement (facultatif)</translation>
+        <translation>5. Entraînement (facultatif)</translation>
     </message>
     <message>
         <source>Run practice</source>
-        <translation type="unfinished">Lancer l&apos;entraînement</translation>
+        <translation>Lancer l&apos;entraînement</translation>
     </message>
     <message>
         <source>Run practice again</source>
-        <translation type="unfinished"></translation>
+        <translation>Relancer l&apos;entraînement</translation>
     </message>
     <message>
         <source>Continue</source>
-        <translation type="unfinished"></translation>
+        <translation>Continuer</translation>
     </message>
     <message>
         <source>Skip practice</source>
-        <translation type="unfinished"></translation>
+        <translation>Passer l&apos;entraînement</translation>
     </message>
     <message>
         <source>A C+F session of %1 (%2 steps) to get used to the armband and the buttons. It is stored as a practice run and left out of the analyses.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une session C+F de %1 (%2 pas) pour se familiariser avec le bracelet et les boutons. Elle est enregistrée comme passation d&apos;entraînement et exclue des analyses.</translation>
     </message>
     <message>
         <source>The practice instructions are on the participant&apos;s window.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les consignes de l&apos;entraînement sont affichées dans la fenêtre du participant.</translation>
     </message>
     <message>
         <source>Practice %1 done. Run it again, or continue.</source>
-        <translation type="unfinished"></translation>
+        <translation>Entraînement %1 terminé. Relancez-le ou continuez.</translation>
     </message>
     <message>
         <source>Practice %1 ended early. Run it again, or continue.</source>
-        <translation type="unfinished"></translation>
+        <translation>Entraînement %1 arrêté avant la fin. Relancez-le ou continuez.</translation>
     </message>
     <message>
         <source>Practice %1 running: %2 left.</source>
-        <translation type="unfinished"></translation>
+        <translation>Entraînement %1 en cours&#xa0;: reste %2.</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::PreferencesDialog</name>
     <message>
         <source>the default: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>par défaut&#xa0;: %1</translation>
     </message>
     <message>
         <source>Preferences</source>
-        <translation type="unfinished">Préférences</translation>
+        <translation>Préférences</translation>
     </message>
     <message>
         <source>REWARD key:</source>
-        <translation type="unfinished"></translation>
+        <translation>Touche RÉCOMPENSE&#xa0;:</translation>
     </message>
     <message>
         <source>PUNISH key:</source>
-        <translation type="unfinished"></translation>
+        <translation>Touche PUNITION&#xa0;:</translation>
     </message>
     <message>
         <source>Browse…</source>
-        <translation type="unfinished">Parcourir…</translation>
+        <translation>Parcourir…</translation>
     </message>
     <message>
         <source>Study database</source>
-        <translation type="unfinished">Base de données de l&apos;étude</translation>
+        <translation>Base de données de l&apos;étude</translation>
     </message>
     <message>
         <source>Study databases (*.sqlite *.db)</source>
-        <translation type="unfinished">Bases de données d&apos;étude (*.sqlite *.db)</translation>
+        <translation>Bases de données d&apos;étude (*.sqlite *.db)</translation>
     </message>
     <message>
         <source>Study database at start:</source>
-        <translation type="unfinished"></translation>
+        <translation>Base de données au démarrage&#xa0;:</translation>
     </message>
     <message>
         <source>In use now: %1. A change applies from the next start; an empty field opens the default.</source>
-        <translation type="unfinished"></translation>
+        <translation>En cours d&apos;utilisation&#xa0;: %1. Une modification prend effet au prochain démarrage&#xa0;; un champ vide ouvre la base par défaut.</translation>
     </message>
 </context>
 <context>
@@ -1411,74 +1412,74 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
     </message>
     <message>
         <source>Arm</source>
-        <translation type="unfinished"></translation>
+        <translation>Bras</translation>
     </message>
     <message>
         <source>The arm the run really ran: simbody (the simulated Nao) or kinematic (the ideal servo)</source>
-        <translation type="unfinished"></translation>
+        <translation>Le bras réellement utilisé par la passation&#xa0;: simbody (le Nao simulé) ou kinematic (le servo idéal)</translation>
     </message>
     <message>
         <source>Run %1, %2, %3 steps on the %8 arm. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
-        <translation type="unfinished"></translation>
+        <translation>Passation %1, %2, %3 pas (bras&#xa0;: %8). MAE sur les 5000 derniers pas&#xa0;: %4 rad&#xa0;; erreur EMG %5&#xa0;; rétroactions %6&#xa0;; convergence&#xa0;: %7.</translation>
     </message>
     <message>
         <source>unrecorded</source>
-        <translation type="unfinished"></translation>
+        <translation>non enregistré</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::RunnerPage</name>
     <message>
         <source>‹ Back</source>
-        <translation type="unfinished"></translation>
+        <translation>‹ Retour</translation>
     </message>
     <message>
         <source>Not at this step.</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible à cette étape.</translation>
     </message>
     <message>
         <source>This is the first step.</source>
-        <translation type="unfinished"></translation>
+        <translation>C&apos;est la première étape.</translation>
     </message>
     <message>
         <source>Choose a study first, or create one.</source>
-        <translation type="unfinished"></translation>
+        <translation>Choisissez d&apos;abord une étude, ou créez-en une.</translation>
     </message>
     <message>
         <source>Enrol a participant, or choose one from the list, first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Inscrivez d&apos;abord un participant, ou choisissez-en un dans la liste.</translation>
     </message>
     <message>
         <source>This participant has withdrawn.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce participant s&apos;est retiré de l&apos;étude.</translation>
     </message>
     <message>
         <source>No valid consent for this study&apos;s form: show the consent form first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun consentement valide pour le formulaire de cette étude&#xa0;: affichez d&apos;abord le formulaire de consentement.</translation>
     </message>
     <message>
         <source>The EMG source is not ready: connect and calibrate the Myo in the main window&apos;s EMG source panel.</source>
-        <translation type="unfinished"></translation>
+        <translation>La source EMG n&apos;est pas prête&#xa0;: connectez et calibrez le Myo dans le panneau Source EMG de la fenêtre principale.</translation>
     </message>
     <message>
         <source>A run is live: wait for it to end, or stop it in the main window.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une passation est en cours&#xa0;: attendez qu&apos;elle se termine, ou arrêtez-la dans la fenêtre principale.</translation>
     </message>
     <message>
         <source>No run is live.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune passation en cours.</translation>
     </message>
     <message>
         <source>Show this part&apos;s instructions to the participant first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Affichez d&apos;abord les consignes de cette partie au participant.</translation>
     </message>
     <message>
         <source>The part before is recorded: it cannot be run again from here.</source>
-        <translation type="unfinished"></translation>
+        <translation>La partie précédente est enregistrée&#xa0;: elle ne peut pas être relancée d&apos;ici.</translation>
     </message>
     <message>
         <source>This participant&apos;s session is complete.</source>
-        <translation type="unfinished"></translation>
+        <translation>La session de ce participant est terminée.</translation>
     </message>
 </context>
 <context>
@@ -1492,142 +1493,148 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
     <name>acrl::ui::SimulatedRuns</name>
     <message>
         <source>Running sim(C+F) and sim(C)…</source>
-        <translation type="unfinished">Exécution de sim(C+F) et de sim(C)…</translation>
+        <translation>Exécution de sim(C+F) et de sim(C)…</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished">Annuler</translation>
+        <translation>Annuler</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::StudioApplication</name>
     <message>
         <source>ACRL Studio</source>
-        <translation type="unfinished">ACRL Studio</translation>
+        <translation>ACRL Studio</translation>
     </message>
     <message>
         <source>The parameters cannot be used:
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;utiliser les paramètres&#xa0;:
+%1</translation>
     </message>
     <message>
         <source>Cannot use the parameters (%1):
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;utiliser les paramètres (%1)&#xa0;:
+%2</translation>
     </message>
     <message>
         <source>defaults</source>
-        <translation type="unfinished"></translation>
+        <translation>valeurs par défaut</translation>
     </message>
     <message>
         <source>Cannot open the study database %1:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;ouvrir la base de données de l&apos;étude %1&#xa0;:
+%2</translation>
     </message>
     <message>
         <source>Cannot open the consent records %1:
 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;ouvrir le fichier des consentements %1&#xa0;:
+%2</translation>
     </message>
     <message>
         <source>Interrupted runs</source>
-        <translation type="unfinished">Passations interrompues</translation>
+        <translation>Passations interrompues</translation>
     </message>
     <message numerus="yes">
         <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
-        <translation type="unfinished">
+        <translation>
             <numerusform>%n passation s&apos;est terminée sans être clôturée (l&apos;application s&apos;est arrêtée pendant son déroulement). Elle est marquée comme interrompue&#xa0;; ses pas jusqu&apos;à la dernière seconde sont conservés.</numerusform>
             <numerusform>%n passations se sont terminées sans être clôturées (l&apos;application s&apos;est arrêtée pendant leur déroulement). Elles sont marquées comme interrompues&#xa0;; leurs pas jusqu&apos;à la dernière seconde sont conservés.</numerusform>
         </translation>
     </message>
     <message>
         <source>Export the study database to</source>
-        <translation type="unfinished">Exporter la base de données de l&apos;étude vers</translation>
+        <translation>Exporter la base de données de l&apos;étude vers</translation>
     </message>
     <message>
         <source>Export</source>
-        <translation type="unfinished">Exportation</translation>
+        <translation>Exportation</translation>
     </message>
     <message>
         <source>%1 already holds files. Replace the export files in it?</source>
-        <translation type="unfinished">%1 contient déjà des fichiers. Remplacer les fichiers d&apos;exportation qui s&apos;y trouvent&#xa0;?</translation>
+        <translation>%1 contient déjà des fichiers. Remplacer les fichiers d&apos;exportation qui s&apos;y trouvent&#xa0;?</translation>
     </message>
     <message>
         <source>Exported %1 runs and %2 steps to %3.</source>
-        <translation type="unfinished">%1 passations et %2 pas exportés vers %3.</translation>
+        <translation>%1 passations et %2 pas exportés vers %3.</translation>
     </message>
     <message>
         <source>Stop the run</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrêter la passation</translation>
     </message>
     <message>
         <source>Keep running</source>
-        <translation type="unfinished"></translation>
+        <translation>Continuer la passation</translation>
     </message>
     <message>
         <source>
 
 Participant %1 can resume later at part %2 of 3.</source>
-        <translation type="unfinished"></translation>
+        <translation>
+
+Le participant %1 pourra reprendre plus tard à la partie %2 sur 3.</translation>
     </message>
     <message>
         <source>Quit during a run?</source>
-        <translation type="unfinished"></translation>
+        <translation>Quitter pendant une passation&#xa0;?</translation>
     </message>
     <message>
         <source>A run is live; it is paused while you decide. Quitting stops it and saves it as aborted, with every step taken so far.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une passation est en cours&#xa0;; elle est en pause le temps de votre décision. Quitter l&apos;arrête et l&apos;enregistre comme abandonnée, avec tous les pas effectués jusqu&apos;ici.</translation>
     </message>
     <message>
         <source>Quit during a participant&apos;s session?</source>
-        <translation type="unfinished"></translation>
+        <translation>Quitter pendant la session d&apos;un participant&#xa0;?</translation>
     </message>
     <message>
         <source>Quit ACRL Studio now?</source>
-        <translation type="unfinished"></translation>
+        <translation>Quitter ACRL Studio maintenant&#xa0;?</translation>
     </message>
     <message>
         <source>Close the study runner during a part?</source>
-        <translation type="unfinished"></translation>
+        <translation>Fermer la conduite de l&apos;étude pendant une partie&#xa0;?</translation>
     </message>
     <message>
         <source>A part is live; it is paused while you decide. Closing the study runner stops it and saves it as aborted, with every step taken so far.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une partie est en cours&#xa0;; elle est en pause le temps de votre décision. Fermer la conduite de l&apos;étude l&apos;arrête et l&apos;enregistre comme abandonnée, avec tous les pas effectués jusqu&apos;ici.</translation>
     </message>
 </context>
 <context>
     <name>acrl::ui::StudyPage</name>
     <message>
         <source>1. Study</source>
-        <translation type="unfinished">1. Étude</translation>
+        <translation>1. Étude</translation>
     </message>
     <message>
         <source>Choose the study, or create one. Its parameters are those of the main window, and are locked once the first participant starts.</source>
-        <translation type="unfinished">Choisissez l&apos;étude ou créez-en une. Ses paramètres sont ceux de la fenêtre principale&#xa0;; ils sont verrouillés dès que le premier participant commence.</translation>
+        <translation>Choisissez l&apos;étude ou créez-en une. Ses paramètres sont ceux de la fenêtre principale&#xa0;; ils sont verrouillés dès que le premier participant commence.</translation>
     </message>
     <message>
         <source>New study…</source>
-        <translation type="unfinished">Nouvelle étude…</translation>
+        <translation>Nouvelle étude…</translation>
     </message>
     <message>
         <source>Run simulated conditions…</source>
-        <translation type="unfinished">Lancer les conditions simulées…</translation>
+        <translation>Lancer les conditions simulées…</translation>
     </message>
     <message>
         <source>Next</source>
-        <translation type="unfinished">Suivant</translation>
+        <translation>Suivant</translation>
     </message>
     <message>
         <source>%1 (seed %2, parameters v%3)</source>
-        <translation type="unfinished">%1 (graine %2, paramètres v%3)</translation>
+        <translation>%1 (graine %2, paramètres v%3)</translation>
     </message>
     <message>
         <source>Each part: %1 steps of %2 ms (%3). Arm: %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>Chaque partie&#xa0;: %1 pas de %2 ms (%3). Bras&#xa0;: %4.</translation>
     </message>
     <message>
         <source>No study yet: create one.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune étude&#xa0;: créez-en une.</translation>
     </message>
 </context>
 <context>
@@ -1716,39 +1723,39 @@ N&apos;écrivez jamais de nom, d&apos;initiales ni rien qui permette d&apos;iden
     </message>
     <message>
         <source>This window has no EMG source panel.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cette fenêtre n&apos;a pas de panneau Source EMG.</translation>
     </message>
     <message>
         <source>Study: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Étude&#xa0;: %1</translation>
     </message>
     <message>
         <source>   Participant: %1, order %2</source>
-        <translation type="unfinished"></translation>
+        <translation>   Participant&#xa0;: %1, ordre %2</translation>
     </message>
     <message>
         <source>Practice over</source>
-        <translation type="unfinished"></translation>
+        <translation>Entraînement terminé</translation>
     </message>
     <message>
         <source>Thank you!</source>
-        <translation type="unfinished"></translation>
+        <translation>Merci&#xa0;!</translation>
     </message>
     <message>
         <source>Welcome</source>
-        <translation type="unfinished"></translation>
+        <translation>Bienvenue</translation>
     </message>
     <message>
         <source>The practice is over. The experimenter will tell you what comes next.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;entraînement est terminé. L&apos;expérimentateur va vous indiquer la suite.</translation>
     </message>
     <message>
         <source>All three parts are done. Thank you for taking part!</source>
-        <translation type="unfinished"></translation>
+        <translation>Les trois parties sont terminées. Merci de votre participation&#xa0;!</translation>
     </message>
     <message>
         <source>The experimenter will start in a moment.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;expérimentateur va commencer dans un instant.</translation>
     </message>
 </context>
 </TS>
