@@ -1,7 +1,9 @@
 #include "ui/feedback_pad/feedback_pad.h"
 
 #include <QColor>
+#include <QFontMetrics>
 #include <QHBoxLayout>
+#include <algorithm>
 #include <chrono>
 
 namespace acrl {
@@ -9,8 +11,11 @@ namespace ui {
 namespace {
 
 constexpr int kFlashMs = 150;
+constexpr int kLargestPt = 28;  // the label's size where the button is wide enough
+constexpr int kSmallestPt = 10;
+constexpr int kInsetPx = 2 * (12 + 6) + 8;  // padding and rim on both sides, and a margin
 
-QString buttonStyle(const char* colour, bool lit) {
+QString buttonStyle(const char* colour, bool lit, int fontPt) {
   // lit, the flash: a pale face in the button's colour, with the label and a thick rim in it
   const QColor base(colour);
   const QString face = lit ? base.lighter(185).name() : base.name();
@@ -19,9 +24,10 @@ QString buttonStyle(const char* colour, bool lit) {
       lit ? QString("6px solid %1").arg(base.name()) : QString("6px solid transparent");
   return QString(
              "QPushButton { background: %1; color: %2; border-radius: 14px; border: %3; "
-             "font-size: 28pt; font-weight: bold; padding: 12px; }"
+             "font-size: %4pt; font-weight: bold; padding: 12px; }"
              "QPushButton:disabled { background: #9e9e9e; color: #eeeeee; }")
-      .arg(face, text, rim);
+      .arg(face, text, rim)
+      .arg(fontPt);
 }
 
 }  // namespace
@@ -98,9 +104,31 @@ void FeedbackPad::fire(Button button) {
   emit pressed(button, now);
 }
 
+int FeedbackPad::labelPointSize() const {
+  // the largest bold size at which both labels (in any language) fit their buttons' width
+  QFont font = m_reward->font();
+  font.setBold(true);
+  // from the pad's width: its resize reaches the buttons only after this
+  const int room = (width() - layout()->spacing()) / 2 - kInsetPx;
+  for (int pt = kLargestPt; pt > kSmallestPt; --pt) {
+    font.setPointSize(pt);
+    const QFontMetrics metrics(font);
+    if (std::max(metrics.horizontalAdvance(m_reward->text()),
+                 metrics.horizontalAdvance(m_punish->text())) <= room)
+      return pt;
+  }
+  return kSmallestPt;
+}
+
+void FeedbackPad::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  restyle();
+}
+
 void FeedbackPad::restyle() {
-  m_reward->setStyleSheet(buttonStyle("#2e7d32", m_rewardFlash.isActive()));
-  m_punish->setStyleSheet(buttonStyle("#c62828", m_punishFlash.isActive()));
+  const int pt = labelPointSize();
+  m_reward->setStyleSheet(buttonStyle("#2e7d32", m_rewardFlash.isActive(), pt));
+  m_punish->setStyleSheet(buttonStyle("#c62828", m_punishFlash.isActive(), pt));
 }
 
 }  // namespace ui

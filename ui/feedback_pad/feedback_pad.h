@@ -48,9 +48,14 @@ class FeedbackPad : public QWidget {
   /// A press, with steady_clock's time since its epoch in nanoseconds.
   void pressed(acrl::ui::FeedbackPad::Button button, qint64 steadyNs);
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
   void fire(Button button);
   void restyle();
+  /// The labels' point size: 28 pt where both fit, smaller where a language's label is long.
+  int labelPointSize() const;
 
   QPushButton* m_reward;
   QPushButton* m_punish;
