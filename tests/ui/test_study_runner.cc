@@ -334,14 +334,15 @@ class StudyRunnerTest : public QObject {
   void theArmbandPageEnablesTheEmgPanel() {
     ui::EmgSourcePanel* panel = m_window->emgPanel();
     QCOMPARE(m_window->conditionBox()->currentData().toString(), QString("simCF"));
-    QVERIFY(!panel->isEnabled());  // the default condition simulates the control signal
+    // the default condition simulates the control signal: the panel's choices are greyed out
+    QVERIFY(!panel->myoChoice()->isEnabled());
     m_runner->enrol({});
     const store::ParticipantRow p = m_db->participant(m_runner->participantId());
     m_runner->recordConsent(consentFor(p.code));
     click("participantNext");
     QVERIFY(click("consentNext"));
     QCOMPARE(m_runner->page(), ui::StudyRunner::kArmband);
-    QVERIFY(panel->isEnabled());
+    QVERIFY(panel->myoChoice()->isEnabled());
     const ConditionOrder& order = conditionOrders()[p.conditionOrder];
     const std::string expected = std::string(order[0]) == "F" ? order[1] : order[0];
     QCOMPARE(m_window->conditionBox()->currentData().toString(), QString::fromStdString(expected));

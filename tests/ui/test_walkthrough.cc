@@ -211,7 +211,7 @@ class WalkthroughTest : public QObject {
 
   void armband() {
     ui::EmgSourcePanel* panel = main().emgPanel();
-    QVERIFY(panel->isEnabled());  // the page chose a condition that uses the armband
+    QVERIFY(panel->myoChoice()->isEnabled());  // the page chose a condition that uses the armband
     QVERIFY(!enabled("armbandNext"));
     QString why;
     QVERIFY2(m_armband->connectAndCalibrate(*panel, &why), qPrintable(why));
