@@ -1,6 +1,14 @@
 #include "core/session/session_runner.h"
 
 #include <time.h>
+#ifdef __linux__
+#include <pthread.h>
+#include <sched.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -50,11 +58,55 @@ SessionRunner::~SessionRunner() {
   if (m_thread.joinable()) m_thread.join();
 }
 
+namespace {
+
+#ifdef __linux__
+// sched_setattr(2)'s argument (glibc has no wrapper; <linux/sched/types.h> clashes with
+// <sched.h>)
+struct SchedAttr {
+  std::uint32_t size = sizeof(SchedAttr);
+  std::uint32_t policy = 0;
+  std::uint64_t flags = 0;
+  std::int32_t nice = 0;
+  std::uint32_t priority = 0;
+  std::uint64_t runtimeNs = 0, deadlineNs = 0, periodNs = 0;
+};
+#endif
+
+// The step thread's deadlines come before everything else the process does (the arm view's
+// renderer, the plots, the GUI), and a step takes well under 1 ms of its 30 ms, so it asks for
+// a real-time policy: SCHED_FIFO at priority 10, below the kernel's interrupt threads (50).
+// That needs root, CAP_SYS_NICE or an RLIMIT_RTPRIO of 10. Without it, what an unprivileged
+// thread may do: a 0.1 ms time slice (the least Linux allows; from 6.12 on, a short slice lets
+// a waking thread preempt the one running instead of waiting out its slice), a 1 ns timer slack
+// (instead of 50 µs added to each sleep), and the lowest nice value RLIMIT_NICE allows, down to
+// -10. Whatever is refused stays as it was. Linux-specific; elsewhere nothing changes.
+void raiseStepThreadPriority() {
+#ifdef __linux__
+  sched_param fifo{};
+  fifo.sched_priority = 10;
+  if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &fifo) == 0) return;
+  SchedAttr attr;
+  attr.policy = SCHED_OTHER;
+  attr.runtimeNs = 100000;
+  syscall(SYS_sched_setattr, 0, &attr, 0U);
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+  const auto tid = static_cast<id_t>(syscall(SYS_gettid));
+  for (int nice = -10; nice < 0; ++nice)
+    if (setpriority(PRIO_PROCESS, tid, nice) == 0) return;
+#endif
+}
+
+}  // namespace
+
 void SessionRunner::start() {
   const std::lock_guard<std::mutex> lock(m_mutex);
   if (m_status.state != SessionState::kReady) return;
   m_status.state = SessionState::kRunning;
-  m_thread = std::thread([this] { loop(); });
+  m_thread = std::thread([this] {
+    raiseStepThreadPriority();
+    loop();
+  });
 }
 
 void SessionRunner::pause() {

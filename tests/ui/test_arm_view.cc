@@ -1,3 +1,7 @@
+#include <sys/resource.h>
+
+#include <QDir>
+#include <QFile>
 #include <QSignalSpy>
 #include <QtTest>
 
@@ -17,6 +21,19 @@ int learnerPixels(const QImage& image) {
       n += c.red() > 150 && c.green() > 50 && c.green() < c.red() * 0.8 && c.blue() < 80;
     }
   return n;
+}
+
+// This process's threads: name (comm) and nice value.
+std::vector<std::pair<QString, int>> threads() {
+  std::vector<std::pair<QString, int>> out;
+  for (const QString& tid : QDir("/proc/self/task").entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+    QFile comm("/proc/self/task/" + tid + "/comm");
+    if (!comm.open(QIODevice::ReadOnly)) continue;
+    errno = 0;
+    const int nice = getpriority(PRIO_PROCESS, static_cast<id_t>(tid.toInt()));
+    if (errno == 0) out.emplace_back(QString::fromLatin1(comm.readAll()).trimmed(), nice);
+  }
+  return out;
 }
 
 }  // namespace
@@ -48,7 +65,8 @@ class ArmViewTest : public QObject {
     view.setScene({0.3, 0.3, 0.3, 0.05, std::nullopt, std::nullopt});
     QVERIFY(shown.wait(5000));
     view.resize(400, 300);
-    QTRY_COMPARE_WITH_TIMEOUT(view.lastFrame().size(), QSize(400, 300) * view.devicePixelRatioF(), 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(view.lastFrame().size(), QSize(400, 300) * view.devicePixelRatioF(),
+                              5000);
   }
 
   void rendersAtMostThirtyFramesASecond() {
@@ -60,11 +78,36 @@ class ArmViewTest : public QObject {
     clock.start();
     // change the scene far faster than 30 Hz for one second
     while (clock.elapsed() < 1000) {
-      view.setScene({0.3 + 0.001 * (clock.elapsed() % 1000), 0.5, 0.5, 0.05, std::nullopt, std::nullopt});
+      view.setScene(
+          {0.3 + 0.001 * (clock.elapsed() % 1000), 0.5, 0.5, 0.05, std::nullopt, std::nullopt});
       QTest::qWait(2);
     }
     QVERIFY(shown.count() >= 5);
     QVERIFY(shown.count() <= 32);  // one frame per 33 ms timer tick at most
+  }
+
+  void rendererYieldsToTheStepThread() {
+    // one llvmpipe rasteriser thread instead of one per core, and the renderer's threads at
+    // nice 10, so that neither competes with the session's step thread as an equal
+    const bool presetByUser =
+        qEnvironmentVariableIsSet("LP_NUM_THREADS") && qgetenv("LP_NUM_THREADS") != "1";
+    ui::ArmView view(ArmModel::nao());
+    view.resize(160, 120);
+    view.show();
+    QSignalSpy shown(&view, &ui::ArmView::frameShown);
+    view.setScene({0.3, 0.5, 0.5, 0.05, std::nullopt, std::nullopt});
+    QVERIFY(shown.wait(5000));
+    if (presetByUser) QSKIP("LP_NUM_THREADS was set before the test");
+    QCOMPARE(qgetenv("LP_NUM_THREADS"), QByteArray("1"));
+    int rasterisers = 0, renderThreads = 0;
+    for (const auto& [name, nice] : threads()) {
+      if (!name.startsWith("llvmpipe") && name != "arm view") continue;
+      rasterisers += name.startsWith("llvmpipe");
+      ++renderThreads;
+      QVERIFY2(nice == 10, qPrintable(QString("%1 at nice %2").arg(name).arg(nice)));
+    }
+    QCOMPARE(rasterisers, 1);
+    QVERIFY(renderThreads >= 2);
   }
 
   void aStillSceneIsNotRedrawn() {

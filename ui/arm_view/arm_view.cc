@@ -1,6 +1,8 @@
 #include "ui/arm_view/arm_view.h"
 
 #include <QPainter>
+#include <cstdlib>
+#include <mutex>
 
 namespace acrl {
 namespace ui {
@@ -8,6 +10,16 @@ namespace {
 
 constexpr int kFramePeriodMs = 33;  // at most 30 frames a second
 constexpr int kMaxSide = 2048;      // device pixels; larger widgets are scaled up
+
+// llvmpipe starts one rasteriser thread per core for each context; on a 2-core machine two
+// of them compete with the session's step thread for a frame that one draws in about 1 ms.
+// One is enough. Mesa reads LP_NUM_THREADS when it creates its screen, before the first
+// context of the process, so this runs before the first worker thread starts; a value the
+// user set is kept.
+void capRasteriserThreads() {
+  static std::once_flag once;
+  std::call_once(once, [] { setenv("LP_NUM_THREADS", "1", 0); });
+}
 
 }  // namespace
 
@@ -23,6 +35,7 @@ ArmView::ArmView(const ArmModel& model, QWidget* parent)
     update();
   });
   m_thread.setObjectName(QStringLiteral("arm view"));
+  capRasteriserThreads();
   m_thread.start();
   m_timer.setInterval(kFramePeriodMs);
   connect(&m_timer, &QTimer::timeout, this, &ArmView::requestFrame);

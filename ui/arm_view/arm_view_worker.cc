@@ -1,9 +1,28 @@
 #include "ui/arm_view/arm_view_worker.h"
 
 #include <QMetaObject>
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
 
 namespace acrl {
 namespace ui {
+namespace {
+
+// Nice 10: under contention a CFS thread at nice 10 gets a weight of 110 against 1024 at nice 0
+// (the kernel's sched_prio_to_weight), so the renderer yields to the step thread and the GUI
+// yet still draws when a core is free. Raising one's own nice value needs no privilege.
+constexpr int kRenderNice = 10;
+
+void lowerThisThread() {
+#ifdef __linux__
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kRenderNice);
+#endif
+}
+
+}  // namespace
 
 ArmViewWorker::ArmViewWorker(ArmModel model) : m_model(std::move(model)) {}
 
@@ -29,6 +48,10 @@ void ArmViewWorker::renderPending() {
     m_hasPending = false;
   }
   if (m_failed || request.pixels.isEmpty()) return;
+  if (!m_lowered) {  // before the first context, whose rasteriser threads inherit it
+    lowerThisThread();
+    m_lowered = true;
+  }
   try {
     if (!m_renderer || m_renderer->width() != request.pixels.width() ||
         m_renderer->height() != request.pixels.height()) {

@@ -22,6 +22,11 @@ struct ArmFrameRequest {
 
 /// Renders arm-view frames on its own thread, away from the GUI and the control loop.
 ///
+/// The session's step thread must come first: before its first frame the worker lowers its
+/// own thread to nice 10 (about a tenth of a default thread's share of a busy core), and the
+/// rasteriser threads llvmpipe starts for the context inherit that. ArmView also caps
+/// llvmpipe at one rasteriser thread (LP_NUM_THREADS) and the frame rate at 30 per second.
+///
 /// Thread contract: construct it on the GUI thread and move it to a worker QThread (ArmView
 /// does). post() may be called from any thread; it replaces any request not yet drawn (latest
 /// wins), so a slow frame never queues work up. The renderer and its OSMesa context are
@@ -50,7 +55,8 @@ class ArmViewWorker : public QObject {
   QMutex m_mutex;
   ArmFrameRequest m_pending;
   bool m_hasPending = false;
-  bool m_failed = false;  // worker thread only
+  bool m_failed = false;   // worker thread only
+  bool m_lowered = false;  // worker thread only: its priority was lowered
 };
 
 }  // namespace ui

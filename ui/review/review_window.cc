@@ -93,15 +93,7 @@ void ReviewWindow::buildUi() {
   file->addSeparator();
   file->addAction(tr("&Close"), this, &QWidget::close);
 
-  m_runs->setHeaderLabels({tr("Run"), tr("Condition"), tr("Status"), tr("Steps"), tr("MAE (rad)"),
-                           tr("EMG error"), tr("Feedback"), tr("Converged at"), tr("Arm")});
-  m_runs->headerItem()->setToolTip(kArmColumn, tr("The arm the run really ran: simbody (the "
-                                                  "simulated Nao) or kinematic (the ideal servo)"));
-  m_runs->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  connect(m_runs, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
-    if (item && item->data(0, Qt::UserRole).isValid())
-      openRun(item->data(0, Qt::UserRole).toLongLong());
-  });
+  buildRunList();
 
   m_slider->setRange(0, 0);
   connect(m_slider, &QSlider::valueChanged, this, [this](int v) {
@@ -162,6 +154,18 @@ void ReviewWindow::buildUi() {
   tabs->addTab(analyses, tr("Figures"));
   tabs->addTab(m_statistics, tr("Statistics"));
   setCentralWidget(tabs);
+}
+
+void ReviewWindow::buildRunList() {
+  m_runs->setHeaderLabels({tr("Run"), tr("Condition"), tr("Status"), tr("Steps"), tr("MAE (rad)"),
+                           tr("EMG error"), tr("Feedback"), tr("Converged at"), tr("Arm")});
+  m_runs->headerItem()->setToolTip(kArmColumn, tr("The arm the run really ran: simbody (the "
+                                                  "simulated Nao) or kinematic (the ideal servo)"));
+  m_runs->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  connect(m_runs, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* item) {
+    if (item && item->data(0, Qt::UserRole).isValid())
+      openRun(item->data(0, Qt::UserRole).toLongLong());
+  });
 }
 
 QStringList ReviewWindow::recentDatabases() {

@@ -69,6 +69,7 @@ class ReviewWindow : public QMainWindow {
 
  private:
   void buildUi();
+  void buildRunList();  // the run list's columns (the arm last) and its selection
   void fillRuns();
   void showCursor();
   void tick();
