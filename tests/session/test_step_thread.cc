@@ -54,14 +54,26 @@ bool mayUseRealTime() {
   return allowed;
 }
 
+// A sim(C) session of `steps` steps, not started.
+struct SimulatedSession {
+  explicit SimulatedSession(std::int64_t steps)
+      : log(steps), runner(paramsOf(steps), *findCondition("simC"), 1, nullptr, presses, log) {}
+  static Parameters paramsOf(std::int64_t steps) {
+    Parameters p;
+    p.steps = steps;
+    return p;
+  }
+  PressQueue presses;
+  SessionLog log;
+  SessionRunner runner;
+};
+
 TEST(StepThread, RunsRealTimeAtPriorityTenWhileTheSessionRuns) {
   if (!mayUseRealTime()) GTEST_SKIP() << "this process may not use SCHED_FIFO (no CAP_SYS_NICE)";
   ASSERT_TRUE(fifoThreads().empty());
-  Parameters params;
-  params.steps = 100;
-  PressQueue presses;
-  SessionLog log(100);
-  SessionRunner runner(params, *findCondition("simC"), 1, nullptr, presses, log);
+  SimulatedSession session(100);
+  SessionLog& log = session.log;
+  SessionRunner& runner = session.runner;
   runner.start();
   const auto until = std::chrono::steady_clock::now() + 2s;
   while (log.size() < 3 && std::chrono::steady_clock::now() < until)
@@ -93,17 +105,13 @@ TEST(StepThread, SessionKeepsItsPeriodWithoutTheRightToRaiseIt) {
   std::thread starter([&] {
     dropped = dropSysNiceOnThisThread();
     if (!dropped) return;
-    Parameters params;
-    params.steps = 20;
-    PressQueue presses;
-    SessionLog log(20);
-    SessionRunner runner(params, *findCondition("simC"), 1, nullptr, presses, log);
-    runner.start();
+    SimulatedSession session(20);
+    session.runner.start();
     std::this_thread::sleep_for(100ms);
     fifoWhileRunning = fifoThreads();
-    runner.waitUntilDone(10s);
-    steps = log.size();
-    state = runner.status().state;
+    session.runner.waitUntilDone(10s);
+    steps = session.log.size();
+    state = session.runner.status().state;
   });
   starter.join();
   if (!dropped) GTEST_SKIP() << "cannot drop CAP_SYS_NICE here";
