@@ -97,7 +97,11 @@ class MockArmband {
     auto* devices = panel.findChild<QComboBox*>(QStringLiteral("myoDevices"));
     if (!scan || !connect || !calibrate || !devices)
       return fail(why, "the panel has no Myo buttons");
-    if (!scan->isEnabled()) return fail(why, "Scan is disabled: " + scan->toolTip());
+    if (!scan->isEnabled()) {
+      const auto* note = panel.findChild<QLabel*>(QStringLiteral("emgNotNeeded"));
+      return fail(
+          why, "Scan is disabled: " + (note && !note->isHidden() ? note->text() : scan->toolTip()));
+    }
     click(scan);
     if (!QTest::qWaitFor([&] { return devices->count() > 0 && connect->isEnabled(); }, timeoutMs))
       return fail(why, "no armband listed: " + panel.statusText());
