@@ -48,6 +48,9 @@ configure() {  # configure DIR [cmake options...]
   shift
   local launcher=()
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # paths relative to the checkout in ccache's keys: another clone of the same tree (CI's) reuses
+  # the objects this machine already compiled
+  export CCACHE_BASEDIR="$PWD"
   cmake -S . -B "$dir" -G Ninja "${launcher[@]}" "$@"
 }
 
