@@ -12,6 +12,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QDialog>
+#include <QElapsedTimer>
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -23,6 +24,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <functional>
+#include <map>
 
 #include "core/store/consent_store.h"
 #include "core/store/study_database.h"
@@ -114,6 +116,7 @@ class WalkthroughTest : public QObject {
   std::unique_ptr<test::MockArmband> m_armband;
   std::unique_ptr<ui::StudioApplication> m_app;
   int m_shot = 0;
+  std::map<std::int64_t, qint64> m_partWallMs;  // each part's run: from its start to its end
 
   ui::MainWindow& main() { return *m_app->mainWindow(); }
   ui::StudyRunner& runner() { return *m_app->studyRunner(); }
@@ -245,8 +248,11 @@ class WalkthroughTest : public QObject {
     QTRY_VERIFY(participant()->showingMessage());
     QVERIFY(participant()->messageText().size() > 40);
     screenshot(QString("part%1-instructions").arg(position + 1));
+    QElapsedTimer wall;
+    wall.start();
     click("startPart");
     QTRY_COMPARE(state(), SessionState::kRunning);
+    const std::int64_t runId = main().controller().runId();
     QVERIFY(!participant()->showingMessage());
     QVERIFY(participant()->armView()->isVisible());
     auto* partState = child<QLabel>(runner().currentPage(), "partState");
@@ -255,10 +261,29 @@ class WalkthroughTest : public QObject {
     QTest::qWait(1500);  // a second and a half of the part on every window
     screenshot(QString("part%1-running").arg(position + 1));
     QTRY_VERIFY_WITH_TIMEOUT(state() == SessionState::kFinished, 30000);
+    m_partWallMs[runId] = wall.elapsed();
     if (position < 2) {
       QTRY_VERIFY(participant()->showingMessage());  // the break screen
       screenshot(QString("part%1-break").arg(position + 1));
     }
+  }
+
+  // Every raw 200 Hz sample of the armband is stored with the part it controlled: at least 99 %
+  // of 200 Hz × the part's 9 s, at most 200 Hz × its wall time (pauses included) + 1 %, in
+  // contiguous sample indices (the mock loses none). F simulates its control: no raw EMG.
+  void checkRawEmg(const store::RunRow& run) {
+    const std::vector<store::EmgRow> emg = m_app->database()->emg(run.id);
+    if (run.info.condition == "F") {
+      QCOMPARE(emg.size(), std::size_t(0));
+      return;
+    }
+    const double least = 0.99 * 200.0 * kPartSteps * 0.030;
+    const double most = 1.01 * 200.0 * (m_partWallMs.at(run.id) / 1000.0);
+    QVERIFY2(
+        emg.size() >= least && emg.size() <= most,
+        qPrintable(QString("%1 samples, expected %2 to %3").arg(emg.size()).arg(least).arg(most)));
+    QCOMPARE(emg.back().sampleIndex - emg.front().sampleIndex + 1,
+             static_cast<std::int64_t>(emg.size()));
   }
 
   // Fault 1: neither the instructions nor F11 nor pause/resume take the robot away mid-run.
@@ -345,6 +370,7 @@ class WalkthroughTest : public QObject {
       QCOMPARE(r.info.arm, std::string("simbody"));
       // the participant's own EMG in C and C+F; F simulates the control signal
       QCOMPARE(r.info.emgSource.substr(0, 3), std::string(r.info.condition == "F" ? "sim" : "myo"));
+      checkRawEmg(r);
       ++complete;
     }
     QCOMPARE(complete, 3);

@@ -57,8 +57,11 @@ MainWindow::MainWindow(store::StudyDatabase& database, EmgSourcePanel* emgPanel,
   connect(&m_controller, &SessionController::stateChanged, this, &MainWindow::onState);
   connect(m_pad, &FeedbackPad::pressed, this, &MainWindow::onPress);
   connect(m_condition, &QComboBox::currentIndexChanged, this, &MainWindow::conditionChanged);
-  if (m_emgPanel)
+  if (m_emgPanel) {
     connect(m_emgPanel, &EmgSourcePanel::healthChanged, this, &MainWindow::refreshStatus);
+    // the armband's raw samples go into the study database with the run they are the control of
+    connect(m_emgPanel, &EmgSourcePanel::rawSamples, &m_controller, &SessionController::pushEmg);
+  }
   m_statusTimer.setInterval(250);
   connect(&m_statusTimer, &QTimer::timeout, this, &MainWindow::refreshStatus);
   m_statusTimer.start();

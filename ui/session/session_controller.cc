@@ -140,7 +140,9 @@ void SessionController::saveNotes() {
 }
 
 void SessionController::pushEmg(const std::vector<store::EmgRow>& samples) {
-  if (m_writer) m_writer->pushEmg(samples);
+  // a simulated control signal (F, the simulated conditions) has no raw EMG of its own
+  if (m_writer && m_condition && m_condition->control == ControlKind::kHuman)
+    m_writer->pushEmg(samples);
 }
 
 SessionStatus SessionController::status() const {

@@ -76,7 +76,8 @@ class SessionController : public QObject {
   /// feedback) goes on the run's record as a run note (refusedPressNote(): "press refused
   /// while paused: value +1, press_time_s 77.000").
   PressOutcome press(double value, qint64 steadyNs);
-  /// Raw Myo samples, stored with the running run (dropped when no run is being written).
+  /// Raw Myo samples, stored with the running run when its control signal is the participant's
+  /// (dropped when no run is being written, or the run simulates its control signal).
   void pushEmg(const std::vector<store::EmgRow>& samples);
 
   SessionStatus status() const;
