@@ -132,6 +132,15 @@ EmgRecording parseRawEmg(const std::string& text, const std::string& sourceName)
     if (!rec.sampleIndices.empty() && index <= rec.sampleIndices.back())
       in.fail("sample_index " + std::to_string(index) + " does not follow " +
               std::to_string(rec.sampleIndices.back()));
+    // a longer loss is no recording to replay: readers would stretch over it (DESIGN: a stale
+    // link is given up after seconds, not minutes)
+    const std::int64_t previous = rec.sampleIndices.empty() ? -1 : rec.sampleIndices.back();
+    const double lostS = static_cast<double>(index - previous - 1) / rate;
+    if (lostS > kMaxRawEmgGapS)
+      in.fail("sample_index " + std::to_string(index) + " after " +
+              (previous < 0 ? std::string("the start") : std::to_string(previous)) + " leaves " +
+              formatDouble(lostS) + " s without samples, more than the " +
+              formatDouble(kMaxRawEmgGapS) + " s a raw-EMG log may lose; split the log there");
     const double timeS = in.number(1, "time_s");
     const double expected = static_cast<double>(index) / rate;
     if (std::abs(timeS - expected) > 1e-6 * std::max(1.0, expected))

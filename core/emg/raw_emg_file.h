@@ -75,10 +75,15 @@ inline constexpr const char* kRawEmgMagic = "# acrl raw-emg 1";
 /// The CSV header that follows the `#` lines.
 inline constexpr const char* kRawEmgColumns = "sample_index,time_s,ch0,ch1,ch2,ch3,ch4,ch5,ch6,ch7";
 
+/// The longest stretch without samples that a raw-EMG log may hold, at its start or between two
+/// rows: a reader's memory then grows with the file's size, never with a number in it.
+inline constexpr double kMaxRawEmgGapS = 60.0;
+
 /// Parses a raw-EMG log held in `text`; `sourceName` names it in errors. Throws EmgFileError
 /// naming the line for a missing or wrong first line or column header, a row without ten
-/// fields, a channel outside -128..127, an index that does not increase, a time_s that
-/// disagrees with the index, and for a file with no samples. The result has no labels.
+/// fields, a channel outside -128..127, an index that does not increase, a gap of more than
+/// kMaxRawEmgGapS, a time_s that disagrees with the index, and for a file with no samples.
+/// The result has no labels.
 EmgRecording parseRawEmg(const std::string& text, const std::string& sourceName);
 /// Reads and parses a raw-EMG log. Throws acrl::FileError if it cannot be read, EmgFileError.
 EmgRecording readRawEmgFile(const std::string& path);

@@ -159,6 +159,26 @@ TEST(RawEmgFile, DecreasingIndexNamesTheLine) {
   EXPECT_NE(e.find("rec.csv line 6:"), std::string::npos) << e;
 }
 
+// 60 s at 200 Hz is 12000 lost samples: index 12001 after 0 is still a recording, 12002 not
+TEST(RawEmgFile, AGapOfAMinuteIsKeptAndALongerOneRefusedNamingTheLine) {
+  const EmgRecording kept =
+      parseRawEmg(kHead + "0,0,1,2,3,4,5,6,7,8\n12001,60.005,1,2,3,4,5,6,7,8\n", "rec.csv");
+  EXPECT_EQ(kept.samples.size(), 2u);
+  const std::string e = parseError(kHead + "0,0,1,2,3,4,5,6,7,8\n12002,60.01,1,2,3,4,5,6,7,8\n");
+  EXPECT_NE(e.find("rec.csv line 6: sample_index 12002 after 0 leaves 60.005 s"), std::string::npos)
+      << e;
+}
+
+// a jump of 1e9 samples (57 days) made the emg command grow past 2.7 GB; 1e15 ran out of memory
+TEST(RawEmgFile, AHugeJumpOrALateStartIsRefusedAtOnce) {
+  EXPECT_NE(parseError(kHead + "0,0,1,2,3,4,5,6,7,8\n1000000001,5000000.005,1,2,3,4,5,6,7,8\n")
+                .find("line 6: sample_index 1000000001"),
+            std::string::npos);
+  EXPECT_NE(parseError(kHead + "1000000000000000,5000000000000,1,2,3,4,5,6,7,8\n")
+                .find("line 5: sample_index 1000000000000000 after the start"),
+            std::string::npos);
+}
+
 TEST(RawEmgFile, TimeThatDisagreesWithIndexNamesTheLine) {
   const std::string e = parseError(kHead + "2,0.5,1,2,3,4,5,6,7,8\n");
   EXPECT_NE(e.find("rec.csv line 5: time_s"), std::string::npos) << e;
