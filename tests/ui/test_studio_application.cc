@@ -11,6 +11,7 @@
 #include <functional>
 
 #include "core/store/study_database.h"
+#include "tests/ui/modal_answer.h"
 #include "ui/application/studio_application.h"
 #include "ui/main_window/main_window.h"
 #include "ui/review/review_window.h"
@@ -23,13 +24,9 @@ namespace {
 // Answers the next modal message box once it is open: runs `inspect` on it first (the run's
 // state while the question is on screen), then clicks the button whose text is `answer`.
 void answerNextBox(const QString& answer, std::function<void(QMessageBox&)> inspect = {}) {
-  auto* poll = new QTimer;
-  poll->setInterval(20);
-  QObject::connect(poll, &QTimer::timeout, [poll, answer, inspect] {
-    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+  test::whenModal([answer, inspect](QWidget& modal) {
+    auto* box = qobject_cast<QMessageBox*>(&modal);
     if (!box) return;
-    poll->stop();
-    poll->deleteLater();
     if (inspect) inspect(*box);
     for (QAbstractButton* b : box->buttons())
       if (b->text().remove('&') == answer) {
@@ -38,7 +35,6 @@ void answerNextBox(const QString& answer, std::function<void(QMessageBox&)> insp
       }
     box->reject();
   });
-  poll->start();
 }
 
 QString storeLabelText(ui::MainWindow& window) {

@@ -30,6 +30,7 @@
 #include "core/store/study_database.h"
 #include "core/study/randomizer.h"
 #include "tests/device/mock_armband.h"
+#include "tests/ui/modal_answer.h"
 #include "ui/application/studio_application.h"
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/feedback_pad/feedback_pad.h"
@@ -47,23 +48,6 @@ constexpr int kPartSteps = 300;
 
 // Runs `act` on the next modal dialog once it is open (the study runner's dialogs, the
 // questions of the application), from the event loop that the dialog's exec() runs.
-int g_expectedModals = 0;
-
-void whenModal(std::function<void(QWidget&)> act) {
-  ++g_expectedModals;
-  auto* poll = new QTimer;
-  poll->setInterval(20);
-  QObject::connect(poll, &QTimer::timeout, [poll, act] {
-    QWidget* modal = QApplication::activeModalWidget();
-    if (!modal) return;
-    poll->stop();
-    poll->deleteLater();
-    --g_expectedModals;
-    act(*modal);
-  });
-  poll->start();
-}
-
 // A message box that no step of the walk expects is a failure of the walk: it is recorded and
 // dismissed, so that the test ends instead of waiting for a click.
 QStringList g_unexpected;
@@ -73,7 +57,7 @@ void watchForUnexpectedBoxes() {
   watch->setInterval(1000);
   QObject::connect(watch, &QTimer::timeout, [] {
     auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-    if (!box || g_expectedModals > 0) return;
+    if (!box || test::pendingModalAnswers() > 0) return;
     g_unexpected << box->text();
     qWarning("unexpected message box: %s", qPrintable(box->text()));
     box->reject();
@@ -81,16 +65,9 @@ void watchForUnexpectedBoxes() {
   watch->start();
 }
 
-// Clicks the button of `role` on a message box (by role, so that any language will do).
-void clickBoxButton(QWidget& modal, QMessageBox::ButtonRole role) {
-  auto* box = qobject_cast<QMessageBox*>(&modal);
-  QVERIFY2(box, "a message box was expected");
-  for (QAbstractButton* b : box->buttons())
-    if (box->buttonRole(b) == role) {
-      b->click();
-      return;
-    }
-  QFAIL(qPrintable("no button of that role on: " + box->text()));
+// Clicks the button of `role` on the message box, or fails the test.
+void answerBox(QWidget& modal, QMessageBox::ButtonRole role) {
+  QVERIFY2(test::clickBoxButton(modal, role), "a message box with that button was expected");
 }
 
 // The language of the walk: ACRL_WALKTHROUGH_LANGUAGE (en, fr, de), English by default.
@@ -170,7 +147,7 @@ class WalkthroughTest : public QObject {
     QCOMPARE(runner().page(), ui::StudyRunner::kStudy);
     QVERIFY(!enabled("studyNext"));  // no study yet: Next says why instead of doing nothing
     QVERIFY(!whyText().isEmpty());
-    whenModal([](QWidget& dialog) {
+    test::whenModal([](QWidget& dialog) {
       auto* ok = child<QPushButton>(&dialog, "newStudyOk");
       QVERIFY(ok && !ok->isEnabled());  // no name, no study
       child<QLineEdit>(&dialog, "studyName")->setText("Walk-through");
@@ -186,7 +163,7 @@ class WalkthroughTest : public QObject {
   }
 
   void enrolAndConsent() {
-    whenModal([](QWidget& dialog) {
+    test::whenModal([](QWidget& dialog) {
       auto* input = qobject_cast<QInputDialog*>(&dialog);
       QVERIFY(input);
       input->setTextValue("walk-through slot");
@@ -198,7 +175,7 @@ class WalkthroughTest : public QObject {
     click("participantNext");
     QCOMPARE(runner().page(), ui::StudyRunner::kConsent);
     QVERIFY(!enabled("consentNext"));  // the consent gate
-    whenModal([](QWidget& dialog) {
+    test::whenModal([](QWidget& dialog) {
       child<QLineEdit>(&dialog, "consentName")->setText("Zebedee Quokkafeather");
       for (QCheckBox* box : dialog.findChildren<QCheckBox*>()) box->setChecked(true);
       auto* ok = child<QPushButton>(&dialog, "consentOk");
@@ -232,7 +209,7 @@ class WalkthroughTest : public QObject {
     QTest::qWait(1500);
     screenshot("practice-running");
     // the experimenter ends the practice early; the question holds the run
-    whenModal([](QWidget& box) { clickBoxButton(box, QMessageBox::YesRole); });
+    test::whenModal([](QWidget& box) { answerBox(box, QMessageBox::YesRole); });
     main().stopSession();
     QTRY_COMPARE(state(), SessionState::kStopped);
     QTRY_VERIFY(enabled("practiceAgain") && enabled("practiceContinue"));
@@ -383,7 +360,7 @@ class WalkthroughTest : public QObject {
     QVERIFY(preferences);
     QString problem;
     bool okEnabled = true;
-    whenModal([&](QWidget& dialog) {
+    test::whenModal([&](QWidget& dialog) {
       auto* prefs = qobject_cast<ui::PreferencesDialog*>(&dialog);
       QVERIFY(prefs);
       const QKeySequence reward = prefs->rewardKey();
@@ -418,16 +395,16 @@ class WalkthroughTest : public QObject {
     QTest::qWait(1000);
     const std::int64_t participantId = runner().participantId();
     SessionState whileAsked = SessionState::kReady;
-    whenModal([&](QWidget& box) {
+    test::whenModal([&](QWidget& box) {
       whileAsked = state();
-      clickBoxButton(box, QMessageBox::RejectRole);  // keep running
+      answerBox(box, QMessageBox::RejectRole);  // keep running
     });
     QVERIFY(!main().close());
     QCOMPARE(whileAsked, SessionState::kPaused);
     QCOMPARE(state(), SessionState::kRunning);
     QPointer<ui::StudyRunner> runnerWindow = m_app->studyRunner();
     QSignalSpy finished(m_app.get(), &ui::StudioApplication::finished);
-    whenModal([](QWidget& box) { clickBoxButton(box, QMessageBox::DestructiveRole); });  // stop
+    test::whenModal([](QWidget& box) { answerBox(box, QMessageBox::DestructiveRole); });  // stop
     QVERIFY(main().close());
     QTRY_COMPARE(finished.count(), 1);
     QVERIFY(runnerWindow.isNull());
