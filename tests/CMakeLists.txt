@@ -13,11 +13,13 @@ function(acrl_add_test name)
   target_compile_definitions(${name} PRIVATE
     ACRL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     ACRL_CLI_PATH="$<$<TARGET_EXISTS:acrl-cli>:$<TARGET_FILE:acrl-cli>>"
+    ACRL_FULL_DISK_LIB="${CMAKE_BINARY_DIR}/tests/$<TARGET_FILE_NAME:acrl_full_disk>"
     ACRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(faults)  # first: every test may preload its full disk
 add_subdirectory(learning)
 add_subdirectory(task)
 add_subdirectory(signals)

@@ -1,15 +1,18 @@
 #include "core/store/schema.h"
 
-#include "core/study/step_record.h"
-
 namespace acrl::store {
 namespace {
 
-// steps holds one column per StepRecord field, named as in the per-step CSV.
-std::string stepsTable() {
+// steps holds one column per StepRecord field, named as in the per-step CSV. Version 1 created
+// the first sixteen; later versions add theirs with ALTER TABLE, so this list stays frozen.
+std::string stepsTableV1() {
+  static const char* const columns[] = {
+      "step",        "time_s",       "target_rad",   "learner_rad", "error_rad",  "emg",
+      "ideal_emg",   "action",       "mu",           "sigma",       "reward_mdp", "presses",
+      "press_count", "reward_human", "reward_total", "delta"};
   std::string sql =
       "CREATE TABLE steps (run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE";
-  for (const std::string& column : stepRecordColumns())
+  for (const std::string column : columns)
     sql += ", " + column +
            (column == "step" || column == "press_count" ? " INTEGER NOT NULL" : " REAL");
   return sql + ", PRIMARY KEY (run_id, step)) WITHOUT ROWID";
@@ -23,8 +26,8 @@ std::string emgTable() {
   return sql + ", PRIMARY KEY (run_id, sample_index)) WITHOUT ROWID";
 }
 
-// The runs table from schema version 2 on.
-std::string runsTableV2(const std::string& name) {
+// The runs table from schema version 2 on; version 3 adds the status 'diverged'.
+std::string runsTable(const std::string& name, int version) {
   return "CREATE TABLE " + name +
          " ("
          " id INTEGER PRIMARY KEY,"
@@ -47,9 +50,17 @@ std::string runsTableV2(const std::string& name) {
          " started_utc TEXT,"  // NULL while planned
          " ended_utc TEXT,"
          " status TEXT NOT NULL CHECK (status IN"
-         "   ('planned', 'running', 'complete', 'aborted', 'interrupted')),"
+         "   ('planned', 'running', 'complete', 'aborted', 'interrupted'" +
+         std::string(version >= 3 ? ", 'diverged'" : "") +
+         ")),"
          " status_reason TEXT)";
 }
+
+// The columns runs has had since version 2, for the copy when it is rebuilt.
+const char* const kRunsColumnsV2 =
+    "id, study_id, participant_id, order_position, kind, condition, seed, parameters,"
+    " parameters_version, software_version, arm, emg_source, feedback_source, device_firmware,"
+    " device_battery_percent, steps_planned, started_utc, ended_utc, status, status_reason";
 
 }  // namespace
 
@@ -76,7 +87,7 @@ const std::vector<Migration>& migrations() {
            " status TEXT NOT NULL CHECK (status IN"
            "   ('planned', 'running', 'complete', 'aborted', 'interrupted')),"
            " status_reason TEXT)",
-           stepsTable(),
+           stepsTableV1(),
            "CREATE TABLE presses ("
            " id INTEGER PRIMARY KEY,"
            " run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE,"
@@ -132,7 +143,7 @@ const std::vector<Migration>& migrations() {
            // runs gain their study, participant and place in the order, and a planned run
            // has no start time yet: the table is rebuilt (SQLite cannot relax NOT NULL in
            // place). Runs of v1 become sessions outside any study.
-           runsTableV2("runs_v2"),
+           runsTable("runs_v2", 2),
            "INSERT INTO runs_v2 (id, condition, seed, parameters, software_version, arm, "
            "emg_source,"
            " feedback_source, device_firmware, device_battery_percent, steps_planned, started_utc,"
@@ -143,6 +154,21 @@ const std::vector<Migration>& migrations() {
            "DROP TABLE runs",
            "ALTER TABLE runs_v2 RENAME TO runs",
            "CREATE INDEX runs_by_participant ON runs (participant_id, order_position)",
+       }},
+      {3,
+       {
+           // A run whose agent produced a non-finite value ends 'diverged' at that step
+           // (status_reason names it): runs is rebuilt, as in version 2, for the new CHECK.
+           runsTable("runs_v3", 3),
+           std::string("INSERT INTO runs_v3 (") + kRunsColumnsV2 + ") SELECT " + kRunsColumnsV2 +
+               " FROM runs",
+           "DROP TABLE runs",
+           "ALTER TABLE runs_v3 RENAME TO runs",
+           "CREATE INDEX runs_by_participant ON runs (participant_id, order_position)",
+           // 1 where the step ran on EMG older than the live session's limit
+           "ALTER TABLE steps ADD COLUMN emg_stale INTEGER NOT NULL DEFAULT 0",
+           // the step a note refers to (a pause, a resume, a refused press), NULL for none
+           "ALTER TABLE run_notes ADD COLUMN step INTEGER",
        }},
   };
   return all;

@@ -142,7 +142,7 @@ void StudyDatabase::append(std::int64_t runId, const std::vector<StepRecord>& st
       const auto values = stepRecordValues(r);
       for (std::size_t i = 0; i < values.size(); ++i) {
         const std::string& column = stepRecordColumns()[i];
-        if (column == "step" || column == "press_count")
+        if (column == "step" || column == "press_count" || column == "emg_stale")
           s.bind(QVariant::fromValue<qlonglong>(static_cast<qlonglong>(values[i])));
         else
           s.bind(values[i]);
@@ -183,17 +183,37 @@ void StudyDatabase::addCalibration(std::int64_t runId, const std::string& calibr
   s.run();
 }
 
-void StudyDatabase::addNote(std::int64_t runId, const std::string& note) {
+void StudyDatabase::addNote(std::int64_t runId, const std::string& note, std::int64_t step) {
   Statement s(detail::database(m_connection), m_path,
-              "INSERT INTO run_notes (run_id, created_utc, note) VALUES (?, ?, ?)");
+              "INSERT INTO run_notes (run_id, created_utc, note, step) VALUES (?, ?, ?, ?)");
   s.bind(QVariant::fromValue<qlonglong>(runId)).bind(q(utcNow())).bind(q(note));
+  s.bind(step >= 0 ? QVariant::fromValue<qlonglong>(step) : QVariant());
   s.run();
+}
+
+std::vector<RunNote> StudyDatabase::notes(std::int64_t runId) const {
+  QSqlQuery query(detail::database(m_connection));
+  query.prepare("SELECT created_utc, step, note FROM run_notes WHERE run_id = ? ORDER BY id");
+  query.addBindValue(QVariant::fromValue<qlonglong>(runId));
+  if (!query.exec())
+    throw StoreError(m_path + ": cannot read the notes of run " + std::to_string(runId) + ": " +
+                     query.lastError().text().toStdString());
+  std::vector<RunNote> out;
+  while (query.next()) {
+    RunNote n;
+    n.createdUtc = query.value(0).toString().toStdString();
+    n.step = query.value(1).isNull() ? -1 : query.value(1).toLongLong();
+    n.note = query.value(2).toString().toStdString();
+    out.push_back(std::move(n));
+  }
+  return out;
 }
 
 void StudyDatabase::finishRun(std::int64_t runId, const std::string& status,
                               const std::string& reason) {
-  if (status != "complete" && status != "aborted")
-    throw StoreError(m_path + ": a run ends 'complete' or 'aborted', not '" + status + "'");
+  if (status != "complete" && status != "aborted" && status != "diverged")
+    throw StoreError(m_path + ": a run ends 'complete', 'aborted' or 'diverged', not '" + status +
+                     "'");
   Statement s(detail::database(m_connection), m_path,
               "UPDATE runs SET status = ?, status_reason = ?, ended_utc = ? WHERE id = ?");
   s.bind(q(status)).bind(reason.empty() ? QVariant() : QVariant(q(reason))).bind(q(utcNow()));

@@ -61,7 +61,7 @@ struct RunRow {
   std::int64_t id = 0;
   RunInfo info;
   std::string startedUtc, endedUtc;
-  std::string status;  ///< planned, running, complete, aborted, interrupted
+  std::string status;  ///< planned, running, complete, aborted, interrupted, diverged
   std::string statusReason;
   std::int64_t stepsLogged = 0;
   std::string participantCode;  ///< empty outside a study
@@ -71,6 +71,13 @@ struct RunRow {
 struct EmgRow {
   std::int64_t sampleIndex = 0;
   std::array<std::int8_t, 8> channels{};
+};
+
+/// A note on a run: a pause, a resume, a refused press, an experimenter's remark.
+struct RunNote {
+  std::string createdUtc;
+  std::int64_t step = -1;  ///< the step it refers to; -1 for none
+  std::string note;
 };
 
 /// The study database: one SQLite file, through QtSql, in WAL mode so that a reader (the
@@ -103,8 +110,9 @@ class StudyDatabase {
   void append(std::int64_t runId, const std::vector<StepRecord>& steps,
               const std::vector<PressEvent>& presses, const std::vector<EmgRow>& emg);
   void addCalibration(std::int64_t runId, const std::string& calibrationJson);
-  void addNote(std::int64_t runId, const std::string& note);
-  /// Ends a run: status 'complete' or 'aborted' (with a reason).
+  /// Adds a note to a run, at `step` (-1: none).
+  void addNote(std::int64_t runId, const std::string& note, std::int64_t step = -1);
+  /// Ends a run: status 'complete', 'aborted' or 'diverged' (with a reason).
   void finishRun(std::int64_t runId, const std::string& status, const std::string& reason = {});
 
   // ---- studies and participants (schema version 2) ----
@@ -150,6 +158,8 @@ class StudyDatabase {
   std::vector<PressEvent> presses(std::int64_t runId) const;
   std::vector<EmgRow> emg(std::int64_t runId) const;
   std::vector<std::string> calibrations(std::int64_t runId) const;
+  /// The run's notes, oldest first.
+  std::vector<RunNote> notes(std::int64_t runId) const;
 
  private:
   void migrate();

@@ -8,7 +8,8 @@ const std::vector<std::string>& stepRecordColumns() {
   static const std::vector<std::string> columns = {
       "step",        "time_s",       "target_rad",   "learner_rad", "error_rad",  "emg",
       "ideal_emg",   "action",       "mu",           "sigma",       "reward_mdp", "presses",
-      "press_count", "reward_human", "reward_total", "delta"};
+      "press_count", "reward_human", "reward_total", "delta",
+      "emg_stale"};
   return columns;
 }
 
@@ -28,7 +29,8 @@ std::array<double, kStepRecordFields> stepRecordValues(const StepRecord& r) {
           static_cast<double>(r.pressCount),
           r.rewardHuman,
           r.rewardTotal,
-          r.delta};
+          r.delta,
+          r.emgStale ? 1.0 : 0.0};
 }
 
 StepRecord stepRecordFromValues(const std::array<double, kStepRecordFields>& v) {
@@ -49,6 +51,7 @@ StepRecord stepRecordFromValues(const std::array<double, kStepRecordFields>& v) 
   r.rewardHuman = v[13];
   r.rewardTotal = v[14];
   r.delta = v[15];
+  r.emgStale = v[16] != 0.0;
   return r;
 }
 
@@ -60,7 +63,8 @@ std::string stepRecordsCsv(const std::vector<StepRecord>& records) {
     csv.field(static_cast<long long>(r.step)).field(r.timeS).field(r.targetRad).field(r.learnerRad);
     csv.field(r.errorRad).field(r.emg).field(r.idealEmg).field(r.action).field(r.mu).field(r.sigma);
     csv.field(r.rewardMdp).field(r.presses).field(r.pressCount).field(r.rewardHuman);
-    csv.field(r.rewardTotal).field(r.delta).endRow();
+    csv.field(r.rewardTotal).field(r.delta);
+    csv.field(r.emgStale ? 1 : 0).endRow();
   }
   return csv.take();
 }

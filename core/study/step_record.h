@@ -27,6 +27,9 @@ struct StepRecord {
   double rewardHuman = 0.0;  ///< smeared h_t
   double rewardTotal = 0.0;  ///< r = r_MDP + h_t
   double delta = 0.0;        ///< TD error
+  /// The control signal was not fresh: the newest EMG sample the step saw was older than the
+  /// live session's limit (SessionRunner). Always false off-line.
+  bool emgStale = false;
 };
 
 /// Column names of a per-step CSV (and of the study database's steps table), in StepRecord's
@@ -34,9 +37,10 @@ struct StepRecord {
 const std::vector<std::string>& stepRecordColumns();
 
 /// Number of fields in a StepRecord: the length of stepRecordColumns().
-inline constexpr std::size_t kStepRecordFields = 16;
+inline constexpr std::size_t kStepRecordFields = 17;
 
-/// The record's fields in column order, as doubles (step and press_count are exact integers).
+/// The record's fields in column order, as doubles (step, press_count and emg_stale
+/// are exact integers).
 std::array<double, kStepRecordFields> stepRecordValues(const StepRecord& record);
 /// The inverse of stepRecordValues().
 StepRecord stepRecordFromValues(const std::array<double, kStepRecordFields>& values);

@@ -58,7 +58,7 @@ const std::map<std::string, std::vector<std::string>>& documentedHeaders() {
       {"steps.csv",
        {"run_id", "participant", "condition", "step", "time_s", "target_rad", "learner_rad",
         "error_rad", "emg", "ideal_emg", "action", "mu", "sigma", "reward_mdp", "presses",
-        "press_count", "reward_human", "reward_total", "delta"}},
+        "press_count", "reward_human", "reward_total", "delta", "emg_stale"}},
       {"presses.csv",
        {"run_id", "participant", "condition", "value", "press_time_s", "applied_step",
         "applied_time_s", "simulated"}},
