@@ -1,6 +1,9 @@
 #include "app/cli/arguments.h"
 
+#include <cmath>
+
 #include "core/io/number_format.h"
+#include "core/io/text_file.h"
 
 namespace acrl::cli {
 
@@ -20,7 +23,16 @@ long long Arguments::integer(const std::string& name, long long fallback, long l
   const auto v = parseInt(value(name));
   if (!v || *v < lo || *v > hi)
     throw UsageError("--" + name + " must be a whole number from " + std::to_string(lo) + " to " +
-                     std::to_string(hi) + ", not \"" + value(name) + "\"");
+                     std::to_string(hi) + ", not " + quotedForMessage(value(name)));
+  return *v;
+}
+
+double Arguments::number(const std::string& name, double fallback, double lo, double hi) const {
+  if (!has(name)) return fallback;
+  const auto v = parseDouble(value(name));
+  if (!v || !std::isfinite(*v) || *v < lo || *v > hi)
+    throw UsageError("--" + name + " must be a finite number from " + formatDouble(lo) + " to " +
+                     formatDouble(hi) + ", not " + quotedForMessage(value(name)));
   return *v;
 }
 
@@ -39,7 +51,7 @@ Arguments ArgumentParser::parse(const std::vector<std::string>& args, bool allow
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     if (arg.rfind("--", 0) != 0 || arg == "--") {
-      if (!allowPositional) throw UsageError("unexpected argument \"" + arg + "\"");
+      if (!allowPositional) throw UsageError("unexpected argument " + quotedForMessage(arg));
       out.m_positional.push_back(arg);
       continue;
     }

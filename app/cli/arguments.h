@@ -36,6 +36,10 @@ class Arguments {
 
   /// Integer option within [lo, hi]; throws UsageError naming the option.
   long long integer(const std::string& name, long long fallback, long long lo, long long hi) const;
+  /// Number option within [lo, hi]; `fallback` if absent. "nan", "inf" and every other
+  /// non-finite value are refused alike (a NaN compares false with both bounds, so a range
+  /// check alone lets it through). Throws UsageError naming the option, its value escaped.
+  double number(const std::string& name, double fallback, double lo, double hi) const;
 
  private:
   friend class ArgumentParser;

@@ -12,6 +12,7 @@
 #include "core/io/csv.h"
 #include "core/io/number_format.h"
 #include "core/io/text_file.h"
+#include "core/signals/script_files.h"
 
 namespace acrl::cli {
 namespace {
@@ -37,7 +38,8 @@ ArgumentParser batchParser() {
                "                            studio's default)"})
       .option({"model", "FILE", "robot model file for the simbody arm (default: built-in Nao)"})
       .option({"set", "KEY=VALUE", "override a parameter, e.g. smear=0.99", true})
-      .option({"params", "FILE", "read parameters from a parameters.txt (key=value) file"})
+      .option({"params", "FILE",
+               "read parameters from a file: key=value lines or JSON, as acrl-studio --params"})
       .option({"control-script", "FILE",
                "CSV with a 'signal' column, one row per step: the participant's control\n"
                "                            signal for C and CF"})
@@ -75,34 +77,12 @@ std::vector<const Condition*> parseConditions(const std::string& list) {
   return out;
 }
 
+// the run's scripted inputs: core/signals/script_files.h reads both (file, line, column)
 std::vector<double> readControlScript(const std::string& path) {
-  const CsvTable table = readCsvFile(path);
-  const std::size_t col = table.column("signal", path);
-  std::vector<double> values;
-  for (std::size_t i = 0; i < table.rows.size(); ++i) {
-    const auto v = parseDouble(table.rows[i][col]);
-    if (!v || !std::isfinite(*v))
-      throw UsageError(path + " line " + std::to_string(table.lines[i]) + ": signal is not a finite number");
-    values.push_back(*v);
-  }
-  return values;
+  return readControlScriptCsv(path);
 }
 
-std::vector<ScriptedPress> readPresses(const std::string& path) {
-  const CsvTable table = readCsvFile(path);
-  const std::size_t stepCol = table.column("step", path);
-  const std::size_t buttonCol = table.column("button", path);
-  std::vector<ScriptedPress> presses;
-  for (std::size_t i = 0; i < table.rows.size(); ++i) {
-    const auto step = parseInt(table.rows[i][stepCol]);
-    const std::string& button = table.rows[i][buttonCol];
-    if (!step || *step < 0 || (button != "reward" && button != "punish"))
-      throw UsageError(path + " line " + std::to_string(table.lines[i]) +
-                       ": expected a step >= 0 and button reward or punish");
-    presses.push_back({*step, button == "reward"});
-  }
-  return presses;
-}
+std::vector<ScriptedPress> readPresses(const std::string& path) { return readPressCsv(path); }
 
 // --emg file:PATH: the recording, calibrated on its first seconds, replayed from there through
 // the pipeline for params.steps steps; the calibration goes into summary.json
@@ -167,10 +147,10 @@ BatchOptions parseBatchOptions(const Arguments& a) {
   }
   try {
     if (a.has("params")) {
-      try {
-        o.params = Parameters::fromKeyValue(readTextFile(a.value("params")));
+      try {  // the one reader of parameters files, acrl-studio's: key=value or JSON
+        o.params = readParametersFile(a.value("params"));
       } catch (const ParameterError& e) {
-        throw UsageError(a.value("params") + ": " + e.what());
+        throw UsageError(e.what());  // names the file, the line and the column
       }
       if (const auto errors = o.params.validate(); !errors.empty())
         throw UsageError(a.value("params") + ": invalid parameter " + errors.front());

@@ -33,12 +33,7 @@ void addEmgPipelineOptions(ArgumentParser& parser, const std::string& prefix) {
 
 double numberOption(const Arguments& args, const std::string& name, double fallback, double lo,
                     double hi) {
-  if (!args.has(name)) return fallback;
-  const auto v = parseDouble(args.value(name));
-  if (!v || !(*v >= lo && *v <= hi))
-    throw UsageError("--" + name + " must be a number in [" + formatDouble(lo) + ", " +
-                     formatDouble(hi) + "], not \"" + args.value(name) + "\"");
-  return *v;
+  return args.number(name, fallback, lo, hi);
 }
 
 EmgPipelineConfig emgPipelineConfig(const Arguments& args, const std::string& prefix) {

@@ -33,8 +33,10 @@ const char* const kExitCodesHelp =
     "  3  no Bluetooth adapter, adapter off, or permission denied\n"
     "  4  no Myo armband found\n"
     "  5  connecting failed or timed out, or the device lacks the Myo services\n"
-    "  6  the link was lost mid-recording and reconnecting failed (the samples so far are\n"
-    "     kept in FILE)";
+    "  6  the link was lost mid-recording and not restored: reconnecting failed, --seconds\n"
+    "     ran out while reconnecting, or the link was down for more than 60 s (longer than\n"
+    "     a raw-EMG log may hold without samples; the recording ends before that gap). The\n"
+    "     samples so far are kept in FILE; the summary counts the lost ones as missing";
 
 int exitCodeFor(MyoError error) {
   switch (error) {
@@ -263,9 +265,17 @@ class Recorder {
   }
 
   void append(const std::vector<myo::TimedSample>& samples) {
-    if (!m_writer || m_fileError) return;
+    if (!m_writer || m_fileError || m_gapTooLong) return;
     try {
       for (const myo::TimedSample& s : samples) m_writer->append(s.index, s.channels);
+    } catch (const RawEmgGapError& e) {
+      // the log keeps what came before the gap and stays readable; the rest is another recording
+      std::fprintf(stderr,
+                   "acrl-cli myo: the link was down for %.1f s, longer than the %.0f s a raw-EMG "
+                   "log may hold without samples; the recording ends before that gap\n",
+                   e.gapS(), kMaxRawEmgGapS);
+      m_gapTooLong = true;
+      stopSoon();
     } catch (const std::exception& e) {
       fileFailed(e.what());
     }
@@ -286,7 +296,13 @@ class Recorder {
   void end(MyoError error, const QString& detail) {
     if (m_ended) return;
     m_ended = true;
-    if (error != MyoError::kNone) printError(error, detail);
+    if (error == MyoError::kNone && m_client->timeline().endedLost()) {
+      error = MyoError::kLinkLost;  // the recording's time ran out while reconnecting
+      printError(error, QStringLiteral("not restored before the end of the recording"));
+    } else if (error != MyoError::kNone) {
+      printError(error, detail);
+    }
+    if (m_gapTooLong) error = MyoError::kLinkLost;
     m_code = m_fileError ? kExitFailure : exitCodeFor(error);
     if (m_writer) {
       printSummary(*m_client);
@@ -309,6 +325,7 @@ class Recorder {
   std::unique_ptr<myo::MyoClient> m_client;
   std::unique_ptr<RawEmgWriter> m_writer;
   bool m_fileError = false;
+  bool m_gapTooLong = false;  // the writer refused a gap a raw-EMG log may not hold
   bool m_stopping = false;
   bool m_ended = false;
   int m_code = kExitOk;

@@ -44,11 +44,9 @@ ArgumentParser renderParser() {
   return p;
 }
 
+// an angle in rad; "nan" is refused as "inf" is (Arguments::number)
 double angleOption(const Arguments& a, const std::string& name) {
-  const auto v = parseDouble(a.value(name));
-  if (!v || *v < -4.0 || *v > 4.0)
-    throw UsageError("--" + name + " must be an angle in rad, not \"" + a.value(name) + "\"");
-  return *v;
+  return a.number(name, 0.0, -4.0, 4.0);
 }
 
 // Reads step `step` of a per-step CSV: learner and target angles.
@@ -63,8 +61,10 @@ void sceneFromRun(const std::string& path, long long step, ArmScene& scene,
     if (!s || *s != step) continue;
     const auto learner = parseDouble(table.rows[i][learnerCol]);
     const auto target = parseDouble(table.rows[i][targetCol]);
-    if (!learner || !target || !std::isfinite(*learner) || !std::isfinite(*target))
-      throw UsageError(path + " line " + std::to_string(table.lines[i]) + ": bad angle");
+    if (!learner || !std::isfinite(*learner))
+      table.failField(i, learnerCol, "expected a finite angle in rad");
+    if (!target || !std::isfinite(*target))
+      table.failField(i, targetCol, "expected a finite angle in rad");
     scene.leftFlexionRad = *learner;
     scene.rightFlexionRad = *target;
     scene.targetFlexionRad = *target;

@@ -58,8 +58,17 @@ void EmgTimeline::skip(std::int64_t samples) {
   m_next += samples;
 }
 
+void EmgTimeline::endLost(double endS) {
+  if (!m_started || m_ended) return;
+  m_ended = true;
+  m_endS = std::max(endS, m_lastArrivalS);
+  skip(samplesExpected(m_endS) - m_next);
+  m_interrupted = true;  // anything later is placed by the clock
+}
+
 std::int64_t EmgTimeline::samplesExpected(double nowS) const {
   if (!m_started) return 0;
+  if (m_ended) nowS = std::min(nowS, m_endS);
   const double elapsedS = std::max(0.0, nowS - m_firstArrivalS);
   return kSamplesPerNotification +
          static_cast<std::int64_t>(std::floor(elapsedS * kEmgSampleRateHz));

@@ -42,8 +42,19 @@ class EmgTimeline {
   /// clock alone, since the rotation restarts anywhere.
   void markInterruption();
 
+  /// Ends the stream at `endS` with the link lost (reconnecting gave up, or the recording's time
+  /// ran out while it was still reconnecting): the samples the clock says were due from the last
+  /// notification to `endS` never came, so they count as missing, as one gap at the end, and
+  /// samplesReceived() + samplesMissing() == samplesExpected(). From then on samplesExpected()
+  /// counts up to `endS` only. Nothing is counted before the first notification (nothing was
+  /// expected yet). Later notifications are still numbered after the tail.
+  void endLost(double endS);
+  /// Whether endLost() was called.
+  bool endedLost() const { return m_ended; }
+
   std::int64_t samplesReceived() const { return m_received; }
-  /// Samples that should have arrived between the first notification and `nowS`.
+  /// Samples that should have arrived between the first notification and `nowS` (or the end
+  /// endLost() gave, if earlier).
   std::int64_t samplesExpected(double nowS) const;
   std::int64_t samplesMissing() const { return m_missing; }
   const std::vector<SampleGap>& gaps() const { return m_gaps; }
@@ -57,6 +68,8 @@ class EmgTimeline {
 
   bool m_started = false;
   bool m_interrupted = false;
+  bool m_ended = false;
+  double m_endS = 0.0;
   double m_firstArrivalS = 0.0;
   double m_lastArrivalS = 0.0;
   int m_lastCharacteristic = -1;

@@ -299,6 +299,8 @@ void MyoClient::linkLost(const QString& detail) {
 }
 
 void MyoClient::fail(MyoError error, const QString& detail) {
+  // the link is gone for good: what the armband sent since the last notification is lost
+  if (error == MyoError::kLinkLost) m_timeline.endLost(nowS());
   teardown();
   m_retryTimer.stop();
   m_state = State::kFailed;
@@ -467,6 +469,8 @@ void MyoClient::stop() {
     default:
       break;
   }
+  // stopped while the link is down: the stream ends lost, its tail counted as missing
+  if (m_state == State::kReconnecting) m_timeline.endLost(nowS());
   m_retryTimer.stop();
   m_watchdog.stop();
   if (!m_servicesReady) {  // nothing was written yet that needs undoing

@@ -17,7 +17,9 @@ std::string emgFileFormatName(EmgFileFormat format) {
 }
 
 EmgFileFormat detectEmgFileFormat(const std::string& text) {
-  return text.rfind("# acrl raw-emg", 0) == 0 ? EmgFileFormat::kRaw : EmgFileFormat::kMyoReadings;
+  // a byte-order mark before the magic line is still a raw log (parseRawEmg() skips it too)
+  return withoutByteOrderMark(text).substr(0, 14) == "# acrl raw-emg" ? EmgFileFormat::kRaw
+                                                                      : EmgFileFormat::kMyoReadings;
 }
 
 EmgRecording readEmgRecording(const std::string& path, std::optional<EmgFileFormat> format) {

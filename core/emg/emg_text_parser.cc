@@ -5,11 +5,12 @@
 
 #include "core/emg/emg_recording.h"
 #include "core/io/number_format.h"
+#include "core/io/text_file.h"
 
 namespace acrl {
 
 EmgTextParser::EmgTextParser(std::string_view text, std::string sourceName)
-    : m_text(text), m_source(std::move(sourceName)) {}
+    : m_text(withoutByteOrderMark(text)), m_source(std::move(sourceName)) {}
 
 bool EmgTextParser::next() {
   if (m_pos >= m_text.size()) return false;
@@ -48,20 +49,21 @@ std::int64_t EmgTextParser::integer(int i, std::int64_t lo, std::int64_t hi,
   if (first != last && *first == '+') ++first;  // from_chars takes no plus sign
   const auto [ptr, ec] = std::from_chars(first, last, value);
   if (ec == std::errc::result_out_of_range)
-    fail(std::string(name) + " " + std::string(field) + " is out of range " + std::to_string(lo) +
-         ".." + std::to_string(hi));
+    failField(i, std::string(name) + " " + quotedForMessage(field) + " is out of range " +
+                     std::to_string(lo) + ".." + std::to_string(hi));
   if (ec != std::errc() || ptr != last || field.empty())
-    fail(std::string(name) + " \"" + std::string(field) + "\" is not an integer");
+    failField(i, std::string(name) + " " + quotedForMessage(field) + " is not an integer");
   if (value < lo || value > hi)
-    fail(std::string(name) + " " + std::to_string(value) + " is out of range " +
-         std::to_string(lo) + ".." + std::to_string(hi));
+    failField(i, std::string(name) + " " + std::to_string(value) + " is out of range " +
+                     std::to_string(lo) + ".." + std::to_string(hi));
   return value;
 }
 
 double EmgTextParser::number(int i, std::string_view name) const {
   const auto v = parseDouble(m_fields[i]);
   if (!v || !std::isfinite(*v))
-    fail(std::string(name) + " \"" + std::string(m_fields[i]) + "\" is not a finite number");
+    failField(i, std::string(name) + " " + quotedForMessage(m_fields[i]) +
+                     " is not a finite number");
   return *v;
 }
 
@@ -76,7 +78,14 @@ myo::EmgSample EmgTextParser::channels(int first) const {
 }
 
 void EmgTextParser::fail(const std::string& reason) const {
-  throw EmgFileError(m_source + " line " + std::to_string(m_lineNumber) + ": " + reason);
+  throw EmgFileError(textLocation(m_source, m_lineNumber) + reason);
+}
+
+void EmgTextParser::failField(int i, const std::string& reason) const {
+  const std::string_view field = m_fields[i];
+  throw EmgFileError(textLocation(m_source, m_lineNumber,
+                                  static_cast<int>(field.data() - m_line.data()) + 1) +
+                     reason);
 }
 
 void EmgTextParser::failFile(const std::string& reason) const {

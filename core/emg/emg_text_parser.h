@@ -8,9 +8,11 @@
 
 namespace acrl {
 
-/// Walks a text file line by line (LF or CRLF, last line with or without its line end) and
-/// parses the comma-separated integer fields the recording formats share. Every error it
-/// throws is an EmgFileError naming the file and the current line.
+/// Walks a text file line by line (LF or CRLF, last line with or without its line end, a
+/// leading UTF-8 byte-order mark skipped) and parses the comma-separated integer fields the
+/// recording formats share. Every error it throws is an EmgFileError naming the file, the
+/// current line and, for a field, its column, with the field's text escaped
+/// (quotedForMessage()).
 class EmgTextParser {
  public:
   EmgTextParser(std::string_view text, std::string sourceName);
@@ -36,6 +38,9 @@ class EmgTextParser {
 
   /// Throws EmgFileError "<file> line <n>: <reason>".
   [[noreturn]] void fail(const std::string& reason) const;
+  /// Throws EmgFileError "<file> line <n>, column <c>: <reason>", c the column where field `i`
+  /// of the last split() starts.
+  [[noreturn]] void failField(int i, const std::string& reason) const;
   /// Throws EmgFileError "<file>: <reason>" (no line).
   [[noreturn]] void failFile(const std::string& reason) const;
 

@@ -7,7 +7,8 @@ namespace acrl {
 
 EmgRecording parseMyoReadings(const std::string& text, const std::string& sourceName) {
   EmgTextParser in(text, sourceName);
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) in.failFile("empty file");
+  if (withoutByteOrderMark(text).find_first_not_of(" \t\r\n") == std::string_view::npos)
+    in.failFile("empty file");
   EmgRecording rec;
   rec.source = sourceName;
   rec.format = "myo-readings";

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 
 #include "core/emg/emg_text_parser.h"
@@ -15,8 +16,10 @@ namespace acrl {
 namespace {
 
 double checkedRate(double sampleRateHz) {
-  if (!(sampleRateHz > 0.0) || !std::isfinite(sampleRateHz))
-    throw std::invalid_argument("raw-EMG sample rate must be positive");
+  if (!(sampleRateHz >= kMinRawEmgRateHz && sampleRateHz <= kMaxRawEmgRateHz))
+    throw std::invalid_argument("raw-EMG sample rate must be from " +
+                                formatDouble(kMinRawEmgRateHz) + " to " +
+                                formatDouble(kMaxRawEmgRateHz) + " Hz");
   return sampleRateHz;
 }
 
@@ -51,6 +54,13 @@ void RawEmgWriter::append(std::int64_t sampleIndex, const myo::EmgSample& channe
   if (sampleIndex < 0 || sampleIndex <= m_lastIndex)
     throw std::invalid_argument("raw-EMG sample index " + std::to_string(sampleIndex) +
                                 " does not follow " + std::to_string(m_lastIndex));
+  const double lostS = static_cast<double>(sampleIndex - m_lastIndex - 1) / m_sampleRateHz;
+  if (lostS > kMaxRawEmgGapS)
+    throw RawEmgGapError("raw-EMG sample index " + std::to_string(sampleIndex) + " after " +
+                             std::to_string(m_lastIndex) + " leaves " + formatDouble(lostS) +
+                             " s without samples, more than the " + formatDouble(kMaxRawEmgGapS) +
+                             " s a raw-EMG log may hold",
+                         lostS);
   m_row.clear();
   m_row += std::to_string(sampleIndex);
   m_row += ',';
@@ -77,17 +87,19 @@ void RawEmgWriter::finish() {
 
 EmgRecording parseRawEmg(const std::string& text, const std::string& sourceName) {
   EmgTextParser in(text, sourceName);
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) in.failFile("empty file");
+  if (withoutByteOrderMark(text).find_first_not_of(" \t\r\n") == std::string_view::npos)
+    in.failFile("empty file");
   in.next();
   if (in.line().rfind("# acrl raw-emg ", 0) != 0)
     in.fail(std::string("not an acrl raw-EMG log (expected \"") + kRawEmgMagic + "\")");
   if (in.line() != kRawEmgMagic)
-    in.fail("unsupported raw-EMG version \"" + std::string(in.line()) + "\"");
+    in.fail("unsupported raw-EMG version " + quotedForMessage(in.line()));
 
   EmgRecording rec;
   rec.source = sourceName;
   rec.format = "raw";
   rec.header.emgMode.clear();
+  std::map<std::string, int> seen;  // header key -> its line
   // "# key: value" lines, then the column header
   while (true) {
     if (!in.next()) in.failFile("no column header \"" + std::string(kRawEmgColumns) + "\"");
@@ -97,6 +109,10 @@ EmgRecording parseRawEmg(const std::string& text, const std::string& sourceName)
     if (line.rfind("# ", 0) != 0 || colon == std::string_view::npos)
       in.fail("header lines must read \"# key: value\"");
     const std::string key(line.substr(2, colon - 2));
+    if (const auto it = seen.find(key); it != seen.end())
+      in.fail("header field " + quotedForMessage(key) + " appears twice (first on line " +
+              std::to_string(it->second) + ")");
+    seen.emplace(key, in.lineNumber());
     std::string_view valueView = line.substr(colon + 1);
     if (!valueView.empty() && valueView.front() == ' ') valueView.remove_prefix(1);
     const std::string value(valueView);
@@ -112,12 +128,15 @@ EmgRecording parseRawEmg(const std::string& text, const std::string& sourceName)
       rec.header.batteryPercent = static_cast<int>(*v);
     } else if (key == "sample_rate_hz") {
       const auto v = parseDouble(value);
-      if (!v || !(*v > 0.0) || !std::isfinite(*v)) in.fail("sample_rate_hz must be positive");
+      if (!v || !(*v >= kMinRawEmgRateHz && *v <= kMaxRawEmgRateHz))
+        in.fail("sample_rate_hz must be a number from " + formatDouble(kMinRawEmgRateHz) +
+                " to " + formatDouble(kMaxRawEmgRateHz) + ", not " + quotedForMessage(value));
       rec.header.sampleRateHz = *v;
     }
   }
   if (in.line() != kRawEmgColumns)
-    in.fail("expected the column header \"" + std::string(kRawEmgColumns) + "\"");
+    in.fail("expected the column header \"" + std::string(kRawEmgColumns) + "\", found " +
+            quotedForMessage(in.line()));
 
   const double rate = rec.header.sampleRateHz;
   rec.samples.reserve(text.size() / 32);

@@ -56,11 +56,24 @@ CsvWriter& CsvWriter::row(const std::vector<std::string>& fields) {
 std::size_t CsvTable::column(const std::string& name, const std::string& what) const {
   for (std::size_t i = 0; i < header.size(); ++i)
     if (header[i] == name) return i;
-  throw CsvError(what + ": no column \"" + name + "\"");
+  throw CsvError(what + ": no column " + quotedForMessage(name));
 }
 
-CsvTable parseCsv(std::string_view text, const std::string& sourceName) {
+std::string CsvTable::location(std::size_t row, std::size_t column) const {
+  const int line = row < lines.size() ? lines[row] : 0;
+  return textLocation(source, line, static_cast<int>(column) + 1);
+}
+
+void CsvTable::failField(std::size_t row, std::size_t column, const std::string& reason) const {
+  const std::string text = row < rows.size() && column < rows[row].size() ? rows[row][column] : "";
+  const std::string name = column < header.size() ? header[column] : "";
+  throw CsvError(location(row, column) + name + " " + quotedForMessage(text) + ": " + reason);
+}
+
+CsvTable parseCsv(std::string_view input, const std::string& sourceName) {
+  const std::string_view text = withoutByteOrderMark(input);
   CsvTable table;
+  table.source = sourceName;
   std::vector<std::string> record;
   std::string field;
   bool inQuotes = false;
@@ -68,18 +81,25 @@ CsvTable parseCsv(std::string_view text, const std::string& sourceName) {
   bool fieldStarted = false;  // anything seen on this record yet
   int line = 1;
   int recordLine = 1;
+  std::size_t lineStart = 0;  // offset of the current line, for columns
 
   const auto endRecord = [&]() {
     record.push_back(std::move(field));
     field.clear();
     if (!haveHeader) {
+      for (std::size_t i = 0; i < record.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+          if (record[i] == record[j])
+            throw CsvError(textLocation(sourceName, recordLine, static_cast<int>(i) + 1) +
+                           "column " + quotedForMessage(record[i]) +
+                           " appears twice in the header (first as column " +
+                           std::to_string(j + 1) + ")");
       table.header = std::move(record);
       haveHeader = true;
     } else {
       if (record.size() != table.header.size())
-        throw CsvError(sourceName + " line " + std::to_string(recordLine) + ": " +
-                       std::to_string(record.size()) + " fields, the header has " +
-                       std::to_string(table.header.size()));
+        throw CsvError(textLocation(sourceName, recordLine) + std::to_string(record.size()) +
+                       " fields, the header has " + std::to_string(table.header.size()));
       table.rows.push_back(std::move(record));
       table.lines.push_back(recordLine);
     }
@@ -98,7 +118,10 @@ CsvTable parseCsv(std::string_view text, const std::string& sourceName) {
           inQuotes = false;
         }
       } else {
-        if (c == '\n') ++line;
+        if (c == '\n') {
+          ++line;
+          lineStart = i + 1;
+        }
         field += c;
       }
       continue;
@@ -106,8 +129,8 @@ CsvTable parseCsv(std::string_view text, const std::string& sourceName) {
     switch (c) {
       case '"':
         if (!field.empty())
-          throw CsvError(sourceName + " line " + std::to_string(line) +
-                         ": a quote inside an unquoted field");
+          throw CsvError(textLocation(sourceName, line, static_cast<int>(i - lineStart) + 1) +
+                         "a quote inside an unquoted field");
         inQuotes = true;
         fieldStarted = true;
         break;
@@ -124,15 +147,17 @@ CsvTable parseCsv(std::string_view text, const std::string& sourceName) {
         if (fieldStarted || !field.empty() || !record.empty()) endRecord();
         ++line;
         recordLine = line;
+        lineStart = i + 1;
         break;
       default:
         field += c;
         fieldStarted = true;
     }
   }
-  if (inQuotes) throw CsvError(sourceName + " line " + std::to_string(recordLine) + ": unterminated quoted field");
+  if (inQuotes)
+    throw CsvError(textLocation(sourceName, recordLine) + "unterminated quoted field");
   if (fieldStarted || !field.empty() || !record.empty()) endRecord();
-  if (!haveHeader) throw CsvError(sourceName + ": empty file, no header");
+  if (!haveHeader) throw CsvError(textLocation(sourceName, 0) + "empty file, no header");
   return table;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/io/number_format.h"
+#include "core/io/text_file.h"
 
 namespace acrl {
 
@@ -140,35 +141,42 @@ namespace {
 
 class Parser {
  public:
-  explicit Parser(std::string_view text) : m_text(text) {}
+  Parser(std::string_view text, std::string sourceName)
+      : m_text(withoutByteOrderMark(text)), m_source(std::move(sourceName)) {}
 
   JsonValue document() {
     JsonValue v = value(0);
     skipSpace();
-    if (m_pos != m_text.size()) fail("unexpected text after the document");
+    if (m_pos != m_text.size()) fail("unexpected text after the document: " + found());
     return v;
   }
 
  private:
   [[noreturn]] void fail(const std::string& why) const {
-    int line = 1, column = 1;
-    for (std::size_t i = 0; i < m_pos && i < m_text.size(); ++i) {
-      if (m_text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    throw JsonError("JSON line " + std::to_string(line) + ", column " + std::to_string(column) +
-                    ": " + why);
+    const TextPosition p = textPositionOf(m_text, m_pos);
+    throw JsonError(textLocation(m_source, p.line, p.column) + why);
   }
 
+  // Line breaks occur only in white space (a string may not hold a raw one), so the line is
+  // counted here alone.
   void skipSpace() {
     while (m_pos < m_text.size() &&
            (m_text[m_pos] == ' ' || m_text[m_pos] == '\n' || m_text[m_pos] == '\r' ||
-            m_text[m_pos] == '\t'))
+            m_text[m_pos] == '\t')) {
+      if (m_text[m_pos] == '\n') {
+        ++m_line;
+        m_lineStart = m_pos + 1;
+      }
       ++m_pos;
+    }
+  }
+
+  int column() const { return static_cast<int>(m_pos - m_lineStart) + 1; }
+
+  // What stands at the current position, for a message.
+  std::string found() const {
+    return m_pos >= m_text.size() ? std::string("the end of the text")
+                                  : quotedForMessage(m_text.substr(m_pos, 12), 12);
   }
 
   bool consume(std::string_view word) {
@@ -178,8 +186,15 @@ class Parser {
   }
 
   JsonValue value(int depth) {
-    if (depth > 64) fail("nesting too deep");
     skipSpace();
+    const int line = m_line, col = column();
+    JsonValue v = bareValue(depth);
+    v.setPosition(line, col);
+    return v;
+  }
+
+  JsonValue bareValue(int depth) {
+    if (depth > 64) fail("nesting too deep");
     if (m_pos >= m_text.size()) fail("unexpected end of text");
     const char c = m_text[m_pos];
     if (c == '{') return objectValue(depth);
@@ -194,19 +209,29 @@ class Parser {
   JsonValue objectValue(int depth) {
     ++m_pos;  // {
     JsonValue::Object o;
+    std::map<std::string, int> keyLines;  // for the message about a repeated member
     skipSpace();
     if (consume("}")) return JsonValue(std::move(o));
     while (true) {
       skipSpace();
-      if (m_pos >= m_text.size() || m_text[m_pos] != '"') fail("expected a member name");
+      if (m_pos >= m_text.size() || m_text[m_pos] != '"')
+        fail("expected a member name, found " + found());
+      const std::size_t keyPos = m_pos;
+      const int keyLine = m_line;
       std::string key = stringValue();
+      if (const auto seen = keyLines.find(key); seen != keyLines.end()) {
+        m_pos = keyPos;
+        fail("member " + quotedForMessage(key) + " appears twice (first on line " +
+             std::to_string(seen->second) + ")");
+      }
+      keyLines.emplace(key, keyLine);
       skipSpace();
-      if (!consume(":")) fail("expected ':' after a member name");
+      if (!consume(":")) fail("expected ':' after a member name, found " + found());
       o[key] = value(depth + 1);
       skipSpace();
       if (consume(",")) continue;
       if (consume("}")) return JsonValue(std::move(o));
-      fail("expected ',' or '}' in an object");
+      fail("expected ',' or '}' in an object, found " + found());
     }
   }
 
@@ -220,7 +245,7 @@ class Parser {
       skipSpace();
       if (consume(",")) continue;
       if (consume("]")) return JsonValue(std::move(a));
-      fail("expected ',' or ']' in an array");
+      fail("expected ',' or ']' in an array, found " + found());
     }
   }
 
@@ -307,7 +332,7 @@ class Parser {
       ++m_pos;
     } else if (!digits()) {
       m_pos = start;
-      fail("expected a value");
+      fail("expected a value, found " + found());
     }
     if (m_pos < m_text.size() && m_text[m_pos] == '.') {
       ++m_pos;
@@ -327,11 +352,18 @@ class Parser {
   }
 
   std::string_view m_text;
+  std::string m_source;
   std::size_t m_pos = 0;
+  int m_line = 1;
+  std::size_t m_lineStart = 0;
 };
 
 }  // namespace
 
-JsonValue parseJson(std::string_view text) { return Parser(text).document(); }
+JsonValue parseJson(std::string_view text) { return Parser(text, "JSON").document(); }
+
+JsonValue parseJson(std::string_view text, const std::string& sourceName) {
+  return Parser(text, sourceName).document();
+}
 
 }  // namespace acrl

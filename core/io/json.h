@@ -56,6 +56,15 @@ class JsonValue {
   /// Serialises; indent > 0 pretty-prints with that many spaces per level.
   std::string dump(int indent = 2) const;
 
+  /// Where parseJson() found the value (1-based line and byte column; 0 for a value built in
+  /// code), so that a reader can name the line of a value it refuses.
+  int line() const { return m_line; }
+  int column() const { return m_column; }
+  void setPosition(int line, int column) {
+    m_line = line;
+    m_column = column;
+  }
+
  private:
   void dumpTo(std::string& out, int indent, int depth) const;
 
@@ -65,6 +74,8 @@ class JsonValue {
   std::string m_string;
   std::shared_ptr<Array> m_array;    // shared_ptr keeps the type copyable while incomplete
   std::shared_ptr<Object> m_object;
+  int m_line = 0;
+  int m_column = 0;
 };
 
 /// A malformed document or a wrong-typed access. what() gives the reason and, for parse
@@ -74,7 +85,11 @@ class JsonError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Parses a whole JSON text. Throws JsonError.
+/// Parses a whole JSON text; a leading UTF-8 byte-order mark is skipped. An object that names
+/// a member twice is refused (naming both lines): the application's files never do, and the
+/// last one silently winning would hide an edit. Throws JsonError "JSON line L, column C: ...".
 JsonValue parseJson(std::string_view text);
+/// The same, with errors reading "<sourceName> line L, column C: ...".
+JsonValue parseJson(std::string_view text, const std::string& sourceName);
 
 }  // namespace acrl

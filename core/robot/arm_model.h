@@ -63,10 +63,13 @@ struct ArmModel {
   TorsoModel torso;
   ArmSideModel left, right;
 
-  /// Reads and validates a model file. Throws ArmModelError naming the file, the field and the
-  /// reason: missing file, malformed JSON, missing or mistyped field, or a physically invalid
-  /// value (non-positive mass or length, an inertia that is not positive definite or breaks
-  /// the triangle inequality, lower limit >= upper limit, non-positive torque or speed limit).
+  /// Reads and validates a model file. Throws ArmModelError naming the file, the line, the field
+  /// and the reason: missing file, malformed JSON (a member given twice included), missing or
+  /// mistyped field, a value outside its plausible bounds (stated in arm_model.cc: masses 1 mg
+  /// to 100 kg a link, lengths 0.1 mm to 10 m, moments of inertia 1e-12 to 100 kg m^2, angles
+  /// within 2 pi, torque to 1e4 N m, speed to 1000 rad/s), or a physically invalid value (an
+  /// inertia that is not positive definite or breaks the triangle inequality, lower limit >=
+  /// upper limit). Every value Simbody is given has passed these checks.
   static ArmModel load(const std::filesystem::path& path);
   /// The same, from JSON text; `sourceName` stands for the file in messages.
   static ArmModel parse(const std::string& text, const std::string& sourceName);
@@ -76,16 +79,20 @@ struct ArmModel {
 };
 
 /// A model file that cannot be used. field() is the JSON path of the offending field ("" for
-/// file-level problems).
+/// file-level problems), line() the line it is on (0 if unknown). what() reads
+/// "<file> line L, column C: <field>: <reason>".
 class ArmModelError : public std::runtime_error {
  public:
-  ArmModelError(const std::string& file, const std::string& field, const std::string& reason);
+  ArmModelError(const std::string& file, const std::string& field, const std::string& reason,
+                int line = 0, int column = 0);
   const std::string& file() const { return m_file; }
   const std::string& field() const { return m_field; }
   const std::string& reason() const { return m_reason; }
+  int line() const { return m_line; }
 
  private:
   std::string m_file, m_field, m_reason;
+  int m_line = 0;
 };
 
 }  // namespace acrl

@@ -167,7 +167,20 @@ struct SimbodyArm::Impl {
   explicit Impl(const ArmModel& m) : model(m) {}
 };
 
-SimbodyArm::SimbodyArm(const ArmModel& model, const SimbodyArmConfig& config)
+namespace {
+
+// A SimTK exception leaves the arm at this boundary as a plain message: its own text runs to
+// many lines of Simbody's internals, so only the first is kept.
+[[noreturn]] void throwSimbodyFailure(const char* what, const SimTK::Exception::Base& e) {
+  std::string message = e.getMessage();
+  if (const auto end = message.find('\n'); end != std::string::npos) message.resize(end);
+  throw std::runtime_error(std::string("simbody arm: Simbody cannot ") + what +
+                           " with this robot model (" + message + ")");
+}
+
+}  // namespace
+
+SimbodyArm::SimbodyArm(const ArmModel& model, const SimbodyArmConfig& config) try
     : m_config(config), m_impl(std::make_unique<Impl>(model)) {
   if (!(config.stepSeconds > 0 && config.servoTicks > 0 && config.servoTimeConstant > 0 &&
         config.servoSpeedGain > 0 && config.stopStiffness > 0 && config.stopDissipation >= 0 &&
@@ -214,6 +227,8 @@ SimbodyArm::SimbodyArm(const ArmModel& model, const SimbodyArmConfig& config)
     s.integrator->setAllowInterpolation(false);
   }
   reset(0.35, 0.35);
+} catch (const SimTK::Exception::Base& e) {
+  throwSimbodyFailure("build the arm", e);
 }
 
 SimbodyArm::~SimbodyArm() = default;
@@ -238,7 +253,7 @@ void SimbodyArm::reset(double leftRad, double rightRad) {
   s.realizations = 0;
 }
 
-void SimbodyArm::step(double leftCommandRad, double rightTargetRad) {
+void SimbodyArm::step(double leftCommandRad, double rightTargetRad) try {
   Impl& s = *m_impl;
   const ArmSideModel& left = s.model.left;
   StepInputs& in = s.inputs;
@@ -269,6 +284,8 @@ void SimbodyArm::step(double leftCommandRad, double rightTargetRad) {
     s.system.prescribe(s.state);
     ++s.realizations;
   }
+} catch (const SimTK::Exception::Base& e) {
+  throwSimbodyFailure("simulate a step", e);
 }
 
 double SimbodyArm::Impl::leftAcceleration(double q, double u) {

@@ -59,7 +59,9 @@ struct SimbodyArmConfig {
 /// Not thread-safe.
 class SimbodyArm final : public Arm {
  public:
-  /// Builds the system. Throws std::invalid_argument for non-positive settings.
+  /// Builds the system. Throws std::invalid_argument for non-positive settings, and
+  /// std::runtime_error "simbody arm: ..." where Simbody itself refuses (no SimTK exception
+  /// leaves the arm, here or in step()).
   SimbodyArm(const ArmModel& model, const SimbodyArmConfig& config = {});
   ~SimbodyArm() override;
   SimbodyArm(const SimbodyArm&) = delete;

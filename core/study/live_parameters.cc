@@ -3,13 +3,9 @@
 #include <sstream>
 
 #include "core/io/json.h"
+#include "core/io/text_file.h"
 
 namespace acrl {
-namespace {
-
-bool isJson(const std::string& text) { return text.find('{') != std::string::npos; }
-
-}  // namespace
 
 Parameters liveDefaults() {
   Parameters p;
@@ -18,12 +14,12 @@ Parameters liveDefaults() {
 }
 
 bool setsParameter(const std::string& text, const std::string& key) {
-  if (isJson(text)) {
+  if (detectParametersFormat(text) == ParametersFormat::kJson) {
     const JsonValue json = parseJson(text);
     return json.isObject() && json.contains(key);
   }
-  // Parameters::fromKeyValue's reading of a line: "key=value", the key taken as it stands
-  std::istringstream in(text);
+  // parseParametersText's reading of a line: "key=value", the key taken as it stands
+  std::istringstream in(std::string(withoutByteOrderMark(text)));
   std::string line;
   while (std::getline(in, line))
     if (!line.empty() && line[0] != '#' && line.compare(0, key.size() + 1, key + "=") == 0)
@@ -31,11 +27,9 @@ bool setsParameter(const std::string& text, const std::string& key) {
   return false;
 }
 
-Parameters liveParameters(const std::string& text) {
-  Parameters p =
-      isJson(text) ? Parameters::fromJson(parseJson(text)) : Parameters::fromKeyValue(text);
-  if (!setsParameter(text, "arm")) p.arm = kLiveArm;
-  return p;
+Parameters liveParameters(const std::string& text, const std::string& sourceName) {
+  // every key the text leaves alone keeps liveDefaults(), the arm included
+  return parseParametersText(text, sourceName, liveDefaults());
 }
 
 }  // namespace acrl

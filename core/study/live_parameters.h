@@ -16,11 +16,12 @@ inline constexpr const char* kLiveArm = "simbody";
 /// the participant's window): Parameters' defaults, with arm = kLiveArm.
 Parameters liveDefaults();
 
-/// Reads a parameters file's text for sessions people watch: JSON when it holds a '{', else
-/// key=value lines (Parameters::fromJson / fromKeyValue). Every key the text does not set keeps
-/// liveDefaults(), so the arm is Simbody unless the text sets `arm`; an empty text gives
-/// liveDefaults(). Throws ParameterError, or JsonError for malformed JSON.
-Parameters liveParameters(const std::string& text);
+/// Reads a parameters file's text for sessions people watch, through the one reader of
+/// parameters files (parseParametersText(): key=value lines or a JSON object) onto
+/// liveDefaults(): every key the text does not set keeps them, so the arm is Simbody unless the
+/// text sets `arm`; an empty text gives liveDefaults(). Throws ParameterError (malformed JSON
+/// included) naming `sourceName`, the line and the column.
+Parameters liveParameters(const std::string& text, const std::string& sourceName = "parameters");
 
 /// Whether a parameters file's text (as liveParameters() reads it) sets `key`. Lines starting
 /// with '#' are comments and set nothing. Throws JsonError for malformed JSON.

@@ -5,9 +5,11 @@
 #include <functional>
 #include <type_traits>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "core/io/number_format.h"
+#include "core/io/text_file.h"
 
 namespace acrl {
 namespace {
@@ -157,14 +159,14 @@ const std::vector<Field>& fields() {
 const Field& findField(const std::string& key) {
   for (const Field& f : fields())
     if (key == f.key) return f;
-  throw ParameterError("unknown parameter \"" + key + "\"");
+  throw ParameterError("unknown parameter " + quotedForMessage(key));
 }
 
 }  // namespace
 
 void Parameters::set(const std::string& key, const std::string& value) {
   if (!findField(key).set(*this, value))
-    throw ParameterError("parameter " + key + ": cannot read \"" + value + "\"");
+    throw ParameterError("parameter " + key + ": cannot read " + quotedForMessage(value));
 }
 
 std::string Parameters::get(const std::string& key) const { return findField(key).get(*this); }
@@ -181,24 +183,86 @@ std::string Parameters::toKeyValue() const {
   return out;
 }
 
-Parameters Parameters::fromKeyValue(const std::string& text) {
-  Parameters p;
-  std::istringstream in(text);
-  std::string line;
+namespace {
+
+// key=value lines onto `p`; errors start with textLocation(sourceName, line, column).
+void applyKeyValue(Parameters& p, std::string_view text, const std::string& sourceName) {
+  text = withoutByteOrderMark(text);
+  std::map<std::string, int> seen;  // key -> the line that set it
   int lineNumber = 0;
-  while (std::getline(in, line)) {
+  for (std::size_t pos = 0; pos < text.size();) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
     ++lineNumber;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty() || line[0] == '#') continue;
     const auto eq = line.find('=');
-    if (eq == std::string::npos)
-      throw ParameterError("line " + std::to_string(lineNumber) + ": expected key=value");
+    if (eq == std::string_view::npos)
+      throw ParameterError(textLocation(sourceName, lineNumber, 1) + "expected key=value, found " +
+                           quotedForMessage(line));
+    const std::string key(line.substr(0, eq));
+    if (const auto it = seen.find(key); it != seen.end())
+      throw ParameterError(textLocation(sourceName, lineNumber, 1) + "parameter " +
+                           quotedForMessage(key) + " is set twice (first on line " +
+                           std::to_string(it->second) + ")");
+    seen.emplace(key, lineNumber);
     try {
-      p.set(line.substr(0, eq), line.substr(eq + 1));
+      findField(key);
     } catch (const ParameterError& e) {
-      throw ParameterError("line " + std::to_string(lineNumber) + ": " + e.what());
+      throw ParameterError(textLocation(sourceName, lineNumber, 1) + e.what());
+    }
+    try {
+      p.set(key, std::string(line.substr(eq + 1)));
+    } catch (const ParameterError& e) {
+      throw ParameterError(textLocation(sourceName, lineNumber, static_cast<int>(eq) + 2) +
+                           e.what());
     }
   }
+}
+
+// A JSON object's members onto `p` (a repeated member is parseJson()'s to refuse).
+void applyJson(Parameters& p, const JsonValue& json, const std::string& sourceName) {
+  if (!json.isObject())
+    throw ParameterError(textLocation(sourceName, json.line(), json.column()) +
+                         "parameters: expected a JSON object");
+  const auto number = [](double v) {  // integers as integers, so that "steps" reads back
+    return std::abs(v) < 9e15 && v == std::floor(v) ? std::to_string(static_cast<long long>(v))
+                                                     : formatDouble(v);
+  };
+  for (const auto& [key, value] : json.asObject()) {
+    const std::string where = textLocation(sourceName, value.line(), value.column());
+    std::string text;
+    switch (value.type()) {
+      case JsonValue::Type::kString: text = value.asString(); break;
+      case JsonValue::Type::kBool: text = value.asBool() ? "true" : "false"; break;
+      case JsonValue::Type::kNumber: text = number(value.asNumber()); break;
+      case JsonValue::Type::kArray:
+        for (const JsonValue& item : value.asArray()) {
+          if (!item.isNumber())
+            throw ParameterError(where + "parameter " + quotedForMessage(key) +
+                                 ": expected numbers");
+          text += (text.empty() ? "" : ",") + number(item.asNumber());
+        }
+        break;
+      default:
+        throw ParameterError(where + "parameter " + quotedForMessage(key) +
+                             ": unexpected JSON type");
+    }
+    try {
+      p.set(key, text);
+    } catch (const ParameterError& e) {
+      throw ParameterError(where + e.what());
+    }
+  }
+}
+
+}  // namespace
+
+Parameters Parameters::fromKeyValue(const std::string& text) {
+  Parameters p;
+  applyKeyValue(p, text, "");
   return p;
 }
 
@@ -210,28 +274,36 @@ JsonValue Parameters::toJson() const {
 
 Parameters Parameters::fromJson(const JsonValue& json) {
   Parameters p;
-  if (!json.isObject()) throw ParameterError("parameters: expected a JSON object");
-  const auto number = [](double v) {  // integers as integers, so that "steps" reads back
-    return std::abs(v) < 9e15 && v == std::floor(v) ? std::to_string(static_cast<long long>(v))
-                                                     : formatDouble(v);
-  };
-  for (const auto& [key, value] : json.asObject()) {
-    std::string text;
-    switch (value.type()) {
-      case JsonValue::Type::kString: text = value.asString(); break;
-      case JsonValue::Type::kBool: text = value.asBool() ? "true" : "false"; break;
-      case JsonValue::Type::kNumber: text = number(value.asNumber()); break;
-      case JsonValue::Type::kArray:
-        for (const JsonValue& item : value.asArray()) {
-          if (!item.isNumber()) throw ParameterError("parameter " + key + ": expected numbers");
-          text += (text.empty() ? "" : ",") + number(item.asNumber());
-        }
-        break;
-      default: throw ParameterError("parameter " + key + ": unexpected JSON type");
-    }
-    p.set(key, text);
-  }
+  applyJson(p, json, "");
   return p;
+}
+
+ParametersFormat detectParametersFormat(std::string_view text) {
+  text = withoutByteOrderMark(text);
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  return first != std::string_view::npos && text[first] == '{' ? ParametersFormat::kJson
+                                                               : ParametersFormat::kKeyValue;
+}
+
+Parameters parseParametersText(std::string_view text, const std::string& sourceName,
+                               const Parameters& defaults) {
+  Parameters p = defaults;
+  if (detectParametersFormat(text) == ParametersFormat::kKeyValue) {
+    applyKeyValue(p, text, sourceName);
+    return p;
+  }
+  JsonValue json;
+  try {
+    json = parseJson(text, sourceName.empty() ? std::string("parameters") : sourceName);
+  } catch (const JsonError& e) {
+    throw ParameterError(e.what());
+  }
+  applyJson(p, json, sourceName);
+  return p;
+}
+
+Parameters readParametersFile(const std::string& path, const Parameters& defaults) {
+  return parseParametersText(readTextFile(path), path, defaults);
 }
 
 std::vector<std::string> Parameters::validate() const {
@@ -251,7 +323,10 @@ std::vector<std::string> Parameters::validate() const {
   check(stepMs > 0, "stepMs", "must be > 0");
   check(maeTailSteps > 0, "maeTailSteps", "must be > 0");
   check(arm == "kinematic" || arm == "simbody", "arm", "must be \"kinematic\" or \"simbody\"");
-  check(tr.windowSteps >= 2 && tr.windowSteps % 2 == 0, "windowSteps", "must be even and >= 2");
+  // a window's worth of values is held (live metrics, the figures): bounded, so that no number
+  // in a parameters file decides how much memory is taken
+  check(tr.windowSteps >= 2 && tr.windowSteps <= 1000000 && tr.windowSteps % 2 == 0,
+        "windowSteps", "must be even, in [2, 1e6]");
   check(tr.rampSteps >= 0 && tr.rampSteps <= tr.windowSteps / 2, "rampSteps",
         "must be in [0, windowSteps/2]");
   check(j.minRad < j.maxRad, "jointMinRad", "must be below jointMaxRad");

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/io/json.h"
@@ -55,11 +56,13 @@ struct Parameters {
   /// "key=value" lines, one per parameter, in keys() order.
   std::string toKeyValue() const;
   /// Reads toKeyValue()'s format; blank lines and lines starting with '#' are skipped, and keys
-  /// not given keep their defaults. Throws ParameterError naming the line.
+  /// not given keep their defaults. Throws ParameterError naming the line and column (a key
+  /// given twice: both lines). Files go through readParametersFile() instead.
   static Parameters fromKeyValue(const std::string& text);
   /// A JSON object with one member per key; numbers as numbers.
   JsonValue toJson() const;
-  /// Reads toJson()'s format. Throws ParameterError.
+  /// Reads toJson()'s format. Throws ParameterError (naming the line where the value was
+  /// parsed from text).
   static Parameters fromJson(const JsonValue& json);
 
   /// Every range problem, as "key: reason" lines; empty when the parameters are usable.
@@ -74,5 +77,24 @@ class ParameterError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The two formats of a parameters file: key=value lines (the parameters.txt that batch
+/// writes) and a JSON object (what a study database records for each run).
+enum class ParametersFormat { kKeyValue, kJson };
+/// kJson when the first character other than white space (after a UTF-8 byte-order mark) is
+/// '{', else kKeyValue.
+ParametersFormat detectParametersFormat(std::string_view text);
+
+/// THE reader of a parameters file, in either format: acrl-cli batch --params, acrl-studio
+/// --params (through liveParameters()) and every other command that takes one use it. Each key
+/// the text sets replaces that of `defaults`; the others keep it. A UTF-8 byte-order mark is
+/// skipped. Throws ParameterError "<sourceName> line L, column C: ..." for malformed JSON, a
+/// JSON value that is not an object, an unknown key, a value that does not parse, and a key
+/// given twice (naming both lines). Range checks are Parameters::validate()'s.
+Parameters parseParametersText(std::string_view text, const std::string& sourceName,
+                               const Parameters& defaults = Parameters());
+/// Reads the file at `path` and parses it as parseParametersText() does, with the path as the
+/// source name. Throws FileError if it cannot be read, ParameterError.
+Parameters readParametersFile(const std::string& path, const Parameters& defaults = Parameters());
 
 }  // namespace acrl

@@ -117,3 +117,20 @@ TEST_F(CliRender, NeedsAnglesOrARun) {
 }
 
 }  // namespace
+
+// "nan" compared false with both bounds of the angle's range and was drawn; "inf" was refused
+TEST_F(CliRender, NonFiniteAnglesAreRefusedAlike) {
+  for (const std::string bad : {"nan", "-nan", "NaN", "inf", "-inf", "1e999"}) {
+    EXPECT_EQ(cli("render --left " + bad + " --out " + path("x.png")), 2) << bad;
+    EXPECT_NE(err().find("--left must be a finite number"), std::string::npos) << bad << ": " << err();
+    EXPECT_EQ(cli("render --left 0.5 --right " + bad + " --out " + path("x.png")), 2) << bad;
+    EXPECT_EQ(cli("render --left 0.5 --target " + bad + " --out " + path("x.png")), 2) << bad;
+  }
+  EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
+TEST_F(CliRender, AJunkArgumentIsEchoedEscaped) {
+  EXPECT_EQ(cli("render --left \"$(printf '\\033[2J\\377')\" --out " + path("x.png")), 2);
+  EXPECT_NE(err().find("\"\\x1B[2J\\xFF\""), std::string::npos) << err();
+  for (const char c : err()) EXPECT_FALSE(c == '\x1b' || static_cast<unsigned char>(c) >= 0x80);
+}

@@ -105,5 +105,43 @@ TEST(EmgTimeline, RejectsAnUnknownCharacteristic) {
   EXPECT_EQ(timeline.sampleRateHz(5.0), 0.0);
 }
 
+// A link lost for good: "466 of 1191 expected (0 missing)" and "gaps: 0" left the tail uncounted
+TEST(EmgTimeline, ALinkLostForGoodCountsItsTailAsOneGap) {
+  EmgTimeline timeline;
+  std::vector<TimedSample> out;
+  for (int n = 0; n < 20; ++n) timeline.add(n % 4, packetTagged(0), n * kPeriodS, out);
+  // the last notification at 0.19 s; the link is given up 1 s later: 100 notifications lost
+  timeline.endLost(1.1925);
+  EXPECT_TRUE(timeline.endedLost());
+  EXPECT_EQ(timeline.samplesReceived(), 40);
+  EXPECT_EQ(timeline.samplesExpected(1.1925), 240);
+  EXPECT_EQ(timeline.samplesMissing(), 200);
+  ASSERT_EQ(timeline.gaps().size(), 1u);
+  EXPECT_EQ(timeline.gaps()[0].firstIndex, 40);
+  EXPECT_EQ(timeline.gaps()[0].count, 200);
+  EXPECT_EQ(timeline.samplesReceived() + timeline.samplesMissing(), timeline.samplesExpected(1.1925));
+  // the summary is printed later: what was expected stops at the end
+  EXPECT_EQ(timeline.samplesExpected(5.0), 240);
+  timeline.endLost(9.0);
+  EXPECT_EQ(timeline.samplesMissing(), 200) << "ended once";
+}
+
+TEST(EmgTimeline, EndingLostBeforeAnySampleCountsNothing) {
+  EmgTimeline timeline;
+  timeline.endLost(3.0);
+  EXPECT_EQ(timeline.samplesExpected(3.0), 0);
+  EXPECT_EQ(timeline.samplesMissing(), 0);
+  EXPECT_TRUE(timeline.gaps().empty());
+}
+
+TEST(EmgTimeline, EndingLostRightAfterTheLastNotificationLeavesNoGap) {
+  EmgTimeline timeline;
+  std::vector<TimedSample> out;
+  for (int n = 0; n < 8; ++n) timeline.add(n % 4, packetTagged(0), n * kPeriodS, out);
+  timeline.endLost(7 * kPeriodS + 0.004);
+  EXPECT_EQ(timeline.samplesMissing(), 0);
+  EXPECT_TRUE(timeline.gaps().empty());
+}
+
 }  // namespace
 }  // namespace acrl::myo

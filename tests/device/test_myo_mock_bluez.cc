@@ -13,6 +13,7 @@
 #include <QProcess>
 #include <QStandardPaths>
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -290,6 +291,40 @@ class MockBluezTest : public ::testing::Test {
   std::size_t m_from = 0;
 };
 
+// What `acrl-cli myo record` printed at the end.
+struct RecordSummary {
+  long long received = -1, expected = -1, missing = -1, gaps = -1;
+  long long lastGapCount = 0, lastGapFirst = -1;
+};
+
+RecordSummary recordSummary(const std::string& out) {
+  RecordSummary s;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::sscanf(line.c_str(), "samples received: %lld of %lld expected (%lld missing)", &s.received,
+                &s.expected, &s.missing);
+    std::sscanf(line.c_str(), "gaps: %lld", &s.gaps);
+    long long count = 0, first = 0;
+    if (std::sscanf(line.c_str(), " %lld samples missing from sample %lld", &count, &first) == 2) {
+      s.lastGapCount = count;
+      s.lastGapFirst = first;
+    }
+  }
+  return s;
+}
+
+// The link was lost at the end: what never came after the file's last sample is missing, as
+// the last gap, and received + missing = expected.
+void expectTailCounted(const RecordSummary& s, const EmgRecording& recording) {
+  ASSERT_GE(s.received, 0) << "no summary";
+  EXPECT_GT(s.missing, 0);
+  EXPECT_GE(s.gaps, 1);
+  EXPECT_EQ(s.received + s.missing, s.expected);
+  EXPECT_EQ(s.lastGapFirst, recording.sampleIndices.back() + 1);
+  EXPECT_EQ(s.lastGapFirst + s.lastGapCount, s.expected);
+}
+
 const std::vector<std::string> kStartup = {"090101", "0103030000", "030101"};
 // a reconnect repeats the start-up without the vibration (030101)
 const std::vector<std::string> kReconnect = {"090101", "0103030000"};
@@ -527,6 +562,32 @@ TEST_F(MockBluezTest, CliRecordWhoseLinkCannotBeRestoredExits6AndKeepsTheSamples
   for (std::size_t i = 0; i < recording.samples.size(); ++i)
     written.push_back({recording.sampleIndices[i], recording.samples[i]});
   expectDelivered(written, {0});
+  // the lost tail is counted: it read "466 of 1191 expected (0 missing)" and "gaps: 0"
+  const RecordSummary summary = recordSummary(p.readAllStandardOutput().toStdString());
+  expectTailCounted(summary, recording);
+}
+
+// --seconds ran out while reconnecting: that is a lost link (exit 6), not a finished recording
+TEST_F(MockBluezTest, CliRecordWhoseTimeRunsOutWhileReconnectingExits6) {
+  test::TempDir dir("acrl-myo-record");
+  const std::string out = (dir.path() / "emg.txt").string();
+  QProcess p;
+  p.setChildProcessModifier([] { ::prctl(PR_SET_PDEATHSIG, SIGKILL); });
+  p.start(QStringLiteral(ACRL_CLI_PATH),
+          {"myo", "record", "--seconds", "3", "--out", QString::fromStdString(out)});
+  const QString part = QString::fromStdString(out + ".part");
+  ASSERT_TRUE(waitFor([&] { return QFileInfo(part).size() > 4000; }, 30000));
+  // four reconnect attempts back off 0.25 + 0.5 + 1 + 2 s: still at it when the 3 s are up
+  ASSERT_TRUE(mock().command(QStringLiteral("refuse 100")));
+  ASSERT_TRUE(mock().command(QStringLiteral("drop")));
+  ASSERT_TRUE(waitFor([&] { return p.state() == QProcess::NotRunning; }, 60000));
+  const std::string err = p.readAllStandardError().toStdString();
+  EXPECT_EQ(p.exitCode(), 6) << err;
+  EXPECT_NE(err.find("not restored before the end of the recording"), std::string::npos) << err;
+  const EmgRecording recording = readRawEmgFile(out);
+  const RecordSummary summary = recordSummary(p.readAllStandardOutput().toStdString());
+  expectTailCounted(summary, recording);
+  EXPECT_LT(summary.expected, 3 * 200 + 50) << "counted up to the end of the 3 s, no further";
 }
 
 }  // namespace

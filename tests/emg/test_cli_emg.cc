@@ -76,7 +76,7 @@ TEST_F(CliEmg, MalformedLineExits1NamingFileAndLine) {
                       "1,2,3,4,5,6,7,8,0\n1,2,3,4,5,6,7,8,0\n1,2,3,4,5,6,7,200,0\n");
   const CliResult r = cli("emg --input '" + path("bad.txt") + "' --format myo-readings");
   EXPECT_EQ(r.code, 1);
-  EXPECT_TRUE(has(r.err, "bad.txt line 3: ch7 200 is out of range")) << r.err;
+  EXPECT_TRUE(has(r.err, "bad.txt line 3, column 15: ch7 200 is out of range")) << r.err;
 }
 
 TEST_F(CliEmg, MissingInputExits1) {

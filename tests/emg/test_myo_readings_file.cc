@@ -7,7 +7,9 @@
 #include <string>
 
 #include "core/emg/emg_recording_reader.h"
+#include "core/emg/raw_emg_file.h"
 #include "core/io/text_file.h"
+#include "tests/io/temp_dir.h"
 
 namespace acrl {
 namespace {
@@ -42,16 +44,16 @@ TEST(MyoReadingsFile, WrongChannelCountNamesTheLine) {
 
 TEST(MyoReadingsFile, OutOfRangeValueNamesTheLine) {
   const std::string e = parseError("1,2,3,4,5,6,7,8,0\n1,2,3,-129,5,6,7,8,0\n");
-  EXPECT_NE(e.find("1.txt line 2: ch3 -129 is out of range -128..127"), std::string::npos) << e;
+  EXPECT_NE(e.find("1.txt line 2, column 7: ch3 -129 is out of range -128..127"), std::string::npos) << e;
 }
 
 TEST(MyoReadingsFile, MalformedNumberNamesTheLine) {
   const std::string e = parseError("1,2,3,4,5,6,7,8,0\n1,2,3,4,5,6,7,8,0\n1,2,3,4.5,5,6,7,8,0\n");
-  EXPECT_NE(e.find("1.txt line 3: ch3 \"4.5\" is not an integer"), std::string::npos) << e;
+  EXPECT_NE(e.find("1.txt line 3, column 7: ch3 \"4.5\" is not an integer"), std::string::npos) << e;
 }
 
 TEST(MyoReadingsFile, NegativeLabelNamesTheLine) {
-  EXPECT_NE(parseError("1,2,3,4,5,6,7,8,-1\n").find("1.txt line 1: label"), std::string::npos);
+  EXPECT_NE(parseError("1,2,3,4,5,6,7,8,-1\n").find("1.txt line 1, column 17: label"), std::string::npos);
 }
 
 TEST(MyoReadingsFile, EmptyLineInsideNamesTheLine) {
@@ -94,6 +96,55 @@ TEST(EmgFileFormat, NamesRoundTrip) {
 TEST(EmgFileFormat, DetectsTheRawLogByItsFirstLine) {
   EXPECT_EQ(detectEmgFileFormat("# acrl raw-emg 1\n"), EmgFileFormat::kRaw);
   EXPECT_EQ(detectEmgFileFormat("1,2,3,4,5,6,7,8,0\n"), EmgFileFormat::kMyoReadings);
+}
+
+// ---- the hardened reader (H)
+
+bool printableAscii(const std::string& s) {
+  for (const char c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7F) return false;
+  return true;
+}
+
+TEST(MyoReadingsFile, ByteOrderMarkIsSkipped) {
+  // ch0 read as "\xEF\xBB\xBF-4"
+  const EmgRecording rec = parseMyoReadings("\xEF\xBB\xBF-4,-2,0,-5,-2,-2,-1,2,0\n", "1.txt");
+  ASSERT_EQ(rec.samples.size(), 1u);
+  EXPECT_EQ(rec.samples[0][0], -4);
+  EXPECT_NE(parseError("\xEF\xBB\xBF\n").find("empty file"), std::string::npos);
+}
+
+TEST(MyoReadingsFile, ABadFieldIsNamedByLineAndColumnAndShownEscaped) {
+  const std::string e = parseError("1,2,3,4,5,6,7,8,0\n1,2,\x1B[2J\xFF,4,5,6,7,8,0\n");
+  EXPECT_EQ(e, "1.txt line 2, column 5: ch2 \"\\x1B[2J\\xFF\" is not an integer");
+  const std::string longJunk = parseError("1,2," + std::string(100000, '\x01') + ",4,5,6,7,8,0\n");
+  EXPECT_TRUE(printableAscii(longJunk)) << longJunk.substr(0, 200);
+  EXPECT_LT(longJunk.size(), 300u) << "cut, not 100000 bytes";
+}
+
+// the format has no number that sizes anything: the samples are as many as the lines, whatever
+// a field says (a label is bounded, 0..1000)
+TEST(MyoReadingsFile, MemoryFollowsTheLinesNotTheNumbersInThem) {
+  EXPECT_NE(parseError("1,2,3,4,5,6,7,8,9223372036854775807\n").find("label"), std::string::npos);
+  std::string text;
+  for (int i = 0; i < 1000; ++i) text += "1,2,3,4,5,6,7,8,1000\n";
+  const EmgRecording rec = parseMyoReadings(text, "1.txt");
+  EXPECT_EQ(rec.samples.size(), 1000u);
+  EXPECT_EQ(rec.spanSamples(), 1000);
+  EXPECT_LE(rec.samples.capacity(), text.size() / 20 + 1);
+}
+
+TEST(EmgFileFormat, ARawLogWithAByteOrderMarkIsStillARawLog) {
+  // it was read as myo-readings and refused at its first line
+  const std::string raw = "\xEF\xBB\xBF# acrl raw-emg 1\n# sample_rate_hz: 200\n" +
+                          std::string(kRawEmgColumns) + "\n0,0,1,2,3,4,5,6,7,8\n";
+  EXPECT_EQ(detectEmgFileFormat(raw), EmgFileFormat::kRaw);
+  test::TempDir dir;
+  const std::string path = (dir / "bom.txt").string();
+  writeTextFileAtomic(path, raw);
+  const EmgRecording rec = readEmgRecording(path, std::nullopt);
+  EXPECT_EQ(rec.format, "raw");
+  ASSERT_EQ(rec.samples.size(), 1u);
 }
 
 }  // namespace

@@ -146,12 +146,12 @@ TEST(RawEmgFile, WrongChannelCountNamesTheLine) {
 
 TEST(RawEmgFile, OutOfRangeChannelNamesTheLine) {
   const std::string e = parseError(kHead + "0,0,1,2,3,4,5,6,7,128");
-  EXPECT_NE(e.find("rec.csv line 5: ch7 128 is out of range -128..127"), std::string::npos) << e;
+  EXPECT_NE(e.find("rec.csv line 5, column 19: ch7 128 is out of range -128..127"), std::string::npos) << e;
 }
 
 TEST(RawEmgFile, NonNumericFieldNamesTheLine) {
   const std::string e = parseError(kHead + "0,0,1,2,x,4,5,6,7,8\n");
-  EXPECT_NE(e.find("rec.csv line 5: ch2 \"x\""), std::string::npos) << e;
+  EXPECT_NE(e.find("rec.csv line 5, column 9: ch2 \"x\""), std::string::npos) << e;
 }
 
 TEST(RawEmgFile, DecreasingIndexNamesTheLine) {
@@ -194,6 +194,63 @@ TEST(RawEmgFile, CrlfAndUnknownHeaderKeysAreAccepted) {
                                        "rec.csv");
   ASSERT_EQ(rec.samples.size(), 1u);
   EXPECT_EQ(rec.samples[0][7], 8);
+}
+
+// ---- the hardened reader and writer (H)
+
+TEST(RawEmgFile, ByteOrderMarkIsSkipped) {
+  const EmgRecording rec = parseRawEmg("\xEF\xBB\xBF" + kHead + "0,0,1,2,3,4,5,6,7,8\n", "rec.csv");
+  ASSERT_EQ(rec.samples.size(), 1u);
+  EXPECT_DOUBLE_EQ(rec.sampleRateHz(), 200.0);
+}
+
+TEST(RawEmgFile, AHeaderFieldGivenTwiceIsRefusedNamingBothLines) {
+  const std::string e = parseError("# acrl raw-emg 1\n# sample_rate_hz: 200\n# emg_mode: raw\n"
+                                   "# sample_rate_hz: 1000\n" + std::string(kRawEmgColumns) +
+                                   "\n0,0,1,2,3,4,5,6,7,8\n");
+  EXPECT_EQ(e, "rec.csv line 4: header field \"sample_rate_hz\" appears twice (first on line 2)");
+}
+
+// a rate of 1e12 let a jump of 6e13 positions pass as 60 s: the replay then spans them all
+TEST(RawEmgFile, AnImplausibleSampleRateIsRefused) {
+  const std::string e = parseError("# acrl raw-emg 1\n# sample_rate_hz: 1e12\n" +
+                                   std::string(kRawEmgColumns) + "\n0,0,1,2,3,4,5,6,7,8\n" +
+                                   "60000000000000,60,1,2,3,4,5,6,7,8\n");
+  EXPECT_EQ(e.rfind("rec.csv line 2: sample_rate_hz must be a number from 1 to 10000", 0), 0u) << e;
+  EXPECT_NE(parseError("# acrl raw-emg 1\n# sample_rate_hz: 0.001\n" + std::string(kRawEmgColumns) +
+                       "\n0,0,1,2,3,4,5,6,7,8\n"),
+            "");
+  RawEmgHeader h = header();
+  h.sampleRateHz = 1e12;
+  test::TempDir dir;
+  EXPECT_THROW(RawEmgWriter((dir / "r.csv").string(), h), std::invalid_argument);
+}
+
+TEST(RawEmgFile, ABadFieldIsNamedByLineAndColumnAndShownEscaped) {
+  EXPECT_EQ(parseError(kHead + "0,0,1,2,\xFF\x1B,4,5,6,7,8\n"),
+            "rec.csv line 5, column 9: ch2 \"\\xFF\\x1B\" is not an integer");
+  EXPECT_EQ(parseError("# acrl raw-emg 2\x07\n"),
+            "rec.csv line 1: unsupported raw-EMG version \"# acrl raw-emg 2\\x07\"");
+}
+
+// the writer refuses what the reader would: a log it writes always reads back
+TEST(RawEmgFile, TheWriterRefusesAGapTheReaderWouldRefuseAndTheFileStaysReadable) {
+  test::TempDir dir;
+  const std::string path = (dir / "rec.csv").string();
+  RawEmgWriter w(path, header());
+  w.append(0, sampleOf(1));
+  w.append(12001, sampleOf(2));  // 60 s lost: allowed
+  try {
+    w.append(24003, sampleOf(3));  // 60.005 s lost
+    FAIL() << "expected RawEmgGapError";
+  } catch (const RawEmgGapError& e) {
+    EXPECT_NEAR(e.gapS(), 60.005, 1e-9);
+  }
+  w.finish();
+  const EmgRecording rec = readRawEmgFile(path);
+  EXPECT_EQ(rec.sampleIndices, (std::vector<std::int64_t>{0, 12001}));
+  RawEmgWriter late((dir / "late.csv").string(), header());
+  EXPECT_THROW(late.append(12001, sampleOf(1)), RawEmgGapError) << "a late start is a gap too";
 }
 
 }  // namespace

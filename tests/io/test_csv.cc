@@ -212,5 +212,44 @@ TEST(CsvTable, MissingColumnThrowsNamingIt) {
   }
 }
 
+// ---- the hardened reader (H)
+
+TEST(ParseCsv, ByteOrderMarkIsSkipped) {
+  // Excel's "CSV UTF-8" starts with one; the first column was read as "\xEF\xBB\xBFstep"
+  const CsvTable table = parseCsv("\xEF\xBB\xBFstep,button\r\n3,reward\r\n", "presses.csv");
+  EXPECT_EQ(table.column("step", "presses.csv"), 0u);
+  ASSERT_EQ(table.rows.size(), 1u);
+}
+
+TEST(ParseCsv, RepeatedHeaderColumnIsRefusedNamingBothColumns) {
+  try {
+    parseCsv("step,button,step\n1,reward,2\n", "presses.csv");
+    FAIL() << "expected CsvError";
+  } catch (const CsvError& e) {
+    EXPECT_STREQ(e.what(), "presses.csv line 1, column 3: column \"step\" appears twice in the "
+                           "header (first as column 1)");
+  }
+}
+
+TEST(ParseCsv, StrayQuoteNamesLineAndColumn) {
+  try {
+    parseCsv("a,b\nx,ab\"c\n", "stray.csv");
+    FAIL() << "expected CsvError";
+  } catch (const CsvError& e) {
+    EXPECT_STREQ(e.what(), "stray.csv line 2, column 5: a quote inside an unquoted field");
+  }
+}
+
+TEST(CsvTable, FailFieldNamesLineColumnAndShowsTheFieldEscaped) {
+  const CsvTable table = parseCsv("step,button\n1,reward\n2,\x1B[31mpunish\xFF\n", "p.csv");
+  try {
+    table.failField(1, 1, "expected reward or punish");
+    FAIL() << "expected CsvError";
+  } catch (const CsvError& e) {
+    EXPECT_STREQ(e.what(),
+                 "p.csv line 3, column 2: button \"\\x1B[31mpunish\\xFF\": expected reward or punish");
+  }
+}
+
 }  // namespace
 }  // namespace acrl

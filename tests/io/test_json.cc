@@ -259,5 +259,46 @@ TEST(Json, LoneLowSurrogateIsAnError) {
   EXPECT_THROW(parseJson("\"\\udc00\""), JsonError);
 }
 
+// ---- the hardened reader (H)
+
+TEST(Json, ByteOrderMarkIsSkipped) {
+  EXPECT_EQ(parseJson("\xEF\xBB\xBF{\"steps\": 3}").at("steps").asNumber(), 3.0);
+}
+
+TEST(Json, RepeatedMemberIsRefusedNamingBothLines) {
+  // the last one used to win without a word
+  const std::string e = parseError("{\n  \"steps\": 3,\n  \"smear\": 0.5,\n  \"steps\": 300\n}");
+  EXPECT_EQ(e, "JSON line 4, column 3: member \"steps\" appears twice (first on line 2)");
+  EXPECT_EQ(parseError("{\"a\": {\"x\": 1}, \"b\": {\"x\": 2}}"), "") << "one name per object";
+}
+
+TEST(Json, ErrorsNameTheSourceWhenGivenOne) {
+  try {
+    parseJson("{\n\"a\": }", "model.json");
+    FAIL() << "expected JsonError";
+  } catch (const JsonError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("model.json line 2, column 6: expected a value", 0), 0u)
+        << e.what();
+  }
+}
+
+TEST(Json, ValuesKnowTheLineAndColumnTheyWereReadFrom) {
+  const JsonValue doc = parseJson("{\n  \"a\": 1,\n  \"b\": [true,\n   \"x\"]\n}");
+  EXPECT_EQ(doc.line(), 1);
+  EXPECT_EQ(doc.at("a").line(), 2);
+  EXPECT_EQ(doc.at("a").column(), 8);
+  EXPECT_EQ(doc.at("b").asArray()[1].line(), 4);
+  EXPECT_EQ(doc.at("b").asArray()[1].column(), 4);
+  EXPECT_EQ(JsonValue(1.0).line(), 0) << "built in code";
+}
+
+TEST(Json, JunkInTheTextIsShownEscapedAndCut) {
+  const std::string e = parseError("{\"a\": \x1B[2J\xFF\xFE" + std::string(500, '\x01') + "}");
+  EXPECT_NE(e.find("found \"\\x1B[2J\\xFF\\xFE\\x01"), std::string::npos) << e;
+  for (const char c : e)
+    ASSERT_TRUE(static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7F) << e;
+  EXPECT_LT(e.size(), 200u) << e;
+}
+
 }  // namespace
 }  // namespace acrl

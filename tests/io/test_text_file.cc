@@ -101,5 +101,54 @@ TEST(TextFile, ReadOfAFolderThrowsFileError) {
   EXPECT_THROW(readTextFile(dir.path()), FileError);
 }
 
+// ---- what the readers share
+
+// No byte of a message may be a control byte or a byte of binary junk: a terminal would act on it.
+bool allPrintableAscii(const std::string& s) {
+  for (const char c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7F) return false;
+  return true;
+}
+
+TEST(TextReaders, ByteOrderMarkIsDroppedOnlyAtTheStart) {
+  EXPECT_EQ(withoutByteOrderMark("\xEF\xBB\xBFsteps=3"), "steps=3");
+  EXPECT_EQ(withoutByteOrderMark("steps=3"), "steps=3");
+  EXPECT_EQ(withoutByteOrderMark("a\xEF\xBB\xBF"), "a\xEF\xBB\xBF");
+  EXPECT_EQ(withoutByteOrderMark("\xEF\xBB"), "\xEF\xBB");  // half a mark is text
+}
+
+TEST(TextReaders, QuotedForMessageEscapesEveryByteATerminalMightActOn) {
+  EXPECT_EQ(quotedForMessage("steps"), "\"steps\"");
+  EXPECT_EQ(quotedForMessage("a\"b\\c"), "\"a\\\"b\\\\c\"");
+  EXPECT_EQ(quotedForMessage(std::string("\x1B[2J\x00\xFF", 6)), "\"\\x1B[2J\\x00\\xFF\"");
+  EXPECT_EQ(quotedForMessage("\xEF\xBB\xBFsteps"), "\"\\xEF\\xBB\\xBFsteps\"");
+  std::string junk;
+  for (int i = 0; i < 256; ++i) junk += static_cast<char>(i);
+  EXPECT_TRUE(allPrintableAscii(quotedForMessage(junk, 1000)));
+}
+
+TEST(TextReaders, QuotedForMessageCutsALongTextAndSaysHowLong) {
+  const std::string shown = quotedForMessage(std::string(100000, 'x'));
+  EXPECT_EQ(shown, "\"" + std::string(kMaxEchoedBytes, 'x') + "\"... (100000 bytes)");
+}
+
+TEST(TextReaders, PositionCountsLinesAndBytesFromOne) {
+  const std::string text = "ab\ncd\r\nef";
+  EXPECT_EQ(textPositionOf(text, 0).line, 1);
+  EXPECT_EQ(textPositionOf(text, 0).column, 1);
+  EXPECT_EQ(textPositionOf(text, 4).line, 2);
+  EXPECT_EQ(textPositionOf(text, 4).column, 2);
+  EXPECT_EQ(textPositionOf(text, 7).line, 3);
+  EXPECT_EQ(textPositionOf(text, 7).column, 1);
+  EXPECT_EQ(textPositionOf(text, 999).line, 3);  // clamped to the end
+}
+
+TEST(TextReaders, LocationNamesFileLineAndColumn) {
+  EXPECT_EQ(textLocation("p.txt", 3, 7), "p.txt line 3, column 7: ");
+  EXPECT_EQ(textLocation("p.txt", 3), "p.txt line 3: ");
+  EXPECT_EQ(textLocation("p.txt", 0), "p.txt: ");
+  EXPECT_EQ(textLocation("", 2, 1), "line 2, column 1: ");
+}
+
 }  // namespace
 }  // namespace acrl

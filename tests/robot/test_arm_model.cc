@@ -1,5 +1,6 @@
 #include "core/robot/arm_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -195,6 +196,89 @@ TEST(ArmModel, BatchRefusesToStartWithABadModel) {
   EXPECT_NE(err.find("bad.json"), std::string::npos) << err;
   EXPECT_NE(err.find("arms.right.hand.mass"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  std::filesystem::remove_all(dir);
+}
+
+// ---- range checks before Simbody sees a value (H)
+
+// The 1-based line of the first occurrence of `what` in the model file.
+int lineOf(const std::string& what) {
+  const std::string text = modelText();
+  const auto at = text.find(what);
+  EXPECT_NE(at, std::string::npos) << what;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+TEST(ArmModel, AbsurdMassIsRefusedNamingTheKeyAndTheLine) {
+  // 1e300 reached Simbody, which threw its own exception
+  const ArmModelError e = parseError(edited("\"mass\": 0.07761", "\"mass\": 1e300"));
+  EXPECT_EQ(e.field(), "arms.right.forearm.mass");
+  EXPECT_EQ(e.line(), lineOf("\"mass\": 0.07761"));
+  EXPECT_EQ(std::string(e.what()).rfind("test.json line " + std::to_string(e.line()) + ", column ", 0), 0u)
+      << e.what();
+  EXPECT_NE(e.reason().find("from 1e-06 to 100 kg, not 1e+300"), std::string::npos) << e.reason();
+}
+
+TEST(ArmModel, EveryKindOfValueHasItsBounds) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"\"upperArmLength\": 0.105", "\"upperArmLength\": 1e5"},
+      {"\"handOffsetZ\": -0.01231", "\"handOffsetZ\": -1e9"},
+      {"\"shoulderOffset\": [0.0, -0.098, 0.1]", "\"shoulderOffset\": [0.0, -0.098, 1e12]"},
+      {"\"xx\": 2.4253e-5", "\"xx\": 1e200"},
+      {"\"xy\": 0.0", "\"xy\": -1e200"},
+      {"\"torqueLimit\": 1.532", "\"torqueLimit\": 1e30"},
+      {"\"speedLimit\": 7.19", "\"speedLimit\": 1e30"},
+      {"\"shoulderPitch\": 1.2", "\"shoulderPitch\": 1e30"},
+      {"\"upperArm\": 0.022", "\"upperArm\": 50"},
+      {"\"mass\": 1.0496", "\"mass\": 1e7"},
+      {"\"size\": [0.09, 0.15, 0.2]", "\"size\": [0.09, 1e-30, 0.2]"},
+  };
+  for (const auto& [from, to] : cases) {
+    const ArmModelError e = parseError(edited(from, to));
+    EXPECT_GT(e.line(), 1) << to << ": " << e.what();
+    EXPECT_NE(e.reason().find("must be"), std::string::npos) << to << ": " << e.what();
+  }
+}
+
+TEST(ArmModel, NumberBeyondADoubleIsRefusedWithItsLine) {
+  const ArmModelError e = parseError(edited("\"mass\": 0.07761", "\"mass\": 1e999"));
+  EXPECT_NE(e.reason().find("line " + std::to_string(lineOf("\"mass\": 0.07761"))), std::string::npos)
+      << e.what();
+  EXPECT_NE(e.reason().find("number out of range"), std::string::npos) << e.what();
+}
+
+TEST(ArmModel, AKeyGivenTwiceIsRefusedNamingBothLines) {
+  const int first = lineOf("\"mass\": 0.07761");
+  const ArmModelError e = parseError(edited("\"com\": [0.02556, -0.00281, 0.00076],",
+                                            "\"com\": [0.02556, -0.00281, 0.00076],\n\"mass\": 5,"));
+  EXPECT_NE(e.reason().find("line " + std::to_string(first + 2) +
+                            ", column 1: member \"mass\" appears twice (first on line " +
+                            std::to_string(first) + ")"),
+            std::string::npos)
+      << e.what();
+}
+
+TEST(ArmModel, AByteOrderMarkIsSkipped) {
+  EXPECT_EQ(ArmModel::parse("\xEF\xBB\xBF" + modelText(), "bom.json").right.upperArmLengthM, 0.105);
+}
+
+TEST(ArmModel, BatchRefusesAnAbsurdMassBeforeSimbodySeesIt) {
+  if (std::string(ACRL_CLI_PATH).empty()) GTEST_SKIP() << "acrl-cli is not built here (the core-only build)";
+  const auto dir = std::filesystem::temp_directory_path() / ("acrl-mass-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir / "heavy.json") << edited("\"mass\": 0.18533", "\"mass\": 1e300"); }
+  const std::string cmd = std::string(ACRL_CLI_PATH) +
+                          " batch --conditions simC --runs 1 --steps 10 --arm simbody --model " +
+                          (dir / "heavy.json").string() + " --out " + (dir / "out").string() +
+                          " 2>" + (dir / "err.txt").string();
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
+  const std::string err = readTextFile(dir / "err.txt");
+  EXPECT_NE(err.find("heavy.json line " + std::to_string(lineOf("\"mass\": 0.18533")) +
+                     ", column "),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("arms.right.hand.mass"), std::string::npos) << err;
+  EXPECT_EQ(err.find("SimTK"), std::string::npos) << err;
   std::filesystem::remove_all(dir);
 }
 

@@ -174,5 +174,24 @@ TEST(SimbodyArm, AViolentRightTargetDoesNotStopTheSimulation) {
   EXPECT_NEAR(arm.leftAngle(), 0.35, 0.005);
 }
 
+// No SimTK exception leaves the arm: a model built in code past ArmModel's checks is refused
+// with a plain message (a mass of 1e300 surfaced as Simbody's own exception)
+TEST(SimbodyArm, SimbodysOwnRefusalBecomesAPlainMessage) {
+  ArmModel model = ArmModel::nao();
+  model.left.forearm.massKg = 1e300;
+  model.left.hand.massKg = 1e300;
+  model.right.hand.massKg = 1e300;
+  try {
+    SimbodyArm arm(model);
+    arm.step(0.5, 0.5);
+    ADD_FAILURE() << "Simbody took a mass of 1e300";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("simbody arm: ", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+  } catch (const std::exception& e) {
+    FAIL() << "a raw exception left the arm: " << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace acrl

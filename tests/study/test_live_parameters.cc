@@ -46,7 +46,19 @@ TEST(LiveParameters, JsonFileFollowsTheSameRule) {
 TEST(LiveParameters, UnreadableFileThrowsAsTheParsersDo) {
   EXPECT_THROW(liveParameters("steps=many\n"), ParameterError);
   EXPECT_THROW(liveParameters("nonsense=1\n"), ParameterError);
-  EXPECT_THROW(liveParameters("{\"steps\": "), JsonError);
+  EXPECT_THROW(liveParameters("{\"steps\": "), ParameterError);  // one error type for the file
+}
+
+TEST(LiveParameters, ReadsThroughTheOneReaderWithItsChecks) {
+  EXPECT_EQ(liveParameters("\xEF\xBB\xBF{\"steps\": 300}").steps, 300);
+  EXPECT_EQ(liveParameters("\xEF\xBB\xBFsteps=300\n").arm, "simbody");
+  EXPECT_THROW(liveParameters("steps=3\nsteps=4\n"), ParameterError);
+  try {
+    liveParameters("steps=3\nbogus=1\n", "live.txt");
+    FAIL() << "expected ParameterError";
+  } catch (const ParameterError& e) {
+    EXPECT_STREQ(e.what(), "live.txt line 2, column 1: unknown parameter \"bogus\"");
+  }
 }
 
 TEST(LiveParameters, SimbodyDefaultBuildsTheSimbodyArm) {

@@ -124,5 +124,91 @@ TEST(Parameters, ValidateNamesEachProblem) {
   EXPECT_FALSE(mentions("gamma"));
 }
 
+// ---- the one reader of parameters files (H)
+
+std::string parametersError(const std::string& text, const std::string& source = "p.txt") {
+  try {
+    parseParametersText(text, source);
+  } catch (const ParameterError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ParametersFile, ByteOrderMarkIsSkippedInBothFormats) {
+  // it read as unknown parameter "\ufeffsteps"
+  EXPECT_EQ(parseParametersText("\xEF\xBB\xBFsteps=300\n", "p.txt").steps, 300);
+  EXPECT_EQ(Parameters::fromKeyValue("\xEF\xBB\xBFsteps=300\n").steps, 300);
+  EXPECT_EQ(parseParametersText("\xEF\xBB\xBF{\"steps\": 300}", "p.json").steps, 300);
+}
+
+TEST(ParametersFile, KeyGivenTwiceIsRefusedNamingBothLines) {
+  // the last one used to win without a word
+  EXPECT_EQ(parametersError("steps=300\n# note\nsmear=0.5\nsteps=400\n"),
+            "p.txt line 4, column 1: parameter \"steps\" is set twice (first on line 1)");
+  EXPECT_EQ(parametersError("{\"steps\": 300,\n \"steps\": 400}", "p.json"),
+            "p.json line 2, column 2: member \"steps\" appears twice (first on line 1)");
+}
+
+TEST(ParametersFile, ErrorsNameFileLineAndColumn) {
+  EXPECT_EQ(parametersError("steps=300\nsmear=lots\n"),
+            "p.txt line 2, column 7: parameter smear: cannot read \"lots\"");
+  EXPECT_EQ(parametersError("steps=300\nsmaer=0.5\n"),
+            "p.txt line 2, column 1: unknown parameter \"smaer\"");
+  EXPECT_EQ(parametersError("steps=300\nsmear\n"),
+            "p.txt line 2, column 1: expected key=value, found \"smear\"");
+  EXPECT_EQ(parametersError("{\"steps\": 300,\n  \"smear\": \"lots\"}", "p.json"),
+            "p.json line 2, column 12: parameter smear: cannot read \"lots\"");
+  EXPECT_EQ(parametersError("{\"steps\": ", "p.json"),
+            "p.json line 1, column 11: unexpected end of text");
+}
+
+TEST(ParametersFile, BinaryJunkIsShownEscapedAndCut) {
+  std::string junk = "\x1B[2J\x07\xFF\xFE";
+  junk += std::string(5000, '\x01');
+  for (const std::string& text : {junk + "=1\n", "steps=" + junk + "\n", "{\"" + junk + "\": 1}"}) {
+    const std::string e = parametersError(text);
+    ASSERT_FALSE(e.empty());
+    EXPECT_NE(e.find("\\x1B[2J\\x07\\xFF\\xFE"), std::string::npos) << e;
+    EXPECT_LT(e.size(), 200u) << e;
+    for (const char c : e)
+      ASSERT_TRUE(static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7F)
+          << e;
+  }
+}
+
+TEST(ParametersFile, BothFormatsGiveTheSameParameters) {
+  Parameters p;
+  p.steps = 321;
+  p.arm = "simbody";
+  p.feedback.smear = 0.25;
+  p.tiles.resolutions = {4, 6};
+  EXPECT_EQ(parseParametersText(p.toKeyValue(), "p.txt"), p);
+  EXPECT_EQ(parseParametersText(p.toJson().dump(), "p.json"), p);
+  EXPECT_EQ(detectParametersFormat("  \n{}"), ParametersFormat::kJson);
+  EXPECT_EQ(detectParametersFormat("armModel=/tmp/{x}.json\n"), ParametersFormat::kKeyValue);
+}
+
+TEST(ParametersFile, KeysNotGivenKeepTheDefaultsPassed) {
+  Parameters defaults;
+  defaults.arm = "simbody";
+  defaults.steps = 77;
+  const Parameters p = parseParametersText("{\"steps\": 300}", "p.json", defaults);
+  EXPECT_EQ(p.steps, 300);
+  EXPECT_EQ(p.arm, "simbody");
+}
+
+// LiveMetrics holds a window's worth of values: a windowSteps of 2e9 took 16 GB
+TEST(ParametersFile, WindowStepsIsBoundedSoNoNumberDecidesTheMemoryTaken) {
+  Parameters p;
+  p.task.trajectory.windowSteps = 2000000000;
+  const std::vector<std::string> errors = p.validate();
+  ASSERT_FALSE(errors.empty());
+  EXPECT_EQ(errors.front().rfind("windowSteps:", 0), 0u) << errors.front();
+  p.task.trajectory.windowSteps = 1000000;
+  p.task.trajectory.rampSteps = 100;
+  EXPECT_TRUE(p.validate().empty());
+}
+
 }  // namespace
 }  // namespace acrl
