@@ -66,7 +66,11 @@ Arguments ArgumentParser::parse(const std::vector<std::string>& args, bool allow
     const OptionSpec* spec = nullptr;
     for (const OptionSpec& o : m_options)
       if (o.name == name) spec = &o;
-    if (!spec) throw UsageError("unknown option --" + name);
+    if (!spec) {  // shown as typed unless it holds a byte a terminal would act on
+      const std::string quoted = quotedForMessage(name);
+      throw UsageError("unknown option --" +
+                       (quoted == "\"" + name + "\"" ? name : quoted));
+    }
     if (spec->valueName.empty()) {
       if (inlineValue) throw UsageError("--" + name + " takes no value");
     } else if (!inlineValue) {

@@ -47,14 +47,14 @@ EmgPipelineConfig emgPipelineConfig(const Arguments& args, const std::string& pr
   if (args.has(prefix + "statistic")) {
     const std::string s = args.value(prefix + "statistic");
     if (s != "mav" && s != "rms")
-      throw UsageError("--" + prefix + "statistic must be mav or rms, not \"" + s + "\"");
+      throw UsageError("--" + prefix + "statistic must be mav or rms, not " + quotedForMessage(s));
     c.statistic = s == "mav" ? EmgWindowStatistic::kMav : EmgWindowStatistic::kRms;
   }
   if (args.has(prefix + "reduction")) {
     const auto r = parseEmgReduction(args.value(prefix + "reduction"));
     if (!r)
-      throw UsageError("--" + prefix + "reduction must be contrast, principal or mean, not \"" +
-                       args.value(prefix + "reduction") + "\"");
+      throw UsageError("--" + prefix + "reduction must be contrast, principal or mean, not " +
+                       quotedForMessage(args.value(prefix + "reduction")));
     c.reduction = *r;
   }
   try {
@@ -70,7 +70,8 @@ std::optional<EmgFileFormat> emgFormatOption(const Arguments& args, const std::s
   if (value == "auto") return std::nullopt;
   const auto format = parseEmgFileFormat(value);
   if (!format)
-    throw UsageError("--" + name + " must be myo-readings, raw or auto, not \"" + value + "\"");
+    throw UsageError("--" + name + " must be myo-readings, raw or auto, not " +
+                     quotedForMessage(value));
   return format;
 }
 

@@ -16,6 +16,7 @@
 #include "core/device/myo_client.h"
 #include "core/device/myo_scanner.h"
 #include "core/emg/raw_emg_file.h"
+#include "core/io/text_file.h"
 
 namespace acrl::cli {
 namespace {
@@ -163,7 +164,7 @@ RecordOptions parseRecordOptions(const Arguments& a) {
   if (mode == "filtered")
     o.mode = myo::EmgMode::kFiltered;
   else if (mode != "raw")
-    throw UsageError("--mode must be raw or filtered, not \"" + mode + "\"");
+    throw UsageError("--mode must be raw or filtered, not " + quotedForMessage(mode));
   o.verbose = a.has("verbose");
   return o;
 }

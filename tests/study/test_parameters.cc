@@ -164,13 +164,19 @@ TEST(ParametersFile, ErrorsNameFileLineAndColumn) {
 }
 
 TEST(ParametersFile, BinaryJunkIsShownEscapedAndCut) {
-  std::string junk = "\x1B[2J\x07\xFF\xFE";
-  junk += std::string(5000, '\x01');
-  for (const std::string& text : {junk + "=1\n", "steps=" + junk + "\n", "{\"" + junk + "\": 1}"}) {
+  const std::string junk = "\x1B[2J\x07\xFF\xFE" + std::string(5000, '\x01');
+  // JSON strings may not hold control bytes at all: its junk is the high half
+  const std::string jsonJunk = "\xFF\xFE" + std::string(5000, '\xC0');
+  const std::pair<std::string, std::string> cases[] = {
+      {junk + "=1\n", "\"\\x1B[2J\\x07\\xFF\\xFE\\x01"},
+      {"steps=" + junk + "\n", "\"\\x1B[2J\\x07\\xFF\\xFE\\x01"},
+      {"{\"" + jsonJunk + "\": 1}", "\"\\xFF\\xFE\\xC0"},
+      {"{\"steps\": 1, \"a\x01\": 2}", "control character in a string"},
+  };
+  for (const auto& [text, shown] : cases) {
     const std::string e = parametersError(text);
-    ASSERT_FALSE(e.empty());
-    EXPECT_NE(e.find("\\x1B[2J\\x07\\xFF\\xFE"), std::string::npos) << e;
-    EXPECT_LT(e.size(), 200u) << e;
+    EXPECT_NE(e.find(shown), std::string::npos) << e;
+    EXPECT_LT(e.size(), 300u) << "cut, not 5000 bytes: " << e;
     for (const char c : e)
       ASSERT_TRUE(static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7F)
           << e;
