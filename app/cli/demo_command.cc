@@ -6,6 +6,7 @@
 #include "app/cli/arguments.h"
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
+#include "core/store/database_lock.h"
 #include "core/store/run_results.h"
 #include "core/store/study_database.h"
 #include "core/study/parameters.h"
@@ -27,8 +28,17 @@ ArgumentParser demoParser() {
       .option({"seeds", "N", "runs of each simulated condition, default 30"})
       .option({"seed", "S", "study seed, default 2017"})
       .option({"steps", "N", "steps per run, default 10400"})
-      .option({"force", "", "replace FILE if it exists"});
+      .option({"force", "", "replace FILE if it is a study database no program has open"});
   return p;
+}
+
+// Throws UsageError unless `path` is missing, or `force` is given and it is a study database
+// (StoreError for any other file: --force replaces only what this application wrote).
+void replaceableOrNew(const std::string& path, bool force) {
+  if (!std::filesystem::exists(path)) return;
+  if (!force) throw UsageError(path + " already exists; pass --force to replace it");
+  if (std::filesystem::is_regular_file(path) && std::filesystem::file_size(path) == 0) return;
+  store::checkStudyDatabaseFile(path);
 }
 
 }  // namespace
@@ -49,8 +59,12 @@ int demoStudyCommand(const std::vector<std::string>& args) {
     const auto studySeed = static_cast<std::uint64_t>(a.integer("seed", 2017, 0, 1LL << 52));
     Parameters params;
     params.steps = a.integer("steps", params.steps, 1000, 100000000);
+    replaceableOrNew(path, a.has("force"));  // refused before anything is written
+    // held from here to the end: a second demo-study, or a session on the file, is refused
+    store::DatabaseLock::setProgramName("acrl-cli demo-study");
+    const store::DatabaseLock lock(path);
     if (std::filesystem::exists(path)) {
-      if (!a.has("force")) throw UsageError(path + " already exists; pass --force to replace it");
+      replaceableOrNew(path, a.has("force"));  // it may have been made meanwhile
       for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix);
     }
 

@@ -68,8 +68,8 @@ int exportCommand(const std::vector<std::string>& args) {
     if (outDir.empty()) throw UsageError("--out is required and must name a folder");
     // both before the database is opened: StudyDatabase would create a missing file
     store::checkExportDir(outDir, a.has("force"));
-    store::checkStudyDatabaseFile(dbPath);
-    const store::StudyDatabase db(dbPath);
+    // read-only: a read-only file or medium will do, and an older file is not migrated
+    const store::StudyDatabase db(dbPath, store::StudyDatabase::OpenFor::kReading);
     const std::int64_t studyId = a.has("study") ? studyNamed(db, a.value("study")) : 0;
     const store::ExportSummary summary =
         store::exportStudy(db, studyId, outDir, a.has("force"), [&bar](double fraction) {

@@ -128,8 +128,8 @@ std::int64_t selectStudy(const store::StudyDatabase& db, const std::string& name
 analysis::StudyData loadData(const ReportOptions& o, const analysis::LoadProgress& progress) {
   if (o.db.empty()) return analysis::loadBatchFolder(o.batch, progress);
   try {
-    store::checkStudyDatabaseFile(o.db);  // StudyDatabase would create a missing file
-    store::StudyDatabase db(o.db);
+    // read-only: never creates, migrates or writes the file; a read-only medium will do
+    const store::StudyDatabase db(o.db, store::StudyDatabase::OpenFor::kReading);
     return analysis::loadStudy(db, selectStudy(db, o.study), progress);
   } catch (const store::StoreError& e) {
     throw analysis::AnalysisError(e.what());

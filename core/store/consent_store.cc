@@ -1,8 +1,13 @@
 #include "core/store/consent_store.h"
 
+#include <sys/stat.h>
+
+#include <QFile>
 #include <QSqlError>
+#include <cstdio>
 
 #include "core/io/json.h"
+#include "core/store/schema.h"
 #include "core/store/sqlite_connection.h"
 #include "core/store/study_database.h"
 
@@ -48,15 +53,66 @@ constexpr const char* kColumns =
 
 }  // namespace
 
-ConsentStore::ConsentStore(const std::string& path)
-    : m_path(path), m_connection(detail::openSqlite(path, "acrl-consent")) {
+namespace {
+
+// Throws StoreError unless the SQLite file `path` (it has content) is a consent store, or an
+// SQLite file without tables (filled as a new one).
+void checkIsConsentFile(const std::string& path) {
+  const detail::SqliteIdentity id = detail::inspectSqlite(path);
+  const std::string unchanged = "; it was left unchanged";
+  // a study database is not a consent store: refuse it rather than mix identities in
+  if (id.applicationId == kStudyApplicationId || id.tables.count("runs"))
+    throw StoreError(path +
+                     ": this is a study database; consent records need a file of their own" +
+                     unchanged);
+  const bool ours = id.applicationId == kConsentApplicationId ||
+                    (id.applicationId == 0 &&  // written before there was an application_id
+                     (id.tables.empty() || id.tables == std::set<std::string>{"consents"}));
+  if (!ours) {
+    char appId[16];
+    std::snprintf(appId, sizeof appId, "0x%08X", static_cast<unsigned>(id.applicationId));
+    throw StoreError(path + ": an SQLite file, but not a consent store (" +
+                     (id.applicationId ? "application_id " + std::string(appId) + ", " : "") +
+                     "tables: " + detail::joinNames(id.tables) + ")" + unchanged);
+  }
+  if (id.userVersion > kConsentSchemaVersion)
+    throw StoreError(path + ": written by a newer version of the application (consent schema " +
+                     std::to_string(id.userVersion) + ")" + unchanged);
+}
+
+// A warning when the consent store can be read by other users of the computer.
+std::string othersCanRead(const std::string& path) {
+  struct stat st {};
+  if (::stat(QFile::encodeName(QString::fromStdString(path)).constData(), &st) != 0 ||
+      (st.st_mode & 077) == 0)
+    return {};
+  char mode[8];
+  std::snprintf(mode, sizeof mode, "%03o", static_cast<unsigned>(st.st_mode & 0777));
+  return path + " holds participants' names and can be read by other users of this computer "
+                "(mode " + mode + "); make it private with: chmod 600 " + path;
+}
+
+}  // namespace
+
+ConsentStore::ConsentStore(const std::string& path) : m_path(path) {
+  // refused before anything is written to it
+  if (detail::hasContent(path)) {
+    checkIsConsentFile(path);
+    m_warning = othersCanRead(path);
+  } else {
+    detail::createPrivateFile(path, true);  // 0600, in a folder made 0700
+  }
+  m_connection = detail::openSqlite(path, "acrl-consent");
   try {
-    // a study database is not a consent store: refuse it rather than mix identities in
-    QSqlQuery probe(detail::database(m_connection));
-    if (probe.exec("SELECT 1 FROM sqlite_master WHERE name = 'runs'") && probe.next())
-      throw StoreError(path +
-                       ": this is a study database; consent records need a file of their own");
     detail::execSql(m_connection, m_path, kSchema);
+    QSqlQuery id(detail::database(m_connection));
+    if (!id.exec("PRAGMA application_id") || !id.next() ||
+        id.value(0).toLongLong() != kConsentApplicationId) {
+      detail::execSql(m_connection, m_path,
+                      "PRAGMA application_id = " + std::to_string(kConsentApplicationId));
+      detail::execSql(m_connection, m_path,
+                      "PRAGMA user_version = " + std::to_string(kConsentSchemaVersion));
+    }
   } catch (...) {
     detail::closeSqlite(m_connection);
     throw;
@@ -105,7 +161,10 @@ int ConsentStore::markWithdrawn(const std::string& participantCode) {
       "UPDATE consents SET withdrawn_utc = ? WHERE participant_code = ? AND withdrawn_utc IS NULL");
   s.bind(q(utcNow())).bind(q(participantCode));
   s.run();
-  return s.query().numRowsAffected();
+  const int marked = s.query().numRowsAffected();
+  // the log keeps the pages as they were: fold it into the file and empty it
+  QSqlQuery(detail::database(m_connection)).exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  return marked;
 }
 
 std::vector<ConsentRecord> ConsentStore::records() const {

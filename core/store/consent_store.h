@@ -28,13 +28,19 @@ struct ConsentRecord {
 /// Thread contract: one instance per thread (as StudyDatabase).
 class ConsentStore {
  public:
-  /// Opens or creates the consent file. Throws StoreError (study_database.h).
+  /// Opens or creates the consent file; a new one is readable by its owner only (as are its
+  /// -wal and -shm files), in a folder made 0700. Throws StoreError (store_error.h), before
+  /// anything is written, for a file that is not a consent store (a study database, another
+  /// application's SQLite file) or was written by a newer version.
   explicit ConsentStore(const std::string& path);
   ~ConsentStore();
   ConsentStore(const ConsentStore&) = delete;
   ConsentStore& operator=(const ConsentStore&) = delete;
 
   const std::string& path() const { return m_path; }
+  /// Non-empty when the existing file can be read by other users of the computer: says so and
+  /// how to make it private. The application shows it.
+  const std::string& permissionWarning() const { return m_warning; }
 
   /// Records a consent (signed now). Throws StoreError unless the name is non-empty, at least
   /// one item is agreed, and the experimenter confirmed.
@@ -48,6 +54,7 @@ class ConsentStore {
 
  private:
   std::string m_path;
+  std::string m_warning;
   std::string m_connection;
 };
 

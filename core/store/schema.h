@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,5 +21,17 @@ const std::vector<Migration>& migrations();
 
 /// The version a database has once every migration is applied.
 int latestSchemaVersion();
+
+/// PRAGMA application_id of a study database, "ACRL" in ASCII: set when it is created or
+/// migrated, so that the application knows its own files from other programs' SQLite files.
+constexpr std::int32_t kStudyApplicationId = 0x4143524C;
+/// PRAGMA application_id of a consent store, "ACRC" in ASCII.
+constexpr std::int32_t kConsentApplicationId = 0x41435243;
+/// The consent store's PRAGMA user_version (its one table has not changed yet).
+constexpr int kConsentSchemaVersion = 1;
+
+/// Every table a study database has had, in any version: a file without an application_id
+/// (written before there was one) is recognised as a study database by holding only these.
+const std::set<std::string>& studyTables();
 
 }  // namespace acrl::store

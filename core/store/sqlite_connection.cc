@@ -1,15 +1,117 @@
 #include "core/store/sqlite_connection.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <QDir>
 #include <QFileInfo>
 #include <QSqlError>
+#include <QUrl>
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 
 namespace acrl::store::detail {
 
-std::string openSqlite(const std::string& path, const std::string& prefix) {
+namespace {
+
+std::string connectionName(const std::string& prefix) {
   static std::atomic<int> counter{0};
-  const std::string connection = prefix + "-" + std::to_string(counter++);
+  return prefix + "-" + std::to_string(counter++);
+}
+
+// Opens `path` read-only through an SQLite URI, and reads its schema once (a file that is not
+// SQLite fails there). Returns the error text, empty on success.
+QString tryOpenReadOnly(const std::string& path, const std::string& connection, bool immutable) {
+  QUrl url = QUrl::fromLocalFile(QFileInfo(q(path)).absoluteFilePath());
+  url.setQuery(immutable ? "mode=ro&immutable=1" : "mode=ro");
+  QString why;
+  {
+    QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", q(connection));
+    db.setDatabaseName(url.toString(QUrl::FullyEncoded));
+    db.setConnectOptions("QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI;QSQLITE_BUSY_TIMEOUT=5000");
+    if (db.open()) {
+      QSqlQuery probe(db);
+      if (!probe.exec("SELECT COUNT(*) FROM sqlite_master") || !probe.next())
+        why = probe.lastError().text();
+    } else {
+      why = db.lastError().text();
+    }
+    if (why.isEmpty()) return why;
+    db.close();
+  }
+  QSqlDatabase::removeDatabase(q(connection));
+  return why.isEmpty() ? QString("unknown error") : why;
+}
+
+}  // namespace
+
+std::string openSqliteReadOnly(const std::string& path, const std::string& prefix) {
+  const std::string connection = connectionName(prefix);
+  const QString why = tryOpenReadOnly(path, connection, false);
+  if (why.isEmpty()) return connection;
+  // a write-ahead-logged file where no -shm can be made (a read-only folder or medium): nobody
+  // can write it there either, so it is read as immutable
+  if (tryOpenReadOnly(path, connection, true).isEmpty()) return connection;
+  throw StoreError(path + ": cannot be read as an SQLite database: " + why.toStdString());
+}
+
+SqliteIdentity inspectSqlite(const std::string& path) {
+  const std::string connection = openSqliteReadOnly(path, "acrl-inspect");
+  SqliteIdentity id;
+  QString why;
+  {
+    QSqlQuery query(database(connection));
+    if (query.exec("PRAGMA application_id") && query.next())
+      id.applicationId = static_cast<std::int32_t>(query.value(0).toLongLong());
+    else
+      why = query.lastError().text();
+    if (query.exec("PRAGMA user_version") && query.next())
+      id.userVersion = query.value(0).toInt();
+    else
+      why = query.lastError().text();
+    if (query.exec("SELECT name FROM sqlite_master WHERE type = 'table'")) {
+      while (query.next()) {
+        const std::string name = query.value(0).toString().toStdString();
+        if (name.rfind("sqlite_", 0) != 0) id.tables.insert(name);
+      }
+    } else {
+      why = query.lastError().text();
+    }
+  }
+  closeSqlite(connection);
+  if (!why.isEmpty())
+    throw StoreError(path + ": cannot be read as an SQLite database: " + why.toStdString());
+  return id;
+}
+
+std::string joinNames(const std::set<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+bool hasContent(const std::string& path) {
+  const QFileInfo file(q(path));
+  return file.exists() && (!file.isFile() || file.size() > 0);
+}
+
+void createPrivateFile(const std::string& path, bool privateFolder) {
+  const QFileInfo file(q(path));
+  const QString folder = file.absolutePath();
+  const bool folderExisted = QFileInfo::exists(folder);
+  if (!QDir().mkpath(folder))
+    throw StoreError(path + ": cannot create the folder " + folder.toStdString());
+  if (!folderExisted && privateFolder) ::chmod(QFile::encodeName(folder).constData(), 0700);
+  const int fd = ::open(QFile::encodeName(file.absoluteFilePath()).constData(),
+                        O_WRONLY | O_CREAT | O_CLOEXEC, 0600);
+  if (fd < 0) throw StoreError(path + ": cannot create: " + std::strerror(errno));
+  ::close(fd);
+}
+
+std::string openSqlite(const std::string& path, const std::string& prefix) {
+  const std::string connection = connectionName(prefix);
   const QFileInfo file(q(path));
   if (!QDir().mkpath(file.absolutePath()))
     throw StoreError(path + ": cannot create the folder " + file.absolutePath().toStdString());
@@ -27,6 +129,9 @@ std::string openSqlite(const std::string& path, const std::string& prefix) {
   try {
     // a file that is not SQLite fails here, on its first read
     execSql(connection, path, "PRAGMA foreign_keys = ON");
+    // deleted rows (a withdrawal) are overwritten, not left in free pages: set here, since
+    // builds of SQLite differ in their default
+    execSql(connection, path, "PRAGMA secure_delete = ON");
     {
       QSqlQuery mode(database(connection));
       if (!mode.exec("PRAGMA journal_mode = WAL") || !mode.next() ||

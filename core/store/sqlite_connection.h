@@ -7,6 +7,8 @@
 #include <QSqlQuery>
 #include <QString>
 #include <QVariant>
+#include <cstdint>
+#include <set>
 #include <string>
 
 #include "core/store/store_error.h"
@@ -20,8 +22,31 @@ inline QString q(const std::string& s) { return QString::fromStdString(s); }
 /// committed transaction survives the process being killed). Returns the connection name.
 /// Throws StoreError for a file that cannot be opened or is not an SQLite database.
 std::string openSqlite(const std::string& path, const std::string& prefix);
-/// Closes and forgets a connection made by openSqlite().
+/// Opens the existing SQLite file `path` read-only: nothing is ever written to it, its journal
+/// mode included. A write-ahead-logged file on a read-only medium or folder (where no -shm file
+/// can be made) is opened immutable. Throws StoreError for a file that cannot be read as SQLite.
+std::string openSqliteReadOnly(const std::string& path, const std::string& prefix);
+/// Closes and forgets a connection made by openSqlite() or openSqliteReadOnly().
 void closeSqlite(const std::string& connection);
+
+/// What an existing SQLite file says of itself, read through a read-only connection.
+struct SqliteIdentity {
+  std::int32_t applicationId = 0;
+  int userVersion = 0;
+  std::set<std::string> tables;  ///< its own tables, SQLite's internal ones left out
+};
+/// Reads `path`'s identity without writing anything. Throws StoreError for a file that cannot
+/// be read as SQLite.
+SqliteIdentity inspectSqlite(const std::string& path);
+/// "a, b, c" for a set of table names.
+std::string joinNames(const std::set<std::string>& names);
+
+/// Whether `path` holds something: a missing or empty file is a new one, ours to create.
+bool hasContent(const std::string& path);
+/// Creates `path` empty, readable by its owner only (SQLite gives its -wal and -shm files the
+/// same mode), with its folder; a folder made here is made 0700 when `privateFolder`. Leaves an
+/// existing file as it is.
+void createPrivateFile(const std::string& path, bool privateFolder);
 
 /// The connection's database handle.
 inline QSqlDatabase database(const std::string& connection) {

@@ -1,7 +1,12 @@
 #include "core/store/study_database.h"
 
+#include <stdlib.h>
+#include <unistd.h>
+
 #include <QDateTime>
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QSqlError>
 #include <QSqlQuery>
 #include <algorithm>
@@ -11,6 +16,7 @@
 
 #include "core/io/json.h"
 #include "core/random/rng.h"
+#include "core/store/database_lock.h"
 #include "core/store/schema.h"
 #include "core/store/sqlite_connection.h"
 #include "core/study/parameters.h"
@@ -27,8 +33,71 @@ std::string utcNow() {
   return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs).toStdString();
 }
 
-StudyDatabase::StudyDatabase(const std::string& path)
-    : m_path(path), m_connection(detail::openSqlite(path, "acrl-study")) {
+namespace {
+
+std::string hex32(std::int32_t v) {
+  char text[16];
+  std::snprintf(text, sizeof text, "0x%08X", static_cast<unsigned>(v));
+  return text;
+}
+
+// Throws StoreError unless the SQLite file `path` (it has content) is a study database this
+// build reads; an SQLite file without tables passes where `mayBeNew` (it is filled as a new one).
+void checkIsStudyFile(const std::string& path, bool mayBeNew) {
+  const detail::SqliteIdentity id = detail::inspectSqlite(path);
+  const std::string notOurs = path + ": an SQLite file, but not a study database";
+  const std::string unchanged = "; it was left unchanged";
+  const bool consent = id.applicationId == kConsentApplicationId ||
+                       (id.applicationId == 0 && id.tables == std::set<std::string>{"consents"});
+  if (consent) throw StoreError(notOurs + " (it is a consent store)" + unchanged);
+  if (id.applicationId == 0 && id.tables.empty() && id.userVersion == 0) {
+    if (mayBeNew) return;
+    throw StoreError(notOurs + " (it has no tables)" + unchanged);
+  }
+  if (id.applicationId != kStudyApplicationId) {
+    // written before study databases carried an application_id: known by their tables
+    const bool legacy =
+        id.applicationId == 0 && id.userVersion >= 1 && id.tables.count("runs") &&
+        std::includes(studyTables().begin(), studyTables().end(), id.tables.begin(),
+                      id.tables.end());
+    if (!legacy)
+      throw StoreError(notOurs + " (" +
+                       (id.applicationId != 0 ? "application_id " + hex32(id.applicationId) + ", "
+                                              : std::string()) +
+                       "tables: " + detail::joinNames(id.tables) + ")" + unchanged);
+  }
+  if (id.userVersion > latestSchemaVersion())
+    throw StoreError(path + ": written by a newer version of the application (schema " +
+                     std::to_string(id.userVersion) + ", this build knows up to " +
+                     std::to_string(latestSchemaVersion()) + ")" + unchanged);
+}
+
+void checkWritable(const std::string& path) {
+  const QByteArray file = QFile::encodeName(q(path));
+  const QByteArray folder = QFile::encodeName(QFileInfo(q(path)).absolutePath());
+  // SQLite needs the folder too, for the -wal and -shm files beside the database
+  if (::access(file.constData(), W_OK) != 0 || ::access(folder.constData(), W_OK) != 0)
+    throw ReadOnlyStoreError(path + " is read-only: open it for review, or copy it");
+}
+
+}  // namespace
+
+StudyDatabase::StudyDatabase(const std::string& path, OpenFor mode)
+    : m_path(path), m_readOnly(mode == OpenFor::kReading) {
+  if (m_readOnly) {
+    openForReading();
+    return;
+  }
+  // refused before anything is made or written, the lock file included
+  if (detail::hasContent(path)) checkIsStudyFile(path, true);
+  m_lock = std::make_unique<DatabaseLock>(path);
+  if (detail::hasContent(path)) {
+    checkIsStudyFile(path, true);  // another process may have made it meanwhile
+    checkWritable(path);
+  } else {
+    detail::createPrivateFile(path, false);
+  }
+  m_connection = detail::openSqlite(path, "acrl-study");
   try {
     migrate();
   } catch (...) {
@@ -37,13 +106,48 @@ StudyDatabase::StudyDatabase(const std::string& path)
   }
 }
 
-StudyDatabase::~StudyDatabase() { detail::closeSqlite(m_connection); }
+void StudyDatabase::openForReading() {
+  checkStudyDatabaseFile(m_path);
+  m_connection = detail::openSqliteReadOnly(m_path, "acrl-read");
+  try {
+    m_fileSchema = connectionSchemaVersion();
+    if (m_fileSchema == latestSchemaVersion()) return;
+    // never migrated in place: an older file is read from a migrated copy of its own, made
+    // through the read-only connection (VACUUM INTO), readable by its owner only
+    QByteArray name = QFile::encodeName(QDir::tempPath() + "/acrl-read-XXXXXX.sqlite");
+    const int fd = ::mkstemps(name.data(), 7);
+    if (fd < 0) throw StoreError(m_path + ": cannot make a temporary copy to read it");
+    ::close(fd);
+    m_copy = QFile::decodeName(name).toStdString();
+    QString into = QString::fromStdString(m_copy);
+    exec("VACUUM INTO '" + into.replace("'", "''").toStdString() + "'");
+    detail::closeSqlite(m_connection);
+    m_connection = detail::openSqlite(m_copy, "acrl-copy");
+    migrate();
+    detail::closeSqlite(m_connection);
+    m_connection = detail::openSqliteReadOnly(m_copy, "acrl-read");
+  } catch (...) {
+    detail::closeSqlite(m_connection);
+    for (const char* suffix : {"", "-wal", "-shm"}) QFile::remove(q(m_copy + suffix));
+    throw;
+  }
+}
+
+StudyDatabase::~StudyDatabase() {
+  detail::closeSqlite(m_connection);
+  if (!m_copy.empty())
+    for (const char* suffix : {"", "-wal", "-shm"}) QFile::remove(q(m_copy + suffix));
+}
 
 void StudyDatabase::exec(const std::string& sql) const {
   detail::execSql(m_connection, m_path, sql);
 }
 
 int StudyDatabase::schemaVersion() const {
+  return m_fileSchema >= 0 ? m_fileSchema : connectionSchemaVersion();
+}
+
+int StudyDatabase::connectionSchemaVersion() const {
   QSqlQuery query(detail::database(m_connection));
   if (!query.exec("PRAGMA user_version") || !query.next())
     throw StoreError(m_path +
@@ -63,13 +167,21 @@ void StudyDatabase::backUpBeforeMigrating(int version) {
 }
 
 void StudyDatabase::migrate() {
-  const int current = schemaVersion();
+  const int current = connectionSchemaVersion();
   if (current > latestSchemaVersion())
     throw StoreError(m_path + ": written by a newer version of the application (schema " +
                      std::to_string(current) + ", this build knows up to " +
                      std::to_string(latestSchemaVersion()) + ")");
-  if (current == latestSchemaVersion()) return;
-  if (current > 0) backUpBeforeMigrating(current);
+  const std::string ownId = "PRAGMA application_id = " + std::to_string(kStudyApplicationId);
+  if (current == latestSchemaVersion()) {
+    // a file from before the application_id: it says whose it is from now on
+    QSqlQuery id(detail::database(m_connection));
+    if (!id.exec("PRAGMA application_id") || !id.next() ||
+        id.value(0).toLongLong() != kStudyApplicationId)
+      exec(ownId);
+    return;
+  }
+  if (current > 0 && m_copy.empty()) backUpBeforeMigrating(current);
   // a migration may rebuild a table that others reference: foreign keys are off while the
   // migrations run (SQLite ignores the pragma inside a transaction), and checked afterwards
   exec("PRAGMA foreign_keys = OFF");
@@ -78,6 +190,7 @@ void StudyDatabase::migrate() {
     Transaction tx(detail::database(m_connection), m_path);
     for (const std::string& sql : m.statements) exec(sql);
     exec("PRAGMA user_version = " + std::to_string(m.version));
+    exec(ownId);
     tx.commit();
   }
   exec("PRAGMA foreign_keys = ON");
@@ -551,21 +664,99 @@ std::int64_t StudyDatabase::startParticipantRun(std::int64_t participantId, int 
   return id;
 }
 
-void StudyDatabase::withdrawParticipant(std::int64_t participantId) {
+namespace {
+
+// The copies `path.schemaN.bak` that migrations left beside `path`.
+std::vector<std::string> backupsOf(const std::string& path) {
+  const QFileInfo file(q(path));
+  const QString prefix = file.fileName() + ".schema";
+  std::vector<std::string> out;
+  for (const QFileInfo& f : QDir(file.absolutePath()).entryInfoList(QDir::Files, QDir::Name)) {
+    const QString name = f.fileName();
+    if (!name.startsWith(prefix) || !name.endsWith(".bak")) continue;
+    bool number = false;
+    name.mid(prefix.size(), name.size() - prefix.size() - 4).toInt(&number);
+    if (number) out.push_back(f.absoluteFilePath().toStdString());
+  }
+  return out;
+}
+
+// Erases the participant `code`'s runs, with everything that hangs on them, and their notes
+// from a migration's copy, then rewrites it whole (VACUUM), so that no page keeps them. A copy
+// that cannot be cleaned is removed. Returns what was done, for the experimenter.
+std::string eraseFromBackup(const std::string& backup, const std::string& code) {
+  std::string why;
+  try {
+    if (!detail::inspectSqlite(backup).tables.count("participants")) return {};  // schema 1
+    const std::string connection = detail::openSqlite(backup, "acrl-backup");
+    try {
+      const QSqlDatabase db = detail::database(connection);
+      const QString runsOf =
+          "(SELECT r.id FROM runs r JOIN participants p ON p.id = r.participant_id WHERE "
+          "p.code = ?)";
+      for (const char* table : {"steps", "presses", "emg_samples", "calibrations", "run_notes"})
+        Statement(db, backup, QString("DELETE FROM %1 WHERE run_id IN ").arg(table) + runsOf)
+            .bind(q(code))
+            .run();
+      Statement(db, backup,
+                "DELETE FROM runs WHERE participant_id IN (SELECT id FROM participants WHERE "
+                "code = ?)")
+          .bind(q(code))
+          .run();
+      Statement(db, backup,
+                "UPDATE participants SET status = 'withdrawn', note = NULL, comments = NULL "
+                "WHERE code = ?")
+          .bind(q(code))
+          .run();
+      detail::execSql(connection, backup, "PRAGMA journal_mode = DELETE");
+      detail::execSql(connection, backup, "VACUUM");
+    } catch (...) {
+      detail::closeSqlite(connection);
+      throw;
+    }
+    detail::closeSqlite(connection);
+    return "The participant's runs were erased from the earlier copy " + backup + " too.";
+  } catch (const StoreError& e) {
+    why = e.what();
+  }
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) QFile::remove(q(backup + suffix));
+  return "The earlier copy " + backup + " was removed: it held the participant's runs and " +
+         "could not be cleaned (" + why + ").";
+}
+
+}  // namespace
+
+std::vector<std::string> StudyDatabase::withdrawParticipant(std::int64_t participantId) {
+  const std::string code = participant(participantId).code;
   QSqlDatabase db = detail::database(m_connection);
-  Transaction tx(db, m_path);
-  // the cascades take the runs' steps, presses, EMG, calibrations and notes with them
-  Statement runsOf(db, m_path, "DELETE FROM runs WHERE participant_id = ?");
-  runsOf.bind(QVariant::fromValue<qlonglong>(participantId));
-  runsOf.run();
-  Statement mark(
-      db, m_path,
-      "UPDATE participants SET status = 'withdrawn', note = NULL, comments = NULL WHERE id = ?");
-  mark.bind(QVariant::fromValue<qlonglong>(participantId));
-  mark.run();
-  if (mark.query().numRowsAffected() != 1)
-    throw StoreError(m_path + ": no participant " + std::to_string(participantId));
-  tx.commit();
+  {
+    Transaction tx(db, m_path);
+    // the cascades take the runs' steps, presses, EMG, calibrations and notes with them;
+    // secure_delete (set at open) overwrites their content
+    Statement runsOf(db, m_path, "DELETE FROM runs WHERE participant_id = ?");
+    runsOf.bind(QVariant::fromValue<qlonglong>(participantId));
+    runsOf.run();
+    Statement mark(
+        db, m_path,
+        "UPDATE participants SET status = 'withdrawn', note = NULL, comments = NULL WHERE id = ?");
+    mark.bind(QVariant::fromValue<qlonglong>(participantId));
+    mark.run();
+    if (mark.query().numRowsAffected() != 1)
+      throw StoreError(m_path + ": no participant " + std::to_string(participantId));
+    tx.commit();
+  }
+  std::vector<std::string> said;
+  // the write-ahead log still holds the pages as they were before: fold it in and empty it
+  QSqlQuery checkpoint(db);
+  if (!checkpoint.exec("PRAGMA wal_checkpoint(TRUNCATE)") || !checkpoint.next() ||
+      checkpoint.value(0).toInt() != 0)
+    said.push_back(m_path + "-wal could not be emptied now (another connection is reading); "
+                            "it is when the database is closed.");
+  for (const std::string& backup : backupsOf(m_path)) {
+    const std::string done = eraseFromBackup(backup, code);
+    if (!done.empty()) said.push_back(done);
+  }
+  return said;
 }
 
 std::vector<StepRecord> StudyDatabase::steps(std::int64_t runId) const {
@@ -638,28 +829,7 @@ void checkStudyDatabaseFile(const std::string& path) {
   if (std::filesystem::file_size(path, ec) == 0)
     throw StoreError(path + ": empty, not a study database");
 
-  static std::atomic<int> counter{0};
-  const QString connection = "acrl-check-" + QString::number(counter++);
-  int schema = -1;
-  QString why;
-  {
-    QSqlDatabase db = QSqlDatabase::addDatabase("QSQLITE", connection);
-    db.setDatabaseName(q(path));
-    db.setConnectOptions("QSQLITE_OPEN_READONLY;QSQLITE_BUSY_TIMEOUT=5000");
-    if (db.open()) {
-      QSqlQuery query(db);
-      if (query.exec("PRAGMA user_version") && query.next())
-        schema = query.value(0).toInt();
-      else
-        why = query.lastError().text();
-    } else {
-      why = db.lastError().text();
-    }
-  }
-  QSqlDatabase::removeDatabase(connection);
-  if (schema < 0)
-    throw StoreError(path + ": cannot be read as an SQLite database: " + why.toStdString());
-  if (schema == 0) throw StoreError(path + ": an SQLite file, but not a study database");
+  checkIsStudyFile(path, false);
 }
 
 }  // namespace acrl::store

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,6 +12,8 @@
 #include "core/study/step_record.h"
 
 namespace acrl::store {
+
+class DatabaseLock;
 
 /// What is known of a run when it starts.
 struct RunInfo {
@@ -88,16 +91,33 @@ struct RunNote {
 /// that created it. Open one instance per thread on the same file.
 class StudyDatabase {
  public:
-  /// Opens `path`, creating it (and its folder) if needed, and brings the schema up to date;
-  /// before upgrading a file of an older schema N it keeps a copy, `path.schemaN.bak`.
-  /// Throws StoreError for a file that is not an SQLite database, cannot be written, or was
-  /// written by a newer version of the application.
-  explicit StudyDatabase(const std::string& path);
+  /// Writing holds the database for this process (DatabaseLock); reading never writes to it.
+  enum class OpenFor { kWriting, kReading };
+
+  /// Opens `path` for writing: creates it (and its folder) if it is missing or empty, readable
+  /// by its owner only, takes the one-writer lock, and brings the schema up to date; before
+  /// upgrading a file of an older schema N it keeps a copy, `path.schemaN.bak`.
+  ///
+  /// Opened for reading (review, report, export), the file must exist; it is opened
+  /// read-only (a read-only file, folder or medium will do), never locked and never migrated:
+  /// an older schema is read from a migrated copy in the temporary folder, removed on close.
+  ///
+  /// Either way, a file that is SQLite but not a study database (another application's, the
+  /// consent store) or was written by a newer version of the application is refused before
+  /// anything is written to it. Throws StoreError for those and for a file that is not SQLite
+  /// or cannot be written; DatabaseInUseError when another process writes it;
+  /// ReadOnlyStoreError when it is opened for writing where it cannot be written.
+  explicit StudyDatabase(const std::string& path, OpenFor mode = OpenFor::kWriting);
   ~StudyDatabase();
   StudyDatabase(const StudyDatabase&) = delete;
   StudyDatabase& operator=(const StudyDatabase&) = delete;
 
   const std::string& path() const { return m_path; }
+  /// The file the connection reads: path(), or the migrated copy of an older file opened for
+  /// reading.
+  const std::string& sqliteFile() const { return m_copy.empty() ? m_path : m_copy; }
+  bool readOnly() const { return m_readOnly; }
+  /// The file's schema version (an older file opened for reading keeps its own).
   int schemaVersion() const;
 
   /// Marks every run still 'running' as 'interrupted': called once when the application
@@ -143,8 +163,11 @@ class StudyDatabase {
   std::int64_t startParticipantRun(std::int64_t participantId, int position, RunInfo info);
   /// Withdrawal: deletes every run of the participant, with its steps, presses, EMG,
   /// calibrations and notes, in one transaction; keeps the code, marked 'withdrawn', so that it
-  /// is never given out again.
-  void withdrawParticipant(std::int64_t participantId);
+  /// is never given out again. Nothing stays recoverable: deleted content is overwritten
+  /// (secure_delete), the write-ahead log is emptied, and the participant's rows are erased
+  /// from the copies migrations left (`path.schemaN.bak`), or a copy that cannot be cleaned is
+  /// removed. Returns what was done beyond the database itself, a sentence each.
+  std::vector<std::string> withdrawParticipant(std::int64_t participantId);
 
   /// Every run, or a study's runs (planned ones included), in id order.
   std::vector<RunRow> runs(std::int64_t studyId = 0) const;
@@ -162,19 +185,25 @@ class StudyDatabase {
   std::vector<RunNote> notes(std::int64_t runId) const;
 
  private:
+  void openForReading();
   void migrate();
+  int connectionSchemaVersion() const;
   // runs whose `column` equals `value`, or every run for an empty column
   std::vector<RunRow> selectRuns(const char* column, std::int64_t value) const;
   void backUpBeforeMigrating(int version);
   void exec(const std::string& sql) const;
 
   std::string m_path;
+  bool m_readOnly = false;
+  std::unique_ptr<DatabaseLock> m_lock;  // held while writing
+  std::string m_copy;                    // the migrated copy of an older file being read
+  int m_fileSchema = -1;                 // that file's own version
   std::string m_connection;  // QSqlDatabase connection name, unique per instance
 };
 
-/// Throws StoreError, naming `path`, unless it is an existing study database: checked before
-/// StudyDatabase opens it, which would create a missing file and add its tables to any SQLite
-/// file (the consent store's among them). Reads it through a read-only connection.
+/// Throws StoreError, naming `path`, unless it is an existing study database this build can
+/// read (not another application's SQLite file, not the consent store, not newer). Reads it
+/// through a read-only connection and writes nothing.
 void checkStudyDatabaseFile(const std::string& path);
 
 /// Current UTC time as ISO 8601 with milliseconds, "2026-12-12T22:47:04.123Z".

@@ -155,7 +155,7 @@ struct ParameterVersion {
 // Every parameters version of the studies (StudyDatabase gives only the current one), read on a
 // connection of its own to the same file.
 std::vector<ParameterVersion> parameterVersions(const std::string& path, std::int64_t studyId) {
-  const std::string connection = detail::openSqlite(path, "acrl-export");
+  const std::string connection = detail::openSqliteReadOnly(path, "acrl-export");
   std::vector<ParameterVersion> out;
   try {
     detail::Statement s(detail::database(connection), path,
@@ -231,7 +231,7 @@ class Exporter {
     m_summary.studies = out.rows();
 
     CsvFileOut versions(m_outDir / "study_parameters.csv", kStudyParametersHeader);
-    for (const ParameterVersion& v : parameterVersions(m_db.path(), m_studyId)) {
+    for (const ParameterVersion& v : parameterVersions(m_db.sqliteFile(), m_studyId)) {
       text(versions.row(), studyName(v.studyId));
       versions.row().field(v.version);
       text(versions.row(), v.createdUtc);

@@ -11,3 +11,4 @@ target_link_libraries(test_consent PRIVATE acrl_options acrl_store acrl_resource
 set_target_properties(test_consent PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 gtest_discover_tests(test_consent PROPERTIES LABELS store DISCOVERY_TIMEOUT 60)
 acrl_add_test(test_study_export SOURCES test_study_export.cc LIBS acrl_store LABELS store)
+acrl_add_test(test_store_files SOURCES test_store_files.cc LIBS acrl_store LABELS store)

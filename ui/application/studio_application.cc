@@ -46,7 +46,8 @@ bool StudioApplication::start() {
     return true;
   }
   MainWindowOptions windowOptions;
-  if (!loadParameters(windowOptions) || !openStores()) return false;
+  // a database that cannot be written here may have been opened for review instead
+  if (!loadParameters(windowOptions) || !openStores()) return !m_review.isNull();
   windowOptions.conditionCode = m_options.conditionCode;
   windowOptions.seed = m_options.seed;
   windowOptions.version = QCoreApplication::applicationVersion();
@@ -88,12 +89,36 @@ bool StudioApplication::openStores() {
   try {
     m_database = std::make_unique<store::StudyDatabase>(m_options.databasePath.toStdString());
     m_interrupted = m_database->markInterruptedRuns();
+  } catch (const store::StoreError& e) {
+    // held by another program, or read-only here: it can still be reviewed
+    const bool reviewable = dynamic_cast<const store::DatabaseInUseError*>(&e) ||
+                            dynamic_cast<const store::ReadOnlyStoreError*>(&e);
+    if (!reviewable)
+      return failStart(tr("Cannot open the study database %1:\n%2")
+                           .arg(m_options.databasePath, QString::fromStdString(e.what())));
+    std::fprintf(stderr, "acrl-studio: %s\n", e.what());
+    QMessageBox box(QMessageBox::Warning, tr("ACRL Studio"),
+                    tr("The study database cannot be opened for sessions here:\n%1")
+                        .arg(QString::fromStdString(e.what())));
+    QPushButton* review = box.addButton(tr("Open for review"), QMessageBox::AcceptRole);
+    box.addButton(tr("Quit"), QMessageBox::RejectRole);
+    box.exec();
+    if (box.clickedButton() == review) openReview(m_options.databasePath);  // read-only
+    return false;
   } catch (const std::exception& e) {
     return failStart(tr("Cannot open the study database %1:\n%2")
                          .arg(m_options.databasePath, QString::fromStdString(e.what())));
   }
   try {
     m_consent = std::make_unique<store::ConsentStore>(m_options.consentPath.toStdString());
+    if (!m_consent->permissionWarning().empty()) {
+      std::fprintf(stderr, "acrl-studio: %s\n", m_consent->permissionWarning().c_str());
+      auto* box = new QMessageBox(QMessageBox::Warning, tr("Consent records"),
+                                  QString::fromStdString(m_consent->permissionWarning()),
+                                  QMessageBox::Ok);
+      box->setAttribute(Qt::WA_DeleteOnClose);
+      box->open();  // not modal to the event loop: the start goes on behind it
+    }
   } catch (const std::exception& e) {
     return failStart(tr("Cannot open the consent records %1:\n%2")
                          .arg(m_options.consentPath, QString::fromStdString(e.what())));

@@ -201,8 +201,9 @@ bool ReviewWindow::openDatabase(const QString& path) {
     return false;
   }
   try {
-    store::checkStudyDatabaseFile(path.toStdString());  // never a consent file, never a new file
-    m_db = std::make_unique<store::StudyDatabase>(path.toStdString());
+    // read-only: never a consent file or a new one, never migrated; a read-only medium will do
+    m_db = std::make_unique<store::StudyDatabase>(path.toStdString(),
+                                                  store::StudyDatabase::OpenFor::kReading);
     m_runRows = m_db->runs();
   } catch (const std::exception& e) {
     m_problems << tr("Cannot read %1: %2").arg(path, qs(e.what()));
