@@ -62,8 +62,7 @@ void checkIsConsentFile(const std::string& path) {
   const std::string unchanged = "; it was left unchanged";
   // a study database is not a consent store: refuse it rather than mix identities in
   if (id.applicationId == kStudyApplicationId || id.tables.count("runs"))
-    throw StoreError(path +
-                     ": this is a study database; consent records need a file of their own" +
+    throw StoreError(path + ": this is a study database; consent records need a file of their own" +
                      unchanged);
   const bool ours = id.applicationId == kConsentApplicationId ||
                     (id.applicationId == 0 &&  // written before there was an application_id
@@ -88,8 +87,10 @@ std::string othersCanRead(const std::string& path) {
     return {};
   char mode[8];
   std::snprintf(mode, sizeof mode, "%03o", static_cast<unsigned>(st.st_mode & 0777));
-  return path + " holds participants' names and can be read by other users of this computer "
-                "(mode " + mode + "); make it private with: chmod 600 " + path;
+  return path +
+         " holds participants' names and can be read by other users of this computer "
+         "(mode " +
+         mode + "); make it private with: chmod 600 " + path;
 }
 
 }  // namespace

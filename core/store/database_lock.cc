@@ -43,16 +43,22 @@ std::string hostName() {
 // What the holder wrote in its lock file, as one line: "acrl-studio (PID 123 on lab-pc, since
 // 2026-12-18T13:02:15Z)".
 std::string holderOf(int fd) {
-  char text[512] = {};
-  const ssize_t n = ::pread(fd, text, sizeof text - 1, 0);
-  std::string holder = n > 0 ? std::string(text, static_cast<std::size_t>(n)) : std::string();
-  while (!holder.empty() && (holder.back() == '\n' || holder.back() == '\r')) holder.pop_back();
-  return holder.empty() ? "another program (it has not said which yet)" : holder;
+  // a holder that has just taken the lock writes its line right after: wait for it a little
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    char text[512] = {};
+    const ssize_t n = ::pread(fd, text, sizeof text - 1, 0);
+    std::string holder = n > 0 ? std::string(text, static_cast<std::size_t>(n)) : std::string();
+    if (!holder.empty() && holder.back() == '\n') {
+      holder.pop_back();
+      return holder;
+    }
+    ::usleep(10000);
+  }
+  return "another program (it has not said which)";
 }
 
 void sayWhoHolds(int fd) {
-  const std::string since =
-      QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+  const std::string since = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
   const std::string text = programName() + " (PID " + std::to_string(::getpid()) + " on " +
                            hostName() + ", since " + since + ")\n";
   if (::ftruncate(fd, 0) == 0 && ::pwrite(fd, text.data(), text.size(), 0) > 0) ::fsync(fd);
@@ -70,7 +76,9 @@ void DatabaseLock::setProgramName(const std::string& name) {
 DatabaseLock::DatabaseLock(const std::string& databasePath) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  const fs::path file = fs::absolute(databasePath, ec).lexically_normal();
+  // one lock for one file, whatever symbolic links its path goes through
+  fs::path file = fs::weakly_canonical(fs::absolute(databasePath, ec), ec);
+  if (ec) file = fs::absolute(databasePath, ec).lexically_normal();
   m_key = lockFilePath(file.string());
   const std::lock_guard<std::mutex> guard(registryMutex());
   Held& held = registry()[m_key];

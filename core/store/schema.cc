@@ -178,8 +178,8 @@ int latestSchemaVersion() { return migrations().back().version; }
 
 const std::set<std::string>& studyTables() {
   static const std::set<std::string> tables = {
-      "runs",         "steps",   "presses",          "emg_samples", "calibrations",
-      "run_notes",    "studies", "study_parameters", "participants"};
+      "runs",      "steps",   "presses",          "emg_samples", "calibrations",
+      "run_notes", "studies", "study_parameters", "participants"};
   return tables;
 }
 

@@ -56,10 +56,9 @@ void checkIsStudyFile(const std::string& path, bool mayBeNew) {
   }
   if (id.applicationId != kStudyApplicationId) {
     // written before study databases carried an application_id: known by their tables
-    const bool legacy =
-        id.applicationId == 0 && id.userVersion >= 1 && id.tables.count("runs") &&
-        std::includes(studyTables().begin(), studyTables().end(), id.tables.begin(),
-                      id.tables.end());
+    const bool legacy = id.applicationId == 0 && id.userVersion >= 1 && id.tables.count("runs") &&
+                        std::includes(studyTables().begin(), studyTables().end(), id.tables.begin(),
+                                      id.tables.end());
     if (!legacy)
       throw StoreError(notOurs + " (" +
                        (id.applicationId != 0 ? "application_id " + hex32(id.applicationId) + ", "
@@ -750,8 +749,9 @@ std::vector<std::string> StudyDatabase::withdrawParticipant(std::int64_t partici
   QSqlQuery checkpoint(db);
   if (!checkpoint.exec("PRAGMA wal_checkpoint(TRUNCATE)") || !checkpoint.next() ||
       checkpoint.value(0).toInt() != 0)
-    said.push_back(m_path + "-wal could not be emptied now (another connection is reading); "
-                            "it is when the database is closed.");
+    said.push_back(m_path +
+                   "-wal could not be emptied now (another connection is reading); "
+                   "it is when the database is closed.");
   for (const std::string& backup : backupsOf(m_path)) {
     const std::string done = eraseFromBackup(backup, code);
     if (!done.empty()) said.push_back(done);

@@ -198,7 +198,7 @@ class StudyDatabase {
   std::unique_ptr<DatabaseLock> m_lock;  // held while writing
   std::string m_copy;                    // the migrated copy of an older file being read
   int m_fileSchema = -1;                 // that file's own version
-  std::string m_connection;  // QSqlDatabase connection name, unique per instance
+  std::string m_connection;              // QSqlDatabase connection name, unique per instance
 };
 
 /// Throws StoreError, naming `path`, unless it is an existing study database this build can

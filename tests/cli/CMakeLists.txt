@@ -9,8 +9,8 @@ add_dependencies(test_cli_report acrl-cli)
 acrl_add_test(test_cli_demo SOURCES test_cli_demo.cc LIBS acrl_store acrl_io LABELS cli)
 add_dependencies(test_cli_demo acrl-cli)
 # every command that opens a study database, against foreign, read-only and busy files
-acrl_add_test(test_cli_database_files SOURCES test_cli_database_files.cc LIBS acrl_store acrl_io
-              LABELS cli)
+acrl_add_test(test_cli_database_files SOURCES test_cli_database_files.cc
+              LIBS acrl_store acrl_io acrl_ui_application LABELS cli)
 target_compile_definitions(test_cli_database_files PRIVATE
                            ACRL_STUDIO_PATH="$<$<TARGET_EXISTS:acrl-studio>:$<TARGET_FILE:acrl-studio>>")
 add_dependencies(test_cli_database_files acrl-cli)

@@ -9,12 +9,13 @@
 
 #include <gtest/gtest.h>
 
+#include <QApplication>
 #include <QCryptographicHash>
 #include <QFile>
 #include <QProcess>
 #include <QSqlDatabase>
 #include <QSqlQuery>
-#include <QThread>
+#include <QStandardPaths>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +25,9 @@
 #include "core/io/text_file.h"
 #include "core/store/study_database.h"
 #include "tests/io/temp_dir.h"
+#include "tests/ui/modal_answer.h"
+#include "ui/application/studio_application.h"
+#include "ui/review/review_window.h"
 
 namespace acrl {
 namespace {
@@ -67,10 +71,9 @@ Outcome cli(const QStringList& args, const fs::path& home) {
 // The same, as the user nobody when this is root (permissions do not hold for root).
 Outcome cliAsOtherUser(const QStringList& args, const fs::path& home) {
   if (::geteuid() != 0) return cli(args, home);
-  return runToEnd("setpriv",
-                  QStringList{"--reuid=65534", "--regid=65534", "--clear-groups", ACRL_CLI_PATH} +
-                      args,
-                  home);
+  return runToEnd(
+      "setpriv",
+      QStringList{"--reuid=65534", "--regid=65534", "--clear-groups", ACRL_CLI_PATH} + args, home);
 }
 
 // Starts acrl-studio, waits until it has said something on stderr (a refused start says why
@@ -80,9 +83,9 @@ std::string studioSays(const QStringList& args, const fs::path& home, int waitMs
   QProcess p;
   p.setProcessEnvironment(environmentIn(home));
   if (asOtherUser && ::geteuid() == 0)
-    p.start("setpriv",
-            QStringList{"--reuid=65534", "--regid=65534", "--clear-groups", ACRL_STUDIO_PATH} +
-                args);
+    p.start(
+        "setpriv",
+        QStringList{"--reuid=65534", "--regid=65534", "--clear-groups", ACRL_STUDIO_PATH} + args);
   else
     p.start(ACRL_STUDIO_PATH, args);
   if (!p.waitForStarted(10000)) return "did not start";
@@ -187,9 +190,9 @@ TEST(CliDatabaseFiles, AnotherProgramsSqliteFileIsRefusedByEveryCommandAndLeftUn
 
 // A small demo study at `file`.
 void makeStudy(const fs::path& file, const fs::path& home) {
-  const Outcome o = cli({"demo-study", "--db", arg(file), "--participants", "1", "--seeds", "1",
-                         "--steps", "1000"},
-                        home);
+  const Outcome o = cli(
+      {"demo-study", "--db", arg(file), "--participants", "1", "--seeds", "1", "--steps", "1000"},
+      home);
   ASSERT_EQ(o.exit, 0) << o.err;
 }
 
@@ -210,8 +213,8 @@ TEST(CliDatabaseFiles, AReadOnlyDatabaseIsReportedExportedAndReviewedButNotWritt
   const QByteArray before = sha256(file);
   const std::set<std::string> files = listing(folder);
 
-  Outcome o = cliAsOtherUser({"report", "--db", arg(file), "--out", arg(out / "report")},
-                             dir.path());
+  Outcome o =
+      cliAsOtherUser({"report", "--db", arg(file), "--out", arg(out / "report")}, dir.path());
   EXPECT_EQ(o.exit, 0) << o.err;
   EXPECT_TRUE(fs::is_directory(out / "report") && !fs::is_empty(out / "report"));
   o = cliAsOtherUser({"export", "--db", arg(file), "--out", arg(out / "export")}, dir.path());
@@ -222,9 +225,8 @@ TEST(CliDatabaseFiles, AReadOnlyDatabaseIsReportedExportedAndReviewedButNotWritt
   EXPECT_EQ(o.exit, 1) << o.err;
   EXPECT_TRUE(says(o.err, file.string() + " is read-only: open it for review, or copy it"))
       << o.err;
-  const std::string err =
-      studioSays({"--database", arg(file), "--consent", arg(out / "consent.sqlite")}, dir.path(),
-                 20000, true);
+  const std::string err = studioSays(
+      {"--database", arg(file), "--consent", arg(out / "consent.sqlite")}, dir.path(), 20000, true);
   EXPECT_TRUE(says(err, file.string() + " is read-only: open it for review, or copy it")) << err;
   EXPECT_EQ(sha256(file), before);
   EXPECT_EQ(listing(folder), files);
@@ -315,13 +317,59 @@ TEST(CliDatabaseFiles, ASecondWriterIsToldWhoHoldsTheDatabaseAndAKilledDemoKeeps
   EXPECT_EQ(completeRuns(file), 5);
 }
 
+// The application object in this process, on the offscreen platform.
+QApplication& application() {
+  static int argc = 1;
+  static char name[] = "test_cli_database_files";
+  static char* argv[] = {name, nullptr};
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  QStandardPaths::setTestModeEnabled(true);
+  // never destroyed: at exit it would outlive QtSql's own statics
+  static QApplication* app = new QApplication(argc, argv);
+  return *app;
+}
+
+TEST(CliDatabaseFiles, TheApplicationOnADatabaseHeldElsewhereSaysWhoAndOffersReview) {
+  application();
+  const test::TempDir dir("cli-db-offer");
+  const fs::path file = dir.path() / "live.sqlite";
+  QProcess demo;
+  demo.setProcessEnvironment(environmentIn(dir.path()));
+  demo.start(ACRL_CLI_PATH, {"demo-study", "--db", arg(file), "--participants", "400", "--seeds",
+                             "0", "--steps", "2000"});
+  ASSERT_TRUE(demo.waitForStarted(10000));
+  ASSERT_TRUE(waitForLock(file, demo.processId()));
+  ui::StudioOptions o;
+  o.databasePath = arg(file);
+  o.consentPath = arg(dir.path() / "consent.sqlite");
+  QString shown;
+  test::whenModal([&shown](QWidget& modal) {
+    if (auto* box = qobject_cast<QMessageBox*>(&modal)) shown = box->text();
+    test::clickBoxButton(modal, QMessageBox::AcceptRole);  // "Open for review"
+  });
+  ui::StudioApplication app(o);
+  EXPECT_TRUE(app.start());  // it goes on, as a review
+  EXPECT_TRUE(shown.contains("is open for writing in acrl-cli demo-study (PID " +
+                             QString::number(demo.processId())))
+      << shown.toStdString();
+  EXPECT_TRUE(app.mainWindow() == nullptr);
+  ASSERT_TRUE(app.reviewWindow() != nullptr);
+  EXPECT_TRUE(app.reviewWindow()->isVisible());
+  EXPECT_TRUE(app.reviewWindow()->windowTitle().contains("live.sqlite"))
+      << app.reviewWindow()->windowTitle().toStdString();
+  EXPECT_FALSE(fs::exists(dir.path() / "consent.sqlite"));
+  EXPECT_EQ(demo.state(), QProcess::Running);
+  demo.kill();
+  demo.waitForFinished(10000);
+}
+
 TEST(CliDatabaseFiles, TwoDemoStudiesAtOnceGiveOneStudyAndAClearRefusal) {
   const test::TempDir dir("cli-db-concurrent");
   for (int round = 0; round < 4; ++round) {
     SCOPED_TRACE("round " + std::to_string(round));
     const fs::path file = dir.path() / ("demo" + std::to_string(round) + ".sqlite");
-    QStringList args{"demo-study", "--db", arg(file), "--participants", "3", "--seeds", "2",
-                     "--steps", "3000"};
+    QStringList args{"demo-study", "--db",    arg(file), "--participants", "3", "--seeds",
+                     "2",          "--steps", "3000"};
     if (round % 2) args << "--force";
     QProcess a, b;
     a.setProcessEnvironment(environmentIn(dir.path()));

@@ -166,8 +166,9 @@ TEST_F(StoreFilesTest, EachStoreCarriesItsOwnApplicationIdAndRefusesTheOther) {
   const QByteArray consentBefore = sha256(consent), studyBefore = sha256(study);
   EXPECT_NE(errorOf([&] { StudyDatabase db(consent); }).find("it is a consent store"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { StudyDatabase db(consent, StudyDatabase::OpenFor::kReading); })
-                .find("it is a consent store"),
+  EXPECT_NE(errorOf([&] {
+              StudyDatabase db(consent, StudyDatabase::OpenFor::kReading);
+            }).find("it is a consent store"),
             std::string::npos);
   EXPECT_NE(errorOf([&] { ConsentStore c(study); }).find("consent records need a file"),
             std::string::npos);
@@ -182,8 +183,9 @@ TEST_F(StoreFilesTest, OursButNewerIsRefusedBeforeAnythingIsWritten) {
   const QByteArray before = sha256(path);
   const std::set<std::string> files = listing(m_dir);
   EXPECT_NE(errorOf([&] { StudyDatabase db(path); }).find("newer version"), std::string::npos);
-  EXPECT_NE(errorOf([&] { StudyDatabase db(path, StudyDatabase::OpenFor::kReading); })
-                .find("newer version"),
+  EXPECT_NE(errorOf([&] {
+              StudyDatabase db(path, StudyDatabase::OpenFor::kReading);
+            }).find("newer version"),
             std::string::npos);
   EXPECT_EQ(sha256(path), before);  // not switched to WAL either
   EXPECT_EQ(listing(m_dir), files);
@@ -202,16 +204,18 @@ void makeSchema2Study(const std::string& path, double mark, double kept, const s
   sql.push_back("INSERT INTO study_parameters VALUES (1, 1, '{}', '2026-01-01T00:00:00Z')");
   const char* codes[] = {"P-WDRN", "P-KEEP"};
   for (int p = 1; p <= 2; ++p) {
-    sql.push_back("INSERT INTO participants (id, study_id, code, enrol_index, condition_order, "
-                  "note, status, enrolled_utc) VALUES (" +
-                  std::to_string(p) + ", 1, '" + codes[p - 1] + "', " + std::to_string(p - 1) +
-                  ", 0, 'a note', 'active', '2026-01-01T00:00:00Z')");
-    sql.push_back("INSERT INTO runs (id, study_id, participant_id, order_position, kind, "
-                  "condition, seed, parameters, parameters_version, software_version, arm, "
-                  "emg_source, feedback_source, steps_planned, started_utc, status) VALUES (" +
-                  std::to_string(p) + ", 1, " + std::to_string(p) +
-                  ", 0, 'session', 'C', 1, '{}', 1, 'old', 'kinematic', 'simulated', 'none', "
-                  "40, '2026-01-01T00:00:00Z', 'complete')");
+    sql.push_back(
+        "INSERT INTO participants (id, study_id, code, enrol_index, condition_order, "
+        "note, status, enrolled_utc) VALUES (" +
+        std::to_string(p) + ", 1, '" + codes[p - 1] + "', " + std::to_string(p - 1) +
+        ", 0, 'a note', 'active', '2026-01-01T00:00:00Z')");
+    sql.push_back(
+        "INSERT INTO runs (id, study_id, participant_id, order_position, kind, "
+        "condition, seed, parameters, parameters_version, software_version, arm, "
+        "emg_source, feedback_source, steps_planned, started_utc, status) VALUES (" +
+        std::to_string(p) + ", 1, " + std::to_string(p) +
+        ", 0, 'session', 'C', 1, '{}', 1, 'old', 'kinematic', 'simulated', 'none', "
+        "40, '2026-01-01T00:00:00Z', 'complete')");
     char value[64];
     std::snprintf(value, sizeof value, "%.17g", p == 1 ? mark : kept);
     for (int t = 0; t < 40; ++t)
@@ -350,8 +354,8 @@ TEST_F(StoreFilesTest, OneProcessWritesAtATimeAndTheOtherIsToldWhoHoldsIt) {
       throw StoreError(std::string("not DatabaseInUseError: ") + e.what());
     }
   });
-  EXPECT_NE(said.find(path + " is open for writing in lock-holder (PID " +
-                      std::to_string(holder) + " on "),
+  EXPECT_NE(said.find(path + " is open for writing in lock-holder (PID " + std::to_string(holder) +
+                      " on "),
             std::string::npos)
       << said;
   EXPECT_NE(said.find(", since 20"), std::string::npos) << said;
@@ -366,8 +370,7 @@ TEST_F(StoreFilesTest, OneProcessWritesAtATimeAndTheOtherIsToldWhoHoldsIt) {
   ::waitpid(holder, nullptr, 0);
   StudyDatabase first(path);
   StudyDatabase second(path);  // the same process: shared (the session's writer thread)
-  EXPECT_GT(first.createRun(aRun()),
-            0);
+  EXPECT_GT(first.createRun(aRun()), 0);
   ::close(ready[0]);
   ::close(ready[1]);
 }

@@ -113,9 +113,9 @@ bool StudioApplication::openStores() {
     m_consent = std::make_unique<store::ConsentStore>(m_options.consentPath.toStdString());
     if (!m_consent->permissionWarning().empty()) {
       std::fprintf(stderr, "acrl-studio: %s\n", m_consent->permissionWarning().c_str());
-      auto* box = new QMessageBox(QMessageBox::Warning, tr("Consent records"),
-                                  QString::fromStdString(m_consent->permissionWarning()),
-                                  QMessageBox::Ok);
+      auto* box =
+          new QMessageBox(QMessageBox::Warning, tr("Consent records"),
+                          QString::fromStdString(m_consent->permissionWarning()), QMessageBox::Ok);
       box->setAttribute(Qt::WA_DeleteOnClose);
       box->open();  // not modal to the event loop: the start goes on behind it
     }
