@@ -101,7 +101,7 @@ ConsentStore::ConsentStore(const std::string& path) : m_path(path) {
     checkIsConsentFile(path);
     m_warning = othersCanRead(path);
   } else {
-    detail::createPrivateFile(path, true);  // 0600, in a folder made 0700
+    detail::createPrivateFile(path);  // 0600, in a folder made 0700
   }
   m_connection = detail::openSqlite(path, "acrl-consent");
   try {

@@ -11,6 +11,7 @@
 #include <map>
 #include <mutex>
 
+#include "core/store/sqlite_connection.h"
 #include "core/store/store_error.h"
 
 namespace acrl::store {
@@ -87,7 +88,7 @@ DatabaseLock::DatabaseLock(const std::string& databasePath) {
     return;
   }
   registry().erase(m_key);
-  fs::create_directories(file.parent_path(), ec);
+  detail::makePrivateFolder(QString::fromStdString(file.parent_path().string()));
   const int fd = ::open(m_key.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
   if (fd < 0) {
     if (errno == EACCES || errno == EROFS || errno == EPERM)

@@ -97,13 +97,18 @@ bool hasContent(const std::string& path) {
   return file.exists() && (!file.isFile() || file.size() > 0);
 }
 
-void createPrivateFile(const std::string& path, bool privateFolder) {
+void makePrivateFolder(const QString& folder) {
+  const QString absolute = QDir::cleanPath(QFileInfo(folder).absoluteFilePath());
+  if (QFileInfo::exists(absolute)) return;
+  makePrivateFolder(QFileInfo(absolute).absolutePath());
+  if (::mkdir(QFile::encodeName(absolute).constData(), 0700) != 0 && errno != EEXIST)
+    throw StoreError("cannot create the folder " + absolute.toStdString() + ": " +
+                     std::strerror(errno));
+}
+
+void createPrivateFile(const std::string& path) {
   const QFileInfo file(q(path));
-  const QString folder = file.absolutePath();
-  const bool folderExisted = QFileInfo::exists(folder);
-  if (!QDir().mkpath(folder))
-    throw StoreError(path + ": cannot create the folder " + folder.toStdString());
-  if (!folderExisted && privateFolder) ::chmod(QFile::encodeName(folder).constData(), 0700);
+  makePrivateFolder(file.absolutePath());
   const int fd = ::open(QFile::encodeName(file.absoluteFilePath()).constData(),
                         O_WRONLY | O_CREAT | O_CLOEXEC, 0600);
   if (fd < 0) throw StoreError(path + ": cannot create: " + std::strerror(errno));

@@ -43,10 +43,12 @@ std::string joinNames(const std::set<std::string>& names);
 
 /// Whether `path` holds something: a missing or empty file is a new one, ours to create.
 bool hasContent(const std::string& path);
+/// Makes `folder` and any missing folder above it, each readable by its owner only (0700): the
+/// stores' folders hold research data and names. Existing folders are left as they are.
+void makePrivateFolder(const QString& folder);
 /// Creates `path` empty, readable by its owner only (SQLite gives its -wal and -shm files the
-/// same mode), with its folder; a folder made here is made 0700 when `privateFolder`. Leaves an
-/// existing file as it is.
-void createPrivateFile(const std::string& path, bool privateFolder);
+/// same mode), with its folder (makePrivateFolder). Leaves an existing file as it is.
+void createPrivateFile(const std::string& path);
 
 /// The connection's database handle.
 inline QSqlDatabase database(const std::string& connection) {

@@ -94,7 +94,7 @@ StudyDatabase::StudyDatabase(const std::string& path, OpenFor mode)
     checkIsStudyFile(path, true);  // another process may have made it meanwhile
     checkWritable(path);
   } else {
-    detail::createPrivateFile(path, false);
+    detail::createPrivateFile(path);
   }
   m_connection = detail::openSqlite(path, "acrl-study");
   try {

@@ -393,8 +393,9 @@ TEST_F(StoreFilesTest, TheConsentStoreIsPrivateAndAReadableOneIsNamed) {
     EXPECT_EQ(modeOf(consent + "-wal"), 0600u);
     EXPECT_EQ(modeOf(consent + "-shm"), 0600u);
   }
-  { StudyDatabase db(file("study.sqlite")); }
-  EXPECT_EQ(modeOf(file("study.sqlite")), 0600u);
+  { StudyDatabase db(file("made-too/study.sqlite")); }
+  EXPECT_EQ(modeOf(file("made-too/study.sqlite")), 0600u);
+  EXPECT_EQ(modeOf(file("made-too")), 0700u);
   ::chmod(consent.c_str(), 0644);
   ConsentStore readable(consent);
   EXPECT_NE(readable.permissionWarning().find("can be read by other users"), std::string::npos);
