@@ -1,5 +1,6 @@
 #include "core/io/atomic_file_writer.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -55,6 +56,31 @@ void AtomicFileWriter::commit() {
     if (!m_keepUnfinished) std::remove(m_temp.c_str());
     throw FileError("cannot write " + m_path.string() + ": " + ec.message());
   }
+}
+
+void AtomicFileWriter::commitWrittenFile(const std::filesystem::path& temp,
+                                         const std::filesystem::path& path,
+                                         std::string_view trailer) {
+  const auto reject = [&](const std::string& why) {
+    std::remove(temp.c_str());
+    throw FileError("cannot write " + path.string() + ": " + why);
+  };
+  const int fd = ::open(temp.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) reject(std::strerror(errno));
+  const off_t size = ::lseek(fd, 0, SEEK_END);
+  const off_t from = size > 1024 ? size - 1024 : 0;
+  std::string tail(static_cast<std::size_t>(size > 0 ? size - from : 0), '\0');
+  const bool read = size >= 0 && ::pread(fd, tail.data(), tail.size(), from) ==
+                                     static_cast<ssize_t>(tail.size());
+  const bool synced = ::fsync(fd) == 0;
+  const int error = errno;
+  ::close(fd);
+  if (!read || tail.find(trailer) == std::string::npos)
+    reject("the file came out incomplete (is the disk full?)");
+  if (!synced) reject(std::strerror(error));
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) reject(ec.message());
 }
 
 }  // namespace acrl

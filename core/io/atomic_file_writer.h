@@ -29,6 +29,13 @@ class AtomicFileWriter {
   /// Flushes to the disk, closes, and renames the file into place. Only once.
   void commit();
 
+  /// For a file that another library writes by name (a figure: Qt opens the file itself):
+  /// `temp` was written in its place, and is checked to end with `trailer` within its last
+  /// kilobyte (a file cut short by a full disk does not), synced and renamed over `path`.
+  /// Otherwise `temp` is removed and FileError names `path`, which is left as it was.
+  static void commitWrittenFile(const std::filesystem::path& temp,
+                                const std::filesystem::path& path, std::string_view trailer);
+
   const std::filesystem::path& path() const { return m_path; }
   const std::filesystem::path& tempPath() const { return m_temp; }
   bool committed() const { return m_file == nullptr; }
