@@ -1,5 +1,7 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "app/cli/arguments.h"
@@ -16,6 +18,24 @@
 namespace acrl::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
+// After 3-6 (myo): a batch whose results are written, with a run that diverged among them.
+constexpr int kExitDiverged = 7;
+
+const char* const kExitCodesHelp =
+    "Exit codes:\n"
+    "  0  done, every run complete\n"
+    "  1  a file could not be written (DIR is then as it was)\n"
+    "  2  usage error (also: DIR exists and --force was not given)\n"
+    "  7  done, but a run diverged: its agent produced a non-finite value, and the run\n"
+    "     stopped at that step (runs.csv: status diverged, diverged_step, diverged_value)\n";
+
+const char* const kOutputHelp =
+    "DIR is replaced whole or not at all: the results are written into .DIR.partial-PID beside\n"
+    "it and swapped in once complete, with a manifest (.acrl-manifest) of the files written.\n"
+    "With --force, an existing DIR's files that acrl-cli did not write are kept.\n";
+
 ArgumentParser batchParser() {
   ArgumentParser p("acrl-cli batch --conditions LIST --out DIR [options]",
                    "Runs the listed conditions headless, --runs seeds each, and writes per-run\n"
@@ -23,13 +43,14 @@ ArgumentParser batchParser() {
                    "Run r of every condition uses seed (--seed + r).\n"
                    "Batch runs and sweeps use the kinematic arm (an ideal servo) unless told\n"
                    "otherwise; acrl-studio's live sessions and studies run the simbody arm\n"
-                   "(the simulated Nao): pass --arm simbody to match them.");
+                   "(the simulated Nao): pass --arm simbody to match them.\n" +
+                       std::string(kOutputHelp));
   p.option({"conditions", "LIST", "comma-separated: C, CF, F, simCF, simC"})
       .option({"runs", "N", "runs (seeds) per condition, default 30"})
       .option({"seed", "N", "first seed, default 1"})
       .option({"jobs", "N", "worker threads, default 1"})
       .option({"out", "DIR", "output folder; must not exist unless --force"})
-      .option({"force", "", "write into an existing output folder, replacing its batch files"})
+      .option({"force", "", "replace an existing output folder (keeping files a batch did not write)"})
       .option({"shard", "I/N", "run only shard I of N (1-based) of the seeds"})
       .option({"steps", "N", "steps per run (same as --set steps=N), default 10400"})
       .option({"arm", "KIND",
@@ -199,16 +220,41 @@ BatchOptions parseBatchOptions(const Arguments& a) {
   return o;
 }
 
-void printSummary(const std::vector<RunRow>& rows, double seconds) {
-  std::printf("%-10s %5s %12s %12s %12s %10s\n", "condition", "runs", "MAE median", "MAE q1",
-              "MAE q3", "feedback");
-  for (const ConditionSummary& s : summarizeRuns(rows)) {
+// The summary table on stdout; the diverged runs and the output folder's notes on stderr.
+// Returns the exit status: kExitDiverged when a run diverged.
+int printSummary(const char* command, const BatchResult& result) {
+  const std::vector<ConditionSummary> summaries = summarizeRuns(result.rows);
+  const bool anyDiverged = std::any_of(summaries.begin(), summaries.end(),
+                                       [](const ConditionSummary& s) { return s.diverged > 0; });
+  std::printf("%-10s %5s %12s %12s %12s %10s%s\n", "condition", "runs", "MAE median", "MAE q1",
+              "MAE q3", "feedback", anyDiverged ? "   diverged" : "");
+  for (const ConditionSummary& s : summaries) {
     const Condition* c = findCondition(s.condition);
-    std::printf("%-10s %5d %12.4f %12.4f %12.4f %10.0f\n",
-                std::string(c ? c->label : s.condition).c_str(), s.runs, s.mae.median, s.mae.q1,
-                s.mae.q3, s.feedbackCount.median);
+    const std::string label = c ? std::string(c->label) : s.condition;
+    const std::string diverged = anyDiverged ? "   " + std::to_string(s.diverged) : "";
+    if (s.runs == 0)
+      std::printf("%-10s %5d %12s %12s %12s %10s%s\n", label.c_str(), 0, "-", "-", "-", "-",
+                  diverged.c_str());
+    else
+      std::printf("%-10s %5d %12.4f %12.4f %12.4f %10.0f%s\n", label.c_str(), s.runs, s.mae.median,
+                  s.mae.q1, s.mae.q3, s.feedbackCount.median, diverged.c_str());
   }
-  std::printf("%.2f s\n", seconds);
+  std::printf("%.2f s\n", result.seconds);
+  for (const std::string& note : result.notes) std::fprintf(stderr, "acrl-cli %s: %s\n", command, note.c_str());
+  if (!anyDiverged) return kExitOk;
+  const std::vector<std::string> lines = divergedRunLines(result.rows);
+  std::fprintf(stderr,
+               "acrl-cli %s: %zu run%s diverged and stopped early; the summary leaves them out "
+               "(runs.csv: status diverged):\n",
+               command, lines.size(), lines.size() == 1 ? "" : "s");
+  for (const std::string& line : lines) std::fprintf(stderr, "  %s\n", line.c_str());
+  return kExitDiverged;
+}
+
+// What became of the output folder after a failure.
+std::string keptNote(const fs::path& out, bool existed) {
+  return existed ? "the earlier results in " + out.string() + " are kept as they were"
+                 : "nothing was written to " + out.string();
 }
 
 }  // namespace
@@ -219,7 +265,7 @@ int batchCommand(const std::vector<std::string>& args) {
   try {
     const Arguments a = parser.parse(args, false);
     if (a.has("help")) {
-      std::printf("%s", parser.help().c_str());
+      std::printf("%s\n%s", parser.help().c_str(), kExitCodesHelp);
       return kExitOk;
     }
     options = parseBatchOptions(a);
@@ -247,15 +293,13 @@ int batchCommand(const std::vector<std::string>& args) {
                  "run the simbody arm (--arm simbody to match them)\n");
 
   ProgressBar bar("runs");
-  int finished = 0;
+  std::error_code ec;
+  const bool existed = fs::exists(options.outDir, ec);
   try {
-    const BatchResult result = runBatch(options, [&bar, &finished](int done, int all) {
-      finished = done;
-      bar.update(done, all);
-    });
+    const BatchResult result =
+        runBatch(options, [&bar](int done, int all) { bar.update(done, all); });
     bar.finish();
-    printSummary(result.rows, result.seconds);
-    return kExitOk;
+    return printSummary("batch", result);
   } catch (const BatchError& e) {
     bar.finish();
     std::fprintf(stderr, "acrl-cli batch: %s\n", e.what());
@@ -266,10 +310,8 @@ int batchCommand(const std::vector<std::string>& args) {
     return kExitUsage;
   } catch (const std::exception& e) {  // a file that cannot be written, or no memory
     bar.finish();
-    std::fprintf(stderr, "acrl-cli batch: %s\n", e.what());
-    if (options.writeSteps && finished > 0)
-      std::fprintf(stderr, "acrl-cli batch: the %d runs finished before the failure are in %s/runs\n",
-                   finished, options.outDir.string().c_str());
+    std::fprintf(stderr, "acrl-cli batch: %s\nacrl-cli batch: %s\n", e.what(),
+                 keptNote(options.outDir, existed).c_str());
     return kExitFailure;
   }
 }
@@ -279,13 +321,13 @@ int mergeCommand(const std::vector<std::string>& args) {
                         "Combines the output folders of the shards of one sweep (acrl-cli batch\n"
                         "--shard I/N) into DIR, and recomputes its summary.");
   parser.option({"out", "DIR", "merged output folder; must not exist unless --force"})
-      .option({"force", "", "write into an existing output folder, replacing its batch files"});
+      .option({"force", "", "replace an existing output folder (keeping files merge did not write)"});
   std::vector<std::filesystem::path> shards;
   Arguments a;
   try {
     a = parser.parse(args, true);
     if (a.has("help")) {
-      std::printf("%s", parser.help().c_str());
+      std::printf("%s\n%s", parser.help().c_str(), kExitCodesHelp);
       return kExitOk;
     }
     if (a.value("out").empty()) throw UsageError("--out is required and must name a folder");
@@ -295,17 +337,19 @@ int mergeCommand(const std::vector<std::string>& args) {
     std::fprintf(stderr, "acrl-cli merge: %s\nTry 'acrl-cli merge --help'.\n", e.what());
     return kExitUsage;
   }
+  std::error_code ec;
+  const bool existed = fs::exists(a.value("out"), ec);
   try {
     const BatchResult merged = mergeBatches(shards, a.value("out"), a.has("force"));
     std::fprintf(stderr, "acrl-cli merge: %zu runs from %zu shards -> %s\n", merged.rows.size(),
                  shards.size(), a.value("out").c_str());
-    printSummary(merged.rows, merged.seconds);
-    return kExitOk;
+    return printSummary("merge", merged);
   } catch (const BatchError& e) {
     std::fprintf(stderr, "acrl-cli merge: %s\n", e.what());
     return kExitUsage;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "acrl-cli merge: %s\n", e.what());
+    std::fprintf(stderr, "acrl-cli merge: %s\nacrl-cli merge: %s\n", e.what(),
+                 keptNote(a.value("out"), existed).c_str());
     return kExitFailure;
   }
 }

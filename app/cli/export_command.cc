@@ -1,10 +1,12 @@
 // acrl-cli export: a study database as CSV files for pandas and R.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "app/cli/arguments.h"
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
+#include "core/io/output_folder.h"
 #include "core/store/study_database.h"
 #include "core/store/study_export.h"
 
@@ -14,8 +16,12 @@ namespace {
 const char* const kExitCodesHelp =
     "Exit codes:\n"
     "  0  done\n"
-    "  1  the database could not be read, or a file could not be written\n"
-    "  2  usage error (also: DIR exists, is not empty, and --force was not given)\n";
+    "  1  the database could not be read, or a file could not be written (DIR is then as\n"
+    "     it was)\n"
+    "  2  usage error (also: DIR exists, is not empty, and --force was not given)\n"
+    "DIR is replaced whole or not at all: the files are written into .DIR.partial-PID beside\n"
+    "it and swapped in once complete, with a manifest (.acrl-manifest) of the files written;\n"
+    "with --force, the files of DIR that acrl-cli did not write are kept.\n";
 
 ArgumentParser exportParser() {
   ArgumentParser p("acrl-cli export --db STUDY.sqlite --out DIR [--study NAME] [--force]",
@@ -27,7 +33,7 @@ ArgumentParser exportParser() {
   p.option({"db", "FILE", "the study database (an existing file; export never creates one)"})
       .option({"out", "DIR", "output folder; must not exist or be empty unless --force"})
       .option({"study", "NAME", "export this study only; default: every run in the database"})
-      .option({"force", "", "write into a non-empty folder, replacing its export files"});
+      .option({"force", "", "replace a non-empty folder (keeping files export did not write)"});
   return p;
 }
 
@@ -56,6 +62,7 @@ std::string summaryLine(const store::ExportSummary& s, const std::string& outDir
 int exportCommand(const std::vector<std::string>& args) {
   const ArgumentParser parser = exportParser();
   ProgressBar bar("export");
+  std::string keptNote;  // after a failure: what became of DIR
   try {
     const Arguments a = parser.parse(args, false);
     if (a.has("help")) {
@@ -71,11 +78,19 @@ int exportCommand(const std::vector<std::string>& args) {
     store::checkStudyDatabaseFile(dbPath);
     const store::StudyDatabase db(dbPath);
     const std::int64_t studyId = a.has("study") ? studyNamed(db, a.value("study")) : 0;
+    // the export goes beside DIR and replaces it once whole (an empty DIR needs no --force)
+    std::error_code ec;
+    OutputFolder out(outDir, a.has("force") || std::filesystem::is_empty(outDir, ec),
+                     "acrl-cli export");
+    keptNote = out.failureNote();
     const store::ExportSummary summary =
-        store::exportStudy(db, studyId, outDir, a.has("force"), [&bar](double fraction) {
+        store::exportStudy(db, studyId, out.dir(), false, [&bar](double fraction) {
           bar.update(static_cast<int>(std::lround(fraction * 100.0)), 100);
         });
+    out.commit();
     bar.finish();
+    for (const std::string& note : out.leftovers())
+      std::fprintf(stderr, "acrl-cli export: %s\n", note.c_str());
     std::printf("acrl-cli export: %s\n", summaryLine(summary, outDir).c_str());
     return kExitOk;
   } catch (const UsageError& e) {
@@ -84,9 +99,14 @@ int exportCommand(const std::vector<std::string>& args) {
   } catch (const store::ExportError& e) {  // the output folder is in use
     std::fprintf(stderr, "acrl-cli export: %s\n", e.what());
     return kExitUsage;
+  } catch (const OutputFolderError& e) {  // the same, or the user's file where a result goes
+    bar.finish();
+    std::fprintf(stderr, "acrl-cli export: %s\n", e.what());
+    return kExitUsage;
   } catch (const std::exception& e) {  // StoreError or FileError, each naming its file
     bar.finish();
     std::fprintf(stderr, "acrl-cli export: %s\n", e.what());
+    if (!keptNote.empty()) std::fprintf(stderr, "acrl-cli export: %s\n", keptNote.c_str());
     return kExitFailure;
   }
 }

@@ -16,6 +16,7 @@
 #include "core/analysis/report_files.h"
 #include "core/analysis/study_loader.h"
 #include "core/analysis/study_statistics.h"
+#include "core/io/output_folder.h"
 #include "core/io/text_file.h"
 #include "core/store/study_database.h"
 #include "ui/figures/figure_export.h"
@@ -32,12 +33,16 @@ ArgumentParser reportParser() {
       "Analyses a study (its complete C, C+F, F sessions and simulated runs) or a batch folder\n"
       "and writes into DIR the paper's six figures as PNG and PDF, conditions_summary.csv\n"
       "(median and IQR per condition and measure), statistics.csv (Friedman across C, C+F, F,\n"
-      "pairwise Wilcoxon with Holm), per_run.csv and summary.md. Needs no display.");
+      "pairwise Wilcoxon with Holm), per_run.csv and summary.md. Needs no display.\n"
+      "DIR is replaced whole or not at all: the files are written into .DIR.partial-PID beside\n"
+      "it and swapped in once complete, with a manifest (.acrl-manifest) of the files written;\n"
+      "with --force, the files of DIR that acrl-cli did not write are kept. Exit codes: 0 done,\n"
+      "1 unreadable input or a file that cannot be written (DIR is then as it was), 2 usage.");
   p.option({"db", "FILE", "study database to analyse (never created)"})
       .option({"study", "NAME", "the study to analyse; needed when the database holds several"})
       .option({"batch", "FOLDER", "an acrl-cli batch output folder to analyse instead"})
       .option({"out", "DIR", "output folder; must not exist unless --force"})
-      .option({"force", "", "write into an existing output folder, replacing the report's files"});
+      .option({"force", "", "replace an existing output folder (keeping files report did not write)"});
   return p;
 }
 
@@ -99,18 +104,6 @@ std::vector<Figure> reportFigures(const analysis::StudyData& data) {
   };
 }
 
-const char* const kTableFiles[] = {"conditions_summary.csv", "statistics.csv", "per_run.csv",
-                                   "summary.md"};
-
-// Creates `out`; with --force into an existing one, removes only the files a report writes.
-void prepareReportDir(const fs::path& out, const std::vector<Figure>& figures) {
-  fs::create_directories(out);
-  std::vector<std::string> names(std::begin(kTableFiles), std::end(kTableFiles));
-  for (const Figure& f : figures)
-    for (const char* ext : {".png", ".pdf"}) names.push_back(std::string(f.stem) + ext);
-  for (const std::string& name : names) fs::remove(out / name);
-}
-
 std::int64_t selectStudy(const store::StudyDatabase& db, const std::string& name) {
   const std::vector<store::StudyRow> studies = db.studies();
   if (studies.empty()) throw analysis::AnalysisError(db.path() + ": holds no study");
@@ -145,7 +138,7 @@ int writeReport(const ReportOptions& o) {
     bar.update(done, total + kSteps);
   });
   const std::vector<Figure> figures = reportFigures(data);
-  prepareReportDir(o.out, figures);
+  OutputFolder out(o.out, o.force, "acrl-cli report");  // swapped in once every file is written
 
   std::vector<analysis::FigureFile> files;
   QCustomPlot plot;
@@ -154,18 +147,21 @@ int writeReport(const ReportOptions& o) {
   for (const Figure& f : figures) {
     f.draw(plot);
     const std::string png = std::string(f.stem) + ".png", pdf = std::string(f.stem) + ".pdf";
-    ui::savePng(plot, o.out / png);
-    ui::savePdf(plot, o.out / pdf);
+    ui::savePng(plot, out.dir() / png);
+    ui::savePdf(plot, out.dir() / pdf);
     files.push_back({f.title, {png, pdf}});
     bar.update(++done, runs + kSteps);
   }
   const auto statistics = analysis::studyStatistics(data);
-  writeTextFileAtomic(o.out / "conditions_summary.csv", analysis::conditionsSummaryCsv(statistics));
-  writeTextFileAtomic(o.out / "statistics.csv", analysis::statisticsCsv(statistics));
-  writeTextFileAtomic(o.out / "per_run.csv", analysis::perRunCsv(data));
-  writeTextFileAtomic(o.out / "summary.md", analysis::summaryMarkdown(data, statistics, files));
+  out.writeFile("conditions_summary.csv", analysis::conditionsSummaryCsv(statistics));
+  out.writeFile("statistics.csv", analysis::statisticsCsv(statistics));
+  out.writeFile("per_run.csv", analysis::perRunCsv(data));
+  out.writeFile("summary.md", analysis::summaryMarkdown(data, statistics, files));
+  out.commit();
   bar.update(++done, runs + kSteps);
   bar.finish();
+  for (const std::string& note : out.leftovers())
+    std::fprintf(stderr, "acrl-cli report: %s\n", note.c_str());
   std::fprintf(stderr, "acrl-cli report: %zu runs analysed, %zu excluded -> %s\n%s\n",
                data.runs.size(), data.excluded.size(), o.out.string().c_str(),
                analysis::armsLine(data).c_str());
@@ -191,13 +187,21 @@ int reportCommand(const std::vector<std::string>& args) {
 
   // QCustomPlot is a widget; the offscreen platform needs no display
   const auto app = makeQtApplication<QApplication>(true);
+  std::error_code ec;
+  const bool existed = fs::exists(options.out, ec);
   try {
     return writeReport(options);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "\nacrl-cli report: %s\n", e.what());
     return kExitUsage;
-  } catch (const std::exception& e) {  // unreadable input, or a file that cannot be written
+  } catch (const OutputFolderError& e) {  // the user's own file where a report file goes
     std::fprintf(stderr, "\nacrl-cli report: %s\n", e.what());
+    return kExitUsage;
+  } catch (const std::exception& e) {  // unreadable input, or a file that cannot be written
+    const std::string kept = existed ? "the earlier results in " + options.out.string() +
+                                           " are kept as they were"
+                                     : "nothing was written to " + options.out.string();
+    std::fprintf(stderr, "\nacrl-cli report: %s\nacrl-cli report: %s\n", e.what(), kept.c_str());
     return kExitFailure;
   }
 }

@@ -176,7 +176,12 @@ std::string summaryMarkdown(const StudyData& data, const std::vector<MeasureStat
       md += (first ? "" : ", ") + std::to_string(count) + " " + status;
       first = false;
     }
-    md += "):\n\n| run | condition | participant | status | reason |\n|---|---|---|---|---|\n";
+    md += ")";
+    if (const auto it = byStatus.find("diverged"); it != byStatus.end())
+      md += ". **" + std::to_string(it->second) + (it->second == 1 ? " run" : " runs") +
+            " diverged**: the agent produced a non-finite value (NaN or infinity) and the run "
+            "stopped at that step; its results are not results of the task";
+    md += ":\n\n| run | condition | participant | status | reason |\n|---|---|---|---|---|\n";
     for (const ExcludedRun& e : data.excluded)
       md += "| " + (e.runId ? std::to_string(e.runId) : std::string("–")) + " | " +
             conditionLabel(e.condition) + " | " + (e.participant.empty() ? "–" : e.participant) +

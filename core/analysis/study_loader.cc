@@ -24,6 +24,9 @@ std::string exclusionReason(const store::RunRow& run) {
   if (run.status == "planned") return "planned, not run";
   if (run.status == "running") return "still running (or the application stopped during it)";
   if (run.status == "interrupted") return "interrupted: the application stopped during the run";
+  if (run.status == "diverged")
+    return run.statusReason.empty() ? "diverged: the agent produced a non-finite value"
+                                    : "diverged: " + run.statusReason;
   if (run.status == "aborted")
     return run.statusReason.empty() ? "aborted" : "aborted: " + run.statusReason;
   if (run.status != "complete") return "status " + run.status;
@@ -160,8 +163,13 @@ StudyData loadBatchFolder(const std::filesystem::path& dir, const LoadProgress& 
     for (const RunRow& row : rows) {
       if (progress) progress(done++, static_cast<int>(rows.size()));
       const auto exclude = [&](const std::string& why) {
-        data.excluded.push_back({0, row.condition, {}, "complete", why});
+        data.excluded.push_back({0, row.condition, {}, row.status, why});
       };
+      if (row.diverged()) {
+        exclude("diverged at step " + std::to_string(row.divergedStep) + " (" + row.divergedValue +
+                " is not finite); seed " + std::to_string(row.seed));
+        continue;
+      }
       if (!isSimulatedCondition(row.condition)) {
         exclude("a participant condition run from scripted inputs, not a participant");
         continue;

@@ -4,19 +4,19 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <thread>
 
 #include "core/io/number_format.h"
+#include "core/io/output_folder.h"
 #include "core/io/text_file.h"
 
 namespace acrl {
 namespace fs = std::filesystem;
 
 namespace {
-
-const char* const kBatchFiles[] = {"runs.csv", "summary.csv", "summary.json", "parameters.txt"};
 
 std::string runFileName(const BatchTask& task) {
   return "runs/" + std::string(task.condition->code) + "-seed" + std::to_string(task.seed) + ".csv";
@@ -34,21 +34,34 @@ void sortRows(std::vector<RunRow>& rows, const std::vector<const Condition*>& or
   });
 }
 
-}  // namespace
-
-void prepareOutputDir(const fs::path& outDir, bool force) {
+// The output folder, refused as a BatchError (a usage error) when it may not be written.
+std::unique_ptr<OutputFolder> openOutput(const fs::path& outDir, bool force, const char* program) {
   if (outDir.empty()) throw BatchError("no output folder given");
-  std::error_code ec;
-  if (fs::exists(outDir, ec)) {
-    if (!force)
-      throw BatchError(outDir.string() + " already exists; choose another folder or pass --force");
-    if (!fs::is_directory(outDir, ec)) throw BatchError(outDir.string() + " is not a folder");
-    fs::remove_all(outDir / "runs", ec);
-    for (const char* name : kBatchFiles) fs::remove(outDir / name, ec);
+  try {
+    auto out = std::make_unique<OutputFolder>(outDir, force, program);
+    std::error_code ec;
+    fs::create_directory(out->dir() / "runs", ec);
+    if (ec) throw FileError("cannot create " + (out->dir() / "runs").string() + ": " + ec.message());
+    return out;
+  } catch (const OutputFolderError& e) {
+    throw BatchError(e.what());
   }
-  fs::create_directories(outDir / "runs", ec);
-  if (ec) throw FileError("cannot create " + (outDir / "runs").string() + ": " + ec.message());
 }
+
+// Swaps the finished folder in; what the user should hear of it goes into `notes`.
+void commitOutput(OutputFolder& out, std::vector<std::string>& notes) {
+  try {
+    out.commit();
+  } catch (const OutputFolderError& e) {
+    throw BatchError(e.what());
+  }
+  notes = out.leftovers();
+  if (!out.keptFiles().empty())
+    notes.push_back("kept " + std::to_string(out.keptFiles().size()) + " file(s) of " +
+                    out.target().string() + " that acrl-cli did not write there");
+}
+
+}  // namespace
 
 BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress) {
   using Clock = std::chrono::steady_clock;
@@ -60,7 +73,7 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
   const std::vector<BatchTask> tasks =
       planBatch(options.conditions, options.runs, options.seed, options.shard);
   for (const Condition* c : options.conditions) checkRunInputs(options.params, *c, options.inputs);
-  prepareOutputDir(options.outDir, options.force);
+  const std::unique_ptr<OutputFolder> out = openOutput(options.outDir, options.force, "acrl-cli batch");
 
   std::vector<RunRow> rows(tasks.size());
   std::atomic<std::size_t> next{0};
@@ -91,9 +104,14 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
         row.feedbackCount = result.metrics.feedbackCount;
         row.convergenceStep = result.metrics.convergenceStep;
         row.seconds = std::chrono::duration<double>(Clock::now() - runStart).count();
+        if (result.divergence.happened()) {
+          row.status = "diverged";
+          row.divergedStep = result.divergence.step;
+          row.divergedValue = result.divergence.value;
+        }
         if (options.writeSteps) {
           row.file = runFileName(task);
-          writeTextFileAtomic(options.outDir / row.file, stepRecordsCsv(result.records));
+          out->writeFile(row.file, stepRecordsCsv(result.records));
         }
         std::lock_guard<std::mutex> lock(progressMutex);
         ++done;
@@ -131,7 +149,8 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
           options.inputs.controlName.empty() ? "scripted" : options.inputs.controlName;
   if (options.summaryExtra.isObject())
     for (const auto& [key, value] : options.summaryExtra.asObject()) extra[key] = value;
-  writeBatchFiles(options.outDir, result.rows, options.params, result.seconds, extra);
+  writeBatchFiles(*out, result.rows, options.params, result.seconds, extra);
+  commitOutput(*out, result.notes);
   return result;
 }
 
@@ -241,11 +260,12 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
     throw BatchError("shards missing from the sweep: " + missing);
   }
 
-  prepareOutputDir(outDir, force);
+  const std::unique_ptr<OutputFolder> out = openOutput(outDir, force, "acrl-cli merge");
   for (auto& [dir, row] : sources) {
     if (!row.file.empty()) {
       const fs::path from = dir / row.file;
-      const fs::path to = outDir / row.file;
+      const fs::path to = out->dir() / row.file;
+      fs::create_directories(to.parent_path(), ec);
       fs::create_hard_link(from, to, ec);
       if (ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
       if (ec) throw FileError("cannot copy " + from.string() + " to " + to.string() + ": " + ec.message());
@@ -260,7 +280,8 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
   sortRows(merged.rows, order);
   extra["shards"] = static_cast<int>(shardDirs.size());
   extra["shard"] = std::string("1/1");  // the merged folder is the whole sweep
-  writeBatchFiles(outDir, merged.rows, *params, merged.seconds, extra);
+  writeBatchFiles(*out, merged.rows, *params, merged.seconds, extra);
+  commitOutput(*out, merged.notes);
   return merged;
 }
 

@@ -37,24 +37,27 @@ using BatchProgress = std::function<void(int done, int total)>;
 struct BatchResult {
   std::vector<RunRow> rows;
   double seconds = 0.0;
+  /// Lines for the user about the output folder: leftovers of an earlier, killed batch that
+  /// were cleaned up, and the user's own files that were carried over (OutputFolder).
+  std::vector<std::string> notes;
 };
 
 /// Runs every task of the plan on `jobs` threads and writes, in outDir: runs/<condition>-seed<N>.csv
 /// (one per run), runs.csv, summary.csv, summary.json and parameters.txt. When a condition takes
 /// the participant's control signal, summary.json records its source as "control_source". The result does not
-/// depend on `jobs`. Throws BatchError if outDir exists and force is off, RunError for bad
-/// parameters or inputs (before any run starts), and FileError if a file cannot be written;
-/// the runs written before a failure stay on disk.
+/// depend on `jobs`. A run whose agent produces a non-finite value stops there and is listed
+/// as diverged (RunRow::status). The folder is replaced whole or not at all (OutputFolder):
+/// written beside outDir and swapped in once complete; with force, an existing outDir's
+/// files that a batch did not write are kept. Throws BatchError if outDir exists and force is
+/// off, RunError for bad parameters or inputs (before any run starts), and FileError if a file
+/// cannot be written; outDir is then as it was.
 BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress = {});
 
 /// Combines the shard folders of one sweep into `outDir`: their parameters must be identical and
 /// no run may appear twice. The per-run CSVs are linked (or copied) into outDir/runs, and the
-/// summary is recomputed; "seconds" is the sum of the shards' times. Throws BatchError.
+/// summary is recomputed; "seconds" is the sum of the shards' times. outDir is replaced as
+/// runBatch() replaces it. Throws BatchError, and FileError for a file that cannot be written.
 BatchResult mergeBatches(const std::vector<std::filesystem::path>& shardDirs,
                          const std::filesystem::path& outDir, bool force);
-
-/// Creates outDir for writing. Throws BatchError if it exists and `force` is off; with force,
-/// removes the files a batch writes there (and nothing else).
-void prepareOutputDir(const std::filesystem::path& outDir, bool force);
 
 }  // namespace acrl

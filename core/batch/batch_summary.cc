@@ -1,6 +1,9 @@
 #include "core/batch/batch_summary.h"
 
 #include <algorithm>
+#include <optional>
+
+#include "core/io/output_folder.h"
 
 #include "core/io/csv.h"
 #include "core/io/number_format.h"
@@ -13,6 +16,14 @@ namespace {
 const std::vector<std::string> kRunColumns = {
     "condition", "run",           "seed",         "mae_rad", "mae_first1000_rad",
     "emg_error", "feedback_count", "convergence_step", "seconds", "file"};
+// added with the runs' status; a runs.csv without them holds complete runs only
+const std::vector<std::string> kStatusColumns = {"status", "diverged_step", "diverged_value"};
+
+std::optional<std::size_t> optionalColumn(const CsvTable& table, const std::string& name) {
+  const auto it = std::find(table.header.begin(), table.header.end(), name);
+  if (it == table.header.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - table.header.begin());
+}
 
 JsonValue summaryObject(const Summary& s) {
   JsonValue o = JsonValue::object();
@@ -35,14 +46,20 @@ std::vector<ConditionSummary> summarizeRuns(const std::vector<RunRow>& rows) {
   std::vector<ConditionSummary> out;
   for (const std::string& code : order) {
     std::vector<double> mae, feedback;
+    int diverged = 0;
     for (const RunRow& r : rows) {
       if (r.condition != code) continue;
+      if (r.diverged()) {
+        ++diverged;
+        continue;
+      }
       mae.push_back(r.mae);
       feedback.push_back(r.feedbackCount);
     }
     ConditionSummary s;
     s.condition = code;
     s.runs = static_cast<int>(mae.size());
+    s.diverged = diverged;
     s.mae = summarize(mae);
     s.feedbackCount = summarize(feedback);
     out.push_back(s);
@@ -52,11 +69,19 @@ std::vector<ConditionSummary> summarizeRuns(const std::vector<RunRow>& rows) {
 
 std::string runsCsv(const std::vector<RunRow>& rows) {
   CsvWriter csv;
-  csv.row(kRunColumns);
+  std::vector<std::string> header = kRunColumns;
+  header.insert(header.end(), kStatusColumns.begin(), kStatusColumns.end());
+  csv.row(header);
   for (const RunRow& r : rows) {
     csv.field(r.condition).field(r.run).field(std::to_string(r.seed)).field(r.mae);
     csv.field(r.maeFirst1000).field(r.emgError).field(r.feedbackCount);
-    csv.field(static_cast<long long>(r.convergenceStep)).field(r.seconds).field(r.file).endRow();
+    csv.field(static_cast<long long>(r.convergenceStep)).field(r.seconds).field(r.file);
+    csv.field(r.status);
+    if (r.diverged())
+      csv.field(static_cast<long long>(r.divergedStep));
+    else
+      csv.field("");
+    csv.field(r.divergedValue).endRow();
   }
   return csv.take();
 }
@@ -66,6 +91,9 @@ std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& sou
     const CsvTable table = parseCsv(text, sourceName);
     std::vector<std::size_t> col;
     for (const std::string& name : kRunColumns) col.push_back(table.column(name, sourceName));
+    const std::optional<std::size_t> statusCol = optionalColumn(table, "status");
+    const std::optional<std::size_t> stepCol = optionalColumn(table, "diverged_step");
+    const std::optional<std::size_t> valueCol = optionalColumn(table, "diverged_value");
     std::vector<RunRow> rows;
     for (std::size_t i = 0; i < table.rows.size(); ++i) {
       const auto& f = table.rows[i];
@@ -97,6 +125,14 @@ std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& sou
       r.convergenceStep = *convergence;
       r.seconds = *seconds;
       r.file = f[col[9]];
+      if (statusCol) r.status = f[*statusCol];
+      if (r.status != "complete" && r.status != "diverged") throw bad("status \"" + r.status + "\"");
+      if (r.diverged()) {
+        const auto step = stepCol ? parseInt(f[*stepCol]) : std::nullopt;
+        if (!step || *step < 0) throw bad("diverged_step");
+        r.divergedStep = *step;
+        r.divergedValue = valueCol ? f[*valueCol] : std::string();
+      }
       rows.push_back(r);
     }
     return rows;
@@ -107,21 +143,26 @@ std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& sou
 
 std::string summaryCsv(const std::vector<ConditionSummary>& summaries) {
   CsvWriter csv;
-  csv.row({"condition", "label", "runs", "mae_median", "mae_q1", "mae_q3", "mae_min", "mae_max",
+  csv.row({"condition", "label", "runs", "diverged", "mae_median", "mae_q1", "mae_q3", "mae_min", "mae_max",
            "mae_mean", "feedback_median", "feedback_q1", "feedback_q3", "feedback_min",
            "feedback_max", "feedback_mean"});
   for (const ConditionSummary& s : summaries) {
     const Condition* c = findCondition(s.condition);
-    csv.field(s.condition).field(c ? c->label : s.condition).field(s.runs);
-    for (const Summary* x : {&s.mae, &s.feedbackCount})
+    csv.field(s.condition).field(c ? c->label : s.condition).field(s.runs).field(s.diverged);
+    for (const Summary* x : {&s.mae, &s.feedbackCount}) {
+      if (s.runs == 0) {  // every run diverged: nothing to summarise
+        for (int i = 0; i < 6; ++i) csv.field("");
+        continue;
+      }
       csv.field(x->median).field(x->q1).field(x->q3).field(x->min).field(x->max).field(x->mean);
+    }
     csv.endRow();
   }
   return csv.take();
 }
 
 JsonValue summaryJson(const std::vector<ConditionSummary>& summaries, const Parameters& params,
-                      double seconds, const JsonValue& extra) {
+                      double seconds, const JsonValue& extra, const std::vector<RunRow>& rows) {
   JsonValue root = extra.isObject() ? extra : JsonValue::object();
   JsonValue conditions = JsonValue::object();
   for (const ConditionSummary& s : summaries) {
@@ -129,24 +170,48 @@ JsonValue summaryJson(const std::vector<ConditionSummary>& summaries, const Para
     const Condition* known = findCondition(s.condition);
     c["label"] = std::string(known ? known->label : s.condition);
     c["runs"] = s.runs;
-    c["mae"] = summaryObject(s.mae);
-    c["feedback_count"] = summaryObject(s.feedbackCount);
+    c["diverged"] = s.diverged;
+    c["mae"] = s.runs ? summaryObject(s.mae) : JsonValue();
+    c["feedback_count"] = s.runs ? summaryObject(s.feedbackCount) : JsonValue();
     conditions[s.condition] = c;
   }
   root["conditions"] = conditions;
+  JsonValue diverged = JsonValue::array();
+  for (const RunRow& r : rows) {
+    if (!r.diverged()) continue;
+    JsonValue d = JsonValue::object();
+    d["condition"] = r.condition;
+    d["run"] = r.run;
+    d["seed"] = static_cast<double>(r.seed);
+    d["step"] = static_cast<double>(r.divergedStep);
+    d["value"] = r.divergedValue;
+    diverged.push(d);
+  }
+  root["diverged_runs"] = diverged;
   root["parameters"] = params.toJson();
   root["seconds"] = seconds;
   return root;
 }
 
-void writeBatchFiles(const std::filesystem::path& dir, const std::vector<RunRow>& rows,
+std::vector<std::string> divergedRunLines(const std::vector<RunRow>& rows) {
+  std::vector<std::string> lines;
+  for (const RunRow& r : rows) {
+    if (!r.diverged()) continue;
+    const Condition* c = findCondition(r.condition);
+    lines.push_back(std::string(c ? c->label : r.condition) + " run " + std::to_string(r.run) +
+                    " (seed " + std::to_string(r.seed) + ") diverged at step " +
+                    std::to_string(r.divergedStep) + " (" + r.divergedValue + " is not finite)");
+  }
+  return lines;
+}
+
+void writeBatchFiles(const OutputFolder& out, const std::vector<RunRow>& rows,
                      const Parameters& params, double seconds, const JsonValue& extra) {
   const std::vector<ConditionSummary> summaries = summarizeRuns(rows);
-  writeTextFileAtomic(dir / "runs.csv", runsCsv(rows));
-  writeTextFileAtomic(dir / "summary.csv", summaryCsv(summaries));
-  writeTextFileAtomic(dir / "summary.json",
-                      summaryJson(summaries, params, seconds, extra).dump(2) + "\n");
-  writeTextFileAtomic(dir / "parameters.txt", params.toKeyValue());
+  out.writeFile("runs.csv", runsCsv(rows));
+  out.writeFile("summary.csv", summaryCsv(summaries));
+  out.writeFile("summary.json", summaryJson(summaries, params, seconds, extra, rows).dump(2) + "\n");
+  out.writeFile("parameters.txt", params.toKeyValue());
 }
 
 }  // namespace acrl

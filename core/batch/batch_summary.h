@@ -24,12 +24,19 @@ struct RunRow {
   std::int64_t convergenceStep = -1;
   double seconds = 0.0;        ///< compute time of this run (its CSV write excluded)
   std::string file;            ///< per-step CSV, relative to the batch folder
+  /// "complete", or "diverged": the run stopped at divergedStep, where its agent's
+  /// divergedValue ("delta", ...) was not finite; its metrics are those of the steps before.
+  std::string status = "complete";
+  std::int64_t divergedStep = -1;
+  std::string divergedValue;
+  bool diverged() const { return status == "diverged"; }
 };
 
-/// MAE and feedback-count summaries of one condition.
+/// MAE and feedback-count summaries of one condition, over its complete runs.
 struct ConditionSummary {
   std::string condition;
-  int runs = 0;
+  int runs = 0;      ///< complete runs, those summarised
+  int diverged = 0;  ///< runs that diverged, left out of the summaries
   Summary mae;
   Summary feedbackCount;
 };
@@ -40,23 +47,33 @@ class BatchError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Per-condition summaries, in the order conditions first appear in `rows`.
+/// Per-condition summaries of the complete runs, in the order conditions first appear in
+/// `rows`; a condition whose runs all diverged has runs = 0 (its summaries are then left empty
+/// in summary.csv and null in summary.json).
 std::vector<ConditionSummary> summarizeRuns(const std::vector<RunRow>& rows);
 
 /// runs.csv text (header + one record per row).
 std::string runsCsv(const std::vector<RunRow>& rows);
-/// Reads runs.csv text. Throws BatchError naming `sourceName`.
+/// Reads runs.csv text (a folder written before runs had a status: every run complete).
+/// Throws BatchError naming `sourceName`.
 std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& sourceName);
 /// summary.csv text.
 std::string summaryCsv(const std::vector<ConditionSummary>& summaries);
 /// summary.json:
 /// {"conditions": {code: {"runs", "mae": {median,q1,q3,min,max}, "feedback_count": {...}}},
-///  "parameters": {...}, "seconds": s, ...}. `extra` members are merged in at the top level.
+///  "parameters": {...}, "seconds": s, "diverged_runs": [{condition, run, seed, step, value}],
+///  ...}. `extra` members are merged in at the top level.
 JsonValue summaryJson(const std::vector<ConditionSummary>& summaries, const Parameters& params,
-                      double seconds, const JsonValue& extra);
+                      double seconds, const JsonValue& extra,
+                      const std::vector<RunRow>& rows = {});
+/// One line per diverged run, for people: "sim(C) run 3 (seed 4) diverged at step 17 (delta is
+/// not finite)".
+std::vector<std::string> divergedRunLines(const std::vector<RunRow>& rows);
 
-/// Writes runs.csv, summary.csv, summary.json and parameters.txt into `dir`.
-void writeBatchFiles(const std::filesystem::path& dir, const std::vector<RunRow>& rows,
+class OutputFolder;
+
+/// Writes runs.csv, summary.csv, summary.json and parameters.txt into the folder's dir().
+void writeBatchFiles(const OutputFolder& out, const std::vector<RunRow>& rows,
                      const Parameters& params, double seconds, const JsonValue& extra);
 
 }  // namespace acrl

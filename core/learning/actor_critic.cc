@@ -48,6 +48,14 @@ inline ActorCritic::Weights ActorCritic::current(const Feature& f) const {
   return {f.v0 + f.kV * m_sumV, f.wMu0 + f.kMu * m_sumW, f.wSigma0 + f.kSigma * m_sumW};
 }
 
+bool ActorCritic::weightsFinite(const int* x, int n) const {
+  for (int i = 0; i < n; ++i) {
+    const Weights w = current(m_features[static_cast<std::size_t>(x[i])]);
+    if (!std::isfinite(w.v) || !std::isfinite(w.wMu) || !std::isfinite(w.wSigma)) return false;
+  }
+  return true;
+}
+
 Policy ActorCritic::policy(const int* x, int n) const {
   // sum w = sum w0 + P·sum k, for each of the three weight vectors
   double v0 = 0.0, kV = 0.0, wMu0 = 0.0, kMu = 0.0, wSigma0 = 0.0, kSigma = 0.0;

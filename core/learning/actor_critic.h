@@ -83,6 +83,10 @@ class ActorCritic {
   double update(const int* x, int n, double a, const Policy& pi, double r, const int* xNext,
                 int nNext);
 
+  /// Whether the three weights of the features x[0..n) are finite: O(n), for the divergence
+  /// check of every step.
+  bool weightsFinite(const int* x, int n) const;
+
   /// The current weight vectors (computed on demand: for tests and inspection).
   Eigen::VectorXd v() const;
   Eigen::VectorXd wMu() const;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/io/number_format.h"
+#include "core/learning/divergence.h"
 
 #include "core/robot/kinematic_arm.h"
 #include "core/robot/simbody_arm.h"
@@ -41,6 +42,10 @@ ActorCriticConfig agentConfig(const Parameters& p, const TileCoder& tiles) {
 }
 
 }  // namespace
+
+std::string RunDivergence::text() const {
+  return "diverged at step " + std::to_string(step) + " (" + value + " is not finite)";
+}
 
 Run::Run(const Parameters& params, Arm& arm, ControlSource& control, FeedbackSource& feedback,
          std::uint64_t seed)
@@ -102,6 +107,11 @@ StepRecord Run::step() {
   rec.rewardHuman = h;
   rec.rewardTotal = r;
   rec.delta = delta;
+  const bool weightsFinite =
+      m_agent.weightsFinite(m_x.data(), n) && m_agent.weightsFinite(m_xNext.data(), n);
+  if (std::string bad = nonFiniteAgentValue({pi.mu, pi.sigma, a, delta, out.learnerRad, weightsFinite});
+      !bad.empty())
+    m_divergence = {t, std::move(bad)};
 
   m_x.swap(m_xNext);
   m_emg = emgNext;
@@ -185,6 +195,16 @@ void checkRunInputs(const Parameters& params, const Condition& condition, const 
   if (params.arm == "simbody") robotModel(params);
 }
 
+void measureRun(const Run& run, RunResult& result) {
+  result.divergence = run.divergence();
+  if (result.divergence.happened() && !result.records.empty()) {  // the steps still finite
+    const std::vector<StepRecord> finite(result.records.begin(), result.records.end() - 1);
+    result.metrics = computeMetrics(finite, run.parameters());
+  } else {
+    result.metrics = computeMetrics(result.records, run.parameters());
+  }
+}
+
 RunResult simulateRun(const Parameters& params, const Condition& condition, std::uint64_t seed,
                       const RunInputs& inputs) {
   checkStreams(params, condition, inputs);
@@ -214,7 +234,7 @@ RunResult simulateRun(const Parameters& params, const Condition& condition, std:
   RunResult result;
   result.records.reserve(static_cast<std::size_t>(params.steps));
   while (!run.done()) result.records.push_back(run.step());
-  result.metrics = computeMetrics(result.records, params);
+  measureRun(run, result);
   result.arm = arm->name();
   result.controlSource = control->name();
   result.feedbackSource = feedback->name();

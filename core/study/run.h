@@ -29,6 +29,16 @@ class RunError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Where a run diverged: the first step whose agent produced a non-finite value, and which
+/// value (nonFiniteAgentValue()). step < 0: it did not.
+struct RunDivergence {
+  std::int64_t step = -1;
+  std::string value;
+  bool happened() const { return step >= 0; }
+  /// "diverged at step 123 (delta is not finite)"
+  std::string text() const;
+};
+
 /// One run of the mirrored-elbow task with an actor-critic learner, stepped one control step at
 /// a time. Each step t:
 ///   1. the agent's policy at s_t = (emg_t, learner angle) gives mu, sigma; a ~ N(mu, sigma);
@@ -46,7 +56,12 @@ class Run {
   Run(const Parameters& params, Arm& arm, ControlSource& control, FeedbackSource& feedback,
       std::uint64_t seed);
 
-  bool done() const { return m_step >= m_params.steps; }
+  /// All steps run, or the run diverged (see divergence()).
+  bool done() const { return m_step >= m_params.steps || m_divergence.happened(); }
+  /// Set by the step whose agent produced a non-finite value (mu, sigma, action, delta, the
+  /// learner's angle or the weights it updated): that step's record, the last, shows it, and
+  /// the run stops there. A caller records the run as diverged at divergence().step.
+  const RunDivergence& divergence() const { return m_divergence; }
   /// Index of the next step to run.
   std::int64_t stepIndex() const { return m_step; }
   /// Runs step stepIndex() and returns its record. Throws std::logic_error once done().
@@ -67,6 +82,7 @@ class Run {
   Rng m_rng;
 
   std::int64_t m_step = 0;
+  RunDivergence m_divergence;
   double m_emg = 0.0;            // control signal of the current state s_t
   double m_previousAbsError = 0.0;
   std::vector<int> m_x, m_xNext;  // active features of s_t and s_{t+1}
@@ -88,6 +104,9 @@ struct RunResult {
   std::string arm;
   std::string controlSource;
   std::string feedbackSource;
+  /// Set when the run stopped at a non-finite value; records then ends with that step, and
+  /// metrics are those of the steps before it.
+  RunDivergence divergence;
 };
 
 /// Builds the arm the parameters name. Throws RunError for an unknown arm.
@@ -96,6 +115,10 @@ std::unique_ptr<Arm> makeArm(const Parameters& params);
 /// Checks, without running, that simulateRun() can start: valid parameters, and every input
 /// stream the condition needs present and long enough. Throws RunError.
 void checkRunInputs(const Parameters& params, const Condition& condition, const RunInputs& inputs);
+
+/// Sets result.divergence and result.metrics from the finished `run` and result.records (a
+/// diverged run's metrics leave out its last, non-finite step).
+void measureRun(const Run& run, RunResult& result);
 
 /// Runs a whole condition: simulated sources where the condition simulates, the supplied
 /// inputs where a participant takes part. Throws RunError if an input the condition needs is

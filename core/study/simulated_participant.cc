@@ -41,7 +41,7 @@ RunResult simulateParticipantRun(const Parameters& params, const Condition& cond
   RunResult result;
   result.records.reserve(static_cast<std::size_t>(params.steps));
   while (!run.done()) result.records.push_back(run.step());
-  result.metrics = computeMetrics(result.records, params);
+  measureRun(run, result);
   result.arm = arm->name();
   result.controlSource =
       condition.control == ControlKind::kHuman ? "simulated participant" : control.name();

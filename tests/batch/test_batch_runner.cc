@@ -147,7 +147,7 @@ std::unique_ptr<BatchResult> RunBatchOutput::s_result;
 
 TEST_F(RunBatchOutput, WritesEveryBatchFileAndOneCsvPerRun) {
   EXPECT_EQ(filesUnder(out()),
-            (std::vector<std::string>{"parameters.txt", "runs", "runs.csv", "runs/simC-seed1.csv",
+            (std::vector<std::string>{".acrl-manifest", "parameters.txt", "runs", "runs.csv", "runs/simC-seed1.csv",
                                       "runs/simC-seed2.csv", "runs/simC-seed3.csv",
                                       "runs/simCF-seed1.csv", "runs/simCF-seed2.csv",
                                       "runs/simCF-seed3.csv", "summary.csv", "summary.json"}));
@@ -306,19 +306,76 @@ TEST(RunBatch, RefusesExistingFolderWithoutForceAndLeavesItUntouched) {
   EXPECT_EQ(readTextFile(out / "notes.txt"), "mine");
 }
 
-TEST(RunBatch, ForceReplacesBatchFilesAndKeepsOtherFiles) {
+TEST(RunBatch, ForceReplacesTheFilesABatchWroteAndKeepsTheUsers) {
+  test::TempDir dir("acrl-batch");
+  const fs::path out = dir / "out";
+  runBatch(tinyBatch(out));  // 3 runs of each condition
+  writeTextFileAtomic(out / "runs" / "mine.csv", "my own run");
+  writeTextFileAtomic(out / "notes.txt", "mine");
+  BatchOptions o = tinyBatch(out);
+  o.runs = 1;
+  o.force = true;
+  const BatchResult result = runBatch(o);
+  EXPECT_FALSE(fs::exists(out / "runs" / "simC-seed2.csv"));  // the earlier batch's, replaced
+  EXPECT_EQ(readTextFile(out / "runs" / "mine.csv"), "my own run");
+  EXPECT_EQ(readTextFile(out / "notes.txt"), "mine");
+  EXPECT_EQ(parseRunsCsv(readTextFile(out / "runs.csv"), "runs.csv").size(), 2u);
+  ASSERT_EQ(result.notes.size(), 1u);
+  EXPECT_NE(result.notes[0].find("kept 2 file(s)"), std::string::npos) << result.notes[0];
+  // nothing beside it: the temporary and the old folder are gone
+  std::vector<std::string> beside;
+  for (const auto& e : fs::directory_iterator(dir.path())) beside.push_back(e.path().filename().string());
+  EXPECT_EQ(beside, std::vector<std::string>{"out"});
+}
+
+TEST(RunBatch, ForceIntoAFolderWithoutManifestKeepsWhatItDoesNotReplace) {
   test::TempDir dir("acrl-batch");
   const fs::path out = dir / "out";
   fs::create_directories(out / "runs");
   writeTextFileAtomic(out / "runs" / "stale.csv", "stale");
   writeTextFileAtomic(out / "runs.csv", "old runs");
-  writeTextFileAtomic(out / "notes.txt", "mine");
   BatchOptions o = tinyBatch(out);
   o.force = true;
   runBatch(o);
-  EXPECT_FALSE(fs::exists(out / "runs" / "stale.csv"));
-  EXPECT_EQ(readTextFile(out / "notes.txt"), "mine");
+  EXPECT_EQ(readTextFile(out / "runs" / "stale.csv"), "stale");  // not known to be a batch's
   EXPECT_EQ(parseRunsCsv(readTextFile(out / "runs.csv"), "runs.csv").size(), 6u);
+}
+
+TEST(RunBatch, ARunThatDivergesStopsThereAndIsListedAsDiverged) {
+  test::TempDir dir("acrl-batch");
+  BatchOptions o = tinyBatch(dir / "out");
+  o.params.set("alphaV", "100");
+  const BatchResult result = runBatch(o);
+  for (const RunRow& row : result.rows) {
+    EXPECT_EQ(row.status, "diverged") << row.condition << row.seed;
+    ASSERT_GE(row.divergedStep, 0);
+    EXPECT_FALSE(row.divergedValue.empty());
+    EXPECT_TRUE(std::isfinite(row.mae));  // the steps before the divergence
+    // the per-step CSV ends at the step that diverged
+    const std::string csv = readTextFile(dir / "out" / row.file);
+    const std::size_t lastLine = csv.rfind('\n', csv.size() - 2) + 1;
+    EXPECT_EQ(csv.substr(lastLine, csv.find(',', lastLine) - lastLine),
+              std::to_string(row.divergedStep));
+  }
+  const std::vector<RunRow> read =
+      parseRunsCsv(readTextFile(dir / "out" / "runs.csv"), "runs.csv");
+  ASSERT_EQ(read.size(), result.rows.size());
+  EXPECT_EQ(read[0].status, "diverged");
+  EXPECT_EQ(read[0].divergedStep, result.rows[0].divergedStep);
+  EXPECT_EQ(read[0].divergedValue, result.rows[0].divergedValue);
+  const JsonValue summary = parseJson(readTextFile(dir / "out" / "summary.json"));
+  EXPECT_EQ(summary.at("diverged_runs").asArray().size(), result.rows.size());
+  EXPECT_EQ(summary.at("conditions").at("simC").at("diverged").asNumber(), kRuns);
+  EXPECT_EQ(summary.at("conditions").at("simC").at("runs").asNumber(), 0);
+  EXPECT_TRUE(summary.at("conditions").at("simC").at("mae").isNull());
+}
+
+TEST(RunBatch, RunsThatStayFiniteAreComplete) {
+  test::TempDir dir("acrl-batch");
+  for (const RunRow& row : runBatch(tinyBatch(dir / "out")).rows) {
+    EXPECT_EQ(row.status, "complete");
+    EXPECT_EQ(row.divergedStep, -1);
+  }
 }
 
 TEST(RunBatch, NoStepsWritesNoPerRunFiles) {
