@@ -11,16 +11,22 @@
 
 namespace acrl {
 
+namespace {
+constexpr std::size_t kBufferBytes = 1 << 16;
+}  // namespace
+
 AtomicFileWriter::AtomicFileWriter(std::filesystem::path path, std::string suffix,
                                    bool keepUnfinished)
     : m_path(std::move(path)), m_temp(m_path.string() + suffix), m_keepUnfinished(keepUnfinished) {
-  m_file = std::fopen(m_temp.c_str(), "wb");
-  if (!m_file) fail("cannot create " + m_temp.string(), errno);
+  m_fd = ::open(m_temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (m_fd < 0) fail("cannot create " + m_temp.string(), errno);
+  m_buffer.reserve(kBufferBytes);
 }
 
 AtomicFileWriter::~AtomicFileWriter() {
-  if (!m_file) return;
-  std::fclose(m_file);  // flushes what was written
+  if (m_fd < 0) return;
+  if (m_keepUnfinished) drain();  // what was written so far
+  ::close(m_fd);
   if (!m_keepUnfinished) std::remove(m_temp.c_str());
 }
 
@@ -28,24 +34,54 @@ void AtomicFileWriter::fail(const std::string& what, int error) const {
   throw FileError(what + ": " + std::strerror(error));
 }
 
+namespace {
+
+// write(2) until all of it is written; false with errno set on a failure
+bool writeAll(int fd, const char* data, std::size_t size) {
+  std::size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::write(fd, data + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = EIO;
+      return false;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+}  // namespace
+
+bool AtomicFileWriter::drain() {
+  const bool ok = writeAll(m_fd, m_buffer.data(), m_buffer.size());
+  m_buffer.clear();  // a failed file is not retried: the error is the caller's
+  return ok;
+}
+
 void AtomicFileWriter::write(std::string_view text) {
-  if (!m_file) throw std::logic_error("AtomicFileWriter::write() after commit()");
-  if (std::fwrite(text.data(), 1, text.size(), m_file) != text.size())
+  if (m_fd < 0) throw std::logic_error("AtomicFileWriter::write() after commit()");
+  if (m_buffer.size() + text.size() > kBufferBytes && !drain())
     fail("cannot write " + m_temp.string(), errno);
+  if (text.size() >= kBufferBytes) {  // large pieces go straight out
+    if (!writeAll(m_fd, text.data(), text.size())) fail("cannot write " + m_temp.string(), errno);
+    return;
+  }
+  m_buffer.append(text);
 }
 
 void AtomicFileWriter::flush() {
-  if (m_file && std::fflush(m_file) != 0) fail("cannot write " + m_temp.string(), errno);
+  if (m_fd >= 0 && !drain()) fail("cannot write " + m_temp.string(), errno);
 }
 
 void AtomicFileWriter::commit() {
-  if (!m_file) throw std::logic_error("AtomicFileWriter::commit() called twice");
+  if (m_fd < 0) throw std::logic_error("AtomicFileWriter::commit() called twice");
   // on the disk before the rename, so that even a power cut leaves the old file or the new one
-  const bool written = std::fflush(m_file) == 0 && ::fsync(::fileno(m_file)) == 0;
+  const bool written = drain() && ::fsync(m_fd) == 0;
   const int writeError = errno;
-  const bool closed = std::fclose(m_file) == 0;
+  const bool closed = ::close(m_fd) == 0;
   const int closeError = errno;
-  m_file = nullptr;
+  m_fd = -1;
   if (!written || !closed) {
     if (!m_keepUnfinished) std::remove(m_temp.c_str());
     fail("cannot write " + m_path.string(), written ? closeError : writeError);

@@ -38,15 +38,19 @@ class AtomicFileWriter {
 
   const std::filesystem::path& path() const { return m_path; }
   const std::filesystem::path& tempPath() const { return m_temp; }
-  bool committed() const { return m_file == nullptr; }
+  bool committed() const { return m_fd < 0; }
 
  private:
   [[noreturn]] void fail(const std::string& what, int error) const;
+  bool drain();  // writes the buffer out; false with errno set on a failure
 
   std::filesystem::path m_path;
   std::filesystem::path m_temp;
   bool m_keepUnfinished;
-  std::FILE* m_file = nullptr;
+  // a plain descriptor and our own buffer, not stdio: every byte goes through write(2), where
+  // the tests' full-disk layer (and any other interposer) sees it
+  int m_fd = -1;
+  std::string m_buffer;
 };
 
 }  // namespace acrl

@@ -8,3 +8,5 @@ acrl_add_test(test_cli_report SOURCES test_cli_report.cc LIBS acrl_store acrl_io
 add_dependencies(test_cli_report acrl-cli)
 acrl_add_test(test_cli_demo SOURCES test_cli_demo.cc LIBS acrl_store acrl_io LABELS cli)
 add_dependencies(test_cli_demo acrl-cli)
+acrl_add_test(test_cli_full_disk SOURCES test_cli_full_disk.cc LIBS acrl_store acrl_io Qt6::Core LABELS cli)
+add_dependencies(test_cli_full_disk acrl-cli acrl_full_disk)

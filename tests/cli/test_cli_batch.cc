@@ -1,5 +1,8 @@
 // acrl-cli batch and merge, run as a separate process.
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -8,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -447,6 +451,108 @@ TEST_F(CliTest, BatchSaysTheKinematicArmIsItsDefaultAndTheStudiosIsSimbody) {
       cli("batch --conditions simC --runs 1 --steps 50 --no-steps --arm simbody --out " + arg("s"));
   ASSERT_EQ(s.code, 0) << s.err;
   EXPECT_FALSE(contains(s.err, "batch default")) << s.err;
+}
+
+// The fault suite's divergence: a step size a thousand times too large (alphaV = 100) makes
+// the agent's values overflow within a few hundred steps. Every run stops there, is marked
+// diverged in runs.csv and summary.json, is left out of the summary, and the batch exits 7.
+TEST_F(CliTest, DivergedRunsAreMarkedAndTheBatchExitsSeven) {
+  const CliResult r = cli(tinyBatch("out", "--set alphaV=100"));
+  EXPECT_EQ(r.code, 7) << r.err;
+  EXPECT_TRUE(contains(r.err, "4 runs diverged")) << r.err;
+  EXPECT_TRUE(contains(r.err, "sim(C) run 0 (seed 1) diverged at step ")) << r.err;
+  EXPECT_TRUE(contains(r.out, "diverged")) << r.out;
+  const std::string runs = readTextFile(path("out") / "runs.csv");
+  EXPECT_TRUE(contains(runs.substr(0, runs.find('\n')), "status,diverged_step,diverged_value"))
+      << runs;
+  EXPECT_FALSE(contains(runs, ",complete,")) << runs;
+  const JsonValue summary = parseJson(readTextFile(path("out") / "summary.json"));
+  EXPECT_EQ(summary.at("diverged_runs").asArray().size(), 4u);
+  EXPECT_EQ(summary.at("conditions").at("simCF").at("diverged").asNumber(), 2);
+  // no NaN was passed off as a step: each per-step CSV ends at the step that diverged
+  const std::string first = readTextFile(path("out") / "runs" / "simC-seed1.csv");
+  EXPECT_LT(std::count(first.begin(), first.end(), '\n'), 900) << "the run did not stop";
+  // the exit status is documented
+  const CliResult help = cli("batch --help");
+  EXPECT_TRUE(contains(help.out, "7  done, but a run diverged")) << help.out;
+}
+
+TEST_F(CliTest, ARunThatStaysFiniteIsCompleteAndTheBatchExitsZero) {
+  const CliResult r = cli(tinyBatch("out"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  const std::string runs = readTextFile(path("out") / "runs.csv");
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n') - 1,
+            static_cast<long>(runKeys(path("out") / "runs.csv").size()));
+  EXPECT_TRUE(contains(runs, ",complete,,")) << runs;
+}
+
+// The fault suite's kill -9 of a batch replacing an earlier one: the earlier folder stays as
+// it was, nothing half-written appears under its name, and the temporary folder left behind is
+// named after the folder and the process; the next batch into the folder removes it and says so.
+TEST_F(CliTest, AKilledBatchLeavesTheEarlierResultsAndItsLeftoverIsCleanedNextTime) {
+  ASSERT_EQ(cli(tinyBatch("out")).code, 0);
+  std::map<std::string, std::string> before;
+  for (const std::string& f : filesUnder(path("out")))
+    if (fs::is_regular_file(path("out") / f)) before[f] = readTextFile(path("out") / f);
+
+  const std::string out = path("out").string();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::execl(ACRL_CLI_PATH, "acrl-cli", "batch", "--conditions", "simC,simCF", "--runs", "2000",
+            "--steps", "2000", "--force", "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ASSERT_GT(pid, 0);
+  const fs::path leftover = path(".out.partial-" + std::to_string(pid));
+  bool writing = false;  // until a run's CSV is in the temporary folder
+  for (int i = 0; i < 600 && !writing; ++i) {
+    std::error_code ec;
+    writing = fs::exists(leftover / "runs" / "simC-seed2.csv", ec);
+    if (!writing) ::usleep(50000);
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  ASSERT_TRUE(writing) << "the batch never wrote into " << leftover;
+
+  std::map<std::string, std::string> after;
+  for (const std::string& f : filesUnder(path("out")))
+    if (fs::is_regular_file(path("out") / f)) after[f] = readTextFile(path("out") / f);
+  EXPECT_TRUE(after == before) << "the earlier results changed";
+  EXPECT_TRUE(fs::is_directory(leftover));
+  EXPECT_FALSE(fs::exists(leftover / ".acrl-manifest"));  // never finished
+
+  const CliResult r = cli(tinyBatch("out", "--force"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "removed " + leftover.string())) << r.err;
+  EXPECT_FALSE(fs::exists(leftover));
+}
+
+// --force replaces the files a batch wrote and keeps the user's, in runs/ too.
+TEST_F(CliTest, ForceKeepsTheUsersOwnFilesInTheFolderAndInRuns) {
+  ASSERT_EQ(cli(tinyBatch("out")).code, 0);
+  writeTextFileAtomic(path("out") / "runs" / "my-notes.txt", "mine");
+  writeTextFileAtomic(path("out") / "analysis.R", "my script");
+  const CliResult r = cli(tinyBatch("out", "--force --seed 5"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(readTextFile(path("out") / "runs" / "my-notes.txt"), "mine");
+  EXPECT_EQ(readTextFile(path("out") / "analysis.R"), "my script");
+  EXPECT_FALSE(fs::exists(path("out") / "runs" / "simC-seed1.csv"));  // the earlier batch's
+  EXPECT_TRUE(fs::exists(path("out") / "runs" / "simC-seed6.csv"));
+  EXPECT_TRUE(contains(r.err, "kept 2 file(s)")) << r.err;
+}
+
+TEST_F(CliTest, MergeForceKeepsTheUsersOwnFiles) {
+  ASSERT_EQ(cli(tinyBatch("s1", "--shard 1/2")).code, 0);
+  ASSERT_EQ(cli(tinyBatch("s2", "--shard 2/2")).code, 0);
+  const std::string merge = "merge --out " + arg("m") + " " + arg("s1") + " " + arg("s2");
+  ASSERT_EQ(cli(merge).code, 0);
+  writeTextFileAtomic(path("m") / "runs" / "mine.csv", "mine");
+  EXPECT_EQ(cli(merge + " --force").code, 0);
+  EXPECT_EQ(readTextFile(path("m") / "runs" / "mine.csv"), "mine");
+  EXPECT_EQ(runKeys(path("m") / "runs.csv").size(), 4u);
 }
 
 }  // namespace
