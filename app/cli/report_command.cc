@@ -1,5 +1,6 @@
 // acrl-cli report: the paper's figures, tables and tests of a study database or a batch folder.
 #include <QApplication>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -162,9 +163,12 @@ int writeReport(const ReportOptions& o) {
   bar.finish();
   for (const std::string& note : out.leftovers())
     std::fprintf(stderr, "acrl-cli report: %s\n", note.c_str());
-  std::fprintf(stderr, "acrl-cli report: %zu runs analysed, %zu excluded -> %s\n%s\n",
-               data.runs.size(), data.excluded.size(), o.out.string().c_str(),
-               analysis::armsLine(data).c_str());
+  const auto diverged = std::count_if(data.excluded.begin(), data.excluded.end(),
+                                      [](const analysis::ExcludedRun& e) { return e.status == "diverged"; });
+  std::fprintf(stderr, "acrl-cli report: %zu runs analysed, %zu excluded%s -> %s\n%s\n",
+               data.runs.size(), data.excluded.size(),
+               diverged ? (" (" + std::to_string(diverged) + " diverged)").c_str() : "",
+               o.out.string().c_str(), analysis::armsLine(data).c_str());
   return kExitOk;
 }
 

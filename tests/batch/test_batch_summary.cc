@@ -197,5 +197,62 @@ TEST(SummaryJson, MergesExtraMembersAtTopLevel) {
   EXPECT_FALSE(extra.contains("conditions"));  // the caller's object is not modified
 }
 
+RunRow divergedRow(const std::string& condition, int run, std::int64_t step) {
+  RunRow r = row(condition, run, 0.25, 0);
+  r.status = "diverged";
+  r.divergedStep = step;
+  r.divergedValue = "delta";
+  return r;
+}
+
+TEST(SummarizeRuns, DivergedRunsAreCountedAndLeftOut) {
+  std::vector<RunRow> rows = handRows();
+  rows.push_back(divergedRow("simC", 4, 17));
+  const std::vector<ConditionSummary> s = summarizeRuns(rows);
+  EXPECT_EQ(s[0].runs, 4);
+  EXPECT_EQ(s[0].diverged, 1);
+  EXPECT_DOUBLE_EQ(s[0].mae.median, 0.25);  // of 0.1..0.4, the diverged 0.25 aside
+  EXPECT_EQ(s[1].diverged, 0);
+}
+
+TEST(RunsCsv, TheStatusAndTheDivergedStepRoundTrip) {
+  const std::vector<RunRow> rows = {row("simC", 0, 0.4, 0), divergedRow("simCF", 1, 123)};
+  const std::vector<RunRow> back = parseRunsCsv(runsCsv(rows), "runs.csv");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].status, "complete");
+  EXPECT_EQ(back[0].divergedStep, -1);
+  EXPECT_EQ(back[1].status, "diverged");
+  EXPECT_EQ(back[1].divergedStep, 123);
+  EXPECT_EQ(back[1].divergedValue, "delta");
+  EXPECT_EQ(divergedRunLines(back),
+            std::vector<std::string>{"sim(C+F) run 1 (seed 2) diverged at step 123 (delta is not finite)"});
+}
+
+TEST(RunsCsv, ARunsCsvWrittenBeforeRunsHadAStatusHoldsCompleteRuns) {
+  const std::string old =
+      "condition,run,seed,mae_rad,mae_first1000_rad,emg_error,feedback_count,convergence_step,"
+      "seconds,file\nsimC,0,1,0.5,0.6,0.01,0,-1,0.2,runs/simC-seed1.csv\n";
+  const std::vector<RunRow> rows = parseRunsCsv(old, "runs.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].status, "complete");
+}
+
+TEST(RunsCsv, AnUnknownStatusOrADivergedRunWithoutItsStepIsRefused) {
+  std::vector<RunRow> rows = {divergedRow("simC", 0, 5)};
+  const std::string text = runsCsv(rows);
+  EXPECT_THROW(parseRunsCsv(replaceAll(text, ",diverged,5,", ",exploded,5,"), "runs.csv"), BatchError);
+  EXPECT_THROW(parseRunsCsv(replaceAll(text, ",diverged,5,", ",diverged,,"), "runs.csv"), BatchError);
+}
+
+TEST(SummaryJson, ListsTheDivergedRunsAndNullsAConditionWithNoCompleteRun) {
+  const std::vector<RunRow> rows = {divergedRow("simC", 0, 9), row("simCF", 0, 1.0, 3)};
+  const JsonValue j = summaryJson(summarizeRuns(rows), Parameters{}, 1.0, JsonValue::object(), rows);
+  ASSERT_EQ(j.at("diverged_runs").asArray().size(), 1u);
+  EXPECT_EQ(j.at("diverged_runs").asArray()[0].at("step").asNumber(), 9);
+  EXPECT_TRUE(j.at("conditions").at("simC").at("mae").isNull());
+  EXPECT_EQ(j.at("conditions").at("simC").at("diverged").asNumber(), 1);
+  EXPECT_FALSE(j.at("conditions").at("simCF").at("mae").isNull());
+}
+
 }  // namespace
 }  // namespace acrl

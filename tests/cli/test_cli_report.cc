@@ -173,5 +173,21 @@ TEST_F(CliReportTest, BadArgumentsExitTwo) {
   EXPECT_EQ(cli("report --batch b --study X --out " + arg("r")), 2);
 }
 
+// The fault suite's divergence in the report: runs of a batch that diverged (alphaV = 20: six
+// of eight) are excluded, with the step and the value, and said to have diverged.
+TEST_F(CliReportTest, ARunThatDivergedIsExcludedAndSaidToHaveDiverged) {
+  ASSERT_EQ(cli("batch --conditions simC,simCF --runs 4 --steps 900 --set maeTailSteps=400 "
+                "--set alphaV=20 --out " + arg("b")),
+            7)
+      << m_err;
+  ASSERT_EQ(cli("report --batch " + arg("b") + " --out " + arg("r")), 0) << m_err;
+  EXPECT_NE(m_err.find("6 diverged"), std::string::npos) << m_err;
+  const std::string md = readTextFile(path("r") / "summary.md");
+  EXPECT_NE(md.find("**6 runs diverged**"), std::string::npos) << md;
+  EXPECT_NE(md.find("| diverged | diverged at step "), std::string::npos) << md;
+  const CsvTable perRun = readCsvFile((path("r") / "per_run.csv").string());
+  EXPECT_EQ(perRun.rows.size(), 2u);  // seed 3 of each condition stayed finite
+}
+
 }  // namespace
 }  // namespace acrl
