@@ -212,8 +212,11 @@ void OutputFolder::check(const fs::path& target, bool replace) {
 
 OutputFolder::OutputFolder(fs::path target, bool replace, std::string program)
     : m_target(std::move(target)), m_program(std::move(program)) {
-  while (!m_target.empty() && !m_target.has_filename()) m_target = m_target.parent_path();
-  if (m_target.filename() == "." || m_target.filename() == "..") m_target = fs::absolute(m_target).lexically_normal();
+  // "out/" and "." name folders too: the temporary one goes beside them, in their parent
+  if (m_target.filename() == "." || m_target.filename() == "..")
+    m_target = fs::absolute(m_target).lexically_normal();
+  while (!m_target.empty() && !m_target.has_filename() && m_target != m_target.root_path())
+    m_target = m_target.parent_path();
   check(m_target, replace);
   std::error_code ec;
   fs::create_directories(parentOf(m_target), ec);

@@ -189,5 +189,18 @@ TEST_F(CliReportTest, ARunThatDivergedIsExcludedAndSaidToHaveDiverged) {
   EXPECT_EQ(perRun.rows.size(), 2u);  // seed 3 of each condition stayed finite
 }
 
+// --force never deletes what the report did not write: the user's own summary.md, where the
+// report's would go, stops it with the file's name, and the folder is left as it was.
+TEST_F(CliReportTest, ForceRefusesToReplaceTheUsersOwnFileOfAReportFilesName) {
+  makeStudy();
+  ASSERT_EQ(cli("report --db " + arg("study.sqlite") + " --out " + arg("r")), 0) << m_err;
+  writeTextFileAtomic(path("r") / "summary.md", "my own summary");
+  EXPECT_EQ(cli("report --db " + arg("study.sqlite") + " --out " + arg("r") + " --force"), 2);
+  EXPECT_NE(m_err.find("summary.md"), std::string::npos) << m_err;
+  EXPECT_NE(m_err.find("was not changed"), std::string::npos) << m_err;
+  EXPECT_EQ(readTextFile(path("r") / "summary.md"), "my own summary");
+  EXPECT_TRUE(fs::exists(path("r") / "fig1_mae_over_time.png"));
+}
+
 }  // namespace
 }  // namespace acrl

@@ -189,5 +189,13 @@ TEST(OutputFolder, AFolderOfARunningProcessIsLeftAlone) {
   EXPECT_NE(out.leftovers()[0].find("still running"), std::string::npos);
 }
 
+TEST(OutputFolder, ATrailingSlashNamesTheSameFolder) {
+  test::TempDir dir("acrl-outfolder");
+  writeResults(dir.path() / "out/", false, {"a.txt"});
+  EXPECT_EQ(namesIn(dir.path()), std::vector<std::string>{"out"});
+  writeResults(dir.path() / "out/", true, {"b.txt"});
+  EXPECT_EQ(namesIn(dir / "out"), (std::vector<std::string>{".acrl-manifest", "b.txt"}));
+}
+
 }  // namespace
 }  // namespace acrl
