@@ -62,16 +62,16 @@ bool AtomicFileWriter::drain() {
 void AtomicFileWriter::write(std::string_view text) {
   if (m_fd < 0) throw std::logic_error("AtomicFileWriter::write() after commit()");
   if (m_buffer.size() + text.size() > kBufferBytes && !drain())
-    fail("cannot write " + m_temp.string(), errno);
+    fail("cannot write " + named().string(), errno);
   if (text.size() >= kBufferBytes) {  // large pieces go straight out
-    if (!writeAll(m_fd, text.data(), text.size())) fail("cannot write " + m_temp.string(), errno);
+    if (!writeAll(m_fd, text.data(), text.size())) fail("cannot write " + named().string(), errno);
     return;
   }
   m_buffer.append(text);
 }
 
 void AtomicFileWriter::flush() {
-  if (m_fd >= 0 && !drain()) fail("cannot write " + m_temp.string(), errno);
+  if (m_fd >= 0 && !drain()) fail("cannot write " + named().string(), errno);
 }
 
 void AtomicFileWriter::commit() {

@@ -43,6 +43,8 @@ class AtomicFileWriter {
  private:
   [[noreturn]] void fail(const std::string& what, int error) const;
   bool drain();  // writes the buffer out; false with errno set on a failure
+  // the file a write error names: the one the data ends up in, or stays in if unfinished
+  const std::filesystem::path& named() const { return m_keepUnfinished ? m_temp : m_path; }
 
   std::filesystem::path m_path;
   std::filesystem::path m_temp;
