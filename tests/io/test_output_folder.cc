@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/atomic_file_writer.h"
 #include "core/io/output_folder.h"
 #include "core/io/text_file.h"
 #include "tests/io/temp_dir.h"
@@ -195,6 +196,26 @@ TEST(OutputFolder, ATrailingSlashNamesTheSameFolder) {
   EXPECT_EQ(namesIn(dir.path()), std::vector<std::string>{"out"});
   writeResults(dir.path() / "out/", true, {"b.txt"});
   EXPECT_EQ(namesIn(dir / "out"), (std::vector<std::string>{".acrl-manifest", "b.txt"}));
+}
+
+// Figures: Qt writes them under a temporary name; only a whole file is renamed into place.
+TEST(CommitWrittenFile, AFileCutShortIsRemovedAndTheOldOneKept) {
+  test::TempDir dir("acrl-outfolder");
+  writeTextFileAtomic(dir / "fig.pdf", "old %%EOF\n");
+  writeTextFileAtomic(dir / "fig.partial.pdf", "%PDF-1.4 and then the disk was full");
+  try {
+    AtomicFileWriter::commitWrittenFile(dir / "fig.partial.pdf", dir / "fig.pdf", "%%EOF");
+    FAIL() << "a cut-short file was committed";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "fig.pdf").string()), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(readTextFile(dir / "fig.pdf"), "old %%EOF\n");
+  EXPECT_FALSE(fs::exists(dir / "fig.partial.pdf"));
+
+  writeTextFileAtomic(dir / "fig.partial.pdf", "%PDF-1.4 whole\n%%EOF\n");
+  AtomicFileWriter::commitWrittenFile(dir / "fig.partial.pdf", dir / "fig.pdf", "%%EOF");
+  EXPECT_EQ(readTextFile(dir / "fig.pdf"), "%PDF-1.4 whole\n%%EOF\n");
+  EXPECT_FALSE(fs::exists(dir / "fig.partial.pdf"));
 }
 
 }  // namespace

@@ -13,9 +13,12 @@ constexpr int kFigureHeight = 600;
 constexpr double kPngScale = 2.0;
 
 /// Renders `plot` offscreen to a PNG of kFigureWidth × kFigureHeight at kPngScale (no window
-/// needed, only a QApplication). Throws FileError naming the file if it cannot be written.
+/// needed, only a QApplication). Written under a temporary name (NAME.partial.png) and renamed
+/// once whole, so a full disk never leaves a cut-short figure under `file`. Throws FileError
+/// naming the file if it cannot be written.
 void savePng(QCustomPlot& plot, const std::filesystem::path& file);
-/// Renders `plot` to a vector PDF of kFigureWidth × kFigureHeight points. Throws FileError.
+/// Renders `plot` to a vector PDF of kFigureWidth × kFigureHeight points, written as savePng()
+/// writes. Throws FileError.
 void savePdf(QCustomPlot& plot, const std::filesystem::path& file);
 
 }  // namespace acrl::ui
