@@ -198,10 +198,8 @@ TEST_F(CliTest, MissingOutExitsWithUsageError) {
   EXPECT_TRUE(contains(r.err, "--out")) << r.err;
 }
 
-// Disabled: fails on the current CLI. "--out=" gives an empty path, which parseBatchOptions
-// accepts (batch_command.cc) and prepareOutputDir treats as absent, so the batch is written into
-// the current folder, replacing a runs.csv there without --force. The command runs inside a
-// scratch folder so that the bug, while present, only writes there.
+// "--out=" gives an empty path: a usage error, and nothing is written into the current folder.
+// The command runs inside a scratch folder so that a regression only writes there.
 TEST_F(CliTest, EmptyOutValueExitsWithUsageError) {
   fs::create_directory(path("cwd"));
   writeTextFileAtomic(path("cwd") / "runs.csv", "mine");
