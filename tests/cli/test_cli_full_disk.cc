@@ -44,8 +44,13 @@ class CliFullDisk : public ::testing::Test {
   // acrl-cli ARGS; under the fault layer with `room` bytes left in full() unless room < 0
   Outcome cli(const QStringList& args, long long room = -1) const {
     QProcess p;
-    if (room >= 0)
-      p.setProcessEnvironment(test::fullDiskEnvironment(QString::fromStdString(full().string()), room));
+    if (room >= 0) {
+      QProcessEnvironment env = test::fullDiskEnvironment(q(full().string()), room);
+      // a sanitized build: the preloaded layer comes before the sanitizer's runtime
+      const QString asan = env.value("ASAN_OPTIONS");
+      env.insert("ASAN_OPTIONS", (asan.isEmpty() ? "" : asan + ":") + "verify_asan_link_order=0");
+      p.setProcessEnvironment(env);
+    }
     p.start(ACRL_CLI_PATH, args);
     Outcome o;
     if (!p.waitForFinished(120000)) return o;
