@@ -32,9 +32,10 @@ const char* const kExitCodesHelp =
     "     stopped at that step (runs.csv: status diverged, diverged_step, diverged_value)\n";
 
 const char* const kOutputHelp =
-    "DIR is replaced whole or not at all: the results are written into .DIR.partial-PID beside\n"
-    "it and swapped in once complete, with a manifest (.acrl-manifest) of the files written.\n"
-    "With --force, an existing DIR's files that acrl-cli did not write are kept.\n";
+    "DIR is replaced whole or not at all: the results are written into\n"
+    ".DIR.partial-PID beside it and swapped in once complete, with a manifest\n"
+    "(.acrl-manifest) of the files written. With --force, the files of an\n"
+    "existing DIR that acrl-cli did not write are kept.";
 
 ArgumentParser batchParser() {
   ArgumentParser p("acrl-cli batch --conditions LIST --out DIR [options]",

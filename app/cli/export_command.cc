@@ -19,9 +19,10 @@ const char* const kExitCodesHelp =
     "  1  the database could not be read, or a file could not be written (DIR is then as\n"
     "     it was)\n"
     "  2  usage error (also: DIR exists, is not empty, and --force was not given)\n"
-    "DIR is replaced whole or not at all: the files are written into .DIR.partial-PID beside\n"
-    "it and swapped in once complete, with a manifest (.acrl-manifest) of the files written;\n"
-    "with --force, the files of DIR that acrl-cli did not write are kept.\n";
+    "DIR is replaced whole or not at all: the files are written into\n"
+    ".DIR.partial-PID beside it and swapped in once complete, with a manifest\n"
+    "(.acrl-manifest) of the files written; with --force, the files of DIR that\n"
+    "acrl-cli did not write are kept.\n";
 
 ArgumentParser exportParser() {
   ArgumentParser p("acrl-cli export --db STUDY.sqlite --out DIR [--study NAME] [--force]",

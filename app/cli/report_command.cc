@@ -35,10 +35,11 @@ ArgumentParser reportParser() {
       "and writes into DIR the paper's six figures as PNG and PDF, conditions_summary.csv\n"
       "(median and IQR per condition and measure), statistics.csv (Friedman across C, C+F, F,\n"
       "pairwise Wilcoxon with Holm), per_run.csv and summary.md. Needs no display.\n"
-      "DIR is replaced whole or not at all: the files are written into .DIR.partial-PID beside\n"
-      "it and swapped in once complete, with a manifest (.acrl-manifest) of the files written;\n"
-      "with --force, the files of DIR that acrl-cli did not write are kept. Exit codes: 0 done,\n"
-      "1 unreadable input or a file that cannot be written (DIR is then as it was), 2 usage.");
+      "DIR is replaced whole or not at all: the files are written into .DIR.partial-PID\n"
+      "beside it and swapped in once complete, with a manifest (.acrl-manifest) of the\n"
+      "files written; with --force, the files of DIR that acrl-cli did not write are kept.\n"
+      "Exit codes: 0 done, 1 unreadable input or a file that cannot be written (DIR is\n"
+      "then as it was), 2 usage error.");
   p.option({"db", "FILE", "study database to analyse (never created)"})
       .option({"study", "NAME", "the study to analyse; needed when the database holds several"})
       .option({"batch", "FOLDER", "an acrl-cli batch output folder to analyse instead"})
