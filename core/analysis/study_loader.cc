@@ -154,7 +154,7 @@ StudyData loadBatchFolder(const std::filesystem::path& dir, const LoadProgress& 
     data.name =
         dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string();
     data.source = dir.string();
-    const Parameters params = Parameters::fromKeyValue(readTextFile(dir / "parameters.txt"));
+    const Parameters params = readParametersFile((dir / "parameters.txt").string());
     data.params = params;
     const std::filesystem::path runsFile = dir / "runs.csv";
     const std::vector<RunRow> rows = parseRunsCsv(readTextFile(runsFile), runsFile.string());

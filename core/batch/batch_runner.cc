@@ -178,11 +178,11 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
   for (const fs::path& dir : shardDirs) {
     Parameters p;
     try {
-      p = Parameters::fromKeyValue(readTextFile(dir / "parameters.txt"));
+      p = readParametersFile((dir / "parameters.txt").string());
     } catch (const FileError& e) {
       throw BatchError(std::string(e.what()) + " (is " + dir.string() + " a batch folder?)");
     } catch (const ParameterError& e) {
-      throw BatchError((dir / "parameters.txt").string() + ": " + e.what());
+      throw BatchError(e.what());
     }
     if (params && *params != p)
       throw BatchError(dir.string() + " was run with other parameters than " +

@@ -11,7 +11,14 @@ std::vector<PressEvent> simulatedPresses(const std::vector<StepRecord>& records)
 
 void storeRunResult(StudyDatabase& db, std::int64_t runId, const RunResult& result) {
   db.append(runId, result.records, simulatedPresses(result.records), {});
-  db.finishRun(runId, "complete");
+  if (result.divergence.happened()) {
+    // the run stopped at the step whose agent produced a non-finite value: a result, not a
+    // complete run (Run::divergence)
+    db.addNote(runId, result.divergence.text(), result.divergence.step);
+    db.finishRun(runId, "diverged", result.divergence.text());
+  } else {
+    db.finishRun(runId, "complete");
+  }
 }
 
 std::int64_t storeSimulatedRun(StudyDatabase& db, const StudyRow& study,

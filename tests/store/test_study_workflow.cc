@@ -8,9 +8,12 @@
 #include <filesystem>
 #include <set>
 
+#include "core/store/run_results.h"
 #include "core/store/schema.h"
 #include "core/store/study_database.h"
+#include "core/study/conditions.h"
 #include "core/study/parameters.h"
+#include "core/study/run.h"
 #include "core/study/randomizer.h"
 
 namespace acrl::store {
@@ -214,6 +217,27 @@ TEST_F(StudyWorkflowTest, MigratingAVersionOneDatabaseKeepsItsData) {
   EXPECT_EQ(db.presses(1).size(), 1u);
   // and the migrated file takes studies
   EXPECT_GT(db.createStudy("After the upgrade", 1, m_params, "consent:default"), 0);
+}
+
+// A simulated run whose agent diverges is stored as a result, 'diverged' at that step, not as
+// a complete run: alphaV = 100 makes the critic's weights overflow within the first thousand
+// steps (the batch's test of the same setting), so the run stops early.
+TEST_F(StudyWorkflowTest, ASimulatedRunThatDivergesIsStoredDivergedAtItsStep) {
+  StudyDatabase db(m_path);
+  const std::int64_t study = db.createStudy("Diverging", 3, m_params, "consent:default");
+  Parameters params;
+  params.steps = 1000;
+  params.set("alphaV", "100");
+  const RunResult result = simulateRun(params, *findCondition("simCF"), 3);
+  ASSERT_TRUE(result.divergence.happened());
+  const std::int64_t id = storeSimulatedRun(db, db.study(study), "simCF", 3, result, "test");
+  const RunRow run = db.run(id);
+  EXPECT_EQ(run.status, "diverged");
+  EXPECT_EQ(run.statusReason, result.divergence.text());
+  EXPECT_EQ(run.stepsLogged, result.divergence.step + 1);  // the diverged step is the last
+  const std::vector<RunNote> notes = db.notes(id);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0].step, result.divergence.step);
 }
 
 }  // namespace
