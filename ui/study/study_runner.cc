@@ -4,6 +4,7 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QRandomGenerator>
+#include <QStringList>
 #include <QVBoxLayout>
 
 #include "core/study/randomizer.h"
@@ -514,11 +515,17 @@ bool StudyRunner::withdraw(bool confirmed) {
   }
   const std::int64_t id = m_participant->id;
   const std::string withdrawn = m_participant->code;
+  std::vector<std::string> beyondDatabase;  // what the erasure did outside the file: its backups
   if (!attempt([&] {
-        m_db.withdrawParticipant(id);
+        beyondDatabase = m_db.withdrawParticipant(id);
         m_consent.markWithdrawn(withdrawn);
       }))
     return false;
+  if (!beyondDatabase.empty()) {
+    QStringList lines;
+    for (const std::string& line : beyondDatabase) lines << qs(line);
+    QMessageBox::information(this, tr("Participant withdrawn"), lines.join("\n"));
+  }
   m_workflow.apply(WorkflowAction::kWithdraw);
   sync();
   return true;
