@@ -7,8 +7,8 @@
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
 #include "core/io/output_folder.h"
+#include "core/store/export_folder.h"
 #include "core/store/study_database.h"
-#include "core/store/study_export.h"
 
 namespace acrl::cli {
 namespace {
@@ -80,18 +80,14 @@ int exportCommand(const std::vector<std::string>& args) {
     const store::StudyDatabase db(dbPath, store::StudyDatabase::OpenFor::kReading);
     const std::int64_t studyId = a.has("study") ? studyNamed(db, a.value("study")) : 0;
     // the export goes beside DIR and replaces it once whole (an empty DIR needs no --force)
-    std::error_code ec;
-    OutputFolder out(outDir, a.has("force") || std::filesystem::is_empty(outDir, ec),
-                     "acrl-cli export");
-    keptNote = out.failureNote();
-    const store::ExportSummary summary =
-        store::exportStudy(db, studyId, out.dir(), false, [&bar](double fraction) {
+    const store::FolderExport done = store::exportStudyInto(
+        db, studyId, outDir, a.has("force"), "acrl-cli export", &keptNote, [&bar](double fraction) {
           bar.update(static_cast<int>(std::lround(fraction * 100.0)), 100);
         });
-    out.commit();
     bar.finish();
-    for (const std::string& note : out.leftovers())
+    for (const std::string& note : done.leftovers)
       std::fprintf(stderr, "acrl-cli export: %s\n", note.c_str());
+    const store::ExportSummary& summary = done.summary;
     std::printf("acrl-cli export: %s\n", summaryLine(summary, outDir).c_str());
     return kExitOk;
   } catch (const UsageError& e) {

@@ -7,6 +7,7 @@
 #include <QFileDialog>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QStringList>
 #include <QTimer>
 #include <cstdio>
 #include <tuple>
@@ -14,7 +15,7 @@
 #include "core/io/text_file.h"
 #include "core/store/consent_store.h"
 #include "core/store/study_database.h"
-#include "core/store/study_export.h"
+#include "core/store/export_folder.h"
 #include "core/study/live_parameters.h"
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/i18n/translations.h"
@@ -197,13 +198,22 @@ void StudioApplication::exportToCsv() {
       return;
     force = true;
   }
+  std::string kept;  // after a failure: what became of the folder
   try {
-    const store::ExportSummary done = store::exportStudy(*m_database, 0, dir.toStdString(), force);
-    QMessageBox::information(
-        parent, tr("Export"),
-        tr("Exported %1 runs and %2 steps to %3.").arg(done.runs).arg(done.steps).arg(dir));
+    // written beside the folder and swapped in once whole: a full disk keeps the old export
+    const store::FolderExport done =
+        store::exportStudyInto(*m_database, 0, dir.toStdString(), force, "acrl-studio", &kept);
+    QStringList lines;
+    lines << tr("Exported %1 runs and %2 steps to %3.")
+                 .arg(done.summary.runs)
+                 .arg(done.summary.steps)
+                 .arg(dir);
+    for (const std::string& note : done.leftovers) lines << QString::fromStdString(note);
+    QMessageBox::information(parent, tr("Export"), lines.join("\n"));
   } catch (const std::exception& e) {
-    QMessageBox::warning(parent, tr("Export"), QString::fromStdString(e.what()));
+    QString text = QString::fromStdString(e.what());
+    if (!kept.empty()) text += "\n" + QString::fromStdString(kept);
+    QMessageBox::warning(parent, tr("Export"), text);
   }
 }
 
