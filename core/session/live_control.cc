@@ -4,8 +4,17 @@
 
 namespace acrl {
 
-void LiveControl::set(double value) {
+void LiveControl::set(double value, std::chrono::steady_clock::time_point at) {
   m_value.store(std::clamp(value, 0.0, 1.0), std::memory_order_relaxed);
+  m_newestNs.store(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(at.time_since_epoch()).count(),
+      std::memory_order_relaxed);
+}
+
+std::optional<std::chrono::steady_clock::time_point> LiveControl::newestSampleTime() const {
+  const std::int64_t ns = m_newestNs.load(std::memory_order_relaxed);
+  if (ns < 0) return std::nullopt;
+  return std::chrono::steady_clock::time_point(std::chrono::nanoseconds(ns));
 }
 
 void LiveControl::setFault(std::string why) {

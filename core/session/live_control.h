@@ -1,6 +1,8 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
+#include <cstdint>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -14,14 +16,16 @@ namespace acrl {
 /// down); each control step reads whatever is latest. This is the resampling to the 30 ms
 /// control step of a live source: a step takes the newest value.
 ///
-/// Thread contract: set()/setFault()/clearFault() from the feeding thread; signal()/fault()
-/// from the session runner. The value is an atomic; the fault text is guarded by a mutex.
+/// Thread contract: set()/setFault()/clearFault() from the feeding thread; signal()/fault()/
+/// newestSampleTime() from the session runner. The value and its time are atomics; the fault
+/// text is guarded by a mutex.
 class LiveControl final : public ControlSource {
  public:
   explicit LiveControl(std::string name) : m_name(std::move(name)) {}
 
-  /// The newest control value, clipped to [0, 1].
-  void set(double value);
+  /// The newest control value, clipped to [0, 1], from samples that arrived `at`.
+  void set(double value,
+           std::chrono::steady_clock::time_point at = std::chrono::steady_clock::now());
   /// The source cannot supply a signal (a lost link): the session pauses on its next step.
   void setFault(std::string why);
   void clearFault();
@@ -29,11 +33,13 @@ class LiveControl final : public ControlSource {
   double signal(std::int64_t step) override;
   std::string name() const override { return m_name; }
   std::optional<std::string> fault() const override;
+  std::optional<std::chrono::steady_clock::time_point> newestSampleTime() const override;
 
  private:
   const std::string m_name;
   std::atomic<double> m_value{0.0};
   std::atomic<bool> m_faulty{false};
+  std::atomic<std::int64_t> m_newestNs{-1};  // steady_clock's time of the newest set(); -1: none
   mutable std::mutex m_mutex;
   std::string m_fault;  // guarded by m_mutex
 };

@@ -35,6 +35,11 @@ SessionBatch SessionLog::read(int reader) {
   return batch;
 }
 
+SessionBatch SessionLog::all() const {
+  const std::lock_guard<std::mutex> lock(m_mutex);
+  return SessionBatch{m_records, m_presses};
+}
+
 std::int64_t SessionLog::size() const {
   const std::lock_guard<std::mutex> lock(m_mutex);
   return static_cast<std::int64_t>(m_records.size());

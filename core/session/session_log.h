@@ -35,6 +35,9 @@ class SessionLog {
   /// Everything appended since `reader`'s last read.
   SessionBatch read(int reader);
 
+  /// Everything appended so far, whatever the readers have read.
+  SessionBatch all() const;
+
   std::int64_t size() const;
 
  private:

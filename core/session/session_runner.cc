@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 #include "core/robot/arm.h"
 #include "core/signals/control_source.h"
@@ -117,6 +119,7 @@ void SessionRunner::pause() {
   m_status.state = SessionState::kPaused;
   m_status.pauseReason.clear();
   admitPresses();
+  note("paused by the experimenter");
   m_wake.notify_all();
 }
 
@@ -160,6 +163,63 @@ SessionStatus SessionRunner::status() const {
   return m_status;
 }
 
+std::vector<SessionNote> SessionRunner::takeNotes() {
+  const std::lock_guard<std::mutex> lock(m_mutex);
+  std::vector<SessionNote> out;
+  out.swap(m_notes);
+  return out;
+}
+
+void SessionRunner::note(std::string text) { m_notes.push_back({m_status.step, std::move(text)}); }
+
+void SessionRunner::pauseItself(std::string reason) {
+  m_status.state = SessionState::kPaused;
+  m_status.pauseReason = std::move(reason);
+  admitPresses();
+  note("paused: " + m_status.pauseReason);
+  m_wake.notify_all();
+}
+
+std::optional<std::string> SessionRunner::staleness(Clock::time_point now) const {
+  const std::optional<Clock::time_point> newest = m_control->newestSampleTime();
+  if (!newest || now - *newest <= kEmgStaleLimit) return std::nullopt;
+  char text[64];
+  std::snprintf(text, sizeof text, "no EMG for %.2f s",
+                std::chrono::duration<double>(now - *newest).count());
+  return std::string(text);
+}
+
+void SessionRunner::answerResume(Clock::time_point& deadline) {
+  m_resumeRequested = false;
+  std::optional<std::string> why = m_control->fault();
+  if (!why) why = staleness(Clock::now());
+  if (why) {
+    m_status.pauseReason = *why;
+    note("resume refused: " + *why);
+  } else {
+    m_status.state = SessionState::kRunning;
+    m_status.pauseReason.clear();
+    admitPresses();
+    note("resumed");
+    deadline = Clock::now() + m_period;  // the frozen clock restarts one period later
+  }
+  m_wake.notify_all();
+}
+
+std::string nonFiniteAgentValue(const StepRecord& record) {
+  const std::pair<const char*, double> values[] = {{"mu", record.mu},
+                                                   {"sigma", record.sigma},
+                                                   {"action", record.action},
+                                                   {"delta", record.delta}};
+  for (const auto& [name, value] : values)
+    if (!std::isfinite(value)) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%s = %g", name, value);
+      return text;
+    }
+  return {};
+}
+
 bool SessionRunner::waitUntilDone(std::chrono::milliseconds timeout) const {
   std::unique_lock<std::mutex> lock(m_mutex);
   return m_wake.wait_for(lock, timeout, [this] { return ended(); });
@@ -188,18 +248,7 @@ void SessionRunner::loop() {
     while (m_status.state == SessionState::kPaused) {
       m_wake.wait(lock,
                   [this] { return m_resumeRequested || m_status.state != SessionState::kPaused; });
-      if (m_resumeRequested) {
-        m_resumeRequested = false;
-        if (const auto fault = m_control->fault()) {
-          m_status.pauseReason = *fault;
-        } else {
-          m_status.state = SessionState::kRunning;
-          m_status.pauseReason.clear();
-          admitPresses();
-          deadline = Clock::now() + m_period;  // the frozen clock restarts one period later
-        }
-        m_wake.notify_all();
-      }
+      if (m_resumeRequested) answerResume(deadline);
     }
     if (m_status.state != SessionState::kRunning) break;
 
@@ -210,26 +259,30 @@ void SessionRunner::loop() {
     const Clock::time_point started = Clock::now();
 
     if (const auto fault = m_control->fault()) {
-      m_status.state = SessionState::kPaused;
-      m_status.pauseReason = *fault;
-      admitPresses();
-      m_wake.notify_all();
+      pauseItself(*fault);
       continue;
     }
+    const std::optional<std::string> stale = staleness(started);
 
     lock.unlock();
-    std::string error;
+    std::string error, diverged;
     try {
-      const StepRecord record = m_run->step();
-      m_log.append(record, m_feedback->lastStepPresses());
+      StepRecord record = m_run->step();
+      diverged = nonFiniteAgentValue(record);
+      record.emgStale = stale.has_value();
+      if (diverged.empty())
+        m_log.append(record, m_feedback->lastStepPresses());
+      else
+        diverged = "diverged at step " + std::to_string(record.step) + ": " + diverged;
     } catch (const std::exception& e) {
       error = e.what();
     }
     lock.lock();
 
-    if (!error.empty()) {
+    if (!error.empty() || !diverged.empty()) {
       m_status.state = SessionState::kFailed;
-      m_status.error = error;
+      m_status.error = error.empty() ? diverged : error;
+      m_status.diverged = !diverged.empty();
       admitPresses();
       break;
     }
@@ -250,6 +303,8 @@ void SessionRunner::loop() {
       admitPresses();
       break;
     }
+    // the stale step is on the record; the next one waits for the experimenter's resume
+    if (stale && m_status.state == SessionState::kRunning) pauseItself(*stale);
   }
   m_wake.notify_all();
 }

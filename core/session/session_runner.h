@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -30,6 +31,13 @@ enum class SessionState {
   kFailed,    ///< a step threw; `error` says why
 };
 
+/// A live step is stale when the newest EMG sample it saw is older than this. The Myo streams
+/// 200 Hz, two samples a notification (one every 10 ms), and a step lasts 30 ms: 100 ms
+/// without a sample is 20 samples and three steps missed, far beyond the Bluetooth link's
+/// jitter, yet ten times sooner than the Myo client's watchdog (1 s), during which a stalled
+/// link used to pass as 39 steps of real data with EMG frozen.
+inline constexpr std::chrono::milliseconds kEmgStaleLimit{100};
+
 /// What the GUI shows of a session.
 struct SessionStatus {
   SessionState state = SessionState::kReady;
@@ -37,7 +45,21 @@ struct SessionStatus {
   std::int64_t steps = 0;   ///< steps in the run
   std::string pauseReason;  ///< why the runner paused itself; empty for the experimenter's pause
   std::string error;
+  /// With kFailed: the agent produced a non-finite value; `error` names the step and the value.
+  bool diverged = false;
 };
+
+/// Something that happened to the session, for the run's record: a pause, a resume, a refused
+/// resume, each with its reason. `step` is the steps taken by then, the index of the step that
+/// comes next: a pause and its resume share it.
+struct SessionNote {
+  std::int64_t step = 0;
+  std::string note;
+};
+
+/// The agent's first non-finite value in `record` (mu, sigma, the action or the TD error), as
+/// "mu = nan", or empty when every one is finite.
+std::string nonFiniteAgentValue(const StepRecord& record);
 
 /// How far each step started from its deadline, for the timing report.
 struct StepTimingSummary {
@@ -66,7 +88,13 @@ struct StepTimingSummary {
 /// A pause freezes the step counter, and with it the target trajectory and the environment
 /// clock: resuming continues at the next step, one period after resume(). If the control source
 /// reports a fault (a lost Myo link), the runner pauses itself and says why; resume() is refused
-/// until the source is healthy again.
+/// until the source is healthy again. A step whose newest EMG sample is older than
+/// kEmgStaleLimit is marked emgStale in its record and the runner pauses after it ("no EMG for
+/// 0.12 s"); resume() is refused while the EMG is still stale. Every pause, resume and refused
+/// resume is kept as a SessionNote for the run's record (takeNotes()).
+///
+/// Divergence: a step whose agent values are not finite ends the session (kFailed, with
+/// status().diverged); that step is not appended to the log.
 ///
 /// Thread contract: start/pause/resume/stop/status/timing may be called from any thread (the
 /// GUI's); they take one mutex briefly. The control source and the arm are used only on the
@@ -91,6 +119,8 @@ class SessionRunner {
   void stop();
 
   SessionStatus status() const;
+  /// The notes since the previous call, in order.
+  std::vector<SessionNote> takeNotes();
   StepTimingSummary timing() const;
   const Condition& condition() const { return m_condition; }
   std::string controlName() const;
@@ -105,6 +135,10 @@ class SessionRunner {
   void loop();
   bool ended() const;   // m_mutex held
   void admitPresses();  // m_mutex held: the press queue's admission for m_status.state
+  void note(std::string text);          // m_mutex held
+  void pauseItself(std::string reason);  // m_mutex held
+  void answerResume(Clock::time_point& deadline);  // m_mutex held, runner thread
+  std::optional<std::string> staleness(Clock::time_point now) const;  // runner thread
 
   const Parameters m_params;
   const Condition m_condition;
@@ -124,6 +158,7 @@ class SessionRunner {
   mutable std::mutex m_mutex;
   mutable std::condition_variable m_wake;
   SessionStatus m_status;            // guarded by m_mutex
+  std::vector<SessionNote> m_notes;  // guarded by m_mutex
   bool m_resumeRequested = false;    // guarded by m_mutex
   std::int64_t m_timedSteps = 0;     // guarded by m_mutex
   double m_runnerCpuS = 0.0;         // guarded by m_mutex

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -22,6 +23,12 @@ class ControlSource {
   /// Why the source cannot supply a signal right now (a lost Myo link, say), or nullopt while
   /// it can. A live session pauses itself on a fault.
   virtual std::optional<std::string> fault() const { return std::nullopt; }
+  /// When the newest sample behind the signal arrived (steady_clock), for a live source; the
+  /// session runner marks a step stale when it is too old. nullopt for sources that are never
+  /// stale (simulated, scripted, a recording replayed step by step) and before a first sample.
+  virtual std::optional<std::chrono::steady_clock::time_point> newestSampleTime() const {
+    return std::nullopt;
+  }
 };
 
 }  // namespace acrl

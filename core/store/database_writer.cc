@@ -1,6 +1,7 @@
 #include "core/store/database_writer.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 
 namespace acrl::store {
@@ -27,24 +28,43 @@ DatabaseWriter::~DatabaseWriter() {
 void DatabaseWriter::pushEmg(const std::vector<EmgRow>& samples) {
   const std::lock_guard<std::mutex> lock(m_mutex);
   m_emgPending.insert(m_emgPending.end(), samples.begin(), samples.end());
+  m_emgAll.insert(m_emgAll.end(), samples.begin(), samples.end());
 }
 
-bool DatabaseWriter::finish(const std::string& status, const std::string& reason) {
+bool DatabaseWriter::stopAndJoin(const std::string& status, const std::string& reason,
+                                 bool discarding) {
   {
     const std::lock_guard<std::mutex> lock(m_mutex);
+    if (m_status.finished) return true;
     m_finalStatus = status;
     m_finalReason = reason;
+    m_discarding = discarding;
     m_stopping = true;
   }
   m_wake.notify_all();
-  if (m_thread.joinable()) m_thread.join();
+  // a writer that gave up on an earlier finish() runs once more, for this try
+  if (!m_thread.joinable()) m_thread = std::thread([this] { loop(); });
+  m_thread.join();
   const std::lock_guard<std::mutex> lock(m_mutex);
-  return m_finished;
+  return m_status.finished;
+}
+
+bool DatabaseWriter::finish(const std::string& status, const std::string& reason) {
+  return stopAndJoin(status, reason, false);
+}
+
+bool DatabaseWriter::discard(const std::string& status, const std::string& reason) {
+  return stopAndJoin(status, reason, true);
 }
 
 WriterStatus DatabaseWriter::status() const {
   const std::lock_guard<std::mutex> lock(m_mutex);
   return m_status;
+}
+
+std::vector<EmgRow> DatabaseWriter::allEmg() const {
+  const std::lock_guard<std::mutex> lock(m_mutex);
+  return m_emgAll;
 }
 
 bool DatabaseWriter::flush(StudyDatabase& db) {
@@ -62,12 +82,16 @@ bool DatabaseWriter::flush(StudyDatabase& db) {
   } catch (const StoreError& e) {
     const std::lock_guard<std::mutex> lock(m_mutex);
     m_status.lastError = e.what();
+    m_status.stepsUnsaved = static_cast<std::int64_t>(m_batch.records.size());
+    m_status.pressesUnsaved = static_cast<std::int64_t>(m_batch.presses.size());
+    m_status.emgUnsaved = static_cast<std::int64_t>(m_emgBatch.size());
     return false;
   }
   const std::lock_guard<std::mutex> lock(m_mutex);
   m_status.stepsCommitted += static_cast<std::int64_t>(m_batch.records.size());
   m_status.pressesCommitted += static_cast<std::int64_t>(m_batch.presses.size());
   m_status.emgCommitted += static_cast<std::int64_t>(m_emgBatch.size());
+  m_status.stepsUnsaved = m_status.pressesUnsaved = m_status.emgUnsaved = 0;
   m_status.lastError.clear();
   m_batch.records.clear();
   m_batch.presses.clear();
@@ -75,42 +99,84 @@ bool DatabaseWriter::flush(StudyDatabase& db) {
   return true;
 }
 
+void DatabaseWriter::dropHeld() {
+  m_log.read(m_reader);
+  m_batch = {};
+  m_emgBatch.clear();
+  const std::lock_guard<std::mutex> lock(m_mutex);
+  m_emgPending.clear();
+  m_status.stepsUnsaved = m_status.pressesUnsaved = m_status.emgUnsaved = 0;
+}
+
+bool DatabaseWriter::end(StudyDatabase* db, bool ok) {
+  std::unique_lock<std::mutex> lock(m_mutex);
+  const std::string status = m_finalStatus, reason = m_finalReason;
+  lock.unlock();
+  if (!ok || !db || status.empty()) return false;
+  try {
+    db->finishRun(m_runId, status, reason);
+  } catch (const StoreError& e) {
+    lock.lock();
+    m_status.lastError = e.what();
+    return false;
+  }
+  lock.lock();
+  m_status.lastError.clear();
+  m_status.finished = true;
+  return true;
+}
+
 void DatabaseWriter::loop() {
   std::unique_ptr<StudyDatabase> db;
-  try {
-    db = std::make_unique<StudyDatabase>(m_path);
-  } catch (const StoreError& e) {
-    const std::lock_guard<std::mutex> lock(m_mutex);
-    m_status.lastError = e.what();
-    return;
-  }
+  // a database that cannot be opened now (locked, gone for a moment) is tried again each tick
+  const auto connected = [this, &db] {
+    if (db) return true;
+    try {
+      db = std::make_unique<StudyDatabase>(m_path);
+      return true;
+    } catch (const StoreError& e) {
+      const std::lock_guard<std::mutex> lock(m_mutex);
+      m_status.lastError = e.what();
+      return false;
+    }
+  };
   std::unique_lock<std::mutex> lock(m_mutex);
   while (true) {
     m_wake.wait_for(lock, m_interval, [this] { return m_stopping; });
-    const bool stopping = m_stopping;
+    const bool stopping = m_stopping, discarding = m_discarding;
     lock.unlock();
-    bool ok = flush(*db);
+    if (discarding) {
+      dropHeld();
+      end(connected() ? db.get() : nullptr, true);
+      return;
+    }
+    bool ok = connected() && flush(*db);
     if (stopping) {
       // one more try for a batch that failed, then end the run as asked
-      if (!ok) ok = flush(*db);
-      lock.lock();
-      const std::string status = m_finalStatus, reason = m_finalReason;
-      lock.unlock();
-      if (ok && !status.empty()) {
-        try {
-          db->finishRun(m_runId, status, reason);
-        } catch (const StoreError& e) {
-          ok = false;
-          const std::lock_guard<std::mutex> guard(m_mutex);
-          m_status.lastError = e.what();
-        }
-      }
-      const std::lock_guard<std::mutex> guard(m_mutex);
-      m_finished = ok && !status.empty();
+      if (!ok) ok = connected() && flush(*db);
+      end(db.get(), ok);
       return;
     }
     lock.lock();
   }
+}
+
+std::int64_t saveRunCopy(const std::string& path, const RunCopy& run) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec))
+    throw StoreError(path + " already exists; choose a new file");
+  StudyDatabase db(path);
+  RunInfo info = run.info;
+  info.studyId = 0;  // neither the study nor the participant exists in the new file
+  info.participantId = 0;
+  info.orderPosition = -1;
+  info.parametersVersion = 0;
+  const std::int64_t id = db.createRun(info);
+  if (!run.calibrationJson.empty()) db.addCalibration(id, run.calibrationJson);
+  db.append(id, run.steps, run.presses, run.emg);
+  for (const RunNote& n : run.notes) db.addNote(id, n.note, n.step);
+  db.finishRun(id, run.status, run.statusReason);
+  return id;
 }
 
 }  // namespace acrl::store

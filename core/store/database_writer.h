@@ -13,18 +13,42 @@
 
 namespace acrl::store {
 
-/// How the writer is doing, for the status bar.
+/// How the writer is doing, for the status bar and for quitting.
 struct WriterStatus {
   std::int64_t stepsCommitted = 0;
   std::int64_t pressesCommitted = 0;
   std::int64_t emgCommitted = 0;
+  /// Held in memory after a failed commit, waiting for one that succeeds (as of the last try).
+  std::int64_t stepsUnsaved = 0;
+  std::int64_t pressesUnsaved = 0;
+  std::int64_t emgUnsaved = 0;
   std::string lastError;  ///< empty while every commit succeeds
+  bool finished = false;  ///< the run's final status is in the database
 };
+
+/// Everything of one live run, as the application holds it: for saving the run to another
+/// study database when its own cannot be written.
+struct RunCopy {
+  RunInfo info;
+  std::string calibrationJson;
+  std::vector<StepRecord> steps;
+  std::vector<PressEvent> presses;
+  std::vector<EmgRow> emg;
+  std::vector<RunNote> notes;  ///< their step and text (the copy stamps its own time)
+  std::string status = "aborted", statusReason;
+};
+
+/// Writes `run` as a run of the study database at `path` (created; a file already there is
+/// refused, so nothing of someone else's is touched), outside any study or participant (the
+/// notes say where it came from). Returns its id there. Throws StoreError.
+std::int64_t saveRunCopy(const std::string& path, const RunCopy& run);
 
 /// Writes a live run's records to the study database from a thread of its own, committing
 /// whatever arrived every `interval` (at most one second), so the control loop never waits
 /// on the disk. A failed commit (a full disk, a locked file) keeps the batch and retries it on
-/// the next tick; nothing is dropped, and the error is reported in status().
+/// the next tick; nothing is dropped, and the error and what is held are in status(). A
+/// finish() that cannot commit keeps everything too: finish() again retries, discard() gives
+/// it up knowingly, and allEmg() (with the session log) lets the run be saved elsewhere.
 ///
 /// Thread contract: construct, pushEmg(), status() and finish() from any thread; pushEmg()
 /// holds a mutex for one append. The writer's thread owns its own database connection.
@@ -41,15 +65,24 @@ class DatabaseWriter {
   /// Raw Myo samples to store with the run.
   void pushEmg(const std::vector<EmgRow>& samples);
 
-  /// Flushes everything, marks the run 'complete' or 'aborted' (with `reason`), and stops.
-  /// Returns false, with status().lastError set, if the final commit failed.
+  /// Flushes everything, marks the run 'complete', 'aborted' or 'diverged' (with `reason`), and
+  /// stops. Returns false, with status().lastError set, if a commit failed: what was not saved
+  /// is still held, and calling finish() again (once the disk has room) tries again.
   bool finish(const std::string& status, const std::string& reason = {});
+  /// Drops what is held unsaved and marks the run with `status` and `reason` (which should
+  /// say what was lost). False, with status().lastError set, if even that cannot be written.
+  bool discard(const std::string& status, const std::string& reason);
 
   WriterStatus status() const;
+  /// Every raw sample pushed for the run, saved or not.
+  std::vector<EmgRow> allEmg() const;
 
  private:
   void loop();
-  bool flush(StudyDatabase& db);  // writer thread only
+  bool flush(StudyDatabase& db);    // writer thread only
+  void dropHeld();                  // writer thread only
+  bool end(StudyDatabase* db, bool ok);  // writer thread only: the final status, if `ok`
+  bool stopAndJoin(const std::string& status, const std::string& reason, bool discarding);
 
   const std::string m_path;
   const std::int64_t m_runId;
@@ -60,10 +93,11 @@ class DatabaseWriter {
   mutable std::mutex m_mutex;
   std::condition_variable m_wake;
   std::vector<EmgRow> m_emgPending;          // guarded by m_mutex
+  std::vector<EmgRow> m_emgAll;              // guarded by m_mutex
   bool m_stopping = false;                   // guarded by m_mutex
+  bool m_discarding = false;                 // guarded by m_mutex
   std::string m_finalStatus, m_finalReason;  // guarded by m_mutex
   WriterStatus m_status;                     // guarded by m_mutex
-  bool m_finished = false;                   // guarded by m_mutex
 
   // writer thread only: a batch read from the log but not yet committed
   SessionBatch m_batch;

@@ -133,6 +133,10 @@ const std::vector<std::string> kPressesColumns = {"value", "press_time_s", "appl
 const std::vector<std::string> kEmgColumns = {"sample_index", "ch0", "ch1", "ch2", "ch3",
                                               "ch4",          "ch5", "ch6", "ch7"};
 
+// every run note: the pauses and resumes with their reasons, refused presses, remarks
+const std::vector<std::string> kNotesHeader = {"run_id", "participant", "condition",
+                                               "step",   "utc",         "note"};
+
 const std::vector<std::string> kParticipantsHeader = {"participant",     "study",  "enrol_index",
                                                       "condition_order", "status", "enrolled_utc",
                                                       "comments",        "note"};
@@ -271,6 +275,7 @@ class Exporter {
         withRunColumns({"run_id", "participant", "condition"}, stepRecordColumns()));
     CsvFileOut pressesOut(m_outDir / "presses.csv",
                           withRunColumns({"run_id", "participant", "condition"}, kPressesColumns));
+    CsvFileOut notesOut(m_outDir / "notes.csv", kNotesHeader);
     std::optional<CsvFileOut> emgOut;  // only once some raw EMG turns up
 
     for (std::size_t i = 0; i < all.size(); ++i) {
@@ -308,6 +313,14 @@ class Exporter {
         for (const std::int8_t c : e.channels) w.field(static_cast<int>(c));
         emgOut->endRow();
       }
+      for (const RunNote& n : m_db.notes(run.id)) {
+        CsvWriter& w = runKey(notesOut.row(), run);
+        text(w, run.info.condition);
+        integerOr(w, n.step, -1);
+        text(w, n.createdUtc);
+        text(w, n.note);
+        notesOut.endRow();
+      }
       runRow(runsOut, run, static_cast<std::int64_t>(steps.size()));
       if (!steps.empty()) summaryRow(summaryOut, run, steps, rewards, punishments);
       if (progress)
@@ -320,6 +333,8 @@ class Exporter {
     m_summary.runsWithSteps = summaryOut.rows();
     commit(stepsOut, "steps.csv");
     commit(pressesOut, "presses.csv");
+    m_summary.notes = notesOut.rows();
+    commit(notesOut, "notes.csv");
     if (emgOut) {
       m_summary.emgSamples = emgOut->rows();
       commit(*emgOut, "emg.csv");
@@ -410,7 +425,7 @@ class Exporter {
 const std::vector<std::string>& exportFileNames() {
   static const std::vector<std::string> names = {
       "studies.csv", "study_parameters.csv", "participants.csv", "steps.csv", "presses.csv",
-      "emg.csv",     "summary.csv",          "runs.csv"};
+      "notes.csv",   "emg.csv",              "summary.csv",      "runs.csv"};
   return names;
 }
 

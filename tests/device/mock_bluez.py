@@ -18,6 +18,8 @@ outlive the test. It reports on stdout, one JSON object a line:
                                                        delivered (a run of notifications)
 Commands:
   stall          stop sending EMG but stay connected (a stale link)
+  stall off      send EMG again after a stall, from where it stopped (a stall shorter than
+                 the client's watchdog ends without a reconnect)
   drop           the link is lost: Connected=false, streaming stops
   refuse N       fail the next N Connect calls (org.bluez.Error.Failed)
   hang N         the next N Connect calls never resolve services (never reply)
@@ -509,7 +511,7 @@ def handle_command(mock, line, loop):
         return
     name, arg = words[0], (words[1] if len(words) > 1 else "")
     if name == "stall":
-        mock.stalled = True
+        mock.stalled = arg != "off"
     elif name == "drop":
         mock.disconnect("device")
     elif name == "refuse":

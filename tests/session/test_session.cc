@@ -5,6 +5,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
+#include <limits>
 #include <thread>
 
 #include "core/session/live_control.h"
@@ -385,6 +387,130 @@ TEST(SessionRunner, EveryAcceptedPressIsAppliedOnceAndNoRefusedOneEver) {
   EXPECT_FALSE(accepted.empty());
 }
 
+// A Myo-like feeder: sets the LiveControl every 10 ms (a notification of two 200 Hz samples)
+// while `streaming`, from a thread of its own, as the armband's link does.
+class Feeder {
+ public:
+  explicit Feeder(LiveControl& control)
+      : m_thread([this, &control] {
+          while (!m_quit) {
+            if (streaming) control.set(0.4);
+            std::this_thread::sleep_for(10ms);
+          }
+        }) {}
+  ~Feeder() {
+    m_quit = true;
+    m_thread.join();
+  }
+  std::atomic<bool> streaming{true};
+
+ private:
+  std::atomic<bool> m_quit{false};
+  std::thread m_thread;
+};
+
+// Item H-11: a stalled stream is not run on as real data: the first step without fresh EMG is
+// marked stale and the session pauses after it, saying for how long there was none; resume is
+// refused until EMG flows again; every pause and resume is a note with its step.
+TEST(SessionRunner, StaleEmgMarksTheStepAndPausesWithItsAge) {
+  PressQueue presses;
+  SessionLog log(2000);
+  const int reader = log.addReader();
+  LiveControl control("myo");
+  Feeder feeder(control);
+  std::this_thread::sleep_for(30ms);
+  SessionRunner runner(shortRun(2000), *findCondition("C"), 3, &control, presses, log);
+  runner.start();
+  ASSERT_TRUE(waitFor([&] { return log.size() >= 20; }));
+  feeder.streaming = false;
+  const auto stalled = std::chrono::steady_clock::now();
+  ASSERT_TRUE(waitFor([&] { return runner.status().state == SessionState::kPaused; }, 2s));
+  const double pausedAfterS =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - stalled).count();
+  EXPECT_LT(pausedAfterS, 0.3);  // the limit (0.1 s), a step and a poll, not the 1 s watchdog
+  const std::string reason = runner.status().pauseReason;
+  EXPECT_EQ(reason.rfind("no EMG for 0.1", 0), 0u) << reason;
+  std::this_thread::sleep_for(200ms);
+  EXPECT_FALSE(runner.resume());  // still no EMG
+  EXPECT_EQ(runner.status().pauseReason.rfind("no EMG for 0.", 0), 0u);
+  feeder.streaming = true;
+  std::this_thread::sleep_for(30ms);
+  EXPECT_TRUE(runner.resume());
+  ASSERT_TRUE(waitFor([&] { return runner.status().step >= 60; }));
+  runner.stop();
+  ASSERT_TRUE(runner.waitUntilDone(5s));
+
+  std::vector<std::int64_t> stale;
+  for (const StepRecord& r : readAll(log, reader))
+    if (r.emgStale) stale.push_back(r.step);
+  ASSERT_EQ(stale.size(), 1u) << "only the step that found the EMG too old";
+  const std::vector<SessionNote> notes = runner.takeNotes();
+  ASSERT_EQ(notes.size(), 3u);
+  EXPECT_EQ(notes[0].note, "paused: " + reason);
+  EXPECT_EQ(notes[0].step, stale[0] + 1);  // after the stale step, before the next
+  EXPECT_EQ(notes[1].note.rfind("resume refused: no EMG for", 0), 0u) << notes[1].note;
+  EXPECT_EQ(notes[2].note, "resumed");
+  EXPECT_EQ(notes[2].step, stale[0] + 1);
+}
+
+TEST(SessionRunner, TheExperimentersPauseAndResumeAreNoted) {
+  PressQueue presses;
+  SessionLog log(60);
+  SessionRunner runner(shortRun(60), *findCondition("simCF"), 5, nullptr, presses, log);
+  runner.start();
+  ASSERT_TRUE(waitFor([&] { return log.size() >= 10; }));
+  runner.pause();
+  const std::int64_t at = runner.status().step;
+  EXPECT_TRUE(runner.resume());
+  ASSERT_TRUE(runner.waitUntilDone(20s));
+  const std::vector<SessionNote> notes = runner.takeNotes();
+  ASSERT_EQ(notes.size(), 2u);
+  EXPECT_EQ(notes[0].note, "paused by the experimenter");
+  EXPECT_EQ(notes[1].note, "resumed");
+  EXPECT_EQ(notes[0].step, at);
+  EXPECT_EQ(notes[1].step, at);
+  EXPECT_TRUE(runner.takeNotes().empty());  // each note is taken once
+}
+
+TEST(SessionRunner, SourcesWithoutSampleTimesAreNeverStale) {
+  PressQueue presses;
+  SessionLog log(40);
+  const int reader = log.addReader();
+  SessionRunner runner(shortRun(40), *findCondition("simCF"), 5, nullptr, presses, log);
+  runner.start();
+  ASSERT_TRUE(runner.waitUntilDone(20s));
+  EXPECT_EQ(runner.status().state, SessionState::kFinished);
+  for (const StepRecord& r : readAll(log, reader)) EXPECT_FALSE(r.emgStale);
+}
+
+// Divergence ends the session, naming the step and the value, and the step is not logged:
+// alphaV = 100 makes the critic's weights blow up within a few hundred steps (1 ms each here).
+TEST(SessionRunner, ANonFiniteAgentValueEndsTheSessionAsDiverged) {
+  Parameters p = shortRun(1000);
+  p.set("alphaV", "100");
+  p.set("stepMs", "1");
+  PressQueue presses;
+  SessionLog log(1000);
+  SessionRunner runner(p, *findCondition("simCF"), 9, nullptr, presses, log);
+  runner.start();
+  ASSERT_TRUE(runner.waitUntilDone(20s));
+  const SessionStatus s = runner.status();
+  EXPECT_EQ(s.state, SessionState::kFailed);
+  EXPECT_TRUE(s.diverged);
+  EXPECT_EQ(s.error.rfind("diverged at step " + std::to_string(log.size()) + ": ", 0), 0u)
+      << s.error;
+  EXPECT_LT(log.size(), 1000);
+}
+
+TEST(SessionRunner, NonFiniteAgentValuesAreNamed) {
+  StepRecord r;
+  EXPECT_EQ(nonFiniteAgentValue(r), "");
+  r.sigma = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(nonFiniteAgentValue(r), "sigma = inf");
+  r.mu = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(nonFiniteAgentValue(r), "mu = nan");
+}
+
 TEST(SessionRunner, HumanControlWithoutASourceIsRefused) {
   PressQueue presses;
   SessionLog log(10);
@@ -444,6 +570,14 @@ TEST(LiveControl, StepsReadTheNewestValueClipped) {
   EXPECT_EQ(control.signal(2), 1.0);
   control.set(-3.0);
   EXPECT_EQ(control.signal(3), 0.0);
+}
+
+TEST(LiveControl, TheNewestSampleTimeIsKeptFromTheFirstSet) {
+  LiveControl control("myo");
+  EXPECT_FALSE(control.newestSampleTime());  // no sample yet: never stale
+  const auto at = std::chrono::steady_clock::now() - 250ms;
+  control.set(0.5, at);
+  EXPECT_EQ(control.newestSampleTime().value(), at);
 }
 
 TEST(LiveControl, AFaultIsReportedUntilCleared) {

@@ -62,6 +62,7 @@ const std::map<std::string, std::vector<std::string>>& documentedHeaders() {
       {"presses.csv",
        {"run_id", "participant", "condition", "value", "press_time_s", "applied_step",
         "applied_time_s", "simulated"}},
+      {"notes.csv", {"run_id", "participant", "condition", "step", "utc", "note"}},
       {"participants.csv",
        {"participant", "study", "enrol_index", "condition_order", "status", "enrolled_utc",
         "comments", "note"}},
@@ -183,6 +184,9 @@ class StudyExportTest : public ::testing::Test {
     EXPECT_EQ(m_db->setStudyParameters(m_study, v2.toJson().dump()), 2);
     m_run1 = m_db->startParticipantRun(m_participants[1].id, 0, live());
     m_db->append(m_run1, records(2000, run1Error, 0.0, 0.0), {}, {});
+    m_db->addNote(m_run1, "paused: no EMG for 0.12 s", 1200);
+    m_db->addNote(m_run1, "resumed", 1200);
+    m_db->addNote(m_run1, "participant, \"tired\"");  // no step: a note on the whole run
     m_db->finishRun(m_run1, "aborted", "participant tired");
 
     RunInfo outside = live();
@@ -257,6 +261,26 @@ TEST_F(StudyExportTest, RowCountsOfOneStudy) {
   EXPECT_EQ(read("emg.csv").csv.rows.size(), 3u);
   EXPECT_EQ(read("studies.csv").csv.rows.size(), 1u);
   EXPECT_EQ(read("study_parameters.csv").csv.rows.size(), 2u);
+}
+
+// Item H-11: every pause and resume is in the export with its run, participant, step and reason.
+TEST_F(StudyExportTest, NotesCarryThePausesWithTheirStepAndReason) {
+  const ExportSummary summary = exportStudy(*m_db, m_study, out(), false);
+  const Table notes = read("notes.csv");
+  ASSERT_EQ(notes.csv.rows.size(), 3u);
+  EXPECT_EQ(summary.notes, 3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(notes.at(i, "run_id"), std::to_string(m_run1));
+    EXPECT_EQ(notes.at(i, "participant"), m_participants[1].code);
+    const std::string utc = notes.at(i, "utc");  // ISO 8601 UTC
+    EXPECT_TRUE(utc.size() >= 20 && utc[10] == 'T' && utc.back() == 'Z') << utc;
+  }
+  EXPECT_EQ(notes.at(0, "note"), "paused: no EMG for 0.12 s");
+  EXPECT_EQ(notes.at(0, "step"), "1200");
+  EXPECT_EQ(notes.at(1, "note"), "resumed");
+  EXPECT_EQ(notes.at(1, "step"), "1200");
+  EXPECT_EQ(notes.at(2, "note"), "participant, \"tired\"");
+  EXPECT_EQ(notes.at(2, "step"), "");  // no step: a missing value
 }
 
 TEST_F(StudyExportTest, EveryRunIncludesTheOneOutsideAnyStudy) {

@@ -54,3 +54,13 @@ foreach(language fr de)
   set_tests_properties(test_walkthrough_${language} PROPERTIES LABELS "ui;device;walkthrough" TIMEOUT 300
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ACRL_WALKTHROUGH_LANGUAGE=${language}")
 endforeach()
+# the live session under faults through the application: a full disk at quit (the fault layer
+# preloaded; the test fills and frees the disk itself), --quit-after on a full disk and kill -9
+# (acrl-studio as a child), and a stalled link of the mock armband
+acrl_add_qt_test(test_live_faults acrl_ui_application acrl_resources)
+target_compile_definitions(test_live_faults PRIVATE ACRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           ACRL_STUDIO_BIN="$<TARGET_FILE:acrl-studio>"
+                           ACRL_FULL_DISK_LIB="${CMAKE_BINARY_DIR}/tests/$<TARGET_FILE_NAME:acrl_full_disk>")
+add_dependencies(test_live_faults acrl-studio acrl_full_disk)
+set_tests_properties(test_live_faults PROPERTIES LABELS "ui;device;faults" TIMEOUT 240
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LD_PRELOAD=${CMAKE_BINARY_DIR}/tests/$<TARGET_FILE_NAME:acrl_full_disk>")

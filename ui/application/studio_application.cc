@@ -7,6 +7,7 @@
 #include <QFileDialog>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QStandardPaths>
 #include <QTimer>
 #include <cstdio>
 #include <tuple>
@@ -109,7 +110,11 @@ void StudioApplication::buildMainWindow() {
   connect(window, &MainWindow::exportRequested, this, &StudioApplication::exportToCsv);
   window->show();
   if (m_options.participantWindow) window->showParticipantWindow();
-  if (m_options.autostart) QTimer::singleShot(0, window, [window] { window->startSession(); });
+  if (m_options.autostart)
+    QTimer::singleShot(0, window, [this, window] {
+      // the window said why in a box; a timed or scripted start says so where it is read too
+      if (!window->startSession()) m_lost = tr("--autostart: the session did not start");
+    });
 }
 
 void StudioApplication::showStartMessages(int interrupted) {
@@ -130,6 +135,7 @@ void StudioApplication::scheduleTimedQuit() {
     if (!m_options.screenshotPath.isEmpty() && !m_main->grab().save(m_options.screenshotPath))
       std::fprintf(stderr, "acrl-studio: cannot save %s\n", qPrintable(m_options.screenshotPath));
     m_main->controller().stop();
+    settleUnsavedRunUnattended();
     closeEverything();
   });
 }
@@ -221,7 +227,10 @@ bool StudioApplication::mayQuit() {
       tr("A run is live; it is paused while you decide. Quitting stops it and saves it as "
          "aborted, with every step taken so far.") +
           participantLeftText());
-  if (run != LiveRun::kNone) return run == LiveRun::kStopped;
+  if (run == LiveRun::kKept) return false;
+  // a stopped run, or one that ended before, may hold steps the database did not take
+  if (m_main->controller().unsaved()) return settleUnsavedRun();
+  if (run == LiveRun::kStopped) return true;
   // between parts nothing is lost, but the participant is left part-way: say so once
   if (!m_runner ||
       m_runner->workflow().quitMeaning() != QuitMeaning::kLeavesParticipantUnfinished ||
@@ -231,6 +240,117 @@ bool StudioApplication::mayQuit() {
                                tr("Quit ACRL Studio now?") + participantLeftText(),
                                QMessageBox::Yes | QMessageBox::No,
                                QMessageBox::No) == QMessageBox::Yes;
+}
+
+QString StudioApplication::unsavedText() const {
+  const std::optional<UnsavedRun> u = m_main->controller().unsaved();
+  if (!u) return {};
+  return tr("%1 of its %2 steps, %3 presses, %4 raw EMG samples and %5 notes")
+      .arg(u->steps)
+      .arg(u->stepsTaken)
+      .arg(u->presses)
+      .arg(u->emgSamples)
+      .arg(u->notes);
+}
+
+bool StudioApplication::settleUnsavedRun() {
+  SessionController& controller = m_main->controller();
+  while (const std::optional<UnsavedRun> u = controller.unsaved()) {
+    QMessageBox box(QMessageBox::Warning, tr("Steps not saved"),
+                    tr("Run %1 has ended, but the study database could not take %2:\n%3\n\n"
+                       "They are only in memory. Retry once the disk has room, save the whole "
+                       "run to another file, or discard them knowingly.")
+                        .arg(u->runId)
+                        .arg(unsavedText(), QString::fromStdString(u->error)),
+                    QMessageBox::NoButton, m_main.get());
+    box.setObjectName("unsavedQuestion");
+    QPushButton* retry = box.addButton(tr("Retry"), QMessageBox::AcceptRole);
+    QPushButton* elsewhere = box.addButton(tr("Save to another file…"), QMessageBox::ActionRole);
+    QPushButton* discard = box.addButton(tr("Discard them"), QMessageBox::DestructiveRole);
+    QPushButton* stay = box.addButton(tr("Don't quit"), QMessageBox::RejectRole);
+    retry->setObjectName("unsavedRetry");
+    elsewhere->setObjectName("unsavedSaveElsewhere");
+    discard->setObjectName("unsavedDiscard");
+    stay->setObjectName("unsavedStay");
+    box.setDefaultButton(retry);
+    box.setEscapeButton(stay);
+    box.exec();
+    if (box.clickedButton() == retry)
+      controller.retrySaving();  // if it fails again, the question comes back with the error
+    else if (box.clickedButton() == elsewhere)
+      saveUnsavedRunElsewhere();
+    else if (box.clickedButton() == discard)
+      discardUnsavedRun();
+    else
+      return false;
+  }
+  return true;
+}
+
+void StudioApplication::saveUnsavedRunElsewhere() {
+  SessionController& controller = m_main->controller();
+  const std::optional<UnsavedRun> u = controller.unsaved();
+  QFileDialog dialog(m_main.get(), tr("Save the whole run to a new study database"));
+  dialog.setObjectName("saveRunElsewhere");
+  dialog.setOption(QFileDialog::DontUseNativeDialog);
+  dialog.setAcceptMode(QFileDialog::AcceptSave);
+  dialog.setNameFilter(tr("Study databases (*.sqlite)"));
+  // another disk, most likely: the study database's own is full
+  dialog.setDirectory(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation));
+  dialog.selectFile(QString("run-%1.sqlite").arg(u->runId));
+  if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return;
+  const QString path = dialog.selectedFiles().front();
+  bool statusWritten = false;
+  try {
+    const std::int64_t id = controller.saveRunElsewhere(path.toStdString(), &statusWritten);
+    const QString said = tr("The whole run (%1 steps) is saved as run %2 of %3.")
+                             .arg(u->stepsTaken)
+                             .arg(id)
+                             .arg(path);
+    std::fprintf(stderr, "acrl-studio: %s\n", qPrintable(said));
+    QMessageBox::information(
+        m_main.get(), tr("Run saved to another file"),
+        said + "\n\n" +
+            (statusWritten
+                 ? tr("The study database marks run %1 aborted, saying where it went.")
+                       .arg(u->runId)
+                 : tr("The study database could not take even the run's status: it will show "
+                      "run %1 as interrupted when it is next opened.")
+                       .arg(u->runId)));
+  } catch (const std::exception& e) {
+    QMessageBox::warning(m_main.get(), tr("Run not saved"),
+                         tr("Cannot save the run to %1:\n%2\nNothing was dropped.")
+                             .arg(path, QString::fromStdString(e.what())));
+  }
+}
+
+void StudioApplication::discardUnsavedRun() {
+  const std::optional<UnsavedRun> u = m_main->controller().unsaved();
+  const QString lost = unsavedText();
+  const bool statusWritten = m_main->controller().discardUnsaved();
+  m_lost = tr("run %1: %2 were not saved and were discarded").arg(u->runId).arg(lost);
+  QMessageBox::information(
+      m_main.get(), tr("Steps discarded"),
+      tr("Discarded %1 of run %2.").arg(lost).arg(u->runId) + "\n\n" +
+          (statusWritten ? tr("The study database marks the run aborted, naming what was lost.")
+                         : tr("The study database could not take even the run's status: it will "
+                              "show run %1 as interrupted when it is next opened.")
+                               .arg(u->runId)));
+}
+
+void StudioApplication::settleUnsavedRunUnattended() {
+  if (!m_main) return;
+  SessionController& controller = m_main->controller();
+  if (!controller.unsaved() || controller.retrySaving()) return;
+  const std::optional<UnsavedRun> u = controller.unsaved();
+  const QString lost = unsavedText();
+  const bool statusWritten = controller.discardUnsaved();
+  m_lost = tr("run %1: %2 were not saved (%3) and are lost; %4")
+               .arg(u->runId)
+               .arg(lost, QString::fromStdString(u->error),
+                    statusWritten ? tr("the run is marked aborted, naming what was lost")
+                                  : tr("its status could not be written either, so the next "
+                                       "start marks it interrupted"));
 }
 
 bool StudioApplication::mayCloseRunner() {
@@ -273,7 +393,9 @@ int StudioApplication::exec() {
   if (!start()) return 1;
   const int code = QApplication::exec();
   if (m_options.printTiming && m_main) printTiming();
-  return code;
+  if (m_lost.isEmpty()) return code;
+  std::fprintf(stderr, "acrl-studio: %s\n", qPrintable(m_lost));
+  return kExitDataLost;
 }
 
 void StudioApplication::printTiming() const {

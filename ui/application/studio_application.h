@@ -30,6 +30,12 @@ struct MainWindowOptions;
 ///   with parts left is named, since they resume later at their next part.
 /// - Closing the study runner while a part runs asks the same, and stops the part only if the
 ///   experimenter agrees.
+/// - A run whose last steps the study database could not take (a full disk) is kept in memory;
+///   quitting says how many steps, presses and EMG samples are unsaved and offers to retry, to
+///   save the whole run to another file, or to discard them knowingly (the run is then marked
+///   aborted with what was lost, or, if even that cannot be written, the next start marks it
+///   interrupted, and the question says so). --quit-after cannot ask: it retries once, then
+///   discards, says on stderr what was lost and exits with kExitDataLost.
 /// - With --review only the review window opens, and closing it ends the application; no study
 ///   database or consent store is opened or created.
 /// - No window outlives the application's session: all close when it ends.
@@ -39,13 +45,18 @@ class StudioApplication : public QObject {
   Q_OBJECT
 
  public:
+  /// exec()'s status when the session ended with steps that were never saved anywhere, or
+  /// when --autostart's session could not start.
+  static constexpr int kExitDataLost = 3;
+
   explicit StudioApplication(StudioOptions options, QObject* parent = nullptr);
   ~StudioApplication() override;
 
   /// Opens the stores and the windows the options ask for. Returns false when the start cannot
   /// go on, after saying why on stderr and in a message box.
   bool start();
-  /// start(), then the event loop; returns the exit code (1 when the start failed).
+  /// start(), then the event loop; returns the exit code (1 when the start failed,
+  /// kExitDataLost when steps were lost).
   int exec();
 
   MainWindow* mainWindow() const { return m_main.get(); }
@@ -83,6 +94,13 @@ class StudioApplication : public QObject {
   /// With a live run: pauses it, asks `question`, and stops it or resumes it as answered.
   LiveRun confirmStoppingLiveRun(const QString& title, const QString& question);
   QString participantLeftText() const;
+  /// Asks what to do with an ended run's unsaved data until it is settled; false: do not quit.
+  bool settleUnsavedRun();
+  void saveUnsavedRunElsewhere();
+  void discardUnsavedRun();
+  /// --quit-after's answer, with nobody to ask: one more try, then discard and say so.
+  void settleUnsavedRunUnattended();
+  QString unsavedText() const;
   void closeEverything();
   void printTiming() const;
   bool failStart(const QString& message);
@@ -94,6 +112,7 @@ class StudioApplication : public QObject {
   QPointer<StudyRunner> m_runner;
   QPointer<ReviewWindow> m_review;
   int m_interrupted = 0;
+  QString m_lost;  // what was lost for good (or never started), for stderr and the exit status
   bool m_ending = false;
   QElapsedTimer m_wall;
 };

@@ -30,6 +30,9 @@ class SharedLiveControl final : public ControlSource {
   double signal(std::int64_t step) override { return m_live->signal(step); }
   std::string name() const override { return m_live->name(); }
   std::optional<std::string> fault() const override { return m_live->fault(); }
+  std::optional<std::chrono::steady_clock::time_point> newestSampleTime() const override {
+    return m_live->newestSampleTime();
+  }
 
  private:
   std::shared_ptr<LiveControl> m_live;

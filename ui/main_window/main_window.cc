@@ -356,11 +356,18 @@ void MainWindow::refreshStatus() {
   m_emgLabel->setText(simulated ? tr("EMG: simulated")
                                 : (m_emgPanel ? m_emgPanel->healthText() : tr("EMG: none")));
   const store::WriterStatus w = m_controller.writerStatus();
-  m_storeLabel->setText(w.lastError.empty() ? tr("Saved: %1 steps").arg(w.stepsCommitted)
-                                            : tr("NOT SAVING: %1 (retrying; nothing is lost)")
-                                                  .arg(QString::fromStdString(w.lastError)));
-  m_storeLabel->setStyleSheet(w.lastError.empty() ? QString()
-                                                  : QString("color: #c62828; font-weight: bold;"));
+  const std::optional<UnsavedRun> unsaved = m_controller.unsaved();
+  if (unsaved)  // the run ended, and the database took not all of it: nothing retries now
+    m_storeLabel->setText(tr("NOT SAVED: %n step(s) of the last run (%1); kept until you quit, "
+                             "which asks what to do with them",
+                             nullptr, static_cast<int>(unsaved->steps))
+                              .arg(QString::fromStdString(unsaved->error)));
+  else
+    m_storeLabel->setText(w.lastError.empty() ? tr("Saved: %1 steps").arg(w.stepsCommitted)
+                                              : tr("NOT SAVING: %1 (retrying; nothing is lost)")
+                                                    .arg(QString::fromStdString(w.lastError)));
+  const bool bad = unsaved || !w.lastError.empty();
+  m_storeLabel->setStyleSheet(bad ? QString("color: #c62828; font-weight: bold;") : QString());
 }
 
 void MainWindow::editPreferences() {

@@ -31,6 +31,15 @@ bool SessionController::prepare(SessionSetup setup, QString* error) {
     m_runner->stop();
     end();
   }
+  // the last run's unsaved steps go nowhere while another run starts
+  if (m_unsaved && !retrySaving()) {
+    const std::optional<UnsavedRun> u = unsaved();
+    *error = tr("The previous run's last %n step(s) are not saved yet: the study database "
+                "cannot be written (%1). Free some space, or quit to save them elsewhere.",
+                nullptr, static_cast<int>(u ? u->steps : 0))
+                 .arg(QString::fromStdString(u ? u->error : std::string()));
+    return false;
+  }
   if (setup.condition == nullptr) {
     *error = tr("No condition chosen.");
     return false;
@@ -70,6 +79,9 @@ bool SessionController::prepare(SessionSetup setup, QString* error) {
   m_runId = 0;
   m_endedWriterStatus = {};
   m_unsavedNotes.clear();
+  m_allNotes.clear();
+  m_finalStatus.clear();
+  m_finalReason.clear();
   m_lastState = SessionState::kReady;
   emit stateChanged(m_lastState);
   return true;
@@ -119,19 +131,33 @@ PressOutcome SessionController::press(double value, qint64 steadyNs) {
   // the queue decides, atomically with the runner's state: no press made while paused can wait
   // for the resume
   const PressOutcome outcome = m_presses->push(value, at);
-  const bool live = m_writer != nullptr;  // the run is in the database and not ended
-  if (live &&
-      (outcome == PressOutcome::kRefusedPaused || outcome == PressOutcome::kRefusedNoFeedback)) {
-    m_unsavedNotes.push_back(refusedPressNote(outcome, value, m_presses->sessionTimeS(at)));
-    saveNotes();
-  }
+  if (runLive() &&
+      (outcome == PressOutcome::kRefusedPaused || outcome == PressOutcome::kRefusedNoFeedback))
+    addNote(refusedPressNote(outcome, value, m_presses->sessionTimeS(at)),
+            m_runner->status().step);
   return outcome;
+}
+
+bool SessionController::runLive() const {
+  // the run is in the database and not ended
+  if (!m_writer || !m_runner) return false;
+  const SessionState state = m_runner->status().state;
+  return state == SessionState::kRunning || state == SessionState::kPaused;
+}
+
+void SessionController::addNote(std::string note, std::int64_t step) {
+  store::RunNote n;
+  n.step = step;
+  n.note = std::move(note);
+  m_allNotes.push_back(n);
+  m_unsavedNotes.push_back(std::move(n));
+  saveNotes();
 }
 
 void SessionController::saveNotes() {
   try {
     while (!m_unsavedNotes.empty()) {
-      m_database.addNote(m_runId, m_unsavedNotes.front());
+      m_database.addNote(m_runId, m_unsavedNotes.front().note, m_unsavedNotes.front().step);
       m_unsavedNotes.erase(m_unsavedNotes.begin());
     }
   } catch (const std::exception&) {
@@ -141,7 +167,7 @@ void SessionController::saveNotes() {
 
 void SessionController::pushEmg(const std::vector<store::EmgRow>& samples) {
   // a simulated control signal (F, the simulated conditions) has no raw EMG of its own
-  if (m_writer && m_condition && m_condition->control == ControlKind::kHuman)
+  if (runLive() && m_condition && m_condition->control == ControlKind::kHuman)
     m_writer->pushEmg(samples);
 }
 
@@ -163,6 +189,8 @@ std::string SessionController::controlName() const {
 
 void SessionController::poll() {
   if (!m_runner) return;
+  if (m_writer)
+    for (SessionNote& n : m_runner->takeNotes()) addNote(std::move(n.note), n.step);
   if (!m_unsavedNotes.empty()) saveNotes();
   SessionBatch fresh = m_log->read(m_guiReader);
   for (const StepRecord& r : fresh.records) m_metrics.add(r);
@@ -179,17 +207,101 @@ void SessionController::poll() {
 
 void SessionController::end() {
   m_timer.stop();
-  if (!m_writer) return;
-  saveNotes();
+  if (!m_writer || m_unsaved) return;
+  for (SessionNote& n : m_runner->takeNotes()) addNote(std::move(n.note), n.step);
   const SessionStatus s = m_runner->status();
-  if (s.state == SessionState::kFinished)
-    m_writer->finish("complete");
-  else if (s.state == SessionState::kFailed)
-    m_writer->finish("aborted", s.error);
-  else
-    m_writer->finish("aborted", "stopped by the experimenter at step " + std::to_string(s.step));
+  m_finalReason.clear();
+  if (s.state == SessionState::kFinished) {
+    m_finalStatus = "complete";
+  } else if (s.state == SessionState::kFailed) {
+    m_finalStatus = s.diverged ? "diverged" : "aborted";
+    m_finalReason = s.error;
+  } else {
+    m_finalStatus = "aborted";
+    m_finalReason = "stopped by the experimenter at step " + std::to_string(s.step);
+  }
+  m_unsaved = true;
+  if (m_writer->finish(m_finalStatus, m_finalReason) && m_unsavedNotes.empty()) settled();
+}
+
+void SessionController::settled() {
   m_endedWriterStatus = m_writer->status();  // what the ended run left in the database
   m_writer.reset();
+  m_unsaved = false;
+}
+
+std::optional<UnsavedRun> SessionController::unsaved() const {
+  if (!m_unsaved || !m_writer) return std::nullopt;
+  const store::WriterStatus w = m_writer->status();
+  UnsavedRun u;
+  u.runId = m_runId;
+  u.steps = w.stepsUnsaved;
+  u.presses = w.pressesUnsaved;
+  u.emgSamples = w.emgUnsaved;
+  u.notes = static_cast<std::int64_t>(m_unsavedNotes.size());
+  u.stepsTaken = m_log ? m_log->size() : 0;
+  u.error = w.lastError.empty() ? std::string("the run's final status was not written")
+                                : w.lastError;
+  return u;
+}
+
+bool SessionController::retrySaving() {
+  if (!m_unsaved) return true;
+  saveNotes();
+  if (!m_writer->finish(m_finalStatus, m_finalReason) || !m_unsavedNotes.empty()) return false;
+  settled();
+  return true;
+}
+
+std::string SessionController::lostText() const {
+  const std::optional<UnsavedRun> u = unsaved();
+  if (!u) return {};
+  return std::to_string(u->steps) + " of " + std::to_string(u->stepsTaken) + " steps, " +
+         std::to_string(u->presses) + " presses, " + std::to_string(u->emgSamples) +
+         " EMG samples and " + std::to_string(u->notes) + " notes";
+}
+
+std::int64_t SessionController::saveRunElsewhere(const std::string& path, bool* statusWritten) {
+  const std::optional<UnsavedRun> u = unsaved();
+  if (!u) return 0;
+  store::RunCopy copy;
+  copy.info = m_runInfo;
+  copy.calibrationJson = m_calibrationJson;
+  SessionBatch all = m_log->all();
+  copy.steps = std::move(all.records);
+  copy.presses = std::move(all.presses);
+  copy.emg = m_writer->allEmg();
+  std::string origin = "copied from run " + std::to_string(m_runId) + " of " + m_database.path();
+  try {
+    const store::RunRow row = m_database.run(m_runId);
+    if (!row.participantCode.empty())
+      origin += " (participant " + row.participantCode + ", part " +
+                std::to_string(row.info.orderPosition + 1) + ")";
+  } catch (const std::exception&) {  // the database cannot even be read: the path says enough
+  }
+  copy.notes.push_back({{}, -1, origin + ", which could not take it: " + u->error});
+  copy.notes.insert(copy.notes.end(), m_allNotes.begin(), m_allNotes.end());
+  copy.status = m_finalStatus;
+  copy.statusReason = m_finalReason;
+  const std::int64_t id = store::saveRunCopy(path, copy);  // throws: nothing is dropped
+  const bool written = m_writer->discard(
+      "aborted", "not saved here (" + u->error + "): the whole run, " +
+                     std::to_string(u->stepsTaken) + " steps, was saved as run " +
+                     std::to_string(id) + " of " + path);
+  if (statusWritten) *statusWritten = written;
+  settled();
+  return id;
+}
+
+bool SessionController::discardUnsaved() {
+  if (!m_unsaved) return true;
+  const std::string lost = lostText();
+  const std::string reason = (m_finalReason.empty() ? std::string() : m_finalReason + "; ") +
+                             lost + " were not saved and were discarded at quit";
+  const bool written = m_writer->discard("aborted", reason);
+  m_unsavedNotes.clear();
+  settled();
+  return written;
 }
 
 }  // namespace ui

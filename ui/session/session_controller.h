@@ -4,6 +4,7 @@
 #include <QString>
 #include <QTimer>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,10 +43,25 @@ struct SessionSetup {
   std::int64_t studyId = 0;      ///< for a practice run of a study
 };
 
+/// What a run that has ended still holds in memory because the study database could not take
+/// it (a full disk): its final commit failed, and nothing of it is dropped until the
+/// experimenter decides (SessionController::retrySaving, saveRunElsewhere, discardUnsaved).
+struct UnsavedRun {
+  std::int64_t runId = 0;
+  std::int64_t steps = 0, presses = 0, emgSamples = 0, notes = 0;
+  std::int64_t stepsTaken = 0;  ///< the run's steps in all, saved or not
+  std::string error;            ///< why the database refused them
+};
+
 /// Glue between the session core and the windows: builds the runner, the database writer and
 /// the session log for one run, forwards presses, and hands the GUI the new records in
 /// batches, at most 30 times a second, through `batch`. Each batch is exactly the records
-/// since the previous one. The controller holds no learning logic.
+/// since the previous one. Every pause and resume of the runner goes on the run's record as a
+/// run note with its step and reason. The controller holds no learning logic.
+///
+/// When a run ends and the study database cannot take what is left of it (a full disk), the
+/// controller keeps it all (unsaved()) and starts no other run until it is saved, saved to
+/// another file, or discarded knowingly; the run's status then says which.
 ///
 /// Thread contract: GUI thread only. The runner and the writer run on threads of their own.
 class SessionController : public QObject {
@@ -57,7 +73,8 @@ class SessionController : public QObject {
   ~SessionController() override;
 
   /// Prepares a new run (recorded as 'running' once started). Returns false and sets `error`
-  /// if the session cannot be built (invalid parameters, no control source).
+  /// if the session cannot be built (invalid parameters, no control source), or if the previous
+  /// run is still unsaved (after one more try to save it).
   bool prepare(SessionSetup setup, QString* error);
   bool hasSession() const { return m_runner != nullptr; }
 
@@ -91,6 +108,21 @@ class SessionController : public QObject {
   StepTimingSummary timing() const;
   std::string controlName() const;
 
+  /// The ended run's data that the database has not taken; nullopt when everything is saved
+  /// (or no run ended yet). While a run is live, writerStatus() tells how it is going.
+  std::optional<UnsavedRun> unsaved() const;
+  /// Tries again to write what is unsaved and the run's final status. True once all is in.
+  bool retrySaving();
+  /// Writes the whole run (its info, every step, press, EMG sample and note) to a new study
+  /// database at `path`, then marks the run here 'aborted' with a reason that says where it
+  /// went. Returns the run's id in the new file; `statusWritten` says whether this database
+  /// took the status (if not, its next opening marks the run interrupted). Throws
+  /// StoreError when the new file cannot be written (nothing is dropped then).
+  std::int64_t saveRunElsewhere(const std::string& path, bool* statusWritten);
+  /// Drops what is unsaved and marks the run 'aborted' with a reason naming what was lost.
+  /// False when even the status cannot be written (the next opening marks it interrupted).
+  bool discardUnsaved();
+
  signals:
   /// New records and presses, in step order, none repeated or skipped.
   void batch(const std::vector<acrl::StepRecord>& records,
@@ -102,6 +134,10 @@ class SessionController : public QObject {
   void poll();
   void end();
   void saveNotes();  // writes m_unsavedNotes to the run; what fails waits for the next poll
+  void addNote(std::string note, std::int64_t step);
+  bool runLive() const;
+  void settled();  // the ended run is in the database (or given up): the writer goes
+  std::string lostText() const;  // "850 of 1000 steps, 3 presses and 5100 EMG samples"
 
   store::StudyDatabase& m_database;
   Parameters m_params;
@@ -118,7 +154,10 @@ class SessionController : public QObject {
   std::int64_t m_participantId = 0;
   int m_orderPosition = -1;
   int m_guiReader = -1;
-  std::vector<std::string> m_unsavedNotes;  // refused presses not yet in the database
+  std::vector<store::RunNote> m_unsavedNotes;  // notes not yet in the database
+  std::vector<store::RunNote> m_allNotes;      // every note of the run, for a copy elsewhere
+  std::string m_finalStatus, m_finalReason;    // how the ended run is to be marked
+  bool m_unsaved = false;  // the ended run's writer holds what the database refused
   LiveMetrics m_metrics;
   SessionState m_lastState = SessionState::kReady;
   QTimer m_timer;
