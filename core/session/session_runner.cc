@@ -118,6 +118,7 @@ void SessionRunner::pause() {
   if (m_status.state != SessionState::kRunning) return;
   m_status.state = SessionState::kPaused;
   m_status.pauseReason.clear();
+  m_status.emgStaleS = 0.0;
   admitPresses();
   note("paused by the experimenter");
   m_wake.notify_all();
@@ -172,33 +173,37 @@ std::vector<SessionNote> SessionRunner::takeNotes() {
 
 void SessionRunner::note(std::string text) { m_notes.push_back({m_status.step, std::move(text)}); }
 
-void SessionRunner::pauseItself(std::string reason) {
+void SessionRunner::pauseItself(std::string reason, double emgStaleS) {
   m_status.state = SessionState::kPaused;
   m_status.pauseReason = std::move(reason);
+  m_status.emgStaleS = emgStaleS;
   admitPresses();
   note("paused: " + m_status.pauseReason);
   m_wake.notify_all();
 }
 
-std::optional<std::string> SessionRunner::staleness(Clock::time_point now) const {
+std::optional<std::string> SessionRunner::staleness(Clock::time_point now, double* ageS) const {
   const std::optional<Clock::time_point> newest = m_control->newestSampleTime();
   if (!newest || now - *newest <= kEmgStaleLimit) return std::nullopt;
+  *ageS = std::chrono::duration<double>(now - *newest).count();
   char text[64];
-  std::snprintf(text, sizeof text, "no EMG for %.2f s",
-                std::chrono::duration<double>(now - *newest).count());
+  std::snprintf(text, sizeof text, "no EMG for %.2f s", *ageS);
   return std::string(text);
 }
 
 void SessionRunner::answerResume(Clock::time_point& deadline) {
   m_resumeRequested = false;
+  double ageS = 0.0;
   std::optional<std::string> why = m_control->fault();
-  if (!why) why = staleness(Clock::now());
+  if (!why) why = staleness(Clock::now(), &ageS);
   if (why) {
     m_status.pauseReason = *why;
+    m_status.emgStaleS = ageS;
     note("resume refused: " + *why);
   } else {
     m_status.state = SessionState::kRunning;
     m_status.pauseReason.clear();
+    m_status.emgStaleS = 0.0;
     admitPresses();
     note("resumed");
     deadline = Clock::now() + m_period;  // the frozen clock restarts one period later
@@ -262,7 +267,8 @@ void SessionRunner::loop() {
       pauseItself(*fault);
       continue;
     }
-    const std::optional<std::string> stale = staleness(started);
+    double staleS = 0.0;
+    const std::optional<std::string> stale = staleness(started, &staleS);
 
     lock.unlock();
     std::string error, diverged;
@@ -304,7 +310,7 @@ void SessionRunner::loop() {
       break;
     }
     // the stale step is on the record; the next one waits for the experimenter's resume
-    if (stale && m_status.state == SessionState::kRunning) pauseItself(*stale);
+    if (stale && m_status.state == SessionState::kRunning) pauseItself(*stale, staleS);
   }
   m_wake.notify_all();
 }

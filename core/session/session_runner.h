@@ -44,6 +44,9 @@ struct SessionStatus {
   std::int64_t step = 0;    ///< steps taken
   std::int64_t steps = 0;   ///< steps in the run
   std::string pauseReason;  ///< why the runner paused itself; empty for the experimenter's pause
+  /// > 0 while paused for stale EMG: how old the newest sample was, in seconds (for the GUI to
+  /// say in its own language; pauseReason says it in English for the record)
+  double emgStaleS = 0.0;
   std::string error;
   /// With kFailed: the agent produced a non-finite value; `error` names the step and the value.
   bool diverged = false;
@@ -136,9 +139,10 @@ class SessionRunner {
   bool ended() const;   // m_mutex held
   void admitPresses();  // m_mutex held: the press queue's admission for m_status.state
   void note(std::string text);          // m_mutex held
-  void pauseItself(std::string reason);  // m_mutex held
+  void pauseItself(std::string reason, double emgStaleS = 0.0);  // m_mutex held
   void answerResume(Clock::time_point& deadline);  // m_mutex held, runner thread
-  std::optional<std::string> staleness(Clock::time_point now) const;  // runner thread
+  /// "no EMG for 0.12 s" when the newest sample is older than kEmgStaleLimit; its age in `ageS`
+  std::optional<std::string> staleness(Clock::time_point now, double* ageS) const;
 
   const Parameters m_params;
   const Condition m_condition;

@@ -199,9 +199,12 @@ class MainWindowTest : public QObject {
     for (const StepRecord& r : m_seen.records) QCOMPARE(r.rewardHuman, 0.0);
     QVERIFY(m_seen.presses.empty());
     QCOMPARE(m_window->controller().metrics().feedbackCount(), std::int64_t(0));
-    // on the run's record: two refused presses, each with its time in the pause
-    const QStringList notes = runNotes(m_window->controller().runId());
-    QCOMPARE(notes.size(), 2);
+    // on the run's record: the pause, two refused presses, each with its time in the pause,
+    // and the resume
+    QStringList notes = runNotes(m_window->controller().runId());
+    QCOMPARE(notes.size(), 4);
+    QCOMPARE(notes.takeFirst(), QString("paused by the experimenter"));
+    QCOMPARE(notes.takeLast(), QString("resumed"));
     for (const QString& note : notes) {
       QVERIFY2(note.startsWith("press refused while paused: value +1, press_time_s "),
                qPrintable(note));
@@ -226,7 +229,9 @@ class MainWindowTest : public QObject {
     QTRY_VERIFY(m_window->controller().status().state == SessionState::kStopped);
     QTest::qWait(60);
     QCOMPARE(stepsWithPresses(m_seen.records).size(), std::size_t(1));
-    QVERIFY(runNotes(m_window->controller().runId()).isEmpty());
+    // the pause and the resume, and no refused press
+    QCOMPARE(runNotes(m_window->controller().runId()),
+             QStringList({"paused by the experimenter", "resumed"}));
   }
 
   void aPressWithNoLiveRunIsRefusedAndUnlit() {

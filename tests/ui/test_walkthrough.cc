@@ -17,6 +17,7 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPixmap>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSettings>
@@ -25,6 +26,8 @@
 #include <QtTest>
 #include <functional>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include "core/store/consent_store.h"
 #include "core/store/study_database.h"
@@ -107,9 +110,21 @@ class WalkthroughTest : public QObject {
                                .arg(walkLanguage())
                                .arg(++m_shot, 2, 10, QChar('0'))
                                .arg(name);
-    QVERIFY(runner().grab().save(prefix + "-runner.png"));
-    if (state() == SessionState::kRunning) QVERIFY(main().grab().save(prefix + "-main.png"));
-    if (participant()) QVERIFY(participant()->grab().save(prefix + "-participant.png"));
+    // one window at a time, grabbed then saved, with the event loop running in between: the
+    // GUI thread carries the armband's samples, and a live session pauses itself when they are
+    // more than 100 ms old (kEmgStaleLimit); three grabs and PNGs in one go took 124 ms here
+    std::vector<std::pair<QPixmap, QString>> shots;
+    const auto take = [&](QWidget& window, const char* suffix) {
+      shots.emplace_back(window.grab(), prefix + suffix);
+      QTest::qWait(20);
+    };
+    take(runner(), "-runner.png");
+    if (state() == SessionState::kRunning) take(main(), "-main.png");
+    if (participant()) take(*participant(), "-participant.png");
+    for (const auto& [pixmap, path] : shots) {
+      QVERIFY(pixmap.save(path));
+      QTest::qWait(20);
+    }
   }
 
   void click(const char* name) {

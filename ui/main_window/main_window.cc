@@ -296,8 +296,13 @@ void MainWindow::onState(SessionState state) {
     case SessionState::kPaused:
       // beside its figures the status bar has room for a few words only: the EMG source
       // panel, whose source paused the run, says why in full and what to do
-      statusBar()->showMessage(s.pauseReason.empty() ? tr("Paused.")
-                                                     : tr("Paused: see the EMG panel."));
+      if (s.emgStaleS > 0)  // the runner's own check: the panel may still say streaming
+        statusBar()->showMessage(
+            tr("Paused: no EMG for %1 s. Resume (F6) once the armband streams again.")
+                .arg(s.emgStaleS, 0, 'f', 2));
+      else
+        statusBar()->showMessage(s.pauseReason.empty() ? tr("Paused.")
+                                                       : tr("Paused: see the EMG panel."));
       break;
     case SessionState::kFinished:
       statusBar()->showMessage(tr("Session complete: saved."));
@@ -306,7 +311,11 @@ void MainWindow::onState(SessionState state) {
       statusBar()->showMessage(tr("Session stopped: saved as aborted."));
       break;
     case SessionState::kFailed:
-      statusBar()->showMessage(tr("Session failed: %1").arg(QString::fromStdString(s.error)));
+      statusBar()->showMessage(
+          s.diverged
+              ? tr("Session stopped, the agent diverged: %1. Saved as diverged.")
+                    .arg(QString::fromStdString(s.error))
+              : tr("Session failed: %1").arg(QString::fromStdString(s.error)));
       break;
     case SessionState::kRunning:
       statusBar()->clearMessage();
