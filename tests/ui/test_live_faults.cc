@@ -337,6 +337,27 @@ class LiveFaultsTest : public QObject {
       QCOMPARE(steps[i].step, static_cast<std::int64_t>(i));
   }
 
+  // Divergence in a live run: the run stops at the first non-finite agent value and is stored
+  // as diverged at that step, with the steps before it.
+  void aDivergingLiveRunIsStoredAsDiverged() {
+    const QString dir = caseDir();
+    ui::StudioOptions o = options(dir);
+    o.parameterSets << "alphaV=100";
+    ui::StudioApplication app(o);
+    QVERIFY(app.start());
+    ui::MainWindow& window = *app.mainWindow();
+    QVERIFY(window.startSession());
+    QTRY_VERIFY_WITH_TIMEOUT(window.controller().status().state == SessionState::kFailed, 60000);
+    QVERIFY(window.controller().status().diverged);
+    QTRY_VERIFY(window.controller().writerStatus().finished);  // the run's end is written
+    const store::RunRow run = app.database()->runs(0).at(0);
+    QCOMPARE(run.status, std::string("diverged"));
+    QVERIFY2(run.statusReason == "diverged at step " + std::to_string(run.stepsLogged) +
+                                     run.statusReason.substr(run.statusReason.find(':')),
+             run.statusReason.c_str());
+    QVERIFY(run.stepsLogged > 0 && run.stepsLogged < 3000);
+  }
+
   // A stalled link: the run pauses within a few steps, only the stale step is marked, and the
   // pause and resume are run notes with their step and reason, in the export too.
   void aStalledEmgLinkPausesTheRunAndIsOnItsRecord() {
