@@ -191,7 +191,8 @@ class LiveFaultsTest : public QObject {
       taken = app.mainWindow()->controller().status().step;
       QVERIFY(!app.mainWindow()->controller().unsaved());
     }
-    QVERIFY2(firstQuestion.contains(QString("of its %1 steps").arg(taken)), qPrintable(firstQuestion));
+    QVERIFY2(firstQuestion.contains(QString("of its %1 steps").arg(taken)),
+             qPrintable(firstQuestion));
     QVERIFY2(firstQuestion.contains("disk", Qt::CaseInsensitive) ||
                  firstQuestion.contains("full", Qt::CaseInsensitive),
              qPrintable(firstQuestion));
@@ -312,9 +313,9 @@ class LiveFaultsTest : public QObject {
     env.insert("XDG_CONFIG_HOME", m_dir.filePath("config"));
     env.remove("LD_PRELOAD");
     studio.setProcessEnvironment(env);
-    studio.start(ACRL_STUDIO_BIN, {"--database", path, "--consent",
-                                   m_dir.filePath("consent-kill.sqlite"), "--condition", "simCF",
-                                   "--autostart", "--set", "arm=kinematic"});
+    studio.start(ACRL_STUDIO_BIN,
+                 {"--database", path, "--consent", m_dir.filePath("consent-kill.sqlite"),
+                  "--condition", "simCF", "--autostart", "--set", "arm=kinematic"});
     QVERIFY(studio.waitForStarted());
     QTRY_VERIFY_WITH_TIMEOUT(countRows(path, "SELECT COUNT(*) FROM steps") >= 100, 30000);
     const qlonglong seen = countRows(path, "SELECT COUNT(*) FROM steps");
@@ -381,8 +382,8 @@ class LiveFaultsTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(c.status().state == SessionState::kPaused, 2000);
     const std::int64_t pausedAt = c.status().step;
     const QString reason = QString::fromStdString(c.status().pauseReason);
-    QVERIFY2(pausedAt - beforeStall <= 12, qPrintable(QString("paused %1 steps after the stall")
-                                                          .arg(pausedAt - beforeStall)));
+    QVERIFY2(pausedAt - beforeStall <= 12,
+             qPrintable(QString("paused %1 steps after the stall").arg(pausedAt - beforeStall)));
     QVERIFY2(reason.startsWith("no EMG for 0."), qPrintable(reason));
     qInfo("stall: paused %lld steps after it: %s", static_cast<long long>(pausedAt - beforeStall),
           qPrintable(reason));
@@ -410,7 +411,8 @@ class LiveFaultsTest : public QObject {
     store::exportStudy(*app.database(), 0, out, false);
     const CsvTable exported = readCsvFile(out / "notes.csv");
     QCOMPARE(exported.rows.size(), std::size_t(2));
-    const std::size_t step = exported.column("step", "test"), note = exported.column("note", "test");
+    const std::size_t step = exported.column("step", "test"),
+                      note = exported.column("note", "test");
     QCOMPARE(exported.rows[0][step], std::to_string(pausedAt));
     QCOMPARE(QString::fromStdString(exported.rows[0][note]), "paused: " + reason);
     QCOMPARE(exported.rows[1][note], std::string("resumed"));
