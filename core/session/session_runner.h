@@ -32,11 +32,13 @@ enum class SessionState {
 };
 
 /// A live step is stale when the newest EMG sample it saw is older than this. The Myo streams
-/// 200 Hz, two samples a notification (one every 10 ms), and a step lasts 30 ms: 100 ms
-/// without a sample is 20 samples and three steps missed, far beyond the Bluetooth link's
-/// jitter, yet ten times sooner than the Myo client's watchdog (1 s), during which a stalled
-/// link used to pass as 39 steps of real data with EMG frozen.
-inline constexpr std::chrono::milliseconds kEmgStaleLimit{100};
+/// 200 Hz, two samples a notification (one every 10 ms), and a step lasts 30 ms: 150 ms
+/// without a sample is 30 samples and five steps missed, far beyond the Bluetooth link's
+/// jitter, yet seven times sooner than the Myo client's watchdog (1 s), during which a stalled
+/// link used to pass as 39 steps of real data with EMG frozen. Not 100 ms: the samples reach
+/// the session through the GUI thread, which, on a loaded 2-core machine, went 116 ms without
+/// delivering any while the walk-through grabbed its windows over a healthy link.
+inline constexpr std::chrono::milliseconds kEmgStaleLimit{150};
 
 /// What the GUI shows of a session.
 struct SessionStatus {

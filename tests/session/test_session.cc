@@ -427,7 +427,7 @@ TEST(SessionRunner, StaleEmgMarksTheStepAndPausesWithItsAge) {
   ASSERT_TRUE(waitFor([&] { return runner.status().state == SessionState::kPaused; }, 2s));
   const double pausedAfterS =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - stalled).count();
-  EXPECT_LT(pausedAfterS, 0.3);  // the limit (0.1 s), a step and a poll, not the 1 s watchdog
+  EXPECT_LT(pausedAfterS, 0.4);  // the limit (0.15 s), a step and a poll, not the 1 s watchdog
   const std::string reason = runner.status().pauseReason;
   EXPECT_EQ(reason.rfind("no EMG for 0.1", 0), 0u) << reason;
   std::this_thread::sleep_for(200ms);

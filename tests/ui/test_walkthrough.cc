@@ -112,7 +112,7 @@ class WalkthroughTest : public QObject {
                                .arg(name);
     // one window at a time, grabbed then saved, with the event loop running in between: the
     // GUI thread carries the armband's samples, and a live session pauses itself when they are
-    // more than 100 ms old (kEmgStaleLimit); three grabs and PNGs in one go took 124 ms here
+    // more than 150 ms old (kEmgStaleLimit); three grabs and PNGs in one go took 124 ms here
     std::vector<std::pair<QPixmap, QString>> shots;
     const auto take = [&](QWidget& window, const char* suffix) {
       shots.emplace_back(window.grab(), prefix + suffix);

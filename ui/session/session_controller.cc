@@ -240,8 +240,11 @@ std::optional<UnsavedRun> SessionController::unsaved() const {
   u.emgSamples = w.emgUnsaved;
   u.notes = static_cast<std::int64_t>(m_unsavedNotes.size());
   u.stepsTaken = m_log ? m_log->size() : 0;
-  u.error = w.lastError.empty() ? std::string("the run's final status was not written")
-                                : w.lastError;
+  if (!w.lastError.empty())
+    u.error = w.lastError;
+  else  // the notes go through this thread's connection, whose error is not kept
+    u.error = w.finished ? "the run's notes could not be written"
+                         : "the run's final status was not written";
   return u;
 }
 
