@@ -211,20 +211,6 @@ void SessionRunner::answerResume(Clock::time_point& deadline) {
   m_wake.notify_all();
 }
 
-std::string nonFiniteAgentValue(const StepRecord& record) {
-  const std::pair<const char*, double> values[] = {{"mu", record.mu},
-                                                   {"sigma", record.sigma},
-                                                   {"action", record.action},
-                                                   {"delta", record.delta}};
-  for (const auto& [name, value] : values)
-    if (!std::isfinite(value)) {
-      char text[64];
-      std::snprintf(text, sizeof text, "%s = %g", name, value);
-      return text;
-    }
-  return {};
-}
-
 bool SessionRunner::waitUntilDone(std::chrono::milliseconds timeout) const {
   std::unique_lock<std::mutex> lock(m_mutex);
   return m_wake.wait_for(lock, timeout, [this] { return ended(); });
@@ -274,12 +260,11 @@ void SessionRunner::loop() {
     std::string error, diverged;
     try {
       StepRecord record = m_run->step();
-      diverged = nonFiniteAgentValue(record);
       record.emgStale = stale.has_value();
-      if (diverged.empty())
-        m_log.append(record, m_feedback->lastStepPresses());
-      else
-        diverged = "diverged at step " + std::to_string(record.step) + ": " + diverged;
+      // a step whose agent produced a non-finite value is the run's last (Run::divergence): it
+      // is logged, as in a batch, so the record shows the value, and the session ends diverged
+      m_log.append(record, m_feedback->lastStepPresses());
+      if (m_run->divergence().happened()) diverged = m_run->divergence().text();
     } catch (const std::exception& e) {
       error = e.what();
     }

@@ -62,10 +62,6 @@ struct SessionNote {
   std::string note;
 };
 
-/// The agent's first non-finite value in `record` (mu, sigma, the action or the TD error), as
-/// "mu = nan", or empty when every one is finite.
-std::string nonFiniteAgentValue(const StepRecord& record);
-
 /// How far each step started from its deadline, for the timing report.
 struct StepTimingSummary {
   std::int64_t steps = 0;

@@ -497,18 +497,10 @@ TEST(SessionRunner, ANonFiniteAgentValueEndsTheSessionAsDiverged) {
   const SessionStatus s = runner.status();
   EXPECT_EQ(s.state, SessionState::kFailed);
   EXPECT_TRUE(s.diverged);
-  EXPECT_EQ(s.error.rfind("diverged at step " + std::to_string(log.size()) + ": ", 0), 0u)
+  // the diverged step is logged, the last (Run::divergence), and the reason names it
+  EXPECT_EQ(s.error.rfind("diverged at step " + std::to_string(log.size() - 1) + " (", 0), 0u)
       << s.error;
   EXPECT_LT(log.size(), 1000);
-}
-
-TEST(SessionRunner, NonFiniteAgentValuesAreNamed) {
-  StepRecord r;
-  EXPECT_EQ(nonFiniteAgentValue(r), "");
-  r.sigma = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(nonFiniteAgentValue(r), "sigma = inf");
-  r.mu = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(nonFiniteAgentValue(r), "mu = nan");
 }
 
 TEST(SessionRunner, HumanControlWithoutASourceIsRefused) {

@@ -353,8 +353,11 @@ class LiveFaultsTest : public QObject {
     QTRY_VERIFY(window.controller().writerStatus().finished);  // the run's end is written
     const store::RunRow run = app.database()->runs(0).at(0);
     QCOMPARE(run.status, std::string("diverged"));
-    QVERIFY2(run.statusReason == "diverged at step " + std::to_string(run.stepsLogged) +
-                                     run.statusReason.substr(run.statusReason.find(':')),
+    // the diverged step is the last one logged, and the reason names it and the value
+    QVERIFY2(run.statusReason.rfind("diverged at step " + std::to_string(run.stepsLogged - 1) +
+                                        " (",
+                                    0) == 0 &&
+                 run.statusReason.find("is not finite") != std::string::npos,
              run.statusReason.c_str());
     QVERIFY(run.stepsLogged > 0 && run.stepsLogged < 3000);
   }

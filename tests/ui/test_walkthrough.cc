@@ -236,12 +236,15 @@ class WalkthroughTest : public QObject {
   // One part: instructions on the participant's window, then the run with the robot in view.
   void part(int position, const std::function<void()>& duringRun = {}) {
     QVERIFY2(!enabled("startPart"), "a part must not start before its instructions");
+    // the part's wall time, for the raw-EMG bound, counts from before the instructions: a
+    // screenshot blocks the GUI thread, and the samples the armband sent meanwhile arrive
+    // (and are stored) once the run has started
+    QElapsedTimer wall;
+    wall.start();
     click("showInstructions");
     QTRY_VERIFY(participant()->showingMessage());
     QVERIFY(participant()->messageText().size() > 40);
     screenshot(QString("part%1-instructions").arg(position + 1));
-    QElapsedTimer wall;
-    wall.start();
     click("startPart");
     QTRY_COMPARE(state(), SessionState::kRunning);
     const std::int64_t runId = main().controller().runId();
@@ -261,7 +264,8 @@ class WalkthroughTest : public QObject {
   }
 
   // Every raw 200 Hz sample of the armband is stored with the part it controlled: at least 99 %
-  // of 200 Hz × the part's 9 s, at most 200 Hz × its wall time (pauses included) + 1 %, in
+  // of 200 Hz × the part's 9 s, at most 200 Hz × its wall time (pauses and the instructions
+  // included) + 1 %, in
   // contiguous sample indices (the mock loses none). F simulates its control: no raw EMG.
   void checkRawEmg(const store::RunRow& run) {
     const std::vector<store::EmgRow> emg = m_app->database()->emg(run.id);
