@@ -11,6 +11,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(ACRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# ThreadSanitizer cannot share a build with ASan: CI builds only the threaded parts' tests with it
+option(ACRL_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
 option(ACRL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ACRL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # The sanitizer build of CI needs only the engine and its "core" tests: this leaves out the

@@ -3,12 +3,16 @@
 #
 #   ./dev.sh start   install what is missing, build Release, start the application (with no
 #                    display: the simulated study headless, with its report)
-#   ./dev.sh test    install what is missing, build, run every test (ctest), then the core's
-#                    unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer
+#   ./dev.sh test    install what is missing, build, run every test (ctest: the unit, CLI, UI
+#                    and device tests, and a 10 s fuzz run of each reader), then the core, store
+#                    and UI tests again under AddressSanitizer + UndefinedBehaviorSanitizer, and
+#                    the threaded parts' tests under ThreadSanitizer
 #   ./dev.sh build   install and build only
 #
-# Build folders: build/ (Release) and build-asan/ (sanitizers). Set JOBS to change the
-# parallelism (default: the number of cores).
+# Build folders: build/ (Release), build-asan/ (ASan+UBSan) and build-tsan/ (TSan, only the
+# threaded parts' tests). The sanitizer builds are -O1 with line tables (-g1), without the
+# benchmarks; their tests run with tests/sanitizers/ (options and suppressions). Set JOBS to
+# change the parallelism (default: the number of cores).
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -59,15 +63,40 @@ build_release() {
   cmake --build build -j "$JOBS"
 }
 
+# prints how long the step named $1 took, for CI's time budget
+timed() {
+  local what=$1 start=$SECONDS
+  shift
+  "$@"
+  echo "dev.sh: $what took $((SECONDS - start)) s"
+}
+
+# the sanitizer builds: -O1 (about half the compile time of -O2, and the sanitizers' reports
+# stay readable), line tables only (enough for their stacks)
+SANITIZER_FLAGS=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
+                 -DACRL_BUILD_TESTS=ON -DACRL_BUILD_BENCHMARKS=OFF)
+
 run_tests() {
-  build_release
+  timed "the Release build" build_release
   echo "dev.sh: Release tests"
-  (cd build && ctest --output-on-failure -j "$JOBS")
-  echo "dev.sh: core unit tests under AddressSanitizer + UBSan"
-  configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACRL_SANITIZE=ON -DACRL_CORE_ONLY=ON -DACRL_BUILD_TESTS=ON -DACRL_BUILD_BENCHMARKS=OFF
-  cmake --build build-asan -j "$JOBS"
-  (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --output-on-failure -j "$JOBS" -L core)
+  (cd build && timed "the Release tests" ctest --output-on-failure -j "$JOBS")
+
+  echo "dev.sh: core, store and UI tests under AddressSanitizer + UBSan"
+  configure build-asan "${SANITIZER_FLAGS[@]}" -DACRL_SANITIZE=ON -DACRL_CORE_ONLY=OFF
+  timed "the ASan build" cmake --build build-asan -j "$JOBS"
+  (cd build-asan && timed "the ASan tests" ctest --output-on-failure -j "$JOBS" -L '^(core|store|ui)$')
+
+  echo "dev.sh: the threaded parts' tests under ThreadSanitizer"
+  configure build-tsan "${SANITIZER_FLAGS[@]}" -DACRL_SANITIZE_THREAD=ON
+  timed "the TSan build" cmake --build build-tsan -j "$JOBS" --target threaded_tests
+  (cd build-tsan && timed "the TSan tests" tsan_tests)
+}
+
+# the session runner, the database writer and the batch runner (label threads); the arm view's
+# worker; the Myo client over the mock BlueZ (its acrl-cli cases are the Release run's)
+tsan_tests() {
+  ctest --output-on-failure -j "$JOBS" -L '^threads$'
+  ctest --output-on-failure -j "$JOBS" -R '^(test_arm_view|MockBluezTest\..*)$' -E '^MockBluezTest\.Cli'
 }
 
 start_app() {

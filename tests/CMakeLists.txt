@@ -1,10 +1,19 @@
 # One GoogleTest executable per test file, registered with ctest through gtest_discover_tests.
-# Labels: "core" for the pure-C++ engine suites (run again under the sanitizers in CI),
-# "cli" for tests that drive the built acrl-cli.
+# Labels: "core" for the pure-C++ engine suites, "store" and "ui" (all three run again under
+# ASan+UBSan in CI), "cli" for tests that drive the built acrl-cli, "threads" (below).
 include(GoogleTest)
+
+# The threaded parts' suites, run again under ThreadSanitizer in CI (label "threads", and the
+# target threaded_tests below): the session runner and its step thread, the database writer
+# and the batch runner. The arm view's worker (test_arm_view) and the Myo client over the mock
+# BlueZ (test_myo_mock_bluez) are built by threaded_tests too; dev.sh selects their tests by name.
+set(ACRL_THREADED_TESTS test_session test_step_thread test_study_database test_batch_runner)
 
 function(acrl_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(name IN_LIST ACRL_THREADED_TESTS)
+    list(APPEND T_LABELS threads)
+  endif()
   if(ACRL_CORE_ONLY AND NOT "core" IN_LIST T_LABELS)
     return()
   endif()
@@ -18,6 +27,17 @@ function(acrl_add_test name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
+
+# Sanitizer builds: every test runs with the options and suppressions of tests/sanitizers/
+if(ACRL_SANITIZE OR ACRL_SANITIZE_THREAD)
+  set(ACRL_SANITIZER_KIND "ASan+UBSan")
+  if(ACRL_SANITIZE_THREAD)
+    set(ACRL_SANITIZER_KIND "TSan")
+  endif()
+  configure_file(sanitizers/ctest_environment.cmake.in sanitizer_environment.cmake @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+               ${CMAKE_CURRENT_BINARY_DIR}/sanitizer_environment.cmake)
+endif()
 
 add_subdirectory(faults)  # first: every test may preload its full disk
 add_subdirectory(learning)
@@ -43,6 +63,17 @@ if(NOT ACRL_CORE_ONLY)
 endif()
 if(NOT ACRL_CORE_ONLY)
   add_subdirectory(analysis)
+endif()
+# the libFuzzer targets, built with clang: only in the plain build (they carry their own
+# sanitizers)
+if(NOT ACRL_CORE_ONLY AND NOT ACRL_SANITIZE AND NOT ACRL_SANITIZE_THREAD)
+  add_subdirectory(fuzz)
+endif()
+
+# the ThreadSanitizer build compiles only these (cmake --build build-tsan --target threaded_tests)
+if(ACRL_SANITIZE_THREAD)
+  add_custom_target(threaded_tests)
+  add_dependencies(threaded_tests ${ACRL_THREADED_TESTS} test_arm_view test_myo_mock_bluez)
 endif()
 
 # Style: no function of the widgets (ui/) or the applications (app/) is longer than 80 lines.
