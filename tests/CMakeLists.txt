@@ -3,16 +3,19 @@
 # ASan+UBSan in CI), "cli" for tests that drive the built acrl-cli, "threads" (below).
 include(GoogleTest)
 
-# The threaded parts' suites, run again under ThreadSanitizer in CI (label "threads", and the
-# target threaded_tests below): the session runner and its step thread, the database writer
-# and the batch runner. The arm view's worker (test_arm_view) and the Myo client over the mock
-# BlueZ (test_myo_mock_bluez) are built by threaded_tests too; dev.sh selects their tests by name.
+# The threaded parts' suites, run again under ThreadSanitizer in CI (label "threads" in that
+# build, and the target threaded_tests below): the session runner and its step thread, the
+# database writer and the batch runner. The arm view's worker (test_arm_view) and the Myo client
+# over the mock BlueZ (test_myo_mock_bluez) are built by threaded_tests too; dev.sh selects
+# their tests by name.
 set(ACRL_THREADED_TESTS test_session test_step_thread test_study_database test_batch_runner)
 
 function(acrl_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
-  if(name IN_LIST ACRL_THREADED_TESTS)
-    list(APPEND T_LABELS threads)
+  # in the TSan build, "threads" alone: gtest_discover_tests flattens a list of labels, so that
+  # only a test's first label reaches ctest
+  if(ACRL_SANITIZE_THREAD AND name IN_LIST ACRL_THREADED_TESTS)
+    set(T_LABELS threads)
   endif()
   if(ACRL_CORE_ONLY AND NOT "core" IN_LIST T_LABELS)
     return()

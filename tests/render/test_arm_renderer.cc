@@ -36,7 +36,7 @@ std::atomic<long> g_allocations{0};
 }  // namespace
 
 #if defined(__SANITIZE_ADDRESS__)
-// Leaks inside Mesa itself, not ours: see tests/render/lsan.supp.
+// Leaks inside Mesa itself, not ours: see tests/sanitizers/lsan.supp.
 extern "C" const char* __lsan_default_suppressions() {
   return
 #include "lsan_suppressions.inc"

@@ -26,7 +26,12 @@ void lowerThisThread() {
 
 ArmViewWorker::ArmViewWorker(ArmModel model) : m_model(std::move(model)) {}
 
-ArmViewWorker::~ArmViewWorker() = default;
+ArmViewWorker::~ArmViewWorker() {
+  // The GUI thread's last post() is over by now (ArmView quits and waits for this thread), but
+  // that hand-over happens inside QThread, which ThreadSanitizer cannot see; taking the mutex
+  // once shows it.
+  QMutexLocker lock(&m_mutex);
+}
 
 void ArmViewWorker::post(const ArmFrameRequest& request) {
   bool wasIdle;
