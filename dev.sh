@@ -84,7 +84,7 @@ run_tests() {
   echo "dev.sh: core, store and UI tests under AddressSanitizer + UBSan"
   configure build-asan "${SANITIZER_FLAGS[@]}" -DACRL_SANITIZE=ON -DACRL_CORE_ONLY=OFF
   timed "the ASan build" cmake --build build-asan -j "$JOBS"
-  (cd build-asan && timed "the ASan tests" ctest --output-on-failure -j "$JOBS" -L '^(core|store|ui)$')
+  (cd build-asan && timed "the ASan tests" asan_tests)
 
   echo "dev.sh: the threaded parts' tests under ThreadSanitizer"
   configure build-tsan "${SANITIZER_FLAGS[@]}" -DACRL_SANITIZE_THREAD=ON
@@ -92,11 +92,23 @@ run_tests() {
   (cd build-tsan && timed "the TSan tests" tsan_tests)
 }
 
-# the session runner, the database writer and the batch runner (label threads); the arm view's
-# worker; the Myo client over the mock BlueZ (its acrl-cli cases are the Release run's)
+# The tests that hold a rate to the clock (the walk-throughs count the armband's samples to 1 %
+# of 200 Hz; the arm view its frames per second) run alone after the rest, with a second try:
+# the sanitizers slow them, and a memory error or a race shows again on the second run.
+TIMED_TESTS='^(test_walkthrough.*|test_arm_view)$'
+
+# the core, store and UI tests
+asan_tests() {
+  ctest --output-on-failure -j "$JOBS" -L '^(core|store|ui)$' -E "$TIMED_TESTS"
+  ctest --output-on-failure --repeat until-pass:2 -L '^(core|store|ui)$' -R "$TIMED_TESTS"
+}
+
+# the session runner, the database writer and the batch runner (label threads); the Myo client
+# over the mock BlueZ (its acrl-cli cases are the Release run's); the arm view's worker
 tsan_tests() {
   ctest --output-on-failure -j "$JOBS" -L '^threads$'
-  ctest --output-on-failure -j "$JOBS" -R '^(test_arm_view|MockBluezTest\..*)$' -E '^MockBluezTest\.Cli'
+  ctest --output-on-failure -j "$JOBS" -R '^MockBluezTest\.' -E '^MockBluezTest\.Cli'
+  ctest --output-on-failure --repeat until-pass:2 -R '^test_arm_view$'
 }
 
 start_app() {
