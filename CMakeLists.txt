@@ -15,8 +15,9 @@ option(ACRL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(ACRL_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
 option(ACRL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ACRL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-# The sanitizer build of CI needs only the engine and its "core" tests: this leaves out the
-# widgets, the applications, the database and the tests that need them.
+# Only the engine and its "core" tests, for a quick sanitizer check of the engine alone: this
+# leaves out the widgets, the applications, the database and the tests that need them. (CI's
+# sanitizer builds are whole: ./dev.sh test.)
 option(ACRL_CORE_ONLY "Build only the engine (core/) and its core-labelled tests" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
