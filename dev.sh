@@ -93,9 +93,10 @@ run_tests() {
 }
 
 # The tests that hold a rate to the clock (the walk-throughs count the armband's samples to 1 %
-# of 200 Hz; the arm view its frames per second) run alone after the rest, with a second try:
-# the sanitizers slow them, and a memory error or a race shows again on the second run.
-TIMED_TESTS='^(test_walkthrough.*|test_arm_view)$'
+# of 200 Hz, the live faults time a stalled link, the arm view counts its frames per second) run
+# alone after the rest, with a second try: the sanitizers slow them, and a memory error or a
+# race shows again on the second run.
+TIMED_TESTS='^(test_walkthrough.*|test_live_faults|test_arm_view)$'
 
 # the core, store and UI tests
 asan_tests() {
