@@ -947,6 +947,21 @@
         <source>Ready: set up the EMG source, then press Start (F5) to run a %1 session.</source>
         <translation>Bereit: Richten Sie die EMG-Quelle ein und drücken Sie dann Starten (F5), um eine %1-Sitzung zu beginnen.</translation>
     </message>
+    <message>
+        <source>Paused: no EMG for %1 s. Resume (F6) once the armband streams again.</source>
+        <translation>Pausiert: seit %1 s kein EMG-Signal. Fortsetzen (F6), sobald das Armband wieder Daten überträgt.</translation>
+    </message>
+    <message>
+        <source>Session stopped, the agent diverged: %1. Saved as diverged.</source>
+        <translation>Sitzung gestoppt, der Agent ist divergiert: %1. Als divergiert gespeichert.</translation>
+    </message>
+    <message numerus="yes">
+        <source>NOT SAVED: %n step(s) of the last run (%1); kept until you quit, which asks what to do with them</source>
+        <translation>
+            <numerusform>NICHT GESPEICHERT: %n Schritt des letzten Durchgangs (%1); bleibt bis zum Beenden im Speicher, dann werden Sie gefragt, was damit geschehen soll</numerusform>
+            <numerusform>NICHT GESPEICHERT: %n Schritte des letzten Durchgangs (%1); bleiben bis zum Beenden im Speicher, dann werden Sie gefragt, was damit geschehen soll</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::NewStudyDialog</name>
@@ -1488,6 +1503,13 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
         <source>No condition chosen.</source>
         <translation>Keine Bedingung ausgewählt.</translation>
     </message>
+    <message numerus="yes">
+        <source>The previous run&apos;s last %n step(s) are not saved yet: the study database cannot be written (%1). Free some space, or quit to save them elsewhere.</source>
+        <translation>
+            <numerusform>%n Schritt am Ende des vorherigen Durchgangs ist noch nicht gespeichert: In die Studiendatenbank kann nicht geschrieben werden (%1). Geben Sie Speicherplatz frei oder beenden Sie die Anwendung, um ihn an anderer Stelle zu speichern.</numerusform>
+            <numerusform>%n Schritte am Ende des vorherigen Durchgangs sind noch nicht gespeichert: In die Studiendatenbank kann nicht geschrieben werden (%1). Geben Sie Speicherplatz frei oder beenden Sie die Anwendung, um sie an anderer Stelle zu speichern.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::SimulatedRuns</name>
@@ -1600,6 +1622,126 @@ Teilnehmer %1 kann später mit Teil %2 von 3 fortfahren.</translation>
     <message>
         <source>A part is live; it is paused while you decide. Closing the study runner stops it and saves it as aborted, with every step taken so far.</source>
         <translation>Ein Teil läuft; er ist pausiert, während Sie entscheiden. Beim Schließen des Studienablaufs wird er gestoppt und als abgebrochen gespeichert, mit allen bisherigen Schritten.</translation>
+    </message>
+    <message>
+        <source>The study database cannot be opened for sessions here:
+%1</source>
+        <translation>Die Studiendatenbank kann hier nicht für Sitzungen geöffnet werden:
+%1</translation>
+    </message>
+    <message>
+        <source>Open for review</source>
+        <translation>Zur Auswertung öffnen</translation>
+    </message>
+    <message>
+        <source>Quit</source>
+        <translation>Beenden</translation>
+    </message>
+    <message>
+        <source>Consent records</source>
+        <translation>Einwilligungsdatei</translation>
+    </message>
+    <message>
+        <source>--autostart: the session did not start</source>
+        <translation>--autostart: Die Sitzung konnte nicht gestartet werden</translation>
+    </message>
+    <message>
+        <source>%1 of its %2 steps, %3 presses, %4 raw EMG samples and %5 notes</source>
+        <translation>%1 seiner %2 Schritte, %3 Eingaben, %4 Roh-EMG-Abtastwerte und %5 Notizen</translation>
+    </message>
+    <message>
+        <source>Steps not saved</source>
+        <translation>Schritte nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Run %1 has ended, but the study database could not take %2:
+%3
+
+They are only in memory. Retry once the disk has room, save the whole run to another file, or discard them knowingly.</source>
+        <translation>Durchgang %1 ist beendet, aber die Studiendatenbank konnte %2 nicht aufnehmen:
+%3
+
+Diese Daten befinden sich nur im Arbeitsspeicher. Versuchen Sie es erneut, sobald auf dem Datenträger wieder Platz ist, speichern Sie den gesamten Durchgang in einer anderen Datei, oder verwerfen Sie sie bewusst.</translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation>Erneut versuchen</translation>
+    </message>
+    <message>
+        <source>Save to another file…</source>
+        <translation>In anderer Datei speichern…</translation>
+    </message>
+    <message>
+        <source>Discard them</source>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <source>Don&apos;t quit</source>
+        <translation>Nicht beenden</translation>
+    </message>
+    <message>
+        <source>Save the whole run to a new study database</source>
+        <translation>Gesamten Durchgang in einer neuen Studiendatenbank speichern</translation>
+    </message>
+    <message>
+        <source>Study databases (*.sqlite)</source>
+        <translation>Studiendatenbanken (*.sqlite)</translation>
+    </message>
+    <message>
+        <source>The whole run (%1 steps) is saved as run %2 of %3.</source>
+        <translation>Der gesamte Durchgang (%1 Schritte) ist als Durchgang %2 in %3 gespeichert.</translation>
+    </message>
+    <message>
+        <source>Run saved to another file</source>
+        <translation>Durchgang in anderer Datei gespeichert</translation>
+    </message>
+    <message>
+        <source>The study database marks run %1 aborted, saying where it went.</source>
+        <translation>Die Studiendatenbank markiert Durchgang %1 als abgebrochen und vermerkt, wo er gespeichert wurde.</translation>
+    </message>
+    <message>
+        <source>The study database could not take even the run&apos;s status: it will show run %1 as interrupted when it is next opened.</source>
+        <translation>Die Studiendatenbank konnte nicht einmal den Status des Durchgangs aufnehmen: Beim nächsten Öffnen zeigt sie Durchgang %1 als unterbrochen an.</translation>
+    </message>
+    <message>
+        <source>Run not saved</source>
+        <translation>Durchgang nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Cannot save the run to %1:
+%2
+Nothing was dropped.</source>
+        <translation>Der Durchgang kann nicht in %1 gespeichert werden:
+%2
+Es wurde nichts verworfen.</translation>
+    </message>
+    <message>
+        <source>run %1: %2 were not saved and were discarded</source>
+        <translation>Durchgang %1: %2 wurden nicht gespeichert und verworfen</translation>
+    </message>
+    <message>
+        <source>Steps discarded</source>
+        <translation>Schritte verworfen</translation>
+    </message>
+    <message>
+        <source>Discarded %1 of run %2.</source>
+        <translation>Aus Durchgang %2 verworfen: %1.</translation>
+    </message>
+    <message>
+        <source>The study database marks the run aborted, naming what was lost.</source>
+        <translation>Die Studiendatenbank markiert den Durchgang als abgebrochen und vermerkt, was verloren ging.</translation>
+    </message>
+    <message>
+        <source>run %1: %2 were not saved (%3) and are lost; %4</source>
+        <translation>Durchgang %1: %2 wurden nicht gespeichert (%3) und sind verloren; %4</translation>
+    </message>
+    <message>
+        <source>the run is marked aborted, naming what was lost</source>
+        <translation>der Durchgang ist als abgebrochen markiert, mit einem Vermerk, was verloren ging</translation>
+    </message>
+    <message>
+        <source>its status could not be written either, so the next start marks it interrupted</source>
+        <translation>auch sein Status konnte nicht geschrieben werden, daher markiert ihn der nächste Start als unterbrochen</translation>
     </message>
 </context>
 <context>
@@ -1756,6 +1898,10 @@ Notieren Sie niemals Namen, Initialen oder andere Angaben, die die Person identi
     <message>
         <source>The experimenter will start in a moment.</source>
         <translation>Der Versuchsleiter beginnt gleich.</translation>
+    </message>
+    <message>
+        <source>Participant withdrawn</source>
+        <translation>Teilnehmer zurückgetreten</translation>
     </message>
 </context>
 </TS>

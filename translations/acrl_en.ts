@@ -944,6 +944,21 @@
         <source>Ready: set up the EMG source, then press Start (F5) to run a %1 session.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Paused: no EMG for %1 s. Resume (F6) once the armband streams again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Session stopped, the agent diverged: %1. Saved as diverged.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>NOT SAVED: %n step(s) of the last run (%1); kept until you quit, which asks what to do with them</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::NewStudyDialog</name>
@@ -1481,6 +1496,13 @@ The file may be damaged or not a study database.</source>
         <source>No condition chosen.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message numerus="yes">
+        <source>The previous run&apos;s last %n step(s) are not saved yet: the study database cannot be written (%1). Free some space, or quit to save them elsewhere.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::SimulatedRuns</name>
@@ -1586,6 +1608,120 @@ Participant %1 can resume later at part %2 of 3.</source>
     </message>
     <message>
         <source>A part is live; it is paused while you decide. Closing the study runner stops it and saves it as aborted, with every step taken so far.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The study database cannot be opened for sessions here:
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open for review</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Consent records</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--autostart: the session did not start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of its %2 steps, %3 presses, %4 raw EMG samples and %5 notes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Steps not saved</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run %1 has ended, but the study database could not take %2:
+%3
+
+They are only in memory. Retry once the disk has room, save the whole run to another file, or discard them knowingly.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save to another file…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Discard them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Don&apos;t quit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the whole run to a new study database</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study databases (*.sqlite)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The whole run (%1 steps) is saved as run %2 of %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run saved to another file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The study database marks run %1 aborted, saying where it went.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The study database could not take even the run&apos;s status: it will show run %1 as interrupted when it is next opened.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run not saved</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the run to %1:
+%2
+Nothing was dropped.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>run %1: %2 were not saved and were discarded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Steps discarded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Discarded %1 of run %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The study database marks the run aborted, naming what was lost.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>run %1: %2 were not saved (%3) and are lost; %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the run is marked aborted, naming what was lost</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>its status could not be written either, so the next start marks it interrupted</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1741,6 +1877,10 @@ Never write a name, initials or anything that identifies the person.</source>
     </message>
     <message>
         <source>The experimenter will start in a moment.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Participant withdrawn</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

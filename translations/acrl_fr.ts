@@ -947,6 +947,21 @@
         <source>Ready: set up the EMG source, then press Start (F5) to run a %1 session.</source>
         <translation>Prêt&#xa0;: configurez la source EMG, puis appuyez sur Démarrer (F5) pour lancer une session %1.</translation>
     </message>
+    <message>
+        <source>Paused: no EMG for %1 s. Resume (F6) once the armband streams again.</source>
+        <translation>En pause&#xa0;: aucun signal EMG depuis %1 s. Reprenez (F6) dès que le bracelet transmet à nouveau.</translation>
+    </message>
+    <message>
+        <source>Session stopped, the agent diverged: %1. Saved as diverged.</source>
+        <translation>Session arrêtée, l&apos;agent a divergé&#xa0;: %1. Enregistrée comme divergente.</translation>
+    </message>
+    <message numerus="yes">
+        <source>NOT SAVED: %n step(s) of the last run (%1); kept until you quit, which asks what to do with them</source>
+        <translation>
+            <numerusform>NON ENREGISTRÉ&#xa0;: %n pas de la dernière passation (%1)&#xa0;; conservé jusqu&apos;à ce que vous quittiez l&apos;application, qui vous demandera alors quoi en faire</numerusform>
+            <numerusform>NON ENREGISTRÉS&#xa0;: %n pas de la dernière passation (%1)&#xa0;; conservés jusqu&apos;à ce que vous quittiez l&apos;application, qui vous demandera alors quoi en faire</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::NewStudyDialog</name>
@@ -1488,6 +1503,13 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
         <source>No condition chosen.</source>
         <translation>Aucune condition choisie.</translation>
     </message>
+    <message numerus="yes">
+        <source>The previous run&apos;s last %n step(s) are not saved yet: the study database cannot be written (%1). Free some space, or quit to save them elsewhere.</source>
+        <translation>
+            <numerusform>Il reste %n pas non encore enregistré à la fin de la passation précédente&#xa0;: impossible d&apos;écrire dans la base de données de l&apos;étude (%1). Libérez de l&apos;espace, ou quittez l&apos;application pour l&apos;enregistrer ailleurs.</numerusform>
+            <numerusform>Il reste %n pas non encore enregistrés à la fin de la passation précédente&#xa0;: impossible d&apos;écrire dans la base de données de l&apos;étude (%1). Libérez de l&apos;espace, ou quittez l&apos;application pour les enregistrer ailleurs.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::SimulatedRuns</name>
@@ -1600,6 +1622,126 @@ Le participant %1 pourra reprendre plus tard à la partie %2 sur 3.</translation
     <message>
         <source>A part is live; it is paused while you decide. Closing the study runner stops it and saves it as aborted, with every step taken so far.</source>
         <translation>Une partie est en cours&#xa0;; elle est en pause le temps de votre décision. Fermer la conduite de l&apos;étude l&apos;arrête et l&apos;enregistre comme abandonnée, avec tous les pas effectués jusqu&apos;ici.</translation>
+    </message>
+    <message>
+        <source>The study database cannot be opened for sessions here:
+%1</source>
+        <translation>Impossible d&apos;ouvrir ici la base de données de l&apos;étude pour mener des sessions&#xa0;:
+%1</translation>
+    </message>
+    <message>
+        <source>Open for review</source>
+        <translation>Ouvrir en consultation</translation>
+    </message>
+    <message>
+        <source>Quit</source>
+        <translation>Quitter</translation>
+    </message>
+    <message>
+        <source>Consent records</source>
+        <translation>Fichier des consentements</translation>
+    </message>
+    <message>
+        <source>--autostart: the session did not start</source>
+        <translation>--autostart&#xa0;: la session n&apos;a pas démarré</translation>
+    </message>
+    <message>
+        <source>%1 of its %2 steps, %3 presses, %4 raw EMG samples and %5 notes</source>
+        <translation>%1 de ses %2 pas, %3 appuis, %4 échantillons EMG bruts et %5 notes</translation>
+    </message>
+    <message>
+        <source>Steps not saved</source>
+        <translation>Pas non enregistrés</translation>
+    </message>
+    <message>
+        <source>Run %1 has ended, but the study database could not take %2:
+%3
+
+They are only in memory. Retry once the disk has room, save the whole run to another file, or discard them knowingly.</source>
+        <translation>La passation %1 est terminée, mais la base de données de l&apos;étude n&apos;a pas pu enregistrer %2&#xa0;:
+%3
+
+Ces données ne se trouvent qu&apos;en mémoire. Réessayez lorsque le disque aura de l&apos;espace libre, enregistrez toute la passation dans un autre fichier, ou supprimez-les en connaissance de cause.</translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation>Réessayer</translation>
+    </message>
+    <message>
+        <source>Save to another file…</source>
+        <translation>Enregistrer dans un autre fichier…</translation>
+    </message>
+    <message>
+        <source>Discard them</source>
+        <translation>Les supprimer</translation>
+    </message>
+    <message>
+        <source>Don&apos;t quit</source>
+        <translation>Ne pas quitter</translation>
+    </message>
+    <message>
+        <source>Save the whole run to a new study database</source>
+        <translation>Enregistrer toute la passation dans une nouvelle base de données d&apos;étude</translation>
+    </message>
+    <message>
+        <source>Study databases (*.sqlite)</source>
+        <translation>Bases de données d&apos;étude (*.sqlite)</translation>
+    </message>
+    <message>
+        <source>The whole run (%1 steps) is saved as run %2 of %3.</source>
+        <translation>La passation complète (%1 pas) est enregistrée comme passation %2 dans %3.</translation>
+    </message>
+    <message>
+        <source>Run saved to another file</source>
+        <translation>Passation enregistrée dans un autre fichier</translation>
+    </message>
+    <message>
+        <source>The study database marks run %1 aborted, saying where it went.</source>
+        <translation>La base de données de l&apos;étude marque la passation %1 comme abandonnée, en indiquant où elle a été enregistrée.</translation>
+    </message>
+    <message>
+        <source>The study database could not take even the run&apos;s status: it will show run %1 as interrupted when it is next opened.</source>
+        <translation>La base de données de l&apos;étude n&apos;a même pas pu enregistrer le statut de la passation&#xa0;: elle affichera la passation %1 comme interrompue à sa prochaine ouverture.</translation>
+    </message>
+    <message>
+        <source>Run not saved</source>
+        <translation>Passation non enregistrée</translation>
+    </message>
+    <message>
+        <source>Cannot save the run to %1:
+%2
+Nothing was dropped.</source>
+        <translation>Impossible d&apos;enregistrer la passation dans %1&#xa0;:
+%2
+Aucune donnée n&apos;a été supprimée.</translation>
+    </message>
+    <message>
+        <source>run %1: %2 were not saved and were discarded</source>
+        <translation>passation %1&#xa0;: %2 n&apos;ont pas été enregistrés et ont été supprimés</translation>
+    </message>
+    <message>
+        <source>Steps discarded</source>
+        <translation>Pas supprimés</translation>
+    </message>
+    <message>
+        <source>Discarded %1 of run %2.</source>
+        <translation>Supprimés de la passation %2&#xa0;: %1.</translation>
+    </message>
+    <message>
+        <source>The study database marks the run aborted, naming what was lost.</source>
+        <translation>La base de données de l&apos;étude marque la passation comme abandonnée, en indiquant ce qui a été perdu.</translation>
+    </message>
+    <message>
+        <source>run %1: %2 were not saved (%3) and are lost; %4</source>
+        <translation>passation %1&#xa0;: %2 n&apos;ont pas été enregistrés (%3) et sont perdus&#xa0;; %4</translation>
+    </message>
+    <message>
+        <source>the run is marked aborted, naming what was lost</source>
+        <translation>la passation est marquée comme abandonnée, avec mention de ce qui a été perdu</translation>
+    </message>
+    <message>
+        <source>its status could not be written either, so the next start marks it interrupted</source>
+        <translation>son statut n&apos;a pas pu être enregistré non plus, le prochain démarrage la marquera donc comme interrompue</translation>
     </message>
 </context>
 <context>
@@ -1756,6 +1898,10 @@ N&apos;écrivez jamais de nom, d&apos;initiales ni rien qui permette d&apos;iden
     <message>
         <source>The experimenter will start in a moment.</source>
         <translation>L&apos;expérimentateur va commencer dans un instant.</translation>
+    </message>
+    <message>
+        <source>Participant withdrawn</source>
+        <translation>Participant retiré de l&apos;étude</translation>
     </message>
 </context>
 </TS>
