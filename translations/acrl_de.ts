@@ -197,6 +197,12 @@
         <source>--set wants KEY=VALUE, not &quot;%1&quot;</source>
         <translation>--set erwartet SCHLÜSSEL=WERT, nicht „%1“</translation>
     </message>
+    <message>
+        <source>Exit status: 0 done; 1 the application could not start (a database it may not use, say); 2 a usage error; 3 steps of a run could not be saved and were lost (--quit-after on a full disk), as the message on stderr says.
+</source>
+        <translation>Exit-Status: 0 fertig; 1 die Anwendung konnte nicht starten (etwa wegen einer Datenbank, die sie nicht verwenden darf); 2 ein Aufruffehler; 3 Schritte eines Durchgangs konnten nicht gespeichert werden und sind verloren (--quit-after bei vollem Datenträger), wie die Meldung auf stderr sagt.
+</translation>
+    </message>
 </context>
 <context>
     <name>StudyFigures</name>

@@ -196,6 +196,11 @@
         <source>--set wants KEY=VALUE, not &quot;%1&quot;</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Exit status: 0 done; 1 the application could not start (a database it may not use, say); 2 a usage error; 3 steps of a run could not be saved and were lost (--quit-after on a full disk), as the message on stderr says.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>StudyFigures</name>

@@ -197,6 +197,12 @@
         <source>--set wants KEY=VALUE, not &quot;%1&quot;</source>
         <translation>--set attend CLÉ=VALEUR, pas «&#xa0;%1&#xa0;»</translation>
     </message>
+    <message>
+        <source>Exit status: 0 done; 1 the application could not start (a database it may not use, say); 2 a usage error; 3 steps of a run could not be saved and were lost (--quit-after on a full disk), as the message on stderr says.
+</source>
+        <translation>Code de sortie&#xa0;: 0 terminé&#xa0;; 1 l&apos;application n&apos;a pas pu démarrer (une base de données qu&apos;elle ne peut pas utiliser, par exemple)&#xa0;; 2 une erreur d&apos;utilisation&#xa0;; 3 des pas d&apos;une passation n&apos;ont pas pu être enregistrés et sont perdus (--quit-after sur un disque plein), comme l&apos;indique le message sur stderr.
+</translation>
+    </message>
 </context>
 <context>
     <name>StudyFigures</name>

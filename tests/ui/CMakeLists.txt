@@ -29,7 +29,13 @@ foreach(flag help version)
                    sh $<TARGET_FILE:acrl-studio>)
 endforeach()
 set_tests_properties(studio_help_without_display PROPERTIES LABELS ui
-                     PASS_REGULAR_EXPRESSION "--review.*--database.*EXIT-0")
+                     PASS_REGULAR_EXPRESSION "--review.*--database.*Exit status: 0.*3 steps of a run.*EXIT-0")
+# --language applies to --help too
+add_test(NAME studio_help_in_french_without_display
+         COMMAND sh -c "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM \"$1\" --language fr --help && echo EXIT-0"
+                 sh $<TARGET_FILE:acrl-studio>)
+set_tests_properties(studio_help_in_french_without_display PROPERTIES LABELS ui
+                     PASS_REGULAR_EXPRESSION "Code de sortie.*EXIT-0")
 set_tests_properties(studio_version_without_display PROPERTIES LABELS ui
                      PASS_REGULAR_EXPRESSION "acrl-studio 0\\.1\\.0.*EXIT-0")
 acrl_add_qt_test(test_preferences acrl_ui_preferences acrl_ui_main_window)

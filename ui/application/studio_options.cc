@@ -146,8 +146,15 @@ StudioCommandLine parseStudioCommandLine(const QStringList& arguments) {
     out.error = parser.errorText();
     return out;
   }
+  // the language, even with --help: the help is printed in it
+  if (parser.isSet(set.language)) out.options.language = parser.value(set.language);
   if (parser.isSet(help) || parser.isSet("help-all")) {
-    out.text = parser.helpText();
+    out.text = parser.helpText() + '\n' +
+               QCoreApplication::translate(
+                   "StudioOptions",
+                   "Exit status: 0 done; 1 the application could not start (a database it may not "
+                   "use, say); 2 a usage error; 3 steps of a run could not be saved and were "
+                   "lost (--quit-after on a full disk), as the message on stderr says.\n");
     return out;
   }
   if (parser.isSet(version)) {
