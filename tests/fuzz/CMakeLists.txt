@@ -34,9 +34,11 @@ acrl_add_fuzz_target(NAME fuzz_raw_emg SOURCES fuzz_raw_emg.cc ${emg_sources}
 acrl_add_fuzz_target(NAME fuzz_myo_readings SOURCES fuzz_myo_readings.cc ${emg_sources}
   CORPUS ${seeds}/myo_readings)
 
-acrl_add_fuzz_target(NAME fuzz_press_csv SOURCES fuzz_press_csv.cc ${io_sources}
+acrl_add_fuzz_target(NAME fuzz_press_csv
+  SOURCES fuzz_press_csv.cc ${src}/core/signals/script_files.cc ${io_sources}
   CORPUS ${seeds}/press_csv)
-acrl_add_fuzz_target(NAME fuzz_control_script_csv SOURCES fuzz_control_script_csv.cc ${io_sources}
+acrl_add_fuzz_target(NAME fuzz_control_script_csv
+  SOURCES fuzz_control_script_csv.cc ${src}/core/signals/script_files.cc ${io_sources}
   CORPUS ${seeds}/control_script_csv)
 
 # the armband's notifications (its seeds live beside it in tests/device)

@@ -1,20 +1,26 @@
-// libFuzzer target for the control script that `acrl-cli batch --control-script FILE` reads: a
-// `signal` column, one control value per step. The reading mirrors readControlScript() in
-// app/cli/batch_command.cc (an internal function of the command; the CSV reader and the number
-// parser it is made of are the project's core/io): every signal is a finite number.
+// libFuzzer target for the control script that `acrl-cli batch --control-script FILE` reads
+// (parseControlScriptCsv, core/signals/script_files.h): a `signal` column, one control value per
+// step. An accepted script's values are finite and read back exactly from the shortest text
+// that the project writes for them.
 #include <cmath>
+#include <string>
 
-#include "tests/fuzz/fuzz_csv.h"
+#include "core/io/number_format.h"
+#include "core/signals/script_files.h"
+#include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  acrl::CsvTable table;
-  if (!acrl::fuzz::readTable(data, size, table)) return 0;
-  std::size_t col = 0;
-  if (!acrl::fuzz::accepts([&] { col = table.column("signal", "fuzz.csv"); })) return 0;
-  for (const auto& row : table.rows) {
-    const auto value = acrl::parseDouble(row[col]);
-    if (!value || !std::isfinite(*value)) return 0;
-    acrl::fuzz::checkNumber(*value);
+  std::vector<double> signal;
+  if (!acrl::fuzz::accepts([&] {
+        signal = acrl::parseControlScriptCsv(acrl::fuzz::text(data, size), "fuzz.csv");
+      }))
+    return 0;
+  std::string again = "signal\n";
+  for (const double v : signal) {
+    acrl::fuzz::require(std::isfinite(v));
+    again += acrl::formatDouble(v) + "\n";
   }
+  const std::vector<double> reread = acrl::parseControlScriptCsv(again, "again.csv");
+  acrl::fuzz::require(reread == signal);
   return 0;
 }

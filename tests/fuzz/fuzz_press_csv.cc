@@ -1,26 +1,25 @@
-// libFuzzer target for the press CSV that `acrl-cli batch --presses FILE` reads: columns `step`
-// and `button`, one scripted press per row. The reading mirrors readPresses() in
-// app/cli/batch_command.cc (an internal function of the command; the CSV reader and the number
-// parser it is made of are the project's core/io): a step is an integer >= 0, a button is
-// `reward` or `punish`.
-#include <cmath>
+// libFuzzer target for the press CSV that `acrl-cli batch --presses FILE` reads (parsePressCsv,
+// core/signals/script_files.h): columns `step` and `button`, one scripted press per row. An
+// accepted file's presses are whole steps >= 0, one per row, and survive being written back.
+#include <string>
 
-#include "tests/fuzz/fuzz_csv.h"
+#include "core/io/csv.h"
+#include "core/signals/script_files.h"
+#include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  acrl::CsvTable table;
-  if (!acrl::fuzz::readTable(data, size, table)) return 0;
-  std::size_t stepCol = 0, buttonCol = 0;
-  if (!acrl::fuzz::accepts([&] {
-        stepCol = table.column("step", "fuzz.csv");
-        buttonCol = table.column("button", "fuzz.csv");
-      }))
+  std::vector<acrl::ScriptedPress> presses;
+  if (!acrl::fuzz::accepts([&] { presses = acrl::parsePressCsv(acrl::fuzz::text(data, size),
+                                                               "fuzz.csv"); }))
     return 0;
-  for (const auto& row : table.rows) {
-    const auto step = acrl::parseInt(row[stepCol]);
-    if (!step || *step < 0 || (row[buttonCol] != "reward" && row[buttonCol] != "punish")) return 0;
-    const auto again = acrl::parseInt(std::to_string(*step));
-    acrl::fuzz::require(again && *again == *step);
+  std::string again = "step,button\n";
+  for (const acrl::ScriptedPress& p : presses) {
+    acrl::fuzz::require(p.step >= 0);
+    again += std::to_string(p.step) + (p.reward ? ",reward\n" : ",punish\n");
   }
+  const std::vector<acrl::ScriptedPress> reread = acrl::parsePressCsv(again, "again.csv");
+  acrl::fuzz::require(reread.size() == presses.size());
+  for (std::size_t i = 0; i < presses.size(); ++i)
+    acrl::fuzz::require(reread[i].step == presses[i].step && reread[i].reward == presses[i].reward);
   return 0;
 }
