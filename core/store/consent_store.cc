@@ -67,13 +67,9 @@ void checkIsConsentFile(const std::string& path) {
   const bool ours = id.applicationId == kConsentApplicationId ||
                     (id.applicationId == 0 &&  // written before there was an application_id
                      (id.tables.empty() || id.tables == std::set<std::string>{"consents"}));
-  if (!ours) {
-    char appId[16];
-    std::snprintf(appId, sizeof appId, "0x%08X", static_cast<unsigned>(id.applicationId));
+  if (!ours)
     throw StoreError(path + ": an SQLite file, but not a consent store (" +
-                     (id.applicationId ? "application_id " + std::string(appId) + ", " : "") +
-                     "tables: " + detail::joinNames(id.tables) + ")" + unchanged);
-  }
+                     detail::describeIdentity(id) + ")" + unchanged);
   if (id.userVersion > kConsentSchemaVersion)
     throw StoreError(path + ": written by a newer version of the application (consent schema " +
                      std::to_string(id.userVersion) + ")" + unchanged);

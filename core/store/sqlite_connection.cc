@@ -4,6 +4,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdio>
+
 #include <QDir>
 #include <QFileInfo>
 #include <QSqlError>
@@ -86,9 +88,19 @@ SqliteIdentity inspectSqlite(const std::string& path) {
   return id;
 }
 
-std::string joinNames(const std::set<std::string>& names) {
+std::string describeIdentity(const SqliteIdentity& identity) {
   std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  if (identity.applicationId != 0) {
+    char id[16];
+    std::snprintf(id, sizeof id, "0x%08X", static_cast<unsigned>(identity.applicationId));
+    out = std::string("application_id ") + id + ", ";
+  }
+  out += "tables: ";
+  bool first = true;
+  for (const std::string& t : identity.tables) {
+    out += (first ? "" : ", ") + t;
+    first = false;
+  }
   return out;
 }
 

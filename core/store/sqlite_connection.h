@@ -38,8 +38,9 @@ struct SqliteIdentity {
 /// Reads `path`'s identity without writing anything. Throws StoreError for a file that cannot
 /// be read as SQLite.
 SqliteIdentity inspectSqlite(const std::string& path);
-/// "a, b, c" for a set of table names.
-std::string joinNames(const std::set<std::string>& names);
+/// What a file that is not the expected kind holds, for the refusal: "application_id
+/// 0x12345678, tables: a, b" (the application_id only when one is set).
+std::string describeIdentity(const SqliteIdentity& identity);
 
 /// Whether `path` holds something: a missing or empty file is a new one, ours to create.
 bool hasContent(const std::string& path);

@@ -35,12 +35,6 @@ std::string utcNow() {
 
 namespace {
 
-std::string hex32(std::int32_t v) {
-  char text[16];
-  std::snprintf(text, sizeof text, "0x%08X", static_cast<unsigned>(v));
-  return text;
-}
-
 // Throws StoreError unless the SQLite file `path` (it has content) is a study database this
 // build reads; an SQLite file without tables passes where `mayBeNew` (it is filled as a new one).
 void checkIsStudyFile(const std::string& path, bool mayBeNew) {
@@ -60,10 +54,7 @@ void checkIsStudyFile(const std::string& path, bool mayBeNew) {
                         std::includes(studyTables().begin(), studyTables().end(), id.tables.begin(),
                                       id.tables.end());
     if (!legacy)
-      throw StoreError(notOurs + " (" +
-                       (id.applicationId != 0 ? "application_id " + hex32(id.applicationId) + ", "
-                                              : std::string()) +
-                       "tables: " + detail::joinNames(id.tables) + ")" + unchanged);
+      throw StoreError(notOurs + " (" + detail::describeIdentity(id) + ")" + unchanged);
   }
   if (id.userVersion > latestSchemaVersion())
     throw StoreError(path + ": written by a newer version of the application (schema " +

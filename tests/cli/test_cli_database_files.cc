@@ -257,15 +257,19 @@ int completeRuns(const fs::path& file) {
   }
 }
 
+// Starts a long demo-study on `file` and waits until it holds the database's lock.
+bool startHoldingDemo(QProcess& demo, const fs::path& dir, const fs::path& file) {
+  demo.setProcessEnvironment(environmentIn(dir));
+  demo.start(ACRL_CLI_PATH, {"demo-study", "--db", arg(file), "--participants", "400", "--seeds",
+                             "0", "--steps", "2000"});
+  return demo.waitForStarted(10000) && waitForLock(file, demo.processId());
+}
+
 TEST(CliDatabaseFiles, ASecondWriterIsToldWhoHoldsTheDatabaseAndAKilledDemoKeepsItsRuns) {
   const test::TempDir dir("cli-db-writers");
   const fs::path file = dir.path() / "live.sqlite";
   QProcess demo;
-  demo.setProcessEnvironment(environmentIn(dir.path()));
-  demo.start(ACRL_CLI_PATH, {"demo-study", "--db", arg(file), "--participants", "400", "--seeds",
-                             "0", "--steps", "2000"});
-  ASSERT_TRUE(demo.waitForStarted(10000));
-  ASSERT_TRUE(waitForLock(file, demo.processId()));
+  ASSERT_TRUE(startHoldingDemo(demo, dir.path(), file));
   const std::string holder = "is open for writing in acrl-cli demo-study (PID " +
                              std::to_string(demo.processId()) + " on ";
   const auto until = Clock::now() + std::chrono::seconds(60);
@@ -334,11 +338,7 @@ TEST(CliDatabaseFiles, TheApplicationOnADatabaseHeldElsewhereSaysWhoAndOffersRev
   const test::TempDir dir("cli-db-offer");
   const fs::path file = dir.path() / "live.sqlite";
   QProcess demo;
-  demo.setProcessEnvironment(environmentIn(dir.path()));
-  demo.start(ACRL_CLI_PATH, {"demo-study", "--db", arg(file), "--participants", "400", "--seeds",
-                             "0", "--steps", "2000"});
-  ASSERT_TRUE(demo.waitForStarted(10000));
-  ASSERT_TRUE(waitForLock(file, demo.processId()));
+  ASSERT_TRUE(startHoldingDemo(demo, dir.path(), file));
   ui::StudioOptions o;
   o.databasePath = arg(file);
   o.consentPath = arg(dir.path() / "consent.sqlite");
