@@ -35,6 +35,10 @@ bool parseInto(T& target, const std::string& text) {
     else if (text == "false" || text == "0") target = false;
     else return false;
   } else if constexpr (std::is_same_v<T, std::string>) {
+    // A name (the arm model, a condition): no control characters, which a key=value line could not
+    // hold and give back unchanged (a trailing carriage return is the line's own).
+    for (const char c : text)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return false;
     target = text;
   } else if constexpr (std::is_same_v<T, std::vector<int>>) {
     std::vector<int> values;
@@ -47,9 +51,12 @@ bool parseInto(T& target, const std::string& text) {
     }
     target = values;
   } else {
+    // Within the type, and within 2^53, so that the JSON record (a double) gives it back exactly.
+    constexpr std::int64_t kExactInJson = std::int64_t{1} << 53;
     const auto v = parseInt(text);
     if (!v || *v < static_cast<std::int64_t>(std::numeric_limits<T>::min()) ||
-        *v > static_cast<std::int64_t>(std::numeric_limits<T>::max()))
+        *v > static_cast<std::int64_t>(std::numeric_limits<T>::max()) || *v > kExactInJson ||
+        *v < -kExactInJson)
       return false;
     target = static_cast<T>(*v);
   }

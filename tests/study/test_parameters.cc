@@ -76,6 +76,9 @@ TEST(Parameters, JsonRoundTripKeepsLargeIntegers) {
   Parameters p;
   p.set("steps", "100000");
   EXPECT_EQ(Parameters::fromJson(parseJson(p.toJson().dump())).steps, 100000);
+  p.set("steps", "9007199254740992");  // 2^53, the largest a JSON number keeps exactly
+  EXPECT_EQ(Parameters::fromJson(parseJson(p.toJson().dump())).steps, 9007199254740992);
+  EXPECT_THROW(p.set("steps", "9007199254740993"), ParameterError);
 }
 
 TEST(Parameters, NonFiniteValuesAreInvalid) {
@@ -105,6 +108,16 @@ TEST(Parameters, UnknownKeyAndBadValuesThrow) {
   } catch (const ParameterError& e) {
     EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos);
   }
+}
+
+// A name holding a carriage return would not come back unchanged from its own key=value record.
+TEST(Parameters, NamesWithControlCharactersAreRefused) {
+  Parameters p;
+  EXPECT_THROW(p.set("arm", "kinematic\r"), ParameterError);
+  EXPECT_THROW(p.set("arm", std::string("kine\0matic", 10)), ParameterError);
+  EXPECT_THROW(Parameters::fromKeyValue("arm=kinematic\r\r\n"), ParameterError);
+  EXPECT_EQ(Parameters::fromKeyValue("arm=kinematic\r\n").arm, "kinematic");
+  EXPECT_EQ(Parameters::fromKeyValue("arm=my arm (v2).json\n").arm, "my arm (v2).json");
 }
 
 TEST(Parameters, ValidateNamesEachProblem) {
