@@ -23,7 +23,7 @@ JOBS=${JOBS:-$(nproc)}
 PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache
   qt6-base-dev qt6-connectivity-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
-  libqt6sql6-sqlite libqcustomplot-dev
+  libqt6sql6-sqlite libqcustomplot-dev qt6-svg-dev
   libsimbody-dev libeigen3-dev libosmesa6-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   fonts-dejavu-core
