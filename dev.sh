@@ -4,7 +4,8 @@
 #   ./dev.sh start   install what is missing, build Release, start the application (with no
 #                    display: the simulated study headless, with its report)
 #   ./dev.sh test    install what is missing, build, run every test (ctest: the unit, CLI, UI
-#                    and device tests, and a 10 s fuzz run of each reader), then the core, store
+#                    and device tests, the style checks (label style: clang-format, line width,
+#                    function length) and a 10 s fuzz run of each reader), then the core, store
 #                    and UI tests again under AddressSanitizer + UndefinedBehaviorSanitizer, and
 #                    the threaded parts' tests under ThreadSanitizer
 #   ./dev.sh build   install and build only
@@ -19,7 +20,8 @@ cd "$(dirname "$0")"
 JOBS=${JOBS:-$(nproc)}
 
 # Debian 12 packages the build, the tests and the application need. clang and its runtime build
-# the fuzz target; dbus and python3-dbusmock run the mock BlueZ of the Bluetooth tests.
+# the fuzz target; clang-format (14 on Debian 12) is the style check's; dbus and python3-dbusmock
+# run the mock BlueZ of the Bluetooth tests (with CI set, their absence fails those tests).
 PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache
   qt6-base-dev qt6-connectivity-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
@@ -27,7 +29,7 @@ PACKAGES=(
   libsimbody-dev libeigen3-dev libosmesa6-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   fonts-dejavu-core
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
   dbus python3-dbusmock python3-gi
 )
 

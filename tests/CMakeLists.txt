@@ -79,11 +79,25 @@ if(ACRL_SANITIZE_THREAD)
   add_dependencies(threaded_tests ${ACRL_THREADED_TESTS} test_arm_view test_myo_mock_bluez)
 endif()
 
-# Style: no function of the widgets (ui/) or the applications (app/) is longer than 80 lines.
+# Style (label "style"): no function of the widgets (ui/) or the applications (app/) is longer
+# than 80 lines; every tracked C++ file is as clang-format (version 14, the root's .clang-format)
+# leaves it, and no line is wider than 100 columns. tools/check_style.py prints what is at fault.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND AND NOT ACRL_CORE_ONLY)
   add_test(NAME style_function_length
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/long_functions.py --max 80
                    ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/app)
-  set_tests_properties(style_function_length PROPERTIES LABELS style)
+  # not found: the test runs and fails saying so, rather than the check going missing
+  find_program(ACRL_CLANG_FORMAT NAMES clang-format-14 clang-format)
+  if(NOT ACRL_CLANG_FORMAT)
+    set(ACRL_CLANG_FORMAT "")
+  endif()
+  add_test(NAME style_clang_format
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_style.py --format
+                   "--clang-format=${ACRL_CLANG_FORMAT}" --source ${PROJECT_SOURCE_DIR})
+  add_test(NAME style_line_length
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_style.py --columns 100
+                   --source ${PROJECT_SOURCE_DIR})
+  set_tests_properties(style_function_length style_clang_format style_line_length
+                       PROPERTIES LABELS style)
 endif()

@@ -14,6 +14,7 @@
 #include <QStandardPaths>
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -56,6 +57,12 @@ const std::vector<myo::EmgSample>& recordingSamples() {
   return samples;
 }
 
+// CI systems set CI to a non-empty value ("true", "1"): there a missing dependency fails.
+bool runningOnCi() {
+  const char* ci = std::getenv("CI");
+  return ci != nullptr && *ci != '\0';
+}
+
 class MockBluezEnvironment : public ::testing::Environment {
  public:
   void SetUp() override {
@@ -63,10 +70,15 @@ class MockBluezEnvironment : public ::testing::Environment {
     static char name[] = "test_myo_mock_bluez";
     static char* argv[] = {name, nullptr};
     m_app = new QCoreApplication(argc, argv);
-    if (QStandardPaths::findExecutable(QStringLiteral("dbus-daemon")).isEmpty() ||
-        QProcess::execute(QStringLiteral("/usr/bin/python3"),
+    if (QStandardPaths::findExecutable(QStringLiteral("dbus-daemon")).isEmpty()) {
+      unavailable = "no dbus-daemon on PATH (Debian package dbus)";
+      return;
+    }
+    if (QProcess::execute(QStringLiteral("/usr/bin/python3"),
                           {QStringLiteral("-c"), QStringLiteral("import dbus, gi")}) != 0) {
-      unavailable = "needs dbus-daemon and /usr/bin/python3 with python3-dbus and python3-gi";
+      unavailable =
+          "/usr/bin/python3 cannot import dbus and gi (Debian packages python3-dbus "
+          "and python3-gi)";
       return;
     }
     const QString dir = QStringLiteral(ACRL_SOURCE_DIR "/tests/device/");
@@ -135,7 +147,13 @@ struct CliResult {
 class MockBluezTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!g_env->unavailable.empty()) GTEST_SKIP() << g_env->unavailable;
+    if (!g_env->unavailable.empty()) {
+      // on CI a skip would leave the Bluetooth client untested under a green run
+      if (runningOnCi())
+        FAIL() << "CI is set, so the mock BlueZ must run, but it cannot: " << g_env->unavailable
+               << ". ./dev.sh installs what it needs.";
+      GTEST_SKIP() << g_env->unavailable << " (with CI set, this fails)";
+    }
     ASSERT_NE(g_env->mock, nullptr) << g_env->error;
     ASSERT_TRUE(mock().command(QStringLiteral("reset"))) << mock().log();
     m_from = mock().events().size();

@@ -146,14 +146,27 @@ class MainWindowTest : public QObject {
     m_window->conditionBox()->setCurrentIndex(m_window->conditionBox()->findData("F"));
     QVERIFY(m_window->pad()->rewardButton()->isEnabled());
     QVERIFY(m_window->pad()->punishButton()->isEnabled());
-    // and a shortcut in C adds nothing
+    // and in C the shortcuts reach nothing: not the pad, not the run (not even as a refused
+    // press). The window must be active, or the keys would go nowhere whatever the condition.
     m_window->conditionBox()->setCurrentIndex(m_window->conditionBox()->findData("C"));
     QVERIFY(m_window->startSession());
     waitForSteps(3);
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QSignalSpy padPresses(m_window->pad(), &ui::FeedbackPad::pressed);
     QTest::keyClick(m_window.get(), Qt::Key_F);
+    QTest::keyClick(m_window.get(), Qt::Key_D);
     waitForSteps(8);
     m_window->controller().stop();
+    QTRY_VERIFY(m_window->controller().status().state == SessionState::kStopped);
+    QTest::qWait(60);  // the last batch
+    QCOMPARE(padPresses.count(), 0);
     QVERIFY(stepsWithPresses(m_seen.records).empty());
+    QVERIFY(m_seen.presses.empty());
+    // the same key in the same window, in F, does reach the pad: the keys were delivered
+    m_window->conditionBox()->setCurrentIndex(m_window->conditionBox()->findData("F"));
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QTest::keyClick(m_window.get(), Qt::Key_F);
+    QCOMPARE(padPresses.count(), 1);
   }
 
   void pauseAndResumeKeepTheStepsContiguous() {
