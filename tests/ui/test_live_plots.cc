@@ -219,7 +219,7 @@ class LivePlotsTest : public QObject {
   }
 
   void aGrabOfASimulatedRunIsNotBlank() {
-    // the last window of a sim(C+F) run with DESIGN.md's defaults
+    // the last window of a sim(C+F) run with the defaults of docs/design.md section 3, Parameters
     const RunResult run = simulateRun(Parameters{}, *findCondition("simCF"), 3);
     ui::LivePlots plots;
     plots.resize(1000, 600);
