@@ -8,10 +8,12 @@ The files are those git tracks (*.cc, *.h, *.cpp) under the source folder, or, i
 not a git checkout, every such file outside build folders. Prints each file and line at fault and
 the command that fixes it; exits 1 when one is at fault, 2 when the check could not run.
 Usage: check_style.py [--source DIR] [--clang-format PATH] [--format] [--columns N] [FILE...]
+(from the root: tools/check_style.py --format --columns 100)
 """
 import argparse
 import pathlib
 import re
+import shutil
 import subprocess
 import sys
 
@@ -94,8 +96,9 @@ def check_format(source, files, binary):
     for path in sorted(faults):
         lines = sorted(set(faults[path]))
         print(f"{path}: not clang-formatted at line(s) {', '.join(map(str, lines))}")
+    named = " ".join(sorted(faults)) if len(faults) <= 10 else "FILE..."
     print(f"{len(faults)} of {len(files)} file(s) not clang-formatted", end="")
-    print(f"; fix: cd {source} && clang-format -i FILE..." if faults else "")
+    print(f"; fix: cd {source} && clang-format -i {named}" if faults else "")
     return 1 if faults else 0
 
 
@@ -110,7 +113,8 @@ def check_columns(source, files, limit):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--source", type=pathlib.Path, default=pathlib.Path.cwd())
-    parser.add_argument("--clang-format", dest="clang_format", default="")
+    parser.add_argument("--clang-format", dest="clang_format", default=None,
+                        help="the binary; default: clang-format-14 or clang-format on PATH")
     parser.add_argument("--format", action="store_true", help="check clang-format's verdict")
     parser.add_argument("--columns", type=int, default=0, help="check the lines' width")
     parser.add_argument("files", nargs="*", type=pathlib.Path,
@@ -118,6 +122,8 @@ def main():
     args = parser.parse_args()
     if not args.format and not args.columns:
         parser.error("name a check: --format, --columns N or both")
+    if args.clang_format is None:
+        args.clang_format = shutil.which("clang-format-14") or shutil.which("clang-format") or ""
     source = args.source.resolve()
     files = args.files or tracked_files(source)
     if files is None:
