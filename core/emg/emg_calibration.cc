@@ -12,24 +12,27 @@ std::string twoDecimals(double value) {
   return text;
 }
 
+struct ReductionName {
+  EmgReduction reduction;
+  const char* name;
+};
+
+// the names in JSON records and on the command line, read and written from one table
+constexpr ReductionName kReductionNames[] = {{EmgReduction::kContrast, "contrast"},
+                                             {EmgReduction::kPrincipal, "principal"},
+                                             {EmgReduction::kMean, "mean"}};
+
 }  // namespace
 
 std::string emgReductionName(EmgReduction reduction) {
-  switch (reduction) {
-    case EmgReduction::kContrast:
-      return "contrast";
-    case EmgReduction::kPrincipal:
-      return "principal";
-    case EmgReduction::kMean:
-      return "mean";
-  }
+  for (const ReductionName& r : kReductionNames)
+    if (r.reduction == reduction) return r.name;
   return "mean";
 }
 
 std::optional<EmgReduction> parseEmgReduction(const std::string& name) {
-  for (const EmgReduction r :
-       {EmgReduction::kContrast, EmgReduction::kPrincipal, EmgReduction::kMean})
-    if (emgReductionName(r) == name) return r;
+  for (const ReductionName& r : kReductionNames)
+    if (r.name == name) return r.reduction;
   return std::nullopt;
 }
 

@@ -8,7 +8,8 @@
 
 namespace acrl {
 
-JsonValue::JsonValue(Array a) : m_type(Type::kArray), m_array(std::make_shared<Array>(std::move(a))) {}
+JsonValue::JsonValue(Array a)
+    : m_type(Type::kArray), m_array(std::make_shared<Array>(std::move(a))) {}
 JsonValue::JsonValue(Object o)
     : m_type(Type::kObject), m_object(std::make_shared<Object>(std::move(o))) {}
 
@@ -60,24 +61,40 @@ void JsonValue::push(JsonValue value) {
 
 namespace {
 
+// JSON's two-character escapes (RFC 8259, section 7), read and written from one table: the
+// character and the letter after the backslash
+struct ShortEscape {
+  char raw;
+  char letter;
+};
+constexpr ShortEscape kShortEscapes[] = {{'"', '"'},  {'\\', '\\'}, {'/', '/'},  {'\b', 'b'},
+                                         {'\f', 'f'}, {'\n', 'n'},  {'\r', 'r'}, {'\t', 't'}};
+
+const ShortEscape* shortEscapeOf(char raw) {
+  for (const ShortEscape& e : kShortEscapes)
+    if (e.raw == raw) return &e;
+  return nullptr;
+}
+
+const ShortEscape* shortEscapeFor(char letter) {
+  for (const ShortEscape& e : kShortEscapes)
+    if (e.letter == letter) return &e;
+  return nullptr;
+}
+
 void dumpString(std::string& out, const std::string& s) {
   out += '"';
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (c < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-          out += buffer;
-        } else {
-          out += ch;
-        }
+    if (c >= 0x20 && ch != '"' && ch != '\\') {  // '/' may stand unescaped
+      out += ch;
+    } else if (const ShortEscape* e = shortEscapeOf(ch)) {
+      out += '\\';
+      out += e->letter;
+    } else {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+      out += buffer;
     }
   }
   out += '"';
@@ -93,13 +110,22 @@ void newline(std::string& out, int indent, int depth) {
 
 void JsonValue::dumpTo(std::string& out, int indent, int depth) const {
   switch (m_type) {
-    case Type::kNull: out += "null"; break;
-    case Type::kBool: out += m_bool ? "true" : "false"; break;
+    case Type::kNull:
+      out += "null";
+      break;
+    case Type::kBool:
+      out += m_bool ? "true" : "false";
+      break;
     case Type::kNumber:
       // JSON has no NaN or infinity: write null, which readers treat as missing
-      if (std::isfinite(m_number)) appendDouble(out, m_number); else out += "null";
+      if (std::isfinite(m_number))
+        appendDouble(out, m_number);
+      else
+        out += "null";
       break;
-    case Type::kString: dumpString(out, m_string); break;
+    case Type::kString:
+      dumpString(out, m_string);
+      break;
     case Type::kArray: {
       out += '[';
       bool first = true;
@@ -160,9 +186,8 @@ class Parser {
   // Line breaks occur only in white space (a string may not hold a raw one), so the line is
   // counted here alone.
   void skipSpace() {
-    while (m_pos < m_text.size() &&
-           (m_text[m_pos] == ' ' || m_text[m_pos] == '\n' || m_text[m_pos] == '\r' ||
-            m_text[m_pos] == '\t')) {
+    while (m_pos < m_text.size() && (m_text[m_pos] == ' ' || m_text[m_pos] == '\n' ||
+                                     m_text[m_pos] == '\r' || m_text[m_pos] == '\t')) {
       if (m_text[m_pos] == '\n') {
         ++m_line;
         m_lineStart = m_pos + 1;
@@ -263,17 +288,12 @@ class Parser {
       }
       if (m_pos >= m_text.size()) fail("unterminated escape");
       const char e = m_text[m_pos++];
-      switch (e) {
-        case '"': out += '"'; break;
-        case '\\': out += '\\'; break;
-        case '/': out += '/'; break;
-        case 'b': out += '\b'; break;
-        case 'f': out += '\f'; break;
-        case 'n': out += '\n'; break;
-        case 'r': out += '\r'; break;
-        case 't': out += '\t'; break;
-        case 'u': appendCodePoint(out, hex4()); break;
-        default: fail("unknown escape");
+      if (e == 'u') {
+        appendCodePoint(out, hex4());
+      } else if (const ShortEscape* escape = shortEscapeFor(e)) {
+        out += escape->raw;
+      } else {
+        fail("unknown escape");
       }
     }
   }
@@ -284,10 +304,14 @@ class Parser {
     for (int i = 0; i < 4; ++i) {
       const char h = m_text[m_pos++];
       v <<= 4;
-      if (h >= '0' && h <= '9') v |= unsigned(h - '0');
-      else if (h >= 'a' && h <= 'f') v |= unsigned(h - 'a' + 10);
-      else if (h >= 'A' && h <= 'F') v |= unsigned(h - 'A' + 10);
-      else fail("bad hex digit in \\u escape");
+      if (h >= '0' && h <= '9')
+        v |= unsigned(h - '0');
+      else if (h >= 'a' && h <= 'f')
+        v |= unsigned(h - 'a' + 10);
+      else if (h >= 'A' && h <= 'F')
+        v |= unsigned(h - 'A' + 10);
+      else
+        fail("bad hex digit in \\u escape");
     }
     return v;
   }
@@ -321,7 +345,9 @@ class Parser {
   // RFC 8259 number: -?(0|[1-9][0-9]*)(.[0-9]+)?([eE][+-]?[0-9]+)?
   JsonValue numberValue() {
     const std::size_t start = m_pos;
-    const auto digit = [this]() { return m_pos < m_text.size() && m_text[m_pos] >= '0' && m_text[m_pos] <= '9'; };
+    const auto digit = [this]() {
+      return m_pos < m_text.size() && m_text[m_pos] >= '0' && m_text[m_pos] <= '9';
+    };
     const auto digits = [&]() {
       const std::size_t from = m_pos;
       while (digit()) ++m_pos;

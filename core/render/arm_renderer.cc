@@ -243,6 +243,11 @@ struct ArmRenderer::Impl {
   }
   void colour(const Rgb& c) const { context.gl().color4f(c.r, c.g, c.b, 1.0f); }
   void colour(const Rgba& c) const { context.gl().color4f(c.r, c.g, c.b, c.a); }
+  // the forearm and hand of `meshes` at `frames`: the trainer's, the learner's and the ghost
+  void drawLowerArm(const ArmFrames& frames, const ArmMeshes& meshes) const {
+    drawAt(frames.forearm, meshes.forearm);
+    drawAt(frames.hand, meshes.hand);
+  }
 
   void setUpFrame(const ArmViewOptions& options) const;
   void drawBand(double targetRad, double thresholdRad);
@@ -390,8 +395,7 @@ const std::vector<std::uint8_t>& ArmRenderer::render(const ArmScene& scene,
   d.drawAt(left.upperArm, d.left.upperArm);
   d.drawAt(right.upperArm, d.right.upperArm);
   d.colour(kTrainerColour);
-  d.drawAt(right.forearm, d.right.forearm);
-  d.drawAt(right.hand, d.right.hand);
+  d.drawLowerArm(right, d.right);
 
   // The learner's forearm and hand mark stencil bit 0: the overlays never cover them.
   gl.enable(GL_STENCIL_TEST);
@@ -399,8 +403,7 @@ const std::vector<std::uint8_t>& ArmRenderer::render(const ArmScene& scene,
   gl.stencilFunc(GL_ALWAYS, 0x1, 0x1);
   gl.stencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
   d.colour(kLearnerColour);
-  d.drawAt(left.forearm, d.left.forearm);
-  d.drawAt(left.hand, d.left.hand);
+  d.drawLowerArm(left, d.left);
 
   gl.enable(GL_BLEND);
   gl.depthMask(GL_FALSE);
@@ -412,8 +415,7 @@ const std::vector<std::uint8_t>& ArmRenderer::render(const ArmScene& scene,
     gl.stencilFunc(GL_EQUAL, 0x0, 0x3);
     gl.stencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
     d.colour(kGhostColour);
-    d.drawAt(target.forearm, d.ghost.forearm);
-    d.drawAt(target.hand, d.ghost.hand);
+    d.drawLowerArm(target, d.ghost);
   }
   if (options.band) {
     gl.stencilMask(0x0);

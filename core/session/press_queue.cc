@@ -49,17 +49,11 @@ Presses PressQueue::take(std::int64_t step, std::vector<PressEvent>& applied,
 }
 
 const char* pressOutcomeName(PressOutcome outcome) {
-  switch (outcome) {
-    case PressOutcome::kAccepted:
-      return "accepted";
-    case PressOutcome::kRefusedPaused:
-      return "paused";
-    case PressOutcome::kRefusedNoFeedback:
-      return "no feedback";
-    case PressOutcome::kRefusedNoSession:
-      return "no session";
-  }
-  return "unknown";
+  // in the order of PressOutcome
+  static constexpr const char* kNames[] = {"accepted", "paused", "no feedback", "no session"};
+  static_assert(std::size(kNames) == static_cast<std::size_t>(PressOutcome::kRefusedNoSession) + 1);
+  const auto i = static_cast<std::size_t>(outcome);
+  return i < std::size(kNames) ? kNames[i] : "unknown";
 }
 
 std::string refusedPressNote(PressOutcome outcome, double value, double pressTimeS) {

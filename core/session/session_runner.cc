@@ -324,21 +324,12 @@ StepTimingSummary SessionRunner::timing() const {
 }
 
 const char* sessionStateName(SessionState state) {
-  switch (state) {
-    case SessionState::kReady:
-      return "ready";
-    case SessionState::kRunning:
-      return "running";
-    case SessionState::kPaused:
-      return "paused";
-    case SessionState::kFinished:
-      return "finished";
-    case SessionState::kStopped:
-      return "stopped";
-    case SessionState::kFailed:
-      return "failed";
-  }
-  return "unknown";
+  // in the order of SessionState
+  static constexpr const char* kNames[] = {"ready",    "running", "paused",
+                                           "finished", "stopped", "failed"};
+  static_assert(std::size(kNames) == static_cast<std::size_t>(SessionState::kFailed) + 1);
+  const auto i = static_cast<std::size_t>(state);
+  return i < std::size(kNames) ? kNames[i] : "unknown";
 }
 
 }  // namespace acrl
