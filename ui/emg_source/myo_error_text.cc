@@ -1,40 +1,37 @@
 #include "ui/emg_source/myo_error_text.h"
 
 #include <QCoreApplication>
+#include <array>
+#include <cstddef>
 
 namespace acrl {
 namespace ui {
+namespace {
+
+// in the order of myo::MyoError; translated when shown
+constexpr std::array<const char*, 11> kTexts = {
+    QT_TRANSLATE_NOOP("MyoError", "No error."),
+    QT_TRANSLATE_NOOP("MyoError", "This computer has no Bluetooth adapter."),
+    QT_TRANSLATE_NOOP("MyoError", "Bluetooth is switched off. Switch it on and try again."),
+    QT_TRANSLATE_NOOP("MyoError", "The Bluetooth adapter could not scan."),
+    QT_TRANSLATE_NOOP("MyoError", "This program may not use Bluetooth (permission denied)."),
+    QT_TRANSLATE_NOOP("MyoError", "No Myo armband found. Is it charged and near?"),
+    QT_TRANSLATE_NOOP("MyoError", "The armband refused the connection."),
+    QT_TRANSLATE_NOOP("MyoError", "Connecting to the armband took too long."),
+    QT_TRANSLATE_NOOP("MyoError", "The device does not offer the Myo's services."),
+    QT_TRANSLATE_NOOP("MyoError", "The armband did not confirm a command."),
+    QT_TRANSLATE_NOOP("MyoError", "The link to the armband was lost."),
+};
+static_assert(kTexts.size() == static_cast<std::size_t>(myo::MyoError::kLinkLost) + 1,
+              "one text per MyoError");
+
+}  // namespace
 
 QString myoErrorText(myo::MyoError error) {
-  switch (error) {
-    case myo::MyoError::kNone:
-      return QCoreApplication::translate("MyoError", "No error.");
-    case myo::MyoError::kNoAdapter:
-      return QCoreApplication::translate("MyoError", "This computer has no Bluetooth adapter.");
-    case myo::MyoError::kAdapterOff:
-      return QCoreApplication::translate("MyoError",
-                                         "Bluetooth is switched off. Switch it on and try again.");
-    case myo::MyoError::kAdapterFailed:
-      return QCoreApplication::translate("MyoError", "The Bluetooth adapter could not scan.");
-    case myo::MyoError::kPermissionDenied:
-      return QCoreApplication::translate("MyoError",
-                                         "This program may not use Bluetooth (permission denied).");
-    case myo::MyoError::kNoDeviceFound:
-      return QCoreApplication::translate("MyoError",
-                                         "No Myo armband found. Is it charged and near?");
-    case myo::MyoError::kConnectionRefused:
-      return QCoreApplication::translate("MyoError", "The armband refused the connection.");
-    case myo::MyoError::kConnectTimeout:
-      return QCoreApplication::translate("MyoError", "Connecting to the armband took too long.");
-    case myo::MyoError::kServicesMissing:
-      return QCoreApplication::translate("MyoError",
-                                         "The device does not offer the Myo's services.");
-    case myo::MyoError::kCommandFailed:
-      return QCoreApplication::translate("MyoError", "The armband did not confirm a command.");
-    case myo::MyoError::kLinkLost:
-      return QCoreApplication::translate("MyoError", "The link to the armband was lost.");
-  }
-  return QCoreApplication::translate("MyoError", "Unknown Bluetooth error.");
+  const auto i = static_cast<std::size_t>(error);
+  return QCoreApplication::translate(
+      "MyoError",
+      i < kTexts.size() ? kTexts[i] : QT_TRANSLATE_NOOP("MyoError", "Unknown Bluetooth error."));
 }
 
 QString myoErrorText(myo::MyoError error, const QString& detail) {

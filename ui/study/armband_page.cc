@@ -10,9 +10,7 @@ ArmbandPage::ArmbandPage(const StudyWorkflow& workflow, QWidget* parent)
          "EMG source panel, scan, connect, and calibrate (5 s relaxed, then 5 s flexed). "
          "Condition F uses simulated EMG and needs no armband."));
   m_selected = addParagraph();
-  m_health = addParagraph();
-  m_health->setObjectName("armbandHealth");
-  m_health->setStyleSheet("font-size: 12pt;");
+  m_health = addStateLine("armbandHealth");
   m_pilot = addParagraph(
       tr("Not a real participant signal: a simulated or recorded source is for piloting only. "
          "Choose the Myo armband for a participant."));

@@ -8,8 +8,7 @@ CommentsPage::CommentsPage(const StudyWorkflow& workflow, QWidget* parent)
   addParagraph(
       tr("The participant's comments on the study, in their own words (optional). Do not "
          "write names."));
-  m_comments->setObjectName("comments");
-  body()->addWidget(m_comments, 1);
+  addContent(m_comments, "comments", 1);
   addActionButton(WorkflowAction::kSaveComments, tr("Save and finish"), "saveComments");
 }
 

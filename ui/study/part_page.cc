@@ -12,9 +12,7 @@ PartPage::PartPage(const StudyWorkflow& workflow, QWidget* parent)
   m_title->setStyleSheet("font-size: 14pt; font-weight: bold;");
   m_parts = addParagraph();
   m_arm = addParagraph();
-  m_state = addParagraph();
-  m_state->setObjectName("partState");
-  m_state->setStyleSheet("font-size: 12pt;");
+  m_state = addStateLine("partState");
   body()->addStretch();
   addBackButton();
   addActionButton(WorkflowAction::kShowInstructions, tr("Show instructions"), "showInstructions",

@@ -10,8 +10,7 @@ ParticipantPage::ParticipantPage(const StudyWorkflow& workflow, QWidget* parent)
   addParagraph(
       tr("Enrol a new participant, or choose one to resume at their next unfinished part. "
          "Participants are known by a generated code only."));
-  m_list->setObjectName("participants");
-  body()->addWidget(m_list, 1);
+  addContent(m_list, "participants", 1);
   m_selected = addParagraph();
   addBackButton();
   addActionButton(WorkflowAction::kEnrol, tr("Enrol new participant…"), "enrol", Side::kLeft);

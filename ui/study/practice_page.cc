@@ -6,9 +6,7 @@ namespace ui {
 PracticePage::PracticePage(const StudyWorkflow& workflow, QWidget* parent)
     : RunnerPage(workflow, tr("5. Practice (optional)"), parent) {
   m_about = addParagraph();
-  m_state = addParagraph();
-  m_state->setObjectName("practiceState");
-  m_state->setStyleSheet("font-size: 12pt;");
+  m_state = addStateLine("practiceState");
   body()->addStretch();
   addBackButton();
   m_run =

@@ -1,6 +1,8 @@
 #include "ui/study/runner_page.h"
 
 #include <QStringList>
+#include <cstddef>
+#include <iterator>
 
 namespace acrl {
 namespace ui {
@@ -57,6 +59,18 @@ QLabel* RunnerPage::addParagraph(const QString& text) {
   return label;
 }
 
+void RunnerPage::addContent(QWidget* widget, const QString& objectName, int stretch) {
+  widget->setObjectName(objectName);
+  m_body->addWidget(widget, stretch);
+}
+
+QLabel* RunnerPage::addStateLine(const QString& objectName) {
+  QLabel* line = addParagraph();
+  line->setObjectName(objectName);
+  line->setStyleSheet("font-size: 12pt;");
+  return line;
+}
+
 void RunnerPage::refresh() {
   QStringList why;
   for (const Bound& b : m_bound) {
@@ -83,37 +97,26 @@ void RunnerPage::addWhy(const QString& reason) {
 void RunnerPage::showProgress(std::int64_t) {}
 
 QString RunnerPage::refusalText(Refusal refusal) {
-  switch (refusal) {
-    case Refusal::kNone:
-      return {};
-    case Refusal::kNotInThisState:
-      return tr("Not at this step.");
-    case Refusal::kAtFirstStep:
-      return tr("This is the first step.");
-    case Refusal::kNoStudy:
-      return tr("Choose a study first, or create one.");
-    case Refusal::kNoParticipant:
-      return tr("Enrol a participant, or choose one from the list, first.");
-    case Refusal::kParticipantWithdrawn:
-      return tr("This participant has withdrawn.");
-    case Refusal::kNoConsent:
-      return tr("No valid consent for this study's form: show the consent form first.");
-    case Refusal::kArmbandNotReady:
-      return tr(
-          "The EMG source is not ready: connect and calibrate the Myo in the main "
-          "window's EMG source panel.");
-    case Refusal::kRunLive:
-      return tr("A run is live: wait for it to end, or stop it in the main window.");
-    case Refusal::kNoRunLive:
-      return tr("No run is live.");
-    case Refusal::kInstructionsNotShown:
-      return tr("Show this part's instructions to the participant first.");
-    case Refusal::kPartRecorded:
-      return tr("The part before is recorded: it cannot be run again from here.");
-    case Refusal::kSessionComplete:
-      return tr("This participant's session is complete.");
-  }
-  return {};
+  // in the order of Refusal; kNone has no words
+  static constexpr const char* kTexts[] = {
+      nullptr,
+      QT_TR_NOOP("Not at this step."),
+      QT_TR_NOOP("This is the first step."),
+      QT_TR_NOOP("Choose a study first, or create one."),
+      QT_TR_NOOP("Enrol a participant, or choose one from the list, first."),
+      QT_TR_NOOP("This participant has withdrawn."),
+      QT_TR_NOOP("No valid consent for this study's form: show the consent form first."),
+      QT_TR_NOOP("The EMG source is not ready: connect and calibrate the Myo in the main "
+                 "window's EMG source panel."),
+      QT_TR_NOOP("A run is live: wait for it to end, or stop it in the main window."),
+      QT_TR_NOOP("No run is live."),
+      QT_TR_NOOP("Show this part's instructions to the participant first."),
+      QT_TR_NOOP("The part before is recorded: it cannot be run again from here."),
+      QT_TR_NOOP("This participant's session is complete."),
+  };
+  static_assert(std::size(kTexts) == static_cast<std::size_t>(Refusal::kSessionComplete) + 1);
+  const auto i = static_cast<std::size_t>(refusal);
+  return i < std::size(kTexts) && kTexts[i] ? tr(kTexts[i]) : QString();
 }
 
 }  // namespace ui

@@ -53,6 +53,10 @@ class RunnerPage : public QWidget {
   QPushButton* addPlainButton(const QString& text, const QString& objectName);
   /// A wrapped paragraph in the page's content.
   QLabel* addParagraph(const QString& text = {});
+  /// Puts `widget` in the page's content, named `objectName` (for tests and the walk-through).
+  void addContent(QWidget* widget, const QString& objectName, int stretch = 0);
+  /// The line that says where the page's step stands, named `objectName`.
+  QLabel* addStateLine(const QString& objectName);
   /// Adds a reason of the page's own to the line under the buttons (after refresh()).
   void addWhy(const QString& reason);
 

@@ -10,8 +10,7 @@ StudyPage::StudyPage(const StudyWorkflow& workflow, QWidget* parent)
   addParagraph(
       tr("Choose the study, or create one. Its parameters are those of the main window, and "
          "are locked once the first participant starts."));
-  m_studies->setObjectName("studies");
-  body()->addWidget(m_studies);
+  addContent(m_studies, "studies");
   m_details = addParagraph();
   body()->addStretch();
   addActionButton(WorkflowAction::kNewStudy, tr("New study…"), "newStudy", Side::kLeft);

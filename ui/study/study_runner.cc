@@ -6,6 +6,8 @@
 #include <QRandomGenerator>
 #include <QStringList>
 #include <QVBoxLayout>
+#include <cstddef>
+#include <iterator>
 
 #include "core/study/randomizer.h"
 #include "ui/emg_source/emg_source_panel.h"
@@ -36,26 +38,16 @@ QString code(const Condition& c) {
 }
 
 StudyRunner::Page pageFor(WorkflowState state) {
-  switch (state) {
-    case WorkflowState::kStudy:
-      return StudyRunner::kStudy;
-    case WorkflowState::kParticipant:
-      return StudyRunner::kParticipant;
-    case WorkflowState::kConsent:
-      return StudyRunner::kConsent;
-    case WorkflowState::kArmband:
-      return StudyRunner::kArmband;
-    case WorkflowState::kPractice:
-    case WorkflowState::kPracticeRunning:
-    case WorkflowState::kPracticeDone:
-      return StudyRunner::kPractice;
-    case WorkflowState::kComments:
-      return StudyRunner::kComments;
-    case WorkflowState::kDone:
-      return StudyRunner::kDone;
-    default:
-      return StudyRunner::kParts;
-  }
+  using R = StudyRunner;
+  // the page of each WorkflowState, in its order: the practice's three steps share a page, and
+  // so do the four of the parts (ready, instructions, running, break)
+  static constexpr R::Page kPages[] = {R::kStudy,    R::kParticipant, R::kConsent,  R::kArmband,
+                                       R::kPractice, R::kPractice,    R::kPractice, R::kParts,
+                                       R::kParts,    R::kParts,       R::kParts,    R::kComments,
+                                       R::kDone};
+  static_assert(std::size(kPages) == static_cast<std::size_t>(WorkflowState::kDone) + 1);
+  const auto i = static_cast<std::size_t>(state);
+  return i < std::size(kPages) ? kPages[i] : R::kParts;
 }
 
 bool live(SessionState s) { return s == SessionState::kRunning || s == SessionState::kPaused; }
