@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <iterator>
 #include <string>
 #include <variant>
 #include <vector>
@@ -86,27 +87,10 @@ void fuzzTimeline(const std::uint8_t* data, std::size_t size) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
-  const std::uint8_t* body = data + 1;
-  const std::size_t bodySize = size - 1;
-  switch (data[0] % 6) {
-    case 0:
-      fuzzEmgPacket(body, bodySize);
-      break;
-    case 1:
-      fuzzFirmware(body, bodySize);
-      break;
-    case 2:
-      fuzzInfo(body, bodySize);
-      break;
-    case 3:
-      fuzzBattery(body, bodySize);
-      break;
-    case 4:
-      fuzzUuidText(body, bodySize);
-      break;
-    default:
-      fuzzTimeline(body, bodySize);
-      break;
-  }
+  // the first byte picks the parser: every parser sees every kind of input
+  using Target = void (*)(const std::uint8_t*, std::size_t);
+  static constexpr Target kTargets[] = {fuzzEmgPacket, fuzzFirmware, fuzzInfo,
+                                        fuzzBattery,   fuzzUuidText, fuzzTimeline};
+  kTargets[data[0] % std::size(kTargets)](data + 1, size - 1);
   return 0;
 }

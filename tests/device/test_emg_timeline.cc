@@ -15,14 +15,25 @@ EmgPacket packetTagged(int tag) {  // channel 0 carries a tag so a sample can be
 
 constexpr double kPeriodS = 0.010;  // one notification every 10 ms at 200 Hz
 
-TEST(EmgTimeline, NumbersAnUnbrokenStreamConsecutively) {
-  EmgTimeline timeline;
+// A timeline and the samples it put out; notifications of `tag`ged packets go in.
+struct FedTimeline : EmgTimeline {
+  void feed(int characteristic, double arrivalS, int tag = 0) {
+    add(characteristic, packetTagged(tag), arrivalS, out);
+  }
+  // `count` notifications in rotation, one every period from 0 s
+  void feedOnTime(int count) {
+    for (int n = 0; n < count; ++n) feed(n % 4, n * kPeriodS);
+  }
   std::vector<TimedSample> out;
-  for (int n = 0; n < 40; ++n) timeline.add(n % 4, packetTagged(2 * n), n * kPeriodS, out);
-  ASSERT_EQ(out.size(), 80u);
+};
+
+TEST(EmgTimeline, NumbersAnUnbrokenStreamConsecutively) {
+  FedTimeline timeline;
+  for (int n = 0; n < 40; ++n) timeline.feed(n % 4, n * kPeriodS, 2 * n);
+  ASSERT_EQ(timeline.out.size(), 80u);
   for (int i = 0; i < 80; ++i) {
-    EXPECT_EQ(out[i].index, i);
-    EXPECT_EQ(out[i].channels[0], i);
+    EXPECT_EQ(timeline.out[i].index, i);
+    EXPECT_EQ(timeline.out[i].channels[0], i);
   }
   EXPECT_EQ(timeline.samplesReceived(), 80);
   EXPECT_EQ(timeline.samplesMissing(), 0);
@@ -34,82 +45,75 @@ TEST(EmgTimeline, NumbersAnUnbrokenStreamConsecutively) {
 
 TEST(EmgTimeline, BurstyArrivalDoesNotMoveSamples) {
   // Four notifications per 40 ms connection event, all arriving at once.
-  EmgTimeline timeline;
-  std::vector<TimedSample> out;
-  for (int n = 0; n < 16; ++n) timeline.add(n % 4, packetTagged(0), (n / 4) * 0.040, out);
+  FedTimeline timeline;
+  for (int n = 0; n < 16; ++n) timeline.feed(n % 4, (n / 4) * 0.040);
   EXPECT_EQ(timeline.samplesMissing(), 0);
-  EXPECT_EQ(out.back().index, 31);
+  EXPECT_EQ(timeline.out.back().index, 31);
 }
 
 TEST(EmgTimeline, ASkipInTheRotationIsAGap) {
-  EmgTimeline timeline;
-  std::vector<TimedSample> out;
-  timeline.add(0, packetTagged(0), 0.00, out);
-  timeline.add(1, packetTagged(0), 0.01, out);
+  FedTimeline timeline;
+  timeline.feed(0, 0.00);
+  timeline.feed(1, 0.01);
   // EmgData2 and EmgData3 lost; EmgData0 arrives on time.
-  timeline.add(0, packetTagged(0), 0.04, out);
+  timeline.feed(0, 0.04);
   ASSERT_EQ(timeline.gaps().size(), 1u);
   EXPECT_EQ(timeline.gaps()[0].firstIndex, 4);
   EXPECT_EQ(timeline.gaps()[0].count, 4);
-  EXPECT_EQ(out.back().index, 9);
+  EXPECT_EQ(timeline.out.back().index, 9);
   EXPECT_EQ(timeline.samplesMissing(), 4);
   EXPECT_EQ(timeline.samplesReceived(), 6);
 }
 
 TEST(EmgTimeline, ALongSilenceCountsWholeRotationsByTheClock) {
-  EmgTimeline timeline;
-  std::vector<TimedSample> out;
-  for (int n = 0; n < 4; ++n) timeline.add(n % 4, packetTagged(0), n * kPeriodS, out);
+  FedTimeline timeline;
+  timeline.feedOnTime(4);
   // notifications 4..153 lost (150 of them, 1.5 s): the next is EmgData2 at 1.54 s, 15 ms late
-  timeline.add(2, packetTagged(0), 1.555, out);
+  timeline.feed(2, 1.555);
   ASSERT_EQ(timeline.gaps().size(), 1u);
   EXPECT_EQ(timeline.gaps()[0].firstIndex, 8);
   EXPECT_EQ(timeline.gaps()[0].count, 300);
-  EXPECT_EQ(out.back().index, 309);
+  EXPECT_EQ(timeline.out.back().index, 309);
 }
 
 TEST(EmgTimeline, ADelayedBacklogIsNotALoss) {
   // a busy host holds 40 notifications back for 400 ms, then delivers them at once
-  EmgTimeline timeline;
-  std::vector<TimedSample> out;
-  timeline.add(0, packetTagged(0), 0.0, out);
-  for (int n = 1; n <= 40; ++n) timeline.add(n % 4, packetTagged(0), 0.41 + 1e-4 * n, out);
+  FedTimeline timeline;
+  timeline.feed(0, 0.0);
+  for (int n = 1; n <= 40; ++n) timeline.feed(n % 4, 0.41 + 1e-4 * n);
   EXPECT_TRUE(timeline.gaps().empty());
-  EXPECT_EQ(out.back().index, 81);
+  EXPECT_EQ(timeline.out.back().index, 81);
 }
 
 TEST(EmgTimeline, AfterAnInterruptionOnlyTheClockCounts) {
-  EmgTimeline timeline;
-  std::vector<TimedSample> out;
-  timeline.add(0, packetTagged(0), 0.0, out);
-  timeline.add(1, packetTagged(0), 0.01, out);
+  FedTimeline timeline;
+  timeline.feed(0, 0.0);
+  timeline.feed(1, 0.01);
   timeline.markInterruption();
   // Reconnected 1 s later; the rotation restarts at EmgData1: 99 notifications fell between.
-  timeline.add(1, packetTagged(0), 1.01, out);
+  timeline.feed(1, 1.01);
   ASSERT_EQ(timeline.gaps().size(), 1u);
   EXPECT_EQ(timeline.gaps()[0].firstIndex, 4);
   EXPECT_EQ(timeline.gaps()[0].count, 198);
   // Back to the rotation: EmgData2 next, no gap.
-  timeline.add(2, packetTagged(0), 1.02, out);
+  timeline.feed(2, 1.02);
   EXPECT_EQ(timeline.gaps().size(), 1u);
-  EXPECT_EQ(out.back().index, 205);
+  EXPECT_EQ(timeline.out.back().index, 205);
 }
 
 TEST(EmgTimeline, RejectsAnUnknownCharacteristic) {
-  EmgTimeline timeline;
-  std::vector<TimedSample> out;
-  EXPECT_THROW(timeline.add(4, packetTagged(0), 0.0, out), std::invalid_argument);
-  EXPECT_THROW(timeline.add(-1, packetTagged(0), 0.0, out), std::invalid_argument);
-  EXPECT_TRUE(out.empty());
+  FedTimeline timeline;
+  EXPECT_THROW(timeline.feed(4, 0.0), std::invalid_argument);
+  EXPECT_THROW(timeline.feed(-1, 0.0), std::invalid_argument);
+  EXPECT_TRUE(timeline.out.empty());
   EXPECT_EQ(timeline.samplesExpected(5.0), 0);
   EXPECT_EQ(timeline.sampleRateHz(5.0), 0.0);
 }
 
 // A link lost for good: "466 of 1191 expected (0 missing)" and "gaps: 0" left the tail uncounted
 TEST(EmgTimeline, ALinkLostForGoodCountsItsTailAsOneGap) {
-  EmgTimeline timeline;
-  std::vector<TimedSample> out;
-  for (int n = 0; n < 20; ++n) timeline.add(n % 4, packetTagged(0), n * kPeriodS, out);
+  FedTimeline timeline;
+  timeline.feedOnTime(20);
   // the last notification at 0.19 s; the link is given up 1 s later: 100 notifications lost
   timeline.endLost(1.1925);
   EXPECT_TRUE(timeline.endedLost());
@@ -119,7 +123,8 @@ TEST(EmgTimeline, ALinkLostForGoodCountsItsTailAsOneGap) {
   ASSERT_EQ(timeline.gaps().size(), 1u);
   EXPECT_EQ(timeline.gaps()[0].firstIndex, 40);
   EXPECT_EQ(timeline.gaps()[0].count, 200);
-  EXPECT_EQ(timeline.samplesReceived() + timeline.samplesMissing(), timeline.samplesExpected(1.1925));
+  EXPECT_EQ(timeline.samplesReceived() + timeline.samplesMissing(),
+            timeline.samplesExpected(1.1925));
   // the summary is printed later: what was expected stops at the end
   EXPECT_EQ(timeline.samplesExpected(5.0), 240);
   timeline.endLost(9.0);
@@ -135,9 +140,8 @@ TEST(EmgTimeline, EndingLostBeforeAnySampleCountsNothing) {
 }
 
 TEST(EmgTimeline, EndingLostRightAfterTheLastNotificationLeavesNoGap) {
-  EmgTimeline timeline;
-  std::vector<TimedSample> out;
-  for (int n = 0; n < 8; ++n) timeline.add(n % 4, packetTagged(0), n * kPeriodS, out);
+  FedTimeline timeline;
+  timeline.feedOnTime(8);
   timeline.endLost(7 * kPeriodS + 0.004);
   EXPECT_EQ(timeline.samplesMissing(), 0);
   EXPECT_TRUE(timeline.gaps().empty());

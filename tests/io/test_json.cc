@@ -92,8 +92,8 @@ TEST(Json, CompactAndPrettyDumpsParseToSameText) {
 }
 
 TEST(Json, NumbersRoundTripExactly) {
-  const double values[] = {0.1, 1e-12, 1e21, -0.0, 123456789012345678.0, 5e-324,
-                           1.7976931348623157e308, 1.0 / 3.0};
+  const double values[] = {
+      0.1, 1e-12, 1e21, -0.0, 123456789012345678.0, 5e-324, 1.7976931348623157e308, 1.0 / 3.0};
   for (const double v : values) {
     const double back = parseJson(JsonValue(v).dump(0)).asNumber();
     EXPECT_EQ(back, v) << JsonValue(v).dump(0);
@@ -114,14 +114,19 @@ TEST(Json, DumpEscapesQuotesBackslashesAndControlCharacters) {
   EXPECT_EQ(s.dump(0), "\"q\\\"b\\\\n\\nr\\rt\\t\\u0001\\u001f\"");
 }
 
+// the writer uses the reader's table of two-character escapes: backspace and form feed too,
+// and '/' stands as it is
+TEST(Json, DumpWritesTheShortEscapesItReads) {
+  EXPECT_EQ(JsonValue(std::string("\b\f/")).dump(0), "\"\\b\\f/\"");
+}
+
 TEST(Json, EscapedStringsRoundTrip) {
   const std::string text = std::string("ctl \x01\x02\b\f\n\r\t end \"q\" \\ / caf\xC3\xA9");
   EXPECT_EQ(parseJson(JsonValue(text).dump(0)).asString(), text);
 }
 
 TEST(Json, ParsesSimpleEscapes) {
-  EXPECT_EQ(parseJson(R"("a\"b\\c\/d\be\ff\ng\rh\ti")").asString(),
-            "a\"b\\c/d\be\ff\ng\rh\ti");
+  EXPECT_EQ(parseJson(R"("a\"b\\c\/d\be\ff\ng\rh\ti")").asString(), "a\"b\\c/d\be\ff\ng\rh\ti");
 }
 
 TEST(Json, ParsesUnicodeEscapeAsUtf8) {
@@ -136,9 +141,7 @@ TEST(Json, ParsesSurrogatePairAsOneFourByteCharacter) {
   EXPECT_EQ(parseJson(R"("\ud83d\ude00")").asString(), "\xF0\x9F\x98\x80");
 }
 
-TEST(Json, LoneHighSurrogateIsAnError) {
-  EXPECT_NE(parseError(R"("\ud83d x")"), "");
-}
+TEST(Json, LoneHighSurrogateIsAnError) { EXPECT_NE(parseError(R"("\ud83d x")"), ""); }
 
 TEST(Json, HighSurrogateFollowedByNonLowSurrogateIsAnError) {
   EXPECT_NE(parseError(R"("\ud83d\u0041")"), "");
@@ -205,13 +208,9 @@ TEST(Json, EmptyTextIsAnError) {
   EXPECT_NE(parseError("  \n "), "");
 }
 
-TEST(Json, UnclosedArrayIsAnError) {
-  EXPECT_NE(parseError("[1, 2"), "");
-}
+TEST(Json, UnclosedArrayIsAnError) { EXPECT_NE(parseError("[1, 2"), ""); }
 
-TEST(Json, RawControlCharacterInStringIsAnError) {
-  EXPECT_NE(parseError("\"a\nb\""), "");
-}
+TEST(Json, RawControlCharacterInStringIsAnError) { EXPECT_NE(parseError("\"a\nb\""), ""); }
 
 TEST(Json, WrongTypedAccessThrows) {
   const JsonValue n(1.0);
@@ -255,9 +254,7 @@ TEST(Json, NumbersOutsideTheJsonGrammarAreErrors) {
   EXPECT_EQ(parseJson("10E-1").asNumber(), 1.0);
 }
 
-TEST(Json, LoneLowSurrogateIsAnError) {
-  EXPECT_THROW(parseJson("\"\\udc00\""), JsonError);
-}
+TEST(Json, LoneLowSurrogateIsAnError) { EXPECT_THROW(parseJson("\"\\udc00\""), JsonError); }
 
 // ---- the hardened reader (H)
 

@@ -348,32 +348,37 @@ TEST(ArmRenderer, MirrorFlipsTheImageLeftRight) {
   EXPECT_NEAR(flipped.count, plain.count, plain.count / 50);
 }
 
-TEST(ArmRenderer, GhostAppearsOnlyWhenEnabled) {
+// The pixels of `colour` in `s`, flat, without and then with the overlay `enabled` (the image
+// with it is written as the preview `preview`).
+struct OverlayPixels {
+  int without, with;
+};
+OverlayPixels overlayPixels(const Rgb8& colour, const ArmScene& s, bool ArmViewOptions::*enabled,
+                            const char* preview) {
   ArmRenderer r(nao(), kW, kH);
-  const Rgb8 ghostOnBackground = over(kGhostColour, rgb8(kDefaultBackground));
   ArmViewOptions o = flat();
-  const int without = countNear(r.render(scene(0.2, 0.8, 1.0), o), ghostOnBackground);
-  o.ghost = true;
-  const Pixels& img = r.render(scene(0.2, 0.8, 1.0), o);
-  writePreview("ghost_flat", kW, kH, img);
-  const int with = countNear(img, ghostOnBackground);
-  EXPECT_EQ(without, 0);
-  EXPECT_GT(with, 300);
+  const int without = countNear(r.render(s, o), colour);
+  o.*enabled = true;
+  const Pixels& img = r.render(s, o);
+  writePreview(preview, kW, kH, img);
+  return {without, countNear(img, colour)};
+}
+
+TEST(ArmRenderer, GhostAppearsOnlyWhenEnabled) {
+  const OverlayPixels ghost =
+      overlayPixels(over(kGhostColour, rgb8(kDefaultBackground)), scene(0.2, 0.8, 1.0),
+                    &ArmViewOptions::ghost, "ghost_flat");
+  EXPECT_EQ(ghost.without, 0);
+  EXPECT_GT(ghost.with, 300);
 }
 
 TEST(ArmRenderer, BandAppearsOnlyWhenEnabled) {
-  ArmRenderer r(nao(), kW, kH);
-  const Rgb8 bandOnBackground = over(kBandColour, rgb8(kDefaultBackground));
-  ArmViewOptions o = flat();
   ArmScene s = scene(1.2, 0.8, 0.3);
   s.thresholdRad = 0.1;
-  const int without = countNear(r.render(s, o), bandOnBackground);
-  o.band = true;
-  const Pixels& img = r.render(s, o);
-  writePreview("band_flat", kW, kH, img);
-  const int with = countNear(img, bandOnBackground);
-  EXPECT_EQ(without, 0);
-  EXPECT_GT(with, 300);
+  const OverlayPixels band = overlayPixels(over(kBandColour, rgb8(kDefaultBackground)), s,
+                                           &ArmViewOptions::band, "band_flat");
+  EXPECT_EQ(band.without, 0);
+  EXPECT_GT(band.with, 300);
 }
 
 TEST(ArmRenderer, WiderThresholdMakesAWiderBand) {

@@ -56,6 +56,48 @@ std::vector<StepRecord> readAll(SessionLog& log, int reader,
   return b.records;
 }
 
+// A session of its own press queue and log, with one reader of the log; not started.
+struct LiveSession {
+  LiveSession(const Parameters& parameters, const char* condition, std::uint64_t seed,
+              ControlSource* control = nullptr)
+      : log(parameters.steps),
+        reader(log.addReader()),
+        runner(parameters, *findCondition(condition), seed, control, presses, log) {}
+  LiveSession(std::int64_t steps, const char* condition, std::uint64_t seed,
+              ControlSource* control = nullptr)
+      : LiveSession(shortRun(steps), condition, seed, control) {}
+
+  // starts the run; false unless `steps` steps are logged within 10 s
+  bool startAndAwait(std::int64_t steps) {
+    runner.start();
+    return waitFor([&] { return log.size() >= steps; });
+  }
+  // false unless the runner is in `state` within `timeout`
+  bool awaitState(SessionState state, std::chrono::milliseconds timeout = 10s) {
+    return waitFor([&] { return runner.status().state == state; }, timeout);
+  }
+  // stops the run; false unless it ended within 5 s
+  bool stop() {
+    runner.stop();
+    return runner.waitUntilDone(5s);
+  }
+  // what was logged since the last call, and the presses applied in it
+  std::vector<StepRecord> records(std::vector<PressEvent>* pressLog = nullptr) {
+    return readAll(log, reader, pressLog);
+  }
+  // no step took a press, and none was applied
+  void expectNoPressApplied() {
+    std::vector<PressEvent> pressLog;
+    for (const StepRecord& r : records(&pressLog)) EXPECT_EQ(r.pressCount, 0);
+    EXPECT_TRUE(pressLog.empty());
+  }
+
+  PressQueue presses;
+  SessionLog log;
+  const int reader;
+  SessionRunner runner;
+};
+
 TEST(PressQueue, TakeReturnsEachPressOnceStampedWithTheStep) {
   PressQueue queue;
   queue.setAdmission(PressOutcome::kAccepted);
@@ -90,30 +132,34 @@ TEST(PressQueue, ANewQueueRefusesPressesUntilTheRunAdmitsThem) {
   EXPECT_TRUE(applied.empty());
 }
 
+// The press queue of a session that starts now and is paused 1 s in.
+struct PausedQueue {
+  PausedQueue() : queue(start) {
+    queue.setAdmission(PressOutcome::kAccepted, start);
+    queue.setAdmission(PressOutcome::kRefusedPaused, start + 1s);
+  }
+  const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  PressQueue queue;
+};
+
 TEST(PressQueue, APressRefusedWhilePausedIsNotKeptForTheResume) {
-  const auto start = std::chrono::steady_clock::now();
-  PressQueue queue(start);
-  queue.setAdmission(PressOutcome::kAccepted, start);
-  queue.setAdmission(PressOutcome::kRefusedPaused, start + 1s);
-  EXPECT_EQ(queue.push(1.0, start + 2s), PressOutcome::kRefusedPaused);
-  EXPECT_EQ(queue.push(-0.5, start + 3s), PressOutcome::kRefusedPaused);
-  queue.setAdmission(PressOutcome::kAccepted, start + 10s);
+  PausedQueue q;
+  EXPECT_EQ(q.queue.push(1.0, q.start + 2s), PressOutcome::kRefusedPaused);
+  EXPECT_EQ(q.queue.push(-0.5, q.start + 3s), PressOutcome::kRefusedPaused);
+  q.queue.setAdmission(PressOutcome::kAccepted, q.start + 10s);
   std::vector<PressEvent> applied;
-  EXPECT_EQ(queue.take(300, applied).count, 0);
+  EXPECT_EQ(q.queue.take(300, applied).count, 0);
   EXPECT_TRUE(applied.empty());
 }
 
 TEST(PressQueue, APressStampedInThePauseStaysRefusedAfterTheResume) {
   // made at 5 s, in the pause from 1 s to 10 s, but pushed only after the resume
-  const auto start = std::chrono::steady_clock::now();
-  PressQueue queue(start);
-  queue.setAdmission(PressOutcome::kAccepted, start);
-  queue.setAdmission(PressOutcome::kRefusedPaused, start + 1s);
-  queue.setAdmission(PressOutcome::kAccepted, start + 10s);
-  EXPECT_EQ(queue.push(1.0, start + 5s), PressOutcome::kRefusedPaused);
-  EXPECT_EQ(queue.push(-0.5, start + 11s), PressOutcome::kAccepted);
+  PausedQueue q;
+  q.queue.setAdmission(PressOutcome::kAccepted, q.start + 10s);
+  EXPECT_EQ(q.queue.push(1.0, q.start + 5s), PressOutcome::kRefusedPaused);
+  EXPECT_EQ(q.queue.push(-0.5, q.start + 11s), PressOutcome::kAccepted);
   std::vector<PressEvent> applied;
-  const Presses taken = queue.take(4, applied);
+  const Presses taken = q.queue.take(4, applied);
   EXPECT_EQ(taken.count, 1);
   EXPECT_DOUBLE_EQ(taken.value, -0.5);
   EXPECT_DOUBLE_EQ(applied.at(0).pressTimeS, 11.0);
@@ -127,6 +173,17 @@ TEST(PressQueue, ARefusedPressIsNotedWithItsReasonValueAndTime) {
   EXPECT_EQ(
       refusedPressNote(PressOutcome::kRefusedPaused, 1.0, 1.0).rfind(kRefusedPressNotePrefix, 0),
       0u);
+}
+
+// the names come from tables in the enums' order: the first and last of each, and one
+// outside the enum
+TEST(SessionNames, EachStateAndOutcomeHasItsName) {
+  EXPECT_STREQ(sessionStateName(SessionState::kReady), "ready");
+  EXPECT_STREQ(sessionStateName(SessionState::kFailed), "failed");
+  EXPECT_STREQ(sessionStateName(static_cast<SessionState>(99)), "unknown");
+  EXPECT_STREQ(pressOutcomeName(PressOutcome::kAccepted), "accepted");
+  EXPECT_STREQ(pressOutcomeName(PressOutcome::kRefusedNoSession), "no session");
+  EXPECT_STREQ(pressOutcomeName(static_cast<PressOutcome>(99)), "unknown");
 }
 
 TEST(SessionLog, EveryReaderGetsEachRecordExactlyOnce) {
@@ -154,40 +211,32 @@ TEST(SessionLog, EveryReaderGetsEachRecordExactlyOnce) {
 }
 
 TEST(SessionRunner, RunsEveryStepAtTheControlPeriod) {
-  PressQueue presses;
-  SessionLog log(40);
-  const int reader = log.addReader();
-  SessionRunner runner(shortRun(40), *findCondition("simC"), 1, nullptr, presses, log);
+  LiveSession live(40, "simC", 1);
   const auto t0 = std::chrono::steady_clock::now();
-  runner.start();
-  ASSERT_TRUE(runner.waitUntilDone(20s));
+  live.runner.start();
+  ASSERT_TRUE(live.runner.waitUntilDone(20s));
   const double elapsedS =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(runner.status().state, SessionState::kFinished);
-  const auto records = readAll(log, reader);
+  EXPECT_EQ(live.runner.status().state, SessionState::kFinished);
+  const auto records = live.records();
   ASSERT_EQ(records.size(), 40u);
   for (int t = 0; t < 40; ++t) EXPECT_EQ(records[t].step, t);
   // 40 steps of 30 ms: the first at once, the last 39 periods later
   EXPECT_GE(elapsedS, 39 * 0.030);
-  EXPECT_EQ(runner.timing().steps, 40);
+  EXPECT_EQ(live.runner.timing().steps, 40);
 }
 
 TEST(SessionRunner, APressCountsOnExactlyOneStep) {
-  PressQueue presses;
-  SessionLog log(200);
-  const int reader = log.addReader();
   SwitchableControl control;
-  SessionRunner runner(shortRun(200), *findCondition("CF"), 3, &control, presses, log);
-  runner.start();
-  ASSERT_TRUE(waitFor([&] { return log.size() >= 10; }));
-  const std::int64_t before = log.size();
-  EXPECT_EQ(presses.push(1.0), PressOutcome::kAccepted);
-  ASSERT_TRUE(waitFor([&] { return log.size() >= before + 5; }));
-  runner.stop();
-  ASSERT_TRUE(runner.waitUntilDone(5s));
+  LiveSession live(200, "CF", 3, &control);
+  ASSERT_TRUE(live.startAndAwait(10));
+  const std::int64_t before = live.log.size();
+  EXPECT_EQ(live.presses.push(1.0), PressOutcome::kAccepted);
+  ASSERT_TRUE(waitFor([&] { return live.log.size() >= before + 5; }));
+  ASSERT_TRUE(live.stop());
 
   std::vector<PressEvent> pressLog;
-  const auto records = readAll(log, reader, &pressLog);
+  const auto records = live.records(&pressLog);
   int stepsWithPress = 0;
   std::int64_t pressedStep = -1;
   for (const StepRecord& r : records) {
@@ -209,37 +258,27 @@ TEST(SessionRunner, APressCountsOnExactlyOneStep) {
 }
 
 TEST(SessionRunner, PressesDoNotCountInConditionsWithoutFeedback) {
-  PressQueue presses;
-  SessionLog log(30);
-  const int reader = log.addReader();
   SwitchableControl control;
-  SessionRunner runner(shortRun(30), *findCondition("C"), 3, &control, presses, log);
-  runner.start();
-  ASSERT_TRUE(waitFor([&] { return log.size() >= 5; }));
-  EXPECT_EQ(presses.push(1.0), PressOutcome::kRefusedNoFeedback);
-  EXPECT_EQ(presses.push(-0.5), PressOutcome::kRefusedNoFeedback);
-  ASSERT_TRUE(runner.waitUntilDone(10s));
-  std::vector<PressEvent> pressLog;
-  for (const StepRecord& r : readAll(log, reader, &pressLog)) EXPECT_EQ(r.pressCount, 0);
-  EXPECT_TRUE(pressLog.empty());
+  LiveSession live(30, "C", 3, &control);
+  ASSERT_TRUE(live.startAndAwait(5));
+  EXPECT_EQ(live.presses.push(1.0), PressOutcome::kRefusedNoFeedback);
+  EXPECT_EQ(live.presses.push(-0.5), PressOutcome::kRefusedNoFeedback);
+  ASSERT_TRUE(live.runner.waitUntilDone(10s));
+  live.expectNoPressApplied();
 }
 
 TEST(SessionRunner, PauseAndResumeLoseAndRepeatNoStep) {
-  PressQueue presses;
-  SessionLog log(60);
-  const int reader = log.addReader();
-  SessionRunner runner(shortRun(60), *findCondition("simCF"), 5, nullptr, presses, log);
-  runner.start();
-  ASSERT_TRUE(waitFor([&] { return log.size() >= 15; }));
-  runner.pause();
-  EXPECT_EQ(runner.status().state, SessionState::kPaused);
+  LiveSession live(60, "simCF", 5);
+  ASSERT_TRUE(live.startAndAwait(15));
+  live.runner.pause();
+  EXPECT_EQ(live.runner.status().state, SessionState::kPaused);
   std::this_thread::sleep_for(50ms);  // let a step in flight land
-  const std::int64_t frozen = log.size();
+  const std::int64_t frozen = live.log.size();
   std::this_thread::sleep_for(200ms);
-  EXPECT_EQ(log.size(), frozen) << "steps were taken while paused";
-  EXPECT_TRUE(runner.resume());
-  ASSERT_TRUE(runner.waitUntilDone(20s));
-  const auto records = readAll(log, reader);
+  EXPECT_EQ(live.log.size(), frozen) << "steps were taken while paused";
+  EXPECT_TRUE(live.runner.resume());
+  ASSERT_TRUE(live.runner.waitUntilDone(20s));
+  const auto records = live.records();
   ASSERT_EQ(records.size(), 60u);
   for (int t = 0; t < 60; ++t) {
     EXPECT_EQ(records[t].step, t);
@@ -248,50 +287,41 @@ TEST(SessionRunner, PauseAndResumeLoseAndRepeatNoStep) {
 }
 
 TEST(SessionRunner, ALostSourcePausesWithAReasonAndResumesOnlyWhenBack) {
-  PressQueue presses;
-  SessionLog log(400);
   SwitchableControl control;
-  SessionRunner runner(shortRun(400), *findCondition("C"), 9, &control, presses, log);
-  runner.start();
-  ASSERT_TRUE(waitFor([&] { return log.size() >= 5; }));
+  LiveSession live(400, "C", 9, &control);
+  ASSERT_TRUE(live.startAndAwait(5));
   control.broken = true;
-  ASSERT_TRUE(waitFor([&] { return runner.status().state == SessionState::kPaused; }));
-  EXPECT_EQ(runner.status().pauseReason, "link lost");
-  EXPECT_FALSE(runner.resume());
-  EXPECT_EQ(runner.status().state, SessionState::kPaused);
-  const std::int64_t frozen = log.size();
+  ASSERT_TRUE(live.awaitState(SessionState::kPaused));
+  EXPECT_EQ(live.runner.status().pauseReason, "link lost");
+  EXPECT_FALSE(live.runner.resume());
+  EXPECT_EQ(live.runner.status().state, SessionState::kPaused);
+  const std::int64_t frozen = live.log.size();
   control.broken = false;
-  EXPECT_TRUE(runner.resume());
-  ASSERT_TRUE(waitFor([&] { return log.size() >= frozen + 3; }));
-  runner.stop();
-  ASSERT_TRUE(runner.waitUntilDone(5s));
-  EXPECT_EQ(runner.status().state, SessionState::kStopped);
+  EXPECT_TRUE(live.runner.resume());
+  ASSERT_TRUE(waitFor([&] { return live.log.size() >= frozen + 3; }));
+  ASSERT_TRUE(live.stop());
+  EXPECT_EQ(live.runner.status().state, SessionState::kStopped);
 }
 
 TEST(SessionRunner, PressesWhilePausedAreRefusedAndNeverApplied) {
   // F: simulated control, the participant's feedback only, so h comes from presses alone
-  PressQueue presses;
-  SessionLog log(400);
-  const int reader = log.addReader();
-  SessionRunner runner(shortRun(400), *findCondition("F"), 4, nullptr, presses, log);
-  EXPECT_EQ(presses.push(1.0), PressOutcome::kRefusedNoSession);  // not started yet
-  runner.start();
-  ASSERT_TRUE(waitFor([&] { return log.size() >= 20; }));
-  runner.pause();
+  LiveSession live(400, "F", 4);
+  EXPECT_EQ(live.presses.push(1.0), PressOutcome::kRefusedNoSession);  // not started yet
+  ASSERT_TRUE(live.startAndAwait(20));
+  live.runner.pause();
   std::this_thread::sleep_for(50ms);  // let a step in flight land
-  const std::int64_t frozen = log.size();
-  EXPECT_EQ(presses.push(1.0), PressOutcome::kRefusedPaused);
-  EXPECT_EQ(presses.push(1.0), PressOutcome::kRefusedPaused);
+  const std::int64_t frozen = live.log.size();
+  EXPECT_EQ(live.presses.push(1.0), PressOutcome::kRefusedPaused);
+  EXPECT_EQ(live.presses.push(1.0), PressOutcome::kRefusedPaused);
   std::this_thread::sleep_for(100ms);
-  ASSERT_TRUE(runner.resume());
-  ASSERT_TRUE(waitFor([&] { return log.size() >= frozen + 20; }));
-  runner.stop();
-  ASSERT_TRUE(runner.waitUntilDone(5s));
+  ASSERT_TRUE(live.runner.resume());
+  ASSERT_TRUE(waitFor([&] { return live.log.size() >= frozen + 20; }));
+  ASSERT_TRUE(live.stop());
 
   std::vector<PressEvent> pressLog;
-  const auto records = readAll(log, reader, &pressLog);
+  const auto records = live.records(&pressLog);
   EXPECT_TRUE(pressLog.empty());
-  EXPECT_EQ(runner.timing().presses, 0);
+  EXPECT_EQ(live.runner.timing().presses, 0);
   // no press anywhere: h_t = presses_t + smear * h_(t-1) stays 0, the first step after the
   // resume (the step "frozen") included, where the old queue put a +2 spike
   ASSERT_GT(records.size(), static_cast<std::size_t>(frozen + 1));
@@ -303,22 +333,17 @@ TEST(SessionRunner, PressesWhilePausedAreRefusedAndNeverApplied) {
 }
 
 TEST(SessionRunner, APressAfterTheResumeCountsOnceAsBefore) {
-  PressQueue presses;
-  SessionLog log(400);
-  const int reader = log.addReader();
-  SessionRunner runner(shortRun(400), *findCondition("F"), 4, nullptr, presses, log);
-  runner.start();
-  ASSERT_TRUE(waitFor([&] { return log.size() >= 10; }));
-  runner.pause();
-  EXPECT_EQ(presses.push(-0.5), PressOutcome::kRefusedPaused);
-  ASSERT_TRUE(runner.resume());
-  const std::int64_t resumedAt = log.size();  // the first step after the resume, to come
-  EXPECT_EQ(presses.push(1.0), PressOutcome::kAccepted);
-  ASSERT_TRUE(waitFor([&] { return log.size() >= resumedAt + 5; }));
-  runner.stop();
-  ASSERT_TRUE(runner.waitUntilDone(5s));
+  LiveSession live(400, "F", 4);
+  ASSERT_TRUE(live.startAndAwait(10));
+  live.runner.pause();
+  EXPECT_EQ(live.presses.push(-0.5), PressOutcome::kRefusedPaused);
+  ASSERT_TRUE(live.runner.resume());
+  const std::int64_t resumedAt = live.log.size();  // the first step after the resume, to come
+  EXPECT_EQ(live.presses.push(1.0), PressOutcome::kAccepted);
+  ASSERT_TRUE(waitFor([&] { return live.log.size() >= resumedAt + 5; }));
+  ASSERT_TRUE(live.stop());
   std::vector<PressEvent> pressLog;
-  const auto records = readAll(log, reader, &pressLog);
+  const auto records = live.records(&pressLog);
   ASSERT_EQ(pressLog.size(), 1u);
   EXPECT_DOUBLE_EQ(pressLog[0].value, 1.0);
   // pushed after resume() returned, before or during the first step after it
@@ -328,58 +353,47 @@ TEST(SessionRunner, APressAfterTheResumeCountsOnceAsBefore) {
 }
 
 TEST(SessionRunner, ASelfPauseRefusesPressesFromTheMomentItShows) {
-  PressQueue presses;
-  SessionLog log(400);
-  const int reader = log.addReader();
   SwitchableControl control;
-  SessionRunner runner(shortRun(400), *findCondition("CF"), 9, &control, presses, log);
-  runner.start();
-  ASSERT_TRUE(waitFor([&] { return log.size() >= 5; }));
+  LiveSession live(400, "CF", 9, &control);
+  ASSERT_TRUE(live.startAndAwait(5));
   control.broken = true;
-  ASSERT_TRUE(waitFor([&] { return runner.status().state == SessionState::kPaused; }));
+  ASSERT_TRUE(live.awaitState(SessionState::kPaused));
   // the runner changed its state and the queue's admission in one step: no window between
-  EXPECT_EQ(presses.push(1.0), PressOutcome::kRefusedPaused);
+  EXPECT_EQ(live.presses.push(1.0), PressOutcome::kRefusedPaused);
   control.broken = false;
-  ASSERT_TRUE(runner.resume());
-  const std::int64_t resumedAt = log.size();
-  ASSERT_TRUE(waitFor([&] { return log.size() >= resumedAt + 5; }));
-  runner.stop();
-  ASSERT_TRUE(runner.waitUntilDone(5s));
-  std::vector<PressEvent> pressLog;
-  for (const StepRecord& r : readAll(log, reader, &pressLog)) EXPECT_EQ(r.pressCount, 0);
-  EXPECT_TRUE(pressLog.empty());
+  ASSERT_TRUE(live.runner.resume());
+  const std::int64_t resumedAt = live.log.size();
+  ASSERT_TRUE(waitFor([&] { return live.log.size() >= resumedAt + 5; }));
+  ASSERT_TRUE(live.stop());
+  live.expectNoPressApplied();
 }
 
 TEST(SessionRunner, EveryAcceptedPressIsAppliedOnceAndNoRefusedOneEver) {
   // a press thread races pauses and resumes: each press carries its own value, so the log
   // shows exactly which ones were applied
-  PressQueue presses;
-  SessionLog log(2000);
-  const int reader = log.addReader();
-  SessionRunner runner(shortRun(2000), *findCondition("F"), 2, nullptr, presses, log);
-  runner.start();
+  LiveSession live(2000, "F", 2);
+  live.runner.start();
   std::atomic<bool> pressing{true};
   std::vector<double> accepted, refused;
   std::thread presser([&] {
     for (int n = 1; pressing; ++n) {
-      (presses.push(n) == PressOutcome::kAccepted ? accepted : refused).push_back(n);
+      (live.presses.push(n) == PressOutcome::kAccepted ? accepted : refused).push_back(n);
       std::this_thread::sleep_for(1ms);
     }
   });
   for (int cycle = 0; cycle < 8; ++cycle) {
     std::this_thread::sleep_for(40ms);
-    runner.pause();
+    live.runner.pause();
     std::this_thread::sleep_for(40ms);
-    ASSERT_TRUE(runner.resume());
+    ASSERT_TRUE(live.runner.resume());
   }
   pressing = false;
   presser.join();
-  const std::int64_t last = log.size();
-  ASSERT_TRUE(waitFor([&] { return log.size() >= last + 3; }));  // the last accepted ones land
-  runner.stop();
-  ASSERT_TRUE(runner.waitUntilDone(5s));
+  const std::int64_t last = live.log.size();
+  ASSERT_TRUE(waitFor([&] { return live.log.size() >= last + 3; }));  // the last accepted ones land
+  ASSERT_TRUE(live.stop());
   std::vector<PressEvent> pressLog;
-  readAll(log, reader, &pressLog);
+  live.records(&pressLog);
   std::vector<double> applied;
   for (const PressEvent& p : pressLog) applied.push_back(p.value);
   EXPECT_EQ(applied, accepted);  // in order, none lost, none twice
@@ -413,38 +427,33 @@ class Feeder {
 // marked stale and the session pauses after it, saying for how long there was none; resume is
 // refused until EMG flows again; every pause and resume is a note with its step.
 TEST(SessionRunner, StaleEmgMarksTheStepAndPausesWithItsAge) {
-  PressQueue presses;
-  SessionLog log(2000);
-  const int reader = log.addReader();
   LiveControl control("myo");
   Feeder feeder(control);
   std::this_thread::sleep_for(30ms);
-  SessionRunner runner(shortRun(2000), *findCondition("C"), 3, &control, presses, log);
-  runner.start();
-  ASSERT_TRUE(waitFor([&] { return log.size() >= 20; }));
+  LiveSession live(2000, "C", 3, &control);
+  ASSERT_TRUE(live.startAndAwait(20));
   feeder.streaming = false;
   const auto stalled = std::chrono::steady_clock::now();
-  ASSERT_TRUE(waitFor([&] { return runner.status().state == SessionState::kPaused; }, 2s));
+  ASSERT_TRUE(live.awaitState(SessionState::kPaused, 2s));
   const double pausedAfterS =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - stalled).count();
   EXPECT_LT(pausedAfterS, 0.4);  // the limit (0.15 s), a step and a poll, not the 1 s watchdog
-  const std::string reason = runner.status().pauseReason;
+  const std::string reason = live.runner.status().pauseReason;
   EXPECT_EQ(reason.rfind("no EMG for 0.1", 0), 0u) << reason;
   std::this_thread::sleep_for(200ms);
-  EXPECT_FALSE(runner.resume());  // still no EMG
-  EXPECT_EQ(runner.status().pauseReason.rfind("no EMG for 0.", 0), 0u);
+  EXPECT_FALSE(live.runner.resume());  // still no EMG
+  EXPECT_EQ(live.runner.status().pauseReason.rfind("no EMG for 0.", 0), 0u);
   feeder.streaming = true;
   std::this_thread::sleep_for(30ms);
-  EXPECT_TRUE(runner.resume());
-  ASSERT_TRUE(waitFor([&] { return runner.status().step >= 60; }));
-  runner.stop();
-  ASSERT_TRUE(runner.waitUntilDone(5s));
+  EXPECT_TRUE(live.runner.resume());
+  ASSERT_TRUE(waitFor([&] { return live.runner.status().step >= 60; }));
+  ASSERT_TRUE(live.stop());
 
   std::vector<std::int64_t> stale;
-  for (const StepRecord& r : readAll(log, reader))
+  for (const StepRecord& r : live.records())
     if (r.emgStale) stale.push_back(r.step);
   ASSERT_EQ(stale.size(), 1u) << "only the step that found the EMG too old";
-  const std::vector<SessionNote> notes = runner.takeNotes();
+  const std::vector<SessionNote> notes = live.runner.takeNotes();
   ASSERT_EQ(notes.size(), 3u);
   EXPECT_EQ(notes[0].note, "paused: " + reason);
   EXPECT_EQ(notes[0].step, stale[0] + 1);  // after the stale step, before the next
@@ -454,33 +463,27 @@ TEST(SessionRunner, StaleEmgMarksTheStepAndPausesWithItsAge) {
 }
 
 TEST(SessionRunner, TheExperimentersPauseAndResumeAreNoted) {
-  PressQueue presses;
-  SessionLog log(60);
-  SessionRunner runner(shortRun(60), *findCondition("simCF"), 5, nullptr, presses, log);
-  runner.start();
-  ASSERT_TRUE(waitFor([&] { return log.size() >= 10; }));
-  runner.pause();
-  const std::int64_t at = runner.status().step;
-  EXPECT_TRUE(runner.resume());
-  ASSERT_TRUE(runner.waitUntilDone(20s));
-  const std::vector<SessionNote> notes = runner.takeNotes();
+  LiveSession live(60, "simCF", 5);
+  ASSERT_TRUE(live.startAndAwait(10));
+  live.runner.pause();
+  const std::int64_t at = live.runner.status().step;
+  EXPECT_TRUE(live.runner.resume());
+  ASSERT_TRUE(live.runner.waitUntilDone(20s));
+  const std::vector<SessionNote> notes = live.runner.takeNotes();
   ASSERT_EQ(notes.size(), 2u);
   EXPECT_EQ(notes[0].note, "paused by the experimenter");
   EXPECT_EQ(notes[1].note, "resumed");
   EXPECT_EQ(notes[0].step, at);
   EXPECT_EQ(notes[1].step, at);
-  EXPECT_TRUE(runner.takeNotes().empty());  // each note is taken once
+  EXPECT_TRUE(live.runner.takeNotes().empty());  // each note is taken once
 }
 
 TEST(SessionRunner, SourcesWithoutSampleTimesAreNeverStale) {
-  PressQueue presses;
-  SessionLog log(40);
-  const int reader = log.addReader();
-  SessionRunner runner(shortRun(40), *findCondition("simCF"), 5, nullptr, presses, log);
-  runner.start();
-  ASSERT_TRUE(runner.waitUntilDone(20s));
-  EXPECT_EQ(runner.status().state, SessionState::kFinished);
-  for (const StepRecord& r : readAll(log, reader)) EXPECT_FALSE(r.emgStale);
+  LiveSession live(40, "simCF", 5);
+  live.runner.start();
+  ASSERT_TRUE(live.runner.waitUntilDone(20s));
+  EXPECT_EQ(live.runner.status().state, SessionState::kFinished);
+  for (const StepRecord& r : live.records()) EXPECT_FALSE(r.emgStale);
 }
 
 // Divergence ends the session, naming the step and the value, and the step is not logged:
@@ -489,18 +492,16 @@ TEST(SessionRunner, ANonFiniteAgentValueEndsTheSessionAsDiverged) {
   Parameters p = shortRun(1000);
   p.set("alphaV", "100");
   p.set("stepMs", "1");
-  PressQueue presses;
-  SessionLog log(1000);
-  SessionRunner runner(p, *findCondition("simCF"), 9, nullptr, presses, log);
-  runner.start();
-  ASSERT_TRUE(runner.waitUntilDone(20s));
-  const SessionStatus s = runner.status();
+  LiveSession live(p, "simCF", 9);
+  live.runner.start();
+  ASSERT_TRUE(live.runner.waitUntilDone(20s));
+  const SessionStatus s = live.runner.status();
   EXPECT_EQ(s.state, SessionState::kFailed);
   EXPECT_TRUE(s.diverged);
   // the diverged step is logged, the last (Run::divergence), and the reason names it
-  EXPECT_EQ(s.error.rfind("diverged at step " + std::to_string(log.size() - 1) + " (", 0), 0u)
+  EXPECT_EQ(s.error.rfind("diverged at step " + std::to_string(live.log.size() - 1) + " (", 0), 0u)
       << s.error;
-  EXPECT_LT(log.size(), 1000);
+  EXPECT_LT(live.log.size(), 1000);
 }
 
 TEST(SessionRunner, HumanControlWithoutASourceIsRefused) {

@@ -79,20 +79,23 @@ TEST(Quantile, MatchesGeometricType7ReferenceOnRandomSamples) {
   }
 }
 
-TEST(Quantile, EmptySampleThrows) {
-  EXPECT_THROW(quantile({}, 0.5), std::invalid_argument);
+TEST(Quantile, EmptySampleThrows) { EXPECT_THROW(quantile({}, 0.5), std::invalid_argument); }
+
+// Every field of `s` against `expected` (worked out by hand): n exactly, the rest to 4 ulps.
+void expectSummary(const Summary& s, const Summary& expected) {
+  EXPECT_EQ(s.n, expected.n);
+  EXPECT_DOUBLE_EQ(s.min, expected.min);
+  EXPECT_DOUBLE_EQ(s.q1, expected.q1);
+  EXPECT_DOUBLE_EQ(s.median, expected.median);
+  EXPECT_DOUBLE_EQ(s.q3, expected.q3);
+  EXPECT_DOUBLE_EQ(s.max, expected.max);
+  EXPECT_DOUBLE_EQ(s.mean, expected.mean);
 }
 
 TEST(Summarize, FillsEveryField) {
   // sorted: 1 1 3 4 5; q1 at rank 1 -> 1, median 3, q3 at rank 3 -> 4, mean 14/5
-  const Summary s = summarize({3, 1, 4, 1, 5});
-  EXPECT_EQ(s.n, 5);
-  EXPECT_DOUBLE_EQ(s.min, 1.0);
-  EXPECT_DOUBLE_EQ(s.q1, 1.0);
-  EXPECT_DOUBLE_EQ(s.median, 3.0);
-  EXPECT_DOUBLE_EQ(s.q3, 4.0);
-  EXPECT_DOUBLE_EQ(s.max, 5.0);
-  EXPECT_DOUBLE_EQ(s.mean, 2.8);
+  // n, min, q1, median, q3, max, mean
+  expectSummary(summarize({3, 1, 4, 1, 5}), {5, 1.0, 1.0, 3.0, 4.0, 5.0, 2.8});
 }
 
 TEST(Summarize, EvenSampleQuartilesInterpolate) {
@@ -103,16 +106,7 @@ TEST(Summarize, EvenSampleQuartilesInterpolate) {
   EXPECT_DOUBLE_EQ(s.mean, 25.0);
 }
 
-TEST(Summarize, EmptySampleIsAllZero) {
-  const Summary s = summarize({});
-  EXPECT_EQ(s.n, 0);
-  EXPECT_EQ(s.min, 0.0);
-  EXPECT_EQ(s.q1, 0.0);
-  EXPECT_EQ(s.median, 0.0);
-  EXPECT_EQ(s.q3, 0.0);
-  EXPECT_EQ(s.max, 0.0);
-  EXPECT_EQ(s.mean, 0.0);
-}
+TEST(Summarize, EmptySampleIsAllZero) { expectSummary(summarize({}), Summary{}); }
 
 }  // namespace
 }  // namespace acrl

@@ -4,6 +4,7 @@
 #include <QFile>
 #include <QSignalSpy>
 #include <QtTest>
+#include <optional>
 
 #include "ui/arm_view/arm_view.h"
 
@@ -36,6 +37,23 @@ std::vector<std::pair<QString, int>> threads() {
   return out;
 }
 
+// An arm view of the given size on screen, and a spy on the frames it shows from then on.
+struct ShownView {
+  ShownView(int width, int height) : view(ArmModel::nao()) {
+    view.resize(width, height);
+    view.show();
+    shown.emplace(&view, &ui::ArmView::frameShown);
+  }
+  // sets `scene`; false unless a frame is shown within 5 s
+  bool showScene(const ArmScene& scene) {
+    view.setScene(scene);
+    return shown->wait(5000);
+  }
+
+  ui::ArmView view;
+  std::optional<QSignalSpy> shown;
+};
+
 }  // namespace
 
 class ArmViewTest : public QObject {
@@ -43,47 +61,36 @@ class ArmViewTest : public QObject {
 
  private slots:
   void showsAFrameOfTheArms() {
-    ui::ArmView view(ArmModel::nao());
-    view.resize(320, 240);
-    view.show();
-    QSignalSpy shown(&view, &ui::ArmView::frameShown);
-    view.setScene({0.6, 1.0, 1.0, 0.05, std::nullopt, std::nullopt});
-    QVERIFY(shown.wait(5000));
-    const QImage frame = view.lastFrame();
-    QCOMPARE(frame.size(), QSize(320, 240) * view.devicePixelRatioF());
+    ShownView v(320, 240);
+    QVERIFY(v.showScene({0.6, 1.0, 1.0, 0.05, std::nullopt, std::nullopt}));
+    const QImage frame = v.view.lastFrame();
+    QCOMPARE(frame.size(), QSize(320, 240) * v.view.devicePixelRatioF());
     QVERIFY(learnerPixels(frame) > 200);
     // the widget paints it: a grab is not one flat colour
-    const QImage grabbed = view.grab().toImage();
+    const QImage grabbed = v.view.grab().toImage();
     QVERIFY(learnerPixels(grabbed) > 200);
   }
 
   void followsTheWidgetSize() {
-    ui::ArmView view(ArmModel::nao());
-    view.resize(200, 150);
-    view.show();
-    QSignalSpy shown(&view, &ui::ArmView::frameShown);
-    view.setScene({0.3, 0.3, 0.3, 0.05, std::nullopt, std::nullopt});
-    QVERIFY(shown.wait(5000));
-    view.resize(400, 300);
-    QTRY_COMPARE_WITH_TIMEOUT(view.lastFrame().size(), QSize(400, 300) * view.devicePixelRatioF(),
-                              5000);
+    ShownView v(200, 150);
+    QVERIFY(v.showScene({0.3, 0.3, 0.3, 0.05, std::nullopt, std::nullopt}));
+    v.view.resize(400, 300);
+    QTRY_COMPARE_WITH_TIMEOUT(v.view.lastFrame().size(),
+                              QSize(400, 300) * v.view.devicePixelRatioF(), 5000);
   }
 
   void rendersAtMostThirtyFramesASecond() {
-    ui::ArmView view(ArmModel::nao());
-    view.resize(160, 120);
-    view.show();
-    QSignalSpy shown(&view, &ui::ArmView::frameShown);
+    ShownView v(160, 120);
     QElapsedTimer clock;
     clock.start();
     // change the scene far faster than 30 Hz for one second
     while (clock.elapsed() < 1000) {
-      view.setScene(
+      v.view.setScene(
           {0.3 + 0.001 * (clock.elapsed() % 1000), 0.5, 0.5, 0.05, std::nullopt, std::nullopt});
       QTest::qWait(2);
     }
-    QVERIFY(shown.count() >= 5);
-    QVERIFY(shown.count() <= 32);  // one frame per 33 ms timer tick at most
+    QVERIFY(v.shown->count() >= 5);
+    QVERIFY(v.shown->count() <= 32);  // one frame per 33 ms timer tick at most
   }
 
   void rendererYieldsToTheStepThread() {
@@ -91,12 +98,8 @@ class ArmViewTest : public QObject {
     // nice 10, so that neither competes with the session's step thread as an equal
     const bool presetByUser =
         qEnvironmentVariableIsSet("LP_NUM_THREADS") && qgetenv("LP_NUM_THREADS") != "1";
-    ui::ArmView view(ArmModel::nao());
-    view.resize(160, 120);
-    view.show();
-    QSignalSpy shown(&view, &ui::ArmView::frameShown);
-    view.setScene({0.3, 0.5, 0.5, 0.05, std::nullopt, std::nullopt});
-    QVERIFY(shown.wait(5000));
+    ShownView v(160, 120);
+    QVERIFY(v.showScene({0.3, 0.5, 0.5, 0.05, std::nullopt, std::nullopt}));
     if (presetByUser) QSKIP("LP_NUM_THREADS was set before the test");
     QCOMPARE(qgetenv("LP_NUM_THREADS"), QByteArray("1"));
     int rasterisers = 0, renderThreads = 0;
@@ -111,14 +114,10 @@ class ArmViewTest : public QObject {
   }
 
   void aStillSceneIsNotRedrawn() {
-    ui::ArmView view(ArmModel::nao());
-    view.resize(160, 120);
-    view.show();
-    QSignalSpy shown(&view, &ui::ArmView::frameShown);
-    view.setScene({0.3, 0.5, 0.5, 0.05, std::nullopt, std::nullopt});
-    QVERIFY(shown.wait(5000));
+    ShownView v(160, 120);
+    QVERIFY(v.showScene({0.3, 0.5, 0.5, 0.05, std::nullopt, std::nullopt}));
     QTest::qWait(300);
-    QCOMPARE(shown.count(), 1);
+    QCOMPARE(v.shown->count(), 1);
   }
 };
 

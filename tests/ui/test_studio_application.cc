@@ -37,6 +37,19 @@ void answerNextBox(const QString& answer, std::function<void(QMessageBox&)> insp
   });
 }
 
+// Answers the next message box OK, keeping its text in `text`.
+void keepNextBoxText(QString& text) {
+  answerNextBox("OK", [&text](QMessageBox& box) { text = box.text(); });
+}
+
+// Starts an application with `o`; true when the start fails. The message box it shows is
+// answered OK, its text kept in `shown`.
+bool refusesToStart(const ui::StudioOptions& o, QString& shown) {
+  keepNextBoxText(shown);
+  ui::StudioApplication app(o);
+  return !app.start();
+}
+
 QString storeLabelText(ui::MainWindow& window) {
   for (QLabel* l : window.statusBar()->findChildren<QLabel*>())
     if (l->text().startsWith("Saved") || l->text().startsWith("NOT SAVING")) return l->text();
@@ -185,9 +198,7 @@ class StudioApplicationTest : public QObject {
     ui::StudioOptions o = options();
     o.paramsFile = m_dir.filePath("missing-params.txt");
     QString shown;
-    answerNextBox("OK", [&](QMessageBox& box) { shown = box.text(); });
-    ui::StudioApplication app(o);
-    QVERIFY(!app.start());
+    QVERIFY(refusesToStart(o, shown));
     QVERIFY2(shown.contains("missing-params.txt"), qPrintable(shown));
   }
 
@@ -198,7 +209,7 @@ class StudioApplicationTest : public QObject {
         ui::parseStudioCommandLine({"acrl-studio", "--database", same, "--consent", same});
     QVERIFY(line.error.contains("consent records need a file of their own"));
     QString shown;
-    answerNextBox("OK", [&](QMessageBox& box) { shown = box.text(); });
+    keepNextBoxText(shown);
     QCOMPARE(ui::refuseCommandLine(line.error), 2);
     QVERIFY2(shown.contains("consent records need a file of their own"), qPrintable(shown));
   }
@@ -228,9 +239,7 @@ class StudioApplicationTest : public QObject {
     ui::StudioOptions o = options();
     o.parameterSets = {"steps=-5"};
     QString shown;
-    answerNextBox("OK", [&](QMessageBox& box) { shown = box.text(); });
-    ui::StudioApplication app(o);
-    QVERIFY(!app.start());
+    QVERIFY(refusesToStart(o, shown));
     QVERIFY2(shown.contains("steps"), qPrintable(shown));
   }
 
