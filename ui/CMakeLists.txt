@@ -61,12 +61,15 @@ add_library(acrl_ui_study STATIC study/consent_dialog.cc study/study_runner.cc s
             study/simulated_runs.cc)
 target_link_libraries(acrl_ui_study PUBLIC acrl_ui_main_window acrl_store Qt6::Widgets Qt6::Concurrent)
 
-# the paper's Figures 1-6 as QCustomPlot figures, and their PNG/PDF export: the report
-# (acrl-cli report) draws them offscreen, the review window on screen
+# the paper's Figures 1-6 as QCustomPlot figures fitted to their size, their one list, their
+# PNG/PDF/SVG export, the card that shows one in a window, and the check of their layout: the
+# report (acrl-cli report) draws them offscreen, the review window on screen
+find_package(Qt6 REQUIRED COMPONENTS Svg)
 add_library(acrl_ui_figures STATIC figures/figure_style.cc figures/study_figures.cc
-            figures/figure_export.cc)
-target_link_libraries(acrl_ui_figures PUBLIC acrl_options acrl_analysis acrl_ui_plot_style Qt6::Widgets Qt6::PrintSupport
-                      QCustomPlotQt6::QCustomPlotQt6)
+            figures/figure_export.cc figures/figure_list.cc figures/figure_card.cc
+            figures/figure_layout.cc)
+target_link_libraries(acrl_ui_figures PUBLIC acrl_options acrl_analysis acrl_ui_plot_style
+                      Qt6::Widgets Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6)
 
 # offline review of a study database: runs with their metrics, and the replay of one run
 add_library(acrl_ui_review STATIC review/review_window.cc)

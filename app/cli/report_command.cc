@@ -21,7 +21,7 @@
 #include "core/io/text_file.h"
 #include "core/store/study_database.h"
 #include "ui/figures/figure_export.h"
-#include "ui/figures/study_figures.h"
+#include "ui/figures/figure_list.h"
 
 namespace acrl::cli {
 namespace {
@@ -72,40 +72,6 @@ ReportOptions parseReportOptions(const Arguments& a) {
   return o;
 }
 
-// One figure of the report: its file stem, title, and how it is drawn.
-struct Figure {
-  const char* stem;
-  const char* title;
-  std::function<void(QCustomPlot&)> draw;
-};
-
-std::vector<Figure> reportFigures(const analysis::StudyData& data) {
-  using analysis::Measure;
-  using ui::StudyFigures;
-  return {
-      {"fig1_mae_over_time", "MAE over time",
-       [&](QCustomPlot& p) { StudyFigures::maeOverTime(p, analysis::maeOverTime(data)); }},
-      {"fig2_emg_window", "EMG over one window",
-       [&](QCustomPlot& p) { StudyFigures::emgWindow(p, analysis::emgWindow(data)); }},
-      {"fig3_feedback_timing", "Feedback timing",
-       [&](QCustomPlot& p) { StudyFigures::feedbackTiming(p, analysis::feedbackTiming(data)); }},
-      {"fig4_mae_by_condition", "MAE by condition",
-       [&](QCustomPlot& p) {
-         StudyFigures::maeByCondition(p, analysis::measureByCondition(data, Measure::kMae));
-       }},
-      {"fig5_emg_error", "EMG error by condition",
-       [&](QCustomPlot& p) {
-         StudyFigures::emgErrorByCondition(p,
-                                           analysis::measureByCondition(data, Measure::kEmgError));
-       }},
-      {"fig6_feedback_count", "Feedback count by condition",
-       [&](QCustomPlot& p) {
-         StudyFigures::feedbackCountByCondition(
-             p, analysis::measureByCondition(data, Measure::kFeedbackCount));
-       }},
-  };
-}
-
 std::int64_t selectStudy(const store::StudyDatabase& db, const std::string& name) {
   const std::vector<store::StudyRow> studies = db.studies();
   if (studies.empty()) throw analysis::AnalysisError(db.path() + ": holds no study");
@@ -139,14 +105,14 @@ int writeReport(const ReportOptions& o) {
     runs = total;
     bar.update(done, total + kSteps);
   });
-  const std::vector<Figure> figures = reportFigures(data);
+  const std::vector<ui::StudyFigure> figures = ui::studyFigures(data);
   OutputFolder out(o.out, o.force, "acrl-cli report");  // swapped in once every file is written
 
   std::vector<analysis::FigureFile> files;
   QCustomPlot plot;
   plot.resize(ui::kFigureWidth, ui::kFigureHeight);
   int done = runs;
-  for (const Figure& f : figures) {
+  for (const ui::StudyFigure& f : figures) {
     f.draw(plot);
     const std::string png = std::string(f.stem) + ".png", pdf = std::string(f.stem) + ".pdf";
     ui::savePng(plot, out.dir() / png);

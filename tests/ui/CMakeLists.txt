@@ -20,6 +20,8 @@ acrl_add_qt_test(test_review_window acrl_ui_review)
 target_include_directories(test_review_window PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_review_window PRIVATE ACRL_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")
 acrl_add_qt_test(test_studio_application acrl_ui_application acrl_resources)
+# every study figure at the review's, the large dialog's and the report's sizes, in en, fr, de
+acrl_add_qt_test(test_figures_fit acrl_ui_figures acrl_ui_i18n acrl_cli_commands)
 
 # --help and --version with no display at all (no DISPLAY, no platform plugin chosen): they
 # print and exit 0

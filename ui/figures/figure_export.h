@@ -20,5 +20,11 @@ void savePng(QCustomPlot& plot, const std::filesystem::path& file);
 /// Renders `plot` to a vector PDF of kFigureWidth × kFigureHeight points, written as savePng()
 /// writes. Throws FileError.
 void savePdf(QCustomPlot& plot, const std::filesystem::path& file);
+/// Renders `plot` to an SVG drawing of kFigureWidth × kFigureHeight, written as savePng()
+/// writes. Throws FileError.
+void saveSvg(QCustomPlot& plot, const std::filesystem::path& file);
+/// savePng(), savePdf() or saveSvg() by the file's suffix (any case). Throws FileError, also
+/// for another suffix.
+void saveFigure(QCustomPlot& plot, const std::filesystem::path& file);
 
 }  // namespace acrl::ui

@@ -2,8 +2,11 @@
 
 #include <qcustomplot.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
+#include "ui/figures/figure_export.h"
 #include "ui/plot_style/axis_style.h"
 
 namespace acrl::ui::figure_style {
@@ -11,19 +14,37 @@ namespace {
 
 const QColor kAxisColour(110, 110, 110);
 const QColor kGridColour(228, 228, 228);
+// the property of a category axis holding its labels' whole wording
+constexpr const char* kCategoriesProperty = "acrlCategories";
 
-// Tableau 10, then hues spaced by the golden angle for studies with more participants.
-const std::array<QColor, 10> kParticipantPalette = {
-    QColor(31, 119, 180),  QColor(255, 127, 14), QColor(44, 160, 44),   QColor(214, 39, 40),
-    QColor(148, 103, 189), QColor(140, 86, 75),  QColor(227, 119, 194), QColor(127, 127, 127),
-    QColor(188, 189, 34),  QColor(23, 190, 207)};
+// Tableau 10 without its grey, then hues spaced by the golden angle for more participants.
+const std::array<QColor, 9> kParticipantPalette = {
+    QColor(31, 119, 180),  QColor(255, 127, 14),  QColor(44, 160, 44),
+    QColor(214, 39, 40),   QColor(148, 103, 189), QColor(140, 86, 75),
+    QColor(227, 119, 194), QColor(188, 189, 34),  QColor(23, 190, 207)};
+
+// Shortens `target`'s text to `fitted`, keeping the whole wording where the two differ.
+void keepFullText(QObject* target, const QString& full, const QString& fitted) {
+  target->setProperty(kFullTextProperty, fitted == full ? QVariant() : QVariant(full));
+}
+
+QString fullText(const QObject* target, const QString& shown) {
+  const QVariant full = target->property(kFullTextProperty);
+  return full.isValid() ? full.toString() : shown;
+}
 
 }  // namespace
 
-QFont font(double pointSize, bool bold) {
+double textScale(const QCustomPlot& plot) {
+  const double size = std::min(plot.width() / static_cast<double>(kFigureWidth),
+                               plot.height() / static_cast<double>(kFigureHeight));
+  return std::clamp(std::sqrt(std::max(size, 0.0)), 0.75, 1.0);
+}
+
+QFont font(const QCustomPlot& plot, double pointSize, bool bold) {
   QFont f(QStringLiteral("DejaVu Sans"));
   f.setStyleHint(QFont::SansSerif);
-  f.setPointSizeF(pointSize);
+  f.setPointSizeF(pointSize * textScale(plot));
   f.setBold(bold);
   return f;
 }
@@ -44,29 +65,90 @@ QColor participantColour(int index) {
   return QColor::fromHsv((index * 137) % 360, 190, 200);
 }
 
+QSize textSize(const QFont& font, const QString& text) {
+  return QFontMetrics(font).boundingRect(QRect(0, 0, 100000, 100000), Qt::AlignLeft, text).size();
+}
+
+QString fitText(const QString& text, const QFont& font, int width, int maxLines) {
+  const QFontMetrics metrics(font);
+  if (metrics.horizontalAdvance(text) <= width) return text;
+  QStringList lines;
+  QString line;
+  for (const QString& word : text.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+    const QString longer = line.isEmpty() ? word : line + QLatin1Char(' ') + word;
+    if (!line.isEmpty() && metrics.horizontalAdvance(longer) > width &&
+        lines.size() + 1 < maxLines) {
+      lines << line;
+      line = word;
+    } else {
+      line = longer;
+    }
+  }
+  lines << line;
+  for (QString& l : lines) l = metrics.elidedText(l, Qt::ElideRight, width);
+  return lines.join(QLatin1Char('\n'));
+}
+
 QCPAxisRect* setUpPlot(QCustomPlot& plot, const QString& title) {
   plot.clearPlottables();
   plot.clearItems();
   plot.plotLayout()->clear();
+  plot.plotLayout()->simplify();
   plot.setBackground(Qt::white);
   plot.setAutoAddPlottableToLegend(false);  // each figure fills its own legend
-  plot.plotLayout()->setMargins(QMargins(6, 4, 10, 6));
-  plot.plotLayout()->addElement(0, 0, new QCPTextElement(&plot, title, font(kTitlePt, true)));
+  plot.plotLayout()->setMargins(QMargins(6, 4, 10, 8));
+  auto* heading = new QCPTextElement(&plot, title, font(plot, kTitlePt, true));
+  heading->setProperty(kFullTextProperty, title);
+  plot.plotLayout()->addElement(0, 0, heading);
   auto* rect = new QCPAxisRect(&plot);
   plot.plotLayout()->addElement(1, 0, rect);
-  plot.plotLayout()->setRowStretchFactor(0, 0.01);
+  // the legend under the plot, between two stretches that keep it at its own width
+  auto* row = new QCPLayoutGrid;
+  plot.plotLayout()->addElement(2, 0, row);
+  auto* legend = new QCPLegend;
+  row->addElement(0, 0, new QCPLayoutElement(&plot));
+  row->addElement(0, 1, legend);
+  row->addElement(0, 2, new QCPLayoutElement(&plot));
+  row->setColumnStretchFactors({1.0, 0.001, 1.0});
+  row->setColumnSpacing(0);
+  legend->setLayer(QStringLiteral("legend"));
+  legend->setFont(font(plot, kTickPt));
+  legend->setBrush(Qt::NoBrush);
+  legend->setBorderPen(Qt::NoPen);
+  const double scale = textScale(plot);
+  legend->setIconSize(static_cast<int>(22 * scale), static_cast<int>(10 * scale));
+  legend->setMargins(QMargins(2, 1, 2, 1));
+  legend->setRowSpacing(0);
+  legend->setColumnSpacing(static_cast<int>(12 * scale));
+  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, false);
+  plot.plotLayout()->setRowStretchFactors({0.001, 1.0, 0.001});
   return rect;
 }
 
+QCPLegend* legendOf(QCustomPlot& plot) {
+  for (QCPLayoutElement* e : plot.plotLayout()->elements(true))
+    if (auto* legend = qobject_cast<QCPLegend*>(e)) return legend;
+  return nullptr;
+}
+
 void styleAxis(QCPAxis* axis, const QString& label) {
+  const QCustomPlot& plot = *axis->parentPlot();
   AxisStyle style;
-  style.tickFont = font(kTickPt);
-  style.labelFont = font(kLabelPt);
+  style.tickFont = font(plot, kTickPt);
+  style.labelFont = font(plot, kLabelPt);
   style.axisColour = kAxisColour;
   style.gridColour = style.zeroLineColour = kGridColour;
   style.tickLengthPx = 5;
   ui::styleAxis(axis, style);
   axis->setLabel(label);
+  axis->setProperty(kFullTextProperty, label);
+}
+
+void setCategoryTicks(QCPAxis* axis, const QStringList& labels) {
+  axis->setProperty(kCategoriesProperty, labels);
+  QSharedPointer<QCPAxisTickerText> ticker(new QCPAxisTickerText);
+  for (int i = 0; i < labels.size(); ++i) ticker->addTick(i + 1, labels[i]);
+  axis->setTicker(ticker);
 }
 
 QCPGraph* addLine(QCPAxisRect* rect, const QString& name, const QColor& colour, double widthPx,
@@ -82,38 +164,102 @@ QCPGraph* addLine(QCPAxisRect* rect, const QString& name, const QColor& colour, 
 
 namespace {
 
-QCPLegend* styledLegend() {
-  auto* legend = new QCPLegend;
-  legend->setFont(font(kTickPt));
-  legend->setBrush(QColor(255, 255, 255, 220));
-  legend->setBorderPen(QPen(kGridColour));
-  legend->setIconSize(22, 10);
-  legend->setMargins(QMargins(5, 3, 5, 3));
-  legend->setRowSpacing(0);
-  return legend;
+// The title on at most two lines of the plot's width.
+void fitTitle(QCustomPlot& plot) {
+  auto* title = qobject_cast<QCPTextElement*>(plot.plotLayout()->element(0, 0));
+  if (!title) return;
+  const QString full = fullText(title, title->text());
+  const int room = plot.width() - 24;
+  const QString fitted = fitText(full, title->font(), room, 2);
+  title->setText(fitted);
+  keepFullText(title, full, fitted);
+}
+
+// The width a legend entry takes, as QCPPlottableLegendItem lays it out.
+int entryWidth(const QCPLegend& legend, const QCPAbstractLegendItem& item, const QString& name) {
+  return legend.iconSize().width() + legend.iconTextPadding() +
+         textSize(item.font(), name).width() + item.margins().left() + item.margins().right();
+}
+
+// As many legend columns as the width takes; an entry wider than the whole row is elided.
+void fitLegend(QCustomPlot& plot) {
+  QCPLegend* legend = legendOf(plot);
+  if (!legend) return;
+  int n = legend->itemCount();
+  legend->setVisible(n > 0);
+  const QMargins m = legend->margins();
+  const int room = plot.width() - 24 - m.left() - m.right();
+  QVector<int> widths;
+  for (int i = 0; i < n; ++i) {
+    auto* item = qobject_cast<QCPPlottableLegendItem*>(legend->item(i));
+    if (!item) continue;
+    QCPAbstractPlottable* p = item->plottable();
+    const QString full = fullText(p, p->name());
+    const int extra = entryWidth(*legend, *item, QString());
+    p->setName(QFontMetrics(item->font()).elidedText(full, Qt::ElideRight, room - extra - 2));
+    keepFullText(p, full, p->name());
+    widths.push_back(entryWidth(*legend, *item, p->name()));
+  }
+  n = widths.size();
+  int columns = std::max(n, 1);
+  for (; columns > 1; --columns) {
+    QVector<int> column(columns, 0);
+    for (int i = 0; i < n; ++i) column[i % columns] = std::max(column[i % columns], widths[i]);
+    int total = legend->columnSpacing() * (columns - 1);
+    for (int w : column) total += w;
+    if (total <= room) break;
+  }
+  legend->setWrap(columns);
+  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+}
+
+// Category labels: wrapped at spaces to their slot, else turned 45° so that none collide.
+void fitCategories(QCPAxis* axis) {
+  const QStringList labels = axis->property(kCategoriesProperty).toStringList();
+  auto ticker = axis->ticker().dynamicCast<QCPAxisTickerText>();
+  if (labels.isEmpty() || !ticker) return;
+  const int slot = static_cast<int>(std::abs(axis->coordToPixel(2.0) - axis->coordToPixel(1.0)));
+  const QFont& f = axis->tickLabelFont();
+  QStringList fitted;
+  bool fits = true;
+  for (const QString& label : labels) {
+    fitted << fitText(label, f, slot - 8, 2);
+    fits = fits && !fitted.back().contains(QChar(0x2026)) &&
+           textSize(f, fitted.back()).width() <= slot - 8;
+  }
+  ticker->clear();
+  for (int i = 0; i < labels.size(); ++i) ticker->addTick(i + 1, fits ? fitted[i] : labels[i]);
+  axis->setTickLabelRotation(fits ? 0.0 : -45.0);
+}
+
+// Axis labels on at most two lines of their axis's length.
+void fitAxes(QCustomPlot& plot) {
+  for (QCPAxisRect* rect : plot.axisRects())
+    for (QCPAxis* axis : rect->axes()) {
+      if (!axis->visible()) continue;
+      fitCategories(axis);
+      const QString full = fullText(axis, axis->label());
+      if (full.isEmpty()) continue;
+      const bool across = axis->orientation() == Qt::Horizontal;
+      const int room = (across ? rect->width() : rect->height()) - 6;
+      const QString fitted = fitText(full, axis->labelFont(), room, 2);
+      axis->setLabel(fitted);
+      keepFullText(axis, full, fitted);
+    }
 }
 
 }  // namespace
 
-QCPLegend* addInsetLegend(QCPAxisRect* rect, Qt::Alignment corner) {
-  QCPLegend* legend = styledLegend();
-  rect->insetLayout()->addElement(legend, corner);
-  legend->setLayer(QStringLiteral("legend"));
-  return legend;
-}
-
-QCPLegend* addSideLegend(QCustomPlot& plot) {
-  // the legend on top of an empty stretch, so that its entries stay together
-  auto* side = new QCPLayoutGrid;
-  plot.plotLayout()->addElement(1, 1, side);
-  plot.plotLayout()->setColumnStretchFactor(1, 0.001);
-  QCPLegend* legend = styledLegend();
-  side->addElement(0, 0, legend);
-  side->addElement(1, 0, new QCPLayoutElement(&plot));
-  side->setRowStretchFactor(0, 0.001);
-  side->setRowSpacing(0);
-  legend->setLayer(QStringLiteral("legend"));
-  return legend;
+void finish(QCustomPlot& plot) {
+  plot.setViewport(plot.rect());  // a hidden plot has had no resize event to set it
+  fitTitle(plot);
+  fitLegend(plot);
+  // each fit changes the margins the others measure against: twice settles them
+  for (int pass = 0; pass < 2; ++pass) {
+    plot.replot();
+    fitAxes(plot);
+  }
+  plot.replot();
 }
 
 }  // namespace acrl::ui::figure_style

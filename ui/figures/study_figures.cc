@@ -46,6 +46,21 @@ QCPGraph* addPoints(QCPAxisRect* rect, const QString& name, const QColor& colour
   return graph;
 }
 
+// Each participant's entry, or one for all of them where there are too many to list.
+void addParticipantEntries(QCPLegend* legend, const QVector<QCPGraph*>& graphs) {
+  if (graphs.size() <= style::kMaxParticipantEntries) {
+    for (QCPGraph* g : graphs) addToLegend(legend, g);
+    return;
+  }
+  // an empty graph drawn like the first participant's, to stand for them all
+  QCPGraph* all = style::addLine(
+      graphs.front()->keyAxis()->axisRect(),
+      StudyFigures::tr("%n participants, a colour each", "", static_cast<int>(graphs.size())),
+      graphs.front()->pen().color(), graphs.front()->pen().widthF());
+  all->setScatterStyle(graphs.front()->scatterStyle());
+  addToLegend(legend, all);
+}
+
 }  // namespace
 
 void StudyFigures::maeOverTime(QCustomPlot& plot, const analysis::MaeOverTime& data) {
@@ -53,7 +68,7 @@ void StudyFigures::maeOverTime(QCustomPlot& plot, const analysis::MaeOverTime& d
   style::styleAxis(rect->axis(QCPAxis::atBottom),
                    tr("window (%1 steps each)").arg(data.windowSteps));
   style::styleAxis(rect->axis(QCPAxis::atLeft), tr("MAE per window (rad), mean ± SD"));
-  QCPLegend* legend = style::addInsetLegend(rect);
+  QCPLegend* legend = style::legendOf(plot);
   std::size_t windows = 0;
   double top = data.thresholdRad;
   for (const analysis::MaeSeries& s : data.series) {
@@ -88,25 +103,31 @@ void StudyFigures::maeOverTime(QCustomPlot& plot, const analysis::MaeOverTime& d
   rect->axis(QCPAxis::atBottom)->setTicker(whole);
   rect->axis(QCPAxis::atBottom)->setRange(0.5, right);
   rect->axis(QCPAxis::atLeft)->setRange(0.0, top * 1.1);
+  style::finish(plot);
 }
 
 void StudyFigures::emgWindow(QCustomPlot& plot, const analysis::EmgWindow& data) {
   QCPAxisRect* rect = style::setUpPlot(plot, tr("EMG over one window"));
   style::styleAxis(rect->axis(QCPAxis::atBottom), tr("position k in the window (steps)"));
   style::styleAxis(rect->axis(QCPAxis::atLeft), tr("EMG (0–1), mean over the run's windows"));
-  QCPLegend* legend = style::addSideLegend(plot);
-  for (const analysis::EmgCurve& c : data.curves) {
-    const QColor colour =
-        c.participant >= 0 ? style::participantColour(c.participant) : QColor(120, 70, 170);
-    QCPGraph* g = style::addLine(rect, QString::fromStdString(c.label), colour, 1.5);
+  QCPLegend* legend = style::legendOf(plot);
+  QVector<QCPGraph*> curves;
+  for (std::size_t i = 0; i < data.curves.size(); ++i) {
+    const analysis::EmgCurve& c = data.curves[i];
+    // simulated curves (no participant) take the palette by their place, so none share one
+    const int index = c.participant >= 0 ? c.participant : static_cast<int>(i);
+    QCPGraph* g =
+        style::addLine(rect, QString::fromStdString(c.label), style::participantColour(index), 1.5);
     g->setData(positions(c.emg.size()), toVector(c.emg), true);
-    addToLegend(legend, g);
+    curves.push_back(g);
   }
+  addParticipantEntries(legend, curves);
   QCPGraph* ideal = style::addLine(rect, tr("ideal EMG"), Qt::black, 2.5, Qt::DashLine);
   ideal->setData(positions(data.ideal.size()), toVector(data.ideal), true);
   addToLegend(legend, ideal);
   rect->axis(QCPAxis::atBottom)->setRange(0.0, static_cast<double>(data.ideal.size()));
   rect->axis(QCPAxis::atLeft)->setRange(-0.05, 1.1);
+  style::finish(plot);
 }
 
 void StudyFigures::feedbackTiming(QCustomPlot& plot, const analysis::FeedbackTiming& data) {
@@ -119,12 +140,12 @@ void StudyFigures::feedbackTiming(QCustomPlot& plot, const analysis::FeedbackTim
   style::styleAxis(y, tr("presses per run per %1-step bin").arg(data.binSteps));
   style::styleAxis(angle, tr("target angle (rad)"));
   angle->grid()->setVisible(false);
-  QCPLegend* legend = style::addInsetLegend(rect, Qt::AlignTop | Qt::AlignLeft);
+  QCPLegend* legend = style::legendOf(plot);
   double top = 1.0;
 
   if (!data.exampleCounts.empty()) {
     auto* bars = new QCPBars(x, y);
-    bars->setName(tr("example run: %1 %2 (%3 presses)")
+    bars->setName(tr("example: %1 %2, %3 presses")
                       .arg(label(data.exampleCondition), QString::fromStdString(data.exampleLabel))
                       .arg(data.exampleTotal));
     const QColor colour = style::kExampleColour;
@@ -158,8 +179,9 @@ void StudyFigures::feedbackTiming(QCustomPlot& plot, const analysis::FeedbackTim
   addToLegend(legend, target);
 
   x->setRange(0.0, data.windowSteps);
-  y->setRange(0.0, top * 1.35);  // room for the legend above the bars
+  y->setRange(0.0, top * 1.08);
   angle->setRange(0.0, 1.6);
+  style::finish(plot);
 }
 
 void StudyFigures::maeByCondition(QCustomPlot& plot, const analysis::MeasureByCondition& data) {
@@ -185,9 +207,10 @@ void StudyFigures::boxFigure(QCustomPlot& plot, const analysis::MeasureByConditi
   style::styleAxis(x, tr("condition"));
   style::styleAxis(y, yLabel);
   x->grid()->setVisible(false);
-  QSharedPointer<QCPAxisTickerText> ticker(new QCPAxisTickerText);
-  x->setTicker(ticker);
-  QCPLegend* legend = style::addSideLegend(plot);
+  QStringList categories;
+  for (const ConditionBox& c : data.conditions) categories << label(c.condition);
+  style::setCategoryTicks(x, categories);
+  QCPLegend* legend = style::legendOf(plot);
 
   double low = 0.0, high = 0.0;
   bool first = true;
@@ -212,7 +235,6 @@ void StudyFigures::boxFigure(QCustomPlot& plot, const analysis::MeasureByConditi
   for (std::size_t i = 0; i < data.conditions.size(); ++i) {
     const ConditionBox& c = data.conditions[i];
     const double key = static_cast<double>(i + 1);
-    ticker->addTick(key, label(c.condition));
     const analysis::BoxStats& b = c.box;
     boxes->addData(key, b.lowerWhisker, b.q1, b.median, b.q3, b.upperWhisker, toVector(b.outliers));
     for (double v : {b.lowerWhisker, b.upperWhisker}) extend(v);
@@ -230,14 +252,17 @@ void StudyFigures::boxFigure(QCustomPlot& plot, const analysis::MeasureByConditi
       simValues.push_back(p.value);
     }
   }
+  QVector<QCPGraph*> lines;
+  const double dot = 8.0 * style::textScale(plot);
   for (std::size_t p = 0; p < data.participants.size(); ++p) {
     if (keys[p].isEmpty()) continue;
     const QColor colour = style::participantColour(static_cast<int>(p));
     QCPGraph* g = style::addLine(rect, QString::fromStdString(data.participants[p]), colour, 1.5);
-    g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, colour.darker(115), colour, 8));
+    g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, colour.darker(115), colour, dot));
     g->setData(keys[p], values[p], true);
-    addToLegend(legend, g);
+    lines.push_back(g);
   }
+  addParticipantEntries(legend, lines);
   if (!simKeys.isEmpty()) {
     QCPGraph* sim = addPoints(rect, tr("simulated run"), QColor(120, 120, 120, 170),
                               QCPScatterStyle::ssDisc, 5);
@@ -247,6 +272,7 @@ void StudyFigures::boxFigure(QCustomPlot& plot, const analysis::MeasureByConditi
   x->setRange(0.4, static_cast<double>(data.conditions.size()) + 0.6);
   const double margin = std::max(1e-3, 0.08 * (high - low));
   y->setRange(std::min(0.0, low - margin), high + margin);
+  style::finish(plot);
 }
 
 }  // namespace acrl::ui

@@ -1,0 +1,149 @@
+// The study figures read at every size they are shown at (a cell of the review's analyses grid
+// in a 1280×720 and a 1920×1080 window, the large dialog, the report's page) and in every
+// language: the layout check finds no cut, elided or overlapping text, no legend over the data
+// and no two legend entries of one colour. And the figure card opens large and saves whole files.
+#include <qcustomplot.h>
+
+#include <QDialog>
+#include <QPainter>
+#include <QTemporaryDir>
+#include <QToolButton>
+#include <QtTest>
+
+#include "app/cli/commands.h"
+#include "core/analysis/study_loader.h"
+#include "core/store/study_database.h"
+#include "ui/figures/figure_card.h"
+#include "ui/figures/figure_export.h"
+#include "ui/figures/figure_layout.h"
+#include "ui/figures/figure_list.h"
+#include "ui/i18n/translations.h"
+
+using namespace acrl;
+
+namespace {
+
+// A demo study as `acrl-cli demo-study` makes it: simulated participants through C, C+F and F,
+// and `seeds` runs each of sim(C+F) and sim(C).
+analysis::StudyData demoStudy(const QString& path, int participants, int seeds) {
+  const int made =
+      cli::demoStudyCommand({"--db", path.toStdString(), "--participants",
+                             std::to_string(participants), "--seeds", std::to_string(seeds)});
+  if (made != 0) throw std::runtime_error("acrl-cli demo-study failed");
+  const store::StudyDatabase db(path.toStdString(), store::StudyDatabase::OpenFor::kReading);
+  return analysis::loadStudy(db, db.studies().front().id);
+}
+
+// The sizes a figure is drawn at: a grid cell of the analyses pane (3 × 2 figures) in a
+// 1280×720 and a 1920×1080 window, the large dialog less its margins, the report's page.
+const QList<QSize> kSizes = {
+    QSize(410, 290), QSize(630, 470),
+    QSize(ui::FigureCard::kLargeWidth - 22, ui::FigureCard::kLargeHeight - 22),
+    QSize(ui::kFigureWidth, ui::kFigureHeight)};
+
+}  // namespace
+
+class FiguresFitTest : public QObject {
+  Q_OBJECT
+
+ private:
+  QTemporaryDir m_dir;
+  std::vector<ui::StudyFigure> m_three, m_one;
+
+  // Every problem of every figure of both studies at every size, each line naming where.
+  QStringList problems(const QString& language) {
+    QStringList out;
+    for (const auto* figures : {&m_three, &m_one})
+      for (const QSize& size : kSizes) {
+        const QString where = QStringLiteral("%1 %2p %3×%4")
+                                  .arg(language)
+                                  .arg(figures == &m_three ? 3 : 1)
+                                  .arg(size.width())
+                                  .arg(size.height());
+        QImage grid(size.width() * 3, size.height() * 2, QImage::Format_RGB32);
+        QPainter painter(&grid);
+        for (std::size_t i = 0; i < figures->size(); ++i) {
+          QCustomPlot plot;
+          plot.resize(size);
+          (*figures)[i].draw(plot);
+          plot.setViewport(plot.rect());  // as a shown plot's resize sets it
+          plot.replot();
+          for (const QString& p : ui::figureLayoutProblems(plot))
+            out << QStringLiteral("%1 %2: %3").arg(where, (*figures)[i].stem, p);
+          painter.drawPixmap(size.width() * static_cast<int>(i % 3),
+                             size.height() * static_cast<int>(i / 3), plot.toPixmap());
+        }
+        // ACRL_FIGURES_DIR=DIR keeps the six figures as the analyses grid shows them
+        if (const QString dir = qEnvironmentVariable("ACRL_FIGURES_DIR"); !dir.isEmpty())
+          grid.save(QStringLiteral("%1/%2.png").arg(dir, QString(where).replace(' ', '-')));
+      }
+    return out;
+  }
+
+  void checkLanguage(const QString& language) {
+    QVERIFY(ui::installTranslations(language));
+    const QStringList found = problems(language);
+    QVERIFY2(found.isEmpty(), qPrintable(QStringLiteral("%1 problems:\n").arg(found.size()) +
+                                         found.mid(0, 40).join(QLatin1Char('\n'))));
+  }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(m_dir.isValid());
+    m_three = ui::studyFigures(demoStudy(m_dir.filePath("three.sqlite"), 3, 10));
+    m_one = ui::studyFigures(demoStudy(m_dir.filePath("one.sqlite"), 1, 3));
+    QCOMPARE(m_three.size(), std::size_t{6});
+  }
+
+  // Translations stay installed, so English goes first and German, installed last, wins.
+  void everyFigureFitsInEnglish() { checkLanguage(QStringLiteral("en")); }
+  void everyFigureFitsInFrench() { checkLanguage(QStringLiteral("fr")); }
+  void everyFigureFitsInGerman() { checkLanguage(QStringLiteral("de")); }
+
+  void theCardSavesWholeFilesOnly() {
+    ui::FigureCard card;
+    card.resize(410, 290);
+    card.setFigure(m_three[3].draw, QStringLiteral("fig4"));
+    QVERIFY(!card.accessibleName().isEmpty());
+    const QDir dir(m_dir.path());
+    for (const char* suffix : {"png", "pdf", "svg", "SVG"}) {
+      const QString path = dir.filePath(QStringLiteral("fig4.%1").arg(suffix));
+      QVERIFY2(card.saveAs(path), qPrintable(card.lastError()));
+      QVERIFY(QFileInfo(path).size() > 1000);
+    }
+    QFile svg(dir.filePath("fig4.svg"));
+    QVERIFY(svg.open(QIODevice::ReadOnly));
+    QVERIFY(svg.readAll().contains("</svg>"));
+    QVERIFY(!card.saveAs(dir.filePath("fig4.bmp")));
+    QVERIFY(card.lastError().contains(".svg"));
+    QVERIFY(!card.saveAs(dir.filePath("missing/fig4.png")));
+    QVERIFY(!card.lastError().isEmpty());
+    QVERIFY(!QFileInfo::exists(dir.filePath("missing/fig4.png")));
+    QCOMPARE(QDir(m_dir.path()).entryList({"*.partial.*"}).size(), 0);
+  }
+
+  void theCardOpensLargeAndOffersItsActions() {
+    ui::FigureCard card;
+    card.setFigure(m_three[2].draw);
+    auto* button = card.findChild<QToolButton*>();
+    QVERIFY(button);
+    QVERIFY(!button->accessibleName().isEmpty());
+    QCOMPARE(card.contextMenuPolicy(), Qt::ActionsContextMenu);
+    QCOMPARE(card.actions().size(), 2);
+    card.show();
+    card.openLarge();
+    auto* dialog = card.findChild<QDialog*>();
+    QVERIFY(dialog);
+    QVERIFY(QTest::qWaitForWindowExposed(dialog));
+    auto* large = dialog->findChild<ui::FigureCard*>();
+    QVERIFY(large);
+    QTRY_VERIFY(large->plot()->width() > 1000);
+    QCOMPARE(large->actions().size(), 1);  // saving only
+    const QStringList found = ui::figureLayoutProblems(*large->plot());
+    QVERIFY2(found.isEmpty(), qPrintable(found.join(QLatin1Char('\n'))));
+    dialog->close();
+  }
+};
+
+QTEST_MAIN(FiguresFitTest)
+#include "test_figures_fit.moc"
