@@ -11,12 +11,14 @@
 #include <QtTest>
 
 #include "app/cli/commands.h"
+#include "core/analysis/figure_data.h"
 #include "core/analysis/study_loader.h"
 #include "core/store/study_database.h"
 #include "ui/figures/figure_card.h"
 #include "ui/figures/figure_export.h"
 #include "ui/figures/figure_layout.h"
 #include "ui/figures/figure_list.h"
+#include "ui/figures/study_figures.h"
 #include "ui/i18n/translations.h"
 
 using namespace acrl;
@@ -34,11 +36,12 @@ analysis::StudyData demoStudy(const QString& path, int participants, int seeds) 
   return analysis::loadStudy(db, db.studies().front().id);
 }
 
-// The sizes a figure is drawn at: a grid cell of the analyses pane (3 × 2 figures) in a
-// 1280×720 and a 1920×1080 window, the large dialog less its margins, the report's page.
+// The sizes a figure is drawn at: the smallest a figure card lets its plot be, a grid cell of the
+// analyses pane (3 × 2 figures) in a 1280×720 and a 1920×1080 window, the large dialog less its
+// margins, the report's page.
 const QList<QSize> kSizes = {
-    QSize(410, 290), QSize(630, 470),
-    QSize(ui::FigureCard::kLargeWidth - 22, ui::FigureCard::kLargeHeight - 22),
+    QSize(ui::FigureCard::kMinimumWidth, ui::FigureCard::kMinimumHeight), QSize(410, 290),
+    QSize(630, 470), QSize(ui::FigureCard::kLargeWidth - 22, ui::FigureCard::kLargeHeight - 22),
     QSize(ui::kFigureWidth, ui::kFigureHeight)};
 
 }  // namespace
@@ -99,6 +102,51 @@ class FiguresFitTest : public QObject {
   void everyFigureFitsInEnglish() { checkLanguage(QStringLiteral("en")); }
   void everyFigureFitsInFrench() { checkLanguage(QStringLiteral("fr")); }
   void everyFigureFitsInGerman() { checkLanguage(QStringLiteral("de")); }
+
+  // A batch folder has no participants: Fig. 2 then draws one curve per simulated condition,
+  // and each has its own colour.
+  void simulatedCurvesHaveTheirOwnColours() {
+    analysis::EmgWindow data;
+    data.ideal.assign(800, 0.0);
+    std::fill(data.ideal.begin() + 400, data.ideal.end(), 1.0);
+    for (const char* label : {"sim(C+F)", "sim(C)"})
+      data.curves.push_back({label, -1, 30, data.ideal});
+    QCustomPlot plot;
+    plot.resize(630, 470);
+    ui::StudyFigures::emgWindow(plot, data);
+    const QStringList found = ui::figureLayoutProblems(plot);
+    QVERIFY2(found.isEmpty(), qPrintable(found.join(QLatin1Char('\n'))));
+  }
+
+  // The check itself: what the figures used to show is found.
+  void theCheckFindsCutOverlappingAndCoveredThings() {
+    QCustomPlot plot;
+    plot.resize(410, 290);
+    plot.setViewport(plot.rect());
+    plot.legend->setVisible(true);  // inside the data area, top right
+    for (int g = 0; g < 2; ++g) {
+      plot.addGraph()->setName(QStringLiteral("series %1").arg(g));
+      plot.graph(g)->setPen(QPen(Qt::blue));  // both one colour
+      for (int i = 0; i <= 10; ++i) plot.graph(g)->addData(i, i);
+    }
+    plot.xAxis->setRange(0, 10);
+    plot.yAxis->setRange(0, 10);
+    plot.yAxis->setLabel(
+        QStringLiteral("a label far longer than the axis it belongs to, which is "
+                       "short, so that it runs off both ends of the plot"));
+    plot.xAxis->setLabel(QStringLiteral("shortened…"));
+    QSharedPointer<QCPAxisTickerText> ticker(new QCPAxisTickerText);
+    ticker->addTick(4.0, QStringLiteral("sim(C+F)"));
+    ticker->addTick(4.3, QStringLiteral("sim(C)"));
+    plot.xAxis->setTicker(ticker);
+    plot.replot();
+    const QString found = ui::figureLayoutProblems(plot).join(QLatin1Char('\n'));
+    for (const char* expected :
+         {"left axis label \"a label far", "is cut", "lies outside the plot",
+          "bottom axis tick label \"sim(C+F)\" overlaps bottom axis tick label \"sim(C)\"",
+          "the legend covers", "share one colour", "is elided and its whole text is kept nowhere"})
+      QVERIFY2(found.contains(QLatin1String(expected)), qPrintable(expected + ("\n" + found)));
+  }
 
   void theCardSavesWholeFilesOnly() {
     ui::FigureCard card;

@@ -39,7 +39,7 @@ FigureCard::FigureCard(QWidget* parent, bool canOpenLarge)
   addAction(m_save);
   setContextMenuPolicy(Qt::ActionsContextMenu);
   m_plot->setContextMenuPolicy(Qt::NoContextMenu);  // the card's menu serves the plot too
-  m_plot->setMinimumSize(200, 150);
+  m_plot->setMinimumSize(kMinimumWidth, kMinimumHeight);
   m_plot->installEventFilter(this);
 
   auto* menu = new QMenu(m_button);

@@ -18,6 +18,9 @@ class FigureCard : public QWidget {
 
  public:
   using Draw = FigureDraw;
+  /// The smallest the plot gets: smaller, the figure's text no longer fits.
+  static constexpr int kMinimumWidth = 360;
+  static constexpr int kMinimumHeight = 250;
   /// The large dialog's first size; it can be resized, and the figure is redrawn to it.
   static constexpr int kLargeWidth = 1200;
   static constexpr int kLargeHeight = 800;

@@ -69,14 +69,16 @@ class LayoutCheck {
   explicit LayoutCheck(QCustomPlot& plot) : m_plot(plot), m_view(plot.viewport()) {}
 
   QStringList run() {
+    QVector<QCPLegend*> legends;
     for (QCPLayoutElement* e : m_plot.plotLayout()->elements(true)) {
       if (auto* title = qobject_cast<QCPTextElement*>(e)) addTitle(title);
       if (auto* legend = qobject_cast<QCPLegend*>(e); legend && legend->visible()) {
         addLegend(legend);
         legendOverData(legend);
-        legendColours(legend);
+        legends.push_back(legend);
       }
     }
+    legendColours(legends);
     for (QCPAxisRect* rect : m_plot.axisRects())
       for (QCPAxis* axis : rect->axes())
         if (axis->visible()) {
@@ -157,7 +159,7 @@ class LayoutCheck {
 
   void addTickLabels(QCPAxis* axis);
   void legendOverData(QCPLegend* legend);
-  void legendColours(QCPLegend* legend);
+  void legendColours(const QVector<QCPLegend*>& legends);
   void overlaps();
 
   QCustomPlot& m_plot;
@@ -247,11 +249,13 @@ void LayoutCheck::legendOverData(QCPLegend* legend) {
   }
 }
 
-void LayoutCheck::legendColours(QCPLegend* legend) {
+// Entries of every legend row of the plot: no two of one colour.
+void LayoutCheck::legendColours(const QVector<QCPLegend*>& legends) {
   QVector<QCPAbstractPlottable*> entries;
-  for (int i = 0; i < legend->itemCount(); ++i)
-    if (auto* item = qobject_cast<QCPPlottableLegendItem*>(legend->item(i)))
-      entries.push_back(item->plottable());
+  for (QCPLegend* legend : legends)
+    for (int i = 0; i < legend->itemCount(); ++i)
+      if (auto* item = qobject_cast<QCPPlottableLegendItem*>(legend->item(i)))
+        entries.push_back(item->plottable());
   for (int i = 0; i < entries.size(); ++i)
     for (int j = i + 1; j < entries.size(); ++j)
       if (distance(entryColour(entries[i]), entryColour(entries[j])) < 24.0)

@@ -89,6 +89,36 @@ QString fitText(const QString& text, const QFont& font, int width, int maxLines)
   return lines.join(QLatin1Char('\n'));
 }
 
+namespace {
+
+// A legend row under the plot, between two stretches that keep it at its entries' width,
+// styled like `like` (the first row) where given.
+QCPLegend* addLegendRow(QCustomPlot& plot, const QCPLegend* like) {
+  auto* rows = qobject_cast<QCPLayoutGrid*>(plot.plotLayout()->element(2, 0));
+  auto* row = new QCPLayoutGrid;
+  rows->addElement(rows->rowCount(), 0, row);
+  auto* legend = new QCPLegend;
+  row->addElement(0, 0, new QCPLayoutElement(&plot));
+  row->addElement(0, 1, legend);
+  row->addElement(0, 2, new QCPLayoutElement(&plot));
+  row->setColumnStretchFactors({1.0, 0.001, 1.0});
+  row->setColumnSpacing(0);
+  legend->setLayer(QStringLiteral("legend"));
+  legend->setBrush(Qt::NoBrush);
+  legend->setBorderPen(Qt::NoPen);
+  legend->setMargins(QMargins(2, 1, 2, 1));
+  legend->setRowSpacing(0);
+  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, false);  // one row
+  if (like) {
+    legend->setFont(like->font());
+    legend->setIconSize(like->iconSize());
+    legend->setColumnSpacing(like->columnSpacing());
+  }
+  return legend;
+}
+
+}  // namespace
+
 QCPAxisRect* setUpPlot(QCustomPlot& plot, const QString& title) {
   plot.clearPlottables();
   plot.clearItems();
@@ -102,25 +132,15 @@ QCPAxisRect* setUpPlot(QCustomPlot& plot, const QString& title) {
   plot.plotLayout()->addElement(0, 0, heading);
   auto* rect = new QCPAxisRect(&plot);
   plot.plotLayout()->addElement(1, 0, rect);
-  // the legend under the plot, between two stretches that keep it at its own width
-  auto* row = new QCPLayoutGrid;
-  plot.plotLayout()->addElement(2, 0, row);
-  auto* legend = new QCPLegend;
-  row->addElement(0, 0, new QCPLayoutElement(&plot));
-  row->addElement(0, 1, legend);
-  row->addElement(0, 2, new QCPLayoutElement(&plot));
-  row->setColumnStretchFactors({1.0, 0.001, 1.0});
-  row->setColumnSpacing(0);
-  legend->setLayer(QStringLiteral("legend"));
+  // the legend's rows under the plot; finish() adds rows as the entries need
+  auto* rows = new QCPLayoutGrid;
+  plot.plotLayout()->addElement(2, 0, rows);
+  rows->setRowSpacing(0);
+  QCPLegend* legend = addLegendRow(plot, nullptr);
   legend->setFont(font(plot, kTickPt));
-  legend->setBrush(Qt::NoBrush);
-  legend->setBorderPen(Qt::NoPen);
   const double scale = textScale(plot);
   legend->setIconSize(static_cast<int>(22 * scale), static_cast<int>(10 * scale));
-  legend->setMargins(QMargins(2, 1, 2, 1));
-  legend->setRowSpacing(0);
   legend->setColumnSpacing(static_cast<int>(12 * scale));
-  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, false);
   plot.plotLayout()->setRowStretchFactors({0.001, 1.0, 0.001});
   return rect;
 }
@@ -181,36 +201,38 @@ int entryWidth(const QCPLegend& legend, const QCPAbstractLegendItem& item, const
          textSize(item.font(), name).width() + item.margins().left() + item.margins().right();
 }
 
-// As many legend columns as the width takes; an entry wider than the whole row is elided.
+// The entries in rows as wide as the plot, each row centred; an entry wider than a whole
+// row is elided.
 void fitLegend(QCustomPlot& plot) {
-  QCPLegend* legend = legendOf(plot);
-  if (!legend) return;
-  int n = legend->itemCount();
-  legend->setVisible(n > 0);
-  const QMargins m = legend->margins();
+  QCPLegend* first = legendOf(plot);
+  if (!first) return;
+  first->setVisible(first->itemCount() > 0);
+  const QMargins m = first->margins();
   const int room = plot.width() - 24 - m.left() - m.right();
+  QVector<QCPAbstractPlottable*> entries;
   QVector<int> widths;
-  for (int i = 0; i < n; ++i) {
-    auto* item = qobject_cast<QCPPlottableLegendItem*>(legend->item(i));
+  for (int i = 0; i < first->itemCount(); ++i) {
+    auto* item = qobject_cast<QCPPlottableLegendItem*>(first->item(i));
     if (!item) continue;
     QCPAbstractPlottable* p = item->plottable();
     const QString full = fullText(p, p->name());
-    const int extra = entryWidth(*legend, *item, QString());
+    const int extra = entryWidth(*first, *item, QString());
     p->setName(QFontMetrics(item->font()).elidedText(full, Qt::ElideRight, room - extra - 2));
     keepFullText(p, full, p->name());
-    widths.push_back(entryWidth(*legend, *item, p->name()));
+    entries.push_back(p);
+    widths.push_back(entryWidth(*first, *item, p->name()));
   }
-  n = widths.size();
-  int columns = std::max(n, 1);
-  for (; columns > 1; --columns) {
-    QVector<int> column(columns, 0);
-    for (int i = 0; i < n; ++i) column[i % columns] = std::max(column[i % columns], widths[i]);
-    int total = legend->columnSpacing() * (columns - 1);
-    for (int w : column) total += w;
-    if (total <= room) break;
+  first->clearItems();
+  QCPLegend* legend = first;
+  int used = 0;
+  for (int i = 0; i < entries.size(); ++i) {
+    if (used > 0 && used + first->columnSpacing() + widths[i] > room) {
+      legend = addLegendRow(plot, first);
+      used = 0;
+    }
+    legend->addItem(new QCPPlottableLegendItem(legend, entries[i]));
+    used += (used > 0 ? first->columnSpacing() : 0) + widths[i];
   }
-  legend->setWrap(columns);
-  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
 }
 
 // Category labels: wrapped at spaces to their slot, else turned 45° so that none collide.
@@ -232,17 +254,23 @@ void fitCategories(QCPAxis* axis) {
   axis->setTickLabelRotation(fits ? 0.0 : -45.0);
 }
 
-// Axis labels on at most two lines of their axis's length.
+// Axis labels on at most two lines of their axis's length (three up the side).
 void fitAxes(QCustomPlot& plot) {
   for (QCPAxisRect* rect : plot.axisRects())
     for (QCPAxis* axis : rect->axes()) {
       if (!axis->visible()) continue;
       fitCategories(axis);
+      const bool across = axis->orientation() == Qt::Horizontal;
+      // fewer ticks on a short axis, so that their labels keep a line apart
+      const double line = QFontMetrics(axis->tickLabelFont()).height();
+      const double length = across ? rect->width() : rect->height();
+      if (!axis->ticker().dynamicCast<QCPAxisTickerText>())
+        axis->ticker()->setTickCount(
+            std::clamp(static_cast<int>(length / ((across ? 4.0 : 2.2) * line)), 2, 5));
       const QString full = fullText(axis, axis->label());
       if (full.isEmpty()) continue;
-      const bool across = axis->orientation() == Qt::Horizontal;
       const int room = (across ? rect->width() : rect->height()) - 6;
-      const QString fitted = fitText(full, axis->labelFont(), room, 2);
+      const QString fitted = fitText(full, axis->labelFont(), room, across ? 2 : 3);
       axis->setLabel(fitted);
       keepFullText(axis, full, fitted);
     }
