@@ -51,16 +51,18 @@ class FiguresFitTest : public QObject {
 
  private:
   QTemporaryDir m_dir;
-  std::vector<ui::StudyFigure> m_three, m_one;
+  std::vector<ui::StudyFigure> m_three, m_one, m_many;
 
   // Every problem of every figure of both studies at every size, each line naming where.
   QStringList problems(const QString& language) {
     QStringList out;
-    for (const auto* figures : {&m_three, &m_one})
+    for (const auto* figures : {&m_three, &m_one, &m_many})
       for (const QSize& size : kSizes) {
         const QString where = QStringLiteral("%1 %2p %3×%4")
                                   .arg(language)
-                                  .arg(figures == &m_three ? 3 : 1)
+                                  .arg(figures == &m_three ? 3
+                                       : figures == &m_one ? 1
+                                                           : 10)
                                   .arg(size.width())
                                   .arg(size.height());
         QImage grid(size.width() * 3, size.height() * 2, QImage::Format_RGB32);
@@ -95,6 +97,8 @@ class FiguresFitTest : public QObject {
     QVERIFY(m_dir.isValid());
     m_three = ui::studyFigures(demoStudy(m_dir.filePath("three.sqlite"), 3, 10));
     m_one = ui::studyFigures(demoStudy(m_dir.filePath("one.sqlite"), 1, 3));
+    // more participants than the legend lists one by one
+    m_many = ui::studyFigures(demoStudy(m_dir.filePath("many.sqlite"), 10, 2));
     QCOMPARE(m_three.size(), std::size_t{6});
   }
 
@@ -153,6 +157,7 @@ class FiguresFitTest : public QObject {
     card.resize(410, 290);
     card.setFigure(m_three[3].draw, QStringLiteral("fig4"));
     QVERIFY(!card.accessibleName().isEmpty());
+    QVERIFY(card.toolTip().startsWith(card.accessibleName()));
     const QDir dir(m_dir.path());
     for (const char* suffix : {"png", "pdf", "svg", "SVG"}) {
       const QString path = dir.filePath(QStringLiteral("fig4.%1").arg(suffix));

@@ -27,6 +27,20 @@ QString titleOf(const QCustomPlot& plot) {
   return full.isValid() ? full.toString() : title->text();
 }
 
+// The title, then the whole wording of every axis label and legend entry that was shortened
+// to fit: the card's tooltip.
+QString fullTexts(QCustomPlot& plot) {
+  QStringList lines{titleOf(plot)};
+  QList<const QObject*> shortened;
+  for (const QCPAxisRect* rect : plot.axisRects())
+    for (const QCPAxis* axis : rect->axes()) shortened << axis;
+  for (int i = 0; i < plot.plottableCount(); ++i) shortened << plot.plottable(i);
+  for (const QObject* o : shortened)
+    if (const QVariant full = o->property(figure_style::kFullTextProperty); full.isValid())
+      lines << full.toString();
+  return lines.join(QLatin1Char('\n'));
+}
+
 }  // namespace
 
 FigureCard::FigureCard(QWidget* parent, bool canOpenLarge)
@@ -66,9 +80,8 @@ void FigureCard::setFigure(Draw draw, const QString& fileStem) {
 void FigureCard::redraw() {
   if (!m_draw) return;
   m_draw(*m_plot);
-  const QString title = titleOf(*m_plot);
-  setAccessibleName(title);
-  setToolTip(title);
+  setAccessibleName(titleOf(*m_plot));
+  setToolTip(fullTexts(*m_plot));
   m_button->setEnabled(true);
 }
 

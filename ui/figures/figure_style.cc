@@ -128,7 +128,6 @@ QCPAxisRect* setUpPlot(QCustomPlot& plot, const QString& title) {
   plot.setAutoAddPlottableToLegend(false);  // each figure fills its own legend
   plot.plotLayout()->setMargins(QMargins(6, 4, 10, 8));
   auto* heading = new QCPTextElement(&plot, title, font(plot, kTitlePt, true));
-  heading->setProperty(kFullTextProperty, title);
   plot.plotLayout()->addElement(0, 0, heading);
   auto* rect = new QCPAxisRect(&plot);
   plot.plotLayout()->addElement(1, 0, rect);
@@ -161,7 +160,6 @@ void styleAxis(QCPAxis* axis, const QString& label) {
   style.tickLengthPx = 5;
   ui::styleAxis(axis, style);
   axis->setLabel(label);
-  axis->setProperty(kFullTextProperty, label);
 }
 
 void setCategoryTicks(QCPAxis* axis, const QStringList& labels) {
