@@ -5,6 +5,7 @@
 #include <qcustomplot.h>
 
 #include <QDialog>
+#include <QGridLayout>
 #include <QPainter>
 #include <QTemporaryDir>
 #include <QToolButton>
@@ -18,6 +19,7 @@
 #include "ui/figures/figure_export.h"
 #include "ui/figures/figure_layout.h"
 #include "ui/figures/figure_list.h"
+#include "ui/figures/figure_style.h"
 #include "ui/figures/study_figures.h"
 #include "ui/i18n/translations.h"
 
@@ -173,6 +175,34 @@ class FiguresFitTest : public QObject {
     QVERIFY(!card.lastError().isEmpty());
     QVERIFY(!QFileInfo::exists(dir.filePath("missing/fig4.png")));
     QCOMPARE(QDir(m_dir.path()).entryList({"*.partial.*"}).size(), 0);
+  }
+
+  // Six cards in a 3 × 2 grid, as the analyses pane shows them, in a 1280×720 and a 1920×1080
+  // window: each redraws at the size the grid gives it, and reads.
+  void cardsInAGridRedrawAtTheirSize() {
+    for (const QSize& window : {QSize(1280, 720), QSize(1920, 1080)}) {
+      QWidget pane;
+      auto* grid = new QGridLayout(&pane);
+      QList<ui::FigureCard*> cards;
+      for (int i = 0; i < 6; ++i) {
+        cards << new ui::FigureCard(&pane);
+        grid->addWidget(cards.back(), i / 3, i % 3);
+        cards.back()->setFigure(m_three[static_cast<std::size_t>(i)].draw);
+      }
+      pane.resize(window.width() - 20, window.height() - 120);  // less the tabs and the chooser
+      pane.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&pane));
+      for (ui::FigureCard* card : cards) {
+        QVERIFY(card->plot()->width() > window.width() / 4);
+        // drawn for this size: the title's font is the one the size gives
+        auto* title = qobject_cast<QCPTextElement*>(card->plot()->plotLayout()->element(0, 0));
+        QVERIFY(title);
+        QCOMPARE(title->font().pointSizeF(),
+                 ui::figure_style::font(*card->plot(), ui::figure_style::kTitlePt).pointSizeF());
+        const QStringList found = ui::figureLayoutProblems(*card->plot());
+        QVERIFY2(found.isEmpty(), qPrintable(found.join(QLatin1Char('\n'))));
+      }
+    }
   }
 
   void theCardOpensLargeAndOffersItsActions() {
