@@ -68,13 +68,13 @@ Arguments ArgumentParser::parse(const std::vector<std::string>& args, bool allow
       if (o.name == name) spec = &o;
     if (!spec) {  // shown as typed unless it holds a byte a terminal would act on
       const std::string quoted = quotedForMessage(name);
-      throw UsageError("unknown option --" +
-                       (quoted == "\"" + name + "\"" ? name : quoted));
+      throw UsageError("unknown option --" + (quoted == "\"" + name + "\"" ? name : quoted));
     }
     if (spec->valueName.empty()) {
       if (inlineValue) throw UsageError("--" + name + " takes no value");
     } else if (!inlineValue) {
-      if (i + 1 >= args.size()) throw UsageError("--" + name + " needs a value (" + spec->valueName + ")");
+      if (i + 1 >= args.size())
+        throw UsageError("--" + name + " needs a value (" + spec->valueName + ")");
       value = args[++i];
     }
     if (out.has(name) && !spec->repeatable) throw UsageError("--" + name + " given twice");
@@ -87,9 +87,14 @@ std::string ArgumentParser::help() const {
   std::string out = "Usage: " + m_usage + "\n\n" + m_description + "\n\nOptions:\n";
   for (const OptionSpec& o : m_options) {
     std::string left = "  --" + o.name + (o.valueName.empty() ? "" : " " + o.valueName);
-    if (left.size() < 28) left.resize(28, ' ');
-    else left += "\n" + std::string(28, ' ');
-    out += left + o.help + (o.repeatable ? " (repeatable)" : "") + "\n";
+    if (left.size() < 28)
+      left.resize(28, ' ');
+    else
+      left += "\n" + std::string(28, ' ');
+    std::string help = o.help + (o.repeatable ? " (repeatable)" : "");
+    for (std::size_t at = help.find('\n'); at != std::string::npos; at = help.find('\n', at + 1))
+      help.insert(at + 1, 28, ' ');  // a help of several lines stays in its column
+    out += left + help + "\n";
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/emg_options.h"
 #include "app/cli/progress_bar.h"
+#include "app/cli/subcommand.h"
 #include "core/batch/batch_runner.h"
 #include "core/emg/emg_calibrator.h"
 #include "core/emg/recorded_emg_control.h"
@@ -38,47 +39,54 @@ const char* const kOutputHelp =
     "(.acrl-manifest) of the files written. With --force, the files of an\n"
     "existing DIR that acrl-cli did not write are kept.";
 
-ArgumentParser batchParser() {
-  ArgumentParser p("acrl-cli batch --conditions LIST --out DIR [options]",
-                   "Runs the listed conditions headless, --runs seeds each, and writes per-run\n"
-                   "CSVs, runs.csv, summary.csv, summary.json and parameters.txt into DIR.\n"
-                   "Run r of every condition uses seed (--seed + r).\n"
-                   "Batch runs and sweeps use the kinematic arm (an ideal servo) unless told\n"
-                   "otherwise; acrl-studio's live sessions and studies run the simbody arm\n"
-                   "(the simulated Nao): pass --arm simbody to match them.\n" +
-                       std::string(kOutputHelp));
-  p.option({"conditions", "LIST", "comma-separated: C, CF, F, simCF, simC"})
-      .option({"runs", "N", "runs (seeds) per condition, default 30"})
-      .option({"seed", "N", "first seed, default 1"})
-      .option({"jobs", "N", "worker threads, default 1"})
-      .option({"out", "DIR", "output folder; must not exist unless --force"})
-      .option({"force", "", "replace an existing output folder (keeping files a batch did not write)"})
-      .option({"shard", "I/N", "run only shard I of N (1-based) of the seeds"})
-      .option({"steps", "N", "steps per run (same as --set steps=N), default 10400"})
-      .option({"arm", "KIND",
-               "kinematic (ideal servo, the batch default) or simbody (physics, the\n"
-               "                            studio's default)"})
-      .option({"model", "FILE", "robot model file for the simbody arm (default: built-in Nao)"})
-      .option({"set", "KEY=VALUE", "override a parameter, e.g. smear=0.99", true})
-      .option({"params", "FILE",
-               "read parameters from a file: key=value lines or JSON, as acrl-studio --params"})
-      .option({"control-script", "FILE",
-               "CSV with a 'signal' column, one row per step: the participant's control\n"
-               "                            signal for C and CF"})
-      .option({"presses", "FILE",
-               "CSV with columns step,button (reward|punish): the participant's presses\n"
-               "                            for CF and F"})
-      .option({"emg", "file:PATH",
-               "a recorded participant (myo-readings or raw-EMG log) through the EMG\n"
-               "                            pipeline: the control signal for C and CF"})
-      .option({"emg-format", "FORMAT", "myo-readings, raw, or auto (default)"})
-      .option({"emg-calibrate-seconds", "S",
-               "the recording's first S s calibrate the pipeline; the run replays\n"
-               "                            what follows. Default 10"})
-      .option({"emg-loop", "", "repeat the recording when it is shorter than the run"})
-      .option({"no-steps", "", "skip the per-step CSVs (metrics and summaries only)"});
-  addEmgPipelineOptions(p, "emg-");
-  return p;
+const Subcommand& batchSubcommand() {
+  static const Subcommand command = [] {
+    Subcommand c{
+        "batch",
+        "acrl-cli batch --conditions LIST --out DIR [options]",
+        "Runs the listed conditions headless, --runs seeds each, and writes per-run\n"
+        "CSVs, runs.csv, summary.csv, summary.json and parameters.txt into DIR.\n"
+        "Run r of every condition uses seed (--seed + r).\n"
+        "Batch runs and sweeps use the kinematic arm (an ideal servo) unless told\n"
+        "otherwise; acrl-studio's live sessions and studies run the simbody arm\n"
+        "(the simulated Nao): pass --arm simbody to match them.\n" +
+            std::string(kOutputHelp),
+        {
+            "--conditions LIST: comma-separated: C, CF, F, simCF, simC",
+            "--runs N: runs (seeds) per condition, default 30",
+            "--seed N: first seed, default 1",
+            "--jobs N: worker threads, default 1",
+            "--out DIR: output folder; must not exist unless --force",
+            "--force: replace an existing output folder (keeping files a batch did not write)",
+            "--shard I/N: run only shard I of N (1-based) of the seeds",
+            "--steps N: steps per run (same as --set steps=N), default 10400",
+            "--arm KIND: kinematic (ideal servo, the batch default) or simbody (physics, the\n"
+            "studio's default)",
+            "--model FILE: robot model file for the simbody arm (default: built-in Nao)",
+            "--set KEY=VALUE: override a parameter, e.g. smear=0.99 (repeatable)",
+            "--params FILE: read parameters from a file: key=value lines or JSON, as acrl-studio "
+            "--params",
+            "--control-script FILE: CSV with a 'signal' column, one row per step: the "
+            "participant's control\n"
+            "signal for C and CF",
+            "--presses FILE: CSV with columns step,button (reward|punish): the participant's "
+            "presses\n"
+            "for CF and F",
+            "--emg file:PATH: a recorded participant (myo-readings or raw-EMG log) through the "
+            "EMG\n"
+            "pipeline: the control signal for C and CF",
+            "--emg-format FORMAT: myo-readings, raw, or auto (default)",
+            "--emg-calibrate-seconds S: the recording's first S s calibrate the pipeline; the run "
+            "replays\n"
+            "what follows. Default 10",
+            "--emg-loop: repeat the recording when it is shorter than the run",
+            "--no-steps: skip the per-step CSVs (metrics and summaries only)",
+        },
+        kExitCodesHelp};
+    for (std::string& o : emgPipelineOptions("emg-")) c.options.push_back(std::move(o));
+    return c;
+  }();
+  return command;
 }
 
 std::vector<const Condition*> parseConditions(const std::string& list) {
@@ -112,7 +120,8 @@ void readEmgControl(const Arguments& a, BatchOptions& o) {
   const std::string spec = a.value("emg");
   if (spec.rfind("file:", 0) != 0 || spec.size() == 5)
     throw UsageError("--emg expects file:PATH, not \"" + spec + "\"");
-  if (a.has("control-script")) throw UsageError("--emg and --control-script both give the control signal");
+  if (a.has("control-script"))
+    throw UsageError("--emg and --control-script both give the control signal");
   const std::string path = spec.substr(5);
   const std::optional<EmgFileFormat> format = emgFormatOption(a, "emg-format");
   const double calibrateS = numberOption(a, "emg-calibrate-seconds", 10.0, 0.1, 3600.0);
@@ -164,7 +173,8 @@ BatchOptions parseBatchOptions(const Arguments& a) {
   o.writeSteps = !a.has("no-steps");
   if (a.has("shard")) {
     const auto shard = Shard::parse(a.value("shard"));
-    if (!shard) throw UsageError("--shard must be I/N with 1 <= I <= N, not \"" + a.value("shard") + "\"");
+    if (!shard)
+      throw UsageError("--shard must be I/N with 1 <= I <= N, not \"" + a.value("shard") + "\"");
     o.shard = *shard;
   }
   try {
@@ -221,7 +231,8 @@ int printSummary(const char* command, const BatchResult& result) {
                   s.mae.q1, s.mae.q3, s.feedbackCount.median, diverged.c_str());
   }
   std::printf("%.2f s\n", result.seconds);
-  for (const std::string& note : result.notes) std::fprintf(stderr, "acrl-cli %s: %s\n", command, note.c_str());
+  for (const std::string& note : result.notes)
+    std::fprintf(stderr, "acrl-cli %s: %s\n", command, note.c_str());
   if (!anyDiverged) return kExitOk;
   const std::vector<std::string> lines = divergedRunLines(result.rows);
   std::fprintf(stderr,
@@ -232,37 +243,16 @@ int printSummary(const char* command, const BatchResult& result) {
   return kExitDiverged;
 }
 
-// What became of the output folder after a failure.
-std::string keptNote(const fs::path& out, bool existed) {
-  return existed ? "the earlier results in " + out.string() + " are kept as they were"
-                 : "nothing was written to " + out.string();
-}
-
-}  // namespace
-
-int batchCommand(const std::vector<std::string>& args) {
-  const ArgumentParser parser = batchParser();
-  BatchOptions options;
-  try {
-    const Arguments a = parser.parse(args, false);
-    if (a.has("help")) {
-      std::printf("%s\n%s", parser.help().c_str(), kExitCodesHelp);
-      return kExitOk;
-    }
-    options = parseBatchOptions(a);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "acrl-cli batch: %s\nTry 'acrl-cli batch --help'.\n", e.what());
-    return kExitUsage;
-  } catch (const std::exception& e) {  // unreadable or malformed input files
-    std::fprintf(stderr, "acrl-cli batch: %s\n", e.what());
-    return kExitUsage;
-  }
-
+// Runs the sweep with a progress bar; the summary's exit status.
+int sweep(const BatchOptions& options, SubcommandRun& run) {
   const int total = static_cast<int>(
       planBatch(options.conditions, options.runs, options.seed, options.shard).size());
   std::string codes;
-  for (const Condition* c : options.conditions) codes += (codes.empty() ? "" : ",") + std::string(c->code);
-  std::fprintf(stderr, "acrl-cli batch: %d runs of %s (%lld steps each, %s arm), seeds %llu..%llu%s, %d thread%s -> %s\n",
+  for (const Condition* c : options.conditions)
+    codes += (codes.empty() ? "" : ",") + std::string(c->code);
+  std::fprintf(stderr,
+               "acrl-cli batch: %d runs of %s (%lld steps each, %s arm), seeds %llu..%llu%s, %d "
+               "thread%s -> %s\n",
                total, codes.c_str(), static_cast<long long>(options.params.steps),
                options.params.arm.c_str(), static_cast<unsigned long long>(options.seed),
                static_cast<unsigned long long>(options.seed + options.runs - 1),
@@ -273,66 +263,61 @@ int batchCommand(const std::vector<std::string>& args) {
                  "acrl-cli batch: the kinematic arm is the batch default; acrl-studio's sessions "
                  "run the simbody arm (--arm simbody to match them)\n");
 
-  ProgressBar bar("runs");
-  std::error_code ec;
-  const bool existed = fs::exists(options.outDir, ec);
-  try {
-    const BatchResult result =
-        runBatch(options, [&bar](int done, int all) { bar.update(done, all); });
-    bar.finish();
-    return printSummary("batch", result);
-  } catch (const BatchError& e) {
-    bar.finish();
-    std::fprintf(stderr, "acrl-cli batch: %s\n", e.what());
-    return kExitUsage;
-  } catch (const RunError& e) {
-    bar.finish();
-    std::fprintf(stderr, "acrl-cli batch: %s\n", e.what());
-    return kExitUsage;
-  } catch (const std::exception& e) {  // a file that cannot be written, or no memory
-    bar.finish();
-    std::fprintf(stderr, "acrl-cli batch: %s\nacrl-cli batch: %s\n", e.what(),
-                 keptNote(options.outDir, existed).c_str());
-    return kExitFailure;
-  }
+  run.keepsOutput(options.outDir);
+  ProgressBar& bar = run.startProgress("runs");
+  const BatchResult result =
+      runBatch(options, [&bar](int done, int all) { bar.update(done, all); });
+  bar.finish();
+  return printSummary("batch", result);
+}
+
+const Subcommand& mergeSubcommand() {
+  static const Subcommand command{
+      "merge",
+      "acrl-cli merge --out DIR SHARD_DIR...",
+      "Combines the output folders of the shards of one sweep (acrl-cli batch\n"
+      "--shard I/N) into DIR, and recomputes its summary.",
+      {
+          "--out DIR: merged output folder; must not exist unless --force",
+          "--force: replace an existing output folder (keeping files merge did not write)",
+      },
+      kExitCodesHelp,
+      true};
+  return command;
+}
+
+struct MergeOptions {
+  std::vector<fs::path> shards;
+  fs::path out;
+  bool force = false;
+};
+
+MergeOptions parseMergeOptions(const Arguments& a) {
+  MergeOptions o;
+  if (a.value("out").empty()) throw UsageError("--out is required and must name a folder");
+  if (a.positional().empty()) throw UsageError("name at least one shard folder");
+  for (const std::string& s : a.positional()) o.shards.emplace_back(s);
+  o.out = a.value("out");
+  o.force = a.has("force");
+  return o;
+}
+
+int merge(const MergeOptions& o, SubcommandRun& run) {
+  run.keepsOutput(o.out);
+  const BatchResult merged = mergeBatches(o.shards, o.out, o.force);
+  std::fprintf(stderr, "acrl-cli merge: %zu runs from %zu shards -> %s\n", merged.rows.size(),
+               o.shards.size(), o.out.string().c_str());
+  return printSummary("merge", merged);
+}
+
+}  // namespace
+
+int batchCommand(const std::vector<std::string>& args) {
+  return runSubcommand(args, batchSubcommand(), parseBatchOptions, sweep);
 }
 
 int mergeCommand(const std::vector<std::string>& args) {
-  ArgumentParser parser("acrl-cli merge --out DIR SHARD_DIR...",
-                        "Combines the output folders of the shards of one sweep (acrl-cli batch\n"
-                        "--shard I/N) into DIR, and recomputes its summary.");
-  parser.option({"out", "DIR", "merged output folder; must not exist unless --force"})
-      .option({"force", "", "replace an existing output folder (keeping files merge did not write)"});
-  std::vector<std::filesystem::path> shards;
-  Arguments a;
-  try {
-    a = parser.parse(args, true);
-    if (a.has("help")) {
-      std::printf("%s\n%s", parser.help().c_str(), kExitCodesHelp);
-      return kExitOk;
-    }
-    if (a.value("out").empty()) throw UsageError("--out is required and must name a folder");
-    if (a.positional().empty()) throw UsageError("name at least one shard folder");
-    for (const std::string& s : a.positional()) shards.emplace_back(s);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "acrl-cli merge: %s\nTry 'acrl-cli merge --help'.\n", e.what());
-    return kExitUsage;
-  }
-  std::error_code ec;
-  const bool existed = fs::exists(a.value("out"), ec);
-  try {
-    const BatchResult merged = mergeBatches(shards, a.value("out"), a.has("force"));
-    std::fprintf(stderr, "acrl-cli merge: %zu runs from %zu shards -> %s\n", merged.rows.size(),
-                 shards.size(), a.value("out").c_str());
-    return printSummary("merge", merged);
-  } catch (const BatchError& e) {
-    std::fprintf(stderr, "acrl-cli merge: %s\n", e.what());
-    return kExitUsage;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "acrl-cli merge: %s\nacrl-cli merge: %s\n", e.what(),
-                 keptNote(a.value("out"), existed).c_str());
-    return kExitFailure;
-  }
+  return runSubcommand(args, mergeSubcommand(), parseMergeOptions, merge);
 }
 
 }  // namespace acrl::cli

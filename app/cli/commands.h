@@ -15,11 +15,23 @@ int renderCommand(const std::vector<std::string>& args);
 int emgCommand(const std::vector<std::string>& args);
 /// `acrl-cli myo scan|record ...`: piloting and recording with the Myo armband.
 int myoCommand(const std::vector<std::string>& args);
-/// `acrl-cli demo-study ...`: a study database of simulated participants, for the review and report.
+/// `acrl-cli demo-study ...`: a study database of simulated participants, for the review and
+/// report.
 int demoStudyCommand(const std::vector<std::string>& args);
 /// `acrl-cli report ...`: the paper's figures, tables and tests of a study or a batch folder.
 int reportCommand(const std::vector<std::string>& args);
 /// `acrl-cli export ...`: a study database as CSV files. Returns the exit code.
 int exportCommand(const std::vector<std::string>& args);
+
+/// One command of acrl-cli, as `acrl-cli --help` lists it.
+struct Command {
+  std::string name;                ///< the word after acrl-cli
+  std::string summary;             ///< its line in the usage
+  std::vector<std::string> verbs;  ///< a second word it needs ("myo scan"); empty: none
+  int (*run)(const std::vector<std::string>& args);
+};
+
+/// Every command, in the usage's order; each runs through runSubcommand() (subcommand.h).
+const std::vector<Command>& commands();
 
 }  // namespace acrl::cli

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/cli/arguments.h"
 #include "core/emg/emg_pipeline.h"
@@ -12,9 +13,10 @@
 
 namespace acrl::cli {
 
-/// Adds --PREFIXwindow-ms, --PREFIXhigh-pass-hz, --PREFIXstatistic, --PREFIXreduction,
+/// The lines (Subcommand::options) of --PREFIXwindow-ms, --PREFIXhigh-pass-hz, --PREFIXstatistic,
+/// --PREFIXreduction,
 /// --PREFIXdead-zone, --PREFIXonset-skip-s, --PREFIXrest-percentile and --PREFIXflex-percentile.
-void addEmgPipelineOptions(ArgumentParser& parser, const std::string& prefix);
+std::vector<std::string> emgPipelineOptions(const std::string& prefix);
 /// The pipeline settings those options give (defaults where absent). Throws UsageError naming
 /// the option.
 EmgPipelineConfig emgPipelineConfig(const Arguments& args, const std::string& prefix);

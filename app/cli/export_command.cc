@@ -2,10 +2,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "app/cli/arguments.h"
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
+#include "app/cli/subcommand.h"
 #include "core/io/output_folder.h"
 #include "core/store/export_folder.h"
 #include "core/store/study_database.h"
@@ -24,18 +26,23 @@ const char* const kExitCodesHelp =
     "(.acrl-manifest) of the files written; with --force, the files of DIR that\n"
     "acrl-cli did not write are kept.\n";
 
-ArgumentParser exportParser() {
-  ArgumentParser p("acrl-cli export --db STUDY.sqlite --out DIR [--study NAME] [--force]",
-                   "Writes a study database as CSV files into DIR: runs.csv, summary.csv,\n"
-                   "steps.csv, presses.csv, participants.csv, studies.csv,\n"
-                   "study_parameters.csv, and emg.csv when raw EMG was recorded. The consent\n"
-                   "store, and with it every participant's name, is never read.\n"
-                   "README.md, \"Exporting a study\", describes every column.");
-  p.option({"db", "FILE", "the study database (an existing file; export never creates one)"})
-      .option({"out", "DIR", "output folder; must not exist or be empty unless --force"})
-      .option({"study", "NAME", "export this study only; default: every run in the database"})
-      .option({"force", "", "replace a non-empty folder (keeping files export did not write)"});
-  return p;
+const Subcommand& exportSubcommand() {
+  static const Subcommand command{
+      "export",
+      "acrl-cli export --db STUDY.sqlite --out DIR [--study NAME] [--force]",
+      "Writes a study database as CSV files into DIR: runs.csv, summary.csv,\n"
+      "steps.csv, presses.csv, participants.csv, studies.csv,\n"
+      "study_parameters.csv, and emg.csv when raw EMG was recorded. The consent\n"
+      "store, and with it every participant's name, is never read.\n"
+      "README.md, \"Exporting a study\", describes every column.",
+      {
+          "--db FILE: the study database (an existing file; export never creates one)",
+          "--out DIR: output folder; must not exist or be empty unless --force",
+          "--study NAME: export this study only; default: every run in the database",
+          "--force: replace a non-empty folder (keeping files export did not write)",
+      },
+      kExitCodesHelp};
+  return command;
 }
 
 std::int64_t studyNamed(const store::StudyDatabase& db, const std::string& name) {
@@ -58,54 +65,44 @@ std::string summaryLine(const store::ExportSummary& s, const std::string& outDir
          (s.studies == 1 ? " study" : " studies") + " -> " + outDir + ": " + files;
 }
 
+struct ExportOptions {
+  std::string db;
+  std::string out;
+  std::optional<std::string> study;  // none: every study
+  bool force = false;
+};
+
+ExportOptions parseExportOptions(const Arguments& a) {
+  ExportOptions o{a.value("db"), a.value("out"), std::nullopt, a.has("force")};
+  if (a.has("study")) o.study = a.value("study");
+  if (o.db.empty()) throw UsageError("--db is required and must name a study database");
+  if (o.out.empty()) throw UsageError("--out is required and must name a folder");
+  return o;
+}
+
+int exportStudy(const ExportOptions& o, SubcommandRun& run) {
+  ProgressBar& bar = run.startProgress("export");
+  // both before the database is opened: StudyDatabase would create a missing file
+  store::checkExportDir(o.out, o.force);
+  // read-only: a read-only file or medium will do, and an older file is not migrated
+  const store::StudyDatabase db(o.db, store::StudyDatabase::OpenFor::kReading);
+  const std::int64_t studyId = o.study ? studyNamed(db, *o.study) : 0;
+  // the export goes beside DIR and replaces it once whole (an empty DIR needs no --force)
+  const store::FolderExport done = store::exportStudyInto(
+      db, studyId, o.out, o.force, "acrl-cli export", &run.keptNote, [&bar](double fraction) {
+        bar.update(static_cast<int>(std::lround(fraction * 100.0)), 100);
+      });
+  bar.finish();
+  for (const std::string& note : done.leftovers)
+    std::fprintf(stderr, "acrl-cli export: %s\n", note.c_str());
+  std::printf("acrl-cli export: %s\n", summaryLine(done.summary, o.out).c_str());
+  return kExitOk;
+}
+
 }  // namespace
 
 int exportCommand(const std::vector<std::string>& args) {
-  const ArgumentParser parser = exportParser();
-  ProgressBar bar("export");
-  std::string keptNote;  // after a failure: what became of DIR
-  try {
-    const Arguments a = parser.parse(args, false);
-    if (a.has("help")) {
-      std::printf("%s\n%s", parser.help().c_str(), kExitCodesHelp);
-      return kExitOk;
-    }
-    const std::string dbPath = a.value("db");
-    const std::string outDir = a.value("out");
-    if (dbPath.empty()) throw UsageError("--db is required and must name a study database");
-    if (outDir.empty()) throw UsageError("--out is required and must name a folder");
-    // both before the database is opened: StudyDatabase would create a missing file
-    store::checkExportDir(outDir, a.has("force"));
-    // read-only: a read-only file or medium will do, and an older file is not migrated
-    const store::StudyDatabase db(dbPath, store::StudyDatabase::OpenFor::kReading);
-    const std::int64_t studyId = a.has("study") ? studyNamed(db, a.value("study")) : 0;
-    // the export goes beside DIR and replaces it once whole (an empty DIR needs no --force)
-    const store::FolderExport done = store::exportStudyInto(
-        db, studyId, outDir, a.has("force"), "acrl-cli export", &keptNote, [&bar](double fraction) {
-          bar.update(static_cast<int>(std::lround(fraction * 100.0)), 100);
-        });
-    bar.finish();
-    for (const std::string& note : done.leftovers)
-      std::fprintf(stderr, "acrl-cli export: %s\n", note.c_str());
-    const store::ExportSummary& summary = done.summary;
-    std::printf("acrl-cli export: %s\n", summaryLine(summary, outDir).c_str());
-    return kExitOk;
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "acrl-cli export: %s\nTry 'acrl-cli export --help'.\n", e.what());
-    return kExitUsage;
-  } catch (const store::ExportError& e) {  // the output folder is in use
-    std::fprintf(stderr, "acrl-cli export: %s\n", e.what());
-    return kExitUsage;
-  } catch (const OutputFolderError& e) {  // the same, or the user's file where a result goes
-    bar.finish();
-    std::fprintf(stderr, "acrl-cli export: %s\n", e.what());
-    return kExitUsage;
-  } catch (const std::exception& e) {  // StoreError or FileError, each naming its file
-    bar.finish();
-    std::fprintf(stderr, "acrl-cli export: %s\n", e.what());
-    if (!keptNote.empty()) std::fprintf(stderr, "acrl-cli export: %s\n", keptNote.c_str());
-    return kExitFailure;
-  }
+  return runSubcommand(args, exportSubcommand(), parseExportOptions, exportStudy);
 }
 
 }  // namespace acrl::cli

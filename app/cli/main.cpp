@@ -9,18 +9,10 @@
 namespace {
 
 void printUsage(std::FILE* out) {
-  std::fprintf(out,
-               "Usage: acrl-cli COMMAND [options]\n\n"
-               "Commands:\n"
-               "  batch   run conditions x seeds headless and summarise them\n"
-               "  merge   combine the shard folders of one batch sweep\n"
-               "  render  draw the arm view to a PNG, at given angles or a logged step\n"
-               "  emg     turn an EMG recording into the control signal, one row per step\n"
-               "  myo     scan for Myo armbands, or record EMG from one\n"
-               "  report  figures, tables and tests of a study database or a batch folder\n"
-               "  export  write a study database as CSV files for pandas and R\n"
-               "  demo-study  a study database of simulated participants, to try the review\n\n"
-               "'acrl-cli COMMAND --help' describes a command's options.\n");
+  std::fprintf(out, "Usage: acrl-cli COMMAND [options]\n\nCommands:\n");
+  for (const acrl::cli::Command& c : acrl::cli::commands())
+    std::fprintf(out, "  %-6s  %s\n", c.name.c_str(), c.summary.c_str());
+  std::fprintf(out, "\n'acrl-cli COMMAND --help' describes a command's options.\n");
 }
 
 }  // namespace
@@ -32,15 +24,8 @@ int main(int argc, char** argv) {
     return acrl::cli::kExitUsage;
   }
   const std::string& command = args[0];
-  const std::vector<std::string> rest(args.begin() + 1, args.end());
-  if (command == "batch") return acrl::cli::batchCommand(rest);
-  if (command == "merge") return acrl::cli::mergeCommand(rest);
-  if (command == "render") return acrl::cli::renderCommand(rest);
-  if (command == "emg") return acrl::cli::emgCommand(rest);
-  if (command == "myo") return acrl::cli::myoCommand(rest);
-  if (command == "demo-study") return acrl::cli::demoStudyCommand(rest);
-  if (command == "report") return acrl::cli::reportCommand(rest);
-  if (command == "export") return acrl::cli::exportCommand(rest);
+  for (const acrl::cli::Command& c : acrl::cli::commands())
+    if (c.name == command) return c.run({args.begin() + 1, args.end()});
   if (command == "--help" || command == "-h" || command == "help") {
     printUsage(stdout);
     return acrl::cli::kExitOk;

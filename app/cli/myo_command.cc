@@ -13,6 +13,7 @@
 #include "app/cli/arguments.h"
 #include "app/cli/commands.h"
 #include "app/cli/qt_application.h"
+#include "app/cli/subcommand.h"
 #include "core/device/myo_client.h"
 #include "core/device/myo_scanner.h"
 #include "core/emg/raw_emg_file.h"
@@ -40,58 +41,55 @@ const char* const kExitCodesHelp =
     "     samples so far are kept in FILE; the summary counts the lost ones as missing";
 
 int exitCodeFor(MyoError error) {
-  switch (error) {
-    case MyoError::kNone:
-      return kExitOk;
-    case MyoError::kNoAdapter:
-    case MyoError::kAdapterOff:
-    case MyoError::kAdapterFailed:
-    case MyoError::kPermissionDenied:
-      return kExitBluetooth;
-    case MyoError::kNoDeviceFound:
-      return kExitNoDevice;
-    case MyoError::kLinkLost:
-      return kExitLinkLost;
-    case MyoError::kConnectionRefused:
-    case MyoError::kConnectTimeout:
-    case MyoError::kServicesMissing:
-    case MyoError::kCommandFailed:
-      return kExitConnect;
-  }
-  return kExitFailure;
+  using E = MyoError;
+  if (error == E::kNone) return kExitOk;
+  if (error == E::kNoDeviceFound) return kExitNoDevice;
+  if (error == E::kLinkLost) return kExitLinkLost;
+  const bool adapter = error == E::kNoAdapter || error == E::kAdapterOff ||
+                       error == E::kAdapterFailed || error == E::kPermissionDenied;
+  return adapter ? kExitBluetooth : kExitConnect;  // the rest: refused, timed out, not a Myo
 }
 
 void printError(MyoError error, const QString& detail) {
   std::fprintf(stderr, "acrl-cli myo: %s (%s)\n", myo::myoErrorMessage(error), qPrintable(detail));
 }
 
-ArgumentParser scanParser() {
-  ArgumentParser p("acrl-cli myo scan [--seconds N]",
-                   "Scans for Myo armbands (Bluetooth LE) and lists each one found: address,\n"
-                   "name and signal strength.\n\n" +
-                       std::string(kExitCodesHelp));
-  p.option({"seconds", "N", "how long to scan, default 5"})
-      .option({"verbose", "", "show Qt's Bluetooth log on stderr"});
-  return p;
+const Subcommand& scanSubcommand() {
+  static const Subcommand command{
+      "myo scan",
+      "acrl-cli myo scan [--seconds N]",
+      "Scans for Myo armbands (Bluetooth LE) and lists each one found: address,\n"
+      "name and signal strength.\n\n" +
+          std::string(kExitCodesHelp),
+      {
+          "--seconds N: how long to scan, default 5",
+          "--verbose: show Qt's Bluetooth log on stderr",
+      },
+      ""};
+  return command;
 }
 
-ArgumentParser recordParser() {
-  ArgumentParser p(
+const Subcommand& recordSubcommand() {
+  static const Subcommand command{
+      "myo record",
       "acrl-cli myo record --seconds N --out FILE [options]",
       "Connects to a Myo armband, starts its EMG stream and writes every 200 Hz sample to\n"
       "FILE (the raw-EMG log, written as FILE.part and renamed when complete). A stale\n"
       "link (no EMG for 1 s) is reported and reconnected. At the end it prints the samples\n"
       "received, the sample rate and the gaps, and leaves the armband as it found it (EMG\n"
       "off, normal sleep). Ctrl-C stops early, the same way.\n\n" +
-          std::string(kExitCodesHelp));
-  p.option({"seconds", "N", "how long to record, from the first sample"})
-      .option({"out", "FILE", "raw-EMG log to write; an existing file is kept unless --force"})
-      .option({"force", "", "overwrite an existing FILE"})
-      .option({"device", "ADDRESS", "the armband's address (default: the first Myo found)"})
-      .option({"mode", "MODE", "raw (default) or filtered: the armband's EMG mode"})
-      .option({"scan-seconds", "N", "how long to look for the armband, default 10"})
-      .option({"verbose", "", "log each connection step, and Qt's Bluetooth log, to stderr"});
-  return p;
+          std::string(kExitCodesHelp),
+      {
+          "--seconds N: how long to record, from the first sample",
+          "--out FILE: raw-EMG log to write; an existing file is kept unless --force",
+          "--force: overwrite an existing FILE",
+          "--device ADDRESS: the armband's address (default: the first Myo found)",
+          "--mode MODE: raw (default) or filtered: the armband's EMG mode",
+          "--scan-seconds N: how long to look for the armband, default 10",
+          "--verbose: log each connection step, and Qt's Bluetooth log, to stderr",
+      },
+      ""};
+  return command;
 }
 
 std::string myoHelp() {
@@ -114,9 +112,18 @@ std::unique_ptr<QCoreApplication> makeApplication(bool verbose) {
 std::atomic<bool> g_interrupted{false};
 extern "C" void onInterrupt(int) { g_interrupted = true; }
 
-int scan(const Arguments& a) {
-  const int seconds = static_cast<int>(a.integer("seconds", 5, 1, 3600));
-  const auto app = makeApplication(a.has("verbose"));
+struct ScanOptions {
+  int seconds = 5;
+  bool verbose = false;
+};
+
+ScanOptions parseScanOptions(const Arguments& a) {
+  return {static_cast<int>(a.integer("seconds", 5, 1, 3600)), a.has("verbose")};
+}
+
+int scan(const ScanOptions& o, SubcommandRun&) {
+  const int seconds = o.seconds;
+  const auto app = makeApplication(o.verbose);
   myo::MyoScanner scanner;
   int code = kExitOk;
   QObject::connect(&scanner, &myo::MyoScanner::deviceFound, [](const myo::MyoDeviceInfo& d) {
@@ -332,6 +339,14 @@ class Recorder {
   int m_code = kExitOk;
 };
 
+int record(const RecordOptions& options, SubcommandRun&) {
+  const auto app = makeApplication(options.verbose);
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+  Recorder recorder(options);
+  return recorder.run();
+}
+
 }  // namespace
 
 int myoCommand(const std::vector<std::string>& args) {
@@ -345,26 +360,9 @@ int myoCommand(const std::vector<std::string>& args) {
                  sub.c_str());
     return kExitUsage;
   }
-  const ArgumentParser parser = sub == "scan" ? scanParser() : recordParser();
   const std::vector<std::string> rest(args.begin() + 1, args.end());
-  try {
-    const Arguments a = parser.parse(rest, false);
-    if (a.has("help")) {
-      std::printf("%s", parser.help().c_str());
-      return kExitOk;
-    }
-    if (sub == "scan") return scan(a);
-    RecordOptions options = parseRecordOptions(a);
-    const auto app = makeApplication(options.verbose);
-    std::signal(SIGINT, onInterrupt);
-    std::signal(SIGTERM, onInterrupt);
-    Recorder recorder(std::move(options));
-    return recorder.run();
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "acrl-cli myo %s: %s\nTry 'acrl-cli myo %s --help'.\n", sub.c_str(),
-                 e.what(), sub.c_str());
-    return kExitUsage;
-  }
+  if (sub == "scan") return runSubcommand(rest, scanSubcommand(), parseScanOptions, scan);
+  return runSubcommand(rest, recordSubcommand(), parseRecordOptions, record);
 }
 
 }  // namespace acrl::cli

@@ -17,6 +17,7 @@ void ProgressBar::update(int done, int total) {
   const double fraction = static_cast<double>(done) / total;
   const double eta = done > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
   if (m_terminal) {
+    m_drawn = true;
     constexpr int kWidth = 30;
     const int filled = static_cast<int>(fraction * kWidth);
     std::string bar(static_cast<std::size_t>(filled), '#');
@@ -34,7 +35,8 @@ void ProgressBar::update(int done, int total) {
 }
 
 void ProgressBar::finish() {
-  if (m_terminal) std::fprintf(m_stream, "\n");
+  if (m_drawn) std::fprintf(m_stream, "\n");  // a bar never drawn leaves no blank line
+  m_drawn = false;
   std::fflush(m_stream);
 }
 

@@ -15,13 +15,14 @@ class ProgressBar {
   ProgressBar(std::string label, std::FILE* stream = stderr);
   /// Reports `done` of `total` items.
   void update(int done, int total);
-  /// Ends the line.
+  /// Ends the line, if the bar drew one.
   void finish();
 
  private:
   std::string m_label;
   std::FILE* m_stream;
   bool m_terminal;
+  bool m_drawn = false;  ///< the terminal's line holds the bar
   int m_lastTenth = -1;
   std::chrono::steady_clock::time_point m_start;
 };

@@ -13,6 +13,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
 #include "app/cli/qt_application.h"
+#include "app/cli/subcommand.h"
 #include "core/analysis/figure_data.h"
 #include "core/analysis/report_files.h"
 #include "core/analysis/study_loader.h"
@@ -28,8 +29,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-ArgumentParser reportParser() {
-  ArgumentParser p(
+const Subcommand& reportSubcommand() {
+  static const Subcommand command{
+      "report",
       "acrl-cli report (--db STUDY.sqlite [--study NAME] | --batch FOLDER) --out DIR [--force]",
       "Analyses a study (its complete C, C+F, F sessions and simulated runs) or a batch folder\n"
       "and writes into DIR the paper's six figures as PNG and PDF, conditions_summary.csv\n"
@@ -39,13 +41,16 @@ ArgumentParser reportParser() {
       "beside it and swapped in once complete, with a manifest (.acrl-manifest) of the\n"
       "files written; with --force, the files of DIR that acrl-cli did not write are kept.\n"
       "Exit codes: 0 done, 1 unreadable input or a file that cannot be written (DIR is\n"
-      "then as it was), 2 usage error.");
-  p.option({"db", "FILE", "study database to analyse (never created)"})
-      .option({"study", "NAME", "the study to analyse; needed when the database holds several"})
-      .option({"batch", "FOLDER", "an acrl-cli batch output folder to analyse instead"})
-      .option({"out", "DIR", "output folder; must not exist unless --force"})
-      .option({"force", "", "replace an existing output folder (keeping files report did not write)"});
-  return p;
+      "then as it was), 2 usage error.",
+      {
+          "--db FILE: study database to analyse (never created)",
+          "--study NAME: the study to analyse; needed when the database holds several",
+          "--batch FOLDER: an acrl-cli batch output folder to analyse instead",
+          "--out DIR: output folder; must not exist unless --force",
+          "--force: replace an existing output folder (keeping files report did not write)",
+      },
+      ""};
+  return command;
 }
 
 struct ReportOptions {
@@ -131,8 +136,11 @@ analysis::StudyData loadData(const ReportOptions& o, const analysis::LoadProgres
   }
 }
 
-int writeReport(const ReportOptions& o) {
-  ProgressBar bar("report");
+int writeReport(const ReportOptions& o, SubcommandRun& run) {
+  // QCustomPlot is a widget; the offscreen platform needs no display
+  const auto app = makeQtApplication<QApplication>(true);
+  run.keepsOutput(o.out);
+  ProgressBar& bar = run.startProgress("report");
   const int kSteps = 7;  // six figures and the tables, after the runs
   int runs = 0;
   const analysis::StudyData data = loadData(o, [&](int done, int total) {
@@ -164,8 +172,9 @@ int writeReport(const ReportOptions& o) {
   bar.finish();
   for (const std::string& note : out.leftovers())
     std::fprintf(stderr, "acrl-cli report: %s\n", note.c_str());
-  const auto diverged = std::count_if(data.excluded.begin(), data.excluded.end(),
-                                      [](const analysis::ExcludedRun& e) { return e.status == "diverged"; });
+  const auto diverged =
+      std::count_if(data.excluded.begin(), data.excluded.end(),
+                    [](const analysis::ExcludedRun& e) { return e.status == "diverged"; });
   std::fprintf(stderr, "acrl-cli report: %zu runs analysed, %zu excluded%s -> %s\n%s\n",
                data.runs.size(), data.excluded.size(),
                diverged ? (" (" + std::to_string(diverged) + " diverged)").c_str() : "",
@@ -176,39 +185,7 @@ int writeReport(const ReportOptions& o) {
 }  // namespace
 
 int reportCommand(const std::vector<std::string>& args) {
-  const ArgumentParser parser = reportParser();
-  ReportOptions options;
-  try {
-    const Arguments a = parser.parse(args, false);
-    if (a.has("help")) {
-      std::printf("%s", parser.help().c_str());
-      return kExitOk;
-    }
-    options = parseReportOptions(a);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "acrl-cli report: %s\nTry 'acrl-cli report --help'.\n", e.what());
-    return kExitUsage;
-  }
-
-  // QCustomPlot is a widget; the offscreen platform needs no display
-  const auto app = makeQtApplication<QApplication>(true);
-  std::error_code ec;
-  const bool existed = fs::exists(options.out, ec);
-  try {
-    return writeReport(options);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "\nacrl-cli report: %s\n", e.what());
-    return kExitUsage;
-  } catch (const OutputFolderError& e) {  // the user's own file where a report file goes
-    std::fprintf(stderr, "\nacrl-cli report: %s\n", e.what());
-    return kExitUsage;
-  } catch (const std::exception& e) {  // unreadable input, or a file that cannot be written
-    const std::string kept = existed ? "the earlier results in " + options.out.string() +
-                                           " are kept as they were"
-                                     : "nothing was written to " + options.out.string();
-    std::fprintf(stderr, "\nacrl-cli report: %s\nacrl-cli report: %s\n", e.what(), kept.c_str());
-    return kExitFailure;
-  }
+  return runSubcommand(args, reportSubcommand(), parseReportOptions, writeReport);
 }
 
 }  // namespace acrl::cli

@@ -1,0 +1,25 @@
+#include "app/cli/commands.h"
+
+namespace acrl::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> list = {
+      {"batch", "run conditions x seeds headless and summarise them", {}, batchCommand},
+      {"merge", "combine the shard folders of one batch sweep", {}, mergeCommand},
+      {"render", "draw the arm view to a PNG, at given angles or a logged step", {}, renderCommand},
+      {"emg", "turn an EMG recording into the control signal, one row per step", {}, emgCommand},
+      {"myo", "scan for Myo armbands, or record EMG from one", {"scan", "record"}, myoCommand},
+      {"report",
+       "figures, tables and tests of a study database or a batch folder",
+       {},
+       reportCommand},
+      {"export", "write a study database as CSV files for pandas and R", {}, exportCommand},
+      {"demo-study",
+       "a study database of simulated participants, to try the review",
+       {},
+       demoStudyCommand},
+  };
+  return list;
+}
+
+}  // namespace acrl::cli
