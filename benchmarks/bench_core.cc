@@ -37,11 +37,7 @@ void BM_AgentStep(benchmark::State& state) {
   std::vector<std::vector<int>> xs;
   for (const StepRecord& r : run.records)
     xs.push_back(tiles.activeFeatures(r.emg, p.task.joint.normalise(r.learnerRad)));
-  ActorCriticConfig c;
-  c.numFeatures = tiles.numFeatures();
-  c.alphaV = 0.1 / m;
-  c.alphaMu = c.alphaSigma = 0.01 / m;
-  ActorCritic agent(c);
+  ActorCritic agent(learnerConfig(p));
   std::size_t t = 0;
   for (auto _ : state) {
     const std::size_t next = (t + 1) % xs.size();

@@ -28,9 +28,14 @@ double scalableDecay(double rho) { return std::max(rho, 1e-200); }
 
 ActorCritic::ActorCritic(const ActorCriticConfig& config)
     : m_config(config),
-      m_rhoV(scalableDecay(config.lambdaV * config.gamma)),
-      m_rhoW(scalableDecay(config.lambdaW)) {
+      m_alphaV(config.agent.alphaV / config.activeFeatures),
+      m_alphaMu(config.agent.alphaMu / config.activeFeatures),
+      m_alphaSigma(config.agent.alphaSigma / config.activeFeatures),
+      m_rhoV(scalableDecay(config.agent.lambdaV * config.agent.gamma)),
+      m_rhoW(scalableDecay(config.agent.lambdaW)) {
   if (config.numFeatures <= 0) throw std::invalid_argument("actor-critic: numFeatures must be > 0");
+  if (config.activeFeatures <= 0)
+    throw std::invalid_argument("actor-critic: activeFeatures must be > 0");
   m_epochLength = std::min(epochLengthFor(m_rhoV), epochLengthFor(m_rhoW));
   for (int j = 0; j <= m_epochLength; ++j) {
     m_powV.push_back(std::pow(m_rhoV, double(j)));
@@ -70,7 +75,7 @@ Policy ActorCritic::policy(const int* x, int n) const {
   }
   const double mu = wMu0 + kMu * m_sumW;
   const double wSigma = wSigma0 + kSigma * m_sumW;
-  return {mu, std::clamp(std::exp(wSigma), m_config.sigmaFloor, m_config.sigmaCeiling),
+  return {mu, std::clamp(std::exp(wSigma), m_config.agent.sigmaFloor, m_config.agent.sigmaCeiling),
           v0 + kV * m_sumV};
 }
 
@@ -86,8 +91,7 @@ double ActorCritic::value(const int* x, int n) const {
 
 double ActorCritic::update(const int* x, int n, double a, const Policy& pi, double r,
                            const int* xNext, int nNext) {
-  const ActorCriticConfig& c = m_config;
-  const double delta = r + c.gamma * value(xNext, nNext) - pi.value;
+  const double delta = r + m_config.agent.gamma * value(xNext, nNext) - pi.value;
 
   // P(now + 1): this step's change, for every feature with traces, the ones of s included
   const int next = m_now + 1;
@@ -102,9 +106,9 @@ double ActorCritic::update(const int* x, int n, double a, const Policy& pi, doub
   // w0 -= (k_new - k_old)·P(now) keeps every weight as it was before this step's delta.
   const double gradMu = a - pi.mu;  // the actor traces use the sampled action a
   const double gradSigma = gradMu * gradMu - pi.sigma * pi.sigma;
-  const double kV = c.alphaV * m_invPowV[static_cast<std::size_t>(next)];
-  const double dkMu = c.alphaMu * gradMu * m_invPowW[static_cast<std::size_t>(next)];
-  const double dkSigma = c.alphaSigma * gradSigma * m_invPowW[static_cast<std::size_t>(next)];
+  const double kV = m_alphaV * m_invPowV[static_cast<std::size_t>(next)];
+  const double dkMu = m_alphaMu * gradMu * m_invPowW[static_cast<std::size_t>(next)];
+  const double dkSigma = m_alphaSigma * gradSigma * m_invPowW[static_cast<std::size_t>(next)];
   const double dMu0 = dkMu * nowW, dSigma0 = dkSigma * nowW;
   Feature* const features = m_features.data();
   unsigned char* const isLive = m_isLive.data();
@@ -134,9 +138,10 @@ void ActorCritic::endEpoch() {
   // (a step size of 0 leaves k at 0, which never holds a feature back)
   const double decayV = m_powV[static_cast<std::size_t>(m_now)];
   const double decayW = m_powW[static_cast<std::size_t>(m_now)];
-  const double dropV = m_config.alphaV * m_config.traceThreshold;
-  const double dropMu = m_config.alphaMu * m_config.traceThreshold;
-  const double dropSigma = m_config.alphaSigma * m_config.traceThreshold;
+  const double threshold = m_config.agent.traceThreshold;
+  const double dropV = m_alphaV * threshold;
+  const double dropMu = m_alphaMu * threshold;
+  const double dropSigma = m_alphaSigma * threshold;
   // the kept entries are compacted in place, in order, without a branch on the drop (which
   // falls on about one entry in four, unpredictably)
   int* const live = m_live.data();

@@ -8,12 +8,13 @@
 namespace acrl {
 
 /// Step sizes and trace decays of Algorithm 1 (Mathewson & Pilarski 2017, after Pilarski et al.
-/// 2011). The step sizes here are per active feature: the caller passes alpha / m.
-struct ActorCriticConfig {
-  int numFeatures = 0;       ///< length of every weight and trace vector
-  double alphaV = 0.0;       ///< critic step size (0.1 / m by default)
-  double alphaMu = 0.0;      ///< actor mean step size (0.01 / m)
-  double alphaSigma = 0.0;   ///< actor spread step size (0.01 / m)
+/// 2011) as the paper gives them (docs/design.md, "Parameters"): the one place the learner's
+/// defaults are written. The step sizes are numerators: the agent uses alpha / m, with m the
+/// number of features active in every state.
+struct AgentParams {
+  double alphaV = 0.1;       ///< critic: alpha_v = 0.1 / m
+  double alphaMu = 0.01;     ///< actor mean: alpha_mu = 0.01 / m
+  double alphaSigma = 0.01;  ///< actor spread: alpha_sigma = 0.01 / m
   double gamma = 0.9;        ///< discount
   double lambdaV = 0.7;      ///< critic trace decay
   double lambdaW = 0.3;      ///< actor trace decay
@@ -28,6 +29,13 @@ struct ActorCriticConfig {
   /// the default step sizes). Measured against the dense algorithm over 1000 steps of the task, the
   /// largest weight difference is 5e-12 at 1e-12 (rounding), 4e-12 at 1e-9 and 3e-11 at 1e-8.
   double traceThreshold = 1e-9;
+};
+
+/// What an agent is built from: its feature space and its settings.
+struct ActorCriticConfig {
+  int numFeatures = 0;     ///< length of every weight and trace vector
+  int activeFeatures = 1;  ///< m, the features active in every state: step sizes are alpha / m
+  AgentParams agent;
 };
 
 /// The agent's view of one state: its Gaussian policy a ~ N(mu, sigma^2), and the critic's value
@@ -70,7 +78,7 @@ struct Policy {
 /// Nothing is allocated after construction. Not thread-safe; one agent belongs to one run.
 class ActorCritic {
  public:
-  /// Throws std::invalid_argument if numFeatures <= 0.
+  /// Throws std::invalid_argument if numFeatures <= 0 or activeFeatures <= 0.
   explicit ActorCritic(const ActorCriticConfig& config);
 
   /// The policy and value at the state whose active features are x[0..n).
@@ -115,7 +123,8 @@ class ActorCritic {
   Eigen::VectorXd collect(double Weights::*member) const;
 
   ActorCriticConfig m_config;
-  double m_rhoV, m_rhoW;  // per-step trace decays: lambdaV·gamma and lambdaW
+  double m_alphaV, m_alphaMu, m_alphaSigma;  // per active feature: alpha / m
+  double m_rhoV, m_rhoW;                     // per-step trace decays: lambdaV·gamma and lambdaW
   int m_epochLength = 1;
   int m_now = 0;                             // steps taken in this epoch
   double m_sumV = 0.0, m_sumW = 0.0;         // P(now) = sum_{tau<=now} delta_tau·rho^tau

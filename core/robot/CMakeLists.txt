@@ -15,3 +15,7 @@ target_link_libraries(acrl_robot PUBLIC acrl_options acrl_io Eigen3::Eigen)
 add_library(acrl_robot_simbody STATIC simbody_arm.cc)
 target_link_libraries(acrl_robot_simbody PUBLIC acrl_robot PRIVATE ${Simbody_LIBRARIES})
 target_include_directories(acrl_robot_simbody SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+
+# The arm factory: what builds an arm by name links Simbody; what only reads parameters does not.
+add_library(acrl_arm_factory STATIC arm_factory.cc)
+target_link_libraries(acrl_arm_factory PUBLIC acrl_robot PRIVATE acrl_robot_simbody)

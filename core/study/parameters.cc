@@ -3,10 +3,10 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
-#include <type_traits>
 #include <limits>
 #include <map>
 #include <sstream>
+#include <type_traits>
 
 #include "core/io/number_format.h"
 #include "core/io/text_file.h"
@@ -31,9 +31,12 @@ bool parseInto(T& target, const std::string& text) {
     if (!v) return false;
     target = *v;
   } else if constexpr (std::is_same_v<T, bool>) {
-    if (text == "true" || text == "1") target = true;
-    else if (text == "false" || text == "0") target = false;
-    else return false;
+    if (text == "true" || text == "1")
+      target = true;
+    else if (text == "false" || text == "0")
+      target = false;
+    else
+      return false;
   } else if constexpr (std::is_same_v<T, std::string>) {
     // A name (the arm model, a condition): no control characters, which a key=value line could not
     // hold and give back unchanged (a trailing carriage return is the line's own).
@@ -97,8 +100,7 @@ JsonValue toJsonValue(const T& value) {
 template <typename Access>
 Field makeField(const char* key, Access access) {
   using T = std::remove_reference_t<decltype(access(std::declval<Parameters&>()))>;
-  return {key,
-          [access](const Parameters& p) { return toText(access(const_cast<Parameters&>(p))); },
+  return {key, [access](const Parameters& p) { return toText(access(const_cast<Parameters&>(p))); },
           [access](Parameters& p, const std::string& v) { return parseInto(access(p), v); },
           [access](const Parameters& p) { return toJsonValue(access(const_cast<Parameters&>(p))); },
           std::is_same_v<T, double>};
@@ -114,14 +116,12 @@ Field field(const char* key, S Parameters::*outer, T S::*member) {
   return makeField(key, [outer, member](Parameters& p) -> T& { return p.*outer.*member; });
 }
 
-template <typename T>
-Field taskField(const char* key, T MirrorTaskConfig::*member) {
-  return field(key, &Parameters::task, member);
-}
-
+// a member of a member of the task's settings
 template <typename S, typename T>
-Field taskField(const char* key, S MirrorTaskConfig::*inner, T S::*member) {
-  return makeField(key, [inner, member](Parameters& p) -> T& { return p.task.*inner.*member; });
+Field field(const char* key, MirrorTaskConfig Parameters::*task, S MirrorTaskConfig::*inner,
+            T S::*member) {
+  return makeField(key,
+                   [task, inner, member](Parameters& p) -> T& { return p.*task.*inner.*member; });
 }
 
 const std::vector<Field>& fields() {
@@ -131,15 +131,19 @@ const std::vector<Field>& fields() {
       field("maeTailSteps", &Parameters::maeTailSteps),
       field("arm", &Parameters::arm),
       field("armModel", &Parameters::armModel),
-      taskField("windowSteps", &MirrorTaskConfig::trajectory, &TrajectoryConfig::windowSteps),
-      taskField("lowRad", &MirrorTaskConfig::trajectory, &TrajectoryConfig::lowRad),
-      taskField("highRad", &MirrorTaskConfig::trajectory, &TrajectoryConfig::highRad),
-      taskField("rampSteps", &MirrorTaskConfig::trajectory, &TrajectoryConfig::rampSteps),
-      taskField("jointMinRad", &MirrorTaskConfig::joint, &JointRange::minRad),
-      taskField("jointMaxRad", &MirrorTaskConfig::joint, &JointRange::maxRad),
-      taskField("thresholdRad", &MirrorTaskConfig::reward, &RewardConfig::thresholdRad),
-      taskField("maxDisplacementRad", &MirrorTaskConfig::maxDisplacementRad),
-      taskField("initialAngleRad", &MirrorTaskConfig::initialAngleRad),
+      field("windowSteps", &Parameters::task, &MirrorTaskConfig::trajectory,
+            &TrajectoryConfig::windowSteps),
+      field("lowRad", &Parameters::task, &MirrorTaskConfig::trajectory, &TrajectoryConfig::lowRad),
+      field("highRad", &Parameters::task, &MirrorTaskConfig::trajectory,
+            &TrajectoryConfig::highRad),
+      field("rampSteps", &Parameters::task, &MirrorTaskConfig::trajectory,
+            &TrajectoryConfig::rampSteps),
+      field("jointMinRad", &Parameters::task, &MirrorTaskConfig::joint, &JointRange::minRad),
+      field("jointMaxRad", &Parameters::task, &MirrorTaskConfig::joint, &JointRange::maxRad),
+      field("thresholdRad", &Parameters::task, &MirrorTaskConfig::reward,
+            &RewardConfig::thresholdRad),
+      field("maxDisplacementRad", &Parameters::task, &MirrorTaskConfig::maxDisplacementRad),
+      field("initialAngleRad", &Parameters::task, &MirrorTaskConfig::initialAngleRad),
       field("numTilings", &Parameters::tiles, &TileCoderConfig::numTilings),
       field("resolutions", &Parameters::tiles, &TileCoderConfig::resolutions),
       field("bias", &Parameters::tiles, &TileCoderConfig::bias),
@@ -170,6 +174,11 @@ const Field& findField(const std::string& key) {
 }
 
 }  // namespace
+
+ActorCriticConfig learnerConfig(const Parameters& params) {
+  const TileCoder tiles(params.tiles);
+  return {tiles.numFeatures(), tiles.numActive(), params.agent};
+}
 
 void Parameters::set(const std::string& key, const std::string& value) {
   if (!findField(key).set(*this, value))
@@ -236,15 +245,21 @@ void applyJson(Parameters& p, const JsonValue& json, const std::string& sourceNa
                          "parameters: expected a JSON object");
   const auto number = [](double v) {  // integers as integers, so that "steps" reads back
     return std::abs(v) < 9e15 && v == std::floor(v) ? std::to_string(static_cast<long long>(v))
-                                                     : formatDouble(v);
+                                                    : formatDouble(v);
   };
   for (const auto& [key, value] : json.asObject()) {
     const std::string where = textLocation(sourceName, value.line(), value.column());
     std::string text;
     switch (value.type()) {
-      case JsonValue::Type::kString: text = value.asString(); break;
-      case JsonValue::Type::kBool: text = value.asBool() ? "true" : "false"; break;
-      case JsonValue::Type::kNumber: text = number(value.asNumber()); break;
+      case JsonValue::Type::kString:
+        text = value.asString();
+        break;
+      case JsonValue::Type::kBool:
+        text = value.asBool() ? "true" : "false";
+        break;
+      case JsonValue::Type::kNumber:
+        text = number(value.asNumber());
+        break;
       case JsonValue::Type::kArray:
         for (const JsonValue& item : value.asArray()) {
           if (!item.isNumber())
@@ -323,7 +338,8 @@ std::vector<std::string> Parameters::validate() const {
   for (const Field& f : fields()) {
     if (!f.isReal) continue;
     const auto v = parseDouble(f.get(*this));
-    if (!v || !std::isfinite(*v)) errors.push_back(std::string(f.key) + ": must be a finite number");
+    if (!v || !std::isfinite(*v))
+      errors.push_back(std::string(f.key) + ": must be a finite number");
   }
   if (!errors.empty()) return errors;  // the range checks below assume finite values
   check(steps > 0 && steps <= 100000000, "steps", "must be in [1, 1e8]");
@@ -332,8 +348,8 @@ std::vector<std::string> Parameters::validate() const {
   check(arm == "kinematic" || arm == "simbody", "arm", "must be \"kinematic\" or \"simbody\"");
   // a window's worth of values is held (live metrics, the figures): bounded, so that no number
   // in a parameters file decides how much memory is taken
-  check(tr.windowSteps >= 2 && tr.windowSteps <= 1000000 && tr.windowSteps % 2 == 0,
-        "windowSteps", "must be even, in [2, 1e6]");
+  check(tr.windowSteps >= 2 && tr.windowSteps <= 1000000 && tr.windowSteps % 2 == 0, "windowSteps",
+        "must be even, in [2, 1e6]");
   check(tr.rampSteps >= 0 && tr.rampSteps <= tr.windowSteps / 2, "rampSteps",
         "must be in [0, windowSteps/2]");
   check(j.minRad < j.maxRad, "jointMinRad", "must be below jointMaxRad");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/io/json.h"
+#include "core/learning/actor_critic.h"
 #include "core/learning/tile_coder.h"
 #include "core/signals/feedback_trace.h"
 #include "core/signals/simulated_emg.h"
@@ -15,32 +16,19 @@
 
 namespace acrl {
 
-/// Actor-critic settings as the paper states them. The step sizes are the numerators: the agent
-/// uses alpha / m, with m the number of active features (DESIGN.md section 2).
-struct AgentParams {
-  double alphaV = 0.1;        ///< critic: alpha_v = 0.1 / m
-  double alphaMu = 0.01;      ///< actor mean: alpha_mu = 0.01 / m
-  double alphaSigma = 0.01;   ///< actor spread: alpha_sigma = 0.01 / m
-  double gamma = 0.9;
-  double lambdaV = 0.7;
-  double lambdaW = 0.3;
-  double sigmaFloor = 0.01;
-  double sigmaCeiling = 1e3;      ///< numerical guard (ActorCriticConfig)
-  double traceThreshold = 1e-9;  ///< sparse-trace drop threshold (ActorCriticConfig)
-};
-
-/// Every setting of a run, with DESIGN.md's defaults. Recorded with each run, and readable back
-/// from that record: a run is a deterministic function of these, its seed and its input streams.
+/// Every setting of a run, with the defaults of docs/design.md, "Parameters". Recorded with each
+/// run, and readable back from that record: a run is a deterministic function of these, its seed
+/// and its input streams.
 struct Parameters {
-  std::int64_t steps = 10400;  ///< 13 windows of 800
-  double stepMs = 30.0;        ///< control period (about 33 Hz)
-  int maeTailSteps = 5000;     ///< MAE is taken over the last this many steps
+  std::int64_t steps = 10400;     ///< 13 windows of 800
+  double stepMs = 30.0;           ///< control period (about 33 Hz)
+  int maeTailSteps = 5000;        ///< MAE is taken over the last this many steps
   std::string arm = "kinematic";  ///< "kinematic" (ideal servo) or "simbody" (physics)
   std::string armModel;           ///< robot model file for the simbody arm; empty: built-in Nao
 
   MirrorTaskConfig task;
   TileCoderConfig tiles;
-  AgentParams agent;
+  AgentParams agent;  ///< the learner's settings, with the paper's defaults (actor_critic.h)
   SimulatedEmgConfig emg;
   FeedbackConfig feedback;
   TrainerConfig trainer;
@@ -71,6 +59,10 @@ struct Parameters {
   bool operator==(const Parameters& other) const { return toKeyValue() == other.toKeyValue(); }
   bool operator!=(const Parameters& other) const { return !(*this == other); }
 };
+
+/// THE learner's config of a run with these parameters: its settings over the tile coder's
+/// features, the step sizes divided by the m features active in every state.
+ActorCriticConfig learnerConfig(const Parameters& params);
 
 /// An unknown parameter key or an unreadable value.
 class ParameterError : public std::runtime_error {

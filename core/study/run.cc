@@ -3,11 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/io/number_format.h"
 #include "core/learning/divergence.h"
-
-#include "core/robot/kinematic_arm.h"
-#include "core/robot/simbody_arm.h"
+#include "core/robot/arm_factory.h"
 #include "core/signals/scripted_control.h"
 #include "core/signals/simulated_emg.h"
 #include "core/signals/simulated_trainer.h"
@@ -25,22 +22,6 @@ const Parameters& checked(const Parameters& params) {
   return params;
 }
 
-ActorCriticConfig agentConfig(const Parameters& p, const TileCoder& tiles) {
-  const double m = tiles.numActive();  // step sizes are per active feature
-  ActorCriticConfig c;
-  c.numFeatures = tiles.numFeatures();
-  c.alphaV = p.agent.alphaV / m;
-  c.alphaMu = p.agent.alphaMu / m;
-  c.alphaSigma = p.agent.alphaSigma / m;
-  c.gamma = p.agent.gamma;
-  c.lambdaV = p.agent.lambdaV;
-  c.lambdaW = p.agent.lambdaW;
-  c.sigmaFloor = p.agent.sigmaFloor;
-  c.sigmaCeiling = p.agent.sigmaCeiling;
-  c.traceThreshold = p.agent.traceThreshold;
-  return c;
-}
-
 }  // namespace
 
 std::string RunDivergence::text() const {
@@ -54,7 +35,7 @@ Run::Run(const Parameters& params, Arm& arm, ControlSource& control, FeedbackSou
       m_control(control),
       m_feedback(feedback),
       m_tiles(m_params.tiles),
-      m_agent(agentConfig(m_params, m_tiles)),
+      m_agent(learnerConfig(m_params)),
       m_task(m_params.task, m_arm),
       m_trace(m_params.feedback.smear),
       m_rng(seed, RngStream::kAgent),
@@ -109,7 +90,8 @@ StepRecord Run::step() {
   rec.delta = delta;
   const bool weightsFinite =
       m_agent.weightsFinite(m_x.data(), n) && m_agent.weightsFinite(m_xNext.data(), n);
-  if (std::string bad = nonFiniteAgentValue({pi.mu, pi.sigma, a, delta, out.learnerRad, weightsFinite});
+  if (std::string bad =
+          nonFiniteAgentValue({pi.mu, pi.sigma, a, delta, out.learnerRad, weightsFinite});
       !bad.empty())
     m_divergence = {t, std::move(bad)};
 
@@ -122,36 +104,19 @@ StepRecord Run::step() {
 
 namespace {
 
-// The robot model a simbody run uses, checked against the task's joint range: the servo clamps
-// to the model's limits, the task to its own, and the two must agree.
-ArmModel robotModel(const Parameters& params) {
-  ArmModel model;
-  try {
-    model = params.armModel.empty() ? ArmModel::nao() : ArmModel::load(params.armModel);
-  } catch (const ArmModelError& e) {
-    throw RunError(std::string("robot model: ") + e.what());
-  }
-  const ArmSideModel& left = model.left;
-  const double lo = std::min(left.flexionFromRoll(left.elbowLowerRad), left.flexionFromRoll(left.elbowUpperRad));
-  const double hi = std::max(left.flexionFromRoll(left.elbowLowerRad), left.flexionFromRoll(left.elbowUpperRad));
-  if (std::abs(lo - params.task.joint.minRad) > 1e-9 || std::abs(hi - params.task.joint.maxRad) > 1e-9)
-    throw RunError("robot model: the left elbow's flexion range [" + formatDouble(lo) + ", " +
-                   formatDouble(hi) + "] rad differs from jointMinRad/jointMaxRad [" +
-                   formatDouble(params.task.joint.minRad) + ", " +
-                   formatDouble(params.task.joint.maxRad) + "]; set them to match");
-  return model;
+ArmSpec armSpec(const Parameters& params) {
+  return {params.arm, params.armModel, params.stepMs / 1000.0, params.task.joint.minRad,
+          params.task.joint.maxRad};
 }
 
 }  // namespace
 
 std::unique_ptr<Arm> makeArm(const Parameters& params) {
-  if (params.arm == "kinematic") return std::make_unique<KinematicArm>();
-  if (params.arm == "simbody") {
-    SimbodyArmConfig config;
-    config.stepSeconds = params.stepMs / 1000.0;
-    return std::make_unique<SimbodyArm>(robotModel(params), config);
+  try {
+    return makeArm(armSpec(params));
+  } catch (const ArmSpecError& e) {  // a run that cannot start
+    throw RunError(e.what());
   }
-  throw RunError("unknown arm \"" + params.arm + "\"");
 }
 
 namespace {
@@ -192,7 +157,12 @@ void checkStreams(const Parameters& params, const Condition& condition, const Ru
 
 void checkRunInputs(const Parameters& params, const Condition& condition, const RunInputs& inputs) {
   checkStreams(params, condition, inputs);
-  if (params.arm == "simbody") robotModel(params);
+  if (params.arm != "simbody") return;
+  try {
+    robotModel(armSpec(params));
+  } catch (const ArmSpecError& e) {
+    throw RunError(e.what());
+  }
 }
 
 void measureRun(const Run& run, RunResult& result) {
@@ -220,7 +190,9 @@ RunResult simulateRun(const Parameters& params, const Condition& condition, std:
 
   std::unique_ptr<FeedbackSource> feedback;
   switch (condition.feedback) {
-    case FeedbackKind::kNone: feedback = std::make_unique<NoFeedback>(); break;
+    case FeedbackKind::kNone:
+      feedback = std::make_unique<NoFeedback>();
+      break;
     case FeedbackKind::kSimulatedTrainer:
       feedback = std::make_unique<SimulatedTrainer>(params.trainer, params.feedback,
                                                     params.task.reward.thresholdRad, seed);

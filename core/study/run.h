@@ -83,14 +83,14 @@ class Run {
 
   std::int64_t m_step = 0;
   RunDivergence m_divergence;
-  double m_emg = 0.0;            // control signal of the current state s_t
+  double m_emg = 0.0;  // control signal of the current state s_t
   double m_previousAbsError = 0.0;
   std::vector<int> m_x, m_xNext;  // active features of s_t and s_{t+1}
 };
 
 /// Caller-supplied streams for the conditions a participant takes part in.
 struct RunInputs {
-  std::optional<std::vector<double>> control;        ///< per-step control signal (C, C+F)
+  std::optional<std::vector<double>> control;  ///< per-step control signal (C, C+F)
   /// Where `control` came from, recorded as the run's control source (e.g. "file:pilot.csv");
   /// empty: "scripted".
   std::string controlName;
@@ -109,7 +109,8 @@ struct RunResult {
   RunDivergence divergence;
 };
 
-/// Builds the arm the parameters name. Throws RunError for an unknown arm.
+/// The arm the parameters name, from core/robot's factory (arm_factory.h). Throws RunError for
+/// an unknown arm or a robot model that cannot be used.
 std::unique_ptr<Arm> makeArm(const Parameters& params);
 
 /// Checks, without running, that simulateRun() can start: valid parameters, and every input

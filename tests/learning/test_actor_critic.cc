@@ -15,16 +15,10 @@
 namespace acrl {
 namespace {
 
+// the paper's settings, over 4 features of which each state has one active (alpha / 1)
 ActorCriticConfig smallConfig() {
   ActorCriticConfig c;
   c.numFeatures = 4;
-  c.alphaV = 0.1;
-  c.alphaMu = 0.01;
-  c.alphaSigma = 0.01;
-  c.gamma = 0.9;
-  c.lambdaV = 0.7;
-  c.lambdaW = 0.3;
-  c.sigmaFloor = 0.01;
   return c;
 }
 
@@ -76,8 +70,8 @@ TEST(ActorCritic, TwoStepsMatchHandComputedWeights) {
 
 TEST(ActorCritic, SigmaIsFlooredAndCapped) {
   ActorCriticConfig c = smallConfig();
-  c.alphaSigma = 100.0;
-  c.sigmaCeiling = 50.0;
+  c.agent.alphaSigma = 100.0;
+  c.agent.sigmaCeiling = 50.0;
   ActorCritic agent(c);
   const int x[] = {0};
   // a = mu: gradient -sigma² = -1, delta = 1: w_sigma = -100 -> exp(-100) < floor
@@ -107,18 +101,21 @@ class DenseActorCritic {
     return f;
   }
   Policy policy(const Eigen::VectorXd& x) const {
-    return {wMu_.dot(x), std::clamp(std::exp(wSigma_.dot(x)), c_.sigmaFloor, c_.sigmaCeiling)};
+    return {wMu_.dot(x),
+            std::clamp(std::exp(wSigma_.dot(x)), c_.agent.sigmaFloor, c_.agent.sigmaCeiling)};
   }
   void update(const Eigen::VectorXd& x, double a, const Policy& pi, double r,
               const Eigen::VectorXd& xNext) {
-    const double delta = r + c_.gamma * v_.dot(xNext) - v_.dot(x);
-    eV_ = (c_.lambdaV * c_.gamma * eV_ + x).cwiseMin(1.0);
-    v_ += c_.alphaV * delta * eV_;
-    eMu_ = c_.lambdaW * eMu_ + (a - pi.mu) * x;
-    wMu_ += c_.alphaMu * delta * eMu_;
-    eSigma_ = c_.lambdaW * eSigma_ + ((a - pi.mu) * (a - pi.mu) - pi.sigma * pi.sigma) * x;
-    wSigma_ += c_.alphaSigma * delta * eSigma_;
+    const double delta = r + c_.agent.gamma * v_.dot(xNext) - v_.dot(x);
+    eV_ = (c_.agent.lambdaV * c_.agent.gamma * eV_ + x).cwiseMin(1.0);
+    v_ += alpha(c_.agent.alphaV) * delta * eV_;
+    eMu_ = c_.agent.lambdaW * eMu_ + (a - pi.mu) * x;
+    wMu_ += alpha(c_.agent.alphaMu) * delta * eMu_;
+    eSigma_ = c_.agent.lambdaW * eSigma_ + ((a - pi.mu) * (a - pi.mu) - pi.sigma * pi.sigma) * x;
+    wSigma_ += alpha(c_.agent.alphaSigma) * delta * eSigma_;
   }
+  // the step size per active feature
+  double alpha(double numerator) const { return numerator / c_.activeFeatures; }
   ActorCriticConfig c_;
   Eigen::VectorXd v_, wMu_, wSigma_, eV_, eMu_, eSigma_;
 };
@@ -129,12 +126,8 @@ double sparseDenseGap(double traceThreshold, int steps) {
   const Parameters p;
   TileCoder tiles(p.tiles);
   const int m = tiles.numActive();
-  ActorCriticConfig c;
-  c.numFeatures = tiles.numFeatures();
-  c.alphaV = p.agent.alphaV / m;
-  c.alphaMu = p.agent.alphaMu / m;
-  c.alphaSigma = p.agent.alphaSigma / m;
-  c.traceThreshold = traceThreshold;
+  ActorCriticConfig c = learnerConfig(p);
+  c.agent.traceThreshold = traceThreshold;
   ActorCritic sparse(c);
   DenseActorCritic dense(c, c.numFeatures);
 
@@ -173,7 +166,7 @@ double sparseDenseGap(double traceThreshold, int steps) {
 }
 
 TEST(ActorCritic, SparseTracesMatchTheDenseAlgorithmOver1000Steps) {
-  EXPECT_LT(sparseDenseGap(ActorCriticConfig{}.traceThreshold, 1000), 1e-9);
+  EXPECT_LT(sparseDenseGap(AgentParams{}.traceThreshold, 1000), 1e-9);
 }
 
 TEST(ActorCritic, ACoarseTraceThresholdIsDetectedByTheDenseComparison) {
@@ -213,16 +206,16 @@ double randomPairsGap(const ActorCriticConfig& c, int steps) {
 TEST(ActorCritic, SparseTracesMatchTheDenseAlgorithmAtTheEdgesOfTheDecays) {
   ActorCriticConfig c = smallConfig();
   c.numFeatures = 6;
-  c.alphaV = 0.05;
-  c.alphaMu = c.alphaSigma = 0.005;
+  c.agent.alphaV = 0.05;
+  c.agent.alphaMu = c.agent.alphaSigma = 0.005;
   ActorCriticConfig noTraces = c;
-  noTraces.lambdaV = noTraces.lambdaW = 0.0;
+  noTraces.agent.lambdaV = noTraces.agent.lambdaW = 0.0;
   EXPECT_LT(randomPairsGap(noTraces, 2000), 1e-9);
   ActorCriticConfig noDiscount = c;
-  noDiscount.gamma = 0.0;
+  noDiscount.agent.gamma = 0.0;
   EXPECT_LT(randomPairsGap(noDiscount, 2000), 1e-9);
   ActorCriticConfig fullTraces = c;
-  fullTraces.gamma = fullTraces.lambdaV = fullTraces.lambdaW = 1.0;
+  fullTraces.agent.gamma = fullTraces.agent.lambdaV = fullTraces.agent.lambdaW = 1.0;
   EXPECT_LT(randomPairsGap(fullTraces, 2000), 1e-9);
   EXPECT_LT(randomPairsGap(c, 2000), 1e-9);
 }

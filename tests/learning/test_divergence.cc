@@ -30,10 +30,7 @@ TEST(Divergence, NamesTheFirstValueThatIsNotFinite) {
 
 TEST(Divergence, AnInfiniteRewardMakesTheUpdatedWeightsNonFinite) {
   ActorCriticConfig c;
-  c.numFeatures = 4;
-  c.alphaV = 0.1;
-  c.alphaMu = 0.01;
-  c.alphaSigma = 0.01;
+  c.numFeatures = 4;  // the paper's settings, one feature active per state
   ActorCritic agent(c);
   const int x[] = {0, 1}, next[] = {2, 3};
   EXPECT_TRUE(agent.weightsFinite(x, 2));

@@ -229,5 +229,46 @@ TEST(ParametersFile, WindowStepsIsBoundedSoNoNumberDecidesTheMemoryTaken) {
   EXPECT_TRUE(p.validate().empty());
 }
 
+// The paper's learner (docs/design.md, "Parameters"): 25 tilings at each of the resolutions
+// {5, 8, 12, 20} plus one bias feature, so m = 101 active features out of
+// sum 25·(r + 1)^2 + 1; alpha_v = 0.1/m, alpha_mu = alpha_sigma = 0.01/m; gamma = 0.9,
+// lambda_w = 0.3, lambda_v = 0.7; sigma floored at 0.01.
+TEST(LearnerConfig, IsThePapersActorCriticOverThePapersTiles) {
+  const ActorCriticConfig c = learnerConfig(Parameters());
+  EXPECT_EQ(c.numFeatures, 25 * (6 * 6 + 9 * 9 + 13 * 13 + 21 * 21) + 1);
+  EXPECT_EQ(c.activeFeatures, 101);
+  EXPECT_EQ(c.agent.alphaV, 0.1);
+  EXPECT_EQ(c.agent.alphaMu, 0.01);
+  EXPECT_EQ(c.agent.alphaSigma, 0.01);
+  EXPECT_EQ(c.agent.gamma, 0.9);
+  EXPECT_EQ(c.agent.lambdaW, 0.3);
+  EXPECT_EQ(c.agent.lambdaV, 0.7);
+  EXPECT_EQ(c.agent.sigmaFloor, 0.01);
+}
+
+TEST(LearnerConfig, TheAgentStepsByAlphaOverTheActiveFeatures) {
+  // from zero weights, reward 1: delta = 1 and e_v = 1, so each active v grows by alpha_v / m
+  ActorCritic agent(learnerConfig(Parameters()));
+  const int x[] = {0, 7, 18175}, next[] = {1, 2, 3};
+  agent.update(x, 3, 0.0, agent.policy(x, 3), 1.0, next, 3);
+  EXPECT_DOUBLE_EQ(agent.v()[7], 0.1 / 101);
+  EXPECT_EQ(agent.v()[1], 0.0);
+}
+
+TEST(LearnerConfig, FollowsTheParameters) {
+  Parameters p;
+  p.set("numTilings", "10");
+  p.set("resolutions", "4");
+  p.set("bias", "false");
+  p.set("gamma", "0.5");
+  p.set("alphaV", "0.2");
+  const ActorCriticConfig c = learnerConfig(p);
+  EXPECT_EQ(c.numFeatures, 10 * 5 * 5);
+  EXPECT_EQ(c.activeFeatures, 10);
+  EXPECT_EQ(c.agent.gamma, 0.5);
+  EXPECT_EQ(c.agent.alphaV, 0.2);
+  EXPECT_EQ(c.agent.lambdaV, 0.7);  // the rest keep the paper's values
+}
+
 }  // namespace
 }  // namespace acrl
