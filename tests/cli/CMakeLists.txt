@@ -19,3 +19,6 @@ if(TARGET acrl-studio)
 endif()
 acrl_add_test(test_cli_full_disk SOURCES test_cli_full_disk.cc LIBS acrl_store acrl_io Qt6::Core LABELS cli)
 add_dependencies(test_cli_full_disk acrl-cli acrl_full_disk)
+# --help and usage errors of every subcommand, from the command list acrl-cli dispatches on
+acrl_add_test(test_cli_subcommands SOURCES test_cli_subcommands.cc LIBS acrl_cli_commands LABELS cli)
+add_dependencies(test_cli_subcommands acrl-cli)
