@@ -1,8 +1,8 @@
 #pragma once
 
 // The one way every acrl-cli subcommand reads its command line, shows --help, reports usage
-// errors and maps failures to exit codes (README.md, "exit codes"; docs/design.md, "The
-// command-line tool").
+// errors and maps failures to exit codes: those of README.md (each command's "Exit codes"), and
+// docs/design.md, "The code's shape".
 
 #include <filesystem>
 #include <functional>

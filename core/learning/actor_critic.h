@@ -24,10 +24,11 @@ struct AgentParams {
   /// every weight into NaN. Any bound far above the action clip (0.1 rad) leaves the task as is.
   double sigmaCeiling = 1e3;
   /// A feature's trace entry is dropped once |e_v|, |e_mu| and |e_sigma| have all decayed to
-  /// this or below. The dense algorithm would go on adding alpha·delta·e·rho^k for ever; the sum of
-  /// those is at most alpha·|delta|·threshold/(1 - rho) per dropped entry (about 1e-12 for 1e-9 and
-  /// the default step sizes). Measured against the dense algorithm over 1000 steps of the task, the
-  /// largest weight difference is 5e-12 at 1e-12 (rounding), 4e-12 at 1e-9 and 3e-11 at 1e-8.
+  /// this or below. The dense algorithm would go on adding alpha·delta·e·rho^k for ever; the
+  /// sum of those is at most alpha·|delta|·threshold/(1 - rho) per dropped entry (about 1e-12
+  /// for 1e-9 and the default step sizes). Measured against the dense algorithm over 1000 steps
+  /// of the task, the largest weight difference is 5e-12 at 1e-12 (rounding), 4e-12 at 1e-9 and
+  /// 3e-11 at 1e-8.
   double traceThreshold = 1e-9;
 };
 

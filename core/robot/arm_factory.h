@@ -9,7 +9,7 @@
 
 namespace acrl {
 
-/// The arm a run drives, as its parameters name it (docs/design.md, "The robot").
+/// The arm a run drives, as its parameters name it (docs/design.md, "The code's shape").
 struct ArmSpec {
   std::string kind = "kinematic";  ///< "kinematic" (an ideal servo) or "simbody" (physics)
   std::string modelFile;           ///< the simbody arm's robot model file; empty: built-in Nao

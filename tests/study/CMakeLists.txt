@@ -5,7 +5,8 @@ acrl_add_test(test_learning SOURCES test_learning.cc LIBS acrl_study acrl_stats 
 acrl_add_test(test_randomizer SOURCES test_randomizer.cc LIBS acrl_study_plan LABELS core)
 acrl_add_test(test_simulated_participant SOURCES test_simulated_participant.cc LIBS acrl_study LABELS core)
 acrl_add_test(test_live_parameters SOURCES test_live_parameters.cc LIBS acrl_study LABELS core)
-acrl_add_test(test_study_workflow_machine SOURCES test_study_workflow_machine.cc LIBS acrl_study_plan LABELS core)
+acrl_add_test(test_study_workflow_machine SOURCES test_study_workflow_machine.cc
+              LIBS acrl_study_plan LABELS core)
 # batch --params through the one reader of parameters files (drives acrl-cli)
 if(NOT ACRL_CORE_ONLY)
   acrl_add_test(test_cli_params SOURCES test_cli_params.cc LIBS acrl_study LABELS cli)

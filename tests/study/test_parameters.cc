@@ -257,11 +257,9 @@ TEST(LearnerConfig, TheAgentStepsByAlphaOverTheActiveFeatures) {
 
 TEST(LearnerConfig, FollowsTheParameters) {
   Parameters p;
-  p.set("numTilings", "10");
-  p.set("resolutions", "4");
-  p.set("bias", "false");
-  p.set("gamma", "0.5");
-  p.set("alphaV", "0.2");
+  p.tiles = {10, {4}, false};  // 10 tilings of 5 x 5 tiles, no bias
+  p.agent.gamma = 0.5;
+  p.agent.alphaV = 0.2;
   const ActorCriticConfig c = learnerConfig(p);
   EXPECT_EQ(c.numFeatures, 10 * 5 * 5);
   EXPECT_EQ(c.activeFeatures, 10);
