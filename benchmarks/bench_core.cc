@@ -8,6 +8,7 @@
 #include "core/robot/kinematic_arm.h"
 #include "core/signals/feedback_source.h"
 #include "core/signals/simulated_emg.h"
+#include "core/study/learner_config.h"
 #include "core/study/run.h"
 
 namespace acrl {

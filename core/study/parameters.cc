@@ -175,11 +175,6 @@ const Field& findField(const std::string& key) {
 
 }  // namespace
 
-ActorCriticConfig learnerConfig(const Parameters& params) {
-  const TileCoder tiles(params.tiles);
-  return {tiles.numFeatures(), tiles.numActive(), params.agent};
-}
-
 void Parameters::set(const std::string& key, const std::string& value) {
   if (!findField(key).set(*this, value))
     throw ParameterError("parameter " + key + ": cannot read " + quotedForMessage(value));

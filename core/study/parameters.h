@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/io/json.h"
-#include "core/learning/actor_critic.h"
+#include "core/learning/agent_params.h"
 #include "core/learning/tile_coder.h"
 #include "core/signals/feedback_trace.h"
 #include "core/signals/simulated_emg.h"
@@ -28,7 +28,7 @@ struct Parameters {
 
   MirrorTaskConfig task;
   TileCoderConfig tiles;
-  AgentParams agent;  ///< the learner's settings, with the paper's defaults (actor_critic.h)
+  AgentParams agent;  ///< the learner's settings, with the paper's defaults
   SimulatedEmgConfig emg;
   FeedbackConfig feedback;
   TrainerConfig trainer;
@@ -59,10 +59,6 @@ struct Parameters {
   bool operator==(const Parameters& other) const { return toKeyValue() == other.toKeyValue(); }
   bool operator!=(const Parameters& other) const { return !(*this == other); }
 };
-
-/// THE learner's config of a run with these parameters: its settings over the tile coder's
-/// features, the step sizes divided by the m features active in every state.
-ActorCriticConfig learnerConfig(const Parameters& params);
 
 /// An unknown parameter key or an unreadable value.
 class ParameterError : public std::runtime_error {

@@ -8,6 +8,7 @@
 #include "core/signals/scripted_control.h"
 #include "core/signals/simulated_emg.h"
 #include "core/signals/simulated_trainer.h"
+#include "core/study/learner_config.h"
 
 namespace acrl {
 namespace {

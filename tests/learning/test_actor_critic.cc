@@ -9,6 +9,7 @@
 #include "core/random/rng.h"
 #include "core/robot/kinematic_arm.h"
 #include "core/signals/simulated_emg.h"
+#include "core/study/learner_config.h"
 #include "core/study/parameters.h"
 #include "core/task/mirror_task.h"
 

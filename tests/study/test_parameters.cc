@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/study/learner_config.h"
+
 namespace acrl {
 namespace {
 
