@@ -42,11 +42,8 @@ int workFailed(const Subcommand& command, SubcommandRun& run, std::exception_ptr
   } catch (const OutputFolderError& e) {  // the same, or the user's file where a result goes
     return say(command, run, e.what(), kExitUsage);
   } catch (const std::exception& e) {
-    const std::string kept = run.keptNote;
-    const int code = say(command, run, e.what(), kExitFailure);
-    if (!kept.empty())
-      std::fprintf(stderr, "acrl-cli %s: %s\n", command.name.c_str(), kept.c_str());
-    return code;
+    say(command, run, e.what(), kExitFailure);
+    return run.keptNote.empty() ? kExitFailure : say(command, run, run.keptNote, kExitFailure);
   }
 }
 
