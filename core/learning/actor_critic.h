@@ -5,29 +5,15 @@
 
 #include <Eigen/Core>
 
+#include "core/learning/agent_params.h"
+
 namespace acrl {
 
-/// Step sizes and trace decays of Algorithm 1 (Mathewson & Pilarski 2017, after Pilarski et al.
-/// 2011). The step sizes here are per active feature: the caller passes alpha / m.
+/// What an agent is built from: its feature space and its settings.
 struct ActorCriticConfig {
-  int numFeatures = 0;       ///< length of every weight and trace vector
-  double alphaV = 0.0;       ///< critic step size (0.1 / m by default)
-  double alphaMu = 0.0;      ///< actor mean step size (0.01 / m)
-  double alphaSigma = 0.0;   ///< actor spread step size (0.01 / m)
-  double gamma = 0.9;        ///< discount
-  double lambdaV = 0.7;      ///< critic trace decay
-  double lambdaW = 0.3;      ///< actor trace decay
-  double sigmaFloor = 0.01;  ///< lower bound on sigma
-  /// Upper bound on sigma: a numerical guard, not part of Algorithm 1. When feedback swamps the
-  /// reward (smear near 1) w_sigma can grow until exp() overflows, and an infinite sigma turns
-  /// every weight into NaN. Any bound far above the action clip (0.1 rad) leaves the task as is.
-  double sigmaCeiling = 1e3;
-  /// A feature's trace entry is dropped once |e_v|, |e_mu| and |e_sigma| have all decayed to
-  /// this or below. The dense algorithm would go on adding alpha·delta·e·rho^k for ever; the sum of
-  /// those is at most alpha·|delta|·threshold/(1 - rho) per dropped entry (about 1e-12 for 1e-9 and
-  /// the default step sizes). Measured against the dense algorithm over 1000 steps of the task, the
-  /// largest weight difference is 5e-12 at 1e-12 (rounding), 4e-12 at 1e-9 and 3e-11 at 1e-8.
-  double traceThreshold = 1e-9;
+  int numFeatures = 0;     ///< length of every weight and trace vector
+  int activeFeatures = 1;  ///< m, the features active in every state: step sizes are alpha / m
+  AgentParams agent;
 };
 
 /// The agent's view of one state: its Gaussian policy a ~ N(mu, sigma^2), and the critic's value
@@ -70,7 +56,7 @@ struct Policy {
 /// Nothing is allocated after construction. Not thread-safe; one agent belongs to one run.
 class ActorCritic {
  public:
-  /// Throws std::invalid_argument if numFeatures <= 0.
+  /// Throws std::invalid_argument if numFeatures <= 0 or activeFeatures <= 0.
   explicit ActorCritic(const ActorCriticConfig& config);
 
   /// The policy and value at the state whose active features are x[0..n).
@@ -115,7 +101,8 @@ class ActorCritic {
   Eigen::VectorXd collect(double Weights::*member) const;
 
   ActorCriticConfig m_config;
-  double m_rhoV, m_rhoW;  // per-step trace decays: lambdaV·gamma and lambdaW
+  double m_alphaV, m_alphaMu, m_alphaSigma;  // per active feature: alpha / m
+  double m_rhoV, m_rhoW;                     // per-step trace decays: lambdaV·gamma and lambdaW
   int m_epochLength = 1;
   int m_now = 0;                             // steps taken in this epoch
   double m_sumV = 0.0, m_sumW = 0.0;         // P(now) = sum_{tau<=now} delta_tau·rho^tau
