@@ -69,7 +69,7 @@ target_link_libraries(acrl_ui_figures PUBLIC acrl_options acrl_analysis acrl_ui_
                       QCustomPlotQt6::QCustomPlotQt6)
 
 # offline review of a study database: runs with their metrics, and the replay of one run
-add_library(acrl_ui_review STATIC review/review_window.cc)
+add_library(acrl_ui_review STATIC review/review_window.cc review/review_timing.cc)
 target_link_libraries(acrl_ui_review PUBLIC acrl_ui_arm_view acrl_ui_live_plots acrl_ui_figures acrl_ui_preferences acrl_store Qt6::Widgets)
 
 # the application object: owns the stores and every window, and decides what closing one means

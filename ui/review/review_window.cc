@@ -190,6 +190,7 @@ void ReviewWindow::rememberRecent(const QString& path) {
 }
 
 bool ReviewWindow::openDatabase(const QString& path) {
+  m_timing.start();
   setPlaying(false);
   m_problems.clear();
   m_runRows.clear();
@@ -222,6 +223,8 @@ bool ReviewWindow::openDatabase(const QString& path) {
     m_problems << tr("Studies: %1").arg(qs(e.what()));
   }
   if (m_studyBox->count() > 0) showAnalyses(m_studyBox->itemData(0).toLongLong());
+  m_timing.runListFilled();  // drawn only now: fillRuns() and the analyses run on this thread
+  m_timing.analysesDrawn();
   if (!m_problems.isEmpty())
     warn(this, tr("Parts of %1 cannot be read; the rest is shown.\n\n%2")
                    .arg(path, m_problems.join("\n")));

@@ -14,6 +14,7 @@
 #include "core/store/study_database.h"
 #include "core/study/metrics.h"
 #include "core/study/parameters.h"
+#include "ui/review/review_timing.h"
 
 class QCustomPlot;
 
@@ -99,6 +100,7 @@ class ReviewWindow : public QMainWindow {
   QComboBox* m_studyBox;
   std::vector<QCustomPlot*> m_figures;
   QTextBrowser* m_statistics;
+  ReviewTiming m_timing;
 };
 
 }  // namespace ui
