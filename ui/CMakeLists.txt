@@ -68,9 +68,13 @@ add_library(acrl_ui_figures STATIC figures/figure_style.cc figures/study_figures
 target_link_libraries(acrl_ui_figures PUBLIC acrl_options acrl_analysis acrl_ui_plot_style Qt6::Widgets Qt6::PrintSupport
                       QCustomPlotQt6::QCustomPlotQt6)
 
-# offline review of a study database: runs with their metrics, and the replay of one run
-add_library(acrl_ui_review STATIC review/review_window.cc review/review_timing.cc)
-target_link_libraries(acrl_ui_review PUBLIC acrl_ui_arm_view acrl_ui_live_plots acrl_ui_figures acrl_ui_preferences acrl_store Qt6::Widgets)
+# offline review of a study database, in three panes: the run browser, the replay of one run,
+# and the analyses (read in the background)
+add_library(acrl_ui_review STATIC review/review_window.cc review/review_timing.cc
+            review/run_browser.cc review/replay_pane.cc review/timeline_slider.cc
+            review/analyses_pane.cc review/review_loader.cc)
+target_link_libraries(acrl_ui_review PUBLIC acrl_ui_arm_view acrl_ui_live_plots acrl_ui_figures
+                      acrl_ui_preferences acrl_store acrl_analysis Qt6::Widgets Qt6::Concurrent)
 
 # the application object: owns the stores and every window, and decides what closing one means
 add_library(acrl_ui_application STATIC application/studio_application.cc application/studio_options.cc)

@@ -27,10 +27,17 @@ std::string pText(double p) {
 
 int measureDigits(Measure m) { return m == Measure::kFeedbackCount ? 1 : 4; }
 
-std::string measureTitle(Measure m) {
-  static const char* const kTitles[] = {"MAE over the last steps (rad)", "EMG error |EMG − ideal|",
-                                        "feedback count (presses per run)"};  // enum order
-  return kTitles[static_cast<int>(m)];
+// The heading of a measure's tables; the MAE's names its number of steps, as the text above it.
+std::string measureTitle(Measure m, int maeTailSteps) {
+  switch (m) {
+    case Measure::kMae:
+      return "MAE over the last " + std::to_string(maeTailSteps) + " steps (rad)";
+    case Measure::kEmgError:
+      return "EMG error |EMG − ideal|";
+    case Measure::kFeedbackCount:
+      break;
+  }
+  return "feedback count (presses per run)";
 }
 
 std::string pairName(const PairwiseComparison& c) {
@@ -192,7 +199,7 @@ std::string summaryMarkdown(const StudyData& data, const std::vector<MeasureStat
   md += "## Median and IQR per condition\n\n";
   for (const MeasureStatistics& s : statistics) {
     const int digits = measureDigits(s.measure);
-    md += "### " + measureTitle(s.measure) + "\n\n";
+    md += "### " + measureTitle(s.measure, data.params.maeTailSteps) + "\n\n";
     md += "| condition | n | median | Q1 | Q3 | IQR |\n|---|---:|---:|---:|---:|---:|\n";
     for (const ConditionMeasure& c : s.table)
       md += "| " + conditionLabel(c.condition) + " | " + std::to_string(c.summary.n) + " | " +
@@ -208,7 +215,7 @@ std::string summaryMarkdown(const StudyData& data, const std::vector<MeasureStat
       "tests of each pair with Holm's adjustment over the three, effect sizes r = z/√N and "
       "the matched-pairs rank-biserial correlation.\n\n";
   for (const MeasureStatistics& s : statistics) {
-    md += "### " + measureTitle(s.measure) + "\n\n";
+    md += "### " + measureTitle(s.measure, data.params.maeTailSteps) + "\n\n";
     if (!s.tested) {
       md += s.note + ".\n\n";
       continue;

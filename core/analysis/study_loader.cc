@@ -21,20 +21,29 @@ bool isSimulatedCondition(const std::string& code) { return code == "simC" || co
 
 // Why a stored run is left out, or empty when it is analysed (steps and window aside).
 std::string exclusionReason(const store::RunRow& run) {
-  if (run.status == "planned") return "planned, not run";
-  if (run.status == "running") return "still running (or the application stopped during it)";
-  if (run.status == "interrupted") return "interrupted: the application stopped during the run";
-  if (run.status == "diverged")
-    return run.statusReason.empty() ? "diverged: the agent produced a non-finite value"
-                                    : "diverged: " + run.statusReason;
-  if (run.status == "aborted")
-    return run.statusReason.empty() ? "aborted" : "aborted: " + run.statusReason;
-  if (run.status != "complete") return "status " + run.status;
-  if (run.info.kind == "practice") return "practice run";
+  using store::RunKind;
+  using store::RunStatus;
+  switch (run.status) {
+    case RunStatus::kPlanned:
+      return "planned, not run";
+    case RunStatus::kRunning:
+      return "still running (or the application stopped during it)";
+    case RunStatus::kInterrupted:
+      return "interrupted: the application stopped during the run";
+    case RunStatus::kDiverged:
+      return run.statusReason.empty() ? "diverged: the agent produced a non-finite value"
+                                      : "diverged: " + run.statusReason;
+    case RunStatus::kAborted:
+      return run.statusReason.empty() ? "aborted" : "aborted: " + run.statusReason;
+    case RunStatus::kComplete:
+      break;
+  }
+  if (run.info.kind == RunKind::kPractice) return "practice run";
   const std::string& code = run.info.condition;
-  if (run.info.kind == "session" && isHumanCondition(code)) return {};
-  if (run.info.kind == "simulated" && isSimulatedCondition(code)) return {};
-  return "a " + run.info.kind + " run of condition " + code + " is not part of the analyses";
+  if (run.info.kind == RunKind::kSession && isHumanCondition(code)) return {};
+  if (run.info.kind == RunKind::kSimulated && isSimulatedCondition(code)) return {};
+  return std::string("a ") + store::runKindName(run.info.kind) + " run of condition " + code +
+         " is not part of the analyses";
 }
 
 // Excludes runs whose window length differs from the first analysed run's: figures 1-3 share
@@ -101,7 +110,8 @@ StudyData loadStudy(const store::StudyDatabase& db, std::int64_t studyId,
     for (const store::RunRow& row : runs) {
       if (progress) progress(done++, static_cast<int>(runs.size()));
       const auto exclude = [&](const std::string& why) {
-        data.excluded.push_back({row.id, row.info.condition, row.participantCode, row.status, why});
+        data.excluded.push_back({row.id, row.info.condition, row.participantCode,
+                                 store::runStatusName(row.status), why});
       };
       if (const std::string why = exclusionReason(row); !why.empty()) {
         exclude(why);
@@ -132,7 +142,7 @@ StudyData loadStudy(const store::StudyDatabase& db, std::int64_t studyId,
       run.source = "run " + std::to_string(row.id);
       analyseSteps(db.steps(row.id), params, run);
       if (loaded.empty()) data.params = params;
-      loaded.emplace_back(std::move(run), row.status);
+      loaded.emplace_back(std::move(run), store::runStatusName(row.status));
     }
     if (progress) progress(done, static_cast<int>(runs.size()));
     dropOtherWindows(data, loaded);
@@ -189,7 +199,7 @@ StudyData loadBatchFolder(const std::filesystem::path& dir, const LoadProgress& 
         continue;
       }
       analyseSteps(records, params, run);
-      loaded.emplace_back(std::move(run), "complete");
+      loaded.emplace_back(std::move(run), store::runStatusName(store::RunStatus::kComplete));
     }
     if (progress) progress(done, static_cast<int>(rows.size()));
     dropOtherWindows(data, loaded);

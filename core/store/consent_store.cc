@@ -15,6 +15,7 @@ namespace acrl::store {
 
 using detail::q;
 using detail::Statement;
+using detail::textOf;
 
 namespace {
 
@@ -31,19 +32,19 @@ constexpr const char* kSchema =
     " confirmed_utc TEXT NOT NULL,"
     " withdrawn_utc TEXT)";
 
-ConsentRecord recordFrom(QSqlQuery& r) {
+ConsentRecord recordFrom(const QSqlQuery& r) {
   ConsentRecord c;
-  c.id = r.value(0).toLongLong();
-  c.participantCode = r.value(1).toString().toStdString();
-  c.fullName = r.value(2).toString().toStdString();
-  c.signedUtc = r.value(3).toString().toStdString();
-  c.formVersion = r.value(4).toString().toStdString();
-  c.formSha256 = r.value(5).toString().toStdString();
-  const JsonValue items = parseJson(r.value(6).toString().toStdString());
-  for (const JsonValue& item : items.asArray()) c.itemsAgreed.push_back(item.asString());
-  c.experimenterConfirmed = r.value(7).toInt() != 0;
-  c.confirmedUtc = r.value(8).toString().toStdString();
-  c.withdrawnUtc = r.value(9).toString().toStdString();
+  c.id = r.value("id").toLongLong();
+  c.participantCode = textOf(r, "participant_code");
+  c.fullName = textOf(r, "full_name");
+  c.signedUtc = textOf(r, "signed_utc");
+  c.formVersion = textOf(r, "form_version");
+  c.formSha256 = textOf(r, "form_sha256");
+  for (const JsonValue& item : parseJson(textOf(r, "items_agreed")).asArray())
+    c.itemsAgreed.push_back(item.asString());
+  c.experimenterConfirmed = r.value("experimenter_confirmed").toInt() != 0;
+  c.confirmedUtc = textOf(r, "confirmed_utc");
+  c.withdrawnUtc = textOf(r, "withdrawn_utc");
   return c;
 }
 

@@ -31,8 +31,7 @@ void DatabaseWriter::pushEmg(const std::vector<EmgRow>& samples) {
   m_emgAll.insert(m_emgAll.end(), samples.begin(), samples.end());
 }
 
-bool DatabaseWriter::stopAndJoin(const std::string& status, const std::string& reason,
-                                 bool discarding) {
+bool DatabaseWriter::stopAndJoin(RunStatus status, const std::string& reason, bool discarding) {
   {
     const std::lock_guard<std::mutex> lock(m_mutex);
     if (m_status.finished) return true;
@@ -49,11 +48,11 @@ bool DatabaseWriter::stopAndJoin(const std::string& status, const std::string& r
   return m_status.finished;
 }
 
-bool DatabaseWriter::finish(const std::string& status, const std::string& reason) {
+bool DatabaseWriter::finish(RunStatus status, const std::string& reason) {
   return stopAndJoin(status, reason, false);
 }
 
-bool DatabaseWriter::discard(const std::string& status, const std::string& reason) {
+bool DatabaseWriter::discard(RunStatus status, const std::string& reason) {
   return stopAndJoin(status, reason, true);
 }
 
@@ -110,11 +109,12 @@ void DatabaseWriter::dropHeld() {
 
 bool DatabaseWriter::end(StudyDatabase* db, bool ok) {
   std::unique_lock<std::mutex> lock(m_mutex);
-  const std::string status = m_finalStatus, reason = m_finalReason;
+  const std::optional<RunStatus> status = m_finalStatus;
+  const std::string reason = m_finalReason;
   lock.unlock();
-  if (!ok || !db || status.empty()) return false;
+  if (!ok || !db || !status) return false;
   try {
-    db->finishRun(m_runId, status, reason);
+    db->finishRun(m_runId, *status, reason);
   } catch (const StoreError& e) {
     lock.lock();
     m_status.lastError = e.what();

@@ -35,7 +35,8 @@ struct RunCopy {
   std::vector<PressEvent> presses;
   std::vector<EmgRow> emg;
   std::vector<RunNote> notes;  ///< their step and text (the copy stamps its own time)
-  std::string status = "aborted", statusReason;
+  RunStatus status = RunStatus::kAborted;
+  std::string statusReason;
 };
 
 /// Writes `run` as a run of the study database at `path` (created; a file already there is
@@ -65,13 +66,14 @@ class DatabaseWriter {
   /// Raw Myo samples to store with the run.
   void pushEmg(const std::vector<EmgRow>& samples);
 
-  /// Flushes everything, marks the run 'complete', 'aborted' or 'diverged' (with `reason`), and
-  /// stops. Returns false, with status().lastError set, if a commit failed: what was not saved
-  /// is still held, and calling finish() again (once the disk has room) tries again.
-  bool finish(const std::string& status, const std::string& reason = {});
+  /// Flushes everything, marks the run complete, aborted or diverged (with `reason` and the
+  /// metrics of what was stored, computed here on the writer's thread), and stops. Returns false,
+  /// with status().lastError set, if a commit failed: what was not saved is still held, and calling
+  /// finish() again (once the disk has room) tries again.
+  bool finish(RunStatus status, const std::string& reason = {});
   /// Drops what is held unsaved and marks the run with `status` and `reason` (which should
   /// say what was lost). False, with status().lastError set, if even that cannot be written.
-  bool discard(const std::string& status, const std::string& reason);
+  bool discard(RunStatus status, const std::string& reason);
 
   WriterStatus status() const;
   /// Every raw sample pushed for the run, saved or not.
@@ -79,10 +81,10 @@ class DatabaseWriter {
 
  private:
   void loop();
-  bool flush(StudyDatabase& db);    // writer thread only
-  void dropHeld();                  // writer thread only
+  bool flush(StudyDatabase& db);         // writer thread only
+  void dropHeld();                       // writer thread only
   bool end(StudyDatabase* db, bool ok);  // writer thread only: the final status, if `ok`
-  bool stopAndJoin(const std::string& status, const std::string& reason, bool discarding);
+  bool stopAndJoin(RunStatus status, const std::string& reason, bool discarding);
 
   const std::string m_path;
   const std::int64_t m_runId;
@@ -92,12 +94,13 @@ class DatabaseWriter {
 
   mutable std::mutex m_mutex;
   std::condition_variable m_wake;
-  std::vector<EmgRow> m_emgPending;          // guarded by m_mutex
-  std::vector<EmgRow> m_emgAll;              // guarded by m_mutex
-  bool m_stopping = false;                   // guarded by m_mutex
-  bool m_discarding = false;                 // guarded by m_mutex
-  std::string m_finalStatus, m_finalReason;  // guarded by m_mutex
-  WriterStatus m_status;                     // guarded by m_mutex
+  std::vector<EmgRow> m_emgPending;        // guarded by m_mutex
+  std::vector<EmgRow> m_emgAll;            // guarded by m_mutex
+  bool m_stopping = false;                 // guarded by m_mutex
+  bool m_discarding = false;               // guarded by m_mutex
+  std::optional<RunStatus> m_finalStatus;  // guarded by m_mutex
+  std::string m_finalReason;               // guarded by m_mutex
+  WriterStatus m_status;                   // guarded by m_mutex
 
   // writer thread only: a batch read from the log but not yet committed
   SessionBatch m_batch;

@@ -11,13 +11,18 @@ std::vector<PressEvent> simulatedPresses(const std::vector<StepRecord>& records)
 
 void storeRunResult(StudyDatabase& db, std::int64_t runId, const RunResult& result) {
   db.append(runId, result.records, simulatedPresses(result.records), {});
+  // the records are at hand: the metrics need not be read back
+  const std::optional<StoredMetrics> metrics =
+      result.records.empty() ? std::nullopt
+                             : std::optional<StoredMetrics>(StoredMetrics::of(computeMetrics(
+                                   result.records, runParameters(db.run(runId).info))));
   if (result.divergence.happened()) {
     // the run stopped at the step whose agent produced a non-finite value: a result, not a
     // complete run (Run::divergence)
     db.addNote(runId, result.divergence.text(), result.divergence.step);
-    db.finishRun(runId, "diverged", result.divergence.text());
+    db.finishRun(runId, RunStatus::kDiverged, result.divergence.text(), metrics);
   } else {
-    db.finishRun(runId, "complete");
+    db.finishRun(runId, RunStatus::kComplete, {}, metrics);
   }
 }
 
@@ -35,7 +40,7 @@ std::int64_t storeSimulatedRun(StudyDatabase& db, const StudyRow& study,
   info.feedbackSource = result.feedbackSource;
   info.stepsPlanned = static_cast<std::int64_t>(result.records.size());
   info.studyId = study.id;
-  info.kind = "simulated";
+  info.kind = RunKind::kSimulated;
   const std::int64_t id = db.createRun(info);
   storeRunResult(db, id, result);
   return id;

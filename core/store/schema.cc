@@ -26,6 +26,12 @@ std::string emgTable() {
   return sql + ", PRIMARY KEY (run_id, sample_index)) WITHOUT ROWID";
 }
 
+// What runs has recorded of a run's software, arm, sources and device since version 1.
+constexpr const char* kRunSourceColumns =
+    " software_version TEXT NOT NULL, arm TEXT NOT NULL, emg_source TEXT NOT NULL,"
+    " feedback_source TEXT NOT NULL, device_firmware TEXT, device_battery_percent INTEGER,"
+    " steps_planned INTEGER NOT NULL,";
+
 // The runs table from schema version 2 on; version 3 adds the status 'diverged'.
 std::string runsTable(const std::string& name, int version) {
   return "CREATE TABLE " + name +
@@ -40,13 +46,7 @@ std::string runsTable(const std::string& name, int version) {
          " seed INTEGER NOT NULL,"
          " parameters TEXT NOT NULL,"
          " parameters_version INTEGER,"  // the study's parameters version; NULL outside a study
-         " software_version TEXT NOT NULL,"
-         " arm TEXT NOT NULL,"
-         " emg_source TEXT NOT NULL,"
-         " feedback_source TEXT NOT NULL,"
-         " device_firmware TEXT,"
-         " device_battery_percent INTEGER,"
-         " steps_planned INTEGER NOT NULL,"
+         + kRunSourceColumns +
          " started_utc TEXT,"  // NULL while planned
          " ended_utc TEXT,"
          " status TEXT NOT NULL CHECK (status IN"
@@ -75,18 +75,12 @@ const std::vector<Migration>& migrations() {
            " condition TEXT NOT NULL,"
            " seed INTEGER NOT NULL,"
            " parameters TEXT NOT NULL,"  // Parameters as JSON
-           " software_version TEXT NOT NULL,"
-           " arm TEXT NOT NULL,"
-           " emg_source TEXT NOT NULL,"
-           " feedback_source TEXT NOT NULL,"
-           " device_firmware TEXT,"
-           " device_battery_percent INTEGER,"
-           " steps_planned INTEGER NOT NULL,"
-           " started_utc TEXT NOT NULL,"
-           " ended_utc TEXT,"
-           " status TEXT NOT NULL CHECK (status IN"
-           "   ('planned', 'running', 'complete', 'aborted', 'interrupted')),"
-           " status_reason TEXT)",
+               + std::string(kRunSourceColumns) +
+               " started_utc TEXT NOT NULL,"
+               " ended_utc TEXT,"
+               " status TEXT NOT NULL CHECK (status IN"
+               "   ('planned', 'running', 'complete', 'aborted', 'interrupted')),"
+               " status_reason TEXT)",
            stepsTableV1(),
            "CREATE TABLE presses ("
            " id INTEGER PRIMARY KEY,"
@@ -169,6 +163,16 @@ const std::vector<Migration>& migrations() {
            "ALTER TABLE steps ADD COLUMN emg_stale INTEGER NOT NULL DEFAULT 0",
            // the step a note refers to (a pause, a resume, a refused press), NULL for none
            "ALTER TABLE run_notes ADD COLUMN step INTEGER",
+       }},
+      {4,
+       {
+           // The run list's measures (StoredMetrics), written when a run ends, so that a review
+           // reads no steps for them. NULL while a run is live, for an interrupted one, and for
+           // every run ended before this version: the review computes those in the background.
+           "ALTER TABLE runs ADD COLUMN steps_logged INTEGER",
+           "ALTER TABLE runs ADD COLUMN mae_rad REAL", "ALTER TABLE runs ADD COLUMN emg_error REAL",
+           "ALTER TABLE runs ADD COLUMN feedback_count INTEGER",
+           "ALTER TABLE runs ADD COLUMN convergence_step INTEGER",  // -1: never settled
        }},
   };
   return all;

@@ -5,6 +5,7 @@
 
 #include <QSqlDatabase>
 #include <QSqlQuery>
+#include <QSqlRecord>
 #include <QString>
 #include <QVariant>
 #include <cstdint>
@@ -16,6 +17,26 @@
 namespace acrl::store::detail {
 
 inline QString q(const std::string& s) { return QString::fromStdString(s); }
+/// The text of the current row's `column` (read by name, never by position); "" for NULL.
+inline std::string textOf(const QSqlQuery& row, const char* column) {
+  return row.value(column).toString().toStdString();
+}
+
+/// A query's current row, read by column name: the names are looked up in the result's record
+/// once, not for every value (QSqlQuery::value(name) builds the record on every call).
+class Row {
+ public:
+  explicit Row(const QSqlQuery& query) : m_query(query), m_record(query.record()) {}
+  /// The column's index in the result; -1 when it has none.
+  int index(const char* column) const { return m_record.indexOf(QLatin1String(column)); }
+  QVariant value(const char* column) const { return m_query.value(index(column)); }
+  QVariant value(int index) const { return m_query.value(index); }
+  std::string text(const char* column) const { return value(column).toString().toStdString(); }
+
+ private:
+  const QSqlQuery& m_query;
+  QSqlRecord m_record;
+};
 
 /// Opens (creating, with its folder) the SQLite file `path` under a fresh connection name that
 /// starts with `prefix`, with foreign keys on, WAL journaling and synchronous = NORMAL (a

@@ -27,6 +27,7 @@ namespace acrl::store {
 
 using detail::q;
 using detail::Statement;
+using detail::textOf;
 using detail::Transaction;
 
 std::string utcNow() {
@@ -53,8 +54,7 @@ void checkIsStudyFile(const std::string& path, bool mayBeNew) {
     const bool legacy = id.applicationId == 0 && id.userVersion >= 1 && id.tables.count("runs") &&
                         std::includes(studyTables().begin(), studyTables().end(), id.tables.begin(),
                                       id.tables.end());
-    if (!legacy)
-      throw StoreError(notOurs + " (" + detail::describeIdentity(id) + ")" + unchanged);
+    if (!legacy) throw StoreError(notOurs + " (" + detail::describeIdentity(id) + ")" + unchanged);
   }
   if (id.userVersion > latestSchemaVersion())
     throw StoreError(path + ": written by a newer version of the application (schema " +
@@ -218,7 +218,9 @@ std::int64_t StudyDatabase::createRun(const RunInfo& info) {
   s.bind(idOrNull(info.studyId))
       .bind(idOrNull(info.participantId))
       .bind(intOrNull(info.orderPosition, -1));
-  s.bind(q(info.kind)).bind(q(info.condition)).bind(QVariant::fromValue<qulonglong>(info.seed));
+  s.bind(q(runKindName(info.kind)))
+      .bind(q(info.condition))
+      .bind(QVariant::fromValue<qulonglong>(info.seed));
   s.bind(q(info.parametersJson)).bind(intOrNull(info.parametersVersion, 0));
   s.bind(q(info.softwareVersion))
       .bind(q(info.arm))
@@ -303,24 +305,53 @@ std::vector<RunNote> StudyDatabase::notes(std::int64_t runId) const {
                      query.lastError().text().toStdString());
   std::vector<RunNote> out;
   while (query.next()) {
-    RunNote n;
-    n.createdUtc = query.value(0).toString().toStdString();
-    n.step = query.value(1).isNull() ? -1 : query.value(1).toLongLong();
-    n.note = query.value(2).toString().toStdString();
-    out.push_back(std::move(n));
+    const QVariant step = query.value("step");
+    out.push_back({textOf(query, "created_utc"), step.isNull() ? -1 : step.toLongLong(),
+                   textOf(query, "note")});
   }
   return out;
 }
 
-void StudyDatabase::finishRun(std::int64_t runId, const std::string& status,
-                              const std::string& reason) {
-  if (status != "complete" && status != "aborted" && status != "diverged")
-    throw StoreError(m_path + ": a run ends 'complete', 'aborted' or 'diverged', not '" + status +
-                     "'");
+void StudyDatabase::finishRun(std::int64_t runId, RunStatus status, const std::string& reason,
+                              std::optional<StoredMetrics> metrics) {
+  if (status != RunStatus::kComplete && status != RunStatus::kAborted &&
+      status != RunStatus::kDiverged)
+    throw StoreError(m_path + ": a run ends complete, aborted or diverged, not " +
+                     runStatusName(status));
+  if (!metrics) metrics = computeRunMetrics(runId);
+  QSqlDatabase db = detail::database(m_connection);
+  Transaction tx(db, m_path);
+  Statement s(db, m_path,
+              "UPDATE runs SET status = ?, status_reason = ?, ended_utc = ?, steps_logged = "
+              "(SELECT COUNT(*) FROM steps WHERE run_id = ?) WHERE id = ?");
+  s.bind(q(runStatusName(status))).bind(textOrNull(reason)).bind(q(utcNow()));
+  s.bind(QVariant::fromValue<qlonglong>(runId)).bind(QVariant::fromValue<qlonglong>(runId));
+  s.run();
+  if (metrics) setRunMetrics(runId, *metrics);
+  tx.commit();
+}
+
+Parameters runParameters(const RunInfo& info) {
+  try {
+    return Parameters::fromJson(parseJson(info.parametersJson));
+  } catch (const std::exception&) {
+    return Parameters{};  // a run outside a study, or an unreadable record: the defaults
+  }
+}
+
+std::optional<StoredMetrics> StudyDatabase::computeRunMetrics(std::int64_t runId) const {
+  const std::vector<StepRecord> records = steps(runId);
+  if (records.empty()) return std::nullopt;
+  return StoredMetrics::of(computeMetrics(records, runParameters(run(runId).info)));
+}
+
+void StudyDatabase::setRunMetrics(std::int64_t runId, const StoredMetrics& m) {
   Statement s(detail::database(m_connection), m_path,
-              "UPDATE runs SET status = ?, status_reason = ?, ended_utc = ? WHERE id = ?");
-  s.bind(q(status)).bind(reason.empty() ? QVariant() : QVariant(q(reason))).bind(q(utcNow()));
-  s.bind(QVariant::fromValue<qlonglong>(runId));
+              "UPDATE runs SET mae_rad = ?, emg_error = ?, feedback_count = ?, convergence_step = "
+              "? WHERE id = ?");
+  s.bind(m.mae).bind(m.emgError).bind(m.feedbackCount);
+  s.bind(QVariant::fromValue<qlonglong>(m.convergenceStep))
+      .bind(QVariant::fromValue<qlonglong>(runId));
   s.run();
 }
 
@@ -334,47 +365,65 @@ RunRow StudyDatabase::run(std::int64_t runId) const {
   return found.front();
 }
 
+namespace {
+
+RunRow runFrom(const detail::Row& r, const std::string& path) {
+  RunRow row;
+  row.id = r.value("id").toLongLong();
+  RunInfo& info = row.info;
+  info.condition = r.text("condition");
+  info.seed = r.value("seed").toULongLong();
+  info.parametersJson = r.text("parameters");
+  info.softwareVersion = r.text("software_version");
+  info.arm = r.text("arm");
+  info.emgSource = r.text("emg_source");
+  info.feedbackSource = r.text("feedback_source");
+  info.deviceFirmware = r.text("device_firmware");
+  const QVariant battery = r.value("device_battery_percent");
+  info.deviceBatteryPercent = battery.isNull() ? -1 : battery.toInt();
+  info.stepsPlanned = r.value("steps_planned").toLongLong();
+  info.studyId = r.value("study_id").toLongLong();
+  info.participantId = r.value("participant_id").toLongLong();
+  const QVariant position = r.value("order_position");
+  info.orderPosition = position.isNull() ? -1 : position.toInt();
+  info.parametersVersion = r.value("parameters_version").toInt();
+  const std::string kind = r.text("kind"), status = r.text("status");
+  // the schema's CHECKs allow no other names
+  const auto bad = [&](const std::string& what) {
+    return StoreError(path + ": run " + std::to_string(row.id) + " has " + what);
+  };
+  info.kind = runKindFromName(kind).value_or(RunKind::kSession);
+  if (!runKindFromName(kind)) throw bad("the unknown kind '" + kind + "'");
+  row.status = runStatusFromName(status).value_or(RunStatus::kPlanned);
+  if (!runStatusFromName(status)) throw bad("the unknown status '" + status + "'");
+  row.startedUtc = r.text("started_utc");
+  row.endedUtc = r.text("ended_utc");
+  row.statusReason = r.text("status_reason");
+  row.stepsLogged = r.value("steps").toLongLong();
+  row.participantCode = r.text("code");
+  if (!r.value("mae_rad").isNull())
+    row.metrics =
+        StoredMetrics{r.value("mae_rad").toDouble(), r.value("emg_error").toDouble(),
+                      r.value("feedback_count").toInt(), r.value("convergence_step").toLongLong()};
+  return row;
+}
+
+}  // namespace
+
 std::vector<RunRow> StudyDatabase::selectRuns(const char* column, std::int64_t value) const {
   const bool filtered = column[0] != '\0';
-  Statement s(
-      detail::database(m_connection), m_path,
-      QString("SELECT r.id, r.condition, r.seed, r.parameters, r.software_version, r.arm, "
-              "r.emg_source, r.feedback_source, r.device_firmware, r.device_battery_percent, "
-              "r.steps_planned, r.started_utc, r.ended_utc, r.status, r.status_reason, "
-              "(SELECT COUNT(*) FROM steps WHERE steps.run_id = r.id), r.study_id, "
-              "r.participant_id, r.order_position, r.kind, r.parameters_version, p.code "
-              "FROM runs r LEFT JOIN participants p ON p.id = r.participant_id ") +
-          (filtered ? QString("WHERE %1 = ? ").arg(column) : QString()) + "ORDER BY r.id");
+  // the steps are counted only for a run that ended without its count (live, interrupted, or
+  // ended before schema 4): counting every run's steps takes half a second on a large study
+  Statement s(detail::database(m_connection), m_path,
+              QString("SELECT r.*, COALESCE(r.steps_logged, (SELECT COUNT(*) FROM steps WHERE "
+                      "steps.run_id = r.id)) AS steps, p.code FROM runs r LEFT JOIN "
+                      "participants p ON p.id = r.participant_id ") +
+                  (filtered ? QString("WHERE %1 = ? ").arg(column) : QString()) + "ORDER BY r.id");
   if (filtered) s.bind(QVariant::fromValue<qlonglong>(value));
   s.run();
   std::vector<RunRow> out;
-  QSqlQuery& r = s.query();
-  while (r.next()) {
-    RunRow row;
-    row.id = r.value(0).toLongLong();
-    row.info.condition = r.value(1).toString().toStdString();
-    row.info.seed = r.value(2).toULongLong();
-    row.info.parametersJson = r.value(3).toString().toStdString();
-    row.info.softwareVersion = r.value(4).toString().toStdString();
-    row.info.arm = r.value(5).toString().toStdString();
-    row.info.emgSource = r.value(6).toString().toStdString();
-    row.info.feedbackSource = r.value(7).toString().toStdString();
-    row.info.deviceFirmware = r.value(8).toString().toStdString();
-    row.info.deviceBatteryPercent = r.value(9).isNull() ? -1 : r.value(9).toInt();
-    row.info.stepsPlanned = r.value(10).toLongLong();
-    row.startedUtc = r.value(11).toString().toStdString();
-    row.endedUtc = r.value(12).toString().toStdString();
-    row.status = r.value(13).toString().toStdString();
-    row.statusReason = r.value(14).toString().toStdString();
-    row.stepsLogged = r.value(15).toLongLong();
-    row.info.studyId = r.value(16).toLongLong();
-    row.info.participantId = r.value(17).toLongLong();
-    row.info.orderPosition = r.value(18).isNull() ? -1 : r.value(18).toInt();
-    row.info.kind = r.value(19).toString().toStdString();
-    row.info.parametersVersion = r.value(20).toInt();
-    row.participantCode = r.value(21).toString().toStdString();
-    out.push_back(std::move(row));
-  }
+  const detail::Row row(s.query());
+  while (s.query().next()) out.push_back(runFrom(row, m_path));
   return out;
 }
 
@@ -412,16 +461,9 @@ std::vector<StudyRow> StudyDatabase::studies() const {
   std::vector<StudyRow> out;
   QSqlQuery& r = s.query();
   while (r.next()) {
-    StudyRow row;
-    row.id = r.value(0).toLongLong();
-    row.name = r.value(1).toString().toStdString();
-    row.seed = r.value(2).toULongLong();
-    row.consentForm = r.value(3).toString().toStdString();
-    row.createdUtc = r.value(4).toString().toStdString();
-    row.lockedUtc = r.value(5).toString().toStdString();
-    row.parametersVersion = r.value(6).toInt();
-    row.parametersJson = r.value(7).toString().toStdString();
-    out.push_back(std::move(row));
+    out.push_back({r.value("id").toLongLong(), textOf(r, "name"), r.value("seed").toULongLong(),
+                   textOf(r, "consent_form"), textOf(r, "created_utc"), textOf(r, "locked_utc"),
+                   r.value("version").toInt(), textOf(r, "parameters")});
   }
   return out;
 }
@@ -456,18 +498,16 @@ int StudyDatabase::setStudyParameters(std::int64_t studyId, const std::string& p
 
 namespace {
 
-ParticipantRow participantFrom(QSqlQuery& r) {
-  ParticipantRow row;
-  row.id = r.value(0).toLongLong();
-  row.studyId = r.value(1).toLongLong();
-  row.code = r.value(2).toString().toStdString();
-  row.enrolIndex = r.value(3).toLongLong();
-  row.conditionOrder = r.value(4).toInt();
-  row.note = r.value(5).toString().toStdString();
-  row.comments = r.value(6).toString().toStdString();
-  row.status = r.value(7).toString().toStdString();
-  row.enrolledUtc = r.value(8).toString().toStdString();
-  return row;
+ParticipantRow participantFrom(const QSqlQuery& r) {
+  return {r.value("id").toLongLong(),
+          r.value("study_id").toLongLong(),
+          textOf(r, "code"),
+          r.value("enrol_index").toLongLong(),
+          r.value("condition_order").toInt(),
+          textOf(r, "note"),
+          textOf(r, "comments"),
+          textOf(r, "status"),
+          textOf(r, "enrolled_utc")};
 }
 
 constexpr const char* kParticipantColumns =
@@ -518,7 +558,7 @@ ParticipantRow StudyDatabase::enrolParticipant(std::int64_t studyId, const std::
   {
     Statement all(detail::database(m_connection), m_path, "SELECT code FROM participants");
     all.run();
-    while (all.query().next()) codes.insert(all.query().value(0).toString().toStdString());
+    while (all.query().next()) codes.insert(textOf(all.query(), "code"));
   }
   randomizer.setUsage(usage);
   ParticipantRow row;
@@ -605,10 +645,10 @@ std::int64_t StudyDatabase::startParticipantRun(std::int64_t participantId, int 
   find.run();
   if (!find.query().next())
     throw StoreError(m_path + ": no run planned at position " + std::to_string(position));
-  const std::int64_t lastId = find.query().value(0).toLongLong();
-  info.condition = find.query().value(1).toString().toStdString();
-  info.seed = find.query().value(2).toULongLong();
-  const bool stillPlanned = find.query().value(3).toString() == "planned";
+  const std::int64_t lastId = find.query().value("id").toLongLong();
+  info.condition = textOf(find.query(), "condition");
+  info.seed = find.query().value("seed").toULongLong();
+  const bool stillPlanned = textOf(find.query(), "status") == runStatusName(RunStatus::kPlanned);
   info.studyId = p.studyId;
   info.participantId = participantId;
   info.orderPosition = position;
@@ -759,11 +799,13 @@ std::vector<StepRecord> StudyDatabase::steps(std::int64_t runId) const {
   s.bind(QVariant::fromValue<qlonglong>(runId));
   s.run();
   std::vector<StepRecord> out;
-  QSqlQuery& r = s.query();
-  while (r.next()) {
+  const detail::Row row(s.query());
+  std::array<int, kStepRecordFields> column{};
+  for (std::size_t i = 0; i < kStepRecordFields; ++i)
+    column[i] = row.index(stepRecordColumns()[i].c_str());
+  while (s.query().next()) {
     std::array<double, kStepRecordFields> values{};
-    for (std::size_t i = 0; i < kStepRecordFields; ++i)
-      values[i] = r.value(static_cast<int>(i)).toDouble();
+    for (std::size_t i = 0; i < kStepRecordFields; ++i) values[i] = row.value(column[i]).toDouble();
     out.push_back(stepRecordFromValues(values));
   }
   return out;
@@ -777,10 +819,12 @@ std::vector<PressEvent> StudyDatabase::presses(std::int64_t runId) const {
   s.bind(QVariant::fromValue<qlonglong>(runId));
   s.run();
   std::vector<PressEvent> out;
-  QSqlQuery& r = s.query();
-  while (r.next())
-    out.push_back(PressEvent{r.value(0).toDouble(), r.value(1).toDouble(), r.value(2).toLongLong(),
-                             r.value(3).toInt() != 0, r.value(4).toDouble()});
+  const detail::Row r(s.query());
+  while (s.query().next())
+    out.push_back(PressEvent{r.value("value").toDouble(), r.value("press_time_s").toDouble(),
+                             r.value("applied_step").toLongLong(),
+                             r.value("simulated").toInt() != 0,
+                             r.value("applied_time_s").toDouble()});
   return out;
 }
 
@@ -791,11 +835,15 @@ std::vector<EmgRow> StudyDatabase::emg(std::int64_t runId) const {
   s.bind(QVariant::fromValue<qlonglong>(runId));
   s.run();
   std::vector<EmgRow> out;
-  QSqlQuery& r = s.query();
-  while (r.next()) {
+  const detail::Row r(s.query());
+  const int sample = r.index("sample_index");
+  std::array<int, 8> channel{};
+  for (int c = 0; c < 8; ++c) channel[c] = r.index(("ch" + std::to_string(c)).c_str());
+  while (s.query().next()) {
     EmgRow row;
-    row.sampleIndex = r.value(0).toLongLong();
-    for (int c = 0; c < 8; ++c) row.channels[c] = static_cast<std::int8_t>(r.value(c + 1).toInt());
+    row.sampleIndex = r.value(sample).toLongLong();
+    for (int c = 0; c < 8; ++c)
+      row.channels[c] = static_cast<std::int8_t>(r.value(channel[c]).toInt());
     out.push_back(row);
   }
   return out;
@@ -807,7 +855,7 @@ std::vector<std::string> StudyDatabase::calibrations(std::int64_t runId) const {
   s.bind(QVariant::fromValue<qlonglong>(runId));
   s.run();
   std::vector<std::string> out;
-  while (s.query().next()) out.push_back(s.query().value(0).toString().toStdString());
+  while (s.query().next()) out.push_back(textOf(s.query(), "calibration"));
   return out;
 }
 

@@ -3,12 +3,15 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/session/press_queue.h"
+#include "core/store/run_status.h"
 #include "core/store/store_error.h"
+#include "core/study/metrics.h"
 #include "core/study/step_record.h"
 
 namespace acrl::store {
@@ -31,7 +34,7 @@ struct RunInfo {
   std::int64_t participantId = 0;  ///< 0: no participant (simulated runs, demos)
   int orderPosition = -1;          ///< 0..2 in the participant's order; -1 outside it
   int parametersVersion = 0;       ///< the study's parameters version; 0 outside a study
-  std::string kind = "session";    ///< session, practice or simulated
+  RunKind kind = RunKind::kSession;
 };
 
 /// A study as stored.
@@ -59,16 +62,40 @@ struct ParticipantRow {
   std::string enrolledUtc;
 };
 
+/// The measures of a run that the review's run list shows (core/study/metrics.h), stored with
+/// the run when it ends (schema version 4), so that opening a study reads no steps for them.
+struct StoredMetrics {
+  double mae = 0.0;       ///< over the last maeTailSteps steps, rad
+  double emgError = 0.0;  ///< mean |EMG - ideal EMG|
+  int feedbackCount = 0;
+  std::int64_t convergenceStep = -1;  ///< -1: never settled
+
+  static StoredMetrics of(const RunMetrics& m) {
+    return {m.mae, m.emgError, m.feedbackCount, m.convergenceStep};
+  }
+  bool operator==(const StoredMetrics& o) const {
+    return mae == o.mae && emgError == o.emgError && feedbackCount == o.feedbackCount &&
+           convergenceStep == o.convergenceStep;
+  }
+};
+
 /// A run as stored.
 struct RunRow {
   std::int64_t id = 0;
   RunInfo info;
   std::string startedUtc, endedUtc;
-  std::string status;  ///< planned, running, complete, aborted, interrupted, diverged
+  RunStatus status = RunStatus::kPlanned;
   std::string statusReason;
   std::int64_t stepsLogged = 0;
   std::string participantCode;  ///< empty outside a study
+  /// Stored when the run ended; none for a run still running, interrupted, ended by an older
+  /// version of the application, or without steps: computeRunMetrics() gives them.
+  std::optional<StoredMetrics> metrics;
 };
+
+/// The parameters a run ran with (RunInfo::parametersJson); the defaults for a run outside a
+/// study whose record cannot be read.
+Parameters runParameters(const RunInfo& info);
 
 /// One raw 200 Hz Myo sample.
 struct EmgRow {
@@ -132,8 +159,16 @@ class StudyDatabase {
   void addCalibration(std::int64_t runId, const std::string& calibrationJson);
   /// Adds a note to a run, at `step` (-1: none).
   void addNote(std::int64_t runId, const std::string& note, std::int64_t step = -1);
-  /// Ends a run: status 'complete', 'aborted' or 'diverged' (with a reason).
-  void finishRun(std::int64_t runId, const std::string& status, const std::string& reason = {});
+  /// Ends a run: complete, aborted or diverged (with a reason), with its metrics: `metrics`
+  /// when the caller has them, else computed from the run's stored steps (one read, on the
+  /// caller's thread: the writer's, for a live session). A run without steps stores none.
+  void finishRun(std::int64_t runId, RunStatus status, const std::string& reason = {},
+                 std::optional<StoredMetrics> metrics = std::nullopt);
+  /// The run's metrics, computed from its stored steps with its own parameters; nullopt for a
+  /// run without steps. Reads every step of the run: call it off the GUI thread.
+  std::optional<StoredMetrics> computeRunMetrics(std::int64_t runId) const;
+  /// Stores metrics computed for a run that ended without them (an older file's).
+  void setRunMetrics(std::int64_t runId, const StoredMetrics& metrics);
 
   // ---- studies and participants (schema version 2) ----
 

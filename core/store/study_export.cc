@@ -171,8 +171,8 @@ std::vector<ParameterVersion> parameterVersions(const std::string& path, std::in
     s.run();
     QSqlQuery& r = s.query();
     while (r.next())
-      out.push_back({r.value(0).toLongLong(), r.value(1).toInt(),
-                     r.value(2).toString().toStdString(), r.value(3).toString().toStdString()});
+      out.push_back({r.value("study_id").toLongLong(), r.value("version").toInt(),
+                     detail::textOf(r, "created_utc"), detail::textOf(r, "parameters")});
   } catch (...) {
     detail::closeSqlite(connection);
     throw;
@@ -365,11 +365,11 @@ class Exporter {
     w.field(static_cast<long long>(run.id));
     text(w, studyName(info.studyId));
     text(w, run.participantCode);
-    text(w, info.kind);
+    text(w, runKindName(info.kind));
     text(w, info.condition);
     integerOr(w, info.orderPosition, -1);
     unsignedInteger(w, info.seed);
-    text(w, run.status);
+    text(w, runStatusName(run.status));
     text(w, run.statusReason);
     text(w, run.startedUtc);
     text(w, run.endedUtc);
@@ -394,8 +394,8 @@ class Exporter {
     CsvWriter& w = runKey(out.row(), run);
     text(w, run.info.condition);
     integerOr(w, run.info.orderPosition, -1);
-    text(w, run.info.kind);
-    text(w, run.status);
+    text(w, runKindName(run.info.kind));
+    text(w, runStatusName(run.status));
     w.field(static_cast<long long>(steps.size()));
     number(w, m.mae);
     w.field(static_cast<long long>(tail));
@@ -424,8 +424,9 @@ class Exporter {
 
 const std::vector<std::string>& exportFileNames() {
   static const std::vector<std::string> names = {
-      "studies.csv", "study_parameters.csv", "participants.csv", "steps.csv", "presses.csv",
-      "notes.csv",   "emg.csv",              "summary.csv",      "runs.csv"};
+      "studies.csv", "study_parameters.csv", "participants.csv",
+      "steps.csv",   "presses.csv",          "notes.csv",
+      "emg.csv",     "summary.csv",          "runs.csv"};
   return names;
 }
 

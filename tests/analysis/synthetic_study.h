@@ -81,7 +81,7 @@ inline std::string enrol(store::StudyDatabase& db, std::int64_t study) {
 /// Runs `run` as the participant's session of run.condition and ends it with `status`.
 inline std::int64_t addSession(store::StudyDatabase& db, std::int64_t study,
                                const std::string& code, const SyntheticRun& run,
-                               const std::string& status = "complete") {
+                               store::RunStatus status = store::RunStatus::kComplete) {
   for (const store::RunRow& r : db.runs(study)) {
     if (r.participantCode != code || r.info.condition != run.condition) continue;
     const store::ParticipantRow p = [&] {
@@ -93,7 +93,7 @@ inline std::int64_t addSession(store::StudyDatabase& db, std::int64_t study,
     info.arm = "simbody";  // as the studio runs participants' sessions
     const std::int64_t id = db.startParticipantRun(p.id, r.info.orderPosition, info);
     db.append(id, syntheticSteps(run), syntheticPresses(run), {});
-    db.finishRun(id, status, status == "aborted" ? "participant felt unwell" : "");
+    db.finishRun(id, status, status == store::RunStatus::kAborted ? "participant felt unwell" : "");
     return id;
   }
   return 0;
@@ -101,7 +101,7 @@ inline std::int64_t addSession(store::StudyDatabase& db, std::int64_t study,
 
 /// A run outside the participants' order: kind "simulated" or "practice".
 inline std::int64_t addOtherRun(store::StudyDatabase& db, std::int64_t study,
-                                const SyntheticRun& run, const std::string& kind) {
+                                const SyntheticRun& run, store::RunKind kind) {
   store::RunInfo info = sessionInfo();
   info.condition = run.condition;
   info.kind = kind;
@@ -110,7 +110,7 @@ inline std::int64_t addOtherRun(store::StudyDatabase& db, std::int64_t study,
   info.parametersJson = syntheticParameters().toJson().dump();
   const std::int64_t id = db.createRun(info);
   db.append(id, syntheticSteps(run), syntheticPresses(run), {});
-  db.finishRun(id, "complete");
+  db.finishRun(id, store::RunStatus::kComplete);
   return id;
 }
 
@@ -153,10 +153,11 @@ inline SyntheticStudy createSyntheticStudy(store::StudyDatabase& db,
   addSession(db, st, c[2], {"CF", 0.75, 0.25, 0.25, 0.25, pressesEvery(30, 50)});
   addSession(db, st, c[2], {"F", 0.75, 0.4375, 0.0, 0.0, pressesEvery(50, 31)});
   addSession(db, st, c[3], {"C", 1.0, 0.75, 0.5, 0.5, {}});
-  addSession(db, st, c[3], {"CF", 1.0, 0.5, 0.0, 0.0, pressesEvery(5, 100)}, "aborted");
-  addOtherRun(db, st, {"simC", 0.5, 0.5, 0.0, 0.0, {}}, "simulated");
-  addOtherRun(db, st, {"simC", 0.5, 0.625, 0.0, 0.0, {}}, "simulated");
-  addOtherRun(db, st, {"C", 0.5, 0.5, 0.0, 0.0, {}}, "practice");
+  addSession(db, st, c[3], {"CF", 1.0, 0.5, 0.0, 0.0, pressesEvery(5, 100)},
+             store::RunStatus::kAborted);
+  addOtherRun(db, st, {"simC", 0.5, 0.5, 0.0, 0.0, {}}, store::RunKind::kSimulated);
+  addOtherRun(db, st, {"simC", 0.5, 0.625, 0.0, 0.0, {}}, store::RunKind::kSimulated);
+  addOtherRun(db, st, {"C", 0.5, 0.5, 0.0, 0.0, {}}, store::RunKind::kPractice);
   return s;
 }
 

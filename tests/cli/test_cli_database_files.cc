@@ -250,7 +250,7 @@ int completeRuns(const fs::path& file) {
   try {
     const store::StudyDatabase db(file.string(), store::StudyDatabase::OpenFor::kReading);
     int n = 0;
-    for (const store::RunRow& r : db.runs()) n += r.status == "complete";
+    for (const store::RunRow& r : db.runs()) n += r.status == store::RunStatus::kComplete;
     return n;
   } catch (const store::StoreError&) {
     return -1;
@@ -306,7 +306,7 @@ TEST(CliDatabaseFiles, ASecondWriterIsToldWhoHoldsTheDatabaseAndAKilledDemoKeeps
     store::StudyDatabase db(file.string());  // no lock left behind
     ASSERT_EQ(db.studies().size(), 1u);
     for (const store::RunRow& r : db.runs())
-      if (r.status == "complete") {
+      if (r.status == store::RunStatus::kComplete) {
         EXPECT_EQ(r.stepsLogged, 2000) << r.id;
       }
     EXPECT_LE(db.markInterruptedRuns(), 1);  // the run it was simulating, started, no steps

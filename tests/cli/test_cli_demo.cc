@@ -37,11 +37,11 @@ TEST(CliDemoStudy, ThreeSimulatedParticipantsThroughTheirOrderAndTheSimulatedCon
   ASSERT_EQ(participants.size(), 3u);
   std::map<std::string, int> complete, presses;
   for (const store::RunRow& r : study.runs()) {
-    EXPECT_EQ(r.status, "complete") << r.id;
+    EXPECT_EQ(r.status, store::RunStatus::kComplete) << r.id;
     EXPECT_EQ(r.stepsLogged, 1000) << r.id;
-    ++complete[r.info.kind + ":" + r.info.condition];
+    ++complete[std::string(store::runKindName(r.info.kind)) + ":" + r.info.condition];
     presses[r.info.condition] += static_cast<int>(study.presses(r.id).size());
-    if (r.info.kind == "session") {
+    if (r.info.kind == store::RunKind::kSession) {
       // each participant's run is the condition their order puts at that position
       for (const store::ParticipantRow& p : participants) {
         if (p.id == r.info.participantId) {

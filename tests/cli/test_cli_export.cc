@@ -50,7 +50,7 @@ class CliExportTest : public ::testing::Test {
       std::vector<StepRecord> steps(10);
       for (std::size_t i = 0; i < steps.size(); ++i) steps[i].step = static_cast<std::int64_t>(i);
       db.append(run, steps, {}, {});
-      db.finishRun(run, "complete");
+      db.finishRun(run, store::RunStatus::kComplete);
     }
   }
 

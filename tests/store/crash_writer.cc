@@ -33,6 +33,6 @@ int main(int argc, char** argv) {
   std::printf("started %lld\n", static_cast<long long>(runId));
   std::fflush(stdout);
   runner.waitUntilDone(std::chrono::minutes(10));
-  writer.finish("complete");
+  writer.finish(acrl::store::RunStatus::kComplete);
   return 0;
 }

@@ -16,7 +16,9 @@
 
 #include "core/session/session_log.h"
 #include "core/store/database_writer.h"
+#include "core/store/run_results.h"
 #include "core/store/schema.h"
+#include "core/study/parameters.h"
 
 #include <QSqlDatabase>
 #include <QSqlQuery>
@@ -101,7 +103,7 @@ TEST_F(StudyDatabaseTest, RunStepsPressesAndEmgRoundTrip) {
   emg[2] = {5, {9, 9, 9, 9, 9, 9, 9, 9}};  // a gap at 2..4
   db.append(id, steps, presses, emg);
   db.addCalibration(id, "{\"rest\": 0.1}");
-  db.finishRun(id, "complete");
+  db.finishRun(id, store::RunStatus::kComplete);
 
   const std::vector<StepRecord> back = db.steps(id);
   ASSERT_EQ(back.size(), 50u);
@@ -120,7 +122,7 @@ TEST_F(StudyDatabaseTest, RunStepsPressesAndEmgRoundTrip) {
   EXPECT_EQ(db.calibrations(id), std::vector<std::string>{"{\"rest\": 0.1}"});
 
   const RunRow run = db.runs().at(0);
-  EXPECT_EQ(run.status, "complete");
+  EXPECT_EQ(run.status, store::RunStatus::kComplete);
   EXPECT_EQ(run.stepsLogged, 50);
   EXPECT_EQ(run.info.deviceBatteryPercent, 87);
   EXPECT_EQ(run.info.deviceFirmware, "1.5.1970");
@@ -140,13 +142,13 @@ TEST_F(StudyDatabaseTest, ADuplicateStepRollsBackTheWholeBatch) {
 TEST_F(StudyDatabaseTest, RunsLeftRunningAreMarkedInterrupted) {
   StudyDatabase db(file("study.sqlite"));
   const std::int64_t done = db.createRun(someRun());
-  db.finishRun(done, "aborted", "participant asked to stop");
+  db.finishRun(done, store::RunStatus::kAborted, "participant asked to stop");
   db.createRun(someRun());
   EXPECT_EQ(db.markInterruptedRuns(), 1);
   const auto runs = db.runs();
-  EXPECT_EQ(runs[0].status, "aborted");
+  EXPECT_EQ(runs[0].status, store::RunStatus::kAborted);
   EXPECT_EQ(runs[0].statusReason, "participant asked to stop");
-  EXPECT_EQ(runs[1].status, "interrupted");
+  EXPECT_EQ(runs[1].status, store::RunStatus::kInterrupted);
   EXPECT_EQ(db.markInterruptedRuns(), 0);
 }
 
@@ -199,7 +201,7 @@ TEST_F(StudyDatabaseTest, TheWriterCommitsWhatTheSessionLogs) {
     if (t % 10 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   writer.pushEmg({{0, {}}, {1, {}}});
-  ASSERT_TRUE(writer.finish("complete")) << writer.status().lastError;
+  ASSERT_TRUE(writer.finish(store::RunStatus::kComplete)) << writer.status().lastError;
   EXPECT_EQ(writer.status().stepsCommitted, 100);
   StudyDatabase db(path);
   const auto steps = db.steps(id);
@@ -207,7 +209,7 @@ TEST_F(StudyDatabaseTest, TheWriterCommitsWhatTheSessionLogs) {
   for (int t = 0; t < 100; ++t) EXPECT_EQ(steps[t].step, t);
   EXPECT_EQ(db.presses(id).size(), 1u);
   EXPECT_EQ(db.emg(id).size(), 2u);
-  EXPECT_EQ(db.runs().at(0).status, "complete");
+  EXPECT_EQ(db.runs().at(0).status, store::RunStatus::kComplete);
 }
 
 TEST_F(StudyDatabaseTest, AKilledRunLosesAtMostTheLastSecondAndReadsInterrupted) {
@@ -239,7 +241,7 @@ TEST_F(StudyDatabaseTest, AKilledRunLosesAtMostTheLastSecondAndReadsInterrupted)
 
   StudyDatabase db(path);
   EXPECT_EQ(db.markInterruptedRuns(), 1);
-  EXPECT_EQ(db.runs().at(0).status, "interrupted");
+  EXPECT_EQ(db.runs().at(0).status, store::RunStatus::kInterrupted);
   const auto steps = db.steps(runId);
   for (std::size_t t = 0; t < steps.size(); ++t)
     ASSERT_EQ(steps[t].step, static_cast<std::int64_t>(t));
@@ -247,6 +249,142 @@ TEST_F(StudyDatabaseTest, AKilledRunLosesAtMostTheLastSecondAndReadsInterrupted)
   const double committedS = static_cast<double>(steps.size()) * 0.030;
   EXPECT_GE(committedS, killedAfterS - 1.0)
       << steps.size() << " steps after " << killedAfterS << " s";
+}
+
+// ---- the run list's metrics, stored when a run ends (schema 4) ----
+
+// 300 steps whose |error| is 1 for the first 200 and 1/4 after (the sign alternating), whose
+// |EMG - ideal| is 1/8, and with a press every 50 steps: 6 presses.
+std::vector<StepRecord> knownSteps() {
+  std::vector<StepRecord> steps;
+  for (int t = 0; t < 300; ++t) {
+    StepRecord r = recordAt(t);
+    r.errorRad = (t < 200 ? 1.0 : 0.25) * (t % 2 ? -1.0 : 1.0);
+    r.emg = 0.5;
+    r.idealEmg = 0.375;
+    r.pressCount = t % 50 == 0 ? 1 : 0;
+    steps.push_back(r);
+  }
+  return steps;
+}
+
+Parameters tail100() {
+  Parameters p;
+  p.maeTailSteps = 100;
+  return p;
+}
+
+TEST_F(StudyDatabaseTest, AnEndedRunStoresTheMetricsOfItsSteps) {
+  StudyDatabase db(file("study.sqlite"));
+  RunInfo info = someRun();
+  info.parametersJson = tail100().toJson().dump();
+  const std::int64_t id = db.createRun(info);
+  db.append(id, knownSteps(), {}, {});
+  EXPECT_FALSE(db.run(id).metrics);  // still running
+  db.finishRun(id, RunStatus::kComplete);
+  const std::optional<StoredMetrics> stored = db.run(id).metrics;
+  ASSERT_TRUE(stored);
+  // by hand: the last 100 steps' |error| is 1/4, every step's |EMG - ideal| 1/8, 6 presses
+  EXPECT_DOUBLE_EQ(stored->mae, 0.25);
+  EXPECT_DOUBLE_EQ(stored->emgError, 0.125);
+  EXPECT_EQ(stored->feedbackCount, 6);
+  // and all of them as core/study/metrics computes them from the steps
+  EXPECT_EQ(*stored, StoredMetrics::of(computeMetrics(knownSteps(), tail100())));
+  EXPECT_EQ(db.computeRunMetrics(id), stored);
+  EXPECT_EQ(db.run(id).stepsLogged, 300);
+}
+
+TEST_F(StudyDatabaseTest, ASimulatedRunStoresTheMetricsOfItsRecords) {
+  StudyDatabase db(file("study.sqlite"));
+  const std::int64_t study = db.createStudy("s", 1, tail100().toJson().dump(), "builtin");
+  RunResult result;
+  result.records = knownSteps();
+  const std::int64_t id = storeSimulatedRun(db, db.study(study), "simCF", 3, result, "test");
+  ASSERT_TRUE(db.run(id).metrics);
+  EXPECT_EQ(*db.run(id).metrics, StoredMetrics::of(computeMetrics(knownSteps(), tail100())));
+  EXPECT_EQ(db.run(id).info.kind, RunKind::kSimulated);
+}
+
+TEST_F(StudyDatabaseTest, ARunWithoutStepsOrLeftRunningHasNoMetrics) {
+  StudyDatabase db(file("study.sqlite"));
+  const std::int64_t empty = db.createRun(someRun());
+  db.finishRun(empty, RunStatus::kAborted, "no steps");
+  const std::int64_t left = db.createRun(someRun());
+  db.append(left, knownSteps(), {}, {});
+  db.markInterruptedRuns();
+  EXPECT_FALSE(db.run(empty).metrics);
+  EXPECT_EQ(db.run(empty).stepsLogged, 0);
+  EXPECT_FALSE(db.run(left).metrics);
+  EXPECT_EQ(db.run(left).stepsLogged, 300);  // counted: it never ended
+  ASSERT_TRUE(db.computeRunMetrics(left));
+  db.setRunMetrics(left, *db.computeRunMetrics(left));
+  EXPECT_EQ(db.run(left).metrics, db.computeRunMetrics(left));
+}
+
+// A file of schema 3 (as version 3 of the application wrote it): one complete run of
+// knownSteps(), with the parameters tail100().
+void makeSchema3File(const std::string& path) {
+  std::vector<std::string> sql = {"BEGIN"};
+  for (const Migration& m : migrations())
+    if (m.version <= 3) sql.insert(sql.end(), m.statements.begin(), m.statements.end());
+  sql.push_back("PRAGMA user_version = 3");
+  sql.push_back("PRAGMA application_id = " + std::to_string(kStudyApplicationId));
+  sql.push_back(
+      "INSERT INTO runs (id, kind, condition, seed, parameters, software_version, arm, "
+      "emg_source, feedback_source, steps_planned, started_utc, ended_utc, status) VALUES (1, "
+      "'session', 'CF', 1, '" +
+      tail100().toJson().dump(0) +
+      "', 'old', 'kinematic', 'simulated', 'none', 300, '2026-01-01T00:00:00Z', "
+      "'2026-01-01T00:05:00Z', 'complete')");
+  for (const StepRecord& r : knownSteps())
+    sql.push_back(
+        "INSERT INTO steps (run_id, step, press_count, error_rad, emg, ideal_emg) "
+        "VALUES (1, " +
+        std::to_string(r.step) + ", " + std::to_string(r.pressCount) + ", " +
+        std::to_string(r.errorRad) + ", 0.5, 0.375)");
+  {
+    QSqlDatabase raw = QSqlDatabase::addDatabase("QSQLITE", "schema3");
+    raw.setDatabaseName(QString::fromStdString(path));
+    ASSERT_TRUE(raw.open());
+    QSqlQuery query(raw);
+    for (const std::string& statement : sql)
+      ASSERT_TRUE(query.exec(QString::fromStdString(statement))) << statement;
+    raw.close();
+  }
+  QSqlDatabase::removeDatabase("schema3");
+}
+
+TEST_F(StudyDatabaseTest, Schema3MigratesKeepingItsRunsAndLeavesTheirMetricsToCompute) {
+  const std::string path = file("v3.sqlite");
+  makeSchema3File(path);
+  {
+    const StudyDatabase reading(path, StudyDatabase::OpenFor::kReading);
+    EXPECT_EQ(reading.schemaVersion(), 3);
+    EXPECT_FALSE(reading.run(1).metrics);  // read from a migrated copy, the file untouched
+  }
+  StudyDatabase db(path);
+  EXPECT_EQ(db.schemaVersion(), 4);
+  EXPECT_TRUE(fs::exists(path + ".schema3.bak"));
+  const RunRow run = db.run(1);
+  EXPECT_EQ(run.status, RunStatus::kComplete);
+  EXPECT_EQ(run.info.condition, "CF");
+  EXPECT_EQ(run.stepsLogged, 300);
+  EXPECT_EQ(db.steps(1).size(), 300u);
+  EXPECT_FALSE(run.metrics);  // NULL: the review computes them
+  const std::optional<StoredMetrics> computed = db.computeRunMetrics(1);
+  ASSERT_TRUE(computed);
+  EXPECT_DOUBLE_EQ(computed->mae, 0.25);
+  EXPECT_EQ(computed->feedbackCount, 6);
+}
+
+TEST(RunStatusTest, EveryStatusAndKindRoundTripsThroughItsName) {
+  for (RunStatus s : {RunStatus::kPlanned, RunStatus::kRunning, RunStatus::kComplete,
+                      RunStatus::kAborted, RunStatus::kInterrupted, RunStatus::kDiverged})
+    EXPECT_EQ(runStatusFromName(runStatusName(s)), s);
+  for (RunKind k : {RunKind::kSession, RunKind::kPractice, RunKind::kSimulated})
+    EXPECT_EQ(runKindFromName(runKindName(k)), k);
+  EXPECT_EQ(runStatusName(RunStatus::kComplete), std::string("complete"));
+  EXPECT_FALSE(runStatusFromName("completed"));
 }
 
 }  // namespace

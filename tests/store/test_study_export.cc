@@ -26,8 +26,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The documented columns of every file (README.md, "Exporting a study"), written out here rather than
-// taken from the exporter.
+// The documented columns of every file (README.md, "Exporting a study"), written out here rather
+// than taken from the exporter.
 const std::map<std::string, std::vector<std::string>>& documentedHeaders() {
   static const std::map<std::string, std::vector<std::string>> headers = {
       {"runs.csv",
@@ -55,10 +55,10 @@ const std::map<std::string, std::vector<std::string>>& documentedHeaders() {
        {"run_id", "participant", "condition", "order_position", "kind", "status", "steps",
         "mae_last5000_rad", "mae_tail_steps", "mae_first1000_rad", "emg_error", "feedback_count",
         "presses_reward", "presses_punish", "convergence_step"}},
-      {"steps.csv",
-       {"run_id", "participant", "condition", "step", "time_s", "target_rad", "learner_rad",
-        "error_rad", "emg", "ideal_emg", "action", "mu", "sigma", "reward_mdp", "presses",
-        "press_count", "reward_human", "reward_total", "delta", "emg_stale"}},
+      {"steps.csv", {"run_id",      "participant",  "condition",    "step",       "time_s",
+                     "target_rad",  "learner_rad",  "error_rad",    "emg",        "ideal_emg",
+                     "action",      "mu",           "sigma",        "reward_mdp", "presses",
+                     "press_count", "reward_human", "reward_total", "delta",      "emg_stale"}},
       {"presses.csv",
        {"run_id", "participant", "condition", "value", "press_time_s", "applied_step",
         "applied_time_s", "simulated"}},
@@ -176,7 +176,7 @@ class StudyExportTest : public ::testing::Test {
       emg[i].channels = {-128, 127, 0, 1, 2, 3, 4, static_cast<std::int8_t>(-static_cast<int>(i))};
     }
     m_db->append(m_run0, steps0, presses, withEmg ? emg : std::vector<EmgRow>{});
-    m_db->finishRun(m_run0, "complete");
+    m_db->finishRun(m_run0, store::RunStatus::kComplete);
 
     // the study is locked now: a change of parameters is version 2, which run 1 then uses
     Parameters v2;
@@ -187,15 +187,15 @@ class StudyExportTest : public ::testing::Test {
     m_db->addNote(m_run1, "paused: no EMG for 0.12 s", 1200);
     m_db->addNote(m_run1, "resumed", 1200);
     m_db->addNote(m_run1, "participant, \"tired\"");  // no step: a note on the whole run
-    m_db->finishRun(m_run1, "aborted", "participant tired");
+    m_db->finishRun(m_run1, store::RunStatus::kAborted, "participant tired");
 
     RunInfo outside = live();
     outside.condition = "simCF";
-    outside.kind = "simulated";
+    outside.kind = store::RunKind::kSimulated;
     outside.parametersJson = v1.toJson().dump();
     m_outside = m_db->createRun(outside);
     m_db->append(m_outside, records(1000, outsideError, 0.0, 0.0), {}, {});
-    m_db->finishRun(m_outside, "complete");
+    m_db->finishRun(m_outside, store::RunStatus::kComplete);
   }
 
   fs::path dbPath() const { return m_dir / "study.sqlite"; }

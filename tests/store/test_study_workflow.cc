@@ -13,8 +13,8 @@
 #include "core/store/study_database.h"
 #include "core/study/conditions.h"
 #include "core/study/parameters.h"
-#include "core/study/run.h"
 #include "core/study/randomizer.h"
+#include "core/study/run.h"
 
 namespace acrl::store {
 namespace {
@@ -64,7 +64,7 @@ TEST_F(StudyWorkflowTest, EnrolmentPlansTheThreeConditionsInTheRandomizersOrder)
   const ParticipantRow first = db.participants(study).at(0);
   for (int position = 0; position < 3; ++position) {
     const RunRow& r = runs[static_cast<std::size_t>(position)];
-    EXPECT_EQ(r.status, "planned");
+    EXPECT_EQ(r.status, store::RunStatus::kPlanned);
     EXPECT_EQ(r.info.orderPosition, position);
     EXPECT_EQ(r.participantCode, first.code);
     EXPECT_EQ(r.info.condition, conditionOrders()[first.conditionOrder][position]);
@@ -78,7 +78,7 @@ TEST_F(StudyWorkflowTest, AnInterruptedParticipantResumesAtTheNextUnfinishedCond
   const ParticipantRow p = db.enrolParticipant(study);
   EXPECT_EQ(db.nextPosition(p.id), 0);
   const std::int64_t first = db.startParticipantRun(p.id, 0, live());
-  db.finishRun(first, "complete");
+  db.finishRun(first, store::RunStatus::kComplete);
   EXPECT_EQ(db.nextPosition(p.id), 1);
   const std::int64_t second = db.startParticipantRun(p.id, 1, live());
   EXPECT_EQ(db.participant(p.id).status, "active");
@@ -91,13 +91,13 @@ TEST_F(StudyWorkflowTest, AnInterruptedParticipantResumesAtTheNextUnfinishedCond
   const auto interrupted =
       std::find_if(runs.begin(), runs.end(), [&](const RunRow& r) { return r.id == second; });
   ASSERT_NE(interrupted, runs.end());
-  EXPECT_EQ(interrupted->status, "interrupted");
+  EXPECT_EQ(interrupted->status, RunStatus::kInterrupted);
   const auto retry =
       std::find_if(runs.begin(), runs.end(), [&](const RunRow& r) { return r.id == again; });
   EXPECT_EQ(retry->info.condition, interrupted->info.condition);
   EXPECT_EQ(retry->info.seed, interrupted->info.seed);
-  db.finishRun(again, "complete");
-  db.finishRun(db.startParticipantRun(p.id, 2, live()), "complete");
+  db.finishRun(again, store::RunStatus::kComplete);
+  db.finishRun(db.startParticipantRun(p.id, 2, live()), store::RunStatus::kComplete);
   EXPECT_EQ(db.nextPosition(p.id), -1);
 }
 
@@ -208,9 +208,9 @@ TEST_F(StudyWorkflowTest, MigratingAVersionOneDatabaseKeepsItsData) {
   QSqlDatabase::removeDatabase("raw-backup");
   const auto runs = db.runs();
   ASSERT_EQ(runs.size(), 1u);
-  EXPECT_EQ(runs[0].status, "complete");
+  EXPECT_EQ(runs[0].status, store::RunStatus::kComplete);
   EXPECT_EQ(runs[0].info.seed, 7u);
-  EXPECT_EQ(runs[0].info.kind, "session");
+  EXPECT_EQ(runs[0].info.kind, store::RunKind::kSession);
   EXPECT_EQ(runs[0].info.participantId, 0);
   EXPECT_EQ(runs[0].startedUtc, "2026-12-01T10:00:00Z");
   EXPECT_EQ(db.steps(1).size(), 2u);
@@ -232,7 +232,7 @@ TEST_F(StudyWorkflowTest, ASimulatedRunThatDivergesIsStoredDivergedAtItsStep) {
   ASSERT_TRUE(result.divergence.happened());
   const std::int64_t id = storeSimulatedRun(db, db.study(study), "simCF", 3, result, "test");
   const RunRow run = db.run(id);
-  EXPECT_EQ(run.status, "diverged");
+  EXPECT_EQ(run.status, store::RunStatus::kDiverged);
   EXPECT_EQ(run.statusReason, result.divergence.text());
   EXPECT_EQ(run.stepsLogged, result.divergence.step + 1);  // the diverged step is the last
   const std::vector<RunNote> notes = db.notes(id);

@@ -198,7 +198,7 @@ class LiveFaultsTest : public QObject {
              qPrintable(firstQuestion));
     QVERIFY(!secondQuestion.isEmpty());
     const store::RunRow run = onlyRun(dir + "/study.sqlite");
-    QCOMPARE(run.status, std::string("aborted"));
+    QCOMPARE(run.status, store::RunStatus::kAborted);
     QCOMPARE(run.stepsLogged, taken);  // every step, none lost
   }
 
@@ -235,7 +235,7 @@ class LiveFaultsTest : public QObject {
     QVERIFY2(said.contains("interrupted"), qPrintable(said));
     const store::RunRow copy = onlyRun(rescue);
     QCOMPARE(copy.stepsLogged, taken);
-    QCOMPARE(copy.status, std::string("aborted"));
+    QCOMPARE(copy.status, store::RunStatus::kAborted);
     {
       store::StudyDatabase db(rescue.toStdString());
       const std::vector<store::RunNote> notes = db.notes(copy.id);
@@ -244,9 +244,9 @@ class LiveFaultsTest : public QObject {
     }
     // the full database kept what it had; its next opening marks the run interrupted
     store::StudyDatabase original((dir + "/study.sqlite").toStdString());
-    QCOMPARE(original.runs(0).at(0).status, std::string("running"));
+    QCOMPARE(original.runs(0).at(0).status, store::RunStatus::kRunning);
     QCOMPARE(original.markInterruptedRuns(), 1);
-    QCOMPARE(original.runs(0).at(0).status, std::string("interrupted"));
+    QCOMPARE(original.runs(0).at(0).status, store::RunStatus::kInterrupted);
     QCOMPARE(original.runs(0).at(0).stepsLogged, savedBefore);
     QVERIFY(savedBefore < taken);
   }
@@ -328,10 +328,10 @@ class LiveFaultsTest : public QObject {
     // before the kill, and the 1.5 s after it but the last second or so
     QVERIFY2(kept >= seen + 500 / 30, qPrintable(QString("%1 kept, %2 seen").arg(kept).arg(seen)));
     store::StudyDatabase db(path.toStdString());
-    QCOMPARE(db.runs(0).at(0).status, std::string("running"));
+    QCOMPARE(db.runs(0).at(0).status, store::RunStatus::kRunning);
     QCOMPARE(db.markInterruptedRuns(), 1);
     const store::RunRow run = db.runs(0).at(0);
-    QCOMPARE(run.status, std::string("interrupted"));
+    QCOMPARE(run.status, store::RunStatus::kInterrupted);
     const std::vector<StepRecord> steps = db.steps(run.id);
     QCOMPARE(static_cast<qlonglong>(steps.size()), kept);
     for (std::size_t i = 0; i < steps.size(); ++i)
@@ -352,7 +352,7 @@ class LiveFaultsTest : public QObject {
     QVERIFY(window.controller().status().diverged);
     QTRY_VERIFY(window.controller().writerStatus().finished);  // the run's end is written
     const store::RunRow run = app.database()->runs(0).at(0);
-    QCOMPARE(run.status, std::string("diverged"));
+    QCOMPARE(run.status, store::RunStatus::kDiverged);
     // the diverged step is the last one logged, and the reason names it and the value
     QVERIFY2(run.statusReason.rfind("diverged at step " + std::to_string(run.stepsLogged - 1) +
                                         " (",

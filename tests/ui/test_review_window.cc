@@ -1,16 +1,23 @@
 // The review window: scrubbing to step N shows step N's logged angles in the arm view and at
-// the plots' cursor; play advances at the chosen speed; unfinished runs are flagged; damaged
-// files give a message, and what can be read is shown.
+// the plots' cursor; a click on the timeline jumps to the clicked step; play advances at the
+// chosen speed; unfinished runs are flagged; damaged files give a message, and what can be read
+// is shown. The run list is shown before the analyses arrive; metrics stored with a run are
+// shown at once, and those of a run ended without them arrive from the background.
 #include <qcustomplot.h>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <fstream>
 
 #include "core/store/study_database.h"
+#include "core/study/metrics.h"
 #include "tests/analysis/synthetic_study.h"
 #include "ui/arm_view/arm_view.h"
 #include "ui/live_plots/live_plots.h"
+#include "ui/review/analyses_pane.h"
+#include "ui/review/replay_pane.h"
 #include "ui/review/review_window.h"
+#include "ui/review/run_browser.h"
+#include "ui/review/timeline_slider.h"
 
 using namespace acrl;
 
@@ -35,6 +42,12 @@ double lastValue(QCustomPlot* plot, const QString& name) {
   return std::nan("");
 }
 
+constexpr int kMaeColumn = 4;  // the run list's "MAE (rad)"
+
+QString maeOf(const std::vector<StepRecord>& steps) {
+  return QString::number(computeMetrics(steps, Parameters()).mae, 'f', 4);
+}
+
 }  // namespace
 
 class ReviewWindowTest : public QObject {
@@ -44,6 +57,7 @@ class ReviewWindowTest : public QObject {
   QTemporaryDir m_dir;
   QString m_path;
   std::int64_t m_complete = 0, m_interrupted = 0;
+  std::vector<StepRecord> m_steps;
 
  private slots:
   void initTestCase() {
@@ -61,8 +75,9 @@ class ReviewWindowTest : public QObject {
     m_complete = db.createRun(info);
     std::vector<StepRecord> steps;
     for (int t = 0; t < 3000; ++t) steps.push_back(recordAt(t));
+    m_steps = steps;
     db.append(m_complete, steps, {{1.0, 0.3, 10, false, 0.31}}, {});
-    db.finishRun(m_complete, "complete");
+    db.finishRun(m_complete, store::RunStatus::kComplete);
     m_interrupted = db.createRun(info);
     db.append(m_interrupted, std::vector<StepRecord>(steps.begin(), steps.begin() + 500), {}, {});
     db.markInterruptedRuns();
@@ -84,6 +99,60 @@ class ReviewWindowTest : public QObject {
     }
     w.scrubTo(99999);
     QCOMPARE(w.cursor(), std::int64_t(2999));
+  }
+
+  void aClickOnTheTimelineJumpsToTheClickedStep() {
+    ui::ReviewWindow w;
+    w.resize(1400, 860);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openDatabase(m_path));
+    QVERIFY(w.openRun(m_complete));
+    ui::TimelineSlider* timeline = w.replayPane()->timeline();
+    QStyleOptionSlider option;
+    option.initFrom(timeline);
+    option.orientation = Qt::Horizontal;
+    option.minimum = timeline->minimum();
+    option.maximum = timeline->maximum();
+    option.sliderPosition = timeline->value();
+    const QRect groove = timeline->style()->subControlRect(QStyle::CC_Slider, &option,
+                                                           QStyle::SC_SliderGroove, timeline);
+    const QRect handle = timeline->style()->subControlRect(QStyle::CC_Slider, &option,
+                                                           QStyle::SC_SliderHandle, timeline);
+    const int span = groove.width() - handle.width();
+    QVERIFY(span > 100);
+    for (double at : {0.75, 0.3}) {
+      // the handle's centre runs from groove.x + handle/2 over `span` pixels for steps 0..2999
+      const int x = groove.x() + handle.width() / 2 + static_cast<int>(at * span);
+      const double expected = at * 2999.0;
+      QTest::mouseClick(timeline, Qt::LeftButton, {}, QPoint(x, timeline->height() / 2));
+      QVERIFY2(std::abs(static_cast<double>(w.cursor()) - expected) <= 2999.0 / span + 1,
+               qPrintable(QString("clicked at %1 of the timeline: step %2, expected about %3")
+                              .arg(at)
+                              .arg(w.cursor())
+                              .arg(expected)));
+      QCOMPARE(w.armView()->scene().leftFlexionRad, recordAt(w.cursor()).learnerRad);
+    }
+  }
+
+  void storedMetricsAreShownAtOnceAndMissingOnesArriveFromTheBackground() {
+    ui::ReviewWindow w;
+    QVERIFY(w.openDatabase(m_path));
+    // the complete run ended with its metrics stored: shown without reading its steps
+    QTreeWidgetItem* complete = w.runBrowser()->itemOf(m_complete);
+    QVERIFY(complete);
+    QCOMPARE(complete->text(kMaeColumn), maeOf(m_steps));
+    // the interrupted run never ended: computed on a worker, delivered through the event loop
+    QTreeWidgetItem* interrupted = w.runBrowser()->itemOf(m_interrupted);
+    QVERIFY(interrupted);
+    QCOMPARE(w.metricsPending(), 1);
+    QCOMPARE(interrupted->text(kMaeColumn), QString("computing…"));
+    const std::vector<StepRecord> first500(m_steps.begin(), m_steps.begin() + 500);
+    QTRY_COMPARE_WITH_TIMEOUT(interrupted->text(kMaeColumn), maeOf(first500), 10000);
+    QCOMPARE(w.metricsPending(), 0);
+    // kept in memory only: the review opened the file read-only
+    store::StudyDatabase db(m_path.toStdString(), store::StudyDatabase::OpenFor::kReading);
+    QVERIFY(!db.run(m_interrupted).metrics);
   }
 
   void playAdvancesAtTheChosenSpeed() {
@@ -133,13 +202,42 @@ class ReviewWindowTest : public QObject {
     w.resize(1400, 860);
     w.show();
     QVERIFY(w.openDatabase(path));
+    // the run list is there before the analyses: they are computed in the background
+    QVERIFY(w.runList()->topLevelItemCount() > 0);
+    QVERIFY(!w.analysesReady());
+    QVERIFY(w.analysesText().contains("Computing"));
+    QTRY_VERIFY_WITH_TIMEOUT(w.analysesReady(), 20000);
     QCOMPARE(w.figures().size(), std::size_t(6));
     for (QCustomPlot* plot : w.figures()) QVERIFY(plot->plottableCount() > 0);
     QVERIFY(w.analysesText().contains("Friedman"));
+    QVERIFY2(
+        w.analysesText().contains(
+            QString("MAE over the last %1 steps").arg(test::syntheticParameters().maeTailSteps)),
+        qPrintable(w.analysesText()));
     // the README's picture of the analyses tab
     w.findChild<QTabWidget*>()->setCurrentIndex(1);
     QTest::qWait(50);
     QVERIFY(w.grab().save(QString(ACRL_SCREENSHOT_DIR) + "/review-analyses.png"));
+  }
+
+  void aLinkOnTheStatisticsTabLeavesItAsItIs() {
+    const QString path = m_dir.filePath("synthetic-links.sqlite");
+    {
+      store::StudyDatabase db(path.toStdString());
+      acrl::test::createSyntheticStudy(db);
+    }
+    ui::ReviewWindow w;
+    QVERIFY(w.openDatabase(path));
+    QTRY_VERIFY_WITH_TIMEOUT(w.analysesReady(), 20000);
+    QTextBrowser* statistics = w.analysesPane()->statistics();
+    const QString before = statistics->toPlainText();
+    QVERIFY(before.contains("Friedman"));
+    // the report's file list is not shown: the review writes no files to link to
+    QVERIFY(!statistics->toHtml().contains("statistics.csv"));
+    // a link followed in place would replace the document with the (missing) file: blank
+    emit statistics->anchorClicked(QUrl("statistics.csv"));
+    QCOMPARE(statistics->toPlainText(), before);
+    QVERIFY(statistics->source().isEmpty());
   }
 
   void aFileThatIsNotADatabaseIsReportedAndLeftAlone() {

@@ -110,7 +110,7 @@ class StudioApplicationTest : public QObject {
     QCOMPARE(window.controller().status().state, SessionState::kStopped);
     const std::vector<store::RunRow> runs = app.database()->runs(0);
     QCOMPARE(runs.size(), std::size_t(1));
-    QCOMPARE(runs[0].status, std::string("aborted"));
+    QCOMPARE(runs[0].status, store::RunStatus::kAborted);
     QVERIFY(runs[0].stepsLogged >= 10);
   }
 

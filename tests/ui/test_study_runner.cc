@@ -128,7 +128,7 @@ class StudyRunnerTest : public QObject {
     QVERIFY(!m_runner->startNextCondition());
     QVERIFY(!m_window->controller().hasSession());
     for (const store::RunRow& r : m_db->runs(m_runner->studyId()))
-      QCOMPARE(r.status, std::string("planned"));
+      QCOMPARE(r.status, store::RunStatus::kPlanned);
   }
 
   void thePartsRunInTheParticipantsOrderWithInstructionsAndBreaks() {
@@ -152,7 +152,7 @@ class StudyRunnerTest : public QObject {
     int complete = 0;
     for (const store::RunRow& r : m_db->runs(m_runner->studyId())) {
       QCOMPARE(r.info.participantId, p.id);
-      complete += r.status == "complete";
+      complete += r.status == store::RunStatus::kComplete;
       QCOMPARE(r.stepsLogged, std::int64_t(40));
     }
     QCOMPARE(complete, 3);
@@ -538,7 +538,7 @@ class StudyRunnerTest : public QObject {
     int simulated = 0;
     for (const store::RunRow& r : m_db->runs(m_runner->studyId())) {
       QCOMPARE(r.info.kind, std::string("simulated"));
-      QCOMPARE(r.status, std::string("complete"));
+      QCOMPARE(r.status, store::RunStatus::kComplete);
       QCOMPARE(r.stepsLogged, std::int64_t(40));
       ++simulated;
     }

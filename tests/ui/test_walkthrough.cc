@@ -356,12 +356,12 @@ class WalkthroughTest : public QObject {
     int complete = 0, practices = 0;
     for (const store::RunRow& r : m_app->database()->participantRuns(participantId)) {
       QCOMPARE(r.info.participantId, participantId);
-      if (r.info.kind == "practice") {
+      if (r.info.kind == store::RunKind::kPractice) {
         ++practices;
-        QCOMPARE(r.status, std::string("aborted"));
+        QCOMPARE(r.status, store::RunStatus::kAborted);
         continue;
       }
-      QCOMPARE(r.status, std::string("complete"));
+      QCOMPARE(r.status, store::RunStatus::kComplete);
       QCOMPARE(r.stepsLogged, std::int64_t(kPartSteps));
       QCOMPARE(r.info.arm, std::string("simbody"));
       // the participant's own EMG in C and C+F; F simulates the control signal
@@ -370,7 +370,7 @@ class WalkthroughTest : public QObject {
       ++complete;
     }
     QCOMPARE(complete, 3);
-    QCOMPARE(m_app->database()->participant(participantId).status, std::string("complete"));
+    QCOMPARE(m_app->database()->participant(participantId).status, store::RunStatus::kComplete);
   }
 
   // Fault 3: Preferences refuses the same key for REWARD and PUNISH, and Esc is no shortcut.
@@ -431,7 +431,7 @@ class WalkthroughTest : public QObject {
     QCOMPARE(m_app->database()->nextPosition(participantId), 0);  // resumes at part 1
     bool aborted = false;
     for (const store::RunRow& r : m_app->database()->participantRuns(participantId))
-      aborted |= r.info.orderPosition == 0 && r.status == "aborted";
+      aborted |= r.info.orderPosition == 0 && r.status == store::RunStatus::kAborted;
     QVERIFY(aborted);
   }
 

@@ -1,19 +1,13 @@
 #pragma once
 
-#include <QComboBox>
 #include <QLabel>
 #include <QMainWindow>
-#include <QPushButton>
-#include <QSlider>
-#include <QTextBrowser>
-#include <QTimer>
+#include <QStringList>
 #include <QTreeWidget>
 #include <memory>
-#include <optional>
+#include <vector>
 
 #include "core/store/study_database.h"
-#include "core/study/metrics.h"
-#include "core/study/parameters.h"
 #include "ui/review/review_timing.h"
 
 class QCustomPlot;
@@ -21,16 +15,24 @@ class QCustomPlot;
 namespace acrl {
 namespace ui {
 
+class AnalysesPane;
 class ArmView;
 class LivePlots;
+class ReplayPane;
+class ReviewLoader;
+class RunBrowser;
 
-/// Offline review of a study database: every participant's runs and the simulated ones, with
-/// status, condition and the paper's metrics; and the replay of one run with a timeline
-/// scrubber, play/pause and 1×, 4× or 16× speed, in which the arm view shows the logged angles
-/// and the three plots follow the cursor. Interrupted and aborted runs open too, flagged. A
-/// damaged database gives a clear message, and whatever can still be read is shown.
+/// Offline review of a study database, in three panes: the run browser (every participant's
+/// runs and the simulated ones, with status, condition and the paper's metrics), the replay of
+/// one run, and the analyses (the six figures and the statistics of one study). This window is
+/// the shell: the menu, the recent files, the layout, and the wiring between the panes.
 ///
-/// GUI thread only. Opens its own connection to the file.
+/// Opening reads only the run list: metrics stored with the runs are shown at once, those of
+/// runs ended before they were stored, and the analyses, are read in the background
+/// (ReviewLoader) and shown as they arrive. A damaged database gives a clear message, and
+/// whatever can still be read is shown.
+///
+/// GUI thread only. Opens its own connection to the file, read-only.
 class ReviewWindow : public QMainWindow {
   Q_OBJECT
 
@@ -38,7 +40,8 @@ class ReviewWindow : public QMainWindow {
   explicit ReviewWindow(QWidget* parent = nullptr);
   ~ReviewWindow() override;
 
-  /// Opens `path` for review (never creating it). Returns false, after saying why, when nothing
+  /// Opens `path` for review (never creating it) and shows its run list; the missing metrics
+  /// and the analyses of its first study follow. Returns false, after saying why, when nothing
   /// of it can be read.
   bool openDatabase(const QString& path);
   /// Shows run `runId` at its first step. False if it has no readable steps.
@@ -49,17 +52,24 @@ class ReviewWindow : public QMainWindow {
   /// 1, 4 or 16 steps of the run per 30 ms.
   void setSpeed(int factor);
 
-  std::int64_t cursor() const { return m_cursor; }
-  const std::vector<StepRecord>& records() const { return m_records; }
-  ArmView* armView() const { return m_armView; }
-  LivePlots* plots() const { return m_plots; }
-  QTreeWidget* runList() const { return m_runs; }
-  QLabel* metricsLabel() const { return m_metrics; }
-  /// Draws the paper's Figures 1–6 and the statistics of study `studyId` in the analyses tab.
-  /// False, with the reason shown, if the study cannot be analysed.
+  std::int64_t cursor() const;
+  const std::vector<StepRecord>& records() const;
+  ArmView* armView() const;
+  LivePlots* plots() const;
+  QTreeWidget* runList() const;
+  QLabel* metricsLabel() const;
+  RunBrowser* runBrowser() const { return m_browser; }
+  ReplayPane* replayPane() const { return m_replay; }
+  AnalysesPane* analysesPane() const { return m_analyses; }
+  /// Starts drawing the paper's Figures 1–6 and the statistics of study `studyId` in the
+  /// analyses pane; they arrive later (analysesReady()). False without an open database.
   bool showAnalyses(std::int64_t studyId);
-  /// The six figures of the analyses tab, in the paper's order.
-  const std::vector<QCustomPlot*>& figures() const { return m_figures; }
+  /// True once the analyses asked for last are on screen (or why they cannot be).
+  bool analysesReady() const;
+  /// The runs whose metrics are still being computed.
+  int metricsPending() const { return m_metricsPending; }
+  /// The six figures of the analyses pane, in the paper's order.
+  const std::vector<QCustomPlot*>& figures() const;
   QString analysesText() const;
 
   /// The problems met while reading the file, for the status line and the tests.
@@ -68,38 +78,29 @@ class ReviewWindow : public QMainWindow {
   /// The recently opened databases, newest first (QSettings "review/recent").
   static QStringList recentDatabases();
 
+ signals:
+  /// The analyses asked for last are on screen.
+  void analysesShown();
+
  private:
   void buildUi();
   void buildMenu();
-  void buildControls();
-  QWidget* buildReplay();
-  QWidget* buildAnalyses();
-  void fillRuns();
-  void showCursor();
-  void tick();
+  void showRuns();
+  void computeMissingMetrics();
+  void metricsArrived(std::int64_t runId, const std::optional<store::StoredMetrics>& metrics,
+                      const QString& error);
+  void showStatus();
   void rememberRecent(const QString& path);
 
   std::unique_ptr<store::StudyDatabase> m_db;
   std::vector<store::RunRow> m_runRows;
-  std::vector<StepRecord> m_records;
-  std::vector<PressEvent> m_presses;
-  Parameters m_params;
-  std::int64_t m_cursor = 0;
-  int m_speed = 1;
   QStringList m_problems;
+  int m_metricsPending = 0;
 
-  QTreeWidget* m_runs;
-  ArmView* m_armView;
-  LivePlots* m_plots;
-  QSlider* m_slider;
-  QPushButton* m_play;
-  QComboBox* m_speedBox;
-  QLabel* m_stepLabel;
-  QLabel* m_metrics;
-  QTimer m_timer;
-  QComboBox* m_studyBox;
-  std::vector<QCustomPlot*> m_figures;
-  QTextBrowser* m_statistics;
+  RunBrowser* m_browser;
+  ReplayPane* m_replay;
+  AnalysesPane* m_analyses;
+  ReviewLoader* m_loader;
   ReviewTiming m_timing;
 };
 

@@ -80,7 +80,7 @@ bool SessionController::prepare(SessionSetup setup, QString* error) {
   m_endedWriterStatus = {};
   m_unsavedNotes.clear();
   m_allNotes.clear();
-  m_finalStatus.clear();
+  m_finalStatus = store::RunStatus::kAborted;
   m_finalReason.clear();
   m_lastState = SessionState::kReady;
   emit stateChanged(m_lastState);
@@ -133,8 +133,7 @@ PressOutcome SessionController::press(double value, qint64 steadyNs) {
   const PressOutcome outcome = m_presses->push(value, at);
   if (runLive() &&
       (outcome == PressOutcome::kRefusedPaused || outcome == PressOutcome::kRefusedNoFeedback))
-    addNote(refusedPressNote(outcome, value, m_presses->sessionTimeS(at)),
-            m_runner->status().step);
+    addNote(refusedPressNote(outcome, value, m_presses->sessionTimeS(at)), m_runner->status().step);
   return outcome;
 }
 
@@ -212,12 +211,12 @@ void SessionController::end() {
   const SessionStatus s = m_runner->status();
   m_finalReason.clear();
   if (s.state == SessionState::kFinished) {
-    m_finalStatus = "complete";
+    m_finalStatus = store::RunStatus::kComplete;
   } else if (s.state == SessionState::kFailed) {
-    m_finalStatus = s.diverged ? "diverged" : "aborted";
+    m_finalStatus = s.diverged ? store::RunStatus::kDiverged : store::RunStatus::kAborted;
     m_finalReason = s.error;
   } else {
-    m_finalStatus = "aborted";
+    m_finalStatus = store::RunStatus::kAborted;
     m_finalReason = "stopped by the experimenter at step " + std::to_string(s.step);
   }
   m_unsaved = true;
@@ -288,9 +287,9 @@ std::int64_t SessionController::saveRunElsewhere(const std::string& path, bool* 
   copy.statusReason = m_finalReason;
   const std::int64_t id = store::saveRunCopy(path, copy);  // throws: nothing is dropped
   const bool written = m_writer->discard(
-      "aborted", "not saved here (" + u->error + "): the whole run, " +
-                     std::to_string(u->stepsTaken) + " steps, was saved as run " +
-                     std::to_string(id) + " of " + path);
+      store::RunStatus::kAborted, "not saved here (" + u->error + "): the whole run, " +
+                                      std::to_string(u->stepsTaken) + " steps, was saved as run " +
+                                      std::to_string(id) + " of " + path);
   if (statusWritten) *statusWritten = written;
   settled();
   return id;
@@ -299,9 +298,9 @@ std::int64_t SessionController::saveRunElsewhere(const std::string& path, bool* 
 bool SessionController::discardUnsaved() {
   if (!m_unsaved) return true;
   const std::string lost = lostText();
-  const std::string reason = (m_finalReason.empty() ? std::string() : m_finalReason + "; ") +
-                             lost + " were not saved and were discarded at quit";
-  const bool written = m_writer->discard("aborted", reason);
+  const std::string reason = (m_finalReason.empty() ? std::string() : m_finalReason + "; ") + lost +
+                             " were not saved and were discarded at quit";
+  const bool written = m_writer->discard(store::RunStatus::kAborted, reason);
   m_unsavedNotes.clear();
   settled();
   return written;

@@ -39,8 +39,8 @@ struct SessionSetup {
   /// one started (see StudyDatabase::startParticipantRun). 0: a run outside any study.
   std::int64_t participantId = 0;
   int orderPosition = -1;
-  std::string kind = "session";  ///< session or practice
-  std::int64_t studyId = 0;      ///< for a practice run of a study
+  store::RunKind kind = store::RunKind::kSession;  ///< session or practice
+  std::int64_t studyId = 0;                        ///< for a practice run of a study
 };
 
 /// What a run that has ended still holds in memory because the study database could not take
@@ -136,7 +136,7 @@ class SessionController : public QObject {
   void saveNotes();  // writes m_unsavedNotes to the run; what fails waits for the next poll
   void addNote(std::string note, std::int64_t step);
   bool runLive() const;
-  void settled();  // the ended run is in the database (or given up): the writer goes
+  void settled();                // the ended run is in the database (or given up): the writer goes
   std::string lostText() const;  // "850 of 1000 steps, 3 presses and 5100 EMG samples"
 
   store::StudyDatabase& m_database;
@@ -156,7 +156,8 @@ class SessionController : public QObject {
   int m_guiReader = -1;
   std::vector<store::RunNote> m_unsavedNotes;  // notes not yet in the database
   std::vector<store::RunNote> m_allNotes;      // every note of the run, for a copy elsewhere
-  std::string m_finalStatus, m_finalReason;    // how the ended run is to be marked
+  store::RunStatus m_finalStatus = store::RunStatus::kAborted;  // how the ended run is marked
+  std::string m_finalReason;
   bool m_unsaved = false;  // the ended run's writer holds what the database refused
   LiveMetrics m_metrics;
   SessionState m_lastState = SessionState::kReady;

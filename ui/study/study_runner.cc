@@ -459,7 +459,7 @@ bool StudyRunner::launchRun(const PlannedRun& run) {
   setup.participantId = m_participant->id;
   setup.orderPosition = run.orderPosition;
   if (run.practice) {
-    setup.kind = "practice";
+    setup.kind = store::RunKind::kPractice;
     setup.studyId = m_studyId;
   }
   // the run's first states are the study's own, not a session from outside it

@@ -1,0 +1,74 @@
+#pragma once
+
+#include <QComboBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QTimer>
+#include <QWidget>
+#include <cstdint>
+#include <vector>
+
+#include "core/session/press_queue.h"
+#include "core/store/study_database.h"
+#include "core/study/parameters.h"
+#include "core/study/step_record.h"
+
+namespace acrl {
+namespace ui {
+
+class ArmView;
+class LivePlots;
+class TimelineSlider;
+
+/// The replay of one run: the arm view shows the logged angles at the cursor and the three
+/// plots the window that ends there, with a timeline (a click jumps to the clicked step),
+/// play/pause and 1×, 4× or 16× speed. Interrupted and aborted runs are flagged.
+///
+/// GUI thread only.
+class ReplayPane : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ReplayPane(QWidget* parent = nullptr);
+
+  /// Replays `run` from its first step. False, saying so, if it has no steps.
+  bool setRun(const store::RunRow& run, std::vector<StepRecord> records,
+              std::vector<PressEvent> presses);
+  /// Shows `text` in place of a run (one that cannot be read).
+  void clear(const QString& text = {});
+  /// Moves the cursor to `step` (clamped).
+  void scrubTo(std::int64_t step);
+  void setPlaying(bool playing);
+  /// 1, 4 or 16 steps of the run per 30 ms.
+  void setSpeed(int factor);
+
+  std::int64_t cursor() const { return m_cursor; }
+  const std::vector<StepRecord>& records() const { return m_records; }
+  ArmView* armView() const { return m_armView; }
+  LivePlots* plots() const { return m_plots; }
+  QLabel* metricsLabel() const { return m_metrics; }
+  TimelineSlider* timeline() const { return m_slider; }
+
+ private:
+  QLayout* buildTransport();
+  void showCursor();
+  void tick();
+
+  std::vector<StepRecord> m_records;
+  std::vector<PressEvent> m_presses;
+  Parameters m_params;
+  std::int64_t m_cursor = 0;
+  int m_speed = 1;
+
+  ArmView* m_armView;
+  LivePlots* m_plots;
+  TimelineSlider* m_slider;
+  QPushButton* m_play;
+  QComboBox* m_speedBox;
+  QLabel* m_stepLabel;
+  QLabel* m_metrics;
+  QTimer m_timer;
+};
+
+}  // namespace ui
+}  // namespace acrl
