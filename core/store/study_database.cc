@@ -232,52 +232,56 @@ std::int64_t StudyDatabase::createRun(const RunInfo& info) {
   return s.query().lastInsertId().toLongLong();
 }
 
+namespace {
+
+// Inserts one row per item of `items` through one prepared statement, each row's values bound
+// by `bind` after the run's id.
+template <typename T, typename Bind>
+void insertEach(const QSqlDatabase& db, const std::string& path, std::int64_t runId,
+                const QString& sql, const std::vector<T>& items, Bind bind) {
+  if (items.empty()) return;
+  Statement s(db, path, sql);
+  for (const T& item : items) {
+    s.bind(QVariant::fromValue<qlonglong>(runId));
+    bind(s, item);
+    s.run();
+  }
+}
+
+QVariant integer(std::int64_t v) { return QVariant::fromValue<qlonglong>(v); }
+
+}  // namespace
+
 void StudyDatabase::append(std::int64_t runId, const std::vector<StepRecord>& steps,
                            const std::vector<PressEvent>& presses, const std::vector<EmgRow>& emg) {
   if (steps.empty() && presses.empty() && emg.empty()) return;
   QSqlDatabase db = detail::database(m_connection);
   Transaction tx(db, m_path);
-  if (!steps.empty()) {
-    QString sql = "INSERT INTO steps (run_id";
-    for (const std::string& c : stepRecordColumns()) sql += ", " + q(c);
-    sql += ") VALUES (?" + QString(", ?").repeated(static_cast<int>(kStepRecordFields)) + ")";
-    Statement s(db, m_path, sql);
-    for (const StepRecord& r : steps) {
-      s.bind(QVariant::fromValue<qlonglong>(runId));
-      const auto values = stepRecordValues(r);
-      for (std::size_t i = 0; i < values.size(); ++i) {
-        const std::string& column = stepRecordColumns()[i];
-        if (column == "step" || column == "press_count" || column == "emg_stale")
-          s.bind(QVariant::fromValue<qlonglong>(static_cast<qlonglong>(values[i])));
-        else
-          s.bind(values[i]);
-      }
-      s.run();
+  QString stepsSql = "INSERT INTO steps (run_id";
+  for (const std::string& c : stepRecordColumns()) stepsSql += ", " + q(c);
+  stepsSql += ") VALUES (?" + QString(", ?").repeated(static_cast<int>(kStepRecordFields)) + ")";
+  insertEach(db, m_path, runId, stepsSql, steps, [](Statement& s, const StepRecord& r) {
+    const auto values = stepRecordValues(r);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const std::string& column = stepRecordColumns()[i];
+      const bool whole = column == "step" || column == "press_count" || column == "emg_stale";
+      s.bind(whole ? integer(static_cast<std::int64_t>(values[i])) : QVariant(values[i]));
     }
-  }
-  if (!presses.empty()) {
-    Statement s(db, m_path,
-                "INSERT INTO presses (run_id, press_time_s, value, applied_step, applied_time_s, "
-                "simulated) VALUES (?, ?, ?, ?, ?, ?)");
-    for (const PressEvent& p : presses) {
-      s.bind(QVariant::fromValue<qlonglong>(runId)).bind(p.pressTimeS).bind(p.value);
-      s.bind(QVariant::fromValue<qlonglong>(p.appliedStep))
-          .bind(p.appliedTimeS)
-          .bind(p.simulated ? 1 : 0);
-      s.run();
-    }
-  }
-  if (!emg.empty()) {
-    Statement s(db, m_path,
-                "INSERT INTO emg_samples (run_id, sample_index, ch0, ch1, ch2, ch3, ch4, ch5, ch6, "
-                "ch7) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-    for (const EmgRow& e : emg) {
-      s.bind(QVariant::fromValue<qlonglong>(runId))
-          .bind(QVariant::fromValue<qlonglong>(e.sampleIndex));
-      for (std::int8_t v : e.channels) s.bind(static_cast<int>(v));
-      s.run();
-    }
-  }
+  });
+  insertEach(db, m_path, runId,
+             "INSERT INTO presses (run_id, press_time_s, value, applied_step, applied_time_s, "
+             "simulated) VALUES (?, ?, ?, ?, ?, ?)",
+             presses, [](Statement& s, const PressEvent& p) {
+               s.bind(p.pressTimeS).bind(p.value).bind(integer(p.appliedStep));
+               s.bind(p.appliedTimeS).bind(p.simulated ? 1 : 0);
+             });
+  insertEach(db, m_path, runId,
+             "INSERT INTO emg_samples (run_id, sample_index, ch0, ch1, ch2, ch3, ch4, ch5, ch6, "
+             "ch7) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+             emg, [](Statement& s, const EmgRow& e) {
+               s.bind(integer(e.sampleIndex));
+               for (std::int8_t v : e.channels) s.bind(static_cast<int>(v));
+             });
   tx.commit();
 }
 

@@ -26,28 +26,14 @@
 #include "core/store/database_lock.h"
 #include "core/store/schema.h"
 #include "core/store/study_database.h"
+#include "tests/store/store_test_folder.h"
 
 namespace acrl::store {
 namespace {
 
 namespace fs = std::filesystem;
 
-class StoreFilesTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    m_dir = fs::temp_directory_path() /
-            ("acrl-store-files-" + std::to_string(::getpid()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
-  }
-  void TearDown() override {
-    fs::permissions(m_dir, fs::perms::owner_all);
-    fs::remove_all(m_dir);
-  }
-  std::string file(const std::string& name) const { return (m_dir / name).string(); }
-  fs::path m_dir;
-};
+class StoreFilesTest : public StoreTestFolder {};
 
 QByteArray sha256(const std::string& path) {
   QFile f(QString::fromStdString(path));

@@ -1,6 +1,7 @@
 // The study database: schema and migrations, round trips, interrupted runs, bad files, and a
 // writer process killed with SIGKILL mid-run.
 #include "core/store/study_database.h"
+#include "tests/store/store_test_folder.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -30,19 +31,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class StudyDatabaseTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    m_dir = fs::temp_directory_path() /
-            ("acrl-store-" + std::to_string(::getpid()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
-  }
-  void TearDown() override { fs::remove_all(m_dir); }
-  std::string file(const std::string& name) const { return (m_dir / name).string(); }
-  fs::path m_dir;
-};
+class StudyDatabaseTest : public StoreTestFolder {};
 
 RunInfo someRun() {
   RunInfo info;

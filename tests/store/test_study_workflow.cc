@@ -15,23 +15,19 @@
 #include "core/study/parameters.h"
 #include "core/study/randomizer.h"
 #include "core/study/run.h"
+#include "tests/store/store_test_folder.h"
 
 namespace acrl::store {
 namespace {
 
 namespace fs = std::filesystem;
 
-class StudyWorkflowTest : public ::testing::Test {
+class StudyWorkflowTest : public StoreTestFolder {
  protected:
   void SetUp() override {
-    m_dir = fs::temp_directory_path() /
-            ("acrl-workflow-" + std::to_string(::getpid()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
+    StoreTestFolder::SetUp();
     m_path = (m_dir / "study.sqlite").string();
   }
-  void TearDown() override { fs::remove_all(m_dir); }
 
   RunInfo live() const {
     RunInfo info;
