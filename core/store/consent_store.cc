@@ -40,8 +40,8 @@ ConsentRecord recordFrom(const QSqlQuery& r) {
   c.signedUtc = textOf(r, "signed_utc");
   c.formVersion = textOf(r, "form_version");
   c.formSha256 = textOf(r, "form_sha256");
-  for (const JsonValue& item : parseJson(textOf(r, "items_agreed")).asArray())
-    c.itemsAgreed.push_back(item.asString());
+  const JsonValue items = parseJson(textOf(r, "items_agreed"));
+  for (const JsonValue& item : items.asArray()) c.itemsAgreed.push_back(item.asString());
   c.experimenterConfirmed = r.value("experimenter_confirmed").toInt() != 0;
   c.confirmedUtc = textOf(r, "confirmed_utc");
   c.withdrawnUtc = textOf(r, "withdrawn_utc");

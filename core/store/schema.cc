@@ -180,6 +180,15 @@ const std::vector<Migration>& migrations() {
 
 int latestSchemaVersion() { return migrations().back().version; }
 
+std::vector<std::string> readInPlaceAsLatest(int version) {
+  if (version != 3 || latestSchemaVersion() != 4) return {};
+  // version 4 added the run list's measures, NULL in the runs of version 3 (computed by the
+  // review); a TEMP view shadows main.runs for every unqualified name on the connection
+  return {
+      "CREATE TEMP VIEW runs AS SELECT *, NULL AS steps_logged, NULL AS mae_rad, NULL AS "
+      "emg_error, NULL AS feedback_count, NULL AS convergence_step FROM main.runs"};
+}
+
 const std::set<std::string>& studyTables() {
   static const std::set<std::string> tables = {
       "runs",      "steps",   "presses",          "emg_samples", "calibrations",

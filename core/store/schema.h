@@ -22,6 +22,12 @@ const std::vector<Migration>& migrations();
 /// The version a database has once every migration is applied.
 int latestSchemaVersion();
 
+/// For a file of an older schema `version` read through a read-only connection: the statements
+/// (TEMP views, written to no file) that let it be read as the latest schema in place, where
+/// every later migration only added columns that are NULL in an older file's rows. Empty where
+/// the file must be read from a migrated copy instead.
+std::vector<std::string> readInPlaceAsLatest(int version);
+
 /// PRAGMA application_id of a study database, "ACRL" in ASCII: set when it is created or
 /// migrated, so that the application knows its own files from other programs' SQLite files.
 constexpr std::int32_t kStudyApplicationId = 0x4143524C;

@@ -102,6 +102,11 @@ void StudyDatabase::openForReading() {
   try {
     m_fileSchema = connectionSchemaVersion();
     if (m_fileSchema == latestSchemaVersion()) return;
+    // one that only lacks columns is read as it is, and read at once: a copy of a large study
+    // takes seconds
+    const std::vector<std::string> inPlace = readInPlaceAsLatest(m_fileSchema);
+    for (const std::string& sql : inPlace) exec(sql);
+    if (!inPlace.empty()) return;
     // never migrated in place: an older file is read from a migrated copy of its own, made
     // through the read-only connection (VACUUM INTO), readable by its owner only
     QByteArray name = QFile::encodeName(QDir::tempPath() + "/acrl-read-XXXXXX.sqlite");

@@ -127,7 +127,8 @@ class StudyDatabase {
   ///
   /// Opened for reading (review, report, export), the file must exist; it is opened
   /// read-only (a read-only file, folder or medium will do), never locked and never migrated:
-  /// an older schema is read from a migrated copy in the temporary folder, removed on close.
+  /// an older schema is read from a migrated copy in the temporary folder, removed on close, or
+  /// in place where it only lacks columns added since (readInPlaceAsLatest()).
   ///
   /// Either way, a file that is SQLite but not a study database (another application's, the
   /// consent store) or was written by a newer version of the application is refused before

@@ -22,6 +22,7 @@
 #include "core/study/parameters.h"
 
 #include <QSqlDatabase>
+#include <QSqlError>
 #include <QSqlQuery>
 
 extern char** environ;
@@ -313,7 +314,7 @@ TEST_F(StudyDatabaseTest, ARunWithoutStepsOrLeftRunningHasNoMetrics) {
 // A file of schema 3 (as version 3 of the application wrote it): one complete run of
 // knownSteps(), with the parameters tail100().
 void makeSchema3File(const std::string& path) {
-  std::vector<std::string> sql = {"BEGIN"};
+  std::vector<std::string> sql;
   for (const Migration& m : migrations())
     if (m.version <= 3) sql.insert(sql.end(), m.statements.begin(), m.statements.end());
   sql.push_back("PRAGMA user_version = 3");
@@ -335,9 +336,13 @@ void makeSchema3File(const std::string& path) {
     QSqlDatabase raw = QSqlDatabase::addDatabase("QSQLITE", "schema3");
     raw.setDatabaseName(QString::fromStdString(path));
     ASSERT_TRUE(raw.open());
-    QSqlQuery query(raw);
-    for (const std::string& statement : sql)
-      ASSERT_TRUE(query.exec(QString::fromStdString(statement))) << statement;
+    ASSERT_TRUE(raw.transaction());  // one commit, not one per row
+    {
+      QSqlQuery query(raw);
+      for (const std::string& statement : sql)
+        ASSERT_TRUE(query.exec(QString::fromStdString(statement))) << statement;
+    }
+    ASSERT_TRUE(raw.commit()) << raw.lastError().text().toStdString();
     raw.close();
   }
   QSqlDatabase::removeDatabase("schema3");
@@ -346,11 +351,22 @@ void makeSchema3File(const std::string& path) {
 TEST_F(StudyDatabaseTest, Schema3MigratesKeepingItsRunsAndLeavesTheirMetricsToCompute) {
   const std::string path = file("v3.sqlite");
   makeSchema3File(path);
+  const auto bytes = [&path] {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string before = bytes();
   {
+    // read in place (it only lacks schema 4's columns), and left as it was
     const StudyDatabase reading(path, StudyDatabase::OpenFor::kReading);
     EXPECT_EQ(reading.schemaVersion(), 3);
-    EXPECT_FALSE(reading.run(1).metrics);  // read from a migrated copy, the file untouched
+    EXPECT_EQ(reading.sqliteFile(), path);
+    EXPECT_EQ(reading.run(1).stepsLogged, 300);
+    EXPECT_FALSE(reading.run(1).metrics);
+    ASSERT_TRUE(reading.computeRunMetrics(1));
+    EXPECT_DOUBLE_EQ(reading.computeRunMetrics(1)->mae, 0.25);
   }
+  EXPECT_EQ(bytes(), before);
   StudyDatabase db(path);
   EXPECT_EQ(db.schemaVersion(), 4);
   EXPECT_TRUE(fs::exists(path + ".schema3.bak"));

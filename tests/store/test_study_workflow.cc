@@ -39,7 +39,6 @@ class StudyWorkflowTest : public StoreTestFolder {
     return info;
   }
 
-  fs::path m_dir;
   std::string m_path;
   const std::string m_params = Parameters().toJson().dump();
 };

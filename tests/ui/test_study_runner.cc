@@ -537,7 +537,7 @@ class StudyRunnerTest : public QObject {
     QCOMPARE(stored.at(0).at(0).toInt(), 4);
     int simulated = 0;
     for (const store::RunRow& r : m_db->runs(m_runner->studyId())) {
-      QCOMPARE(r.info.kind, std::string("simulated"));
+      QCOMPARE(r.info.kind, store::RunKind::kSimulated);
       QCOMPARE(r.status, store::RunStatus::kComplete);
       QCOMPARE(r.stepsLogged, std::int64_t(40));
       ++simulated;

@@ -370,7 +370,7 @@ class WalkthroughTest : public QObject {
       ++complete;
     }
     QCOMPARE(complete, 3);
-    QCOMPARE(m_app->database()->participant(participantId).status, store::RunStatus::kComplete);
+    QCOMPARE(m_app->database()->participant(participantId).status, std::string("complete"));
   }
 
   // Fault 3: Preferences refuses the same key for REWARD and PUNISH, and Esc is no shortcut.
