@@ -230,13 +230,20 @@ class ReviewWindowTest : public QObject {
     QVERIFY(w.openDatabase(path));
     QTRY_VERIFY_WITH_TIMEOUT(w.analysesReady(), 20000);
     QTextBrowser* statistics = w.analysesPane()->statistics();
-    const QString before = statistics->toPlainText();
-    QVERIFY(before.contains("Friedman"));
+    QVERIFY(statistics->toPlainText().contains("Friedman"));
     // the report's file list is not shown: the review writes no files to link to
     QVERIFY(!statistics->toHtml().contains("statistics.csv"));
-    // a link followed in place would replace the document with the (missing) file: blank
-    emit statistics->anchorClicked(QUrl("statistics.csv"));
-    QCOMPARE(statistics->toPlainText(), before);
+    // a link activated there (from the keyboard here) is not followed in place, which would
+    // replace the document with the (missing) file: a blank tab
+    statistics->append("<a href=\"statistics.csv\">statistics.csv</a>");
+    const QString withLink = statistics->toPlainText();
+    w.show();
+    w.analysesPane()->tabs()->setCurrentWidget(statistics);
+    statistics->setFocus();
+    QTest::keyClick(statistics, Qt::Key_Tab);  // to the link
+    QVERIFY(statistics->textCursor().hasSelection());
+    QTest::keyClick(statistics, Qt::Key_Return);
+    QCOMPARE(statistics->toPlainText(), withLink);
     QVERIFY(statistics->source().isEmpty());
   }
 
