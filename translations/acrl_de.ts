@@ -1234,10 +1234,6 @@
         <translation>Auswertung</translation>
     </message>
     <message>
-        <source>Play</source>
-        <translation>Abspielen</translation>
-    </message>
-    <message>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -1264,46 +1260,6 @@
     <message>
         <source>&amp;Close</source>
         <translation>&amp;Schließen</translation>
-    </message>
-    <message>
-        <source>Run</source>
-        <translation>Durchgang</translation>
-    </message>
-    <message>
-        <source>Condition</source>
-        <translation>Bedingung</translation>
-    </message>
-    <message>
-        <source>Status</source>
-        <translation>Status</translation>
-    </message>
-    <message>
-        <source>Steps</source>
-        <translation>Schritte</translation>
-    </message>
-    <message>
-        <source>MAE (rad)</source>
-        <translation>MAE (rad)</translation>
-    </message>
-    <message>
-        <source>EMG error</source>
-        <translation>EMG-Fehler</translation>
-    </message>
-    <message>
-        <source>Feedback</source>
-        <translation>Feedback</translation>
-    </message>
-    <message>
-        <source>Converged at</source>
-        <translation>Konvergiert bei Schritt</translation>
-    </message>
-    <message>
-        <source>%1×</source>
-        <translation>%1×</translation>
-    </message>
-    <message>
-        <source>Study:</source>
-        <translation>Studie:</translation>
     </message>
     <message>
         <source>Runs and replay</source>
@@ -1342,42 +1298,6 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
 %2</translation>
     </message>
     <message>
-        <source>Simulated runs</source>
-        <translation>Simulierte Durchgänge</translation>
-    </message>
-    <message>
-        <source>Sessions outside a study</source>
-        <translation>Sitzungen außerhalb einer Studie</translation>
-    </message>
-    <message>
-        <source>Participant %1</source>
-        <translation>Teilnehmer %1</translation>
-    </message>
-    <message>
-        <source>#%1 (part %2)</source>
-        <translation>#%1 (Teil %2)</translation>
-    </message>
-    <message>
-        <source>#%1</source>
-        <translation>#%1</translation>
-    </message>
-    <message>
-        <source> (practice)</source>
-        <translation> (Übung)</translation>
-    </message>
-    <message>
-        <source>This run did not finish; what was logged is shown.</source>
-        <translation>Dieser Durchgang wurde nicht abgeschlossen; angezeigt wird, was aufgezeichnet wurde.</translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation>nie</translation>
-    </message>
-    <message>
-        <source>unreadable</source>
-        <translation>unlesbar</translation>
-    </message>
-    <message>
         <source>Run %1: %2</source>
         <translation>Durchgang %1: %2</translation>
     </message>
@@ -1398,54 +1318,6 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
     <message>
         <source>Run %1 cannot be read: %2</source>
         <translation>Durchgang %1 kann nicht gelesen werden: %2</translation>
-    </message>
-    <message>
-        <source>Run %1 has no logged steps (%2).</source>
-        <translation>Durchgang %1 enthält keine aufgezeichneten Schritte (%2).</translation>
-    </message>
-    <message>
-        <source>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</source>
-        <translation>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</translation>
-    </message>
-    <message>
-        <source>step %1</source>
-        <translation>Schritt %1</translation>
-    </message>
-    <message>
-        <source>step %1 / %2, %3 s</source>
-        <translation>Schritt %1 / %2, %3 s</translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation>Pause</translation>
-    </message>
-    <message>
-        <source>This study cannot be analysed: %1</source>
-        <translation>Diese Studie kann nicht ausgewertet werden: %1</translation>
-    </message>
-    <message>
-        <source>Figures</source>
-        <translation>Abbildungen</translation>
-    </message>
-    <message>
-        <source>Statistics</source>
-        <translation>Statistik</translation>
-    </message>
-    <message>
-        <source>Arm</source>
-        <translation>Arm</translation>
-    </message>
-    <message>
-        <source>The arm the run really ran: simbody (the simulated Nao) or kinematic (the ideal servo)</source>
-        <translation>Der Arm, mit dem der Durchgang tatsächlich lief: simbody (der simulierte Nao) oder kinematic (der ideale Servo)</translation>
-    </message>
-    <message>
-        <source>Run %1, %2, %3 steps on the %8 arm. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
-        <translation>Durchgang %1, %2, %3 Schritte (Arm: %8). MAE über die letzten 5000 Schritte: %4 rad; EMG-Fehler %5; Feedback %6; Konvergenz: %7.</translation>
-    </message>
-    <message>
-        <source>unrecorded</source>
-        <translation>nicht erfasst</translation>
     </message>
     <message>
         <source>Analyses</source>

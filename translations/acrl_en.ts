@@ -1230,10 +1230,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Play</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>&amp;File</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1259,46 +1255,6 @@
     </message>
     <message>
         <source>&amp;Close</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Run</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Condition</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Status</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Steps</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MAE (rad)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>EMG error</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Feedback</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Converged at</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1×</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Study:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1334,42 +1290,6 @@ The file may be damaged or not a study database.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Simulated runs</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Sessions outside a study</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Participant %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>#%1 (part %2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>#%1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source> (practice)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>This run did not finish; what was logged is shown.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>unreadable</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Run %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1389,54 +1309,6 @@ The file may be damaged or not a study database.</source>
     </message>
     <message>
         <source>Run %1 cannot be read: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Run %1 has no logged steps (%2).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>step %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>step %1 / %2, %3 s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>This study cannot be analysed: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Figures</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Statistics</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Arm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The arm the run really ran: simbody (the simulated Nao) or kinematic (the ideal servo)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Run %1, %2, %3 steps on the %8 arm. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>unrecorded</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">

@@ -1234,10 +1234,6 @@
         <translation>Consultation</translation>
     </message>
     <message>
-        <source>Play</source>
-        <translation>Lecture</translation>
-    </message>
-    <message>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
@@ -1264,46 +1260,6 @@
     <message>
         <source>&amp;Close</source>
         <translation>&amp;Fermer</translation>
-    </message>
-    <message>
-        <source>Run</source>
-        <translation>Passation</translation>
-    </message>
-    <message>
-        <source>Condition</source>
-        <translation>Condition</translation>
-    </message>
-    <message>
-        <source>Status</source>
-        <translation>Statut</translation>
-    </message>
-    <message>
-        <source>Steps</source>
-        <translation>Pas</translation>
-    </message>
-    <message>
-        <source>MAE (rad)</source>
-        <translation>MAE (rad)</translation>
-    </message>
-    <message>
-        <source>EMG error</source>
-        <translation>Erreur EMG</translation>
-    </message>
-    <message>
-        <source>Feedback</source>
-        <translation>Rétroactions</translation>
-    </message>
-    <message>
-        <source>Converged at</source>
-        <translation>Convergence au pas</translation>
-    </message>
-    <message>
-        <source>%1×</source>
-        <translation>%1×</translation>
-    </message>
-    <message>
-        <source>Study:</source>
-        <translation>Étude&#xa0;:</translation>
     </message>
     <message>
         <source>Runs and replay</source>
@@ -1342,42 +1298,6 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
 %2</translation>
     </message>
     <message>
-        <source>Simulated runs</source>
-        <translation>Passations simulées</translation>
-    </message>
-    <message>
-        <source>Sessions outside a study</source>
-        <translation>Sessions hors étude</translation>
-    </message>
-    <message>
-        <source>Participant %1</source>
-        <translation>Participant %1</translation>
-    </message>
-    <message>
-        <source>#%1 (part %2)</source>
-        <translation>#%1 (partie %2)</translation>
-    </message>
-    <message>
-        <source>#%1</source>
-        <translation>#%1</translation>
-    </message>
-    <message>
-        <source> (practice)</source>
-        <translation> (entraînement)</translation>
-    </message>
-    <message>
-        <source>This run did not finish; what was logged is shown.</source>
-        <translation>Cette passation ne s&apos;est pas terminée&#xa0;; les données enregistrées sont affichées.</translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation>jamais</translation>
-    </message>
-    <message>
-        <source>unreadable</source>
-        <translation>illisible</translation>
-    </message>
-    <message>
         <source>Run %1: %2</source>
         <translation>Passation %1&#xa0;: %2</translation>
     </message>
@@ -1398,54 +1318,6 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
     <message>
         <source>Run %1 cannot be read: %2</source>
         <translation>La passation %1 est illisible&#xa0;: %2</translation>
-    </message>
-    <message>
-        <source>Run %1 has no logged steps (%2).</source>
-        <translation>La passation %1 ne contient aucun pas enregistré (%2).</translation>
-    </message>
-    <message>
-        <source>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</source>
-        <translation>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1&#xa0;: %2&lt;/b&gt;</translation>
-    </message>
-    <message>
-        <source>step %1</source>
-        <translation>pas %1</translation>
-    </message>
-    <message>
-        <source>step %1 / %2, %3 s</source>
-        <translation>pas %1 / %2, %3 s</translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation>Pause</translation>
-    </message>
-    <message>
-        <source>This study cannot be analysed: %1</source>
-        <translation>Cette étude ne peut pas être analysée&#xa0;: %1</translation>
-    </message>
-    <message>
-        <source>Figures</source>
-        <translation>Figures</translation>
-    </message>
-    <message>
-        <source>Statistics</source>
-        <translation>Statistiques</translation>
-    </message>
-    <message>
-        <source>Arm</source>
-        <translation>Bras</translation>
-    </message>
-    <message>
-        <source>The arm the run really ran: simbody (the simulated Nao) or kinematic (the ideal servo)</source>
-        <translation>Le bras réellement utilisé par la passation&#xa0;: simbody (le Nao simulé) ou kinematic (le servo idéal)</translation>
-    </message>
-    <message>
-        <source>Run %1, %2, %3 steps on the %8 arm. MAE over the last 5000 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
-        <translation>Passation %1, %2, %3 pas (bras&#xa0;: %8). MAE sur les 5000 derniers pas&#xa0;: %4 rad&#xa0;; erreur EMG %5&#xa0;; rétroactions %6&#xa0;; convergence&#xa0;: %7.</translation>
-    </message>
-    <message>
-        <source>unrecorded</source>
-        <translation>non enregistré</translation>
     </message>
     <message>
         <source>Analyses</source>
