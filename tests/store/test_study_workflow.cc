@@ -13,25 +13,21 @@
 #include "core/store/study_database.h"
 #include "core/study/conditions.h"
 #include "core/study/parameters.h"
-#include "core/study/run.h"
 #include "core/study/randomizer.h"
+#include "core/study/run.h"
+#include "tests/store/store_test_folder.h"
 
 namespace acrl::store {
 namespace {
 
 namespace fs = std::filesystem;
 
-class StudyWorkflowTest : public ::testing::Test {
+class StudyWorkflowTest : public StoreTestFolder {
  protected:
   void SetUp() override {
-    m_dir = fs::temp_directory_path() /
-            ("acrl-workflow-" + std::to_string(::getpid()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(m_dir);
-    fs::create_directories(m_dir);
+    StoreTestFolder::SetUp();
     m_path = (m_dir / "study.sqlite").string();
   }
-  void TearDown() override { fs::remove_all(m_dir); }
 
   RunInfo live() const {
     RunInfo info;
@@ -43,7 +39,6 @@ class StudyWorkflowTest : public ::testing::Test {
     return info;
   }
 
-  fs::path m_dir;
   std::string m_path;
   const std::string m_params = Parameters().toJson().dump();
 };
@@ -64,7 +59,7 @@ TEST_F(StudyWorkflowTest, EnrolmentPlansTheThreeConditionsInTheRandomizersOrder)
   const ParticipantRow first = db.participants(study).at(0);
   for (int position = 0; position < 3; ++position) {
     const RunRow& r = runs[static_cast<std::size_t>(position)];
-    EXPECT_EQ(r.status, "planned");
+    EXPECT_EQ(r.status, store::RunStatus::kPlanned);
     EXPECT_EQ(r.info.orderPosition, position);
     EXPECT_EQ(r.participantCode, first.code);
     EXPECT_EQ(r.info.condition, conditionOrders()[first.conditionOrder][position]);
@@ -78,7 +73,7 @@ TEST_F(StudyWorkflowTest, AnInterruptedParticipantResumesAtTheNextUnfinishedCond
   const ParticipantRow p = db.enrolParticipant(study);
   EXPECT_EQ(db.nextPosition(p.id), 0);
   const std::int64_t first = db.startParticipantRun(p.id, 0, live());
-  db.finishRun(first, "complete");
+  db.finishRun(first, store::RunStatus::kComplete);
   EXPECT_EQ(db.nextPosition(p.id), 1);
   const std::int64_t second = db.startParticipantRun(p.id, 1, live());
   EXPECT_EQ(db.participant(p.id).status, "active");
@@ -91,13 +86,13 @@ TEST_F(StudyWorkflowTest, AnInterruptedParticipantResumesAtTheNextUnfinishedCond
   const auto interrupted =
       std::find_if(runs.begin(), runs.end(), [&](const RunRow& r) { return r.id == second; });
   ASSERT_NE(interrupted, runs.end());
-  EXPECT_EQ(interrupted->status, "interrupted");
+  EXPECT_EQ(interrupted->status, RunStatus::kInterrupted);
   const auto retry =
       std::find_if(runs.begin(), runs.end(), [&](const RunRow& r) { return r.id == again; });
   EXPECT_EQ(retry->info.condition, interrupted->info.condition);
   EXPECT_EQ(retry->info.seed, interrupted->info.seed);
-  db.finishRun(again, "complete");
-  db.finishRun(db.startParticipantRun(p.id, 2, live()), "complete");
+  db.finishRun(again, store::RunStatus::kComplete);
+  db.finishRun(db.startParticipantRun(p.id, 2, live()), store::RunStatus::kComplete);
   EXPECT_EQ(db.nextPosition(p.id), -1);
 }
 
@@ -208,9 +203,9 @@ TEST_F(StudyWorkflowTest, MigratingAVersionOneDatabaseKeepsItsData) {
   QSqlDatabase::removeDatabase("raw-backup");
   const auto runs = db.runs();
   ASSERT_EQ(runs.size(), 1u);
-  EXPECT_EQ(runs[0].status, "complete");
+  EXPECT_EQ(runs[0].status, store::RunStatus::kComplete);
   EXPECT_EQ(runs[0].info.seed, 7u);
-  EXPECT_EQ(runs[0].info.kind, "session");
+  EXPECT_EQ(runs[0].info.kind, store::RunKind::kSession);
   EXPECT_EQ(runs[0].info.participantId, 0);
   EXPECT_EQ(runs[0].startedUtc, "2026-12-01T10:00:00Z");
   EXPECT_EQ(db.steps(1).size(), 2u);
@@ -232,7 +227,7 @@ TEST_F(StudyWorkflowTest, ASimulatedRunThatDivergesIsStoredDivergedAtItsStep) {
   ASSERT_TRUE(result.divergence.happened());
   const std::int64_t id = storeSimulatedRun(db, db.study(study), "simCF", 3, result, "test");
   const RunRow run = db.run(id);
-  EXPECT_EQ(run.status, "diverged");
+  EXPECT_EQ(run.status, store::RunStatus::kDiverged);
   EXPECT_EQ(run.statusReason, result.divergence.text());
   EXPECT_EQ(run.stepsLogged, result.divergence.step + 1);  // the diverged step is the last
   const std::vector<RunNote> notes = db.notes(id);

@@ -128,7 +128,7 @@ class StudyRunnerTest : public QObject {
     QVERIFY(!m_runner->startNextCondition());
     QVERIFY(!m_window->controller().hasSession());
     for (const store::RunRow& r : m_db->runs(m_runner->studyId()))
-      QCOMPARE(r.status, std::string("planned"));
+      QCOMPARE(r.status, store::RunStatus::kPlanned);
   }
 
   void thePartsRunInTheParticipantsOrderWithInstructionsAndBreaks() {
@@ -152,7 +152,7 @@ class StudyRunnerTest : public QObject {
     int complete = 0;
     for (const store::RunRow& r : m_db->runs(m_runner->studyId())) {
       QCOMPARE(r.info.participantId, p.id);
-      complete += r.status == "complete";
+      complete += r.status == store::RunStatus::kComplete;
       QCOMPARE(r.stepsLogged, std::int64_t(40));
     }
     QCOMPARE(complete, 3);
@@ -537,8 +537,8 @@ class StudyRunnerTest : public QObject {
     QCOMPARE(stored.at(0).at(0).toInt(), 4);
     int simulated = 0;
     for (const store::RunRow& r : m_db->runs(m_runner->studyId())) {
-      QCOMPARE(r.info.kind, std::string("simulated"));
-      QCOMPARE(r.status, std::string("complete"));
+      QCOMPARE(r.info.kind, store::RunKind::kSimulated);
+      QCOMPARE(r.status, store::RunStatus::kComplete);
       QCOMPARE(r.stepsLogged, std::int64_t(40));
       ++simulated;
     }
