@@ -15,6 +15,7 @@
 #include "ui/live_plots/live_plots.h"
 #include "ui/review/analyses_pane.h"
 #include "ui/review/replay_pane.h"
+#include "ui/figures/figure_layout.h"
 #include "ui/review/review_window.h"
 #include "ui/review/run_browser.h"
 #include "ui/review/timeline_slider.h"
@@ -208,15 +209,20 @@ class ReviewWindowTest : public QObject {
     QVERIFY(w.analysesText().contains("Computing"));
     QTRY_VERIFY_WITH_TIMEOUT(w.analysesReady(), 20000);
     QCOMPARE(w.figures().size(), std::size_t(6));
-    for (QCustomPlot* plot : w.figures()) QVERIFY(plot->plottableCount() > 0);
+    // the window's own figures, drawn at their cells' size, fit (ui/figures/figure_layout)
+    w.findChild<QTabWidget*>()->setCurrentIndex(1);
+    QTest::qWait(50);
+    for (QCustomPlot* plot : w.figures()) {
+      QVERIFY(plot->plottableCount() > 0);
+      const QStringList problems = ui::figureLayoutProblems(*plot);
+      QVERIFY2(problems.isEmpty(), qPrintable(problems.join('\n')));
+    }
     QVERIFY(w.analysesText().contains("Friedman"));
     QVERIFY2(
         w.analysesText().contains(
             QString("MAE over the last %1 steps").arg(test::syntheticParameters().maeTailSteps)),
         qPrintable(w.analysesText()));
     // the README's picture of the analyses tab
-    w.findChild<QTabWidget*>()->setCurrentIndex(1);
-    QTest::qWait(50);
     QVERIFY(w.grab().save(QString(ACRL_SCREENSHOT_DIR) + "/review-analyses.png"));
   }
 

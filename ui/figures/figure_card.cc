@@ -78,7 +78,13 @@ void FigureCard::setFigure(Draw draw, const QString& fileStem) {
 }
 
 void FigureCard::redraw() {
-  if (!m_draw) return;
+  if (!m_draw) {  // no figure (yet): an empty plot, nothing to open or save
+    m_plot->clearPlottables();
+    m_plot->clearItems();
+    m_plot->replot();
+    m_button->setEnabled(false);
+    return;
+  }
   m_draw(*m_plot);
   setAccessibleName(titleOf(*m_plot));
   setToolTip(fullTexts(*m_plot));

@@ -8,7 +8,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
-#include "ui/figures/study_figures.h"
+#include "ui/figures/figure_card.h"
 #include "ui/review/review_loader.h"
 
 namespace acrl {
@@ -16,16 +16,6 @@ namespace ui {
 namespace {
 
 constexpr int kFigures = 6;
-
-// The report's figures are drawn for a page; on screen, six share the window.
-void fitTitles(QCustomPlot& plot) {
-  for (int i = 0; i < plot.plotLayout()->elementCount(); ++i)
-    if (auto* title = qobject_cast<QCPTextElement*>(plot.plotLayout()->elementAt(i))) {
-      QFont font = title->font();
-      font.setPointSizeF(std::min(font.pointSizeF(), 10.0));
-      title->setFont(font);
-    }
-}
 
 // The summary without its "Files" section: the review writes no files, so its links would lead
 // nowhere (acrl-cli report writes them).
@@ -37,12 +27,6 @@ QString withoutFiles(const std::string& markdown) {
 }
 
 }  // namespace
-
-QCustomPlot* makeFigureWidget(QWidget* parent) {
-  auto* plot = new QCustomPlot(parent);
-  plot->setMinimumSize(320, 220);
-  return plot;
-}
 
 AnalysesPane::AnalysesPane(QWidget* parent)
     : QWidget(parent),
@@ -71,10 +55,16 @@ QWidget* AnalysesPane::buildFigures() {
   auto* grid = new QWidget(this);
   auto* gl = new QGridLayout(grid);
   for (int i = 0; i < kFigures; ++i) {
-    m_figures.push_back(makeFigureWidget(grid));
-    gl->addWidget(m_figures.back(), i / 3, i % 3);
+    m_cards.push_back(new FigureCard(grid));
+    gl->addWidget(m_cards.back(), i / 3, i % 3);
   }
   return grid;
+}
+
+std::vector<QCustomPlot*> AnalysesPane::figures() const {
+  std::vector<QCustomPlot*> plots;
+  for (FigureCard* card : m_cards) plots.push_back(card->plot());
+  return plots;
 }
 
 void AnalysesPane::openLink(const QUrl& url) {
@@ -98,11 +88,7 @@ std::int64_t AnalysesPane::currentStudy() const {
 
 void AnalysesPane::clearFigures() {
   ++m_drawing;
-  for (QCustomPlot* plot : m_figures) {
-    plot->clearPlottables();
-    plot->clearItems();
-    plot->replot();
-  }
+  for (FigureCard* card : m_cards) card->setFigure({});
 }
 
 void AnalysesPane::showComputing() {
@@ -129,31 +115,9 @@ void AnalysesPane::present(std::shared_ptr<const StudyAnalyses> analyses) {
 }
 
 void AnalysesPane::drawFigure(std::size_t index) {
-  const StudyAnalyses& a = *m_analyses;
-  QCustomPlot& plot = *m_figures[index];
-  switch (index) {
-    case 0:
-      StudyFigures::maeOverTime(plot, a.maeOverTime);
-      break;
-    case 1:
-      StudyFigures::emgWindow(plot, a.emgWindow);
-      break;
-    case 2:
-      StudyFigures::feedbackTiming(plot, a.feedbackTiming);
-      break;
-    case 3:
-      StudyFigures::maeByCondition(plot, a.byCondition[0]);
-      break;
-    case 4:
-      StudyFigures::emgErrorByCondition(plot, a.byCondition[1]);
-      break;
-    default:
-      StudyFigures::feedbackCountByCondition(plot, a.byCondition[2]);
-      break;
-  }
-  fitTitles(plot);
-  plot.replot();
-  if (index + 1 < m_figures.size()) {
+  const StudyFigure& figure = m_analyses->figures.at(index);
+  m_cards[index]->setFigure(figure.draw, QString::fromLatin1(figure.stem));
+  if (index + 1 < m_cards.size()) {
     // the next one at the next turn of the event loop: one figure is well within a frame
     QTimer::singleShot(0, this, [this, index, drawing = m_drawing] {
       if (drawing == m_drawing) drawFigure(index + 1);

@@ -14,13 +14,12 @@ class QCustomPlot;
 namespace acrl {
 namespace ui {
 
+class FigureCard;
 struct StudyAnalyses;
 
-/// The figure widget of one of the analyses pane's six cells. The one place that chooses it.
-QCustomPlot* makeFigureWidget(QWidget* parent);
-
 /// The analyses of one study of the file: the paper's six figures in a grid and the statistics,
-/// in two tabs, with a study chooser. The analyses are computed elsewhere (ReviewLoader); until
+/// in two tabs, with a study chooser. Each figure is a FigureCard: redrawn at its cell's size, and
+/// opened large or saved (PNG, PDF, SVG) from its menu. The analyses are computed elsewhere (ReviewLoader); until
 /// they arrive the pane says "Computing…", and the figures are drawn one per turn of the event
 /// loop, so that the window stays responsive.
 ///
@@ -44,7 +43,9 @@ class AnalysesPane : public QWidget {
 
   /// True once analyses (or why there are none) are shown, and not computing.
   bool ready() const { return m_ready; }
-  const std::vector<QCustomPlot*>& figures() const { return m_figures; }
+  /// The six figures' plots, in the paper's order.
+  std::vector<QCustomPlot*> figures() const;
+  const std::vector<FigureCard*>& cards() const { return m_cards; }
   QTextBrowser* statistics() const { return m_statistics; }
   QString statisticsText() const { return m_statistics->toPlainText(); }
   QTabWidget* tabs() const { return m_tabs; }
@@ -64,7 +65,7 @@ class AnalysesPane : public QWidget {
   QComboBox* m_studyBox;
   QLabel* m_state;
   QTabWidget* m_tabs;
-  std::vector<QCustomPlot*> m_figures;
+  std::vector<FigureCard*> m_cards;
   QTextBrowser* m_statistics;
   std::shared_ptr<const StudyAnalyses> m_analyses;
   int m_drawing = 0;  // counts show() calls: a figure queued for an earlier one is not drawn

@@ -35,11 +35,7 @@ StudyAnalyses analyseStudy(const store::StudyDatabase& db, std::int64_t studyId,
   a.study = analysis::loadStudy(db, studyId, [&](int, int) {
     if (cancelled && cancelled()) throw Cancelled{};
   });
-  a.maeOverTime = analysis::maeOverTime(a.study);
-  a.emgWindow = analysis::emgWindow(a.study);
-  a.feedbackTiming = analysis::feedbackTiming(a.study);
-  for (analysis::Measure m : analysis::allMeasures())
-    a.byCondition.push_back(analysis::measureByCondition(a.study, m));
+  a.figures = studyFigures(a.study);
   a.statisticsMarkdown = analysis::summaryMarkdown(a.study, analysis::studyStatistics(a.study), {});
   return a;
 }

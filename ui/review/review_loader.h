@@ -16,6 +16,7 @@
 #include "core/analysis/figure_data.h"
 #include "core/analysis/study_data.h"
 #include "core/store/study_database.h"
+#include "ui/figures/figure_list.h"
 
 namespace acrl {
 namespace ui {
@@ -23,11 +24,9 @@ namespace ui {
 /// Everything the analyses pane shows of one study, computed off the GUI thread.
 struct StudyAnalyses {
   analysis::StudyData study;
-  analysis::MaeOverTime maeOverTime;
-  analysis::EmgWindow emgWindow;
-  analysis::FeedbackTiming feedbackTiming;
-  /// MAE, EMG error and feedback count by condition (analysis::allMeasures() order).
-  std::vector<analysis::MeasureByCondition> byCondition;
+  /// The paper's six figures, from the list the report draws too; their draws run on the GUI
+  /// thread.
+  std::vector<StudyFigure> figures;
   std::string statisticsMarkdown;
 };
 

@@ -226,7 +226,7 @@ ArmView* ReviewWindow::armView() const { return m_replay->armView(); }
 LivePlots* ReviewWindow::plots() const { return m_replay->plots(); }
 QTreeWidget* ReviewWindow::runList() const { return m_browser->tree(); }
 QLabel* ReviewWindow::metricsLabel() const { return m_replay->metricsLabel(); }
-const std::vector<QCustomPlot*>& ReviewWindow::figures() const { return m_analyses->figures(); }
+std::vector<QCustomPlot*> ReviewWindow::figures() const { return m_analyses->figures(); }
 QString ReviewWindow::analysesText() const { return m_analyses->statisticsText(); }
 
 }  // namespace ui

@@ -69,7 +69,7 @@ class ReviewWindow : public QMainWindow {
   /// The runs whose metrics are still being computed.
   int metricsPending() const { return m_metricsPending; }
   /// The six figures of the analyses pane, in the paper's order.
-  const std::vector<QCustomPlot*>& figures() const;
+  std::vector<QCustomPlot*> figures() const;
   QString analysesText() const;
 
   /// The problems met while reading the file, for the status line and the tests.
