@@ -23,8 +23,8 @@ struct Shard {
 /// One run of a batch: condition, run number within the condition, and its seed.
 struct BatchTask {
   const Condition* condition = nullptr;
-  int run = 0;              ///< 0-based run number within the condition
-  std::uint64_t seed = 0;   ///< baseSeed + run: every condition sees the same seeds (paired)
+  int run = 0;             ///< 0-based run number within the condition
+  std::uint64_t seed = 0;  ///< baseSeed + run: every condition sees the same seeds (paired)
 };
 
 /// The runs of a sweep that fall in `shard`: run r belongs to shard (r mod count) + 1, for every

@@ -41,7 +41,8 @@ std::unique_ptr<OutputFolder> openOutput(const fs::path& outDir, bool force, con
     auto out = std::make_unique<OutputFolder>(outDir, force, program);
     std::error_code ec;
     fs::create_directory(out->dir() / "runs", ec);
-    if (ec) throw FileError("cannot create " + (out->dir() / "runs").string() + ": " + ec.message());
+    if (ec)
+      throw FileError("cannot create " + (out->dir() / "runs").string() + ": " + ec.message());
     return out;
   } catch (const OutputFolderError& e) {
     throw BatchError(e.what());
@@ -73,7 +74,8 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
   const std::vector<BatchTask> tasks =
       planBatch(options.conditions, options.runs, options.seed, options.shard);
   for (const Condition* c : options.conditions) checkRunInputs(options.params, *c, options.inputs);
-  const std::unique_ptr<OutputFolder> out = openOutput(options.outDir, options.force, "acrl-cli batch");
+  const std::unique_ptr<OutputFolder> out =
+      openOutput(options.outDir, options.force, "acrl-cli batch");
 
   std::vector<RunRow> rows(tasks.size());
   std::atomic<std::size_t> next{0};
@@ -93,7 +95,8 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
       try {
         const BatchTask& task = tasks[i];
         const auto runStart = Clock::now();
-        const RunResult result = simulateRun(options.params, *task.condition, task.seed, options.inputs);
+        const RunResult result =
+            simulateRun(options.params, *task.condition, task.seed, options.inputs);
         RunRow& row = rows[i];
         row.condition = std::string(task.condition->code);
         row.run = task.run;
@@ -217,8 +220,9 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
       if (conditionList != conditionsKey)
         throw BatchError(dir.string() + " ran conditions " + conditionList + ", the others " +
                          conditionsKey);
-      for (const BatchTask& t : planBatch(conditions, static_cast<int>(summary.at("runs_per_condition").asNumber()),
-                                          static_cast<std::uint64_t>(summary.at("seed").asNumber()), *shard))
+      for (const BatchTask& t :
+           planBatch(conditions, static_cast<int>(summary.at("runs_per_condition").asNumber()),
+                     static_cast<std::uint64_t>(summary.at("seed").asNumber()), *shard))
         planned.insert({std::string(t.condition->code), t.seed});
       if (shardCount && *shardCount != shard->count)
         throw BatchError(dir.string() + " is a shard of " + std::to_string(shard->count) +
@@ -256,7 +260,8 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
   if (static_cast<int>(shardsSeen.size()) != *shardCount) {
     std::string missing;
     for (int i = 1; i <= *shardCount; ++i)
-      if (!shardsSeen.count(i)) missing += (missing.empty() ? "" : ", ") + Shard{i, *shardCount}.toString();
+      if (!shardsSeen.count(i))
+        missing += (missing.empty() ? "" : ", ") + Shard{i, *shardCount}.toString();
     throw BatchError("shards missing from the sweep: " + missing);
   }
 
@@ -268,7 +273,9 @@ BatchResult mergeBatches(const std::vector<fs::path>& shardDirs, const fs::path&
       fs::create_directories(to.parent_path(), ec);
       fs::create_hard_link(from, to, ec);
       if (ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
-      if (ec) throw FileError("cannot copy " + from.string() + " to " + to.string() + ": " + ec.message());
+      if (ec)
+        throw FileError("cannot copy " + from.string() + " to " + to.string() + ": " +
+                        ec.message());
     }
     merged.rows.push_back(row);
   }

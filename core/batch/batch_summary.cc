@@ -14,8 +14,9 @@ namespace acrl {
 namespace {
 
 const std::vector<std::string> kRunColumns = {
-    "condition", "run",           "seed",         "mae_rad", "mae_first1000_rad",
-    "emg_error", "feedback_count", "convergence_step", "seconds", "file"};
+    "condition",         "run",       "seed",           "mae_rad",
+    "mae_first1000_rad", "emg_error", "feedback_count", "convergence_step",
+    "seconds",           "file"};
 // added with the runs' status; a runs.csv without them holds complete runs only
 const std::vector<std::string> kStatusColumns = {"status", "diverged_step", "diverged_value"};
 
@@ -126,7 +127,8 @@ std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& sou
       r.seconds = *seconds;
       r.file = f[col[9]];
       if (statusCol) r.status = f[*statusCol];
-      if (r.status != "complete" && r.status != "diverged") throw bad("status \"" + r.status + "\"");
+      if (r.status != "complete" && r.status != "diverged")
+        throw bad("status \"" + r.status + "\"");
       if (r.diverged()) {
         const auto step = stepCol ? parseInt(f[*stepCol]) : std::nullopt;
         if (!step || *step < 0) throw bad("diverged_step");
@@ -143,8 +145,8 @@ std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& sou
 
 std::string summaryCsv(const std::vector<ConditionSummary>& summaries) {
   CsvWriter csv;
-  csv.row({"condition", "label", "runs", "diverged", "mae_median", "mae_q1", "mae_q3", "mae_min", "mae_max",
-           "mae_mean", "feedback_median", "feedback_q1", "feedback_q3", "feedback_min",
+  csv.row({"condition", "label", "runs", "diverged", "mae_median", "mae_q1", "mae_q3", "mae_min",
+           "mae_max", "mae_mean", "feedback_median", "feedback_q1", "feedback_q3", "feedback_min",
            "feedback_max", "feedback_mean"});
   for (const ConditionSummary& s : summaries) {
     const Condition* c = findCondition(s.condition);
@@ -210,7 +212,8 @@ void writeBatchFiles(const OutputFolder& out, const std::vector<RunRow>& rows,
   const std::vector<ConditionSummary> summaries = summarizeRuns(rows);
   out.writeFile("runs.csv", runsCsv(rows));
   out.writeFile("summary.csv", summaryCsv(summaries));
-  out.writeFile("summary.json", summaryJson(summaries, params, seconds, extra, rows).dump(2) + "\n");
+  out.writeFile("summary.json",
+                summaryJson(summaries, params, seconds, extra, rows).dump(2) + "\n");
   out.writeFile("parameters.txt", params.toKeyValue());
 }
 

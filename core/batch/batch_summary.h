@@ -17,13 +17,13 @@ struct RunRow {
   std::string condition;  ///< condition code (simC, ...)
   int run = 0;
   std::uint64_t seed = 0;
-  double mae = 0.0;            ///< rad, last maeTailSteps steps
-  double maeFirst1000 = 0.0;   ///< rad, first 1000 steps
+  double mae = 0.0;           ///< rad, last maeTailSteps steps
+  double maeFirst1000 = 0.0;  ///< rad, first 1000 steps
   double emgError = 0.0;
   int feedbackCount = 0;
   std::int64_t convergenceStep = -1;
-  double seconds = 0.0;        ///< compute time of this run (its CSV write excluded)
-  std::string file;            ///< per-step CSV, relative to the batch folder
+  double seconds = 0.0;  ///< compute time of this run (its CSV write excluded)
+  std::string file;      ///< per-step CSV, relative to the batch folder
   /// "complete", or "diverged": the run stopped at divergedStep, where its agent's
   /// divergedValue ("delta", ...) was not finite; its metrics are those of the steps before.
   std::string status = "complete";
@@ -64,8 +64,7 @@ std::string summaryCsv(const std::vector<ConditionSummary>& summaries);
 ///  "parameters": {...}, "seconds": s, "diverged_runs": [{condition, run, seed, step, value}],
 ///  ...}. `extra` members are merged in at the top level.
 JsonValue summaryJson(const std::vector<ConditionSummary>& summaries, const Parameters& params,
-                      double seconds, const JsonValue& extra,
-                      const std::vector<RunRow>& rows = {});
+                      double seconds, const JsonValue& extra, const std::vector<RunRow>& rows = {});
 /// One line per diverged run, for people: "sim(C) run 3 (seed 4) diverged at step 17 (delta is
 /// not finite)".
 std::vector<std::string> divergedRunLines(const std::vector<RunRow>& rows);

@@ -27,7 +27,7 @@ struct EmgPipelineConfig {
   double stepMs = 30.0;
 
   /// Calibration: seconds dropped after each change of cue (and at the start), because the cue
-  /// leads muscle onset by up to about 0.7 s (DESIGN.md section 6).
+  /// leads muscle onset by up to about 0.7 s (docs/design.md section 6, The EMG signal).
   double onsetSkipS = 0.7;
   /// Calibration without labels: the lower and upper percentiles taken as rest and flexion.
   double restPercentile = 10.0;

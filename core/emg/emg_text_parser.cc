@@ -62,8 +62,8 @@ std::int64_t EmgTextParser::integer(int i, std::int64_t lo, std::int64_t hi,
 double EmgTextParser::number(int i, std::string_view name) const {
   const auto v = parseDouble(m_fields[i]);
   if (!v || !std::isfinite(*v))
-    failField(i, std::string(name) + " " + quotedForMessage(m_fields[i]) +
-                     " is not a finite number");
+    failField(i,
+              std::string(name) + " " + quotedForMessage(m_fields[i]) + " is not a finite number");
   return *v;
 }
 
@@ -83,9 +83,9 @@ void EmgTextParser::fail(const std::string& reason) const {
 
 void EmgTextParser::failField(int i, const std::string& reason) const {
   const std::string_view field = m_fields[i];
-  throw EmgFileError(textLocation(m_source, m_lineNumber,
-                                  static_cast<int>(field.data() - m_line.data()) + 1) +
-                     reason);
+  throw EmgFileError(
+      textLocation(m_source, m_lineNumber, static_cast<int>(field.data() - m_line.data()) + 1) +
+      reason);
 }
 
 void EmgTextParser::failFile(const std::string& reason) const {

@@ -129,8 +129,8 @@ EmgRecording parseRawEmg(const std::string& text, const std::string& sourceName)
     } else if (key == "sample_rate_hz") {
       const auto v = parseDouble(value);
       if (!v || !(*v >= kMinRawEmgRateHz && *v <= kMaxRawEmgRateHz))
-        in.fail("sample_rate_hz must be a number from " + formatDouble(kMinRawEmgRateHz) +
-                " to " + formatDouble(kMaxRawEmgRateHz) + ", not " + quotedForMessage(value));
+        in.fail("sample_rate_hz must be a number from " + formatDouble(kMinRawEmgRateHz) + " to " +
+                formatDouble(kMaxRawEmgRateHz) + ", not " + quotedForMessage(value));
       rec.header.sampleRateHz = *v;
     }
   }

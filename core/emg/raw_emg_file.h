@@ -44,7 +44,8 @@ inline constexpr double kMaxRawEmgRateHz = 10000.0;
 /// ends the recording there (acrl-cli myo record: as a lost link, exit 6).
 class RawEmgGapError : public std::invalid_argument {
  public:
-  RawEmgGapError(const std::string& what, double gapS) : std::invalid_argument(what), m_gapS(gapS) {}
+  RawEmgGapError(const std::string& what, double gapS)
+      : std::invalid_argument(what), m_gapS(gapS) {}
   double gapS() const { return m_gapS; }
 
  private:

@@ -106,8 +106,8 @@ void AtomicFileWriter::commitWrittenFile(const std::filesystem::path& temp,
   const off_t size = ::lseek(fd, 0, SEEK_END);
   const off_t from = size > 1024 ? size - 1024 : 0;
   std::string tail(static_cast<std::size_t>(size > 0 ? size - from : 0), '\0');
-  const bool read = size >= 0 && ::pread(fd, tail.data(), tail.size(), from) ==
-                                     static_cast<ssize_t>(tail.size());
+  const bool read =
+      size >= 0 && ::pread(fd, tail.data(), tail.size(), from) == static_cast<ssize_t>(tail.size());
   const bool synced = ::fsync(fd) == 0;
   const int error = errno;
   ::close(fd);

@@ -154,8 +154,7 @@ CsvTable parseCsv(std::string_view input, const std::string& sourceName) {
         fieldStarted = true;
     }
   }
-  if (inQuotes)
-    throw CsvError(textLocation(sourceName, recordLine) + "unterminated quoted field");
+  if (inQuotes) throw CsvError(textLocation(sourceName, recordLine) + "unterminated quoted field");
   if (fieldStarted || !field.empty() || !record.empty()) endRecord();
   if (!haveHeader) throw CsvError(textLocation(sourceName, 0) + "empty file, no header");
   return table;

@@ -72,7 +72,7 @@ class JsonValue {
   bool m_bool = false;
   double m_number = 0.0;
   std::string m_string;
-  std::shared_ptr<Array> m_array;    // shared_ptr keeps the type copyable while incomplete
+  std::shared_ptr<Array> m_array;  // shared_ptr keeps the type copyable while incomplete
   std::shared_ptr<Object> m_object;
   int m_line = 0;
   int m_column = 0;

@@ -81,10 +81,11 @@ std::string hex(std::uint64_t value) {
 
 // Every file (anything that is not a folder) under `root`, relative, the manifest left out;
 // and the folders, relative.
-void walk(const fs::path& root, std::vector<std::string>& files, std::vector<std::string>* folders) {
+void walk(const fs::path& root, std::vector<std::string>& files,
+          std::vector<std::string>* folders) {
   std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec)) {
+  for (auto it = fs::recursive_directory_iterator(root, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
     const std::string rel = it->path().lexically_relative(root).generic_string();
     if (it->symlink_status(ec).type() == fs::file_type::directory) {
       if (folders) folders->push_back(rel);
@@ -133,8 +134,8 @@ std::vector<std::string> userItems(const fs::path& old, const std::set<std::stri
   std::error_code ec;
   for (const std::string& d : folders) {  // parents come before their children
     if (coveredByItem(d)) continue;
-    const bool holdsOurs = std::any_of(ours.begin(), ours.end(),
-                                       [&d](const std::string& f) { return isUnder(f, d); });
+    const bool holdsOurs =
+        std::any_of(ours.begin(), ours.end(), [&d](const std::string& f) { return isUnder(f, d); });
     if (!holdsOurs && !fs::exists(fs::symlink_status(fresh / d, ec))) items.push_back(d);
   }
   for (const std::string& f : files)
@@ -189,13 +190,15 @@ std::vector<std::string> carryOver(const fs::path& old, const fs::path& target,
   fs::remove(old / OutputFolder::kManifestName, ec);
   std::vector<std::string> files, folders;
   walk(old, files, &folders);
-  std::sort(folders.rbegin(), folders.rend());  // children before parents
+  std::sort(folders.rbegin(), folders.rend());                   // children before parents
   for (const std::string& d : folders) fs::remove(old / d, ec);  // only when empty
   fs::remove(old, ec);
   return moved;
 }
 
-bool processAlive(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
+bool processAlive(long pid) {
+  return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
 
 }  // namespace
 
@@ -204,7 +207,8 @@ void OutputFolder::check(const fs::path& target, bool replace) {
   std::error_code ec;
   const fs::file_status status = fs::status(target, ec);
   if (!fs::exists(status)) return;
-  if (!fs::is_directory(status)) throw OutputFolderError(target.string() + " exists and is not a folder");
+  if (!fs::is_directory(status))
+    throw OutputFolderError(target.string() + " exists and is not a folder");
   if (!replace)
     throw OutputFolderError(target.string() +
                             " already exists; choose another folder or pass --force");
@@ -281,8 +285,10 @@ void OutputFolder::dealWithLeftovers() {
       const std::set<std::string> ours = programFiles(e.path(), m_target);
       carryOver(e.path(), m_target, ours, userItems(e.path(), ours, m_target));
       m_leftovers.push_back(fs::exists(e.path(), step)
-                                ? "kept " + e.path().string() + ": an earlier try was stopped while "
-                                  "replacing " + m_target.string() + ", and these files are not its"
+                                ? "kept " + e.path().string() +
+                                      ": an earlier try was stopped while "
+                                      "replacing " +
+                                      m_target.string() + ", and these files are not its"
                                 : "finished replacing " + m_target.string() +
                                       ", which an earlier try had begun");
     }
@@ -326,10 +332,10 @@ void OutputFolder::swapIn() {
   for (const std::string& item : items)
     if (fs::exists(fs::symlink_status(m_temp / item, ec))) clashes.push_back(item);
   if (!clashes.empty())
-    throw OutputFolderError(m_target.string() + " holds files that " + m_program +
-                            " did not write, where its new results have files of the same name: " +
-                            listed(clashes) + ". Move them away and run again; " +
-                            m_target.string() + " was not changed");
+    throw OutputFolderError(
+        m_target.string() + " holds files that " + m_program +
+        " did not write, where its new results have files of the same name: " + listed(clashes) +
+        ". Move them away and run again; " + m_target.string() + " was not changed");
 
   const fs::path aside = beside(m_target, kOld, static_cast<long>(::getpid()));
   fs::rename(m_target, aside, ec);
@@ -343,8 +349,8 @@ void OutputFolder::swapIn() {
   syncToDisk(parent, true);
   m_kept = carryOver(aside, m_target, ours, items);
   if (fs::exists(aside, ec))
-    m_leftovers.push_back("kept " + aside.string() + ": files of the earlier " +
-                          m_target.string() + " that could not be moved over or removed");
+    m_leftovers.push_back("kept " + aside.string() + ": files of the earlier " + m_target.string() +
+                          " that could not be moved over or removed");
   syncToDisk(m_target, true);
   syncToDisk(parent, true);
 }

@@ -10,7 +10,7 @@ struct AgentStepValues {
   double sigma = 0.0;
   double action = 0.0;
   double delta = 0.0;
-  double learnerRad = 0.0;  ///< the arm's angle after the step
+  double learnerRad = 0.0;    ///< the arm's angle after the step
   bool weightsFinite = true;  ///< ActorCritic::weightsFinite() of the step's features
 };
 

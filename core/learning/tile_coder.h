@@ -5,11 +5,11 @@
 
 namespace acrl {
 
-/// Shape of the tile coding (DESIGN.md section 2: the Pilarski lab's standard).
+/// Shape of the tile coding (docs/design.md section 3.3, Tile coding: the Pilarski lab's standard).
 struct TileCoderConfig {
-  int numTilings = 25;                          ///< tilings per resolution
+  int numTilings = 25;                            ///< tilings per resolution
   std::vector<int> resolutions = {5, 8, 12, 20};  ///< tiles per unit along each dimension
-  bool bias = true;                             ///< one always-on feature
+  bool bias = true;                               ///< one always-on feature
 };
 
 /// Tile coder over a 2-D state in [0, 1]^2 (EMG, normalised angle), without hashing.

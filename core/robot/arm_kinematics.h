@@ -13,7 +13,7 @@ struct ArmFrames {
   Eigen::Isometry3d hand;      ///< at the wrist
   Eigen::Vector3d elbow() const { return forearm.translation(); }
   Eigen::Vector3d wrist() const { return hand.translation(); }
-  Eigen::Vector3d handPoint;   ///< the hand offset point (fingertip end of the drawn hand)
+  Eigen::Vector3d handPoint;  ///< the hand offset point (fingertip end of the drawn hand)
 };
 
 /// Forward kinematics of the Nao arm chain (URDF convention): shoulder pitch about Y, shoulder

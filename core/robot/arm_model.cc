@@ -14,7 +14,10 @@ ArmModelError::ArmModelError(const std::string& file, const std::string& field,
                              const std::string& reason, int line, int column)
     : std::runtime_error(textLocation(file, line, column) + (field.empty() ? "" : field + ": ") +
                          reason),
-      m_file(file), m_field(field), m_reason(reason), m_line(line) {}
+      m_file(file),
+      m_field(field),
+      m_reason(reason),
+      m_line(line) {}
 
 namespace {
 
@@ -51,8 +54,8 @@ class Reader {
   }
 
   // A finite number in [lo, hi].
-  double number(const JsonValue& parent, const std::string& path, const std::string& key,
-                double lo, double hi, const char* unit) const {
+  double number(const JsonValue& parent, const std::string& path, const std::string& key, double lo,
+                double hi, const char* unit) const {
     const JsonValue& v = member(parent, path, key);
     return checked(v, join(path, key), lo, hi, unit);
   }
@@ -62,9 +65,9 @@ class Reader {
     if (!v.isNumber()) fail(field, "expected a number", &v);
     const double x = v.asNumber();
     if (!std::isfinite(x) || x < lo || x > hi)
-      fail(field, std::string(lo > 0 ? "must be positive, " : "must be ") + "from " +
-                      formatDouble(lo) + " to " + formatDouble(hi) + " " + unit + ", not " +
-                      formatDouble(x),
+      fail(field,
+           std::string(lo > 0 ? "must be positive, " : "must be ") + "from " + formatDouble(lo) +
+               " to " + formatDouble(hi) + " " + unit + ", not " + formatDouble(x),
            &v);
     return x;
   }
@@ -85,7 +88,8 @@ class Reader {
     const JsonValue& v = member(parent, path, key);
     if (!v.isArray() || v.asArray().size() != 3) fail(join(path, key), "expected [x, y, z]", &v);
     Vec3 out{};
-    for (std::size_t i = 0; i < 3; ++i) out[i] = checked(v.asArray()[i], join(path, key), lo, hi, "m");
+    for (std::size_t i = 0; i < 3; ++i)
+      out[i] = checked(v.asArray()[i], join(path, key), lo, hi, "m");
     return out;
   }
 

@@ -5,7 +5,6 @@
 #include <stdexcept>
 #include <string>
 
-
 namespace acrl {
 
 using Vec3 = std::array<double, 3>;
@@ -28,10 +27,10 @@ struct ArmSideModel {
   double lowerArmLengthM = 0.0;  ///< elbow -> wrist, along X
   double handOffsetXM = 0.0;     ///< wrist -> hand point
   double handOffsetZM = 0.0;
-  LinkInertial forearm;          ///< in the elbow-roll frame
-  LinkInertial hand;             ///< in the wrist frame
-  double elbowLowerRad = 0.0;    ///< elbow-roll limits in the robot's own convention
-  double elbowUpperRad = 0.0;    ///<   (the left arm's are negative: LElbowRoll)
+  LinkInertial forearm;        ///< in the elbow-roll frame
+  LinkInertial hand;           ///< in the wrist frame
+  double elbowLowerRad = 0.0;  ///< elbow-roll limits in the robot's own convention
+  double elbowUpperRad = 0.0;  ///<   (the left arm's are negative: LElbowRoll)
   double torqueLimitNm = 0.0;
   double speedLimitRadPerS = 0.0;
   double shoulderPitchRad = 0.0;  ///< held posture

@@ -5,7 +5,7 @@
 namespace acrl {
 
 /// Ideal servo: each elbow reaches its commanded angle exactly within the step. The fast arm
-/// for batch sweeps; it is what DESIGN.md's reference figures were made with.
+/// for batch sweeps; the reference figures of docs/design.md section 4 were made with it.
 class KinematicArm final : public Arm {
  public:
   void reset(double leftRad, double rightRad) override;

@@ -12,7 +12,7 @@ namespace acrl {
 
 /// One REWARD or PUNISH press, as logged: when it was made and the step it counted on.
 struct PressEvent {
-  double value = 0.0;       ///< +1 REWARD, -0.5 PUNISH by default (DESIGN.md section 2)
+  double value = 0.0;       ///< +1 REWARD, -0.5 PUNISH by default (docs/design.md section 3.5)
   double pressTimeS = 0.0;  ///< seconds since the session started, steady clock
   std::int64_t appliedStep = -1;
   bool simulated = false;     ///< made by the simulated trainer, not a person

@@ -134,11 +134,11 @@ class SessionRunner {
  private:
   using Clock = std::chrono::steady_clock;
   void loop();
-  bool ended() const;   // m_mutex held
-  void admitPresses();  // m_mutex held: the press queue's admission for m_status.state
-  void note(std::string text);          // m_mutex held
+  bool ended() const;           // m_mutex held
+  void admitPresses();          // m_mutex held: the press queue's admission for m_status.state
+  void note(std::string text);  // m_mutex held
   void pauseItself(std::string reason, double emgStaleS = 0.0);  // m_mutex held
-  void answerResume(Clock::time_point& deadline);  // m_mutex held, runner thread
+  void answerResume(Clock::time_point& deadline);                // m_mutex held, runner thread
   /// "no EMG for 0.12 s" when the newest sample is older than kEmgStaleLimit; its age in `ageS`
   std::optional<std::string> staleness(Clock::time_point now, double* ageS) const;
 

@@ -2,7 +2,8 @@
 
 namespace acrl {
 
-/// Values of the two feedback buttons and the smear of the human reward (DESIGN.md section 2).
+/// Values of the two feedback buttons and the smear of the human reward (docs/design.md
+/// section 3.5, Reward and human feedback).
 struct FeedbackConfig {
   double rewardValue = 1.0;   ///< REWARD button
   double punishValue = -0.5;  ///< PUNISH button

@@ -8,7 +8,7 @@
 
 namespace acrl {
 
-/// Simulated participant (DESIGN.md section 2).
+/// Simulated participant (docs/design.md section 3.2, State and the simulated control signal).
 struct SimulatedEmgConfig {
   double noiseSd = 0.05;  ///< sd of the additive Gaussian noise
   int delaySteps = 0;     ///< reaction delay d: the signal follows the ideal EMG of step t - d

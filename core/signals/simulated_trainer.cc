@@ -4,7 +4,9 @@ namespace acrl {
 
 SimulatedTrainer::SimulatedTrainer(const TrainerConfig& trainer, const FeedbackConfig& feedback,
                                    double thresholdRad, std::uint64_t seed)
-    : m_trainer(trainer), m_feedback(feedback), m_thresholdRad(thresholdRad),
+    : m_trainer(trainer),
+      m_feedback(feedback),
+      m_thresholdRad(thresholdRad),
       m_rng(seed, RngStream::kTrainer) {}
 
 bool SimulatedTrainer::deserved(const TrainerView& view) const {

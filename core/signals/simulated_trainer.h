@@ -8,7 +8,7 @@
 
 namespace acrl {
 
-/// The simulated trainer's two probabilities (DESIGN.md section 2).
+/// The simulated trainer's two probabilities (docs/design.md section 3.6, The simulated trainer).
 struct TrainerConfig {
   double pGive = 0.1;     ///< chance of giving feedback on a step
   double pCorrect = 0.8;  ///< chance that given feedback is the deserved one

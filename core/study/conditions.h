@@ -11,7 +11,8 @@ enum class ControlKind { kHuman, kSimulated };
 /// Where a condition's feedback comes from.
 enum class FeedbackKind { kNone, kHuman, kSimulatedTrainer };
 
-/// One of the paper's five conditions (DESIGN.md section 1), as data.
+/// One of the paper's five conditions (docs/design.md section 1, The system being reproduced), as
+/// data.
 struct Condition {
   std::string_view code;   ///< command-line name: C, CF, F, simCF, simC
   std::string_view label;  ///< the paper's name: C, C+F, F, sim(C+F), sim(C)

@@ -7,9 +7,9 @@
 namespace acrl {
 
 /// The arm of sessions people watch when their parameters do not choose one: the
-/// Simbody-simulated Nao that the design describes (DESIGN.md section 4). A step costs about
-/// 66 µs against the 30 ms control period. Batch runs and sweeps keep Parameters' kinematic
-/// ideal servo, the fast alternative.
+/// Simbody-simulated Nao that the design describes (docs/design.md section 5, The arm). A step
+/// costs about 66 µs against the 30 ms control period. Batch runs and sweeps keep Parameters'
+/// kinematic ideal servo, the fast alternative.
 inline constexpr const char* kLiveArm = "simbody";
 
 /// The parameters of sessions people watch (the studio's live sessions, the studies it runs and

@@ -9,7 +9,7 @@ namespace acrl {
 
 struct Parameters;
 
-/// The paper's per-run measures (DESIGN.md section 2, Metrics).
+/// The paper's per-run measures (docs/design.md section 4, Metrics and reference figures).
 struct RunMetrics {
   double mae = 0.0;                 ///< mean |error| over the last maeTailSteps steps, rad
   double maeFirst1000 = 0.0;        ///< mean |error| over the first 1000 steps (learning check)

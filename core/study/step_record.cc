@@ -8,8 +8,7 @@ const std::vector<std::string>& stepRecordColumns() {
   static const std::vector<std::string> columns = {
       "step",        "time_s",       "target_rad",   "learner_rad", "error_rad",  "emg",
       "ideal_emg",   "action",       "mu",           "sigma",       "reward_mdp", "presses",
-      "press_count", "reward_human", "reward_total", "delta",
-      "emg_stale"};
+      "press_count", "reward_human", "reward_total", "delta",       "emg_stale"};
   return columns;
 }
 

@@ -18,11 +18,13 @@ double targetAngle(const TrajectoryConfig& c, std::int64_t step) {
   const int half = c.windowSteps / 2;
   const int k = windowPosition(c, step);
   if (k >= half) {
-    if (k - half < c.rampSteps) return cosineRamp(c.lowRad, c.highRad, double(k - half) / c.rampSteps);
+    if (k - half < c.rampSteps)
+      return cosineRamp(c.lowRad, c.highRad, double(k - half) / c.rampSteps);
     return c.highRad;
   }
   const bool firstWindow = step < c.windowSteps;
-  if (!firstWindow && k < c.rampSteps) return cosineRamp(c.highRad, c.lowRad, double(k) / c.rampSteps);
+  if (!firstWindow && k < c.rampSteps)
+    return cosineRamp(c.highRad, c.lowRad, double(k) / c.rampSteps);
   return c.lowRad;
 }
 

@@ -4,10 +4,11 @@
 
 namespace acrl {
 
-/// The right elbow's preprogrammed trajectory (DESIGN.md section 2). Per window of
-/// windowSteps steps, with k = step mod windowSteps: the low set point for k < windowSteps/2,
-/// the high one after; each switch is a cosine ramp of rampSteps steps, starting at
-/// k = windowSteps/2 (low to high) and at k = 0 (high to low). The first window starts low.
+/// The right elbow's preprogrammed trajectory (docs/design.md section 3.1, Timing and the task).
+/// Per window of windowSteps steps, with k = step mod windowSteps: the low set point for
+/// k < windowSteps/2, the high one after; each switch is a cosine ramp of rampSteps steps,
+/// starting at k = windowSteps/2 (low to high) and at k = 0 (high to low). The first window
+/// starts low.
 struct TrajectoryConfig {
   int windowSteps = 800;  ///< one flex-extend cycle: 800 steps = 24 s at 30 ms
   double lowRad = 0.35;   ///< extended set point (flexion angle)

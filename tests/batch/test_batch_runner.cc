@@ -70,8 +70,10 @@ PlainCsv readPlainCsv(const fs::path& path) {
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    if (first) csv.header = splitComma(line);
-    else csv.rows.push_back(splitComma(line));
+    if (first)
+      csv.header = splitComma(line);
+    else
+      csv.rows.push_back(splitComma(line));
     first = false;
   }
   return csv;
@@ -113,7 +115,8 @@ std::vector<std::string> filesUnder(const fs::path& dir) {
   return out;
 }
 
-using RowKey = std::tuple<std::string, int, std::uint64_t, double, double, double, int, std::int64_t>;
+using RowKey =
+    std::tuple<std::string, int, std::uint64_t, double, double, double, int, std::int64_t>;
 
 // the rows without seconds and file, in a fixed order
 std::vector<RowKey> comparable(const std::vector<RunRow>& rows) {
@@ -147,10 +150,10 @@ std::unique_ptr<BatchResult> RunBatchOutput::s_result;
 
 TEST_F(RunBatchOutput, WritesEveryBatchFileAndOneCsvPerRun) {
   EXPECT_EQ(filesUnder(out()),
-            (std::vector<std::string>{".acrl-manifest", "parameters.txt", "runs", "runs.csv", "runs/simC-seed1.csv",
-                                      "runs/simC-seed2.csv", "runs/simC-seed3.csv",
-                                      "runs/simCF-seed1.csv", "runs/simCF-seed2.csv",
-                                      "runs/simCF-seed3.csv", "summary.csv", "summary.json"}));
+            (std::vector<std::string>{
+                ".acrl-manifest", "parameters.txt", "runs", "runs.csv", "runs/simC-seed1.csv",
+                "runs/simC-seed2.csv", "runs/simC-seed3.csv", "runs/simCF-seed1.csv",
+                "runs/simCF-seed2.csv", "runs/simCF-seed3.csv", "summary.csv", "summary.json"}));
 }
 
 TEST_F(RunBatchOutput, RowsAreSortedByConditionThenRunWithSeedBasePlusRun) {
@@ -178,7 +181,8 @@ TEST_F(RunBatchOutput, PerStepCsvHasOneRowPerStep) {
   const PlainCsv steps = readPlainCsv(out() / "runs/simC-seed1.csv");
   ASSERT_EQ(steps.rows.size(), static_cast<std::size_t>(kSteps));
   const std::size_t s = steps.col("step");
-  for (std::size_t i = 0; i < steps.rows.size(); ++i) ASSERT_EQ(steps.rows[i][s], std::to_string(i));
+  for (std::size_t i = 0; i < steps.rows.size(); ++i)
+    ASSERT_EQ(steps.rows[i][s], std::to_string(i));
 }
 
 TEST_F(RunBatchOutput, RunMaeIsTailMeanOfPerStepAbsoluteErrors) {
@@ -235,8 +239,8 @@ TEST_F(RunBatchOutput, SummaryMedianEqualsMedianRecomputedFromPerStepCsvs) {
   for (const char* code : {"simC", "simCF"}) {
     std::vector<double> maes;
     for (int seed = 1; seed <= kRuns; ++seed) {
-      const PlainCsv steps =
-          readPlainCsv(out() / "runs" / (std::string(code) + "-seed" + std::to_string(seed) + ".csv"));
+      const PlainCsv steps = readPlainCsv(
+          out() / "runs" / (std::string(code) + "-seed" + std::to_string(seed) + ".csv"));
       ASSERT_EQ(steps.rows.size(), static_cast<std::size_t>(kSteps));
       maes.push_back(meanAbsErrorOf(steps, kSteps - kTail, kSteps));
     }
@@ -324,7 +328,8 @@ TEST(RunBatch, ForceReplacesTheFilesABatchWroteAndKeepsTheUsers) {
   EXPECT_NE(result.notes[0].find("kept 2 file(s)"), std::string::npos) << result.notes[0];
   // nothing beside it: the temporary and the old folder are gone
   std::vector<std::string> beside;
-  for (const auto& e : fs::directory_iterator(dir.path())) beside.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(dir.path()))
+    beside.push_back(e.path().filename().string());
   EXPECT_EQ(beside, std::vector<std::string>{"out"});
 }
 
@@ -357,8 +362,7 @@ TEST(RunBatch, ARunThatDivergesStopsThereAndIsListedAsDiverged) {
     EXPECT_EQ(csv.substr(lastLine, csv.find(',', lastLine) - lastLine),
               std::to_string(row.divergedStep));
   }
-  const std::vector<RunRow> read =
-      parseRunsCsv(readTextFile(dir / "out" / "runs.csv"), "runs.csv");
+  const std::vector<RunRow> read = parseRunsCsv(readTextFile(dir / "out" / "runs.csv"), "runs.csv");
   ASSERT_EQ(read.size(), result.rows.size());
   EXPECT_EQ(read[0].status, "diverged");
   EXPECT_EQ(read[0].divergedStep, result.rows[0].divergedStep);
@@ -403,7 +407,8 @@ TEST(RunBatch, ShardRunsOnlyItsOwnSeeds) {
 TEST(RunBatch, ReportsProgressOncePerRunUpToTheTotal) {
   test::TempDir dir("acrl-batch");
   std::vector<std::pair<int, int>> calls;
-  runBatch(tinyBatch(dir / "out"), [&calls](int done, int total) { calls.emplace_back(done, total); });
+  runBatch(tinyBatch(dir / "out"),
+           [&calls](int done, int total) { calls.emplace_back(done, total); });
   ASSERT_EQ(calls.size(), 6u);
   for (std::size_t i = 0; i < calls.size(); ++i) {
     EXPECT_EQ(calls[i].first, static_cast<int>(i) + 1);

@@ -29,13 +29,14 @@ RunRow row(const std::string& condition, int run, double mae, int feedback) {
 // simC: MAE {0.4, 0.1, 0.3, 0.2}, no feedback; simCF: MAE {3, 1, 2}, feedback {10, 30, 20};
 // interleaved so that grouping is by condition, not by position.
 std::vector<RunRow> handRows() {
-  return {row("simC", 0, 0.4, 0),  row("simCF", 0, 3.0, 10), row("simC", 1, 0.1, 0),
-          row("simCF", 1, 1.0, 30), row("simC", 2, 0.3, 0),  row("simC", 3, 0.2, 0),
+  return {row("simC", 0, 0.4, 0),   row("simCF", 0, 3.0, 10), row("simC", 1, 0.1, 0),
+          row("simCF", 1, 1.0, 30), row("simC", 2, 0.3, 0),   row("simC", 3, 0.2, 0),
           row("simCF", 2, 2.0, 20)};
 }
 
 std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+  for (std::size_t at = text.find(from); at != std::string::npos;
+       at = text.find(from, at + to.size()))
     text.replace(at, from.size(), to);
   return text;
 }
@@ -155,7 +156,8 @@ TEST(RunsCsv, ParseOfNonNumericMetricIsBatchError) {
 }
 
 TEST(RunsCsv, ParseOfNegativeRunIsBatchError) {
-  const std::string text = replaceAll(runsCsv({row("simC", 0, 0.5, 0)}), "\r\nsimC,0,", "\r\nsimC,-1,");
+  const std::string text =
+      replaceAll(runsCsv({row("simC", 0, 0.5, 0)}), "\r\nsimC,0,", "\r\nsimC,-1,");
   EXPECT_THROW(parseRunsCsv(text, "runs.csv"), BatchError);
 }
 
@@ -225,7 +227,8 @@ TEST(RunsCsv, TheStatusAndTheDivergedStepRoundTrip) {
   EXPECT_EQ(back[1].divergedStep, 123);
   EXPECT_EQ(back[1].divergedValue, "delta");
   EXPECT_EQ(divergedRunLines(back),
-            std::vector<std::string>{"sim(C+F) run 1 (seed 2) diverged at step 123 (delta is not finite)"});
+            std::vector<std::string>{
+                "sim(C+F) run 1 (seed 2) diverged at step 123 (delta is not finite)"});
 }
 
 TEST(RunsCsv, ARunsCsvWrittenBeforeRunsHadAStatusHoldsCompleteRuns) {
@@ -240,13 +243,16 @@ TEST(RunsCsv, ARunsCsvWrittenBeforeRunsHadAStatusHoldsCompleteRuns) {
 TEST(RunsCsv, AnUnknownStatusOrADivergedRunWithoutItsStepIsRefused) {
   std::vector<RunRow> rows = {divergedRow("simC", 0, 5)};
   const std::string text = runsCsv(rows);
-  EXPECT_THROW(parseRunsCsv(replaceAll(text, ",diverged,5,", ",exploded,5,"), "runs.csv"), BatchError);
-  EXPECT_THROW(parseRunsCsv(replaceAll(text, ",diverged,5,", ",diverged,,"), "runs.csv"), BatchError);
+  EXPECT_THROW(parseRunsCsv(replaceAll(text, ",diverged,5,", ",exploded,5,"), "runs.csv"),
+               BatchError);
+  EXPECT_THROW(parseRunsCsv(replaceAll(text, ",diverged,5,", ",diverged,,"), "runs.csv"),
+               BatchError);
 }
 
 TEST(SummaryJson, ListsTheDivergedRunsAndNullsAConditionWithNoCompleteRun) {
   const std::vector<RunRow> rows = {divergedRow("simC", 0, 9), row("simCF", 0, 1.0, 3)};
-  const JsonValue j = summaryJson(summarizeRuns(rows), Parameters{}, 1.0, JsonValue::object(), rows);
+  const JsonValue j =
+      summaryJson(summarizeRuns(rows), Parameters{}, 1.0, JsonValue::object(), rows);
   ASSERT_EQ(j.at("diverged_runs").asArray().size(), 1u);
   EXPECT_EQ(j.at("diverged_runs").asArray()[0].at("step").asNumber(), 9);
   EXPECT_TRUE(j.at("conditions").at("simC").at("mae").isNull());

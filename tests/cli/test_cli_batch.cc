@@ -38,9 +38,8 @@ std::string quoted(const std::string& text) { return "'" + text + "'"; }
 CliResult runCli(const std::string& args, const fs::path& scratch) {
   const fs::path outFile = scratch / "cli-stdout.txt";
   const fs::path errFile = scratch / "cli-stderr.txt";
-  const std::string command = quoted(ACRL_CLI_PATH) + " " + args + " >" +
-                              quoted(outFile.string()) + " 2>" + quoted(errFile.string()) +
-                              " </dev/null";
+  const std::string command = quoted(ACRL_CLI_PATH) + " " + args + " >" + quoted(outFile.string()) +
+                              " 2>" + quoted(errFile.string()) + " </dev/null";
   const int status = std::system(command.c_str());
   CliResult result;
   if (status != -1 && WIFEXITED(status)) result.code = WEXITSTATUS(status);
@@ -292,7 +291,8 @@ TEST_F(CliTest, SetSmearIsRecordedInParametersTxt) {
 
 TEST_F(CliTest, ParamsFileIsReadAndSetOverridesIt) {
   writeTextFileAtomic(path("p.txt"), "# tiny\nsmear=0.5\ngamma=0.8\n");
-  const CliResult r = cli(tinyBatch("out", "--params " + arg("p.txt") + " --set smear=0.25 --no-steps"));
+  const CliResult r =
+      cli(tinyBatch("out", "--params " + arg("p.txt") + " --set smear=0.25 --no-steps"));
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string params = "\n" + readTextFile(path("out") / "parameters.txt");
   EXPECT_TRUE(contains(params, "\nsmear=0.25\n")) << params;
@@ -352,8 +352,10 @@ TEST_F(CliTest, MergeIntoOneOfItsShardsIsRefusedAndTheShardSurvives) {
 }
 
 TEST_F(CliTest, MergeOfShardsOfDifferentConditionsIsRefused) {
-  ASSERT_EQ(cli("batch --conditions simC --runs 2 --steps 900 --shard 1/2 --out " + arg("s1")).code, 0);
-  ASSERT_EQ(cli("batch --conditions simCF --runs 2 --steps 900 --shard 2/2 --out " + arg("s2")).code, 0);
+  ASSERT_EQ(cli("batch --conditions simC --runs 2 --steps 900 --shard 1/2 --out " + arg("s1")).code,
+            0);
+  ASSERT_EQ(
+      cli("batch --conditions simCF --runs 2 --steps 900 --shard 2/2 --out " + arg("s2")).code, 0);
   const CliResult r = cli("merge --out " + arg("m") + " " + arg("s1") + " " + arg("s2"));
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.err, "conditions")) << r.err;
@@ -361,9 +363,10 @@ TEST_F(CliTest, MergeOfShardsOfDifferentConditionsIsRefused) {
 }
 
 TEST_F(CliTest, NonFiniteParametersAreUsageErrors) {
-  for (const char* set : {"initialAngleRad=nan", "stepMs=inf", "rewardValue=nan", "jointMinRad=-inf"}) {
-    const CliResult r = cli("batch --conditions simC --runs 1 --steps 20 --set " + std::string(set) +
-                            " --out " + arg("out"));
+  for (const char* set :
+       {"initialAngleRad=nan", "stepMs=inf", "rewardValue=nan", "jointMinRad=-inf"}) {
+    const CliResult r = cli("batch --conditions simC --runs 1 --steps 20 --set " +
+                            std::string(set) + " --out " + arg("out"));
     EXPECT_EQ(r.code, 2) << set;
     EXPECT_TRUE(contains(r.err, "finite")) << set << ": " << r.err;
   }
@@ -371,24 +374,26 @@ TEST_F(CliTest, NonFiniteParametersAreUsageErrors) {
 }
 
 TEST_F(CliTest, OversizedTileCodingIsAUsageError) {
-  const CliResult r = cli("batch --conditions simC --runs 1 --steps 20 --set numTilings=1000 "
-                          "--set resolutions=1000 --out " + arg("out"));
+  const CliResult r =
+      cli("batch --conditions simC --runs 1 --steps 20 --set numTilings=1000 "
+          "--set resolutions=1000 --out " +
+          arg("out"));
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.err, "2^24")) << r.err;
   EXPECT_FALSE(fs::exists(path("out")));
 }
 
 TEST_F(CliTest, AModelFileWithoutTheSimbodyArmIsAUsageError) {
-  const CliResult r = cli("batch --conditions simC --runs 1 --steps 20 --model /nonexistent.json --out " + arg("out"));
+  const CliResult r = cli(
+      "batch --conditions simC --runs 1 --steps 20 --model /nonexistent.json --out " + arg("out"));
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.err, "simbody")) << r.err;
 }
 
 TEST_F(CliTest, ParamsFileErrorsNameTheFile) {
-  {
-    std::ofstream(path("p.txt")) << "smear=0.5\nfoo=1\n";
-  }
-  const CliResult r = cli("batch --conditions simC --runs 1 --steps 20 --params " + arg("p.txt") + " --out " + arg("out"));
+  { std::ofstream(path("p.txt")) << "smear=0.5\nfoo=1\n"; }
+  const CliResult r = cli("batch --conditions simC --runs 1 --steps 20 --params " + arg("p.txt") +
+                          " --out " + arg("out"));
   EXPECT_EQ(r.code, 2);
   EXPECT_TRUE(contains(r.err, "p.txt")) << r.err;
   EXPECT_TRUE(contains(r.err, "line 2")) << r.err;

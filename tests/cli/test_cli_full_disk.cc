@@ -60,8 +60,9 @@ class CliFullDisk : public ::testing::Test {
   }
   static QString q(const std::string& s) { return QString::fromStdString(s); }
   static QStringList tinyBatch(const std::string& out, int runs) {
-    return {"batch", "--conditions", "simC,simCF", "--runs", QString::number(runs), "--steps", "900",
-            "--set", "maeTailSteps=400", "--out", q(out)};
+    return {"batch",   "--conditions", "simC,simCF", "--runs",           QString::number(runs),
+            "--steps", "900",          "--set",      "maeTailSteps=400", "--out",
+            q(out)};
   }
   // The synthetic study (tests/analysis/synthetic_study.h), outside the full folder.
   std::string makeStudy() const {
@@ -74,7 +75,9 @@ class CliFullDisk : public ::testing::Test {
   test::TempDir m_dir{"acrl-cli-full-disk"};
 };
 
-bool says(const Outcome& o, const std::string& text) { return o.err.find(text) != std::string::npos; }
+bool says(const Outcome& o, const std::string& text) {
+  return o.err.find(text) != std::string::npos;
+}
 
 TEST_F(CliFullDisk, BatchForceKeepsTheEarlierResultsWhole) {
   ASSERT_EQ(cli(tinyBatch(at("out"), 3)).code, 0);
@@ -86,7 +89,8 @@ TEST_F(CliFullDisk, BatchForceKeepsTheEarlierResultsWhole) {
   EXPECT_TRUE(says(o, "No space left on device")) << o.err;
   EXPECT_TRUE(says(o, "cannot write " + at(".out.partial-"))) << o.err;  // which file
   EXPECT_TRUE(says(o, "the earlier results in " + at("out") + " are kept as they were")) << o.err;
-  EXPECT_TRUE(snapshot(full()) == before) << "the full folder changed";  // every file as it was, nothing beside it
+  EXPECT_TRUE(snapshot(full()) == before)
+      << "the full folder changed";  // every file as it was, nothing beside it
 }
 
 TEST_F(CliFullDisk, BatchIntoANewFolderLeavesNothing) {
@@ -140,7 +144,8 @@ TEST_F(CliFullDisk, ReportForceKeepsTheEarlierReportWholeAndNamesTheFigure) {
   EXPECT_TRUE(says(o, "cannot write " + at(".r.partial-"))) << o.err;
   EXPECT_TRUE(says(o, "/fig1_mae_over_time.p")) << o.err;  // the figure that did not fit
   EXPECT_TRUE(says(o, "the earlier results in " + at("r") + " are kept as they were")) << o.err;
-  EXPECT_TRUE(snapshot(full()) == before) << "the full folder changed";  // no cut-short PNG or PDF under any name
+  EXPECT_TRUE(snapshot(full()) == before)
+      << "the full folder changed";  // no cut-short PNG or PDF under any name
 }
 
 TEST_F(CliFullDisk, AReportIntoANewFolderLeavesNothing) {

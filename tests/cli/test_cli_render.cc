@@ -23,16 +23,17 @@ std::string slurp(const fs::path& p) {
 class CliRender : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("acrl-render-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("acrl-render-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
   int cli(const std::string& args) {
-    const std::string cmd = std::string(ACRL_CLI_PATH) + " " + args + " >" + (dir_ / "out.txt").string() +
-                            " 2>" + (dir_ / "err.txt").string();
+    const std::string cmd = std::string(ACRL_CLI_PATH) + " " + args + " >" +
+                            (dir_ / "out.txt").string() + " 2>" + (dir_ / "err.txt").string();
     return WEXITSTATUS(std::system(cmd.c_str()));
   }
   std::string err() { return slurp(dir_ / "err.txt"); }
@@ -44,14 +45,17 @@ class CliRender : public ::testing::Test {
 // width and height from a PNG's IHDR chunk
 std::pair<int, int> pngSize(const std::string& png) {
   const auto be32 = [&](std::size_t at) {
-    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+    return (static_cast<unsigned char>(png[at]) << 24) |
+           (static_cast<unsigned char>(png[at + 1]) << 16) |
            (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
   };
   return {static_cast<int>(be32(16)), static_cast<int>(be32(20))};
 }
 
 TEST_F(CliRender, WritesAPngOfTheRequestedSize) {
-  ASSERT_EQ(cli("render --left 0.6 --right 1.2 --out " + path("a.png") + " --width 320 --height 200"), 0) << err();
+  ASSERT_EQ(
+      cli("render --left 0.6 --right 1.2 --out " + path("a.png") + " --width 320 --height 200"), 0)
+      << err();
   const std::string png = slurp(path("a.png"));
   ASSERT_GT(png.size(), 24u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
@@ -90,15 +94,22 @@ TEST_F(CliRender, AStepOfALoggedRunShowsThatStepsAngles) {
     if (step == "42") break;
   }
   ASSERT_FALSE(learner.empty());
-  ASSERT_EQ(cli("render --run " + path("b/runs/simC-seed1.csv") + " --step 42 --no-text --out " + path("run.png")), 0) << err();
+  ASSERT_EQ(cli("render --run " + path("b/runs/simC-seed1.csv") + " --step 42 --no-text --out " +
+                path("run.png")),
+            0)
+      << err();
   ASSERT_EQ(cli("render --left " + learner + " --right " + target + " --target " + target +
-                " --no-text --out " + path("angles.png")), 0) << err();
+                " --no-text --out " + path("angles.png")),
+            0)
+      << err();
   EXPECT_EQ(slurp(path("run.png")), slurp(path("angles.png")));
 }
 
 TEST_F(CliRender, AMissingStepIsAUsageError) {
   ASSERT_EQ(cli("batch --conditions simC --runs 1 --steps 20 --out " + path("b")), 0) << err();
-  EXPECT_EQ(cli("render --run " + path("b/runs/simC-seed1.csv") + " --step 500 --out " + path("x.png")), 2);
+  EXPECT_EQ(
+      cli("render --run " + path("b/runs/simC-seed1.csv") + " --step 500 --out " + path("x.png")),
+      2);
   EXPECT_NE(err().find("no step 500"), std::string::npos) << err();
   EXPECT_FALSE(fs::exists(path("x.png")));
 }
@@ -122,7 +133,8 @@ TEST_F(CliRender, NeedsAnglesOrARun) {
 TEST_F(CliRender, NonFiniteAnglesAreRefusedAlike) {
   for (const std::string bad : {"nan", "-nan", "NaN", "inf", "-inf", "1e999"}) {
     EXPECT_EQ(cli("render --left " + bad + " --out " + path("x.png")), 2) << bad;
-    EXPECT_NE(err().find("--left must be a finite number"), std::string::npos) << bad << ": " << err();
+    EXPECT_NE(err().find("--left must be a finite number"), std::string::npos)
+        << bad << ": " << err();
     EXPECT_EQ(cli("render --left 0.5 --right " + bad + " --out " + path("x.png")), 2) << bad;
     EXPECT_EQ(cli("render --left 0.5 --target " + bad + " --out " + path("x.png")), 2) << bad;
   }

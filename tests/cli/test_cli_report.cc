@@ -177,7 +177,8 @@ TEST_F(CliReportTest, BadArgumentsExitTwo) {
 // of eight) are excluded, with the step and the value, and said to have diverged.
 TEST_F(CliReportTest, ARunThatDivergedIsExcludedAndSaidToHaveDiverged) {
   ASSERT_EQ(cli("batch --conditions simC,simCF --runs 4 --steps 900 --set maeTailSteps=400 "
-                "--set alphaV=20 --out " + arg("b")),
+                "--set alphaV=20 --out " +
+                arg("b")),
             7)
       << m_err;
   ASSERT_EQ(cli("report --batch " + arg("b") + " --out " + arg("r")), 0) << m_err;

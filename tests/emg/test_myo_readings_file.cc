@@ -44,16 +44,19 @@ TEST(MyoReadingsFile, WrongChannelCountNamesTheLine) {
 
 TEST(MyoReadingsFile, OutOfRangeValueNamesTheLine) {
   const std::string e = parseError("1,2,3,4,5,6,7,8,0\n1,2,3,-129,5,6,7,8,0\n");
-  EXPECT_NE(e.find("1.txt line 2, column 7: ch3 -129 is out of range -128..127"), std::string::npos) << e;
+  EXPECT_NE(e.find("1.txt line 2, column 7: ch3 -129 is out of range -128..127"), std::string::npos)
+      << e;
 }
 
 TEST(MyoReadingsFile, MalformedNumberNamesTheLine) {
   const std::string e = parseError("1,2,3,4,5,6,7,8,0\n1,2,3,4,5,6,7,8,0\n1,2,3,4.5,5,6,7,8,0\n");
-  EXPECT_NE(e.find("1.txt line 3, column 7: ch3 \"4.5\" is not an integer"), std::string::npos) << e;
+  EXPECT_NE(e.find("1.txt line 3, column 7: ch3 \"4.5\" is not an integer"), std::string::npos)
+      << e;
 }
 
 TEST(MyoReadingsFile, NegativeLabelNamesTheLine) {
-  EXPECT_NE(parseError("1,2,3,4,5,6,7,8,-1\n").find("1.txt line 1, column 17: label"), std::string::npos);
+  EXPECT_NE(parseError("1,2,3,4,5,6,7,8,-1\n").find("1.txt line 1, column 17: label"),
+            std::string::npos);
 }
 
 TEST(MyoReadingsFile, EmptyLineInsideNamesTheLine) {

@@ -146,7 +146,9 @@ TEST(RawEmgFile, WrongChannelCountNamesTheLine) {
 
 TEST(RawEmgFile, OutOfRangeChannelNamesTheLine) {
   const std::string e = parseError(kHead + "0,0,1,2,3,4,5,6,7,128");
-  EXPECT_NE(e.find("rec.csv line 5, column 19: ch7 128 is out of range -128..127"), std::string::npos) << e;
+  EXPECT_NE(e.find("rec.csv line 5, column 19: ch7 128 is out of range -128..127"),
+            std::string::npos)
+      << e;
 }
 
 TEST(RawEmgFile, NonNumericFieldNamesTheLine) {
@@ -205,17 +207,18 @@ TEST(RawEmgFile, ByteOrderMarkIsSkipped) {
 }
 
 TEST(RawEmgFile, AHeaderFieldGivenTwiceIsRefusedNamingBothLines) {
-  const std::string e = parseError("# acrl raw-emg 1\n# sample_rate_hz: 200\n# emg_mode: raw\n"
-                                   "# sample_rate_hz: 1000\n" + std::string(kRawEmgColumns) +
-                                   "\n0,0,1,2,3,4,5,6,7,8\n");
+  const std::string e = parseError(
+      "# acrl raw-emg 1\n# sample_rate_hz: 200\n# emg_mode: raw\n"
+      "# sample_rate_hz: 1000\n" +
+      std::string(kRawEmgColumns) + "\n0,0,1,2,3,4,5,6,7,8\n");
   EXPECT_EQ(e, "rec.csv line 4: header field \"sample_rate_hz\" appears twice (first on line 2)");
 }
 
 // a rate of 1e12 let a jump of 6e13 positions pass as 60 s: the replay then spans them all
 TEST(RawEmgFile, AnImplausibleSampleRateIsRefused) {
-  const std::string e = parseError("# acrl raw-emg 1\n# sample_rate_hz: 1e12\n" +
-                                   std::string(kRawEmgColumns) + "\n0,0,1,2,3,4,5,6,7,8\n" +
-                                   "60000000000000,60,1,2,3,4,5,6,7,8\n");
+  const std::string e =
+      parseError("# acrl raw-emg 1\n# sample_rate_hz: 1e12\n" + std::string(kRawEmgColumns) +
+                 "\n0,0,1,2,3,4,5,6,7,8\n" + "60000000000000,60,1,2,3,4,5,6,7,8\n");
   EXPECT_EQ(e.rfind("rec.csv line 2: sample_rate_hz must be a number from 1 to 10000", 0), 0u) << e;
   EXPECT_NE(parseError("# acrl raw-emg 1\n# sample_rate_hz: 0.001\n" + std::string(kRawEmgColumns) +
                        "\n0,0,1,2,3,4,5,6,7,8\n"),

@@ -40,8 +40,8 @@ std::size_t growthOf(const std::function<void()>& parse, bool* refused) {
   return peak - before;
 }
 
-const std::string kRawHead = "# acrl raw-emg 1\n# sample_rate_hz: 200\n" +
-                             std::string(kRawEmgColumns) + "\n";
+const std::string kRawHead =
+    "# acrl raw-emg 1\n# sample_rate_hz: 200\n" + std::string(kRawEmgColumns) + "\n";
 
 TEST(ReaderMemory, RawEmgLogWithAHugeIndexOrRateIsRefused) {
   for (const std::string& text :
@@ -60,7 +60,9 @@ TEST(ReaderMemory, RawEmgLogWithTheLongestGapItMayHoldStaysSmall) {
   bool refused = true;
   EmgRecording rec;
   const std::size_t grown = growthOf(
-      [&] { rec = parseRawEmg(kRawHead + "0,0,1,2,3,4,5,6,7,8\n12001,60.005,1,2,3,4,5,6,7,8\n", "r"); },
+      [&] {
+        rec = parseRawEmg(kRawHead + "0,0,1,2,3,4,5,6,7,8\n12001,60.005,1,2,3,4,5,6,7,8\n", "r");
+      },
       &refused);
   EXPECT_FALSE(refused);
   EXPECT_EQ(rec.samples.size(), 2u);

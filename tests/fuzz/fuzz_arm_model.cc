@@ -22,7 +22,8 @@ void checkSide(const acrl::ArmSideModel& side) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   acrl::ArmModel model;
-  if (acrl::fuzz::accepts([&] { model = acrl::ArmModel::parse(acrl::fuzz::text(data, size), "fuzz.json"); })) {
+  if (acrl::fuzz::accepts(
+          [&] { model = acrl::ArmModel::parse(acrl::fuzz::text(data, size), "fuzz.json"); })) {
     checkSide(model.left);
     checkSide(model.right);
   }

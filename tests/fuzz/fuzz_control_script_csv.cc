@@ -11,9 +11,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<double> signal;
-  if (!acrl::fuzz::accepts([&] {
-        signal = acrl::parseControlScriptCsv(acrl::fuzz::text(data, size), "fuzz.csv");
-      }))
+  if (!acrl::fuzz::accepts(
+          [&] { signal = acrl::parseControlScriptCsv(acrl::fuzz::text(data, size), "fuzz.csv"); }))
     return 0;
   std::string again = "signal\n";
   for (const double v : signal) {

@@ -5,7 +5,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   acrl::EmgRecording rec;
-  if (acrl::fuzz::accepts([&] { rec = acrl::parseMyoReadings(acrl::fuzz::text(data, size), "fuzz.txt"); })) {
+  if (acrl::fuzz::accepts(
+          [&] { rec = acrl::parseMyoReadings(acrl::fuzz::text(data, size), "fuzz.txt"); })) {
     acrl::fuzz::checkRecording(rec);
     // the format records no timing: the samples are numbered 0, 1, ... and each has its label
     acrl::fuzz::require(rec.labels.size() == rec.samples.size());

@@ -9,8 +9,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<acrl::ScriptedPress> presses;
-  if (!acrl::fuzz::accepts([&] { presses = acrl::parsePressCsv(acrl::fuzz::text(data, size),
-                                                               "fuzz.csv"); }))
+  if (!acrl::fuzz::accepts(
+          [&] { presses = acrl::parsePressCsv(acrl::fuzz::text(data, size), "fuzz.csv"); }))
     return 0;
   std::string again = "step,button\n";
   for (const acrl::ScriptedPress& p : presses) {

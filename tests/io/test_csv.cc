@@ -34,8 +34,7 @@ TEST(CsvWriter, DoublesQuotesInsideQuotedField) {
 }
 
 TEST(CsvWriter, QuotesFieldContainingLineBreaks) {
-  EXPECT_EQ(writeRecord({"one\ntwo", "three\r\nfour"}),
-            "\"one\ntwo\",\"three\r\nfour\"\r\n");
+  EXPECT_EQ(writeRecord({"one\ntwo", "three\r\nfour"}), "\"one\ntwo\",\"three\r\nfour\"\r\n");
 }
 
 TEST(CsvWriter, LeavesPlainFieldsUnquoted) {
@@ -226,8 +225,9 @@ TEST(ParseCsv, RepeatedHeaderColumnIsRefusedNamingBothColumns) {
     parseCsv("step,button,step\n1,reward,2\n", "presses.csv");
     FAIL() << "expected CsvError";
   } catch (const CsvError& e) {
-    EXPECT_STREQ(e.what(), "presses.csv line 1, column 3: column \"step\" appears twice in the "
-                           "header (first as column 1)");
+    EXPECT_STREQ(e.what(),
+                 "presses.csv line 1, column 3: column \"step\" appears twice in the "
+                 "header (first as column 1)");
   }
 }
 
@@ -246,8 +246,9 @@ TEST(CsvTable, FailFieldNamesLineColumnAndShowsTheFieldEscaped) {
     table.failField(1, 1, "expected reward or punish");
     FAIL() << "expected CsvError";
   } catch (const CsvError& e) {
-    EXPECT_STREQ(e.what(),
-                 "p.csv line 3, column 2: button \"\\x1B[31mpunish\\xFF\": expected reward or punish");
+    EXPECT_STREQ(
+        e.what(),
+        "p.csv line 3, column 2: button \"\\x1B[31mpunish\\xFF\": expected reward or punish");
   }
 }
 

@@ -41,9 +41,7 @@ TEST(NumberFormat, FormatsSimpleDecimalsShortest) {
   EXPECT_EQ(formatDouble(0.0), "0");
 }
 
-TEST(NumberFormat, FormatsTinyValueInExponentForm) {
-  EXPECT_EQ(formatDouble(1e-12), "1e-12");
-}
+TEST(NumberFormat, FormatsTinyValueInExponentForm) { EXPECT_EQ(formatDouble(1e-12), "1e-12"); }
 
 TEST(NumberFormat, KeepsTheSignOfNegativeZero) {
   EXPECT_EQ(formatDouble(-0.0), "-0");
@@ -59,8 +57,9 @@ TEST(NumberFormat, FormatsNonFiniteValuesAsWords) {
 }
 
 TEST(NumberFormat, LargeAndExtremeValuesRoundTrip) {
-  const double values[] = {1e300, 1.7976931348623157e308, 5e-324, 2.2250738585072014e-308,
-                           9007199254740993.0, 123456789.125, -6.02214076e23};
+  const double values[] = {
+      1e300,         1.7976931348623157e308, 5e-324, 2.2250738585072014e-308, 9007199254740993.0,
+      123456789.125, -6.02214076e23};
   for (const double v : values) {
     const std::string text = formatDouble(v);
     EXPECT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
@@ -69,8 +68,8 @@ TEST(NumberFormat, LargeAndExtremeValuesRoundTrip) {
 
 TEST(NumberFormat, OutputIsTheShortestTextThatRoundTrips) {
   // no text with one digit fewer reads back as the same double
-  const double values[] = {0.1 + 0.2, 1.0 / 3.0, 2.0 / 3.0, 1e-12, 0.017724485125512206,
-                           3.141592653589793, 1e23, 299792458.0, 0.5};
+  const double values[] = {0.1 + 0.2,         1.0 / 3.0, 2.0 / 3.0,   1e-12, 0.017724485125512206,
+                           3.141592653589793, 1e23,      299792458.0, 0.5};
   for (const double v : values) {
     const std::string text = formatDouble(v);
     EXPECT_EQ(std::strtod(text.c_str(), nullptr), v) << text;
@@ -103,9 +102,7 @@ TEST(ParseDouble, RejectsTrailingJunk) {
   EXPECT_FALSE(parseDouble("2,5"));
 }
 
-TEST(ParseDouble, RejectsLeadingWhitespace) {
-  EXPECT_FALSE(parseDouble(" 1.5"));
-}
+TEST(ParseDouble, RejectsLeadingWhitespace) { EXPECT_FALSE(parseDouble(" 1.5")); }
 
 TEST(ParseDouble, RejectsEmptyText) {
   EXPECT_FALSE(parseDouble(""));
@@ -136,9 +133,7 @@ TEST(ParseInt, RejectsEmptyText) {
   EXPECT_FALSE(parseInt("+"));
 }
 
-TEST(ParseInt, RejectsOutOfRangeValues) {
-  EXPECT_FALSE(parseInt("9223372036854775808"));
-}
+TEST(ParseInt, RejectsOutOfRangeValues) { EXPECT_FALSE(parseInt("9223372036854775808")); }
 
 TEST(ParseInt, RejectsDoubledMinus) { EXPECT_FALSE(parseInt("--5")); }
 

@@ -88,7 +88,8 @@ TEST(OutputFolder, NotCommittedLeavesTheOldFolderAndNoTemporaryOne) {
   {
     OutputFolder out(target, true, "acrl-test");
     out.writeFile("a.txt", "half");
-    EXPECT_EQ(out.failureNote(), "the earlier results in " + target.string() + " are kept as they were");
+    EXPECT_EQ(out.failureNote(),
+              "the earlier results in " + target.string() + " are kept as they were");
   }  // a failure before commit()
   EXPECT_EQ(namesIn(dir.path()), std::vector<std::string>{"out"});
   EXPECT_EQ(readTextFile(target / "a.txt"), "new a.txt\n");
@@ -207,7 +208,8 @@ TEST(CommitWrittenFile, AFileCutShortIsRemovedAndTheOldOneKept) {
     AtomicFileWriter::commitWrittenFile(dir / "fig.partial.pdf", dir / "fig.pdf", "%%EOF");
     FAIL() << "a cut-short file was committed";
   } catch (const FileError& e) {
-    EXPECT_NE(std::string(e.what()).find((dir / "fig.pdf").string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find((dir / "fig.pdf").string()), std::string::npos)
+        << e.what();
   }
   EXPECT_EQ(readTextFile(dir / "fig.pdf"), "old %%EOF\n");
   EXPECT_FALSE(fs::exists(dir / "fig.partial.pdf"));

@@ -23,7 +23,8 @@ std::string csvError(const std::function<void()>& parse) {
 
 TEST(ScriptFiles, PressesReadWithAByteOrderMarkAndCrlf) {
   // Excel's "CSV UTF-8": the first column read as "\xEF\xBB\xBFstep" and was not found
-  const auto presses = parsePressCsv("\xEF\xBB\xBFstep,button\r\n3,reward\r\n9,punish\r\n", "p.csv");
+  const auto presses =
+      parsePressCsv("\xEF\xBB\xBFstep,button\r\n3,reward\r\n9,punish\r\n", "p.csv");
   ASSERT_EQ(presses.size(), 2u);
   EXPECT_EQ(presses[0].step, 3);
   EXPECT_TRUE(presses[0].reward);
@@ -36,8 +37,9 @@ TEST(ScriptFiles, ABadPressNamesLineAndColumnWithTheFieldEscaped) {
             "p.csv line 3, column 2: button \"\\x1B[2Jpunish\": expected reward or punish");
   EXPECT_EQ(csvError([] { parsePressCsv("button,step\nreward,-4\n", "p.csv"); }),
             "p.csv line 2, column 2: step \"-4\": expected a whole number >= 0");
-  EXPECT_EQ(csvError([] { parsePressCsv("step,button,step\n1,reward,1\n", "p.csv"); }),
-            "p.csv line 1, column 3: column \"step\" appears twice in the header (first as column 1)");
+  EXPECT_EQ(
+      csvError([] { parsePressCsv("step,button,step\n1,reward,1\n", "p.csv"); }),
+      "p.csv line 1, column 3: column \"step\" appears twice in the header (first as column 1)");
 }
 
 TEST(ScriptFiles, ControlScriptReadsItsSignalColumn) {
@@ -48,9 +50,8 @@ TEST(ScriptFiles, ControlScriptReadsItsSignalColumn) {
 TEST(ScriptFiles, ANonFiniteSignalNamesLineAndColumn) {
   EXPECT_EQ(csvError([] { parseControlScriptCsv("time,signal\n0,0.1\n1,nan\n", "c.csv"); }),
             "c.csv line 3, column 2: signal \"nan\": expected a finite number");
-  const std::string junk = csvError([] {
-    parseControlScriptCsv("signal\n" + std::string(5000, '\xFF') + "\n", "c.csv");
-  });
+  const std::string junk = csvError(
+      [] { parseControlScriptCsv("signal\n" + std::string(5000, '\xFF') + "\n", "c.csv"); });
   EXPECT_LT(junk.size(), 300u);
   for (const char c : junk) ASSERT_LT(static_cast<unsigned char>(c), 0x80) << junk;
 }

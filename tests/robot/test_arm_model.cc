@@ -73,7 +73,8 @@ TEST(ArmModel, ForearmAndHandMatchTheDesignCardAboutTheElbowAxis) {
   const double mf = a.forearm.massKg, mh = a.hand.massKg;
   const double xf = a.forearm.comM[0], yf = a.forearm.comM[1];
   const double xh = a.lowerArmLengthM + a.hand.comM[0], yh = a.hand.comM[1];
-  const double izz = a.forearm.izz + mf * (xf * xf + yf * yf) + a.hand.izz + mh * (xh * xh + yh * yh);
+  const double izz =
+      a.forearm.izz + mf * (xf * xf + yf * yf) + a.hand.izz + mh * (xh * xh + yh * yh);
   EXPECT_NEAR(mf + mh, 0.263, 0.001);
   EXPECT_NEAR(izz, 1.73e-3, 0.02 * 1.73e-3);
 }
@@ -122,7 +123,8 @@ TEST(ArmModel, MissingFieldIsNamed) {
 }
 
 TEST(ArmModel, WrongTypeIsNamed) {
-  const ArmModelError e = parseError(edited("\"upperArmLength\": 0.105", "\"upperArmLength\": \"long\""));
+  const ArmModelError e =
+      parseError(edited("\"upperArmLength\": 0.105", "\"upperArmLength\": \"long\""));
   EXPECT_EQ(e.field(), "arms.right.upperArmLength");
   EXPECT_NE(e.reason().find("number"), std::string::npos);
 }
@@ -148,7 +150,8 @@ TEST(ArmModel, InertiaThatBreaksTheTriangleInequalityIsRefused) {
 }
 
 TEST(ArmModel, LowerLimitAboveUpperIsRefused) {
-  const ArmModelError e = parseError(edited("\"lower\": 0.0349, \"upper\": 1.5446", "\"lower\": 1.6, \"upper\": 1.5446"));
+  const ArmModelError e = parseError(
+      edited("\"lower\": 0.0349, \"upper\": 1.5446", "\"lower\": 1.6, \"upper\": 1.5446"));
   EXPECT_EQ(e.field(), "arms.right.elbowRoll");
   EXPECT_NE(e.reason().find("below"), std::string::npos);
 }
@@ -159,15 +162,19 @@ TEST(ArmModel, UnknownFormatIsRefused) {
 }
 
 TEST(ArmModel, BatchRefusesAModelWhoseRangeDiffersFromTheTasks) {
-  if (std::string(ACRL_CLI_PATH).empty()) GTEST_SKIP() << "acrl-cli is not built here (the core-only build)";
-  const auto dir = std::filesystem::temp_directory_path() / ("acrl-range-" + std::to_string(::getpid()));
+  if (std::string(ACRL_CLI_PATH).empty())
+    GTEST_SKIP() << "acrl-cli is not built here (the core-only build)";
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("acrl-range-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   {
-    std::ofstream(dir / "narrow.json") << edited("\"lower\": -1.5446, \"upper\": -0.0349", "\"lower\": -1.0, \"upper\": -0.2");
+    std::ofstream(dir / "narrow.json")
+        << edited("\"lower\": -1.5446, \"upper\": -0.0349", "\"lower\": -1.0, \"upper\": -0.2");
   }
-  const std::string cmd = std::string(ACRL_CLI_PATH) + " batch --conditions simC --runs 1 --steps 10 --arm simbody --model " +
-                          (dir / "narrow.json").string() + " --out " + (dir / "out").string() + " 2>" +
-                          (dir / "err.txt").string();
+  const std::string cmd = std::string(ACRL_CLI_PATH) +
+                          " batch --conditions simC --runs 1 --steps 10 --arm simbody --model " +
+                          (dir / "narrow.json").string() + " --out " + (dir / "out").string() +
+                          " 2>" + (dir / "err.txt").string();
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
   const std::string err = readTextFile(dir / "err.txt");
   EXPECT_NE(err.find("jointMinRad"), std::string::npos) << err;
@@ -181,13 +188,14 @@ TEST(ArmModel, FieldPathsHaveNoLeadingDot) {
 }
 
 TEST(ArmModel, BatchRefusesToStartWithABadModel) {
-  if (std::string(ACRL_CLI_PATH).empty()) GTEST_SKIP() << "acrl-cli is not built here (the core-only build)";
-  const auto dir = std::filesystem::temp_directory_path() / ("acrl-model-" + std::to_string(::getpid()));
+  if (std::string(ACRL_CLI_PATH).empty())
+    GTEST_SKIP() << "acrl-cli is not built here (the core-only build)";
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("acrl-model-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  {
-    std::ofstream(dir / "bad.json") << edited("\"mass\": 0.18533", "\"mass\": 0");
-  }
-  const std::string cmd = std::string(ACRL_CLI_PATH) + " batch --conditions simC --runs 1 --steps 10 --arm simbody --model " +
+  { std::ofstream(dir / "bad.json") << edited("\"mass\": 0.18533", "\"mass\": 0"); }
+  const std::string cmd = std::string(ACRL_CLI_PATH) +
+                          " batch --conditions simC --runs 1 --steps 10 --arm simbody --model " +
                           (dir / "bad.json").string() + " --out " + (dir / "out").string() + " 2>" +
                           (dir / "err.txt").string();
   const int status = std::system(cmd.c_str());
@@ -214,7 +222,9 @@ TEST(ArmModel, AbsurdMassIsRefusedNamingTheKeyAndTheLine) {
   const ArmModelError e = parseError(edited("\"mass\": 0.07761", "\"mass\": 1e300"));
   EXPECT_EQ(e.field(), "arms.right.forearm.mass");
   EXPECT_EQ(e.line(), lineOf("\"mass\": 0.07761"));
-  EXPECT_EQ(std::string(e.what()).rfind("test.json line " + std::to_string(e.line()) + ", column ", 0), 0u)
+  EXPECT_EQ(
+      std::string(e.what()).rfind("test.json line " + std::to_string(e.line()) + ", column ", 0),
+      0u)
       << e.what();
   EXPECT_NE(e.reason().find("from 1e-06 to 100 kg, not 1e+300"), std::string::npos) << e.reason();
 }
@@ -242,15 +252,17 @@ TEST(ArmModel, EveryKindOfValueHasItsBounds) {
 
 TEST(ArmModel, NumberBeyondADoubleIsRefusedWithItsLine) {
   const ArmModelError e = parseError(edited("\"mass\": 0.07761", "\"mass\": 1e999"));
-  EXPECT_NE(e.reason().find("line " + std::to_string(lineOf("\"mass\": 0.07761"))), std::string::npos)
+  EXPECT_NE(e.reason().find("line " + std::to_string(lineOf("\"mass\": 0.07761"))),
+            std::string::npos)
       << e.what();
   EXPECT_NE(e.reason().find("number out of range"), std::string::npos) << e.what();
 }
 
 TEST(ArmModel, AKeyGivenTwiceIsRefusedNamingBothLines) {
   const int first = lineOf("\"mass\": 0.07761");
-  const ArmModelError e = parseError(edited("\"com\": [0.02556, -0.00281, 0.00076],",
-                                            "\"com\": [0.02556, -0.00281, 0.00076],\n\"mass\": 5,"));
+  const ArmModelError e =
+      parseError(edited("\"com\": [0.02556, -0.00281, 0.00076],",
+                        "\"com\": [0.02556, -0.00281, 0.00076],\n\"mass\": 5,"));
   EXPECT_NE(e.reason().find("line " + std::to_string(first + 2) +
                             ", column 1: member \"mass\" appears twice (first on line " +
                             std::to_string(first) + ")"),
@@ -263,8 +275,10 @@ TEST(ArmModel, AByteOrderMarkIsSkipped) {
 }
 
 TEST(ArmModel, BatchRefusesAnAbsurdMassBeforeSimbodySeesIt) {
-  if (std::string(ACRL_CLI_PATH).empty()) GTEST_SKIP() << "acrl-cli is not built here (the core-only build)";
-  const auto dir = std::filesystem::temp_directory_path() / ("acrl-mass-" + std::to_string(::getpid()));
+  if (std::string(ACRL_CLI_PATH).empty())
+    GTEST_SKIP() << "acrl-cli is not built here (the core-only build)";
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("acrl-mass-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   { std::ofstream(dir / "heavy.json") << edited("\"mass\": 0.18533", "\"mass\": 1e300"); }
   const std::string cmd = std::string(ACRL_CLI_PATH) +
@@ -273,9 +287,9 @@ TEST(ArmModel, BatchRefusesAnAbsurdMassBeforeSimbodySeesIt) {
                           " 2>" + (dir / "err.txt").string();
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 2);
   const std::string err = readTextFile(dir / "err.txt");
-  EXPECT_NE(err.find("heavy.json line " + std::to_string(lineOf("\"mass\": 0.18533")) +
-                     ", column "),
-            std::string::npos)
+  EXPECT_NE(
+      err.find("heavy.json line " + std::to_string(lineOf("\"mass\": 0.18533")) + ", column "),
+      std::string::npos)
       << err;
   EXPECT_NE(err.find("arms.right.hand.mass"), std::string::npos) << err;
   EXPECT_EQ(err.find("SimTK"), std::string::npos) << err;

@@ -93,8 +93,9 @@ TEST(SimbodyArm, GravitySagStaysWithinTheServoBound) {
 }
 
 TEST(SimbodyArm, TheServoIsTunedToTheForearmsInertia) {
-  // kd = I / tick, stiffness = kd / time constant, with I = 1.73e-3 kg·m² (DESIGN.md) and the
-  // default 10 ticks of 3 ms and 7 ms: 1.73e-3 / 0.003 / 0.007 = 82 N·m/rad
+  // kd = I / tick, stiffness = kd / time constant, with I = 1.73e-3 kg·m² (docs/design.md
+  // section 5, The arm) and the default 10 ticks of 3 ms and 7 ms: 1.73e-3 / 0.003 / 0.007 =
+  // 82 N·m/rad
   SimbodyArm arm(ArmModel::nao());
   EXPECT_NEAR(arm.servoStiffness(), 1.73e-3 / 0.003 / 0.007, 0.02 * 82.0);
 }

@@ -44,10 +44,10 @@ TEST(ScriptedFeedback, SumsPressesOfTheSameStep) {
 
 TEST(SimulatedTrainer, DeservesRewardInsideTheBandOrWhenTheErrorShrinks) {
   SimulatedTrainer t({}, {}, 0.05, 1);
-  EXPECT_TRUE(t.deserved({0.01, 0.0}));   // inside the band, even if worse
-  EXPECT_TRUE(t.deserved({0.2, 0.3}));    // outside, but better
-  EXPECT_FALSE(t.deserved({0.3, 0.2}));   // outside and worse
-  EXPECT_FALSE(t.deserved({0.2, 0.2}));   // outside, no better
+  EXPECT_TRUE(t.deserved({0.01, 0.0}));    // inside the band, even if worse
+  EXPECT_TRUE(t.deserved({0.2, 0.3}));     // outside, but better
+  EXPECT_FALSE(t.deserved({0.3, 0.2}));    // outside and worse
+  EXPECT_FALSE(t.deserved({0.2, 0.2}));    // outside, no better
   EXPECT_FALSE(t.deserved({0.05, 0.04}));  // the edge is outside
 }
 
@@ -76,8 +76,8 @@ TEST(SimulatedTrainer, GivesFeedbackOnATenthOfTheSteps) {
 
 TEST(SimulatedTrainer, DeliversTheDeservedFeedback80PercentOfTheTime) {
   // about 1e4 given: sd of the share sqrt(0.8·0.2/1e4) = 0.004; the bound is about 5 sd
-  EXPECT_NEAR(measure({0.01, 0.02}, 5).rewardShare, 0.8, 0.02);      // deserves REWARD
-  EXPECT_NEAR(1 - measure({0.3, 0.2}, 6).rewardShare, 0.8, 0.02);    // deserves PUNISH
+  EXPECT_NEAR(measure({0.01, 0.02}, 5).rewardShare, 0.8, 0.02);    // deserves REWARD
+  EXPECT_NEAR(1 - measure({0.3, 0.2}, 6).rewardShare, 0.8, 0.02);  // deserves PUNISH
 }
 
 TEST(SimulatedTrainer, UsesTheButtonValues) {

@@ -26,10 +26,9 @@ class CliParams : public ::testing::Test {
     const std::filesystem::path file = m_dir.path() / name;
     writeTextFileAtomic(file, paramsText);
     const std::filesystem::path errFile = m_dir.path() / "err.txt";
-    const std::string cmd = std::string(ACRL_CLI_PATH) +
-                            " batch --conditions simC --runs 1 --no-steps --params '" +
-                            file.string() + "' --out '" + out().string() + "' >/dev/null 2>'" +
-                            errFile.string() + "'";
+    const std::string cmd =
+        std::string(ACRL_CLI_PATH) + " batch --conditions simC --runs 1 --no-steps --params '" +
+        file.string() + "' --out '" + out().string() + "' >/dev/null 2>'" + errFile.string() + "'";
     CliResult r;
     r.code = WEXITSTATUS(std::system(cmd.c_str()));
     r.err = readTextFile(errFile);
@@ -59,18 +58,24 @@ TEST_F(CliParams, BatchReadsAKeyValueFileWithAByteOrderMark) {
 TEST_F(CliParams, BatchRefusesAKeyGivenTwiceNamingBothLines) {
   const CliResult r = batch("steps=60\nsteps=70\n", "p.txt");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("p.txt line 2, column 1: parameter \"steps\" is set twice (first on line 1)"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("p.txt line 2, column 1: parameter \"steps\" is set twice (first on line 1)"),
+      std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(out()));
 }
 
 TEST_F(CliParams, BatchShowsJunkEscaped) {
-  const CliResult r = batch(std::string("\x7F" "ELF\x02\x01\x01\x00\x00\x00", 10) + "\n", "p.txt");
+  const CliResult r = batch(std::string("\x7F"
+                                        "ELF\x02\x01\x01\x00\x00\x00",
+                                        10) +
+                                "\n",
+                            "p.txt");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("\\x7FELF\\x02\\x01\\x01\\x00"), std::string::npos) << r.err;
   for (const char c : r.err)
-    EXPECT_TRUE(c == '\n' || (static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7F));
+    EXPECT_TRUE(c == '\n' ||
+                (static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7F));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The agent learns the task: 30 seeds of the simulated conditions with the kinematic arm,
-// checked against the design's reference figures (DESIGN.md section 2).
+// checked against the design's reference figures (docs/design.md section 4, Metrics and
+// reference figures).
 #include <gtest/gtest.h>
 
 #include "core/stats/descriptive.h"

@@ -21,12 +21,12 @@ bool sameRecords(const std::vector<StepRecord>& a, const std::vector<StepRecord>
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
     const StepRecord &x = a[i], &y = b[i];
-    const double xs[] = {x.timeS, x.targetRad, x.learnerRad, x.errorRad, x.emg, x.idealEmg,
-                         x.action, x.mu, x.sigma, x.rewardMdp, x.presses, x.rewardHuman,
-                         x.rewardTotal, x.delta};
-    const double ys[] = {y.timeS, y.targetRad, y.learnerRad, y.errorRad, y.emg, y.idealEmg,
-                         y.action, y.mu, y.sigma, y.rewardMdp, y.presses, y.rewardHuman,
-                         y.rewardTotal, y.delta};
+    const double xs[] = {x.timeS,    x.targetRad,   x.learnerRad,  x.errorRad, x.emg,
+                         x.idealEmg, x.action,      x.mu,          x.sigma,    x.rewardMdp,
+                         x.presses,  x.rewardHuman, x.rewardTotal, x.delta};
+    const double ys[] = {y.timeS,    y.targetRad,   y.learnerRad,  y.errorRad, y.emg,
+                         y.idealEmg, y.action,      y.mu,          y.sigma,    y.rewardMdp,
+                         y.presses,  y.rewardHuman, y.rewardTotal, y.delta};
     if (x.step != y.step || x.pressCount != y.pressCount ||
         std::memcmp(xs, ys, sizeof xs) != 0)  // bit for bit
       return false;
@@ -60,7 +60,8 @@ TEST(Run, RecordsAreConsistent) {
     EXPECT_DOUBLE_EQ(s.errorRad, s.learnerRad - s.targetRad);
     EXPECT_EQ(s.idealEmg, idealEmg(p.task.trajectory, s.step));
     // the learner moved by the clipped action, within the joint range
-    const double moved = std::clamp(std::clamp(s.action, -0.1, 0.1) + previousLearner, 0.0349, 1.5446);
+    const double moved =
+        std::clamp(std::clamp(s.action, -0.1, 0.1) + previousLearner, 0.0349, 1.5446);
     EXPECT_DOUBLE_EQ(s.learnerRad, moved);
     EXPECT_EQ(s.rewardMdp, std::abs(s.errorRad) < 0.05 ? 1.0 : -std::abs(s.errorRad));
     h = s.presses + 0.01 * h;

@@ -20,11 +20,11 @@ TEST(Trajectory, FirstWindowStartsLowWithoutARamp) {
 }
 
 TEST(Trajectory, RampsUpFromStep400Over50Steps) {
-  EXPECT_DOUBLE_EQ(targetAngle(kDefault, 400), kLow);  // u = 0
+  EXPECT_DOUBLE_EQ(targetAngle(kDefault, 400), kLow);    // u = 0
   EXPECT_NEAR(targetAngle(kDefault, 425), kMid, 1e-12);  // u = 1/2: (1 - cos(pi/2))/2 = 1/2
   // u = 0.2: lo + (hi - lo)(1 - cos(0.2 pi))/2, cos(0.2 pi) = (1 + sqrt 5)/4
-  EXPECT_NEAR(targetAngle(kDefault, 410), kLow + (kHigh - kLow) * (1 - (1 + std::sqrt(5.0)) / 4) / 2,
-              1e-12);
+  EXPECT_NEAR(targetAngle(kDefault, 410),
+              kLow + (kHigh - kLow) * (1 - (1 + std::sqrt(5.0)) / 4) / 2, 1e-12);
   EXPECT_DOUBLE_EQ(targetAngle(kDefault, 450), kHigh);
   EXPECT_DOUBLE_EQ(targetAngle(kDefault, 799), kHigh);
 }
@@ -32,11 +32,11 @@ TEST(Trajectory, RampsUpFromStep400Over50Steps) {
 TEST(Trajectory, LaterWindowsRampDownFromTheirStart) {
   EXPECT_DOUBLE_EQ(targetAngle(kDefault, 800), kHigh);  // u = 0
   EXPECT_NEAR(targetAngle(kDefault, 825), kMid, 1e-12);
-  EXPECT_NEAR(targetAngle(kDefault, 810), kHigh + (kLow - kHigh) * (1 - (1 + std::sqrt(5.0)) / 4) / 2,
-              1e-12);
+  EXPECT_NEAR(targetAngle(kDefault, 810),
+              kHigh + (kLow - kHigh) * (1 - (1 + std::sqrt(5.0)) / 4) / 2, 1e-12);
   EXPECT_DOUBLE_EQ(targetAngle(kDefault, 850), kLow);
   EXPECT_DOUBLE_EQ(targetAngle(kDefault, 10399), kHigh);  // last step of a run, k = 799
-  EXPECT_DOUBLE_EQ(targetAngle(kDefault, 9999), kLow);   // k = 399
+  EXPECT_DOUBLE_EQ(targetAngle(kDefault, 9999), kLow);    // k = 399
 }
 
 TEST(Trajectory, RampIsMonotone) {

@@ -354,9 +354,8 @@ class LiveFaultsTest : public QObject {
     const store::RunRow run = app.database()->runs(0).at(0);
     QCOMPARE(run.status, store::RunStatus::kDiverged);
     // the diverged step is the last one logged, and the reason names it and the value
-    QVERIFY2(run.statusReason.rfind("diverged at step " + std::to_string(run.stepsLogged - 1) +
-                                        " (",
-                                    0) == 0 &&
+    QVERIFY2(run.statusReason.rfind(
+                 "diverged at step " + std::to_string(run.stepsLogged - 1) + " (", 0) == 0 &&
                  run.statusReason.find("is not finite") != std::string::npos,
              run.statusReason.c_str());
     QVERIFY(run.stepsLogged > 0 && run.stepsLogged < 3000);

@@ -15,8 +15,8 @@
 
 #include "core/io/text_file.h"
 #include "core/store/consent_store.h"
-#include "core/store/study_database.h"
 #include "core/store/export_folder.h"
+#include "core/store/study_database.h"
 #include "core/study/live_parameters.h"
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/i18n/translations.h"

@@ -30,8 +30,9 @@ const QColor kGridColour = QColor(225, 225, 225);
 const QColor kAxisColour = QColor(120, 120, 120);
 
 // y ranges: EMG is in [0, 1]; rewards are about -1..+1.5 (r_MDP is +1 inside the band and
-// -|error| outside, presses are +1 / -0.5; DESIGN.md section 2), so the reward plot shows at
-// least [-1, 1] and grows in steps of 0.5 when the window holds more.
+// -|error| outside, presses are +1 / -0.5; docs/design.md section 3.5, Reward and human
+// feedback), so the reward plot shows at least [-1, 1] and grows in steps of 0.5 when the window
+// holds more.
 constexpr double kAngleMarginFraction = 0.05;
 constexpr double kEmgMargin = 0.05;
 constexpr double kRewardMin = -1.0;

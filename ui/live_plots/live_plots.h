@@ -32,11 +32,11 @@ class LivePlots : public QWidget {
   Q_OBJECT
 
  public:
-  /// One target window of 800 steps (DESIGN.md section 2).
+  /// One target window of 800 steps (docs/design.md section 3.1, Timing and the task).
   static constexpr int kDefaultWindowSteps = 800;
-  /// The MDP reward's threshold, rad (DESIGN.md section 2).
+  /// The MDP reward's threshold, rad (docs/design.md section 3.5, Reward and human feedback).
   static constexpr double kDefaultThresholdRad = 0.05;
-  /// The right elbow's range, rad (DESIGN.md section 2).
+  /// The right elbow's range, rad (docs/design.md section 3.1, Timing and the task).
   static constexpr double kDefaultAngleMinRad = 0.0349;
   static constexpr double kDefaultAngleMaxRad = 1.5446;
 

@@ -312,10 +312,9 @@ void MainWindow::onState(SessionState state) {
       break;
     case SessionState::kFailed:
       statusBar()->showMessage(
-          s.diverged
-              ? tr("Session stopped, the agent diverged: %1. Saved as diverged.")
-                    .arg(QString::fromStdString(s.error))
-              : tr("Session failed: %1").arg(QString::fromStdString(s.error)));
+          s.diverged ? tr("Session stopped, the agent diverged: %1. Saved as diverged.")
+                           .arg(QString::fromStdString(s.error))
+                     : tr("Session failed: %1").arg(QString::fromStdString(s.error)));
       break;
     case SessionState::kRunning:
       statusBar()->clearMessage();

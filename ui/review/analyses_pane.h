@@ -19,9 +19,9 @@ struct StudyAnalyses;
 
 /// The analyses of one study of the file: the paper's six figures in a grid and the statistics,
 /// in two tabs, with a study chooser. Each figure is a FigureCard: redrawn at its cell's size, and
-/// opened large or saved (PNG, PDF, SVG) from its menu. The analyses are computed elsewhere (ReviewLoader); until
-/// they arrive the pane says "Computing…", and the figures are drawn one per turn of the event
-/// loop, so that the window stays responsive.
+/// opened large or saved (PNG, PDF, SVG) from its menu. The analyses are computed elsewhere
+/// (ReviewLoader); until they arrive the pane says "Computing…", and the figures are drawn one per
+/// turn of the event loop, so that the window stays responsive.
 ///
 /// GUI thread only.
 class AnalysesPane : public QWidget {
