@@ -251,10 +251,6 @@
         <translation>Zielwinkel (rad)</translation>
     </message>
     <message>
-        <source>example run: %1 %2 (%3 presses)</source>
-        <translation>Beispieldurchgang: %1 %2 (%3 Eingaben)</translation>
-    </message>
-    <message>
         <source>%1, all %2 runs</source>
         <translation>%1, alle %2 Durchgänge</translation>
     </message>
@@ -298,6 +294,17 @@
         <source>MAE over the last %1 steps of a run</source>
         <translation>MAE über die letzten %1 Schritte eines Durchgangs</translation>
     </message>
+    <message numerus="yes">
+        <source>%n participants, a colour each</source>
+        <translation>
+            <numerusform>%n Teilnehmer, je eine Farbe</numerusform>
+            <numerusform>%n Teilnehmer, je eine Farbe</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>example: %1 %2, %3 presses</source>
+        <translation>Beispiel: %1 %2, %3 Eingaben</translation>
+    </message>
 </context>
 <context>
     <name>StudyLabels</name>
@@ -323,6 +330,45 @@
     <message>
         <source>&lt;h3&gt;Built with&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;Qt %1 (Widgets, Bluetooth, SQL): LGPL-3.0&lt;/li&gt;&lt;li&gt;QCustomPlot: GPL-3.0&lt;/li&gt;&lt;li&gt;Simbody: Apache-2.0&lt;/li&gt;&lt;li&gt;Eigen: MPL-2.0&lt;/li&gt;&lt;li&gt;Mesa OSMesa: MIT&lt;/li&gt;&lt;li&gt;SQLite: public domain&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Data&lt;/h3&gt;&lt;p&gt;The robot model&apos;s Nao V5 arm values come from the Nao V5 URDF (the ROS nao_description package).&lt;/p&gt;&lt;p&gt;The test suite ships four recordings from the myo-readings-dataset, copyright (c) 2021 Aljaž Frančič, under the MIT licence.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Erstellt mit&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;Qt %1 (Widgets, Bluetooth, SQL): LGPL-3.0&lt;/li&gt;&lt;li&gt;QCustomPlot: GPL-3.0&lt;/li&gt;&lt;li&gt;Simbody: Apache-2.0&lt;/li&gt;&lt;li&gt;Eigen: MPL-2.0&lt;/li&gt;&lt;li&gt;Mesa OSMesa: MIT&lt;/li&gt;&lt;li&gt;SQLite: gemeinfrei&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Daten&lt;/h3&gt;&lt;p&gt;Die Armwerte des Nao V5 im Robotermodell stammen aus dem URDF des Nao V5 (ROS-Paket nao_description).&lt;/p&gt;&lt;p&gt;Die Testsuite enthält vier Aufzeichnungen aus dem myo-readings-dataset, Copyright (c) 2021 Aljaž Frančič, unter der MIT-Lizenz.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::AnalysesPane</name>
+    <message>
+        <source>Study:</source>
+        <translation>Studie:</translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation>Abbildungen</translation>
+    </message>
+    <message>
+        <source>Statistics</source>
+        <translation>Statistik</translation>
+    </message>
+    <message>
+        <source>The file holds no study to analyse.</source>
+        <translation>Die Datei enthält keine auswertbare Studie.</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>Wird berechnet…</translation>
+    </message>
+    <message>
+        <source>Computing the analyses…</source>
+        <translation>Die Auswertungen werden berechnet…</translation>
+    </message>
+    <message>
+        <source>This study cannot be analysed: %1</source>
+        <translation>Diese Studie kann nicht ausgewertet werden: %1</translation>
+    </message>
+    <message>
+        <source>Cannot be analysed</source>
+        <translation>Nicht auswertbar</translation>
+    </message>
+    <message>
+        <source>Drawing…</source>
+        <translation>Wird gezeichnet…</translation>
     </message>
 </context>
 <context>
@@ -692,6 +738,49 @@
     <message>
         <source>Punish the robot (−). Shortcut: %1</source>
         <translation>Den Roboter bestrafen (−). Tastenkürzel: %1</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::FigureCard</name>
+    <message>
+        <source>Open large</source>
+        <translation>Vergrößert anzeigen</translation>
+    </message>
+    <message>
+        <source>Save as…</source>
+        <translation>Speichern unter…</translation>
+    </message>
+    <message>
+        <source>Figure actions</source>
+        <translation>Aktionen zur Abbildung</translation>
+    </message>
+    <message>
+        <source>Open the figure large or save it as PNG, PDF or SVG</source>
+        <translation>Abbildung vergrößert anzeigen oder als PNG, PDF oder SVG speichern</translation>
+    </message>
+    <message>
+        <source>There is no figure to save.</source>
+        <translation>Es gibt keine Abbildung zum Speichern.</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>PNG-Bild (*.png)</translation>
+    </message>
+    <message>
+        <source>PDF document (*.pdf)</source>
+        <translation>PDF-Dokument (*.pdf)</translation>
+    </message>
+    <message>
+        <source>SVG drawing (*.svg)</source>
+        <translation>SVG-Zeichnung (*.svg)</translation>
+    </message>
+    <message>
+        <source>Save figure</source>
+        <translation>Abbildung speichern</translation>
+    </message>
+    <message>
+        <source>Figure not saved</source>
+        <translation>Abbildung nicht gespeichert</translation>
     </message>
 </context>
 <context>
@@ -1228,6 +1317,49 @@
     </message>
 </context>
 <context>
+    <name>acrl::ui::ReplayPane</name>
+    <message>
+        <source>Play</source>
+        <translation>Abspielen</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Run %1 has no logged steps (%2).</source>
+        <translation>Durchgang %1 enthält keine aufgezeichneten Schritte (%2).</translation>
+    </message>
+    <message>
+        <source>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</source>
+        <translation>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Run %1, %2, %3 steps on the %8 arm. MAE over the last %9 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
+        <translation>Durchgang %1, %2, %3 Schritte (Arm: %8). MAE über die letzten %9 Schritte: %4 rad; EMG-Fehler %5; Feedback %6; Konvergenz: %7.</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>nie</translation>
+    </message>
+    <message>
+        <source>step %1</source>
+        <translation>Schritt %1</translation>
+    </message>
+    <message>
+        <source>unrecorded</source>
+        <translation>nicht erfasst</translation>
+    </message>
+    <message>
+        <source>step %1 / %2, %3 s</source>
+        <translation>Schritt %1 / %2, %3 s</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+</context>
+<context>
     <name>acrl::ui::ReviewWindow</name>
     <message>
         <source>Review</source>
@@ -1329,6 +1461,121 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
             <numerusform>Die Kennwerte von %n Durchgang werden berechnet…</numerusform>
             <numerusform>Die Kennwerte von %n Durchgängen werden berechnet…</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::RunBrowser</name>
+    <message>
+        <source>Run</source>
+        <translation>Durchgang</translation>
+    </message>
+    <message>
+        <source>Condition</source>
+        <translation>Bedingung</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <translation>Schritte</translation>
+    </message>
+    <message>
+        <source>MAE (rad)</source>
+        <translation>MAE (rad)</translation>
+    </message>
+    <message>
+        <source>EMG error</source>
+        <translation>EMG-Fehler</translation>
+    </message>
+    <message>
+        <source>Feedback</source>
+        <translation>Feedback</translation>
+    </message>
+    <message>
+        <source>Converged at</source>
+        <translation>Konvergiert bei Schritt</translation>
+    </message>
+    <message>
+        <source>Arm</source>
+        <translation>Arm</translation>
+    </message>
+    <message>
+        <source>The arm the run really ran: simbody (the simulated Nao) or kinematic (the ideal servo)</source>
+        <translation>Der Arm, mit dem der Durchgang tatsächlich lief: simbody (der simulierte Nao) oder kinematic (der ideale Servo)</translation>
+    </message>
+    <message>
+        <source>planned</source>
+        <translation>geplant</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>läuft</translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation>abgeschlossen</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>unterbrochen</translation>
+    </message>
+    <message>
+        <source>diverged</source>
+        <translation>divergiert</translation>
+    </message>
+    <message>
+        <source>the application ended during the run</source>
+        <translation>die Anwendung wurde während des Durchgangs beendet</translation>
+    </message>
+    <message>
+        <source>stopped by the experimenter at step %1</source>
+        <translation>von der Versuchsleitung bei Schritt %1 gestoppt</translation>
+    </message>
+    <message>
+        <source>Participant %1</source>
+        <translation>Teilnehmer %1</translation>
+    </message>
+    <message>
+        <source>Simulated runs</source>
+        <translation>Simulierte Durchgänge</translation>
+    </message>
+    <message>
+        <source>Sessions outside a study</source>
+        <translation>Sitzungen außerhalb einer Studie</translation>
+    </message>
+    <message>
+        <source>#%1 (part %2)</source>
+        <translation>#%1 (Teil %2)</translation>
+    </message>
+    <message>
+        <source>#%1</source>
+        <translation>#%1</translation>
+    </message>
+    <message>
+        <source> (practice)</source>
+        <translation> (Übung)</translation>
+    </message>
+    <message>
+        <source>This run did not finish; what was logged is shown.</source>
+        <translation>Dieser Durchgang wurde nicht abgeschlossen; angezeigt wird, was aufgezeichnet wurde.</translation>
+    </message>
+    <message>
+        <source>computing…</source>
+        <translation>wird berechnet…</translation>
+    </message>
+    <message>
+        <source>unreadable</source>
+        <translation>unlesbar</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>nie</translation>
     </message>
 </context>
 <context>
@@ -1791,203 +2038,6 @@ Notieren Sie niemals Namen, Initialen oder andere Angaben, die die Person identi
     <message>
         <source>Participant withdrawn</source>
         <translation>Teilnehmer zurückgetreten</translation>
-    </message>
-</context>
-<context>
-    <name>acrl::ui::RunBrowser</name>
-    <message>
-        <source>Run</source>
-        <translation>Durchgang</translation>
-    </message>
-    <message>
-        <source>Condition</source>
-        <translation>Bedingung</translation>
-    </message>
-    <message>
-        <source>Status</source>
-        <translation>Status</translation>
-    </message>
-    <message>
-        <source>Steps</source>
-        <translation>Schritte</translation>
-    </message>
-    <message>
-        <source>MAE (rad)</source>
-        <translation>MAE (rad)</translation>
-    </message>
-    <message>
-        <source>EMG error</source>
-        <translation>EMG-Fehler</translation>
-    </message>
-    <message>
-        <source>Feedback</source>
-        <translation>Feedback</translation>
-    </message>
-    <message>
-        <source>Converged at</source>
-        <translation>Konvergiert bei Schritt</translation>
-    </message>
-    <message>
-        <source>Arm</source>
-        <translation>Arm</translation>
-    </message>
-    <message>
-        <source>The arm the run really ran: simbody (the simulated Nao) or kinematic (the ideal servo)</source>
-        <translation>Der Arm, mit dem der Durchgang tatsächlich lief: simbody (der simulierte Nao) oder kinematic (der ideale Servo)</translation>
-    </message>
-    <message>
-        <source>planned</source>
-        <translation>geplant</translation>
-    </message>
-    <message>
-        <source>running</source>
-        <translation>läuft</translation>
-    </message>
-    <message>
-        <source>complete</source>
-        <translation>abgeschlossen</translation>
-    </message>
-    <message>
-        <source>aborted</source>
-        <translation>abgebrochen</translation>
-    </message>
-    <message>
-        <source>interrupted</source>
-        <translation>unterbrochen</translation>
-    </message>
-    <message>
-        <source>diverged</source>
-        <translation>divergiert</translation>
-    </message>
-    <message>
-        <source>the application ended during the run</source>
-        <translation>die Anwendung wurde während des Durchgangs beendet</translation>
-    </message>
-    <message>
-        <source>stopped by the experimenter at step %1</source>
-        <translation>von der Versuchsleitung bei Schritt %1 gestoppt</translation>
-    </message>
-    <message>
-        <source>Participant %1</source>
-        <translation>Teilnehmer %1</translation>
-    </message>
-    <message>
-        <source>Simulated runs</source>
-        <translation>Simulierte Durchgänge</translation>
-    </message>
-    <message>
-        <source>Sessions outside a study</source>
-        <translation>Sitzungen außerhalb einer Studie</translation>
-    </message>
-    <message>
-        <source>#%1 (part %2)</source>
-        <translation>#%1 (Teil %2)</translation>
-    </message>
-    <message>
-        <source>#%1</source>
-        <translation>#%1</translation>
-    </message>
-    <message>
-        <source> (practice)</source>
-        <translation> (Übung)</translation>
-    </message>
-    <message>
-        <source>This run did not finish; what was logged is shown.</source>
-        <translation>Dieser Durchgang wurde nicht abgeschlossen; angezeigt wird, was aufgezeichnet wurde.</translation>
-    </message>
-    <message>
-        <source>computing…</source>
-        <translation>wird berechnet…</translation>
-    </message>
-    <message>
-        <source>unreadable</source>
-        <translation>unlesbar</translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation>nie</translation>
-    </message>
-</context>
-<context>
-    <name>acrl::ui::ReplayPane</name>
-    <message>
-        <source>Play</source>
-        <translation>Abspielen</translation>
-    </message>
-    <message>
-        <source>%1×</source>
-        <translation>%1×</translation>
-    </message>
-    <message>
-        <source>Run %1 has no logged steps (%2).</source>
-        <translation>Durchgang %1 enthält keine aufgezeichneten Schritte (%2).</translation>
-    </message>
-    <message>
-        <source>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</source>
-        <translation>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</translation>
-    </message>
-    <message>
-        <source>Run %1, %2, %3 steps on the %8 arm. MAE over the last %9 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
-        <translation>Durchgang %1, %2, %3 Schritte (Arm: %8). MAE über die letzten %9 Schritte: %4 rad; EMG-Fehler %5; Feedback %6; Konvergenz: %7.</translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation>nie</translation>
-    </message>
-    <message>
-        <source>step %1</source>
-        <translation>Schritt %1</translation>
-    </message>
-    <message>
-        <source>unrecorded</source>
-        <translation>nicht erfasst</translation>
-    </message>
-    <message>
-        <source>step %1 / %2, %3 s</source>
-        <translation>Schritt %1 / %2, %3 s</translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation>Pause</translation>
-    </message>
-</context>
-<context>
-    <name>acrl::ui::AnalysesPane</name>
-    <message>
-        <source>Study:</source>
-        <translation>Studie:</translation>
-    </message>
-    <message>
-        <source>Figures</source>
-        <translation>Abbildungen</translation>
-    </message>
-    <message>
-        <source>Statistics</source>
-        <translation>Statistik</translation>
-    </message>
-    <message>
-        <source>The file holds no study to analyse.</source>
-        <translation>Die Datei enthält keine auswertbare Studie.</translation>
-    </message>
-    <message>
-        <source>Computing…</source>
-        <translation>Wird berechnet…</translation>
-    </message>
-    <message>
-        <source>Computing the analyses…</source>
-        <translation>Die Auswertungen werden berechnet…</translation>
-    </message>
-    <message>
-        <source>This study cannot be analysed: %1</source>
-        <translation>Diese Studie kann nicht ausgewertet werden: %1</translation>
-    </message>
-    <message>
-        <source>Cannot be analysed</source>
-        <translation>Nicht auswertbar</translation>
-    </message>
-    <message>
-        <source>Drawing…</source>
-        <translation>Wird gezeichnet…</translation>
     </message>
 </context>
 </TS>

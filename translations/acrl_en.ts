@@ -249,10 +249,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>example run: %1 %2 (%3 presses)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1, all %2 runs</source>
         <translation type="unfinished"></translation>
     </message>
@@ -296,6 +292,17 @@
         <source>MAE over the last %1 steps of a run</source>
         <translation type="unfinished"></translation>
     </message>
+    <message numerus="yes">
+        <source>%n participants, a colour each</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>example: %1 %2, %3 presses</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>StudyLabels</name>
@@ -320,6 +327,45 @@
     </message>
     <message>
         <source>&lt;h3&gt;Built with&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;Qt %1 (Widgets, Bluetooth, SQL): LGPL-3.0&lt;/li&gt;&lt;li&gt;QCustomPlot: GPL-3.0&lt;/li&gt;&lt;li&gt;Simbody: Apache-2.0&lt;/li&gt;&lt;li&gt;Eigen: MPL-2.0&lt;/li&gt;&lt;li&gt;Mesa OSMesa: MIT&lt;/li&gt;&lt;li&gt;SQLite: public domain&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Data&lt;/h3&gt;&lt;p&gt;The robot model&apos;s Nao V5 arm values come from the Nao V5 URDF (the ROS nao_description package).&lt;/p&gt;&lt;p&gt;The test suite ships four recordings from the myo-readings-dataset, copyright (c) 2021 Aljaž Frančič, under the MIT licence.&lt;/p&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::AnalysesPane</name>
+    <message>
+        <source>Study:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Statistics</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This study cannot be analysed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The file holds no study to analyse.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Computing the analyses…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot be analysed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drawing…</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -688,6 +734,49 @@
     </message>
     <message>
         <source>Punish the robot (−). Shortcut: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::FigureCard</name>
+    <message>
+        <source>Open large</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save as…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figure actions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open the figure large or save it as PNG, PDF or SVG</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no figure to save.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PDF document (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SVG drawing (*.svg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save figure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figure not saved</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1224,6 +1313,49 @@
     </message>
 </context>
 <context>
+    <name>acrl::ui::ReplayPane</name>
+    <message>
+        <source>Play</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run %1 has no logged steps (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run %1, %2, %3 steps on the %8 arm. MAE over the last %9 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unrecorded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1 / %2, %3 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>acrl::ui::ReviewWindow</name>
     <message>
         <source>Review</source>
@@ -1317,6 +1449,125 @@ The file may be damaged or not a study database.</source>
             <numerusform>Computing the metrics of %n run…</numerusform>
             <numerusform>Computing the metrics of %n runs…</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Analyses</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::RunBrowser</name>
+    <message>
+        <source>Run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Condition</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAE (rad)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EMG error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feedback</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Converged at</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The arm the run really ran: simbody (the simulated Nao) or kinematic (the ideal servo)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Participant %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sessions outside a study</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#%1 (part %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (practice)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This run did not finish; what was logged is shown.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unreadable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>planned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>diverged</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the application ended during the run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopped by the experimenter at step %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>computing…</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1765,147 +2016,6 @@ Never write a name, initials or anything that identifies the person.</source>
     </message>
     <message>
         <source>Participant withdrawn</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>acrl::ui::RunBrowser</name>
-    <message>
-        <source>Run</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Condition</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Status</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Steps</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>MAE (rad)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>EMG error</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Feedback</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Converged at</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Arm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The arm the run really ran: simbody (the simulated Nao) or kinematic (the ideal servo)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Participant %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Simulated runs</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Sessions outside a study</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>#%1 (part %2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>#%1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source> (practice)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>This run did not finish; what was logged is shown.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>unreadable</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>acrl::ui::ReplayPane</name>
-    <message>
-        <source>Play</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1×</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Run %1 has no logged steps (%2).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Run %1, %2, %3 steps on the %8 arm. MAE over the last %9 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>step %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>unrecorded</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>step %1 / %2, %3 s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>acrl::ui::AnalysesPane</name>
-    <message>
-        <source>Study:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Figures</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Statistics</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>This study cannot be analysed: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

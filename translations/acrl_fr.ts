@@ -251,10 +251,6 @@
         <translation>angle cible (rad)</translation>
     </message>
     <message>
-        <source>example run: %1 %2 (%3 presses)</source>
-        <translation>passation d&apos;exemple&#xa0;: %1 %2 (%3 appuis)</translation>
-    </message>
-    <message>
         <source>%1, all %2 runs</source>
         <translation>%1, ensemble des %2 passations</translation>
     </message>
@@ -298,6 +294,17 @@
         <source>MAE over the last %1 steps of a run</source>
         <translation>MAE sur les %1 derniers pas d’une passation</translation>
     </message>
+    <message numerus="yes">
+        <source>%n participants, a colour each</source>
+        <translation>
+            <numerusform>%n participant, une couleur chacun</numerusform>
+            <numerusform>%n participants, une couleur chacun</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>example: %1 %2, %3 presses</source>
+        <translation>exemple : %1 %2, %3 appuis</translation>
+    </message>
 </context>
 <context>
     <name>StudyLabels</name>
@@ -323,6 +330,45 @@
     <message>
         <source>&lt;h3&gt;Built with&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;Qt %1 (Widgets, Bluetooth, SQL): LGPL-3.0&lt;/li&gt;&lt;li&gt;QCustomPlot: GPL-3.0&lt;/li&gt;&lt;li&gt;Simbody: Apache-2.0&lt;/li&gt;&lt;li&gt;Eigen: MPL-2.0&lt;/li&gt;&lt;li&gt;Mesa OSMesa: MIT&lt;/li&gt;&lt;li&gt;SQLite: public domain&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Data&lt;/h3&gt;&lt;p&gt;The robot model&apos;s Nao V5 arm values come from the Nao V5 URDF (the ROS nao_description package).&lt;/p&gt;&lt;p&gt;The test suite ships four recordings from the myo-readings-dataset, copyright (c) 2021 Aljaž Frančič, under the MIT licence.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Réalisé avec&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;Qt %1 (Widgets, Bluetooth, SQL)&#xa0;: LGPL-3.0&lt;/li&gt;&lt;li&gt;QCustomPlot&#xa0;: GPL-3.0&lt;/li&gt;&lt;li&gt;Simbody&#xa0;: Apache-2.0&lt;/li&gt;&lt;li&gt;Eigen&#xa0;: MPL-2.0&lt;/li&gt;&lt;li&gt;Mesa OSMesa&#xa0;: MIT&lt;/li&gt;&lt;li&gt;SQLite&#xa0;: domaine public&lt;/li&gt;&lt;/ul&gt;&lt;h3&gt;Données&lt;/h3&gt;&lt;p&gt;Les valeurs du bras Nao V5 du modèle de robot proviennent de l&apos;URDF du Nao V5 (paquet ROS nao_description).&lt;/p&gt;&lt;p&gt;La suite de tests inclut quatre enregistrements du myo-readings-dataset, copyright (c) 2021 Aljaž Frančič, sous licence MIT.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::AnalysesPane</name>
+    <message>
+        <source>Study:</source>
+        <translation>Étude&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation>Figures</translation>
+    </message>
+    <message>
+        <source>Statistics</source>
+        <translation>Statistiques</translation>
+    </message>
+    <message>
+        <source>The file holds no study to analyse.</source>
+        <translation>Le fichier ne contient aucune étude à analyser.</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>Calcul…</translation>
+    </message>
+    <message>
+        <source>Computing the analyses…</source>
+        <translation>Calcul des analyses…</translation>
+    </message>
+    <message>
+        <source>This study cannot be analysed: %1</source>
+        <translation>Cette étude ne peut pas être analysée&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Cannot be analysed</source>
+        <translation>Analyse impossible</translation>
+    </message>
+    <message>
+        <source>Drawing…</source>
+        <translation>Tracé…</translation>
     </message>
 </context>
 <context>
@@ -692,6 +738,49 @@
     <message>
         <source>Punish the robot (−). Shortcut: %1</source>
         <translation>Punir le robot (−). Raccourci&#xa0;: %1</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::FigureCard</name>
+    <message>
+        <source>Open large</source>
+        <translation>Agrandir</translation>
+    </message>
+    <message>
+        <source>Save as…</source>
+        <translation>Enregistrer sous…</translation>
+    </message>
+    <message>
+        <source>Figure actions</source>
+        <translation>Actions sur la figure</translation>
+    </message>
+    <message>
+        <source>Open the figure large or save it as PNG, PDF or SVG</source>
+        <translation>Agrandir la figure ou l’enregistrer en PNG, PDF ou SVG</translation>
+    </message>
+    <message>
+        <source>There is no figure to save.</source>
+        <translation>Il n’y a aucune figure à enregistrer.</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>Image PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>PDF document (*.pdf)</source>
+        <translation>Document PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>SVG drawing (*.svg)</source>
+        <translation>Dessin SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>Save figure</source>
+        <translation>Enregistrer la figure</translation>
+    </message>
+    <message>
+        <source>Figure not saved</source>
+        <translation>Figure non enregistrée</translation>
     </message>
 </context>
 <context>
@@ -1228,6 +1317,49 @@
     </message>
 </context>
 <context>
+    <name>acrl::ui::ReplayPane</name>
+    <message>
+        <source>Play</source>
+        <translation>Lecture</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Run %1 has no logged steps (%2).</source>
+        <translation>La passation %1 ne contient aucun pas enregistré (%2).</translation>
+    </message>
+    <message>
+        <source>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</source>
+        <translation>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1&#xa0;: %2&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Run %1, %2, %3 steps on the %8 arm. MAE over the last %9 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
+        <translation>Passation %1, %2, %3 pas (bras&#xa0;: %8). MAE sur les %9 derniers pas&#xa0;: %4 rad&#xa0;; erreur EMG %5&#xa0;; rétroactions %6&#xa0;; convergence&#xa0;: %7.</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>jamais</translation>
+    </message>
+    <message>
+        <source>step %1</source>
+        <translation>pas %1</translation>
+    </message>
+    <message>
+        <source>unrecorded</source>
+        <translation>non enregistré</translation>
+    </message>
+    <message>
+        <source>step %1 / %2, %3 s</source>
+        <translation>pas %1 / %2, %3 s</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+</context>
+<context>
     <name>acrl::ui::ReviewWindow</name>
     <message>
         <source>Review</source>
@@ -1329,6 +1461,121 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
             <numerusform>Calcul des mesures de %n passation…</numerusform>
             <numerusform>Calcul des mesures de %n passations…</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::RunBrowser</name>
+    <message>
+        <source>Run</source>
+        <translation>Passation</translation>
+    </message>
+    <message>
+        <source>Condition</source>
+        <translation>Condition</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Statut</translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <translation>Pas</translation>
+    </message>
+    <message>
+        <source>MAE (rad)</source>
+        <translation>MAE (rad)</translation>
+    </message>
+    <message>
+        <source>EMG error</source>
+        <translation>Erreur EMG</translation>
+    </message>
+    <message>
+        <source>Feedback</source>
+        <translation>Rétroactions</translation>
+    </message>
+    <message>
+        <source>Converged at</source>
+        <translation>Convergence au pas</translation>
+    </message>
+    <message>
+        <source>Arm</source>
+        <translation>Bras</translation>
+    </message>
+    <message>
+        <source>The arm the run really ran: simbody (the simulated Nao) or kinematic (the ideal servo)</source>
+        <translation>Le bras réellement utilisé par la passation&#xa0;: simbody (le Nao simulé) ou kinematic (le servo idéal)</translation>
+    </message>
+    <message>
+        <source>planned</source>
+        <translation>planifiée</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>en cours</translation>
+    </message>
+    <message>
+        <source>complete</source>
+        <translation>terminée</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abandonnée</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>interrompue</translation>
+    </message>
+    <message>
+        <source>diverged</source>
+        <translation>divergente</translation>
+    </message>
+    <message>
+        <source>the application ended during the run</source>
+        <translation>l’application s’est arrêtée pendant la passation</translation>
+    </message>
+    <message>
+        <source>stopped by the experimenter at step %1</source>
+        <translation>arrêtée par l’expérimentateur au pas %1</translation>
+    </message>
+    <message>
+        <source>Participant %1</source>
+        <translation>Participant %1</translation>
+    </message>
+    <message>
+        <source>Simulated runs</source>
+        <translation>Passations simulées</translation>
+    </message>
+    <message>
+        <source>Sessions outside a study</source>
+        <translation>Sessions hors étude</translation>
+    </message>
+    <message>
+        <source>#%1 (part %2)</source>
+        <translation>#%1 (partie %2)</translation>
+    </message>
+    <message>
+        <source>#%1</source>
+        <translation>#%1</translation>
+    </message>
+    <message>
+        <source> (practice)</source>
+        <translation> (entraînement)</translation>
+    </message>
+    <message>
+        <source>This run did not finish; what was logged is shown.</source>
+        <translation>Cette passation ne s&apos;est pas terminée&#xa0;; les données enregistrées sont affichées.</translation>
+    </message>
+    <message>
+        <source>computing…</source>
+        <translation>calcul…</translation>
+    </message>
+    <message>
+        <source>unreadable</source>
+        <translation>illisible</translation>
+    </message>
+    <message>
+        <source>never</source>
+        <translation>jamais</translation>
     </message>
 </context>
 <context>
@@ -1791,203 +2038,6 @@ N&apos;écrivez jamais de nom, d&apos;initiales ni rien qui permette d&apos;iden
     <message>
         <source>Participant withdrawn</source>
         <translation>Participant retiré de l&apos;étude</translation>
-    </message>
-</context>
-<context>
-    <name>acrl::ui::RunBrowser</name>
-    <message>
-        <source>Run</source>
-        <translation>Passation</translation>
-    </message>
-    <message>
-        <source>Condition</source>
-        <translation>Condition</translation>
-    </message>
-    <message>
-        <source>Status</source>
-        <translation>Statut</translation>
-    </message>
-    <message>
-        <source>Steps</source>
-        <translation>Pas</translation>
-    </message>
-    <message>
-        <source>MAE (rad)</source>
-        <translation>MAE (rad)</translation>
-    </message>
-    <message>
-        <source>EMG error</source>
-        <translation>Erreur EMG</translation>
-    </message>
-    <message>
-        <source>Feedback</source>
-        <translation>Rétroactions</translation>
-    </message>
-    <message>
-        <source>Converged at</source>
-        <translation>Convergence au pas</translation>
-    </message>
-    <message>
-        <source>Arm</source>
-        <translation>Bras</translation>
-    </message>
-    <message>
-        <source>The arm the run really ran: simbody (the simulated Nao) or kinematic (the ideal servo)</source>
-        <translation>Le bras réellement utilisé par la passation&#xa0;: simbody (le Nao simulé) ou kinematic (le servo idéal)</translation>
-    </message>
-    <message>
-        <source>planned</source>
-        <translation>planifiée</translation>
-    </message>
-    <message>
-        <source>running</source>
-        <translation>en cours</translation>
-    </message>
-    <message>
-        <source>complete</source>
-        <translation>terminée</translation>
-    </message>
-    <message>
-        <source>aborted</source>
-        <translation>abandonnée</translation>
-    </message>
-    <message>
-        <source>interrupted</source>
-        <translation>interrompue</translation>
-    </message>
-    <message>
-        <source>diverged</source>
-        <translation>divergente</translation>
-    </message>
-    <message>
-        <source>the application ended during the run</source>
-        <translation>l’application s’est arrêtée pendant la passation</translation>
-    </message>
-    <message>
-        <source>stopped by the experimenter at step %1</source>
-        <translation>arrêtée par l’expérimentateur au pas %1</translation>
-    </message>
-    <message>
-        <source>Participant %1</source>
-        <translation>Participant %1</translation>
-    </message>
-    <message>
-        <source>Simulated runs</source>
-        <translation>Passations simulées</translation>
-    </message>
-    <message>
-        <source>Sessions outside a study</source>
-        <translation>Sessions hors étude</translation>
-    </message>
-    <message>
-        <source>#%1 (part %2)</source>
-        <translation>#%1 (partie %2)</translation>
-    </message>
-    <message>
-        <source>#%1</source>
-        <translation>#%1</translation>
-    </message>
-    <message>
-        <source> (practice)</source>
-        <translation> (entraînement)</translation>
-    </message>
-    <message>
-        <source>This run did not finish; what was logged is shown.</source>
-        <translation>Cette passation ne s&apos;est pas terminée&#xa0;; les données enregistrées sont affichées.</translation>
-    </message>
-    <message>
-        <source>computing…</source>
-        <translation>calcul…</translation>
-    </message>
-    <message>
-        <source>unreadable</source>
-        <translation>illisible</translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation>jamais</translation>
-    </message>
-</context>
-<context>
-    <name>acrl::ui::ReplayPane</name>
-    <message>
-        <source>Play</source>
-        <translation>Lecture</translation>
-    </message>
-    <message>
-        <source>%1×</source>
-        <translation>%1×</translation>
-    </message>
-    <message>
-        <source>Run %1 has no logged steps (%2).</source>
-        <translation>La passation %1 ne contient aucun pas enregistré (%2).</translation>
-    </message>
-    <message>
-        <source>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1: %2&lt;/b&gt;</source>
-        <translation>  &lt;b style=&apos;color:#b71c1c&apos;&gt;%1&#xa0;: %2&lt;/b&gt;</translation>
-    </message>
-    <message>
-        <source>Run %1, %2, %3 steps on the %8 arm. MAE over the last %9 steps %4 rad; EMG error %5; feedback %6; converged at %7.</source>
-        <translation>Passation %1, %2, %3 pas (bras&#xa0;: %8). MAE sur les %9 derniers pas&#xa0;: %4 rad&#xa0;; erreur EMG %5&#xa0;; rétroactions %6&#xa0;; convergence&#xa0;: %7.</translation>
-    </message>
-    <message>
-        <source>never</source>
-        <translation>jamais</translation>
-    </message>
-    <message>
-        <source>step %1</source>
-        <translation>pas %1</translation>
-    </message>
-    <message>
-        <source>unrecorded</source>
-        <translation>non enregistré</translation>
-    </message>
-    <message>
-        <source>step %1 / %2, %3 s</source>
-        <translation>pas %1 / %2, %3 s</translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation>Pause</translation>
-    </message>
-</context>
-<context>
-    <name>acrl::ui::AnalysesPane</name>
-    <message>
-        <source>Study:</source>
-        <translation>Étude&#xa0;:</translation>
-    </message>
-    <message>
-        <source>Figures</source>
-        <translation>Figures</translation>
-    </message>
-    <message>
-        <source>Statistics</source>
-        <translation>Statistiques</translation>
-    </message>
-    <message>
-        <source>The file holds no study to analyse.</source>
-        <translation>Le fichier ne contient aucune étude à analyser.</translation>
-    </message>
-    <message>
-        <source>Computing…</source>
-        <translation>Calcul…</translation>
-    </message>
-    <message>
-        <source>Computing the analyses…</source>
-        <translation>Calcul des analyses…</translation>
-    </message>
-    <message>
-        <source>This study cannot be analysed: %1</source>
-        <translation>Cette étude ne peut pas être analysée&#xa0;: %1</translation>
-    </message>
-    <message>
-        <source>Cannot be analysed</source>
-        <translation>Analyse impossible</translation>
-    </message>
-    <message>
-        <source>Drawing…</source>
-        <translation>Tracé…</translation>
     </message>
 </context>
 </TS>
