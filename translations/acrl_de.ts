@@ -1577,6 +1577,10 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
         <source>never</source>
         <translation>nie</translation>
     </message>
+    <message>
+        <source>counting…</source>
+        <translation>wird gezählt…</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::RunnerPage</name>

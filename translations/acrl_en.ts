@@ -1569,6 +1569,10 @@ The file may be damaged or not a study database.</source>
         <source>computing…</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>counting…</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::RunnerPage</name>

@@ -1577,6 +1577,10 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
         <source>never</source>
         <translation>jamais</translation>
     </message>
+    <message>
+        <source>counting…</source>
+        <translation>comptage…</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::RunnerPage</name>

@@ -364,8 +364,16 @@ void StudyDatabase::setRunMetrics(std::int64_t runId, const StoredMetrics& m) {
   s.run();
 }
 
-std::vector<RunRow> StudyDatabase::runs(std::int64_t studyId) const {
-  return selectRuns(studyId > 0 ? "r.study_id" : "", studyId);
+std::vector<RunRow> StudyDatabase::runs(std::int64_t studyId, StepCounts counts) const {
+  return selectRuns(studyId > 0 ? "r.study_id" : "", studyId, counts);
+}
+
+std::int64_t StudyDatabase::stepCount(std::int64_t runId) const {
+  Statement s(detail::database(m_connection), m_path,
+              "SELECT COUNT(*) FROM steps WHERE run_id = ?");
+  s.bind(QVariant::fromValue<qlonglong>(runId));
+  s.run();
+  return s.query().next() ? s.query().value(0).toLongLong() : 0;
 }
 
 RunRow StudyDatabase::run(std::int64_t runId) const {
@@ -408,7 +416,8 @@ RunRow runFrom(const detail::Row& r, const std::string& path) {
   row.startedUtc = r.text("started_utc");
   row.endedUtc = r.text("ended_utc");
   row.statusReason = r.text("status_reason");
-  row.stepsLogged = r.value("steps").toLongLong();
+  const QVariant steps = r.value("steps");
+  row.stepsLogged = steps.isNull() ? -1 : steps.toLongLong();
   row.participantCode = r.text("code");
   if (!r.value("mae_rad").isNull())
     row.metrics =
@@ -419,14 +428,17 @@ RunRow runFrom(const detail::Row& r, const std::string& path) {
 
 }  // namespace
 
-std::vector<RunRow> StudyDatabase::selectRuns(const char* column, std::int64_t value) const {
+std::vector<RunRow> StudyDatabase::selectRuns(const char* column, std::int64_t value,
+                                              StepCounts counts) const {
   const bool filtered = column[0] != '\0';
   // the steps are counted only for a run that ended without its count (live, interrupted, or
   // ended before schema 4): counting every run's steps takes half a second on a large study
   Statement s(detail::database(m_connection), m_path,
-              QString("SELECT r.*, COALESCE(r.steps_logged, (SELECT COUNT(*) FROM steps WHERE "
-                      "steps.run_id = r.id)) AS steps, p.code FROM runs r LEFT JOIN "
-                      "participants p ON p.id = r.participant_id ") +
+              QString(counts == StepCounts::kStored
+                          ? "SELECT r.*, r.steps_logged AS steps, "
+                          : "SELECT r.*, COALESCE(r.steps_logged, (SELECT COUNT(*) FROM steps "
+                            "WHERE steps.run_id = r.id)) AS steps, ") +
+                  "p.code FROM runs r LEFT JOIN participants p ON p.id = r.participant_id " +
                   (filtered ? QString("WHERE %1 = ? ").arg(column) : QString()) + "ORDER BY r.id");
   if (filtered) s.bind(QVariant::fromValue<qlonglong>(value));
   s.run();

@@ -86,8 +86,8 @@ struct RunRow {
   std::string startedUtc, endedUtc;
   RunStatus status = RunStatus::kPlanned;
   std::string statusReason;
-  std::int64_t stepsLogged = 0;
-  std::string participantCode;  ///< empty outside a study
+  std::int64_t stepsLogged = 0;  ///< -1: not counted (runs(studyId, StepCounts::kStored))
+  std::string participantCode;   ///< empty outside a study
   /// Stored when the run ended; none for a run still running, interrupted, ended by an older
   /// version of the application, or without steps: computeRunMetrics() gives them.
   std::optional<StoredMetrics> metrics;
@@ -206,7 +206,13 @@ class StudyDatabase {
   std::vector<std::string> withdrawParticipant(std::int64_t participantId);
 
   /// Every run, or a study's runs (planned ones included), in id order.
-  std::vector<RunRow> runs(std::int64_t studyId = 0) const;
+  /// kStored: a run whose step count was not stored when it ended (live, interrupted, or ended
+  /// before schema 4) gets stepsLogged -1 instead of a count, which reads all its steps.
+  enum class StepCounts { kCounted, kStored };
+  std::vector<RunRow> runs(std::int64_t studyId = 0,
+                           StepCounts counts = StepCounts::kCounted) const;
+  /// The number of steps logged for run `runId`.
+  std::int64_t stepCount(std::int64_t runId) const;
   /// A participant's runs (planned ones included), in id order.
   std::vector<RunRow> participantRuns(std::int64_t participantId) const {
     return selectRuns("r.participant_id", participantId);
@@ -225,7 +231,8 @@ class StudyDatabase {
   void migrate();
   int connectionSchemaVersion() const;
   // runs whose `column` equals `value`, or every run for an empty column
-  std::vector<RunRow> selectRuns(const char* column, std::int64_t value) const;
+  std::vector<RunRow> selectRuns(const char* column, std::int64_t value,
+                                 StepCounts counts = StepCounts::kCounted) const;
   void backUpBeforeMigrating(int version);
   void exec(const std::string& sql) const;
 

@@ -311,6 +311,24 @@ TEST_F(StudyDatabaseTest, ARunWithoutStepsOrLeftRunningHasNoMetrics) {
   EXPECT_EQ(db.run(left).metrics, db.computeRunMetrics(left));
 }
 
+// The review's run list reads only what was stored: a run that never ended has no stored count
+// (-1) until the background counts it (stepCount), an ended one has its own.
+TEST_F(StudyDatabaseTest, StoredStepCountsAreReadWithoutCountingTheOthers) {
+  StudyDatabase db(file("study.sqlite"));
+  const std::int64_t ended = db.createRun(someRun());
+  db.append(ended, knownSteps(), {}, {});
+  db.finishRun(ended, RunStatus::kComplete, "");
+  const std::int64_t left = db.createRun(someRun());
+  db.append(left, knownSteps(), {}, {});
+  db.markInterruptedRuns();
+  const std::vector<RunRow> stored = db.runs(0, StudyDatabase::StepCounts::kStored);
+  ASSERT_EQ(stored.size(), 2u);
+  EXPECT_EQ(stored[0].stepsLogged, 300);
+  EXPECT_EQ(stored[1].stepsLogged, -1);
+  EXPECT_EQ(db.stepCount(left), 300);
+  EXPECT_EQ(db.runs()[1].stepsLogged, 300);  // the default counts
+}
+
 // A file of schema 3 (as version 3 of the application wrote it): one complete run of
 // knownSteps(), with the parameters tail100().
 void makeSchema3File(const std::string& path) {

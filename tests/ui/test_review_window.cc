@@ -43,7 +43,8 @@ double lastValue(QCustomPlot* plot, const QString& name) {
   return std::nan("");
 }
 
-constexpr int kMaeColumn = 4;  // the run list's "MAE (rad)"
+constexpr int kStepsColumn = 3;  // the run list's "Steps"
+constexpr int kMaeColumn = 4;    // the run list's "MAE (rad)"
 
 QString maeOf(const std::vector<StepRecord>& steps) {
   return QString::number(computeMetrics(steps, Parameters()).mae, 'f', 4);
@@ -143,13 +144,17 @@ class ReviewWindowTest : public QObject {
     QTreeWidgetItem* complete = w.runBrowser()->itemOf(m_complete);
     QVERIFY(complete);
     QCOMPARE(complete->text(kMaeColumn), maeOf(m_steps));
-    // the interrupted run never ended: computed on a worker, delivered through the event loop
+    QCOMPARE(complete->text(kStepsColumn), QString::number(m_steps.size()));
+    // the interrupted run never ended, so neither its steps nor its metrics were stored: they are
+    // counted and computed on a worker, delivered through the event loop
     QTreeWidgetItem* interrupted = w.runBrowser()->itemOf(m_interrupted);
     QVERIFY(interrupted);
     QCOMPARE(w.metricsPending(), 1);
+    QCOMPARE(interrupted->text(kStepsColumn), QString("counting…"));
     QCOMPARE(interrupted->text(kMaeColumn), QString("computing…"));
     const std::vector<StepRecord> first500(m_steps.begin(), m_steps.begin() + 500);
     QTRY_COMPARE_WITH_TIMEOUT(interrupted->text(kMaeColumn), maeOf(first500), 10000);
+    QCOMPARE(interrupted->text(kStepsColumn), QString("500"));
     QCOMPARE(w.metricsPending(), 0);
     // kept in memory only: the review opened the file read-only
     store::StudyDatabase db(m_path.toStdString(), store::StudyDatabase::OpenFor::kReading);

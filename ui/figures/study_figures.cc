@@ -112,12 +112,15 @@ void StudyFigures::emgWindow(QCustomPlot& plot, const analysis::EmgWindow& data)
   style::styleAxis(rect->axis(QCPAxis::atLeft), tr("EMG (0–1), mean over the run's windows"));
   QCPLegend* legend = style::legendOf(plot);
   QVector<QCPGraph*> curves;
+  const bool manyCurves = data.curves.size() > 8;
   for (std::size_t i = 0; i < data.curves.size(); ++i) {
     const analysis::EmgCurve& c = data.curves[i];
     // simulated curves (no participant) take the palette by their place, so none share one
     const int index = c.participant >= 0 ? c.participant : static_cast<int>(i);
-    QCPGraph* g =
-        style::addLine(rect, QString::fromStdString(c.label), style::participantColour(index), 1.5);
+    // many curves: hairlines, which the raster engine draws several times faster than wider
+    // antialiased ones (100 participants: a frame, instead of a third of a second)
+    QCPGraph* g = style::addLine(rect, QString::fromStdString(c.label),
+                                 style::participantColour(index), manyCurves ? 1.0 : 1.5);
     g->setData(positions(c.emg.size()), toVector(c.emg), true);
     curves.push_back(g);
   }

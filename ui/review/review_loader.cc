@@ -73,17 +73,19 @@ void ReviewLoader::computeMetrics(const std::string& file, std::vector<std::int6
           for (const std::int64_t id : runIds) {
             if (*cancelled) return;
             try {
-              const std::optional<store::StoredMetrics> m = db.computeRunMetrics(id);
-              post(this, cancelled, [done, id, m] { done(id, m, {}); });
+              const std::int64_t steps = db.stepCount(id);
+              const std::optional<store::StoredMetrics> m =
+                  steps > 0 ? db.computeRunMetrics(id) : std::nullopt;
+              post(this, cancelled, [done, id, steps, m] { done(id, steps, m, {}); });
             } catch (const std::exception& e) {  // this run's steps cannot be read: the next
               const QString why = QString::fromStdString(e.what());
-              post(this, cancelled, [done, id, why] { done(id, std::nullopt, why); });
+              post(this, cancelled, [done, id, why] { done(id, -1, std::nullopt, why); });
             }
           }
         } catch (const std::exception& e) {
           const QString why = QString::fromStdString(e.what());
           for (const std::int64_t id : runIds)
-            post(this, cancelled, [done, id, why] { done(id, std::nullopt, why); });
+            post(this, cancelled, [done, id, why] { done(id, -1, std::nullopt, why); });
         }
       });
 }

@@ -47,9 +47,10 @@ class ReviewLoader : public QObject {
   Q_OBJECT
 
  public:
-  /// A run's metrics, or why they cannot be computed (`error` set).
-  using MetricsCallback = std::function<void(
-      std::int64_t runId, std::optional<store::StoredMetrics> metrics, const QString& error)>;
+  /// A run's step count and metrics, or why they cannot be computed (`error` set).
+  using MetricsCallback =
+      std::function<void(std::int64_t runId, std::int64_t steps,
+                         std::optional<store::StoredMetrics> metrics, const QString& error)>;
   /// A study's analyses, or (null) why they cannot be made.
   using AnalysesCallback =
       std::function<void(std::shared_ptr<const StudyAnalyses> analyses, const QString& error)>;

@@ -118,7 +118,8 @@ bool ReviewWindow::openDatabase(const QString& path) {
     // read-only: never a consent file or a new one, never migrated; a read-only medium will do
     m_db = std::make_unique<store::StudyDatabase>(path.toStdString(),
                                                   store::StudyDatabase::OpenFor::kReading);
-    m_runRows = m_db->runs();
+    // the counts a run stored when it ended: counting the others' steps is the background's
+    m_runRows = m_db->runs(0, store::StudyDatabase::StepCounts::kStored);
   } catch (const std::exception& e) {
     m_problems << tr("Cannot read %1: %2").arg(path, qs(e.what()));
     warn(this, tr("%1\n\nThe file may be damaged or not a study database.").arg(m_problems.back()));
@@ -156,24 +157,28 @@ void ReviewWindow::showRuns() {
 void ReviewWindow::computeMissingMetrics() {
   std::vector<std::int64_t> missing;
   for (const store::RunRow& r : m_runRows)
-    if (!r.metrics && r.stepsLogged > 0) missing.push_back(r.id);
+    if (!r.metrics && r.stepsLogged != 0) missing.push_back(r.id);  // -1: not yet counted
   m_metricsPending = static_cast<int>(missing.size());
   if (missing.empty()) return;
   // the worker reads the file this window's connection reads (an older file's migrated copy)
-  m_loader->computeMetrics(m_db->sqliteFile(), std::move(missing),
-                           [this](std::int64_t id, std::optional<store::StoredMetrics> m,
-                                  const QString& error) { metricsArrived(id, m, error); });
+  m_loader->computeMetrics(
+      m_db->sqliteFile(), std::move(missing),
+      [this](std::int64_t id, std::int64_t steps, std::optional<store::StoredMetrics> m,
+             const QString& error) { metricsArrived(id, steps, m, error); });
 }
 
-void ReviewWindow::metricsArrived(std::int64_t runId,
+void ReviewWindow::metricsArrived(std::int64_t runId, std::int64_t steps,
                                   const std::optional<store::StoredMetrics>& metrics,
                                   const QString& error) {
   --m_metricsPending;
-  m_browser->setMetrics(runId, metrics, error);
+  m_browser->setMetrics(runId, steps, metrics, error);
   if (!error.isEmpty()) m_problems << tr("Run %1: %2").arg(runId).arg(error);
   const auto run = std::find_if(m_runRows.begin(), m_runRows.end(),
                                 [&](const store::RunRow& r) { return r.id == runId; });
-  if (run != m_runRows.end()) run->metrics = metrics;
+  if (run != m_runRows.end()) {
+    run->metrics = metrics;
+    if (steps >= 0) run->stepsLogged = steps;
+  }
   // Written back only to a file opened for writing, so that the next opening reads them. The
   // review opens every file read-only, so here they are kept in memory, for this opening.
   if (metrics && !m_db->readOnly()) m_db->setRunMetrics(runId, *metrics);

@@ -87,8 +87,8 @@ class ReviewWindow : public QMainWindow {
   void buildMenu();
   void showRuns();
   void computeMissingMetrics();
-  void metricsArrived(std::int64_t runId, const std::optional<store::StoredMetrics>& metrics,
-                      const QString& error);
+  void metricsArrived(std::int64_t runId, std::int64_t steps,
+                      const std::optional<store::StoredMetrics>& metrics, const QString& error);
   void showStatus();
   void rememberRecent(const QString& path);
 

@@ -101,7 +101,7 @@ void RunBrowser::setRuns(const std::vector<store::RunRow>& runs) {
     item->setText(kStatus,
                   statusText(r.status) +
                       (r.statusReason.empty() ? QString() : ": " + reasonText(r.statusReason)));
-    item->setText(kSteps, QString::number(r.stepsLogged));
+    item->setText(kSteps, r.stepsLogged < 0 ? tr("counting…") : QString::number(r.stepsLogged));
     item->setText(kArm, qs(r.info.arm));
     if (store::endedEarly(r.status)) {
       for (int c = 0; c < m_tree->columnCount(); ++c) item->setForeground(c, QColor("#b71c1c"));
@@ -109,21 +109,24 @@ void RunBrowser::setRuns(const std::vector<store::RunRow>& runs) {
     }
     if (r.metrics)
       showMetrics(item, r.metrics, {});
-    else if (r.stepsLogged > 0)
+    else if (r.stepsLogged != 0)
       item->setText(kMae, tr("computing…"));
   }
   m_tree->header()->resizeSections(QHeaderView::ResizeToContents);
 }
 
-void RunBrowser::setMetrics(std::int64_t runId, const std::optional<store::StoredMetrics>& m,
-                            const QString& error) {
-  m_arrived.push_back({runId, m, error});
+void RunBrowser::setMetrics(std::int64_t runId, std::int64_t steps,
+                            const std::optional<store::StoredMetrics>& m, const QString& error) {
+  m_arrived.push_back({runId, steps, m, error});
   if (!m_showArrived.isActive()) m_showArrived.start();
 }
 
 void RunBrowser::showArrivedMetrics() {
   for (const Arrived& a : m_arrived)
-    if (QTreeWidgetItem* item = itemOf(a.runId)) showMetrics(item, a.metrics, a.error);
+    if (QTreeWidgetItem* item = itemOf(a.runId)) {
+      if (a.steps >= 0) item->setText(kSteps, QString::number(a.steps));
+      showMetrics(item, a.metrics, a.error);
+    }
   m_arrived.clear();
   m_tree->header()->resizeSections(QHeaderView::ResizeToContents);
 }

@@ -16,7 +16,8 @@ namespace ui {
 
 /// The review's run list: every participant's runs, the simulated ones and the sessions outside
 /// a study, with status (and reason), condition, steps, the run list's metrics and the arm.
-/// Runs whose metrics are not stored show "computing…" until setMetrics() brings them.
+/// Runs whose metrics (or step count) are not stored show "computing…" until setMetrics() brings
+/// them.
 ///
 /// GUI thread only.
 class RunBrowser : public QWidget {
@@ -29,8 +30,9 @@ class RunBrowser : public QWidget {
   void setRuns(const std::vector<store::RunRow>& runs);
   /// Shows run `runId`'s metrics, or `error` when they cannot be computed: with the others that
   /// arrive within a tenth of a second, so that a burst of them costs one relayout of the list.
-  void setMetrics(std::int64_t runId, const std::optional<store::StoredMetrics>& metrics,
-                  const QString& error = {});
+  /// `steps` -1: still unknown (the run's steps could not be read).
+  void setMetrics(std::int64_t runId, std::int64_t steps,
+                  const std::optional<store::StoredMetrics>& metrics, const QString& error = {});
   QTreeWidget* tree() const { return m_tree; }
   /// The run's row, or null.
   QTreeWidgetItem* itemOf(std::int64_t runId) const;
@@ -52,6 +54,7 @@ class RunBrowser : public QWidget {
 
   struct Arrived {
     std::int64_t runId;
+    std::int64_t steps;
     std::optional<store::StoredMetrics> metrics;
     QString error;
   };
