@@ -1581,6 +1581,10 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
         <source>counting…</source>
         <translation>wird gezählt…</translation>
     </message>
+    <message>
+        <source>diverged at step %1 (%2 is not finite)</source>
+        <translation>bei Schritt %1 divergiert (%2 ist nicht endlich)</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::RunnerPage</name>

@@ -1573,6 +1573,10 @@ The file may be damaged or not a study database.</source>
         <source>counting…</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>diverged at step %1 (%2 is not finite)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::RunnerPage</name>

@@ -1581,6 +1581,10 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
         <source>counting…</source>
         <translation>comptage…</translation>
     </message>
+    <message>
+        <source>diverged at step %1 (%2 is not finite)</source>
+        <translation>divergé au pas %1 (%2 n’est pas fini)</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::RunnerPage</name>

@@ -16,7 +16,7 @@ target_compile_definitions(test_main_window PRIVATE ACRL_SCREENSHOT_DIR="${CMAKE
 acrl_add_qt_test(test_translations acrl_ui_i18n acrl_ui_feedback_pad)
 acrl_add_qt_test(test_study_runner acrl_ui_study acrl_resources)
 target_compile_definitions(test_study_runner PRIVATE ACRL_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")
-acrl_add_qt_test(test_review_window acrl_ui_review)
+acrl_add_qt_test(test_review_window acrl_ui_review acrl_ui_i18n)
 target_include_directories(test_review_window PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_review_window PRIVATE ACRL_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")
 acrl_add_qt_test(test_studio_application acrl_ui_application acrl_resources)

@@ -13,6 +13,7 @@
 #include "tests/analysis/synthetic_study.h"
 #include "ui/arm_view/arm_view.h"
 #include "ui/figures/figure_layout.h"
+#include "ui/i18n/translations.h"
 #include "ui/live_plots/live_plots.h"
 #include "ui/review/analyses_pane.h"
 #include "ui/review/replay_pane.h"
@@ -269,6 +270,33 @@ class ReviewWindowTest : public QObject {
     QCOMPARE(f.readAll(), QByteArray("my notes\n"));
     QVERIFY(!w.openDatabase(m_dir.filePath("missing.sqlite")));
     QVERIFY(!QFile::exists(m_dir.filePath("missing.sqlite")));
+  }
+
+  // Last: it leaves the German translation installed. The statuses and the reasons the
+  // application writes (in English, in the file) are shown in the reviewer's language; an
+  // experimenter's own text stays as it is.
+  void statusesAndTheApplicationsReasonsAreShownInTheReviewersLanguage() {
+    QVERIFY(ui::installTranslations("de"));
+    QCOMPARE(ui::RunBrowser::statusText(store::RunStatus::kInterrupted), QString("unterbrochen"));
+    QCOMPARE(ui::RunBrowser::reasonText("the application ended during the run"),
+             QString("die Anwendung wurde während des Durchgangs beendet"));
+    QCOMPARE(ui::RunBrowser::reasonText("stopped by the experimenter at step 812"),
+             QString("von der Versuchsleitung bei Schritt 812 gestoppt"));
+    QVERIFY(ui::RunBrowser::reasonText("diverged at step 41 (v is not finite)").contains("41"));
+    QVERIFY(!ui::RunBrowser::reasonText("diverged at step 41 (v is not finite)").startsWith("div"));
+    QCOMPARE(ui::RunBrowser::reasonText("participant felt unwell"),
+             QString("participant felt unwell"));
+    ui::ReviewWindow w;
+    w.resize(1280, 720);
+    w.show();
+    QVERIFY(w.openDatabase(m_path));
+    QTreeWidgetItem* interrupted = w.runBrowser()->itemOf(m_interrupted);
+    QVERIFY(interrupted);
+    QCOMPARE(interrupted->text(2), QString("unterbrochen: die Anwendung wurde während des "
+                                           "Durchgangs beendet"));
+    QVERIFY(w.openRun(m_interrupted));
+    QTest::qWait(100);
+    QVERIFY(w.grab().save(QString(ACRL_SCREENSHOT_DIR) + "/review-runs-de.png"));
   }
 };
 

@@ -63,6 +63,10 @@ QString RunBrowser::reasonText(const std::string& reason) {
   static const QRegularExpression stopped("^stopped by the experimenter at step (\\d+)$");
   if (const auto m = stopped.match(r); m.hasMatch())
     return tr("stopped by the experimenter at step %1").arg(m.captured(1));
+  // core/study/run.cc, RunDivergence::text()
+  static const QRegularExpression diverged("^diverged at step (\\d+) \\((.+) is not finite\\)$");
+  if (const auto m = diverged.match(r); m.hasMatch())
+    return tr("diverged at step %1 (%2 is not finite)").arg(m.captured(1), m.captured(2));
   return r;
 }
 
