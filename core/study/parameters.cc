@@ -43,6 +43,8 @@ bool parseInto(T& target, const std::string& text) {
     for (const char c : text)
       if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return false;
     target = text;
+  } else if constexpr (std::is_same_v<T, Punishment>) {
+    return parsePunishment(text, target);
   } else if constexpr (std::is_same_v<T, std::vector<int>>) {
     std::vector<int> values;
     std::stringstream in(text);
@@ -74,6 +76,8 @@ std::string toText(const T& value) {
     return value ? "true" : "false";
   } else if constexpr (std::is_same_v<T, std::string>) {
     return value;
+  } else if constexpr (std::is_same_v<T, Punishment>) {
+    return punishmentName(value);
   } else if constexpr (std::is_same_v<T, std::vector<int>>) {
     std::string out;
     for (std::size_t i = 0; i < value.size(); ++i) out += (i ? "," : "") + std::to_string(value[i]);
@@ -91,6 +95,8 @@ JsonValue toJsonValue(const T& value) {
     return list;
   } else if constexpr (std::is_same_v<T, std::string> || std::is_same_v<T, bool>) {
     return JsonValue(value);
+  } else if constexpr (std::is_same_v<T, Punishment>) {
+    return JsonValue(std::string(punishmentName(value)));
   } else {
     return JsonValue(static_cast<double>(value));
   }
@@ -142,6 +148,9 @@ const std::vector<Field>& fields() {
       field("jointMaxRad", &Parameters::task, &MirrorTaskConfig::joint, &JointRange::maxRad),
       field("thresholdRad", &Parameters::task, &MirrorTaskConfig::reward,
             &RewardConfig::thresholdRad),
+      field("punishment", &Parameters::task, &MirrorTaskConfig::reward, &RewardConfig::punishment),
+      field("constantPunishment", &Parameters::task, &MirrorTaskConfig::reward,
+            &RewardConfig::constantPunishment),
       field("maxDisplacementRad", &Parameters::task, &MirrorTaskConfig::maxDisplacementRad),
       field("initialAngleRad", &Parameters::task, &MirrorTaskConfig::initialAngleRad),
       field("numTilings", &Parameters::tiles, &TileCoderConfig::numTilings),
@@ -351,6 +360,7 @@ std::vector<std::string> Parameters::validate() const {
   check(tr.lowRad >= j.minRad && tr.lowRad <= j.maxRad, "lowRad", "must lie in the joint range");
   check(tr.highRad >= j.minRad && tr.highRad <= j.maxRad, "highRad", "must lie in the joint range");
   check(task.reward.thresholdRad > 0, "thresholdRad", "must be > 0");
+  check(task.reward.constantPunishment > 0, "constantPunishment", "must be > 0");
   check(task.maxDisplacementRad > 0, "maxDisplacementRad", "must be > 0");
   check(tiles.numTilings > 0 && tiles.numTilings <= 1000, "numTilings", "must be in [1, 1000]");
   bool resolutionsOk = !tiles.resolutions.empty() && tiles.resolutions.size() <= 64;

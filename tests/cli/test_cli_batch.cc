@@ -95,6 +95,36 @@ double tailMae(const fs::path& file, std::size_t tail) {
   return sum / static_cast<double>(tail);
 }
 
+// Columns `a` and `b` of every row of a per-step CSV, by their header names.
+std::vector<std::pair<double, double>> twoColumns(const fs::path& file, const std::string& a,
+                                                  const std::string& b) {
+  std::istringstream in(readTextFile(file));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  {
+    std::istringstream header(line);
+    std::string name;
+    while (std::getline(header, name, ',')) names.push_back(name);
+  }
+  const auto index = [&](const std::string& n) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+  };
+  const std::size_t ia = index(a), ib = index(b);
+  std::vector<std::pair<double, double>> rows;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::vector<std::string> fields;
+    std::istringstream row(line);
+    std::string field;
+    while (std::getline(row, field, ',')) fields.push_back(field);
+    if (ia < fields.size() && ib < fields.size())
+      rows.emplace_back(std::strtod(fields[ia].c_str(), nullptr),
+                        std::strtod(fields[ib].c_str(), nullptr));
+  }
+  return rows;
+}
+
 // (condition, seed) of every record of a runs.csv
 std::multiset<std::pair<std::string, std::string>> runKeys(const fs::path& runsCsv) {
   std::istringstream in(readTextFile(runsCsv));
@@ -257,6 +287,34 @@ TEST_F(CliTest, TinyBatchSummaryMedianIsMeanOfTwoRecomputedRunMaes) {
     EXPECT_DOUBLE_EQ(json.at("conditions").at(code).at("mae").at("median").asNumber(), (a + b) / 2)
         << code;
   }
+}
+
+// The harder task variant end to end: outside the 0.05 rad band the MDP reward is
+// -constantPunishment at every error, where the paper's is -|error|.
+TEST_F(CliTest, ConstantPunishmentGivesTheSameRewardAtEveryErrorOutsideTheBand) {
+  ASSERT_EQ(cli(tinyBatch("paper")).code, 0);
+  const CliResult r =
+      cli(tinyBatch("constant", "--set punishment=constant --set constantPunishment=0.7"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const JsonValue json = parseJson(readTextFile(path("constant") / "summary.json"));
+  EXPECT_EQ(json.at("parameters").at("punishment").asString(), "constant");
+  int outside = 0;
+  for (const auto& [error, reward] :
+       twoColumns(path("constant") / "runs" / "simC-seed1.csv", "error_rad", "reward_mdp")) {
+    if (std::fabs(std::fabs(error) - 0.05) < 1e-4) continue;  // the CSV rounds the error
+    if (std::fabs(error) < 0.05) {
+      EXPECT_EQ(reward, 1.0);
+    } else {
+      EXPECT_EQ(reward, -0.7) << "error " << error;
+      ++outside;
+    }
+  }
+  EXPECT_GT(outside, 100);
+  for (const auto& [error, reward] :
+       twoColumns(path("paper") / "runs" / "simC-seed1.csv", "error_rad", "reward_mdp"))
+    if (std::fabs(error) >= 0.05 + 1e-4) {
+      EXPECT_NEAR(reward, -std::fabs(error), 1e-6);
+    }
 }
 
 TEST_F(CliTest, TinyBatchRunsTwoSeedsPerCondition) {

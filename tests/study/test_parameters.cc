@@ -122,6 +122,24 @@ TEST(Parameters, NamesWithControlCharactersAreRefused) {
   EXPECT_EQ(Parameters::fromKeyValue("arm=my arm (v2).json\n").arm, "my arm (v2).json");
 }
 
+// The harder task variant is a parameter like any other: set, recorded and read back.
+TEST(Parameters, PunishmentIsProportionalByDefaultAndReadsBackAsSet) {
+  Parameters p;
+  EXPECT_EQ(p.get("punishment"), "proportional");
+  EXPECT_EQ(p.get("constantPunishment"), "1");
+  p.set("punishment", "constant");
+  p.set("constantPunishment", "0.5");
+  EXPECT_EQ(p.task.reward.punishment, Punishment::kConstant);
+  EXPECT_EQ(p.task.reward.constantPunishment, 0.5);
+  EXPECT_EQ(Parameters::fromKeyValue(p.toKeyValue()), p);
+  EXPECT_EQ(Parameters::fromJson(parseJson(p.toJson().dump())), p);
+  EXPECT_EQ(p.toJson().at("punishment").asString(), "constant");
+  EXPECT_THROW(p.set("punishment", "harsh"), ParameterError);
+  p.set("constantPunishment", "0");
+  ASSERT_EQ(p.validate().size(), 1u);
+  EXPECT_EQ(p.validate()[0].rfind("constantPunishment:", 0), 0u);
+}
+
 TEST(Parameters, ValidateNamesEachProblem) {
   Parameters p;
   p.set("smear", "2");
