@@ -237,6 +237,7 @@ std::string summaryMarkdown(const StudyData& data, const std::vector<MeasureStat
     md += "\n";
   }
 
+  if (figures.empty()) return md;  // nothing written (the review window): no links to follow
   md += "## Files\n\n";
   for (const FigureFile& f : figures) {
     md += "- " + f.title + ":";

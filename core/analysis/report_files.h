@@ -36,7 +36,7 @@ std::string armsLine(const StudyData& data);
 
 /// summary.md: what was analysed (the arms included), n per condition, the excluded runs and
 /// why, the median/IQR table, the test results with p-values and effect sizes, and the figure
-/// files.
+/// files (with none, no "Files" section: the review shows the summary but writes nothing).
 std::string summaryMarkdown(const StudyData& data, const std::vector<MeasureStatistics>& statistics,
                             const std::vector<FigureFile>& figures);
 

@@ -17,15 +17,6 @@ namespace {
 
 constexpr int kFigures = 6;
 
-// The summary without its "Files" section: the review writes no files, so its links would lead
-// nowhere (acrl-cli report writes them).
-QString withoutFiles(const std::string& markdown) {
-  QString md = QString::fromStdString(markdown);
-  const int files = md.indexOf("\n## Files\n");
-  if (files >= 0) md.truncate(files + 1);
-  return md;
-}
-
 }  // namespace
 
 AnalysesPane::AnalysesPane(QWidget* parent)
@@ -109,7 +100,7 @@ void AnalysesPane::showError(const QString& why) {
 void AnalysesPane::present(std::shared_ptr<const StudyAnalyses> analyses) {
   clearFigures();
   m_analyses = std::move(analyses);
-  m_statistics->setMarkdown(withoutFiles(m_analyses->statisticsMarkdown));
+  m_statistics->setMarkdown(QString::fromStdString(m_analyses->statisticsMarkdown));
   m_state->setText(tr("Drawing…"));
   drawFigure(0);
 }
