@@ -69,18 +69,26 @@ void keepParticipantsWithRuns(StudyData& data, const std::vector<std::string>& e
   }
 }
 
-// Per-step CSV of a batch run: every column of stepRecordColumns(), as StepRecords.
-std::vector<StepRecord> readStepCsv(const std::filesystem::path& file) {
+// Per-step CSV of a batch run: every column of stepRecordColumns(), as StepRecords. A file
+// written before the presses were counted apart (no reward_count, punish_count, refused_count)
+// gets them from its summed press values and the run's button values.
+std::vector<StepRecord> readStepCsv(const std::filesystem::path& file,
+                                    const FeedbackConfig& buttons) {
   const std::string name = file.string();
   const CsvTable table = readCsvFile(name);
+  constexpr std::size_t kFirstCount = 17;  // reward_count: the columns from here on are newer
+  const auto has = [&table](const std::string& column) {
+    return std::find(table.header.begin(), table.header.end(), column) != table.header.end();
+  };
+  const bool countsApart = has(stepRecordColumns()[kFirstCount]);
+  const std::size_t columns = countsApart ? kStepRecordFields : kFirstCount;
   std::array<std::size_t, kStepRecordFields> col{};
-  for (std::size_t i = 0; i < kStepRecordFields; ++i)
-    col[i] = table.column(stepRecordColumns()[i], name);
+  for (std::size_t i = 0; i < columns; ++i) col[i] = table.column(stepRecordColumns()[i], name);
   std::vector<StepRecord> records;
   records.reserve(table.rows.size());
   std::array<double, kStepRecordFields> values{};
   for (std::size_t row = 0; row < table.rows.size(); ++row) {
-    for (std::size_t i = 0; i < kStepRecordFields; ++i) {
+    for (std::size_t i = 0; i < columns; ++i) {
       const auto v = parseDouble(table.rows[row][col[i]]);
       if (!v || !std::isfinite(*v))
         throw AnalysisError(name + " line " + std::to_string(table.lines[row]) + ": bad " +
@@ -88,7 +96,13 @@ std::vector<StepRecord> readStepCsv(const std::filesystem::path& file) {
       values[i] = *v;
     }
     records.push_back(stepRecordFromValues(values));
-    if (records.back().step < 0)
+    StepRecord& r = records.back();
+    if (!countsApart) {
+      r.rewardCount =
+          rewardsFromPressSum(r.presses, r.pressCount, buttons.rewardValue, buttons.punishValue);
+      r.punishCount = r.pressCount - r.rewardCount;
+    }
+    if (r.step < 0)
       throw AnalysisError(name + " line " + std::to_string(table.lines[row]) + ": negative step");
   }
   return records;
@@ -193,7 +207,7 @@ StudyData loadBatchFolder(const std::filesystem::path& dir, const LoadProgress& 
       run.seed = row.seed;
       run.arm = params.arm;
       run.source = row.file;
-      const std::vector<StepRecord> records = readStepCsv(dir / row.file);
+      const std::vector<StepRecord> records = readStepCsv(dir / row.file, params.feedback);
       if (records.empty()) {
         exclude("no steps in " + row.file);
         continue;

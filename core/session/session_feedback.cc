@@ -1,10 +1,17 @@
 #include "core/session/session_feedback.h"
 
+#include <cmath>
+
 namespace acrl {
 
 SessionFeedback::SessionFeedback(PressQueue& live, bool countLive,
-                                 std::unique_ptr<FeedbackSource> simulated, double stepS)
-    : m_live(live), m_countLive(countLive), m_simulated(std::move(simulated)), m_stepS(stepS) {
+                                 std::unique_ptr<FeedbackSource> simulated, double stepS,
+                                 const FeedbackConfig& buttons)
+    : m_live(live),
+      m_countLive(countLive),
+      m_simulated(std::move(simulated)),
+      m_stepS(stepS),
+      m_buttons(buttons) {
   m_applied.reserve(64);
   m_dropped.reserve(64);
 }
@@ -23,9 +30,13 @@ Presses SessionFeedback::presses(std::int64_t step, const TrainerView& view) {
     m_live.take(step, m_dropped);
     return sum;
   }
-  const Presses human = m_live.take(step, m_applied);
-  sum.value += human.value;
-  sum.count += human.count;
+  const std::size_t first = m_applied.size();
+  m_live.take(step, m_applied);
+  for (std::size_t i = first; i < m_applied.size(); ++i) {
+    const double v = m_applied[i].value;
+    // the button whose value this is (the nearer one, should a value ever be off by rounding)
+    sum.add(std::abs(v - m_buttons.rewardValue) <= std::abs(v - m_buttons.punishValue), v);
+  }
   return sum;
 }
 

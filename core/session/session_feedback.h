@@ -5,6 +5,7 @@
 
 #include "core/session/press_queue.h"
 #include "core/signals/feedback_source.h"
+#include "core/signals/feedback_trace.h"
 
 namespace acrl {
 
@@ -16,8 +17,9 @@ class SessionFeedback final : public FeedbackSource {
   /// `simulated` may be null (no simulated trainer). With `countLive` false the condition has
   /// no human feedback: presses pushed anyway are taken and dropped each step, so none can leak
   /// into a later step or condition.
+  /// `buttons` tells a REWARD press from a PUNISH one by its value.
   SessionFeedback(PressQueue& live, bool countLive, std::unique_ptr<FeedbackSource> simulated,
-                  double stepS);
+                  double stepS, const FeedbackConfig& buttons);
 
   Presses presses(std::int64_t step, const TrainerView& view) override;
   std::string name() const override;
@@ -30,6 +32,7 @@ class SessionFeedback final : public FeedbackSource {
   bool m_countLive;
   std::unique_ptr<FeedbackSource> m_simulated;
   double m_stepS;
+  FeedbackConfig m_buttons;
   std::vector<PressEvent> m_applied;
   std::vector<PressEvent> m_dropped;
 };

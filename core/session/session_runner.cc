@@ -49,7 +49,7 @@ SessionRunner::SessionRunner(const Parameters& params, const Condition& conditio
                                                  params.task.reward.thresholdRad, seed);
   // in sim(C+F) the person at the screen may click along with the simulated trainer
   m_feedback = std::make_unique<SessionFeedback>(presses, m_takesFeedback, std::move(trainer),
-                                                 params.stepMs / 1000.0);
+                                                 params.stepMs / 1000.0, params.feedback);
   m_arm = makeArm(params);
   m_run = std::make_unique<Run>(m_params, *m_arm, *m_control, *m_feedback, seed);
   m_deviationMs.resize(static_cast<std::size_t>(params.steps));

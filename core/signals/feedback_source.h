@@ -5,10 +5,23 @@
 
 namespace acrl {
 
-/// The presses that count on one step: their summed value and how many there were.
+/// The presses that count on one step: their summed value, how many there were, and how many
+/// of those were REWARD and PUNISH (count = rewards + punishments). A feedback budget
+/// (Parameters::feedbackBudget) refuses presses beyond it: those are counted in `refused` and
+/// in nothing else.
 struct Presses {
   double value = 0.0;
   int count = 0;
+  int rewards = 0;
+  int punishments = 0;
+  int refused = 0;
+
+  /// Adds one press of `pressValue`, a REWARD if `reward`.
+  void add(bool reward, double pressValue) {
+    value += pressValue;
+    ++count;
+    ++(reward ? rewards : punishments);
+  }
 };
 
 /// What a trainer can see of the step just taken.

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+
 namespace acrl {
 
 /// Values of the two feedback buttons and the smear of the human reward (docs/design.md
@@ -10,6 +12,9 @@ struct FeedbackConfig {
   /// h_t = presses_t + smear·h_{t-1}. The lab's 2011 code decayed by (1 - 0.01) per step,
   /// which is smear = 0.99 here.
   double smear = 0.01;
+  /// The most presses a run counts (the paper's future work: a feedback budget); presses beyond
+  /// it are refused and logged as refused. 0: unlimited.
+  std::int64_t budget = 0;
 };
 
 /// The smeared human reward h_t, carrying presses forward in time.

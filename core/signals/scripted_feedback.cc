@@ -14,8 +14,8 @@ Presses ScriptedFeedback::presses(std::int64_t step, const TrainerView&) {
   Presses out;
   while (m_next < m_presses.size() && m_presses[m_next].step < step) ++m_next;  // skipped steps
   while (m_next < m_presses.size() && m_presses[m_next].step == step) {
-    out.value += m_presses[m_next].reward ? m_config.rewardValue : m_config.punishValue;
-    ++out.count;
+    const bool reward = m_presses[m_next].reward;
+    out.add(reward, reward ? m_config.rewardValue : m_config.punishValue);
     ++m_next;
   }
   return out;

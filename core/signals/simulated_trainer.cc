@@ -19,7 +19,9 @@ Presses SimulatedTrainer::presses(std::int64_t, const TrainerView& view) {
   const bool correct = m_rng.bernoulli(m_trainer.pCorrect);
   if (!give) return {};
   const bool reward = deserved(view) == correct;
-  return {reward ? m_feedback.rewardValue : m_feedback.punishValue, 1};
+  Presses out;
+  out.add(reward, reward ? m_feedback.rewardValue : m_feedback.punishValue);
+  return out;
 }
 
 }  // namespace acrl

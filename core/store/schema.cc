@@ -62,6 +62,17 @@ const char* const kRunsColumnsV2 =
     " parameters_version, software_version, arm, emg_source, feedback_source, device_firmware,"
     " device_battery_percent, steps_planned, started_utc, ended_utc, status, status_reason";
 
+// The number of REWARD presses among a steps row's press_count, for rows written before
+// version 5 kept them apart: every press was worth the run's rewardValue or punishValue
+// (rewardsFromPressSum() in core/study/step_record). `steps` and `runs` name the two tables.
+std::string rewardsFromPressSum(const std::string& steps, const std::string& runs) {
+  const std::string rv = "COALESCE(json_extract(" + runs + ".parameters, '$.rewardValue'), 1.0)";
+  const std::string pv = "COALESCE(json_extract(" + runs + ".parameters, '$.punishValue'), -0.5)";
+  return "CASE WHEN " + steps + ".press_count <= 0 OR " + rv + " = " + pv +
+         " THEN 0 ELSE MAX(0, MIN(" + steps + ".press_count, CAST(ROUND((" + steps + ".presses - " +
+         steps + ".press_count * " + pv + ") / (" + rv + " - " + pv + ")) AS INTEGER))) END";
+}
+
 }  // namespace
 
 const std::vector<Migration>& migrations() {
@@ -174,6 +185,17 @@ const std::vector<Migration>& migrations() {
            "ALTER TABLE runs ADD COLUMN feedback_count INTEGER",
            "ALTER TABLE runs ADD COLUMN convergence_step INTEGER",  // -1: never settled
        }},
+      {5,
+       {
+           // Each step's presses apart: REWARD, PUNISH, and refused (the feedback budget was
+           // spent). The steps of earlier versions get theirs from the summed press values.
+           "ALTER TABLE steps ADD COLUMN reward_count INTEGER NOT NULL DEFAULT 0",
+           "ALTER TABLE steps ADD COLUMN punish_count INTEGER NOT NULL DEFAULT 0",
+           "ALTER TABLE steps ADD COLUMN refused_count INTEGER NOT NULL DEFAULT 0",
+           "UPDATE steps SET reward_count = (SELECT " + rewardsFromPressSum("steps", "runs") +
+               " FROM runs WHERE runs.id = steps.run_id) WHERE press_count > 0",
+           "UPDATE steps SET punish_count = press_count - reward_count WHERE press_count > 0",
+       }},
   };
   return all;
 }
@@ -181,12 +203,22 @@ const std::vector<Migration>& migrations() {
 int latestSchemaVersion() { return migrations().back().version; }
 
 std::vector<std::string> readInPlaceAsLatest(int version) {
-  if (version != 3 || latestSchemaVersion() != 4) return {};
+  if (version < 3 || version >= latestSchemaVersion() || latestSchemaVersion() != 5) return {};
+  // TEMP views shadow main's tables for every unqualified name on the connection
+  std::vector<std::string> views;
   // version 4 added the run list's measures, NULL in the runs of version 3 (computed by the
-  // review); a TEMP view shadows main.runs for every unqualified name on the connection
-  return {
-      "CREATE TEMP VIEW runs AS SELECT *, NULL AS steps_logged, NULL AS mae_rad, NULL AS "
-      "emg_error, NULL AS feedback_count, NULL AS convergence_step FROM main.runs"};
+  // review)
+  if (version < 4)
+    views.push_back(
+        "CREATE TEMP VIEW runs AS SELECT *, NULL AS steps_logged, NULL AS mae_rad, NULL AS "
+        "emg_error, NULL AS feedback_count, NULL AS convergence_step FROM main.runs");
+  // version 5 counts REWARD and PUNISH presses apart: derived from the summed values
+  const std::string rewards = rewardsFromPressSum("s", "r");
+  views.push_back("CREATE TEMP VIEW steps AS SELECT s.*, " + rewards + " AS reward_count, " +
+                  "s.press_count - " + rewards +
+                  " AS punish_count, 0 AS refused_count FROM main.steps s JOIN main.runs r ON "
+                  "r.id = s.run_id");
+  return views;
 }
 
 const std::set<std::string>& studyTables() {

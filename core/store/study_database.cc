@@ -269,8 +269,8 @@ void StudyDatabase::append(std::int64_t runId, const std::vector<StepRecord>& st
     const auto values = stepRecordValues(r);
     for (std::size_t i = 0; i < values.size(); ++i) {
       const std::string& column = stepRecordColumns()[i];
-      const bool whole = column == "step" || column == "press_count" || column == "emg_stale";
-      s.bind(whole ? integer(static_cast<std::int64_t>(values[i])) : QVariant(values[i]));
+      s.bind(isIntegerStepColumn(column) ? integer(static_cast<std::int64_t>(values[i]))
+                                         : QVariant(values[i]));
     }
   });
   insertEach(db, m_path, runId,

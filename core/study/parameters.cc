@@ -45,6 +45,18 @@ bool parseInto(T& target, const std::string& text) {
     target = text;
   } else if constexpr (std::is_same_v<T, Punishment>) {
     return parsePunishment(text, target);
+  } else if constexpr (std::is_same_v<T, TrajectoryKind>) {
+    return parseTrajectoryKind(text, target);
+  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+    std::vector<double> values;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+      const auto v = parseDouble(item);
+      if (!v) return false;
+      values.push_back(*v);
+    }
+    target = values;
   } else if constexpr (std::is_same_v<T, std::vector<int>>) {
     std::vector<int> values;
     std::stringstream in(text);
@@ -78,6 +90,12 @@ std::string toText(const T& value) {
     return value;
   } else if constexpr (std::is_same_v<T, Punishment>) {
     return punishmentName(value);
+  } else if constexpr (std::is_same_v<T, TrajectoryKind>) {
+    return trajectoryKindName(value);
+  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+    std::string out;
+    for (std::size_t i = 0; i < value.size(); ++i) out += (i ? "," : "") + formatDouble(value[i]);
+    return out;
   } else if constexpr (std::is_same_v<T, std::vector<int>>) {
     std::string out;
     for (std::size_t i = 0; i < value.size(); ++i) out += (i ? "," : "") + std::to_string(value[i]);
@@ -89,14 +107,16 @@ std::string toText(const T& value) {
 
 template <typename T>
 JsonValue toJsonValue(const T& value) {
-  if constexpr (std::is_same_v<T, std::vector<int>>) {
+  if constexpr (std::is_same_v<T, std::vector<int>> || std::is_same_v<T, std::vector<double>>) {
     JsonValue list = JsonValue::array();
-    for (int v : value) list.push(v);
+    for (auto v : value) list.push(v);
     return list;
   } else if constexpr (std::is_same_v<T, std::string> || std::is_same_v<T, bool>) {
     return JsonValue(value);
   } else if constexpr (std::is_same_v<T, Punishment>) {
     return JsonValue(std::string(punishmentName(value)));
+  } else if constexpr (std::is_same_v<T, TrajectoryKind>) {
+    return JsonValue(std::string(trajectoryKindName(value)));
   } else {
     return JsonValue(static_cast<double>(value));
   }
@@ -144,6 +164,10 @@ const std::vector<Field>& fields() {
             &TrajectoryConfig::highRad),
       field("rampSteps", &Parameters::task, &MirrorTaskConfig::trajectory,
             &TrajectoryConfig::rampSteps),
+      field("trajectory", &Parameters::task, &MirrorTaskConfig::trajectory,
+            &TrajectoryConfig::kind),
+      field("setPoints", &Parameters::task, &MirrorTaskConfig::trajectory,
+            &TrajectoryConfig::setPoints),
       field("jointMinRad", &Parameters::task, &MirrorTaskConfig::joint, &JointRange::minRad),
       field("jointMaxRad", &Parameters::task, &MirrorTaskConfig::joint, &JointRange::maxRad),
       field("thresholdRad", &Parameters::task, &MirrorTaskConfig::reward,
@@ -170,8 +194,13 @@ const std::vector<Field>& fields() {
       field("rewardValue", &Parameters::feedback, &FeedbackConfig::rewardValue),
       field("punishValue", &Parameters::feedback, &FeedbackConfig::punishValue),
       field("smear", &Parameters::feedback, &FeedbackConfig::smear),
+      field("feedbackBudget", &Parameters::feedback, &FeedbackConfig::budget),
       field("trainerPGive", &Parameters::trainer, &TrainerConfig::pGive),
       field("trainerPCorrect", &Parameters::trainer, &TrainerConfig::pCorrect),
+      field("showTarget", &Parameters::display, &DisplayConfig::showTarget),
+      field("showBand", &Parameters::display, &DisplayConfig::showBand),
+      field("showIntent", &Parameters::display, &DisplayConfig::showIntent),
+      field("showPlots", &Parameters::display, &DisplayConfig::showPlots),
   };
   return table;
 }
@@ -357,6 +386,10 @@ std::vector<std::string> Parameters::validate() const {
   check(tr.rampSteps >= 0 && tr.rampSteps <= tr.windowSteps / 2, "rampSteps",
         "must be in [0, windowSteps/2]");
   check(j.minRad < j.maxRad, "jointMinRad", "must be below jointMaxRad");
+  bool setPointsOk = !tr.setPoints.empty() && tr.setPoints.size() <= 1000;
+  for (double v : tr.setPoints)
+    setPointsOk = setPointsOk && std::isfinite(v) && v >= j.minRad && v <= j.maxRad;
+  check(setPointsOk, "setPoints", "must be 1 to 1000 finite angles in the joint range");
   check(tr.lowRad >= j.minRad && tr.lowRad <= j.maxRad, "lowRad", "must lie in the joint range");
   check(tr.highRad >= j.minRad && tr.highRad <= j.maxRad, "highRad", "must lie in the joint range");
   check(task.reward.thresholdRad > 0, "thresholdRad", "must be > 0");
@@ -387,6 +420,9 @@ std::vector<std::string> Parameters::validate() const {
   check(emg.noiseSd >= 0, "emgNoiseSd", "must be >= 0");
   check(emg.delaySteps >= 0, "emgDelaySteps", "must be >= 0");
   check(feedback.smear >= 0 && feedback.smear <= 1, "smear", "must be in [0, 1]");
+  check(feedback.budget >= 0, "feedbackBudget", "must be >= 0 (0: unlimited)");
+  check(feedback.rewardValue != feedback.punishValue, "punishValue",
+        "must differ from rewardValue, so that a press tells which button it was");
   check(trainer.pGive >= 0 && trainer.pGive <= 1, "trainerPGive", "must be in [0, 1]");
   check(trainer.pCorrect >= 0 && trainer.pCorrect <= 1, "trainerPCorrect", "must be in [0, 1]");
   return errors;

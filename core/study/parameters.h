@@ -12,6 +12,7 @@
 #include "core/signals/feedback_trace.h"
 #include "core/signals/simulated_emg.h"
 #include "core/signals/simulated_trainer.h"
+#include "core/study/display_config.h"
 #include "core/task/mirror_task.h"
 
 namespace acrl {
@@ -32,6 +33,7 @@ struct Parameters {
   SimulatedEmgConfig emg;
   FeedbackConfig feedback;
   TrainerConfig trainer;
+  DisplayConfig display;  ///< what the participant's window shows
 
   /// Sets one parameter from text, by its key (see keys()). Throws ParameterError for an unknown
   /// key or a value that does not parse; range checks are validate()'s job.

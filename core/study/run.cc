@@ -51,6 +51,24 @@ Run::Run(const Parameters& params, Arm& arm, ControlSource& control, FeedbackSou
   m_tiles.activeFeatures(m_emg, m_task.normalisedLearnerAngle(), m_x.data());
 }
 
+Presses Run::withinBudget(Presses presses) {
+  const FeedbackConfig& f = m_params.feedback;
+  if (f.budget > 0 && m_pressesCounted + presses.count > f.budget) {
+    // the presses beyond the budget are refused: the step counts the rewards first, then the
+    // punishments, up to what is left
+    const auto left = static_cast<int>(f.budget - m_pressesCounted);
+    const int rewards = std::min(presses.rewards, left);
+    const int punishments = std::min(presses.punishments, left - rewards);
+    presses.refused += presses.count - rewards - punishments;
+    presses.rewards = rewards;
+    presses.punishments = punishments;
+    presses.count = rewards + punishments;
+    presses.value = rewards * f.rewardValue + punishments * f.punishValue;
+  }
+  m_pressesCounted += presses.count;
+  return presses;
+}
+
 StepRecord Run::step() {
   if (done()) throw std::logic_error("Run::step() after the last step");
   const std::int64_t t = m_step;
@@ -63,7 +81,7 @@ StepRecord Run::step() {
 
   // reward: r = r_MDP + h_t, h_t = presses_t + smear·h_{t-1}
   const double absError = std::abs(out.errorRad);
-  const Presses presses = m_feedback.presses(t, {absError, m_previousAbsError});
+  const Presses presses = withinBudget(m_feedback.presses(t, {absError, m_previousAbsError}));
   const double h = m_trace.update(presses.value);
   const double r = out.rewardMdp + h;
 
@@ -86,6 +104,9 @@ StepRecord Run::step() {
   rec.rewardMdp = out.rewardMdp;
   rec.presses = presses.value;
   rec.pressCount = presses.count;
+  rec.rewardCount = presses.rewards;
+  rec.punishCount = presses.punishments;
+  rec.refusedCount = presses.refused;
   rec.rewardHuman = h;
   rec.rewardTotal = r;
   rec.delta = delta;

@@ -69,8 +69,13 @@ class Run {
 
   const ActorCritic& agent() const { return m_agent; }
   const Parameters& parameters() const { return m_params; }
+  /// Presses counted so far; with a feedback budget, at most feedback.budget.
+  std::int64_t pressesCounted() const { return m_pressesCounted; }
 
  private:
+  // `presses` with those beyond the feedback budget moved to `refused`
+  Presses withinBudget(Presses presses);
+
   Parameters m_params;
   Arm& m_arm;
   ControlSource& m_control;
@@ -82,6 +87,7 @@ class Run {
   Rng m_rng;
 
   std::int64_t m_step = 0;
+  std::int64_t m_pressesCounted = 0;
   RunDivergence m_divergence;
   double m_emg = 0.0;  // control signal of the current state s_t
   double m_previousAbsError = 0.0;

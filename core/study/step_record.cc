@@ -1,14 +1,18 @@
 #include "core/study/step_record.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/io/csv.h"
 
 namespace acrl {
 
 const std::vector<std::string>& stepRecordColumns() {
   static const std::vector<std::string> columns = {
-      "step",        "time_s",       "target_rad",   "learner_rad", "error_rad",  "emg",
-      "ideal_emg",   "action",       "mu",           "sigma",       "reward_mdp", "presses",
-      "press_count", "reward_human", "reward_total", "delta",       "emg_stale"};
+      "step",       "time_s",    "target_rad",   "learner_rad",  "error_rad",
+      "emg",        "ideal_emg", "action",       "mu",           "sigma",
+      "reward_mdp", "presses",   "press_count",  "reward_human", "reward_total",
+      "delta",      "emg_stale", "reward_count", "punish_count", "refused_count"};
   return columns;
 }
 
@@ -29,7 +33,10 @@ std::array<double, kStepRecordFields> stepRecordValues(const StepRecord& r) {
           r.rewardHuman,
           r.rewardTotal,
           r.delta,
-          r.emgStale ? 1.0 : 0.0};
+          r.emgStale ? 1.0 : 0.0,
+          static_cast<double>(r.rewardCount),
+          static_cast<double>(r.punishCount),
+          static_cast<double>(r.refusedCount)};
 }
 
 StepRecord stepRecordFromValues(const std::array<double, kStepRecordFields>& v) {
@@ -51,7 +58,22 @@ StepRecord stepRecordFromValues(const std::array<double, kStepRecordFields>& v) 
   r.rewardTotal = v[14];
   r.delta = v[15];
   r.emgStale = v[16] != 0.0;
+  r.rewardCount = static_cast<int>(v[17]);
+  r.punishCount = static_cast<int>(v[18]);
+  r.refusedCount = static_cast<int>(v[19]);
   return r;
+}
+
+bool isIntegerStepColumn(const std::string& column) {
+  return column == "step" || column == "press_count" || column == "emg_stale" ||
+         column == "reward_count" || column == "punish_count" || column == "refused_count";
+}
+
+int rewardsFromPressSum(double presses, int pressCount, double rewardValue, double punishValue) {
+  if (pressCount <= 0 || rewardValue == punishValue) return 0;
+  // presses = n_r·rewardValue + (pressCount - n_r)·punishValue
+  const double rewards = (presses - pressCount * punishValue) / (rewardValue - punishValue);
+  return std::clamp(static_cast<int>(std::lround(rewards)), 0, pressCount);
 }
 
 std::string stepRecordsCsv(const std::vector<StepRecord>& records) {
@@ -63,7 +85,8 @@ std::string stepRecordsCsv(const std::vector<StepRecord>& records) {
     csv.field(r.errorRad).field(r.emg).field(r.idealEmg).field(r.action).field(r.mu).field(r.sigma);
     csv.field(r.rewardMdp).field(r.presses).field(r.pressCount).field(r.rewardHuman);
     csv.field(r.rewardTotal).field(r.delta);
-    csv.field(r.emgStale ? 1 : 0).endRow();
+    csv.field(r.emgStale ? 1 : 0).field(r.rewardCount).field(r.punishCount).field(r.refusedCount);
+    csv.endRow();
   }
   return csv.take();
 }

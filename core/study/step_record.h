@@ -23,13 +23,16 @@ struct StepRecord {
   double sigma = 0.0;
   double rewardMdp = 0.0;
   double presses = 0.0;      ///< summed press values counted on this step
-  int pressCount = 0;        ///< number of presses counted on this step
+  int pressCount = 0;        ///< number of presses counted on this step (rewards + punishments)
   double rewardHuman = 0.0;  ///< smeared h_t
   double rewardTotal = 0.0;  ///< r = r_MDP + h_t
   double delta = 0.0;        ///< TD error
   /// The control signal was not fresh: the newest EMG sample the step saw was older than the
   /// live session's limit (SessionRunner). Always false off-line.
   bool emgStale = false;
+  int rewardCount = 0;   ///< REWARD presses counted on this step
+  int punishCount = 0;   ///< PUNISH presses counted on this step
+  int refusedCount = 0;  ///< presses refused on this step: the feedback budget was spent
 };
 
 /// Column names of a per-step CSV (and of the study database's steps table), in StepRecord's
@@ -37,13 +40,21 @@ struct StepRecord {
 const std::vector<std::string>& stepRecordColumns();
 
 /// Number of fields in a StepRecord: the length of stepRecordColumns().
-inline constexpr std::size_t kStepRecordFields = 17;
+inline constexpr std::size_t kStepRecordFields = 20;
 
-/// The record's fields in column order, as doubles (step, press_count and emg_stale
-/// are exact integers).
+/// The record's fields in column order, as doubles (step, the counts and emg_stale are exact
+/// integers).
 std::array<double, kStepRecordFields> stepRecordValues(const StepRecord& record);
 /// The inverse of stepRecordValues().
 StepRecord stepRecordFromValues(const std::array<double, kStepRecordFields>& values);
+
+/// Whether the column holds a whole number (step, a count, emg_stale).
+bool isIntegerStepColumn(const std::string& column);
+
+/// How many of `pressCount` presses summing to `presses` were REWARD, for records written before
+/// the counts were kept apart: every press was worth rewardValue or punishValue, so the count
+/// follows from the sum (0 when the two values are equal and it cannot).
+int rewardsFromPressSum(double presses, int pressCount, double rewardValue, double punishValue);
 
 /// The records as CSV text with a header (stepRecordColumns()), RFC 4180.
 std::string stepRecordsCsv(const std::vector<StepRecord>& records);

@@ -14,6 +14,28 @@ double cosineRamp(double from, double to, double u) {
 
 }  // namespace
 
+const char* trajectoryKindName(TrajectoryKind kind) {
+  switch (kind) {
+    case TrajectoryKind::kMulti:
+      return "multi";
+    case TrajectoryKind::kFluid:
+      return "fluid";
+    case TrajectoryKind::kSetPoints:
+      break;
+  }
+  return "setpoints";
+}
+
+bool parseTrajectoryKind(const std::string& name, TrajectoryKind& kind) {
+  for (TrajectoryKind k :
+       {TrajectoryKind::kSetPoints, TrajectoryKind::kMulti, TrajectoryKind::kFluid})
+    if (name == trajectoryKindName(k)) {
+      kind = k;
+      return true;
+    }
+  return false;
+}
+
 double targetAngle(const TrajectoryConfig& c, std::int64_t step) {
   const int half = c.windowSteps / 2;
   const int k = windowPosition(c, step);

@@ -1,8 +1,20 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace acrl {
+
+/// The shape of the right elbow's motion (parameter `trajectory`): the paper's two set points,
+/// several set points visited in turn, or a smooth periodic motion with no set points (the
+/// paper's future work, docs/design.md section 3.1, Timing and the task).
+enum class TrajectoryKind { kSetPoints, kMulti, kFluid };
+
+/// "setpoints", "multi", "fluid".
+const char* trajectoryKindName(TrajectoryKind kind);
+/// The kind named `name`; false (and `kind` untouched) for any other text.
+bool parseTrajectoryKind(const std::string& name, TrajectoryKind& kind);
 
 /// The right elbow's preprogrammed trajectory (docs/design.md section 3.1, Timing and the task).
 /// Per window of windowSteps steps, with k = step mod windowSteps: the low set point for
@@ -14,6 +26,9 @@ struct TrajectoryConfig {
   double lowRad = 0.35;   ///< extended set point (flexion angle)
   double highRad = 1.22;  ///< flexed set point
   int rampSteps = 50;     ///< length of each cosine ramp
+  TrajectoryKind kind = TrajectoryKind::kSetPoints;
+  /// The set points `multi` visits in turn, one per half window (rad, each in the joint range).
+  std::vector<double> setPoints = {0.35, 0.8, 1.22};
 };
 
 /// Target flexion angle of the right elbow at `step` (>= 0), in rad.
