@@ -13,6 +13,10 @@ enum class RngStream : std::uint64_t {
   kTrainer = 3,
   kRandomizer = 4,       ///< the condition order of a study's participants
   kParticipantCode = 5,  ///< a study's pseudonymous participant codes
+  kPopulation = 6,       ///< drawing a study's simulated participants from their population
+  kReactionDelay = 7,    ///< a simulated participant's delay at each set-point change
+  kArtefact = 8,         ///< their EMG's spikes and drop-outs
+  kPressBalance = 9,     ///< whether a press goes to their favoured button (rewardBias)
 };
 
 /// Deterministic random numbers for one stream of one run.
