@@ -46,6 +46,7 @@ add_subdirectory(faults)  # first: every test may preload its full disk
 add_subdirectory(learning)
 add_subdirectory(task)
 add_subdirectory(signals)
+add_subdirectory(human)
 add_subdirectory(emg)
 add_subdirectory(study)
 add_subdirectory(stats)

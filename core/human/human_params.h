@@ -4,8 +4,8 @@
 
 namespace acrl::human {
 
-/// A simulated participant's control signal (their EMG), docs/design.md section 7, The human
-/// model. All in control steps of the run (30 ms by default) and in units of the normalised
+/// A simulated participant's control signal (their EMG), docs/design.md section 3.7, The
+/// human model. All in control steps of the run (30 ms by default) and in units of the normalised
 /// control signal [0, 1].
 struct ControlStyle {
   double delayMeanSteps = 20.0;     ///< mean reaction delay after each set-point change

@@ -13,7 +13,7 @@ enum class ParameterGroup { kControl, kDualTask, kFeedback };
 /// "control", "dualTask", "feedback".
 const char* parameterGroupName(ParameterGroup group);
 
-/// One named parameter of the human model (docs/design.md section 7, The human model): its
+/// One named parameter of the human model (docs/design.md section 3.7, The human model): its
 /// key in a population file, the values it may take, and how to read and set it.
 struct HumanParameter {
   ParameterGroup group;

@@ -54,7 +54,7 @@ struct FeedbackStyleShare {
 };
 
 /// Where simulated participants come from: per parameter a distribution, and a mixture of
-/// feedback styles (docs/design.md section 7, The human model).
+/// feedback styles (docs/design.md section 3.7, The human model).
 struct Population {
   std::string name;
   std::string description;

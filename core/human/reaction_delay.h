@@ -1,0 +1,36 @@
+#pragma once
+
+#include <cstdint>
+
+#include "core/human/human_params.h"
+#include "core/random/rng.h"
+#include "core/task/trajectory.h"
+
+namespace acrl::human {
+
+/// A participant's reaction delay (docs/design.md section 3.7, The human model): drawn anew at
+/// each set-point change around their mean, N(delayMeanSteps, delaySdSteps) rounded to whole
+/// steps and clipped at 0. A change is a step where the ideal EMG changes after a step on
+/// which it did not, so that a continuous ideal EMG (a fluid trajectory) is delayed as a whole
+/// by one delay. The first delay is drawn at construction.
+class ReactionDelay {
+ public:
+  ReactionDelay(double meanSteps, double sdSteps, const TrajectoryConfig& trajectory,
+                std::uint64_t seed);
+
+  /// The delay in force at `step`; call in increasing step order, once per step.
+  int delayAt(std::int64_t step);
+  /// Whether `step` starts a change of the ideal EMG.
+  static bool changeStarts(const TrajectoryConfig& trajectory, std::int64_t step);
+
+ private:
+  int draw();
+
+  double m_mean;
+  double m_sd;
+  TrajectoryConfig m_trajectory;
+  Rng m_rng;
+  int m_delay = 0;
+};
+
+}  // namespace acrl::human
