@@ -7,6 +7,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/progress_bar.h"
 #include "app/cli/subcommand.h"
+#include "core/human/population.h"
 #include "core/store/database_lock.h"
 #include "core/store/run_results.h"
 #include "core/store/study_database.h"
@@ -17,17 +18,24 @@
 namespace acrl::cli {
 namespace {
 
+// the population of demo studies when --population is not given
+constexpr const char* kDefaultPopulation = "paper2017";
+
 const Subcommand& demoSubcommand() {
   static const Subcommand command{
       "demo-study",
-      "acrl-cli demo-study --db FILE [--participants N] [--seeds N] [--seed S] [--force]",
-      "Creates a study database holding a demo study: N simulated participants (their\n"
-      "EMG with their own noise and delay, their feedback from a simulated trainer with\n"
-      "their own rates), each through C, C+F and F in a counterbalanced order, and\n"
-      "sim(C+F) and sim(C) for N seeds each. Then: acrl-cli report --db FILE --out DIR.",
+      "acrl-cli demo-study --db FILE [--participants N] [--population NAME|FILE] "
+      "[--seeds N] [--seed S] [--force]",
+      "Creates a study database holding a demo study: N simulated participants drawn from a\n"
+      "population (their EMG with their own reaction delay, amplitude, noise, artefacts and\n"
+      "fatigue, their feedback with their own rate, balance, accuracy and delay, and their\n"
+      "own cost of doing both in C+F), each through C, C+F and F in a counterbalanced order,\n"
+      "and sim(C+F) and sim(C) for N seeds each. Then: acrl-cli report --db FILE --out DIR.",
       {
           "--db FILE: the study database to create",
           "--participants N: simulated participants, default 3",
+          "--population NAME|FILE: paper2017, even or a population file, default " +
+              std::string(kDefaultPopulation),
           "--seeds N: runs of each simulated condition, default 30",
           "--seed S: study seed, default 2017",
           "--steps N: steps per run, default 10400",
@@ -53,6 +61,7 @@ struct DemoOptions {
   std::uint64_t studySeed = 2017;
   bool force = false;
   Parameters params;
+  human::Population population;
 };
 
 DemoOptions parseDemoOptions(const Arguments& a) {
@@ -64,6 +73,8 @@ DemoOptions parseDemoOptions(const Arguments& a) {
   o.studySeed = static_cast<std::uint64_t>(a.integer("seed", 2017, 0, 1LL << 52));
   o.params.steps = a.integer("steps", o.params.steps, 1000, 100000000);
   o.force = a.has("force");
+  // a population that cannot be read is refused before anything is written
+  o.population = human::loadPopulation(a.value("population", kDefaultPopulation));
   return o;
 }
 
@@ -84,7 +95,8 @@ int writeDemoStudy(const DemoOptions& o, SubcommandRun& command) {
   store::StudyDatabase db(path);
   const std::string json = params.toJson().dump();
   const std::int64_t study = db.createStudy("Demo study", o.studySeed, json, "builtin");
-  const std::vector<SimulatedParticipant> people = simulatedParticipants(o.participants);
+  const std::vector<SimulatedParticipant> people =
+      simulatedParticipants(o.population, o.participants, o.studySeed);
   const int total = 3 * o.participants + 2 * o.seeds;
   int done = 0;
   for (const SimulatedParticipant& person : people) {
@@ -93,8 +105,11 @@ int writeDemoStudy(const DemoOptions& o, SubcommandRun& command) {
       store::RunInfo info;
       info.softwareVersion = ACRL_VERSION;
       info.arm = params.arm;
-      info.emgSource = "simulated participant";
-      info.feedbackSource = "simulated trainer";
+      // the sources this position's condition takes: the participant's or none / simulated
+      const Condition& planned = *findCondition(conditionOrders()[p.conditionOrder][position]);
+      info.emgSource =
+          planned.control == ControlKind::kHuman ? simulatedParticipantSource(person) : "simulated";
+      info.feedbackSource = planned.humanFeedback() ? simulatedTrainerSource(person) : "none";
       info.stepsPlanned = params.steps;
       const std::int64_t id = db.startParticipantRun(p.id, position, info);
       const store::RunRow run = db.run(id);
@@ -115,9 +130,10 @@ int writeDemoStudy(const DemoOptions& o, SubcommandRun& command) {
   }
   bar.finish();
   std::printf(
-      "acrl-cli demo-study: %d participants x 3 conditions and 2 x %d simulated runs -> %s\n"
+      "acrl-cli demo-study: %d participants of population %s x 3 conditions and 2 x %d "
+      "simulated runs -> %s\n"
       "next: acrl-cli report --db %s --out report\n",
-      o.participants, o.seeds, path.c_str(), path.c_str());
+      o.participants, o.population.name.c_str(), o.seeds, path.c_str(), path.c_str());
   return kExitOk;
 }
 

@@ -9,4 +9,4 @@ target_sources(acrl_study_plan PRIVATE live_parameters.cc)
 
 # Runs: they build their arm through core/robot's factory, which links Simbody.
 add_library(acrl_study STATIC run.cc simulated_participant.cc)
-target_link_libraries(acrl_study PUBLIC acrl_study_plan acrl_arm_factory)
+target_link_libraries(acrl_study PUBLIC acrl_study_plan acrl_arm_factory acrl_human)
