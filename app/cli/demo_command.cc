@@ -100,7 +100,7 @@ int writeDemoStudy(const DemoOptions& o, SubcommandRun& command) {
   const int total = 3 * o.participants + 2 * o.seeds;
   int done = 0;
   for (const SimulatedParticipant& person : people) {
-    const store::ParticipantRow p = db.enrolParticipant(study, "simulated participant");
+    const store::ParticipantRow p = db.enrolParticipant(study, simulatedParticipantSource(person));
     for (int position = 0; position < 3; ++position) {
       store::RunInfo info;
       info.softwareVersion = ACRL_VERSION;
