@@ -66,11 +66,15 @@ const char* const kRunsColumnsV2 =
 // version 5 kept them apart: every press was worth the run's rewardValue or punishValue
 // (rewardsFromPressSum() in core/study/step_record). `steps` and `runs` name the two tables.
 std::string rewardsFromPressSum(const std::string& steps, const std::string& runs) {
-  const std::string rv = "COALESCE(json_extract(" + runs + ".parameters, '$.rewardValue'), 1.0)";
-  const std::string pv = "COALESCE(json_extract(" + runs + ".parameters, '$.punishValue'), -0.5)";
-  return "CASE WHEN " + steps + ".press_count <= 0 OR " + rv + " = " + pv +
+  const auto button = [&runs](const char* key, const char* otherwise) {
+    return "COALESCE(CASE WHEN json_valid(" + runs + ".parameters) THEN json_extract(" + runs +
+           ".parameters, '$." + key + "') END, " + otherwise + ")";
+  };
+  const std::string rv = button("rewardValue", "1.0");
+  const std::string pv = button("punishValue", "-0.5");
+  return "COALESCE(CASE WHEN " + steps + ".press_count <= 0 OR " + rv + " = " + pv +
          " THEN 0 ELSE MAX(0, MIN(" + steps + ".press_count, CAST(ROUND((" + steps + ".presses - " +
-         steps + ".press_count * " + pv + ") / (" + rv + " - " + pv + ")) AS INTEGER))) END";
+         steps + ".press_count * " + pv + ") / (" + rv + " - " + pv + ")) AS INTEGER))) END, 0)";
 }
 
 }  // namespace
@@ -192,8 +196,9 @@ const std::vector<Migration>& migrations() {
            "ALTER TABLE steps ADD COLUMN reward_count INTEGER NOT NULL DEFAULT 0",
            "ALTER TABLE steps ADD COLUMN punish_count INTEGER NOT NULL DEFAULT 0",
            "ALTER TABLE steps ADD COLUMN refused_count INTEGER NOT NULL DEFAULT 0",
-           "UPDATE steps SET reward_count = (SELECT " + rewardsFromPressSum("steps", "runs") +
-               " FROM runs WHERE runs.id = steps.run_id) WHERE press_count > 0",
+           "UPDATE steps SET reward_count = COALESCE((SELECT " +
+               rewardsFromPressSum("steps", "runs") +
+               " FROM runs WHERE runs.id = steps.run_id), 0) WHERE press_count > 0",
            "UPDATE steps SET punish_count = press_count - reward_count WHERE press_count > 0",
        }},
   };

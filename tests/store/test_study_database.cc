@@ -329,8 +329,13 @@ TEST_F(StudyDatabaseTest, StoredStepCountsAreReadWithoutCountingTheOthers) {
   EXPECT_EQ(db.runs()[1].stepsLogged, 300);  // the default counts
 }
 
+// The REWARD presses among a known step's presses in the schema-3 file: all of them on even
+// steps, none on odd ones (whose presses are all PUNISH).
+int schema3Rewards(const StepRecord& r) { return r.step % 2 == 0 ? r.pressCount : 0; }
+
 // A file of schema 3 (as version 3 of the application wrote it): one complete run of
-// knownSteps(), with the parameters tail100().
+// knownSteps(), with the parameters tail100(); each step's summed press values are those of
+// schema3Rewards() REWARD presses (+1) and the rest PUNISH (-0.5).
 void makeSchema3File(const std::string& path) {
   std::vector<std::string> sql;
   for (const Migration& m : migrations())
@@ -346,9 +351,10 @@ void makeSchema3File(const std::string& path) {
       "'2026-01-01T00:05:00Z', 'complete')");
   for (const StepRecord& r : knownSteps())
     sql.push_back(
-        "INSERT INTO steps (run_id, step, press_count, error_rad, emg, ideal_emg) "
+        "INSERT INTO steps (run_id, step, press_count, presses, error_rad, emg, ideal_emg) "
         "VALUES (1, " +
         std::to_string(r.step) + ", " + std::to_string(r.pressCount) + ", " +
+        std::to_string(schema3Rewards(r) * 1.0 + (r.pressCount - schema3Rewards(r)) * -0.5) + ", " +
         std::to_string(r.errorRad) + ", 0.5, 0.375)");
   {
     QSqlDatabase raw = QSqlDatabase::addDatabase("QSQLITE", "schema3");
@@ -383,10 +389,29 @@ TEST_F(StudyDatabaseTest, Schema3MigratesKeepingItsRunsAndLeavesTheirMetricsToCo
     EXPECT_FALSE(reading.run(1).metrics);
     ASSERT_TRUE(reading.computeRunMetrics(1));
     EXPECT_DOUBLE_EQ(reading.computeRunMetrics(1)->mae, 0.25);
+    // schema 5's counts apart, from the summed press values
+    const std::vector<StepRecord> steps = reading.steps(1);
+    ASSERT_EQ(steps.size(), knownSteps().size());
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      EXPECT_EQ(steps[i].rewardCount, schema3Rewards(knownSteps()[i])) << i;
+      EXPECT_EQ(steps[i].punishCount, knownSteps()[i].pressCount - steps[i].rewardCount) << i;
+      EXPECT_EQ(steps[i].refusedCount, 0);
+    }
   }
   EXPECT_EQ(bytes(), before);
   StudyDatabase db(path);
-  EXPECT_EQ(db.schemaVersion(), 4);
+  EXPECT_EQ(db.schemaVersion(), 5);
+  {
+    const std::vector<StepRecord> steps = db.steps(1);
+    ASSERT_EQ(steps.size(), knownSteps().size());
+    int pressesSeen = 0;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      EXPECT_EQ(steps[i].rewardCount, schema3Rewards(knownSteps()[i])) << i;
+      EXPECT_EQ(steps[i].punishCount, knownSteps()[i].pressCount - steps[i].rewardCount) << i;
+      pressesSeen += steps[i].pressCount;
+    }
+    EXPECT_GT(pressesSeen, 0);  // the check above had presses to split
+  }
   EXPECT_TRUE(fs::exists(path + ".schema3.bak"));
   const RunRow run = db.run(1);
   EXPECT_EQ(run.status, RunStatus::kComplete);

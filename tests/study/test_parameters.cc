@@ -140,6 +140,61 @@ TEST(Parameters, PunishmentIsProportionalByDefaultAndReadsBackAsSet) {
   EXPECT_EQ(p.validate()[0].rfind("constantPunishment:", 0), 0u);
 }
 
+TEST(Parameters, TrajectoryKindAndSetPointsReadBackAsSet) {
+  Parameters p;
+  EXPECT_EQ(p.get("trajectory"), "setpoints");
+  EXPECT_EQ(p.get("setPoints"), "0.35,0.8,1.22");
+  p.set("trajectory", "multi");
+  p.set("setPoints", "0.4,1.1,0.7,1.3");
+  EXPECT_EQ(p.task.trajectory.kind, TrajectoryKind::kMulti);
+  EXPECT_EQ(p.task.trajectory.setPoints, (std::vector<double>{0.4, 1.1, 0.7, 1.3}));
+  EXPECT_EQ(Parameters::fromKeyValue(p.toKeyValue()), p);
+  EXPECT_EQ(Parameters::fromJson(parseJson(p.toJson().dump())), p);
+  EXPECT_EQ(p.toJson().at("trajectory").asString(), "multi");
+  EXPECT_EQ(p.toJson().at("setPoints").asArray().size(), 4u);
+  p.set("trajectory", "fluid");
+  EXPECT_EQ(p.task.trajectory.kind, TrajectoryKind::kFluid);
+  EXPECT_THROW(p.set("trajectory", "zigzag"), ParameterError);
+  EXPECT_THROW(p.set("setPoints", "0.4,x"), ParameterError);
+  EXPECT_TRUE(p.validate().empty());
+  p.set("setPoints", "0.4,9");  // beyond the joint's range
+  ASSERT_EQ(p.validate().size(), 1u);
+  EXPECT_EQ(p.validate()[0].rfind("setPoints:", 0), 0u);
+  p.set("setPoints", "");
+  ASSERT_EQ(p.validate().size(), 1u);
+  EXPECT_EQ(p.validate()[0].rfind("setPoints:", 0), 0u);
+}
+
+TEST(Parameters, FeedbackBudgetIsUnlimitedByDefaultAndNeverNegative) {
+  Parameters p;
+  EXPECT_EQ(p.get("feedbackBudget"), "0");
+  p.set("feedbackBudget", "250");
+  EXPECT_EQ(p.feedback.budget, 250);
+  EXPECT_EQ(Parameters::fromJson(parseJson(p.toJson().dump())), p);
+  p.set("feedbackBudget", "-1");
+  ASSERT_EQ(p.validate().size(), 1u);
+  EXPECT_EQ(p.validate()[0].rfind("feedbackBudget:", 0), 0u);
+  p.set("feedbackBudget", "0");
+  p.set("punishValue", "1");  // the same as rewardValue: a press would not say its button
+  ASSERT_EQ(p.validate().size(), 1u);
+  EXPECT_EQ(p.validate()[0].rfind("punishValue:", 0), 0u);
+}
+
+TEST(Parameters, TheParticipantSeesTheTargetAndBandButNotTheAgentByDefault) {
+  Parameters p;
+  EXPECT_EQ(p.get("showTarget"), "true");
+  EXPECT_EQ(p.get("showBand"), "true");
+  EXPECT_EQ(p.get("showIntent"), "false");
+  EXPECT_EQ(p.get("showPlots"), "false");
+  p.set("showTarget", "false");
+  p.set("showIntent", "1");
+  EXPECT_FALSE(p.display.showTarget);
+  EXPECT_TRUE(p.display.showIntent);
+  EXPECT_EQ(Parameters::fromKeyValue(p.toKeyValue()), p);
+  EXPECT_EQ(Parameters::fromJson(parseJson(p.toJson().dump())), p);
+  EXPECT_THROW(p.set("showPlots", "maybe"), ParameterError);
+}
+
 TEST(Parameters, ValidateNamesEachProblem) {
   Parameters p;
   p.set("smear", "2");
