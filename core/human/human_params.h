@@ -8,13 +8,13 @@ namespace acrl::human {
 /// model. All in control steps of the run (30 ms by default) and in units of the normalised
 /// control signal [0, 1].
 struct ControlStyle {
-  double delayMeanSteps = 20.0;  ///< mean reaction delay after each set-point change
-  double delaySdSteps = 4.0;     ///< spread of the delay, drawn anew at each change
-  double amplitude = 0.85;       ///< the flexed plateau, short of full flexion (1)
-  double noiseSd = 0.06;         ///< sd of the additive noise on every step
-  double spikeRate = 0.002;      ///< chance per step of a brief artefact spike
-  double dropoutRate = 0.001;    ///< chance per step of a drop-out (the signal falls to 0)
-  int dropoutSteps = 8;          ///< length of a drop-out
+  double delayMeanSteps = 20.0;     ///< mean reaction delay after each set-point change
+  double delaySdSteps = 4.0;        ///< spread of the delay, drawn anew at each change
+  double amplitude = 0.85;          ///< the flexed plateau, short of full flexion (1)
+  double noiseSd = 0.06;            ///< sd of the additive noise on every step
+  double spikeRate = 0.002;         ///< chance per step of a brief artefact spike
+  double dropoutRate = 0.001;       ///< chance per step of a drop-out (the signal falls to 0)
+  int dropoutSteps = 8;             ///< length of a drop-out
   double fatiguePerWindow = 0.005;  ///< amplitude lost per window of the trajectory (drift)
 };
 
@@ -27,11 +27,11 @@ struct DualTaskCost {
 
 /// How the participant gives feedback (REWARD / PUNISH presses).
 struct FeedbackStyle {
-  double pressesPerStep = 0.04;  ///< press rate in F while the arm is at rest
-  double movingFactor = 0.3;     ///< rate while the target moves = pressesPerStep · movingFactor
-  double rewardBias = 0.0;       ///< in [-1, 1]: leaning towards REWARD (> 0) or PUNISH (< 0)
-  double accuracy = 0.8;         ///< chance that a press is the deserved one
-  double pressDelaySteps = 10.0; ///< a press lands this many steps after the step it judges
+  double pressesPerStep = 0.04;   ///< press rate in F while the arm is at rest
+  double movingFactor = 0.3;      ///< rate while the target moves = pressesPerStep · movingFactor
+  double rewardBias = 0.0;        ///< in [-1, 1]: leaning towards REWARD (> 0) or PUNISH (< 0)
+  double accuracy = 0.8;          ///< chance that a press is the deserved one
+  double pressDelaySteps = 10.0;  ///< a press lands this many steps after the step it judges
 };
 
 /// One simulated participant: named, documented parameters drawn from a population.
