@@ -212,23 +212,31 @@ BatchOptions parseBatchOptions(const Arguments& a) {
 }
 
 // The summary table on stdout; the diverged runs and the output folder's notes on stderr.
+// With a feedback budget that refused presses, a column of the median refused per run.
 // Returns the exit status: kExitDiverged when a run diverged.
 int printSummary(const char* command, const BatchResult& result) {
   const std::vector<ConditionSummary> summaries = summarizeRuns(result.rows);
   const bool anyDiverged = std::any_of(summaries.begin(), summaries.end(),
                                        [](const ConditionSummary& s) { return s.diverged > 0; });
-  std::printf("%-10s %5s %12s %12s %12s %10s%s\n", "condition", "runs", "MAE median", "MAE q1",
-              "MAE q3", "feedback", anyDiverged ? "   diverged" : "");
+  const bool anyRefused = std::any_of(result.rows.begin(), result.rows.end(),
+                                      [](const RunRow& r) { return r.refusedCount > 0; });
+  std::printf("%-10s %5s %12s %12s %12s %10s%s%s\n", "condition", "runs", "MAE median", "MAE q1",
+              "MAE q3", "feedback", anyRefused ? "    refused" : "",
+              anyDiverged ? "   diverged" : "");
   for (const ConditionSummary& s : summaries) {
     const Condition* c = findCondition(s.condition);
     const std::string label = c ? std::string(c->label) : s.condition;
     const std::string diverged = anyDiverged ? "   " + std::to_string(s.diverged) : "";
+    char refused[32] = "";
+    if (anyRefused)
+      std::snprintf(refused, sizeof refused, " %10.0f", s.runs ? s.refusedCount.median : 0.0);
     if (s.runs == 0)
-      std::printf("%-10s %5d %12s %12s %12s %10s%s\n", label.c_str(), 0, "-", "-", "-", "-",
-                  diverged.c_str());
+      std::printf("%-10s %5d %12s %12s %12s %10s%s%s\n", label.c_str(), 0, "-", "-", "-", "-",
+                  anyRefused ? "          -" : "", diverged.c_str());
     else
-      std::printf("%-10s %5d %12.4f %12.4f %12.4f %10.0f%s\n", label.c_str(), s.runs, s.mae.median,
-                  s.mae.q1, s.mae.q3, s.feedbackCount.median, diverged.c_str());
+      std::printf("%-10s %5d %12.4f %12.4f %12.4f %10.0f%s%s\n", label.c_str(), s.runs,
+                  s.mae.median, s.mae.q1, s.mae.q3, s.feedbackCount.median, refused,
+                  diverged.c_str());
   }
   std::printf("%.2f s\n", result.seconds);
   for (const std::string& note : result.notes)

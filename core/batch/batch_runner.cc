@@ -105,6 +105,9 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
         row.maeFirst1000 = result.metrics.maeFirst1000;
         row.emgError = result.metrics.emgError;
         row.feedbackCount = result.metrics.feedbackCount;
+        row.rewardCount = result.metrics.rewardCount;
+        row.punishCount = result.metrics.punishCount;
+        row.refusedCount = result.metrics.refusedCount;
         row.convergenceStep = result.metrics.convergenceStep;
         row.seconds = std::chrono::duration<double>(Clock::now() - runStart).count();
         if (result.divergence.happened()) {

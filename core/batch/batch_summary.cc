@@ -1,6 +1,7 @@
 #include "core/batch/batch_summary.h"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 
 #include "core/io/output_folder.h"
@@ -19,6 +20,8 @@ const std::vector<std::string> kRunColumns = {
     "seconds",           "file"};
 // added with the runs' status; a runs.csv without them holds complete runs only
 const std::vector<std::string> kStatusColumns = {"status", "diverged_step", "diverged_value"};
+// added with the feedback budget; a runs.csv without them counted no press apart
+const std::vector<std::string> kPressColumns = {"reward_count", "punish_count", "refused_count"};
 
 std::optional<std::size_t> optionalColumn(const CsvTable& table, const std::string& name) {
   const auto it = std::find(table.header.begin(), table.header.end(), name);
@@ -46,7 +49,7 @@ std::vector<ConditionSummary> summarizeRuns(const std::vector<RunRow>& rows) {
       order.push_back(r.condition);
   std::vector<ConditionSummary> out;
   for (const std::string& code : order) {
-    std::vector<double> mae, feedback;
+    std::vector<double> mae, feedback, refused;
     int diverged = 0;
     for (const RunRow& r : rows) {
       if (r.condition != code) continue;
@@ -56,6 +59,7 @@ std::vector<ConditionSummary> summarizeRuns(const std::vector<RunRow>& rows) {
       }
       mae.push_back(r.mae);
       feedback.push_back(r.feedbackCount);
+      refused.push_back(r.refusedCount);
     }
     ConditionSummary s;
     s.condition = code;
@@ -63,6 +67,7 @@ std::vector<ConditionSummary> summarizeRuns(const std::vector<RunRow>& rows) {
     s.diverged = diverged;
     s.mae = summarize(mae);
     s.feedbackCount = summarize(feedback);
+    s.refusedCount = summarize(refused);
     out.push_back(s);
   }
   return out;
@@ -72,6 +77,7 @@ std::string runsCsv(const std::vector<RunRow>& rows) {
   CsvWriter csv;
   std::vector<std::string> header = kRunColumns;
   header.insert(header.end(), kStatusColumns.begin(), kStatusColumns.end());
+  header.insert(header.end(), kPressColumns.begin(), kPressColumns.end());
   csv.row(header);
   for (const RunRow& r : rows) {
     csv.field(r.condition).field(r.run).field(std::to_string(r.seed)).field(r.mae);
@@ -82,7 +88,8 @@ std::string runsCsv(const std::vector<RunRow>& rows) {
       csv.field(static_cast<long long>(r.divergedStep));
     else
       csv.field("");
-    csv.field(r.divergedValue).endRow();
+    csv.field(r.divergedValue).field(r.rewardCount).field(r.punishCount).field(r.refusedCount);
+    csv.endRow();
   }
   return csv.take();
 }
@@ -95,6 +102,8 @@ std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& sou
     const std::optional<std::size_t> statusCol = optionalColumn(table, "status");
     const std::optional<std::size_t> stepCol = optionalColumn(table, "diverged_step");
     const std::optional<std::size_t> valueCol = optionalColumn(table, "diverged_value");
+    std::vector<std::optional<std::size_t>> pressCols;
+    for (const std::string& name : kPressColumns) pressCols.push_back(optionalColumn(table, name));
     std::vector<RunRow> rows;
     for (std::size_t i = 0; i < table.rows.size(); ++i) {
       const auto& f = table.rows[i];
@@ -135,6 +144,14 @@ std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& sou
         r.divergedStep = *step;
         r.divergedValue = valueCol ? f[*valueCol] : std::string();
       }
+      int* const counts[] = {&r.rewardCount, &r.punishCount, &r.refusedCount};
+      for (std::size_t c = 0; c < pressCols.size(); ++c) {
+        if (!pressCols[c]) continue;
+        const auto count = parseInt(f[*pressCols[c]]);
+        if (!count || *count < 0 || *count > std::numeric_limits<int>::max())
+          throw bad(kPressColumns[c]);
+        *counts[c] = static_cast<int>(*count);
+      }
       rows.push_back(r);
     }
     return rows;
@@ -145,13 +162,15 @@ std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& sou
 
 std::string summaryCsv(const std::vector<ConditionSummary>& summaries) {
   CsvWriter csv;
-  csv.row({"condition", "label", "runs", "diverged", "mae_median", "mae_q1", "mae_q3", "mae_min",
-           "mae_max", "mae_mean", "feedback_median", "feedback_q1", "feedback_q3", "feedback_min",
-           "feedback_max", "feedback_mean"});
+  csv.row({"condition",       "label",          "runs",        "diverged",     "mae_median",
+           "mae_q1",          "mae_q3",         "mae_min",     "mae_max",      "mae_mean",
+           "feedback_median", "feedback_q1",    "feedback_q3", "feedback_min", "feedback_max",
+           "feedback_mean",   "refused_median", "refused_q1",  "refused_q3",   "refused_min",
+           "refused_max",     "refused_mean"});
   for (const ConditionSummary& s : summaries) {
     const Condition* c = findCondition(s.condition);
     csv.field(s.condition).field(c ? c->label : s.condition).field(s.runs).field(s.diverged);
-    for (const Summary* x : {&s.mae, &s.feedbackCount}) {
+    for (const Summary* x : {&s.mae, &s.feedbackCount, &s.refusedCount}) {
       if (s.runs == 0) {  // every run diverged: nothing to summarise
         for (int i = 0; i < 6; ++i) csv.field("");
         continue;
@@ -175,6 +194,7 @@ JsonValue summaryJson(const std::vector<ConditionSummary>& summaries, const Para
     c["diverged"] = s.diverged;
     c["mae"] = s.runs ? summaryObject(s.mae) : JsonValue();
     c["feedback_count"] = s.runs ? summaryObject(s.feedbackCount) : JsonValue();
+    c["refused_count"] = s.runs ? summaryObject(s.refusedCount) : JsonValue();
     conditions[s.condition] = c;
   }
   root["conditions"] = conditions;

@@ -20,7 +20,10 @@ struct RunRow {
   double mae = 0.0;           ///< rad, last maeTailSteps steps
   double maeFirst1000 = 0.0;  ///< rad, first 1000 steps
   double emgError = 0.0;
-  int feedbackCount = 0;
+  int feedbackCount = 0;  ///< presses counted (rewards + punishments)
+  int rewardCount = 0;
+  int punishCount = 0;
+  int refusedCount = 0;  ///< presses refused beyond the feedback budget (feedbackBudget)
   std::int64_t convergenceStep = -1;
   double seconds = 0.0;  ///< compute time of this run (its CSV write excluded)
   std::string file;      ///< per-step CSV, relative to the batch folder
@@ -32,13 +35,14 @@ struct RunRow {
   bool diverged() const { return status == "diverged"; }
 };
 
-/// MAE and feedback-count summaries of one condition, over its complete runs.
+/// MAE, feedback-count and refused-press summaries of one condition, over its complete runs.
 struct ConditionSummary {
   std::string condition;
   int runs = 0;      ///< complete runs, those summarised
   int diverged = 0;  ///< runs that diverged, left out of the summaries
   Summary mae;
   Summary feedbackCount;
+  Summary refusedCount;  ///< presses refused beyond the feedback budget, per run
 };
 
 /// A batch folder that cannot be read: what() names the file and the reason.
@@ -52,15 +56,18 @@ class BatchError : public std::runtime_error {
 /// in summary.csv and null in summary.json).
 std::vector<ConditionSummary> summarizeRuns(const std::vector<RunRow>& rows);
 
-/// runs.csv text (header + one record per row).
+/// runs.csv text (header + one record per row); reward_count, punish_count and refused_count
+/// are its last columns.
 std::string runsCsv(const std::vector<RunRow>& rows);
-/// Reads runs.csv text (a folder written before runs had a status: every run complete).
+/// Reads runs.csv text (a folder written before runs had a status: every run complete; one
+/// written before presses were counted apart: rewards, punishments and refused presses 0).
 /// Throws BatchError naming `sourceName`.
 std::vector<RunRow> parseRunsCsv(const std::string& text, const std::string& sourceName);
 /// summary.csv text.
 std::string summaryCsv(const std::vector<ConditionSummary>& summaries);
 /// summary.json:
-/// {"conditions": {code: {"runs", "mae": {median,q1,q3,min,max}, "feedback_count": {...}}},
+/// {"conditions": {code: {"runs", "mae": {median,q1,q3,min,max}, "feedback_count": {...},
+///  "refused_count": {...}}},
 ///  "parameters": {...}, "seconds": s, "diverged_runs": [{condition, run, seed, step, value}],
 ///  ...}. `extra` members are merged in at the top level.
 JsonValue summaryJson(const std::vector<ConditionSummary>& summaries, const Parameters& params,

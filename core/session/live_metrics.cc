@@ -19,6 +19,9 @@ void LiveMetrics::add(const StepRecord& record) {
   slot = absError;
   m_sum += absError;
   m_feedback += record.pressCount;
+  m_rewards += record.rewardCount;
+  m_punishments += record.punishCount;
+  m_refused += record.refusedCount;
   ++m_steps;
   // the running window sum drifts by rounding; recompute it once per window
   if (m_steps % static_cast<std::int64_t>(m_window.size()) == 0) {
@@ -29,7 +32,7 @@ void LiveMetrics::add(const StepRecord& record) {
 
 void LiveMetrics::reset() {
   std::fill(m_window.begin(), m_window.end(), 0.0);
-  m_steps = m_feedback = 0;
+  m_steps = m_feedback = m_rewards = m_punishments = m_refused = 0;
   m_sum = m_windowSum = 0.0;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/study/parameters.h"
+#include "core/task/trajectory.h"
 
 namespace acrl {
 
@@ -48,10 +49,16 @@ RunMetrics computeMetrics(const std::vector<StepRecord>& records, const Paramete
   for (const StepRecord& r : records) {
     emgSum += std::abs(r.emg - r.idealEmg);
     m.feedbackCount += r.pressCount;
+    m.rewardCount += r.rewardCount;
+    m.punishCount += r.punishCount;
+    m.refusedCount += r.refusedCount;
     m.feedbackTiming[static_cast<std::size_t>(r.step % window)] += r.pressCount;
   }
   m.emgError = n ? emgSum / static_cast<double>(n) : 0.0;
-  m.convergenceStep = convergenceStep(records, window, 2.0 * params.task.reward.thresholdRad);
+  // over a whole cycle of the target, so that the moving MAE does not follow its phase
+  const std::int64_t period = trajectoryPeriod(params.task.trajectory);
+  m.convergenceStep =
+      convergenceStep(records, static_cast<int>(period), 2.0 * params.task.reward.thresholdRad);
   return m;
 }
 

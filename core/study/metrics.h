@@ -11,14 +11,20 @@ struct Parameters;
 
 /// The paper's per-run measures (docs/design.md section 4, Metrics and reference figures).
 struct RunMetrics {
-  double mae = 0.0;                 ///< mean |error| over the last maeTailSteps steps, rad
-  double maeFirst1000 = 0.0;        ///< mean |error| over the first 1000 steps (learning check)
-  std::vector<double> windowMae;    ///< mean |error| of each whole window of windowSteps
+  double mae = 0.0;           ///< mean |error| over the last maeTailSteps steps, rad
+  double maeFirst1000 = 0.0;  ///< mean |error| over the first 1000 steps (learning check)
+  /// mean |error| of each whole window of windowSteps (for every trajectory: the figures' x
+  /// axis is in windows; a `multi` window holds two of its set points)
+  std::vector<double> windowMae;
   double emgError = 0.0;            ///< mean |emg - ideal emg| over the run
-  int feedbackCount = 0;            ///< presses over the run
+  int feedbackCount = 0;            ///< presses counted over the run (rewards + punishments)
+  int rewardCount = 0;              ///< REWARD presses counted
+  int punishCount = 0;              ///< PUNISH presses counted
+  int refusedCount = 0;             ///< presses refused beyond the feedback budget, not counted
   std::vector<int> feedbackTiming;  ///< presses by window position k, windowSteps bins
-  /// First step from which the trailing windowSteps-step moving MAE stays below twice the
-  /// reward threshold to the end of the run; -1 if it never settles.
+  /// First step from which the trailing moving MAE over one period of the target
+  /// (trajectoryPeriod: windowSteps, or a half window per set point for `multi`) stays below
+  /// twice the reward threshold to the end of the run; -1 if it never settles.
   std::int64_t convergenceStep = -1;
 };
 

@@ -282,6 +282,45 @@ TEST_F(RunBatchOutput, SummaryCsvHasOneRecordPerCondition) {
 
 // ---- batches of their own ----
 
+// The default task's numbers from before the task variants existed: computed with
+//   acrl-cli batch --conditions simC,simCF --runs 5 --out DIR
+// built from commit d08eeb0 (runs.csv, 17 significant digits). Every default run must give the
+// same numbers bit for bit, whatever trajectory, budget and metric code was added since.
+TEST(RunBatch, DefaultRunsGiveTheNumbersOfTheReleaseBeforeTheVariants) {
+  test::TempDir dir("acrl-batch");
+  BatchOptions o;
+  o.conditions = {findCondition("simC"), findCondition("simCF")};
+  o.runs = 5;
+  o.seed = 1;
+  o.jobs = 2;
+  o.writeSteps = false;
+  o.outDir = dir / "out";
+  const BatchResult result = runBatch(o);
+  struct Expected {
+    double mae;
+    int feedback;
+    std::int64_t convergence;
+  };
+  const Expected expected[] = {
+      {0.08090900438643077, 0, 5647},     {0.0823712816469244, 0, 7237},
+      {0.08838247042107167, 0, 7287},     {0.07709303144148622, 0, 6113},
+      {0.08951187075683899, 0, 8458},     {0.07764472243914124, 1051, 5644},
+      {0.08495300228620242, 1047, 8789},  {0.0827904322997102, 1002, 9217},
+      {0.08573321236053687, 1015, 10060}, {0.10422744621630832, 1033, 8460}};
+  ASSERT_EQ(result.rows.size(), 10u);
+  for (std::size_t i = 0; i < result.rows.size(); ++i) {
+    SCOPED_TRACE(result.rows[i].condition + " seed " + std::to_string(result.rows[i].seed));
+    EXPECT_EQ(result.rows[i].mae, expected[i].mae);
+    EXPECT_EQ(result.rows[i].feedbackCount, expected[i].feedback);
+    EXPECT_EQ(result.rows[i].convergenceStep, expected[i].convergence);
+    EXPECT_EQ(result.rows[i].refusedCount, 0);
+  }
+  const std::vector<ConditionSummary> s = summarizeRuns(result.rows);
+  EXPECT_EQ(s[0].mae.median, 0.0823712816469244);   // sim(C)
+  EXPECT_EQ(s[1].mae.median, 0.08495300228620242);  // sim(C+F)
+  EXPECT_EQ(s[1].feedbackCount.median, 1033);
+}
+
 TEST(RunBatch, ResultDoesNotDependOnJobs) {
   test::TempDir dir("acrl-batch");
   runBatch(tinyBatch(dir / "one", 1));

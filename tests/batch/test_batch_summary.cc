@@ -87,6 +87,9 @@ TEST(RunsCsv, RoundTripsEveryField) {
   rows[2].seed = 9007199254740992ULL;  // 2^53
   rows[3].file = "runs/odd, \"name\".csv";
   rows[4].convergenceStep = 123456789012LL;
+  rows[1].rewardCount = 7;
+  rows[1].punishCount = 3;
+  rows[3].refusedCount = 41;
 
   const std::vector<RunRow> back = parseRunsCsv(runsCsv(rows), "runs.csv");
   ASSERT_EQ(back.size(), rows.size());
@@ -102,6 +105,9 @@ TEST(RunsCsv, RoundTripsEveryField) {
     EXPECT_EQ(back[i].convergenceStep, rows[i].convergenceStep);
     EXPECT_EQ(back[i].seconds, rows[i].seconds);
     EXPECT_EQ(back[i].file, rows[i].file);
+    EXPECT_EQ(back[i].rewardCount, rows[i].rewardCount);
+    EXPECT_EQ(back[i].punishCount, rows[i].punishCount);
+    EXPECT_EQ(back[i].refusedCount, rows[i].refusedCount);
   }
 }
 
@@ -258,6 +264,59 @@ TEST(SummaryJson, ListsTheDivergedRunsAndNullsAConditionWithNoCompleteRun) {
   EXPECT_TRUE(j.at("conditions").at("simC").at("mae").isNull());
   EXPECT_EQ(j.at("conditions").at("simC").at("diverged").asNumber(), 1);
   EXPECT_FALSE(j.at("conditions").at("simCF").at("mae").isNull());
+}
+
+}  // namespace
+}  // namespace acrl
+
+namespace acrl {
+namespace {
+
+// sim(C+F) under feedbackBudget: runs that refused {0, 12, 5} presses beyond it
+std::vector<RunRow> budgetRows() {
+  std::vector<RunRow> rows = {row("simCF", 0, 1.0, 50), row("simCF", 1, 2.0, 50),
+                              row("simCF", 2, 3.0, 50), row("simC", 0, 0.5, 0)};
+  rows[1].refusedCount = 12;
+  rows[2].refusedCount = 5;
+  return rows;
+}
+
+TEST(SummarizeRuns, RefusedPressesAreSummarisedPerCondition) {
+  const auto summaries = summarizeRuns(budgetRows());
+  ASSERT_EQ(summaries.size(), 2u);
+  EXPECT_EQ(summaries[0].refusedCount.median, 5);
+  EXPECT_EQ(summaries[0].refusedCount.max, 12);
+  EXPECT_EQ(summaries[0].refusedCount.min, 0);
+  EXPECT_EQ(summaries[0].feedbackCount.max, 50);
+  EXPECT_EQ(summaries[1].refusedCount.max, 0);
+}
+
+TEST(SummaryCsv, CarriesTheRefusedPressesBesideTheFeedbackCount) {
+  const CsvTable t = parseCsv(summaryCsv(summarizeRuns(budgetRows())), "summary.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0][t.column("refused_median", "")], "5");
+  EXPECT_EQ(t.rows[0][t.column("refused_max", "")], "12");
+  EXPECT_EQ(t.rows[0][t.column("feedback_median", "")], "50");
+  const JsonValue j = summaryJson(summarizeRuns(budgetRows()), Parameters{}, 1.0, JsonValue());
+  EXPECT_EQ(j.at("conditions").at("simCF").at("refused_count").at("median").asNumber(), 5);
+}
+
+TEST(RunsCsv, ARunsCsvWrittenBeforePressesWereCountedApartRefusedNone) {
+  const std::string old =
+      "condition,run,seed,mae_rad,mae_first1000_rad,emg_error,feedback_count,convergence_step,"
+      "seconds,file,status,diverged_step,diverged_value\n"
+      "simCF,0,1,0.5,0.6,0.01,40,-1,0.2,runs/simCF-seed1.csv,complete,,\n";
+  const std::vector<RunRow> rows = parseRunsCsv(old, "runs.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].feedbackCount, 40);
+  EXPECT_EQ(rows[0].refusedCount, 0);
+  EXPECT_EQ(rows[0].rewardCount, 0);
+}
+
+TEST(RunsCsv, ANegativeRefusedCountIsRefused) {
+  const std::string text = runsCsv(budgetRows());
+  EXPECT_THROW(parseRunsCsv(replaceAll(text, ",,0,0,12", ",,0,0,-12"), "runs.csv"), BatchError);
+  EXPECT_NO_THROW(parseRunsCsv(text, "runs.csv"));
 }
 
 }  // namespace

@@ -22,3 +22,7 @@ add_dependencies(test_cli_full_disk acrl-cli acrl_full_disk)
 # --help and usage errors of every subcommand, from the command list acrl-cli dispatches on
 acrl_add_test(test_cli_subcommands SOURCES test_cli_subcommands.cc LIBS acrl_cli_commands LABELS cli)
 add_dependencies(test_cli_subcommands acrl-cli)
+# the task variants (trajectory, feedbackBudget) through batch, report, render, a session, a study
+acrl_add_test(test_cli_variants SOURCES test_cli_variants.cc
+              LIBS acrl_session acrl_store acrl_study acrl_io LABELS cli)
+add_dependencies(test_cli_variants acrl-cli)

@@ -14,7 +14,7 @@ file(GLOB io_sources CONFIGURE_DEPENDS ${src}/core/io/*.cc)
 
 acrl_add_fuzz_target(NAME fuzz_parameters
   SOURCES fuzz_parameters.cc ${src}/core/study/parameters.cc ${src}/core/study/live_parameters.cc
-          ${src}/core/task/reward.cc
+          ${src}/core/task/reward.cc ${src}/core/task/trajectory.cc
           ${io_sources}
   CORPUS ${seeds}/parameters)
 

@@ -56,6 +56,45 @@ TEST(Metrics, ConvergenceIsWhereTheMovingMaeSettlesBelowTwiceTheThreshold) {
   EXPECT_EQ(computeMetrics(r, Parameters{}).convergenceStep, 1720);
 }
 
+TEST(Metrics, ConvergenceOfAMultiTrajectorySpansOneCycleOfItsSetPoints) {
+  // as above, but three set points make a cycle of 3 half windows, 1200 steps: the window
+  // (t-1200, t] holds 2199 - t ones, and (2199 - t)/1200 < 0.1 first at t = 2080
+  std::vector<StepRecord> r = records(4000);
+  for (int t = 0; t < 1000; ++t) r[t].errorRad = 1.0;
+  Parameters p;
+  p.task.trajectory.kind = TrajectoryKind::kMulti;
+  p.task.trajectory.setPoints = {0.35, 0.8, 1.22};
+  EXPECT_EQ(computeMetrics(r, p).convergenceStep, 2080);
+  p.task.trajectory.setPoints = {0.35, 1.22};  // a cycle of one window: as setpoints
+  EXPECT_EQ(computeMetrics(r, p).convergenceStep, 1720);
+  p.task.trajectory.kind = TrajectoryKind::kFluid;  // one window per period
+  EXPECT_EQ(computeMetrics(r, p).convergenceStep, 1720);
+  // the figures stay in windows of windowSteps for every kind
+  EXPECT_EQ(computeMetrics(r, p).windowMae.size(), 5u);
+  EXPECT_EQ(computeMetrics(r, p).feedbackTiming.size(), 800u);
+}
+
+TEST(Metrics, RewardsPunishmentsAndRefusedPressesAreCountedApart) {
+  std::vector<StepRecord> r = records(900);
+  const auto press = [&r](int t, int rewards, int punishments, int refused) {
+    r[t].rewardCount = rewards;
+    r[t].punishCount = punishments;
+    r[t].pressCount = rewards + punishments;
+    r[t].refusedCount = refused;
+  };
+  press(3, 1, 0, 0);
+  press(10, 2, 1, 0);
+  press(850, 0, 1, 2);  // the budget ran out: two more were refused
+  press(899, 0, 0, 4);
+  const RunMetrics m = computeMetrics(r, Parameters{});
+  EXPECT_EQ(m.feedbackCount, 5);
+  EXPECT_EQ(m.rewardCount, 3);
+  EXPECT_EQ(m.punishCount, 2);
+  EXPECT_EQ(m.refusedCount, 6);
+  EXPECT_EQ(m.feedbackTiming[50], 1);  // refused presses are not in the timing
+  EXPECT_EQ(m.feedbackTiming[99], 0);
+}
+
 TEST(Metrics, ConvergenceIsMinusOneIfTheErrorReturns) {
   std::vector<StepRecord> r = records(4000);
   for (int t = 0; t < 1000; ++t) r[t].errorRad = 1.0;
