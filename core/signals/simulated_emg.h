@@ -14,8 +14,9 @@ struct SimulatedEmgConfig {
   int delaySteps = 0;     ///< reaction delay d: the signal follows the ideal EMG of step t - d
 };
 
-/// Ideal EMG of step t - delaySteps, plus N(0, noiseSd), clipped to [0, 1]. Before the run
-/// starts the ideal signal is rest (0).
+/// Ideal EMG of step t - delaySteps (idealEmg, for the run's trajectory), plus N(0, noiseSd),
+/// clipped to [0, 1]. Before the run starts the ideal signal is that of step 0: rest (0) for the
+/// paper's set points and for `fluid`, the first set point's level for `multi`.
 class SimulatedEmg final : public ControlSource {
  public:
   SimulatedEmg(const SimulatedEmgConfig& config, const TrajectoryConfig& trajectory,

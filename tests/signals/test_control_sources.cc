@@ -25,6 +25,23 @@ TEST(SimulatedEmg, DelayShiftsTheSignalByDSteps) {
   EXPECT_EQ(emg.signal(820), 0.0);
 }
 
+TEST(SimulatedEmg, FollowsTheIdealSignalOfEachTrajectory) {
+  TrajectoryConfig multi;
+  multi.kind = TrajectoryKind::kMulti;
+  multi.setPoints = {1.22, 0.35, 0.8};  // starting flexed
+  SimulatedEmg delayed({0.0, 20}, multi, 1);
+  EXPECT_EQ(delayed.signal(5), 1.0);  // before the run: the first set point's level
+  EXPECT_EQ(delayed.signal(419), 1.0);
+  EXPECT_EQ(delayed.signal(420), 0.0);                                  // 0.35, the lowest
+  EXPECT_DOUBLE_EQ(delayed.signal(820), (0.8 - 0.35) / (1.22 - 0.35));  // the middle one
+  TrajectoryConfig fluid;
+  fluid.kind = TrajectoryKind::kFluid;
+  SimulatedEmg smooth({0.0, 0}, fluid, 1);
+  EXPECT_NEAR(smooth.signal(200), 0.5, 1e-12);  // a quarter period: (1 - cos(pi/2))/2
+  EXPECT_NEAR(smooth.signal(400), 1.0, 1e-12);
+  EXPECT_EQ(smooth.signal(0), 0.0);
+}
+
 TEST(SimulatedEmg, NoiseIsClippedGaussian) {
   // at rest the signal is max(0, N(0, 0.05)): half the samples are 0, and the mean is
   // 0.05·phi(0) = 0.05 / sqrt(2 pi) = 0.019947
