@@ -390,6 +390,8 @@ std::vector<std::string> Parameters::validate() const {
   for (double v : tr.setPoints)
     setPointsOk = setPointsOk && std::isfinite(v) && v >= j.minRad && v <= j.maxRad;
   check(setPointsOk, "setPoints", "must be 1 to 1000 finite angles in the joint range");
+  check(tr.kind != TrajectoryKind::kMulti || tr.setPoints.size() >= 2, "setPoints",
+        "must name at least 2 set points for trajectory=multi, or the target never moves");
   check(tr.lowRad >= j.minRad && tr.lowRad <= j.maxRad, "lowRad", "must lie in the joint range");
   check(tr.highRad >= j.minRad && tr.highRad <= j.maxRad, "highRad", "must lie in the joint range");
   check(task.reward.thresholdRad > 0, "thresholdRad", "must be > 0");

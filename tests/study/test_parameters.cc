@@ -163,6 +163,10 @@ TEST(Parameters, TrajectoryKindAndSetPointsReadBackAsSet) {
   p.set("setPoints", "");
   ASSERT_EQ(p.validate().size(), 1u);
   EXPECT_EQ(p.validate()[0].rfind("setPoints:", 0), 0u);
+  p.set("trajectory", "multi");
+  p.set("setPoints", "0.7");  // one set point: the target would never move
+  ASSERT_EQ(p.validate().size(), 1u);
+  EXPECT_NE(p.validate()[0].find("at least 2"), std::string::npos);
 }
 
 TEST(Parameters, FeedbackBudgetIsUnlimitedByDefaultAndNeverNegative) {
