@@ -7,7 +7,7 @@
 
 namespace acrl::human {
 
-/// Brief artefacts of a worn EMG armband (docs/design.md section 3.7, The human model): on each
+/// Brief artefacts of a worn EMG armband (docs/design.md section 3.8, The human model): on each
 /// step a spike (the signal jumps to 1 for that step) with chance spikeRate, and a drop-out
 /// (the signal falls to 0 for dropoutSteps steps, this one first) with chance dropoutRate. A
 /// drop-out hides a spike. Both chances are drawn on every step, so the stream stays aligned.

@@ -10,7 +10,7 @@ namespace acrl::human {
 Population evenPopulation();
 
 /// "paper2017": tuned to what Mathewson & Pilarski (2017) report of their 13 participants
-/// (docs/design.md section 3.7, The human model; the paper's Fig. 2, 3 and 6).
+/// (docs/design.md section 3.8, The human model; the paper's Fig. 2, 3 and 6).
 Population paper2017Population();
 
 }  // namespace acrl::human

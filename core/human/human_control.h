@@ -12,7 +12,7 @@
 
 namespace acrl::human {
 
-/// A simulated participant's EMG (docs/design.md section 3.7, The human model): the ideal EMG of
+/// A simulated participant's EMG (docs/design.md section 3.8, The human model): the ideal EMG of
 /// the step one reaction delay ago (ReactionDelay), scaled to their plateau (plateauAt: the
 /// amplitude, less fatigue), plus N(0, noiseSd), through the armband's artefacts (Artefacts),
 /// clipped to [0, 1]. For condition C+F pass underDualTask(participant).control.

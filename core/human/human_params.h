@@ -4,7 +4,7 @@
 
 namespace acrl::human {
 
-/// A simulated participant's control signal (their EMG), docs/design.md section 3.7, The
+/// A simulated participant's control signal (their EMG), docs/design.md section 3.8, The
 /// human model. All in control steps of the run (30 ms by default) and in units of the normalised
 /// control signal [0, 1].
 struct ControlStyle {

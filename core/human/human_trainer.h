@@ -12,8 +12,8 @@
 
 namespace acrl::human {
 
-/// A simulated participant's presses (docs/design.md section 3.7, The human model). On each step
-/// they press with pressChance() (lower while the target moves, targetMoving()); a press
+/// A simulated participant's presses (docs/design.md section 3.8, The human model). On each step
+/// they press with pressChance() (lower while the target moves, acrl::targetMoving()); a press
 /// judges the step pressDelaySteps (rounded) before it (JudgedSteps), whose deserved feedback
 /// is REWARD if |error| < threshold or that step reduced |error| (as the simulated trainer's);
 /// its button is pressIsReward() with the participant's accuracy and rewardBias. No press

@@ -19,13 +19,8 @@ int ReactionDelay::draw() {
   return static_cast<int>(std::clamp(d, 0.0, 1.0e6));
 }
 
-bool ReactionDelay::changeStarts(const TrajectoryConfig& t, std::int64_t step) {
-  return idealEmg(t, step) != idealEmg(t, step - 1) &&
-         idealEmg(t, step - 1) == idealEmg(t, step - 2);
-}
-
 int ReactionDelay::delayAt(std::int64_t step) {
-  if (changeStarts(m_trajectory, step)) m_delay = draw();
+  if (acrl::setPointChange(m_trajectory, step)) m_delay = draw();
   return m_delay;
 }
 

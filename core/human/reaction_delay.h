@@ -8,11 +8,11 @@
 
 namespace acrl::human {
 
-/// A participant's reaction delay (docs/design.md section 3.7, The human model): drawn anew at
+/// A participant's reaction delay (docs/design.md section 3.8, The human model): drawn anew at
 /// each set-point change around their mean, N(delayMeanSteps, delaySdSteps) rounded to whole
-/// steps and clipped at 0. A change is a step where the ideal EMG changes after a step on
-/// which it did not, so that a continuous ideal EMG (a fluid trajectory) is delayed as a whole
-/// by one delay. The first delay is drawn at construction.
+/// steps and clipped at 0. The changes are acrl::setPointChange()'s, where the ideal EMG moves
+/// to the next set point's level; a fluid trajectory has none, so its continuous ideal EMG is
+/// delayed as a whole by the delay drawn at construction, the first of every trajectory.
 class ReactionDelay {
  public:
   ReactionDelay(double meanSteps, double sdSteps, const TrajectoryConfig& trajectory,
@@ -20,8 +20,6 @@ class ReactionDelay {
 
   /// The delay in force at `step`; call in increasing step order, once per step.
   int delayAt(std::int64_t step);
-  /// Whether `step` starts a change of the ideal EMG.
-  static bool changeStarts(const TrajectoryConfig& trajectory, std::int64_t step);
 
  private:
   int draw();

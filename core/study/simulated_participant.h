@@ -12,7 +12,7 @@
 
 namespace acrl {
 
-/// A stand-in participant for demo studies and pilots without people (docs/design.md section 3.7,
+/// A stand-in participant for demo studies and pilots without people (docs/design.md section 3.8,
 /// The human model): their control signal is human::HumanControl, their feedback
 /// human::HumanTrainer, both with their own parameters, drawn from a population.
 struct SimulatedParticipant {

@@ -27,14 +27,27 @@ ControlStyle clean() {
   return c;
 }
 
-TEST(ReactionDelay, ChangesStartWhereTheIdealEmgSwitches) {
-  const TrajectoryConfig t;
-  EXPECT_FALSE(ReactionDelay::changeStarts(t, 0));  // rest before the run and at step 0
-  EXPECT_FALSE(ReactionDelay::changeStarts(t, 399));
-  EXPECT_TRUE(ReactionDelay::changeStarts(t, 400));
-  EXPECT_FALSE(ReactionDelay::changeStarts(t, 401));
-  EXPECT_TRUE(ReactionDelay::changeStarts(t, 800));
-  EXPECT_TRUE(ReactionDelay::changeStarts(t, 1200));
+TEST(ReactionDelay, AFluidTrajectoryKeepsItsFirstDelayAndMultiDrawsAtEachSetPoint) {
+  TrajectoryConfig fluid;
+  fluid.kind = TrajectoryKind::kFluid;
+  ReactionDelay one(20.0, 4.0, fluid, 3);
+  const int first = one.delayAt(0);
+  for (std::int64_t step = 1; step < 8000; ++step) ASSERT_EQ(one.delayAt(step), first);
+  TrajectoryConfig multi;
+  multi.kind = TrajectoryKind::kMulti;
+  ReactionDelay many(20.0, 4.0, multi, 3);
+  int changed = 0, previous = many.delayAt(0);
+  for (std::int64_t step = 1; step < 8000; ++step) {
+    const int d = many.delayAt(step);
+    if (d != previous) {
+      ASSERT_EQ(step % 400, 0) << step;  // only where a half window starts
+    }
+    changed += d != previous;
+    previous = d;
+  }
+  // 19 set-point changes in 8000 steps; a new draw repeats the old delay with chance about
+  // 0.1 (sd 4, rounded), so at least 12 of them show
+  EXPECT_GE(changed, 12);
 }
 
 TEST(ReactionDelay, IsDrawnAnewAtEachChangeAndHeldBetween) {
@@ -45,7 +58,7 @@ TEST(ReactionDelay, IsDrawnAnewAtEachChangeAndHeldBetween) {
   int held = delay.delayAt(0);
   for (std::int64_t step = 1; step < 800 * 400; ++step) {
     const int d = delay.delayAt(step);
-    if (ReactionDelay::changeStarts(t, step)) {
+    if (acrl::setPointChange(t, step)) {
       ++changes;
       sum += d;
       sumSq += double(d) * d;
@@ -123,6 +136,14 @@ TEST(HumanControl, WithoutNoiseIsTheAmplitudeTimesTheIdealEmgDelayed) {
   const TrajectoryConfig t;
   HumanControl emg(clean(), t, 7);
   for (std::int64_t step = 0; step < 3200; ++step)
+    ASSERT_DOUBLE_EQ(emg.signal(step), 0.8 * idealEmg(t, step - 12)) << step;
+}
+
+TEST(HumanControl, AContinuousIdealEmgIsDelayedAsAWhole) {
+  TrajectoryConfig t;
+  t.kind = TrajectoryKind::kFluid;
+  HumanControl emg(clean(), t, 7);
+  for (std::int64_t step = 0; step < 1600; ++step)
     ASSERT_DOUBLE_EQ(emg.signal(step), 0.8 * idealEmg(t, step - 12)) << step;
 }
 
