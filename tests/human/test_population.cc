@@ -9,6 +9,8 @@
 #include <fstream>
 
 #include "core/human/builtin_populations.h"
+#include "core/human/parameter_table.h"
+#include "core/io/text_file.h"
 
 namespace acrl::human {
 namespace {
@@ -169,6 +171,18 @@ TEST(Population, LoadsAFileByPathAndRefusesAnUnknownName) {
   EXPECT_EQ(loadPopulation(path), populationOf(h, "from a file"));
   std::remove(path.c_str());
   EXPECT_THROW(loadPopulation("paper2018"), PopulationError);
+}
+
+TEST(Population, EveryParameterIsDocumentedInTheReadme) {
+  const std::string readme = readTextFile(std::string(ACRL_SOURCE_DIR) + "/README.md");
+  const std::size_t section = readme.find("## Piloting a study in simulation");
+  ASSERT_NE(section, std::string::npos);
+  const std::string text = readme.substr(section, readme.find("\n## ", section + 1) - section);
+  for (const HumanParameter& p : humanParameters()) {
+    const std::string row =
+        std::string("| `") + parameterGroupName(p.group) + "` | `" + p.key + "` |";
+    EXPECT_NE(text.find(row), std::string::npos) << p.key;
+  }
 }
 
 }  // namespace
