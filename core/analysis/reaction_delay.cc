@@ -60,6 +60,8 @@ std::optional<ChangeResponse> respond(const std::vector<StepRecord>& records, co
   r.toIdeal = b.level;
   r.fromSignal = medianSignal(records, a.middle(), a.end);
   r.toSignal = medianSignal(records, b.middle(), b.end);
+  r.settledBegin = b.middle();
+  r.settledEnd = b.end;
   if ((r.toSignal - r.fromSignal) / (b.level - a.level) < kMinResponse) return std::nullopt;
 
   // the step fit: disagreements of candidate d = past[0, d) + not past[d, w)

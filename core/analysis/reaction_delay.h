@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -17,6 +18,10 @@ struct ChangeResponse {
   double fromSignal = 0.0;  ///< the control signal's level before (median over plateau's end)
   double toSignal = 0.0;    ///< and after (median over the second half of the next plateau)
   int delaySteps = 0;       ///< steps from the change until the signal answered it
+  /// Where toSignal was measured: records [settledBegin, settledEnd), the second half of the
+  /// plateau after the change (indices into the records given).
+  std::size_t settledBegin = 0;
+  std::size_t settledEnd = 0;
 };
 
 /// The responses to every usable set-point change of one run, in step order.
