@@ -2,7 +2,7 @@
 # Every subcommand runs through subcommand.cc: parsing, --help, usage errors and exit codes.
 add_library(acrl_cli_commands STATIC arguments.cc subcommand.cc commands.cc progress_bar.cc
             batch_command.cc render_command.cc emg_command.cc myo_command.cc export_command.cc
-            report_command.cc demo_command.cc qt_application.cc)
+            report_command.cc demo_command.cc fit_command.cc qt_application.cc)
 target_link_libraries(acrl_cli_commands PUBLIC acrl_options acrl_batch acrl_render
                       acrl_ui_arm_overlay)
 target_compile_definitions(acrl_cli_commands PRIVATE ACRL_VERSION="${PROJECT_VERSION}")
@@ -14,6 +14,8 @@ target_link_libraries(acrl_cli_commands PUBLIC acrl_device_myo acrl_emg)
 target_link_libraries(acrl_cli_commands PUBLIC acrl_analysis acrl_ui_figures)
 # acrl-cli export
 target_link_libraries(acrl_cli_commands PUBLIC acrl_store)
+# acrl-cli fit-participant
+target_link_libraries(acrl_cli_commands PUBLIC acrl_analysis acrl_human)
 
 add_executable(acrl-cli main.cpp)
 target_link_libraries(acrl-cli PRIVATE acrl_cli_commands)

@@ -18,6 +18,10 @@ const std::vector<Command>& commands() {
        "a study database of simulated participants, to try the review",
        {},
        demoStudyCommand},
+      {"fit-participant",
+       "a participant's twin from their logged runs, as a population file",
+       {},
+       fitParticipantCommand},
   };
   return list;
 }

@@ -22,6 +22,9 @@ int demoStudyCommand(const std::vector<std::string>& args);
 int reportCommand(const std::vector<std::string>& args);
 /// `acrl-cli export ...`: a study database as CSV files. Returns the exit code.
 int exportCommand(const std::vector<std::string>& args);
+/// `acrl-cli fit-participant ...`: a participant's twin from their logged runs, as a population
+/// file. Returns the exit code.
+int fitParticipantCommand(const std::vector<std::string>& args);
 
 /// One command of acrl-cli, as `acrl-cli --help` lists it.
 struct Command {

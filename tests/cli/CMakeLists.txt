@@ -22,3 +22,5 @@ add_dependencies(test_cli_full_disk acrl-cli acrl_full_disk)
 # --help and usage errors of every subcommand, from the command list acrl-cli dispatches on
 acrl_add_test(test_cli_subcommands SOURCES test_cli_subcommands.cc LIBS acrl_cli_commands LABELS cli)
 add_dependencies(test_cli_subcommands acrl-cli)
+acrl_add_test(test_cli_fit SOURCES test_cli_fit.cc LIBS acrl_analysis acrl_human acrl_io LABELS cli)
+add_dependencies(test_cli_fit acrl-cli)
