@@ -1,5 +1,5 @@
 // acrl-cli fit-participant: a participant's twin, estimated from their logged runs, written as a
-// one-participant population file (docs/design.md section 7, A twin from data).
+// one-participant population file (docs/design.md section 4, A twin from data).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>

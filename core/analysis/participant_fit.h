@@ -23,7 +23,7 @@ struct LoggedRun {
   int windowSteps = 800;       ///< the run's trajectory window
 };
 
-/// A participant's complete runs, by condition (docs/design.md section 7, A twin from data).
+/// A participant's complete runs, by condition (docs/design.md section 4, A twin from data).
 struct ParticipantRuns {
   std::string code;
   std::vector<LoggedRun> control;   ///< C

@@ -1,4 +1,4 @@
-// A twin from data (docs/design.md section 7): each estimate of core/analysis/participant_fit on
+// A twin from data (docs/design.md section 4): each estimate of core/analysis/participant_fit on
 // records built by hand, and the whole fit on a participant with known parameters logged into a
 // real study database.
 #include <gtest/gtest.h>
@@ -10,7 +10,11 @@
 
 #include "core/analysis/participant_fit.h"
 #include "core/analysis/study_loader.h"
+#include "core/human/dual_task.h"
+#include "core/human/human_control.h"
+#include "core/human/human_trainer.h"
 #include "core/random/rng.h"
+#include "core/signals/simulated_emg.h"
 #include "core/store/run_results.h"
 #include "core/store/study_database.h"
 #include "core/study/conditions.h"
@@ -342,6 +346,88 @@ TEST(ParticipantFit, ATwinFittedFromAStudyDatabaseRecoversTheParticipant) {
 
   EXPECT_THROW(loadParticipantRuns(db, "P-NONE"), AnalysisError);
   EXPECT_THROW(loadParticipantRuns(db, person.code, "Another study"), AnalysisError);
+}
+
+// ---- the twin of a participant of the human model (core/human) ----
+
+// One run of `condition` with the human model in the person's place (under its dual-task cost
+// in C+F); the simulated EMG where the condition does not take the person's control.
+RunResult humanModelRun(const Parameters& params, const Condition& condition,
+                        const human::HumanParams& who, std::uint64_t seed) {
+  const human::HumanParams p = condition.code == "CF" ? human::underDualTask(who) : who;
+  const std::unique_ptr<Arm> arm = makeArm(params);
+  std::unique_ptr<ControlSource> control;
+  if (condition.control == ControlKind::kHuman)
+    control = std::make_unique<human::HumanControl>(p.control, params.task.trajectory, seed);
+  else
+    control = std::make_unique<SimulatedEmg>(params.emg, params.task.trajectory, seed);
+  std::unique_ptr<FeedbackSource> feedback;
+  if (condition.humanFeedback())
+    feedback = std::make_unique<human::HumanTrainer>(
+        p.feedback, params.feedback, params.task.reward.thresholdRad, params.task.trajectory, seed);
+  else
+    feedback = std::make_unique<NoFeedback>();
+  Run run(params, *arm, *control, *feedback, seed);
+  RunResult result;
+  while (!run.done()) result.records.push_back(run.step());
+  measureRun(run, result);
+  return result;
+}
+
+// Logs `who` through C, C+F and F into a new study of `db`; returns their code.
+std::string logParticipant(store::StudyDatabase& db, const human::HumanParams& who) {
+  const Parameters params;
+  const std::int64_t study = db.createStudy("Twin " + std::to_string(db.studies().size()), 11,
+                                            params.toJson().dump(), "builtin");
+  const store::ParticipantRow person = db.enrolParticipant(study);
+  for (int position = 0; position < 3; ++position) {
+    store::RunInfo info;
+    info.arm = params.arm;
+    info.stepsPlanned = params.steps;
+    const std::int64_t id = db.startParticipantRun(person.id, position, info);
+    const store::RunRow row = db.run(id);
+    store::storeRunResult(
+        db, id, humanModelRun(params, *findCondition(row.info.condition), who, row.info.seed));
+  }
+  return person.code;
+}
+
+TEST(ParticipantFit, ATwinOfAHumanModelParticipantRecoversTheirDelayAndPressRate) {
+  const test::TempDir dir("acrl-fit-human");
+  store::StudyDatabase db((dir.path() / "study.sqlite").string());
+  human::HumanParams sparse;  // the model's defaults: delay 20 (sd 4), 0.04 presses per step
+  sparse.feedback.pressesPerStep = 0.02;  // under 400 presses per run in F
+  sparse.feedback.rewardBias = 0.3;
+  human::HumanParams keen;
+  keen.control.delayMeanSteps = 28.0;
+  keen.control.amplitude = 0.7;
+  keen.control.noiseSd = 0.1;
+  keen.feedback.pressesPerStep = 0.08;  // over 400
+  keen.feedback.pressDelaySteps = 18.0;
+  keen.feedback.accuracy = 0.9;
+  for (const human::HumanParams& who : {sparse, keen}) {
+    const ParticipantFit fit = fitParticipant(loadParticipantRuns(db, logParticipant(db, who)));
+    const human::HumanParams& twin = fit.params;
+    const auto& c = who.control;
+    const auto& f = who.feedback;
+    SCOPED_TRACE("delay " + std::to_string(c.delayMeanSteps) + ", rate " +
+                 std::to_string(f.pressesPerStep));
+    // the bar: delay within 2 steps, press rate within 10 %
+    EXPECT_NEAR(twin.control.delayMeanSteps, c.delayMeanSteps, 2.0);
+    EXPECT_NEAR(twin.feedback.pressesPerStep, f.pressesPerStep, 0.1 * f.pressesPerStep);
+    // and the rest, as closely as one run of each condition tells them: the sparse
+    // participant's F has under 200 presses, so the standard error of the leaning is about
+    // 0.06 and that of the dual-task feedback factor about 0.08
+    EXPECT_NEAR(twin.control.amplitude, c.amplitude, 0.03);
+    EXPECT_NEAR(twin.control.noiseSd, c.noiseSd, 0.15 * c.noiseSd);
+    EXPECT_NEAR(twin.dualTask.extraDelaySteps, who.dualTask.extraDelaySteps, 2.0);
+    EXPECT_NEAR(twin.dualTask.noiseFactor, who.dualTask.noiseFactor, 0.2);
+    EXPECT_NEAR(twin.dualTask.feedbackFactor, who.dualTask.feedbackFactor, 0.15);
+    EXPECT_NEAR(twin.feedback.movingFactor, f.movingFactor, 0.15);
+    EXPECT_NEAR(twin.feedback.pressDelaySteps, f.pressDelaySteps, 1.0);
+    EXPECT_NEAR(twin.feedback.rewardBias, f.rewardBias, 0.2);
+    EXPECT_NEAR(twin.feedback.accuracy, f.accuracy, 0.1);
+  }
 }
 
 }  // namespace
