@@ -26,12 +26,12 @@ const Subcommand& fitSubcommand() {
       "acrl-cli fit-participant --db STUDY.sqlite --participant CODE --out FILE "
       "[--name NAME] [--study NAME] [--force]",
       "Estimates a participant's twin from their complete runs: the reaction delay,\n"
-      "noise, amplitude and fatigue of their control from C, the dual-task cost from\n"
-      "C+F, and their feedback style (presses per step at rest and while the target\n"
-      "moves, press delay, reward leaning, accuracy) from F. Writes it as a population\n"
-      "of one (README.md, \"Piloting a study in simulation\"), for demo-study\n"
-      "--population FILE. What the runs cannot tell keeps the model's default, and\n"
-      "the command says which.",
+      "noise, amplitude, fatigue, spikes and drop-outs of their control from C, the\n"
+      "dual-task cost from C+F, and their feedback style (presses per step at rest\n"
+      "and while the target moves, press delay, reward leaning, accuracy) from F.\n"
+      "Writes it as a population of one (README.md, \"Piloting a study in\n"
+      "simulation\"), for demo-study --population FILE. What the runs cannot tell\n"
+      "keeps the model's default, and the command says which.",
       {
           "--db FILE: the study database (an existing file; never created or changed)",
           "--participant CODE: the participant's pseudonymous code, e.g. P-7KXR",

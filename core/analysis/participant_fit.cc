@@ -33,6 +33,33 @@ void addNoiseDistances(const std::vector<StepRecord>& steps, const ChangeRespons
   }
 }
 
+// Spikes (after a fall) or drop-outs (after a rise) from kSettleSteps after the answer to the
+// end of the plateau, as ControlFit describes them.
+void countArtefacts(const std::vector<StepRecord>& steps, const ChangeResponse& r, ControlFit& fit,
+                    std::vector<double>& dropoutLengths) {
+  const std::size_t begin = r.changeIndex + static_cast<std::size_t>(r.delaySteps + kSettleSteps);
+  const std::size_t end = r.settledEnd;
+  if (begin + 2 >= end) return;
+  const double mid = (r.fromSignal + r.toSignal) / 2.0;
+  const bool rise = r.toSignal > r.fromSignal;  // after it the signal is flexed
+  const auto past = [&](std::size_t i) { return (steps[i].emg > mid) == rise; };
+  if (!rise) {
+    fit.restStepsSeen += static_cast<std::int64_t>(end - begin);
+    for (std::size_t i = begin + 1; i + 1 < end; ++i)
+      if (!past(i) && past(i - 1) && past(i + 1)) ++fit.spikes;
+    return;
+  }
+  fit.flexedStepsSeen += static_cast<std::int64_t>(end - begin);
+  for (std::size_t i = begin + 1; i < end; ++i) {
+    if (past(i) || !past(i - 1)) continue;  // a drop-out starts at i
+    ++fit.dropouts;
+    std::size_t j = i;
+    while (j < end && !past(j)) ++j;
+    if (j < end) dropoutLengths.push_back(static_cast<double>(j - i));
+    i = j;
+  }
+}
+
 int stepPresses(const StepRecord& r) { return r.rewardCount + r.punishCount + r.refusedCount; }
 
 bool targetMoves(const std::vector<StepRecord>& steps, std::size_t i) {
@@ -84,7 +111,8 @@ void fitBalance(const std::vector<LoggedRun>& runs, int lag, FeedbackFit& fit) {
 }  // namespace
 
 std::optional<ControlFit> fitControl(const std::vector<LoggedRun>& runs) {
-  std::vector<double> delays, distances;
+  std::vector<double> delays, distances, dropoutLengths;
+  ControlFit fit;
   // the least-squares line of the answers' sizes against their step, in windows
   double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (const LoggedRun& run : runs) {
@@ -98,10 +126,10 @@ std::optional<ControlFit> fitControl(const std::vector<LoggedRun>& runs) {
       sxx += x * x;
       sxy += x * y;
       addNoiseDistances(run.steps, r, distances);
+      countArtefacts(run.steps, r, fit, dropoutLengths);
     }
   }
   if (delays.empty()) return std::nullopt;
-  ControlFit fit;
   fit.changes = static_cast<int>(delays.size());
   fit.delayMeanSteps = median(delays);
   fit.delaySdSteps = robustSd(delays);
@@ -110,6 +138,12 @@ std::optional<ControlFit> fitControl(const std::vector<LoggedRun>& runs) {
   fit.fatiguePerWindow = std::max(0.0, -slope);
   fit.amplitude = (sy + fit.fatiguePerWindow * sx) / n;  // the line through the mean, at x = 0
   fit.noiseSd = distances.empty() ? 0.0 : median(distances) / 0.6745;
+  if (fit.restStepsSeen > 0)
+    fit.spikeRate = static_cast<double>(fit.spikes) / static_cast<double>(fit.restStepsSeen);
+  if (fit.flexedStepsSeen > 0)
+    fit.dropoutRate = static_cast<double>(fit.dropouts) / static_cast<double>(fit.flexedStepsSeen);
+  if (!dropoutLengths.empty())
+    fit.dropoutSteps = static_cast<int>(std::lround(median(dropoutLengths)));
   return fit;
 }
 
@@ -174,13 +208,17 @@ ParticipantFit fitParticipant(const ParticipantRuns& runs) {
     p.control.amplitude = std::clamp(control->amplitude, 0.0, 1.0);
     p.control.fatiguePerWindow = std::min(1.0, control->fatiguePerWindow);
     p.control.noiseSd = std::min(1.0, control->noiseSd);
+    if (control->restStepsSeen > 0) p.control.spikeRate = control->spikeRate;
+    if (control->flexedStepsSeen > 0) p.control.dropoutRate = control->dropoutRate;
+    if (control->dropoutSteps) p.control.dropoutSteps = *control->dropoutSteps;
   } else {
     for (const char* k : {"control.delayMeanSteps", "control.delaySdSteps", "control.amplitude",
                           "control.fatiguePerWindow", "control.noiseSd"})
       keep(k);
   }
-  for (const char* k : {"control.spikeRate", "control.dropoutRate", "control.dropoutSteps"})
-    keep(k);
+  if (!control || control->restStepsSeen == 0) keep("control.spikeRate");
+  if (!control || control->flexedStepsSeen == 0) keep("control.dropoutRate");
+  if (!control || !control->dropoutSteps) keep("control.dropoutSteps");
   if (out.control && out.dualTaskControl) {
     p.dualTask.extraDelaySteps =
         std::max(0.0, out.dualTaskControl->delayMeanSteps - out.control->delayMeanSteps);

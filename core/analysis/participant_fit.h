@@ -45,7 +45,21 @@ struct ControlFit {
   /// median distance divided by 0.6745 (a half-normal's median), so spikes and drop-outs
   /// hardly move it.
   double noiseSd = 0.0;
+  /// Artefacts, counted from kSettleSteps after each answer to the end of its plateau. A spike:
+  /// one step past half-way between the signal's levels where it rests (after a fall), its
+  /// neighbours not; a drop-out: a stretch that falls below half-way on a flexed plateau (after
+  /// a rise) and rises again. Their rates are per step looked at.
+  std::int64_t restStepsSeen = 0;
+  std::int64_t flexedStepsSeen = 0;
+  int spikes = 0;
+  int dropouts = 0;
+  double spikeRate = 0.0;
+  double dropoutRate = 0.0;
+  std::optional<int> dropoutSteps;  ///< the median length of the drop-outs seen whole
 };
+
+/// Steps after an answer before fitControl() looks for artefacts: the answer's own edge.
+inline constexpr int kSettleSteps = 5;
 
 /// Estimates the control style from `runs`; nullopt when none has a usable set-point change.
 std::optional<ControlFit> fitControl(const std::vector<LoggedRun>& runs);
@@ -100,7 +114,6 @@ struct ParticipantFit {
 ///    (feedbackFactor, the ratio of the presses per step at rest, at most 1);
 ///  - feedback style from F, else from C+F.
 /// Each value is kept to the range a population file allows (core/human/parameter_table.h).
-/// Spikes and drop-outs are not estimated (control.spikeRate, dropoutRate, dropoutSteps).
 ParticipantFit fitParticipant(const ParticipantRuns& runs);
 
 /// A participant code (or study name) the database does not hold, or one that is ambiguous.

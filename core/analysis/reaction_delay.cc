@@ -56,6 +56,7 @@ std::optional<ChangeResponse> respond(const std::vector<StepRecord>& records, co
 
   ChangeResponse r;
   r.step = records[c].step;
+  r.changeIndex = c;
   r.fromIdeal = a.level;
   r.toIdeal = b.level;
   r.fromSignal = medianSignal(records, a.middle(), a.end);

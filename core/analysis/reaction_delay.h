@@ -18,8 +18,9 @@ struct ChangeResponse {
   double fromSignal = 0.0;  ///< the control signal's level before (median over plateau's end)
   double toSignal = 0.0;    ///< and after (median over the second half of the next plateau)
   int delaySteps = 0;       ///< steps from the change until the signal answered it
-  /// Where toSignal was measured: records [settledBegin, settledEnd), the second half of the
-  /// plateau after the change (indices into the records given).
+  /// Indices into the records given: the change's step, and where toSignal was measured,
+  /// records [settledBegin, settledEnd), the second half of the plateau after the change.
+  std::size_t changeIndex = 0;
   std::size_t settledBegin = 0;
   std::size_t settledEnd = 0;
 };

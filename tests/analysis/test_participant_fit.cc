@@ -111,6 +111,33 @@ TEST(ParticipantFit, NoiseIsTheRobustSdAroundThePlateausDespiteClippingAtRest) {
   EXPECT_FALSE(fitControl({}));
 }
 
+TEST(ParticipantFit, SpikesAtRestAndDropoutsOnAFlexedPlateauAreCountedPerStepSeen) {
+  LoggedRun run = controlRun(Control{});                     // answers 20 steps late
+  run.steps[1000].emg = 1.0;                                 // at rest after the fall at 800
+  run.steps[2700].emg = 1.0;                                 // at rest after the fall at 2400
+  run.steps[2701].emg = 0.0;                                 // (a drop-out at rest is not seen)
+  for (int t = 1300; t < 1308; ++t) run.steps[t].emg = 0.0;  // flexed after the rise at 1200
+  for (int t = 1500; t < 1512; ++t) run.steps[t].emg = 0.0;
+  run.steps[4500].emg = 0.36;  // flexed after the rise at 4400: not below half-way (0.35)
+  const auto fit = fitControl({run});
+  ASSERT_TRUE(fit);
+  EXPECT_EQ(fit->spikes, 2);
+  EXPECT_EQ(fit->dropouts, 2);
+  // from 25 steps after each change to its plateau's end: 12 falls and 13 rises of 375 steps
+  EXPECT_EQ(fit->restStepsSeen, 12 * 375);
+  EXPECT_EQ(fit->flexedStepsSeen, 13 * 375);
+  EXPECT_DOUBLE_EQ(fit->spikeRate, 2.0 / 4500.0);
+  EXPECT_DOUBLE_EQ(fit->dropoutRate, 2.0 / 4875.0);
+  EXPECT_EQ(fit->dropoutSteps, 10);  // the median of 8 and 12
+  EXPECT_EQ(fit->delayMeanSteps, 20.0);
+  EXPECT_NEAR(fit->amplitude, 0.7, 1e-12);
+
+  const auto clean = fitControl({controlRun(Control{})});
+  ASSERT_TRUE(clean);
+  EXPECT_EQ(clean->spikes + clean->dropouts, 0);
+  EXPECT_FALSE(clean->dropoutSteps);
+}
+
 // A feedback run: the target of the paper's trajectory, an error outside the band that grows
 // or shrinks at random (so the deserved press is that of a coin), and presses from `press`,
 // which sees the step, whether the target moves, and the running count of rest or moving steps.
@@ -236,8 +263,10 @@ TEST(ParticipantFit, TheDualTaskCostComparesCFWithCAndWithF) {
   // every press in F is REWARD: the leaning is full (b = pR + qR - 1 = 1), and with it nothing
   // is left to tell the accuracy by
   EXPECT_EQ(fit.params.feedback.rewardBias, 1.0);
-  const std::vector<std::string> kept = {"control.spikeRate", "control.dropoutRate",
-                                         "control.dropoutSteps", "feedback.accuracy"};
+  // no drop-out was seen: its length cannot be told
+  const std::vector<std::string> kept = {"control.dropoutSteps", "feedback.accuracy"};
+  EXPECT_EQ(fit.params.control.spikeRate, 0.0);
+  EXPECT_EQ(fit.params.control.dropoutRate, 0.0);
   EXPECT_EQ(fit.kept, kept);
 
   // only F: the control and the dual-task cost keep the defaults, and say so
@@ -421,6 +450,10 @@ TEST(ParticipantFit, ATwinOfAHumanModelParticipantRecoversTheirDelayAndPressRate
     EXPECT_NEAR(twin.control.amplitude, c.amplitude, 0.03);
     EXPECT_NEAR(twin.control.noiseSd, c.noiseSd, 0.15 * c.noiseSd);
     EXPECT_NEAR(twin.dualTask.extraDelaySteps, who.dualTask.extraDelaySteps, 2.0);
+    // about 10 spikes and 7 drop-outs are seen in one run: a Poisson count's spread is a third
+    EXPECT_NEAR(twin.control.spikeRate, c.spikeRate, c.spikeRate);
+    EXPECT_NEAR(twin.control.dropoutRate, c.dropoutRate, c.dropoutRate);
+    EXPECT_NEAR(twin.control.dropoutSteps, c.dropoutSteps, 1);
     EXPECT_NEAR(twin.dualTask.noiseFactor, who.dualTask.noiseFactor, 0.2);
     EXPECT_NEAR(twin.dualTask.feedbackFactor, who.dualTask.feedbackFactor, 0.15);
     EXPECT_NEAR(twin.feedback.movingFactor, f.movingFactor, 0.15);

@@ -71,9 +71,14 @@ TEST_F(CliFit, WritesTheParticipantsTwinAsAPopulationOfOne) {
   EXPECT_EQ(twin.feedbackStyles[0].feedback.at("pressesPerStep").value,
             expected.params.feedback.pressesPerStep);
   // it says what it estimated and what it kept
-  EXPECT_NE(m_out.find("control.delayMeanSteps"), std::string::npos) << m_out;
-  EXPECT_NE(m_out.find("control.spikeRate"), std::string::npos) << m_out;
-  EXPECT_NE(m_out.find("kept (the model's default)"), std::string::npos) << m_out;
+  const auto lineOf = [this](const std::string& key) {
+    const std::size_t at = m_out.find("  " + key + " ");
+    return at == std::string::npos ? std::string() : m_out.substr(at, m_out.find('\n', at) - at);
+  };
+  EXPECT_NE(lineOf("control.delayMeanSteps").find("estimated"), std::string::npos) << m_out;
+  EXPECT_NE(lineOf("feedback.pressesPerStep").find("estimated"), std::string::npos) << m_out;
+  for (const std::string& key : expected.kept)
+    EXPECT_NE(lineOf(key).find("kept (the model's default)"), std::string::npos) << m_out;
 
   // --name names it
   ASSERT_EQ(fit("--db " + arg("demo.sqlite") + " --participant " + code + " --out " +
