@@ -7,6 +7,8 @@
 #include <functional>
 
 #include "core/analysis/reaction_delay.h"
+#include "core/human/human_control.h"
+#include "core/human/reaction_delay.h"
 #include "core/random/rng.h"
 #include "core/study/conditions.h"
 #include "core/study/run.h"
@@ -177,6 +179,34 @@ TEST(ReactionDelay, RecoversTheSimulatedEmgsDelayOnSimulatedRuns) {
       EXPECT_NEAR(*estimate, d, 2.0) << "delay " << d << " seed " << seed;
     }
   }
+}
+
+TEST(ReactionDelay, FindsEachDelayTheHumanModelDrewThroughItsNoiseSpikesAndDropouts) {
+  // the human model's defaults: delays N(20, 4) drawn per change, plateau 0.85 with fatigue,
+  // noise 0.06, spikes and drop-outs; its ReactionDelay with the same seed tells what it drew
+  const TrajectoryConfig trajectory;
+  const human::ControlStyle style;
+  int changes = 0, exact = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    human::HumanControl control(style, trajectory, seed);
+    human::ReactionDelay drawn(style.delayMeanSteps, style.delaySdSteps, trajectory, seed);
+    std::vector<int> delays;  // drawn at each change
+    const std::vector<StepRecord> run =
+        records(10400, paperIdeal, [&](std::int64_t t) { return control.signal(t); });
+    for (std::int64_t t = 0; t < 10400; ++t) {
+      const int d = drawn.delayAt(t);
+      if (human::ReactionDelay::changeStarts(trajectory, t)) delays.push_back(d);
+    }
+    const std::vector<ChangeResponse> responses = setPointResponses(run);
+    ASSERT_EQ(responses.size(), delays.size()) << "seed " << seed;
+    for (std::size_t j = 0; j < responses.size(); ++j) {
+      ++changes;
+      exact += responses[j].delaySteps == delays[j];
+      EXPECT_NEAR(responses[j].delaySteps, delays[j], 10) << "seed " << seed << " change " << j;
+    }
+  }
+  EXPECT_EQ(changes, 250);
+  EXPECT_GE(exact, 240);  // 249 of 250 when this was written
 }
 
 }  // namespace
