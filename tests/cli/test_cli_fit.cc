@@ -1,6 +1,6 @@
-// acrl-cli fit-participant: the population file it writes for a demo study's participant, and
-// its refusals (an existing file, an unknown participant, a participant without runs, a missing
-// database).
+// acrl-cli fit-participant: the population file it writes for a demo study's participant, that a
+// demo study of that twin gives the same twin again, and its refusals (an existing file, an
+// unknown participant, a participant without runs, a missing database).
 #include <sys/wait.h>
 
 #include <gtest/gtest.h>
@@ -86,6 +86,37 @@ TEST_F(CliFit, WritesTheParticipantsTwinAsAPopulationOfOne) {
             0)
       << m_err;
   EXPECT_EQ(human::parsePopulation(readTextFile(path("named.json")), "named").name, "pilot-twin");
+}
+
+TEST_F(CliFit, ATwinPilotedInADemoStudyIsFittedAgainToItself) {
+  ASSERT_EQ(cli("demo-study", "--db " + arg("first.sqlite") + " --participants 1 --seeds 0"), 0)
+      << m_err;
+  const auto firstCode = [this](const std::string& file) {
+    const store::StudyDatabase db(path(file), store::StudyDatabase::OpenFor::kReading);
+    return db.participants(db.studies().at(0).id).at(0).code;
+  };
+  ASSERT_EQ(fit("--db " + arg("first.sqlite") + " --participant " + firstCode("first.sqlite") +
+                " --out " + arg("twin.json")),
+            0)
+      << m_err;
+  // the twin as the population of a new demo study, and its own twin
+  ASSERT_EQ(cli("demo-study", "--db " + arg("again.sqlite") + " --population " + arg("twin.json") +
+                                  " --participants 1 --seeds 0"),
+            0)
+      << m_err;
+  ASSERT_EQ(fit("--db " + arg("again.sqlite") + " --participant " + firstCode("again.sqlite") +
+                " --out " + arg("again.json")),
+            0)
+      << m_err;
+  const auto read = [this](const std::string& file) {
+    const human::Population p = human::parsePopulation(readTextFile(path(file)), file);
+    return std::make_pair(p.control.at("delayMeanSteps").value,
+                          p.feedbackStyles.at(0).feedback.at("pressesPerStep").value);
+  };
+  const auto [delay, rate] = read("twin.json");
+  const auto [delayAgain, rateAgain] = read("again.json");
+  EXPECT_NEAR(delayAgain, delay, 2.0);
+  EXPECT_NEAR(rateAgain, rate, 0.1 * rate);
 }
 
 TEST_F(CliFit, AnExistingFileIsKeptWithoutForce) {
