@@ -47,8 +47,8 @@ struct ControlFit {
   double noiseSd = 0.0;
   /// Artefacts, counted from kSettleSteps after each answer to the end of its plateau. A spike:
   /// one step past half-way between the signal's levels where it rests (after a fall), its
-  /// neighbours not; a drop-out: a stretch that falls below half-way on a flexed plateau (after
-  /// a rise) and rises again. Their rates are per step looked at.
+  /// neighbours not; a drop-out: a stretch below half-way on a flexed plateau (after a rise),
+  /// its length known when it ends within the plateau. Their rates are per step looked at.
   std::int64_t restStepsSeen = 0;
   std::int64_t flexedStepsSeen = 0;
   int spikes = 0;
@@ -84,7 +84,7 @@ struct FeedbackFit {
   /// qR = P(REWARD | deserved PUNISH): the human model's bias b and accuracy a give
   /// pR + qR = 1 + b and pR - qR = (1 - |b|)(2a - 1) (FeedbackStyle::rewardBias), so
   /// b = pR + qR - 1 and a = (1 + (pR - qR) / (1 - |b|)) / 2, kept to [-1, 1] and [0, 1].
-  /// Unset when the presses judged fewer than 10 steps of either kind, or |b| = 1.
+  /// Unset when fewer than 10 presses judged a step of either kind, or when |b| = 1.
   std::optional<double> rewardBias;
   std::optional<double> accuracy;
 };
@@ -108,7 +108,8 @@ struct ParticipantFit {
 };
 
 /// Fits a twin to `runs`:
-///  - control (delay mean and spread, amplitude, fatigue, noise) from C, else from C+F;
+///  - control (delay mean and spread, amplitude, fatigue, noise, spikes and drop-outs) from C,
+///    else from C+F;
 ///  - the dual-task cost from C+F against C (extraDelaySteps, the difference of the delays,
 ///    at least 0; noiseFactor, the ratio of the noise, at least 1) and against F
 ///    (feedbackFactor, the ratio of the presses per step at rest, at most 1);
