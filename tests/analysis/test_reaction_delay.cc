@@ -150,6 +150,24 @@ TEST(ReactionDelay, MeasuresFromTheIdealsHalfWayPointOnARampedIdeal) {
   EXPECT_EQ(responses[0].delaySteps, 15);
 }
 
+TEST(ReactionDelay, FindsTheChangesBetweenSeveralSetPoints) {
+  // the multi trajectory's ideal EMG with set points 0.35, 0.8, 1.22: levels 0, 0.517, 1 in turn,
+  // one per half window of 400 steps; the participant answers 20 steps late at 0.8 of each
+  const double levels[] = {0.0, (0.8 - 0.35) / (1.22 - 0.35), 1.0};
+  const auto ideal = [&levels](std::int64_t t) { return levels[(t / 400) % 3]; };
+  const auto signal = [&](std::int64_t t) {
+    return 0.8 * ideal(std::max<std::int64_t>(t - 20, 0));
+  };
+  const std::vector<ChangeResponse> responses = setPointResponses(records(4800, ideal, signal));
+  ASSERT_EQ(responses.size(), 11u);  // every half window but the first starts a change
+  for (const ChangeResponse& r : responses) {
+    EXPECT_EQ(r.delaySteps, 20) << "at " << r.step;
+    EXPECT_NEAR(r.toSignal, 0.8 * r.toIdeal, 1e-12) << "at " << r.step;
+  }
+  EXPECT_DOUBLE_EQ(responses[0].toIdeal, levels[1]);
+  EXPECT_DOUBLE_EQ(responses[2].toIdeal, 0.0);  // from the top back to the lowest
+}
+
 TEST(ReactionDelay, NoUsableChangeGivesNoEstimate) {
   EXPECT_FALSE(estimateReactionDelaySteps({}));
   const auto rest = [](std::int64_t) { return 0.0; };
