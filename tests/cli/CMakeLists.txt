@@ -26,3 +26,5 @@ add_dependencies(test_cli_subcommands acrl-cli)
 acrl_add_test(test_cli_variants SOURCES test_cli_variants.cc
               LIBS acrl_session acrl_store acrl_study acrl_io LABELS cli)
 add_dependencies(test_cli_variants acrl-cli)
+acrl_add_test(test_cli_fit SOURCES test_cli_fit.cc LIBS acrl_analysis acrl_human acrl_io LABELS cli)
+add_dependencies(test_cli_fit acrl-cli)
