@@ -5,7 +5,8 @@ set(CMAKE_AUTOMOC ON)
 add_library(acrl_ui_arm_overlay STATIC arm_view/arm_overlay.cc)
 target_link_libraries(acrl_ui_arm_overlay PUBLIC acrl_options Qt6::Gui)
 
-add_library(acrl_ui_arm_view STATIC arm_view/arm_view_worker.cc arm_view/arm_view.cc)
+add_library(acrl_ui_arm_view STATIC arm_view/arm_view_worker.cc arm_view/arm_view.cc
+            arm_view/intent_arc.cc)
 target_link_libraries(acrl_ui_arm_view PUBLIC acrl_ui_arm_overlay acrl_render Qt6::Widgets)
 
 add_library(acrl_ui_feedback_pad STATIC feedback_pad/feedback_pad.cc)

@@ -25,6 +25,9 @@ enum class PressOutcome {
   kRefusedPaused,      ///< the session was paused: the press is dropped, not kept for resume
   kRefusedNoFeedback,  ///< the condition takes no human feedback (C, sim(C))
   kRefusedNoSession,   ///< no run was live: not started yet, or already ended
+  /// the run's feedback budget (Parameters::feedbackBudget) is spent: the press is dropped
+  /// (the paper's future work, docs/design.md section 3.5, Reward and human feedback)
+  kRefusedBudget,
 };
 
 /// Presses crossing from the GUI thread to the session runner. The queue takes a press only
@@ -33,9 +36,14 @@ enum class PressOutcome {
 /// together with its own state (running, paused, ended), so "was the session running when the
 /// press was made" is decided once, under this queue's mutex, with the enqueue.
 ///
-/// Thread contract: push(), sessionTimeS() and setAdmission() from any thread (the GUI's and
-/// the runner's); take() from the runner thread only. One mutex guards every member; each call
-/// holds it for a copy of a few entries.
+/// A feedback budget (setBudget()) caps the presses the queue accepts in a run: a press beyond
+/// it is refused at once (kRefusedBudget), so the participant can be told while pressing, and
+/// is counted as refused on the next step taken (take()'s Presses::refused), as the Run counts
+/// the presses it refuses itself (Run::withinBudget).
+///
+/// Thread contract: push(), sessionTimeS(), pressesLeft() and setAdmission() from any thread (the
+/// GUI's and the runner's); take() from the runner thread only. One mutex guards every member; each
+/// call holds it for a copy of a few entries.
 class PressQueue {
  public:
   using Clock = std::chrono::steady_clock;
@@ -53,15 +61,25 @@ class PressQueue {
   void setAdmission(PressOutcome outcome, Clock::time_point since = Clock::now());
 
   /// A press of `value` made at `at`. Accepted, it counts on the next step the runner takes;
-  /// refused, it is dropped, and the outcome says why.
+  /// refused, it is dropped, and the outcome says why. While presses are admitted, one beyond
+  /// the budget is refused with kRefusedBudget.
   PressOutcome push(double value, Clock::time_point at = Clock::now());
+
+  /// The most presses the run counts (FeedbackConfig::budget; 0: unlimited); none spent yet.
+  void setBudget(std::int64_t budget);
+  /// Counts `presses` made by another source of the run (the simulated trainer in sim(C+F))
+  /// against the budget; the budget is never overspent.
+  void spend(int presses);
+  /// How many more presses the budget allows; -1 when there is no budget.
+  std::int64_t pressesLeft() const;
 
   /// `at` in seconds since the session started (the clock of PressEvent::pressTimeS).
   double sessionTimeS(Clock::time_point at) const;
 
   /// Every press accepted since the last call, stamped with `step` and the time `now`,
-  /// appended to `applied`. Returns their sum and count. `applied` should have spare capacity,
-  /// so the step does not allocate.
+  /// appended to `applied`. Returns their sum and count, and in `refused` the presses refused
+  /// for the budget since the last call. `applied` should have spare capacity, so the step
+  /// does not allocate.
   Presses take(std::int64_t step, std::vector<PressEvent>& applied,
                Clock::time_point now = Clock::now());
 
@@ -72,15 +90,21 @@ class PressQueue {
   Clock::time_point m_openedAt;                                           // guarded by m_mutex
   PressOutcome m_refusedBeforeOpening = PressOutcome::kRefusedNoSession;  // guarded by m_mutex
   std::vector<PressEvent> m_pending;                                      // guarded by m_mutex
+  std::int64_t m_budget = 0;                                              // guarded by m_mutex
+  std::int64_t m_spent = 0;                                               // guarded by m_mutex
+  int m_refusedForBudget = 0;  // since the last take(); guarded by m_mutex
 };
 
-/// "accepted", "paused", "no feedback", "no session": for logs.
+/// "accepted", "paused", "no feedback", "no session", "budget spent": for logs.
 const char* pressOutcomeName(PressOutcome outcome);
 
 /// The run note that records a refused press (the study database's run_notes): "press
-/// refused while paused: value +1, press_time_s 77.000". Every such note starts with
+/// refused while paused: value +1, press_time_s 77.000", "press refused: the feedback budget
+/// is spent (40 presses): value +1, press_time_s 77.000". Every such note starts with
 /// kRefusedPressNotePrefix; press_time_s is on the presses table's clock.
-std::string refusedPressNote(PressOutcome outcome, double value, double pressTimeS);
+/// `budget` is the run's feedback budget, named in a kRefusedBudget note.
+std::string refusedPressNote(PressOutcome outcome, double value, double pressTimeS,
+                             std::int64_t budget = 0);
 
 /// The start of every note made by refusedPressNote().
 inline constexpr const char* kRefusedPressNotePrefix = "press refused";

@@ -21,6 +21,7 @@ Presses SessionFeedback::presses(std::int64_t step, const TrainerView& view) {
   Presses sum;
   if (m_simulated) {
     sum = m_simulated->presses(step, view);
+    m_live.spend(sum.count);  // the trainer's presses spend the run's feedback budget too
     // the simulated trainer presses once per step at most, at the step's start
     if (sum.count > 0)
       m_applied.push_back(PressEvent{sum.value, step * m_stepS, step, true, step * m_stepS});
@@ -31,7 +32,9 @@ Presses SessionFeedback::presses(std::int64_t step, const TrainerView& view) {
     return sum;
   }
   const std::size_t first = m_applied.size();
-  m_live.take(step, m_applied);
+  // the presses the queue refused for the budget are the step's refused ones (Run::withinBudget
+  // adds those it refuses itself)
+  sum.refused += m_live.take(step, m_applied).refused;
   for (std::size_t i = first; i < m_applied.size(); ++i) {
     const double v = m_applied[i].value;
     // the button whose value this is (the nearer one, should a value ever be off by rounding)

@@ -11,6 +11,8 @@ namespace acrl {
 
 /// The feedback of a live session: the participant's presses from the PressQueue, plus, in
 /// sim(C+F), the simulated trainer's. Each step's presses are kept as PressEvents for the log.
+/// The trainer's presses spend the queue's feedback budget (PressQueue::spend), and the presses
+/// the queue refused for the budget count as the step's refused presses.
 /// Runner thread only.
 class SessionFeedback final : public FeedbackSource {
  public:

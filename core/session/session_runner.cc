@@ -47,6 +47,9 @@ SessionRunner::SessionRunner(const Parameters& params, const Condition& conditio
   if (condition.feedback == FeedbackKind::kSimulatedTrainer)
     trainer = std::make_unique<SimulatedTrainer>(params.trainer, params.feedback,
                                                  params.task.reward.thresholdRad, seed);
+  // the queue refuses presses beyond the run's feedback budget as they are made, so the
+  // participant knows at once; none is spent yet
+  presses.setBudget(m_takesFeedback ? params.feedback.budget : 0);
   // in sim(C+F) the person at the screen may click along with the simulated trainer
   m_feedback = std::make_unique<SessionFeedback>(presses, m_takesFeedback, std::move(trainer),
                                                  params.stepMs / 1000.0, params.feedback);

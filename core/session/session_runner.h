@@ -82,9 +82,10 @@ struct StepTimingSummary {
 /// Presses: the runner sets the PressQueue's admission with every change of its state, under
 /// its mutex: the queue accepts presses only while the session is running in a condition with
 /// human feedback, and refuses them (kRefusedPaused, kRefusedNoFeedback, kRefusedNoSession)
-/// otherwise. A press made while paused is therefore never applied, not even after resume. A
-/// press accepted just before a pause counts on the first step after resume: the pause froze
-/// the environment, so that is the step that follows the moment it judged.
+/// otherwise. The runner gives the queue the run's feedback budget, so a press beyond it is
+/// refused as it is made (kRefusedBudget). A press made while paused is therefore never applied,
+/// not even after resume. A press accepted just before a pause counts on the first step after
+/// resume: the pause froze the environment, so that is the step that follows the moment it judged.
 ///
 /// A pause freezes the step counter, and with it the target trajectory and the environment
 /// clock: resuming continues at the next step, one period after resume(). If the control source

@@ -72,3 +72,5 @@ target_compile_definitions(test_live_faults PRIVATE ACRL_SOURCE_DIR="${PROJECT_S
 add_dependencies(test_live_faults acrl-studio acrl_full_disk)
 set_tests_properties(test_live_faults PROPERTIES LABELS "ui;device;faults" TIMEOUT 240
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LD_PRELOAD=${CMAKE_BINARY_DIR}/tests/$<TARGET_FILE_NAME:acrl_full_disk>")
+# what the participant sees (display channel D) and the live feedback budget
+acrl_add_qt_test(test_participant_display acrl_ui_main_window acrl_ui_review acrl_ui_study)

@@ -137,6 +137,64 @@ class LivePlotsTest : public QObject {
     QVERIFY(qFuzzyCompare(valueAt(low, 57), 0.357 - 0.2));
   }
 
+  void theIntentIsMuAndMuPlusMinusSigmaFromTheLearnerBeforeTheStep() {
+    // the task's defaults: start at 0.35 rad, displacement clipped to ±0.1, joint
+    // [0.0349, 1.5446]; each intent starts from the learner's angle before its step
+    ui::LivePlots plots;
+    MirrorTaskConfig task;
+    plots.setTask(task);
+    std::vector<StepRecord> rs(3);
+    for (int i = 0; i < 3; ++i) rs[static_cast<std::size_t>(i)].step = i;
+    rs[0].mu = 0.02, rs[0].sigma = 0.01, rs[0].learnerRad = 0.37;
+    rs[1].mu = -0.05, rs[1].sigma = 0.2, rs[1].learnerRad = 0.33;
+    rs[2].mu = 0.5, rs[2].sigma = 0.0, rs[2].learnerRad = 0.43;
+    plots.append(rs, {});
+    const QCPGraph* mean = plots.intentMeanGraph();
+    const QCPGraph* low = plots.intentLowGraph();
+    const QCPGraph* high = plots.intentHighGraph();
+    // step 0: 0.35 + 0.02, ± 0.01
+    QVERIFY(qFuzzyCompare(valueAt(mean, 0), 0.37));
+    QVERIFY(qFuzzyCompare(valueAt(low, 0), 0.36));
+    QVERIFY(qFuzzyCompare(valueAt(high, 0), 0.38));
+    // step 1: from 0.37; mu - sigma = -0.25 and mu + sigma = 0.15 are clipped to ±0.1
+    QVERIFY(qFuzzyCompare(valueAt(mean, 1), 0.32));
+    QVERIFY(qFuzzyCompare(valueAt(low, 1), 0.27));
+    QVERIFY(qFuzzyCompare(valueAt(high, 1), 0.47));
+    // step 2: from 0.33, mu 0.5 clipped to 0.1
+    QVERIFY(qFuzzyCompare(valueAt(mean, 2), 0.43));
+    QVERIFY(qFuzzyCompare(valueAt(low, 2), 0.43));
+    // the band is filled between its edges, translucent, and the legend names both
+    QCOMPARE(high->channelFillGraph(), low);
+    QVERIFY(high->brush().color().alpha() < 255);
+    auto* legend = qobject_cast<QCPLegend*>(plots.plot()->axisRect(0)->insetLayout()->elementAt(0));
+    QVERIFY(legend);
+    QVERIFY(legend->hasItemWithPlottable(mean));
+    QVERIFY(legend->hasItemWithPlottable(high));
+    QVERIFY(!legend->hasItemWithPlottable(low));
+    QCOMPARE(mean->name(), QString("intent μ"));
+    QCOMPARE(high->name(), QString("intent μ ± σ"));
+    // the target band is still the first filled graph, under the intent
+    QVERIFY(bandHigh(plots.plot()) != high);
+  }
+
+  void theIntentOfALaterWindowStartsFromTheLearnerBeforeIt() {
+    ui::LivePlots plots;
+    plots.setTask(MirrorTaskConfig{});
+    StepRecord r;
+    r.step = 500;
+    r.mu = 0.05;
+    r.sigma = 0.02;
+    plots.setLearnerBefore(1.0);
+    plots.append({r}, {});
+    QVERIFY(qFuzzyCompare(valueAt(plots.intentMeanGraph(), 500), 1.05));
+    QVERIFY(qFuzzyCompare(valueAt(plots.intentHighGraph(), 500), 1.07));
+    // after clear() the intent starts from the task's initial angle again
+    plots.clear();
+    r.step = 0;
+    plots.append({r}, {});
+    QVERIFY(qFuzzyCompare(valueAt(plots.intentMeanGraph(), 0), 0.40));
+  }
+
   void clearEmptiesEveryGraph() {
     ui::LivePlots plots;
     plots.append(records(0, 50), {press(5, 1.0)});

@@ -62,6 +62,11 @@ void ArmView::setOptions(const ArmViewOptions& options) {
   m_dirty = true;
 }
 
+void ArmView::setIntent(const ArmIntent& intent) {
+  m_request.intent = intent;
+  m_dirty = true;
+}
+
 void ArmView::requestFrame() {
   const qreal dpr = devicePixelRatioF();
   const QSize pixels = (QSizeF(size()) * dpr).toSize().boundedTo(QSize(kMaxSide, kMaxSide));

@@ -26,6 +26,9 @@ class ArmView : public QWidget {
   void setScene(const ArmScene& scene);
   void setOverlay(const ArmOverlay& overlay);
   void setOptions(const ArmViewOptions& options);
+  /// The agent's intent over the learner's arm; ArmIntent{} (not shown) hides it.
+  void setIntent(const ArmIntent& intent);
+  const ArmIntent& intent() const { return m_request.intent; }
   const ArmViewOptions& options() const { return m_request.options; }
   /// The scene last set (what the next frame shows).
   const ArmScene& scene() const { return m_request.scene; }

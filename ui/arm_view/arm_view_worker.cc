@@ -66,6 +66,7 @@ void ArmViewWorker::renderPending() {
     }
     const std::vector<std::uint8_t>& rgba = m_renderer->render(request.scene, request.options);
     QImage frame = imageFromRgba(rgba.data(), m_renderer->width(), m_renderer->height());
+    drawIntentArc(frame, m_model, m_renderer->viewBox(), request.options.mirror, request.intent);
     drawArmOverlay(frame, request.overlay);
     emit frameReady(frame);
   } catch (const std::exception& e) {

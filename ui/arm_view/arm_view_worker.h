@@ -8,6 +8,7 @@
 
 #include "core/render/arm_renderer.h"
 #include "ui/arm_view/arm_overlay.h"
+#include "ui/arm_view/intent_arc.h"
 
 namespace acrl {
 namespace ui {
@@ -17,7 +18,8 @@ struct ArmFrameRequest {
   ArmScene scene;
   ArmViewOptions options;
   ArmOverlay overlay;
-  QSize pixels;  ///< device pixels
+  ArmIntent intent;  ///< drawn over the frame, under the overlay's text
+  QSize pixels;      ///< device pixels
 };
 
 /// Renders arm-view frames on its own thread, away from the GUI and the control loop.

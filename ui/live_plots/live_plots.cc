@@ -6,6 +6,7 @@
 #include <qcustomplot.h>
 #include <QVBoxLayout>
 
+#include "core/session/agent_intent.h"
 #include "ui/plot_style/axis_style.h"
 
 namespace acrl {
@@ -19,6 +20,10 @@ const QColor kTargetColour = QColor::fromRgbF(0.42f, 0.52f, 0.66f);
 const QColor kLearnerColour = QColor::fromRgbF(1.0f, 0.55f, 0.1f);
 const QColor kBandFillColour = QColor::fromRgbF(0.45f, 0.92f, 0.40f, 0.35f);
 const QColor kBandEdgeColour = QColor::fromRgbF(0.15f, 0.75f, 0.25f, 0.6f);
+// the agent's intent, as on the arm (ui/arm_view/intent_arc.h, kIntentColour)
+const QColor kIntentColour = QColor(80, 60, 200);
+const QColor kIntentFillColour = QColor(80, 60, 200, 45);
+const QColor kIntentEdgeColour = QColor(80, 60, 200, 90);
 const QColor kIdealEmgColour = QColor(90, 90, 90);
 const QColor kEmgColour = QColor(120, 70, 170);
 const QColor kEnvelopeColour = QColor(0, 150, 160);
@@ -173,6 +178,12 @@ void LivePlots::setUpGraphs() {
   m_bandHigh = addLine(m_angleRect, tr("target ± threshold"), kBandEdgeColour);
   m_bandHigh->setBrush(kBandFillColour);
   m_bandHigh->setChannelFillGraph(m_bandLow);
+  // the agent's intent under the two arms' curves (a+, the paper's display channel D)
+  m_intentLow = addLine(m_angleRect, QString(), kIntentEdgeColour);
+  m_intentHigh = addLine(m_angleRect, tr("intent μ ± σ"), kIntentEdgeColour);
+  m_intentHigh->setBrush(kIntentFillColour);
+  m_intentHigh->setChannelFillGraph(m_intentLow);
+  m_intentMean = addLine(m_angleRect, tr("intent μ"), kIntentColour, kThinPx, Qt::DashLine);
   m_target = addLine(m_angleRect, tr("target (right elbow)"), kTargetColour, kBoldPx);
   m_learner = addLine(m_angleRect, tr("learner (left elbow)"), kLearnerColour);
 
@@ -188,13 +199,15 @@ void LivePlots::setUpGraphs() {
   m_pressMinus =
       addMarkers(m_rewardRect, tr("− press"), kMinusColour, QCPScatterStyle::ssTriangleInverted);
 
-  m_graphs = {m_bandLow,  m_bandHigh,  m_target,      m_learner,   m_emg,       m_idealEmg,
-              m_envelope, m_rewardMdp, m_rewardHuman, m_pressPlus, m_pressMinus};
+  m_graphs = {m_bandLow,   m_bandHigh,    m_intentLow, m_intentHigh, m_intentMean,
+              m_target,    m_learner,     m_emg,       m_idealEmg,   m_envelope,
+              m_rewardMdp, m_rewardHuman, m_pressPlus, m_pressMinus};
   for (QCPAxisRect* rect : {m_angleRect, m_emgRect, m_rewardRect}) {
     QCPLegend* legend = addLegend(rect, font);
     if (rect == m_emgRect) m_emgLegend = legend;
     for (QCPGraph* graph : m_graphs)
-      if (graph->keyAxis()->axisRect() == rect && graph != m_bandLow && graph != m_envelope)
+      if (graph->keyAxis()->axisRect() == rect && graph != m_bandLow && graph != m_intentLow &&
+          graph != m_envelope)
         graph->addToLegend(legend);
   }
 }
@@ -209,7 +222,12 @@ void LivePlots::append(const std::vector<StepRecord>& records,
 
   for (const StepRecord& r : records) {
     const double key = double(r.step);
+    const AgentIntent intent = agentIntent(m_task, m_learnerBeforeRad, r.mu, r.sigma);
+    m_learnerBeforeRad = r.learnerRad;  // the next record's intent starts here
     if (key < firstKept) continue;
+    m_intentLow->addData(key, intent.lowRad);
+    m_intentHigh->addData(key, intent.highRad);
+    m_intentMean->addData(key, intent.meanRad);
     m_bandLow->addData(key, r.targetRad - m_thresholdRad);
     m_bandHigh->addData(key, r.targetRad + m_thresholdRad);
     m_target->addData(key, r.targetRad);
@@ -264,8 +282,16 @@ void LivePlots::setAngleRange(double minRad, double maxRad) {
   m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
+void LivePlots::setTask(const MirrorTaskConfig& task) {
+  m_task = task;
+  if (m_latestStep < 0) m_learnerBeforeRad = task.initialAngleRad;
+  setAngleRange(task.joint.minRad, task.joint.maxRad);
+  setThreshold(task.reward.thresholdRad);
+}
+
 void LivePlots::clear() {
   for (QCPGraph* graph : m_graphs) graph->data()->clear();
+  m_learnerBeforeRad = m_task.initialAngleRad;
   m_envelope->setVisible(false);
   m_envelope->removeFromLegend();
   m_latestStep = -1;

@@ -7,6 +7,7 @@
 
 #include "core/session/press_queue.h"
 #include "core/study/step_record.h"
+#include "core/task/mirror_task.h"
 
 class QCPAxisRect;
 class QCPGraph;
@@ -18,8 +19,10 @@ namespace ui {
 
 /// The experimenter's live plots: three plots stacked on one shared step axis (x = step index),
 /// scrolling over the last windowSteps() steps.
-///   1. angle (rad): the target (right elbow), the learner (left elbow) and the band
-///      target ± threshold;
+///   1. angle (rad): the target (right elbow), the learner (left elbow), the band
+///      target ± threshold, and the agent's intent: the angle its mean action mu aims at and
+///      the band mu ± sigma spans (AgentIntent, core/session/agent_intent.h: the learner's
+///      angle before the step plus the clipped displacement, clamped to the joint);
 ///   2. EMG (0..1): the ideal signal, the signal in use and, once fed, the raw Myo envelope;
 ///   3. reward: the MDP reward, the smeared human reward h_t and the + / − presses.
 /// Each graph holds at most maxPointsPerGraph() points: older ones are dropped as new ones
@@ -60,6 +63,12 @@ class LivePlots : public QWidget {
   /// The angle plot's y range is [minRad, maxRad] plus a margin of 5 % of the span each side.
   /// The bounds may come in either order.
   void setAngleRange(double minRad, double maxRad);
+  /// The task the records come from: its threshold (setThreshold()), joint range
+  /// (setAngleRange()), and the clipping and starting angle that map mu and sigma to angles.
+  void setTask(const MirrorTaskConfig& task);
+  /// The learner's angle before the next record appended (its intent starts there); after
+  /// clear(), the task's initial angle. For a window that starts later than step 0.
+  void setLearnerBefore(double rad) { m_learnerBeforeRad = rad; }
   /// Drops every point and starts the x range again at step 0.
   void clear();
 
@@ -70,6 +79,10 @@ class LivePlots : public QWidget {
   int pointCount() const;
 
   QCustomPlot* plot() { return m_plot; }
+  /// The intent's graphs: its mean, and the lower and upper edges of mu ± sigma.
+  const QCPGraph* intentMeanGraph() const { return m_intentMean; }
+  const QCPGraph* intentLowGraph() const { return m_intentLow; }
+  const QCPGraph* intentHighGraph() const { return m_intentHigh; }
   QSize sizeHint() const override { return {900, 600}; }
 
  private:
@@ -88,8 +101,11 @@ class LivePlots : public QWidget {
   QCPAxisRect* m_rewardRect = nullptr;
   QCPLegend* m_emgLegend = nullptr;  // the envelope joins it with its first value
 
-  QCPGraph* m_bandLow = nullptr;   // target - threshold
-  QCPGraph* m_bandHigh = nullptr;  // target + threshold, filled down to m_bandLow
+  QCPGraph* m_bandLow = nullptr;     // target - threshold
+  QCPGraph* m_bandHigh = nullptr;    // target + threshold, filled down to m_bandLow
+  QCPGraph* m_intentLow = nullptr;   // the intent's mu - sigma
+  QCPGraph* m_intentHigh = nullptr;  // mu + sigma, filled down to m_intentLow
+  QCPGraph* m_intentMean = nullptr;  // mu
   QCPGraph* m_target = nullptr;
   QCPGraph* m_learner = nullptr;
   QCPGraph* m_idealEmg = nullptr;
@@ -102,6 +118,8 @@ class LivePlots : public QWidget {
   std::vector<QCPGraph*> m_graphs;  // all of the above
 
   double m_thresholdRad = kDefaultThresholdRad;
+  MirrorTaskConfig m_task;
+  double m_learnerBeforeRad = m_task.initialAngleRad;
   int m_windowSteps = kDefaultWindowSteps;
   std::int64_t m_latestStep = -1;  // -1: nothing appended yet
 };

@@ -10,6 +10,7 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include "core/session/agent_intent.h"
 #include "ui/about/about_dialog.h"
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/live_plots/live_plots.h"
@@ -43,8 +44,7 @@ MainWindow::MainWindow(store::StudyDatabase& database, EmgSourcePanel* emgPanel,
       m_condition(new QComboBox(this)) {
   setWindowTitle(tr("ACRL Studio"));
   m_pad->setShortcuts(options.rewardKey, options.punishKey);
-  m_plots->setThreshold(options.params.task.reward.thresholdRad);
-  m_plots->setAngleRange(options.params.task.joint.minRad, options.params.task.joint.maxRad);
+  m_plots->setTask(options.params.task);
   for (const Condition& c : allConditions())
     m_condition->addItem(conditionName(c), QString::fromUtf8(c.code.data(), int(c.code.size())));
   m_condition->setCurrentIndex(std::max(0, m_condition->findData(options.conditionCode)));
@@ -159,6 +159,7 @@ void MainWindow::buildLayout() {
   m_timeLabel = new QLabel(this);
   m_maeLabel = new QLabel(this);
   m_feedbackLabel = new QLabel(this);
+  m_feedbackLabel->setObjectName("feedbackLabel");
   m_emgLabel = new QLabel(this);
   m_storeLabel = new QLabel(this);
   for (QLabel* l : {m_conditionLabel, m_stepLabel, m_timeLabel, m_maeLabel, m_feedbackLabel,
@@ -197,7 +198,10 @@ bool MainWindow::launch(SessionSetup setup) {
     QMessageBox::warning(this, tr("Cannot start"), error);
     return false;
   }
+  m_plots->setTask(m_controller.params().task);
   m_plots->clear();
+  m_learnerBeforeRad = m_controller.params().task.initialAngleRad;
+  applyDisplay(m_controller.params());
   if (m_participant) m_participant->showRobot();
   if (!m_controller.start(&error)) {
     QMessageBox::warning(this, tr("Cannot start"),
@@ -237,7 +241,9 @@ void MainWindow::showParticipantWindow() {
     m_participant->setAttribute(Qt::WA_DeleteOnClose);
     m_participant->pad()->setShortcuts(m_options.rewardKey, m_options.punishKey);
     connect(m_participant->pad(), &FeedbackPad::pressed, this, &MainWindow::onPress);
+    applyDisplay(m_controller.hasSession() ? m_controller.params() : m_options.params);
     conditionChanged();
+    refreshPressesLeft();
   }
   m_participant->showOnBestScreen();
 }
@@ -248,23 +254,45 @@ void MainWindow::onPress(FeedbackPad::Button button, qint64 steadyNs) {
   const PressOutcome outcome = m_controller.press(
       button == FeedbackPad::Button::kReward ? f.rewardValue : f.punishValue, steadyNs);
   // only a press that counts lights the pads, on both windows; a refused one (paused, no
-  // live run) leaves them dark, and a live run's record lists it
+  // live run, the feedback budget spent) leaves them dark, and a live run's record lists it
+  refreshPressesLeft();
   if (outcome != PressOutcome::kAccepted) return;
   m_pad->flash(button);
   if (m_participant) m_participant->pad()->flash(button);
 }
 
+void MainWindow::applyDisplay(const Parameters& params) {
+  if (!m_participant) return;
+  m_participant->setDisplay(params.display);
+  m_participant->plots()->setTask(params.task);
+  m_participant->plots()->clear();
+}
+
+void MainWindow::refreshPressesLeft() {
+  const std::int64_t left = m_controller.pressesLeft();
+  if (m_participant) m_participant->setPressesLeft(left);
+}
+
 void MainWindow::onBatch(const std::vector<StepRecord>& records,
                          const std::vector<PressEvent>& presses) {
   m_plots->append(records, presses);
+  if (m_participant && m_participant->display().showPlots)
+    m_participant->plots()->append(records, presses);
   for (const PressEvent& p : presses) {
     if (!p.simulated) continue;  // the participant's own presses flashed when made
     const auto button = p.value > 0 ? FeedbackPad::Button::kReward : FeedbackPad::Button::kPunish;
     m_pad->flash(button);
     if (m_participant) m_participant->pad()->flash(button);
   }
+  if (!presses.empty()) refreshPressesLeft();  // the simulated trainer's spend the budget too
   if (records.empty()) return;
   const StepRecord& last = records.back();
+  // the agent's intent at the step shown starts from the learner's angle before it
+  const double before =
+      records.size() > 1 ? records[records.size() - 2].learnerRad : m_learnerBeforeRad;
+  m_learnerBeforeRad = last.learnerRad;
+  const AgentIntent a = agentIntent(m_controller.params().task, before, last.mu, last.sigma);
+  const ArmIntent intent{true, a.meanRad, a.lowRad, a.highRad};
   if (m_emgPanel && m_controller.condition()->control == ControlKind::kHuman)
     if (const auto envelope = m_emgPanel->envelope()) m_plots->appendEnvelope(last.step, *envelope);
   ArmScene scene;
@@ -278,7 +306,11 @@ void MainWindow::onBatch(const std::vector<StepRecord>& records,
   overlay.condition = m_condition->currentText();
   m_armView->setScene(scene);
   m_armView->setOverlay(overlay);
-  if (m_participant) m_participant->armView()->setScene(scene);
+  m_armView->setIntent(intent);  // the experimenter's window shows everything
+  if (m_participant) {
+    m_participant->armView()->setScene(scene);
+    m_participant->setIntent(intent);  // drawn if the run's display shows it
+  }
 }
 
 void MainWindow::onState(SessionState state) {
@@ -359,7 +391,13 @@ void MainWindow::refreshStatus() {
   m_maeLabel->setText(tr("MAE %1 rad (last window %2)")
                           .arg(m.maeSoFar(), 0, 'f', 3)
                           .arg(m.maeLastWindow(), 0, 'f', 3));
-  m_feedbackLabel->setText(tr("Feedback: %1").arg(m.feedbackCount()));
+  const std::int64_t left = m_controller.pressesLeft();
+  // with a feedback budget, the presses it still allows, as the participant sees them
+  m_feedbackLabel->setText(
+      left < 0 ? tr("Feedback: %1").arg(m.feedbackCount())
+               : tr("Feedback: %1, budget: %2 left").arg(m.feedbackCount()).arg(left));
+  m_feedbackLabel->setStyleSheet(left == 0 ? QString("color: #b71c1c;") : QString());
+  refreshPressesLeft();
   const bool simulated = !c || c->control == ControlKind::kSimulated;
   m_emgLabel->setText(simulated ? tr("EMG: simulated")
                                 : (m_emgPanel ? m_emgPanel->healthText() : tr("EMG: none")));

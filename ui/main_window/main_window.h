@@ -81,6 +81,10 @@ class MainWindow : public QMainWindow {
   void onPress(FeedbackPad::Button button, qint64 steadyNs);
   void conditionChanged();
   void refreshStatus();
+  /// The presses left of the run's feedback budget, on both windows.
+  void refreshPressesLeft();
+  /// The participant's window shows what `params` choose (Parameters::display).
+  void applyDisplay(const Parameters& params);
   void editPreferences();
 
   MainWindowOptions m_options;
@@ -107,6 +111,7 @@ class MainWindow : public QMainWindow {
   QLabel* m_emgLabel;
   QLabel* m_storeLabel;
   QTimer m_statusTimer;
+  double m_learnerBeforeRad = 0.0;  // the learner's angle before the next batch's first step
 };
 
 }  // namespace ui

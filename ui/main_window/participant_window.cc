@@ -2,10 +2,13 @@
 
 #include <QCloseEvent>
 #include <QGuiApplication>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QScreen>
 #include <QStackedWidget>
 #include <QVBoxLayout>
+
+#include "ui/live_plots/live_plots.h"
 
 namespace acrl {
 namespace ui {
@@ -14,16 +17,26 @@ ParticipantWindow::ParticipantWindow(const ArmModel& model, QWidget* parent)
     : QWidget(parent, Qt::Window),
       m_armView(new ArmView(model, this)),
       m_pad(new FeedbackPad(this)),
+      m_plots(new LivePlots(this)),
+      m_pressesLeft(new QLabel(this)),
       m_pages(new QStackedWidget(this)),
       m_title(new QLabel(this)),
       m_text(new QLabel(this)) {
   setWindowTitle(tr("Robot"));
   auto* robot = new QWidget(this);
-  auto* layout = new QVBoxLayout(robot);
-  layout->setContentsMargins(24, 24, 24, 24);
-  layout->setSpacing(24);
+  auto* row = new QHBoxLayout(robot);
+  row->setContentsMargins(24, 24, 24, 24);
+  row->setSpacing(24);
+  auto* layout = new QVBoxLayout;
+  layout->setSpacing(12);
   layout->addWidget(m_armView, 3);
+  m_pressesLeft->setObjectName("pressesLeft");
+  m_pressesLeft->setAlignment(Qt::AlignCenter);
+  m_pressesLeft->setVisible(false);
+  layout->addWidget(m_pressesLeft);
   layout->addWidget(m_pad, 1);
+  row->addLayout(layout, 2);
+  row->addWidget(m_plots, 3);
 
   auto* message = new QWidget(this);
   auto* messageLayout = new QVBoxLayout(message);
@@ -41,6 +54,42 @@ ParticipantWindow::ParticipantWindow(const ArmModel& model, QWidget* parent)
   outer->setContentsMargins(0, 0, 0, 0);
   outer->addWidget(m_pages);
   resize(1024, 768);
+  setDisplay(m_display);
+}
+
+void ParticipantWindow::setDisplay(const DisplayConfig& display) {
+  m_display = display;
+  ArmViewOptions options = m_armView->options();
+  options.ghost = display.showTarget;
+  options.band = display.showBand;
+  m_armView->setOptions(options);
+  if (!display.showIntent) m_armView->setIntent(ArmIntent{});
+  m_plots->setVisible(display.showPlots);
+}
+
+void ParticipantWindow::setIntent(const ArmIntent& intent) {
+  ArmIntent shown = intent;
+  shown.shown = intent.shown && m_display.showIntent;
+  m_armView->setIntent(shown);
+}
+
+void ParticipantWindow::setPressesLeft(std::int64_t left) {
+  m_pressesLeft->setVisible(left >= 0);
+  if (left < 0) {
+    m_pressesLeft->clear();
+    return;
+  }
+  // the buttons stay as they are: a press past the budget leaves them dark, as one made while
+  // paused does, and this line says why
+  m_pressesLeft->setText(left > 1    ? tr("%1 presses left").arg(left)
+                         : left == 1 ? tr("1 press left")
+                                     : tr("No presses left: the feedback budget is spent."));
+  m_pressesLeft->setStyleSheet(left > 0 ? QString("font-size: 20pt;")
+                                        : QString("font-size: 20pt; color: #b71c1c;"));
+}
+
+QString ParticipantWindow::pressesLeftText() const {
+  return m_pressesLeft->isHidden() ? QString() : m_pressesLeft->text();
 }
 
 void ParticipantWindow::showMessage(const QString& title, const QString& text) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "core/robot/arm_model.h"
+#include "core/session/agent_intent.h"
 #include "core/study/metrics.h"
 #include "ui/arm_view/arm_view.h"
 #include "ui/live_plots/live_plots.h"
@@ -79,8 +80,7 @@ bool ReplayPane::setRun(const store::RunRow& run, std::vector<StepRecord> record
   m_records = std::move(records);
   m_presses = std::move(presses);
   m_params = store::runParameters(run.info);
-  m_plots->setThreshold(m_params.task.reward.thresholdRad);
-  m_plots->setAngleRange(m_params.task.joint.minRad, m_params.task.joint.maxRad);
+  m_plots->setTask(m_params.task);
   const QString status = RunBrowser::statusText(run.status);
   if (m_records.empty()) {
     clear(tr("Run %1 has no logged steps (%2).").arg(run.id).arg(status));
@@ -103,7 +103,10 @@ bool ReplayPane::setRun(const store::RunRow& run, std::vector<StepRecord> record
           .arg(m.convergenceStep < 0 ? tr("never") : tr("step %1").arg(m.convergenceStep))
           .arg(run.info.arm.empty() ? tr("unrecorded") : qs(run.info.arm))
           .arg(m_params.maeTailSteps) +
-      flag);
+      flag +
+      // a simulated run had nobody watching; older runs recorded the defaults, as they showed
+      (run.info.kind == store::RunKind::kSimulated ? QString()
+                                                   : "<br>" + displayText(m_params.display)));
   {
     const QSignalBlocker block(m_slider);
     m_slider->setRange(0, static_cast<int>(m_records.size()) - 1);
@@ -131,6 +134,11 @@ void ReplayPane::showCursor() {
   scene.targetFlexionRad = r.targetRad;
   scene.thresholdRad = m_params.task.reward.thresholdRad;
   m_armView->setScene(scene);
+  // the experimenter sees the agent's intent whatever the participant saw
+  const double before = m_cursor > 0 ? m_records[static_cast<std::size_t>(m_cursor) - 1].learnerRad
+                                     : m_params.task.initialAngleRad;
+  const AgentIntent a = agentIntent(m_params.task, before, r.mu, r.sigma);
+  m_armView->setIntent(ArmIntent{true, a.meanRad, a.lowRad, a.highRad});
   ArmOverlay overlay;
   overlay.step = r.step;
   overlay.totalSteps = static_cast<qint64>(m_records.size());
@@ -147,9 +155,21 @@ void ReplayPane::showCursor() {
       if (s.pressCount > 0)
         presses.push_back(PressEvent{s.presses, s.timeS, s.step, true, s.timeS});
   m_plots->clear();
+  if (first > 0)
+    m_plots->setLearnerBefore(m_records[static_cast<std::size_t>(first) - 1].learnerRad);
   m_plots->append(window, presses);
   m_stepLabel->setText(
       tr("step %1 / %2, %3 s").arg(r.step).arg(m_records.size()).arg(r.timeS, 0, 'f', 2));
+}
+
+QString ReplayPane::displayText(const DisplayConfig& display) {
+  QStringList seen;
+  if (display.showTarget) seen << tr("target");
+  if (display.showBand) seen << tr("band");
+  if (display.showIntent) seen << tr("the agent's intent");
+  if (display.showPlots) seen << tr("plots");
+  return seen.isEmpty() ? tr("Participant saw: the arms only.")
+                        : tr("Participant saw: the arms, %1.").arg(seen.join(tr(", ")));
 }
 
 void ReplayPane::setPlaying(bool playing) {

@@ -22,7 +22,9 @@ class TimelineSlider;
 
 /// The replay of one run: the arm view shows the logged angles at the cursor and the three
 /// plots the window that ends there, with a timeline (a click jumps to the clicked step),
-/// play/pause and 1×, 4× or 16× speed. Interrupted and aborted runs are flagged.
+/// play/pause and 1×, 4× or 16× speed. Interrupted and aborted runs are flagged. The arm and
+/// the angle plot show the agent's intent, and the run's summary says what its participant's
+/// window showed.
 ///
 /// GUI thread only.
 class ReplayPane : public QWidget {
@@ -48,6 +50,10 @@ class ReplayPane : public QWidget {
   LivePlots* plots() const { return m_plots; }
   QLabel* metricsLabel() const { return m_metrics; }
   TimelineSlider* timeline() const { return m_slider; }
+
+  /// What a run's participant window showed (Parameters::display, recorded with the run):
+  /// "Participant saw: the arms, target, band." or "Participant saw: the arms only."
+  static QString displayText(const DisplayConfig& display);
 
  private:
   QLayout* buildTransport();

@@ -132,9 +132,15 @@ PressOutcome SessionController::press(double value, qint64 steadyNs) {
   // for the resume
   const PressOutcome outcome = m_presses->push(value, at);
   if (runLive() &&
-      (outcome == PressOutcome::kRefusedPaused || outcome == PressOutcome::kRefusedNoFeedback))
-    addNote(refusedPressNote(outcome, value, m_presses->sessionTimeS(at)), m_runner->status().step);
+      (outcome == PressOutcome::kRefusedPaused || outcome == PressOutcome::kRefusedNoFeedback ||
+       outcome == PressOutcome::kRefusedBudget))
+    addNote(refusedPressNote(outcome, value, m_presses->sessionTimeS(at), m_params.feedback.budget),
+            m_runner->status().step);
   return outcome;
+}
+
+std::int64_t SessionController::pressesLeft() const {
+  return m_presses ? m_presses->pressesLeft() : -1;
 }
 
 bool SessionController::runLive() const {

@@ -89,10 +89,14 @@ class SessionController : public QObject {
   /// A press of `value` from either window, made at `steadyNs` (steady_clock's time since its
   /// epoch). Accepted only while the run is running in a condition with human feedback: it
   /// then counts on the next step. Otherwise it is dropped, never kept for later, and the
-  /// outcome says why; a press refused while a run is live (paused, or a condition without
-  /// feedback) goes on the run's record as a run note (refusedPressNote(): "press refused
-  /// while paused: value +1, press_time_s 77.000").
+  /// outcome says why; a press refused while a run is live (paused, a condition without
+  /// feedback, or the run's feedback budget spent: kRefusedBudget) goes on the run's record as
+  /// a run note (refusedPressNote(): "press refused while paused: value +1, press_time_s
+  /// 77.000").
   PressOutcome press(double value, qint64 steadyNs);
+  /// How many more presses the run's feedback budget (Parameters::feedbackBudget) allows; -1
+  /// when it has none, its condition takes no feedback, or no run is prepared.
+  std::int64_t pressesLeft() const;
   /// Raw Myo samples, stored with the running run when its control signal is the participant's
   /// (dropped when no run is being written, or the run simulates its control signal).
   void pushEmg(const std::vector<store::EmgRow>& samples);

@@ -2,8 +2,13 @@
 
 #include <QFileDialog>
 #include <QFormLayout>
+#include <QGroupBox>
 #include <QHBoxLayout>
 #include <QPushButton>
+
+#include <QVBoxLayout>
+#include <algorithm>
+#include <utility>
 
 #include "ui/study/study_labels.h"
 
@@ -16,6 +21,13 @@ NewStudyDialog::NewStudyDialog(quint64 seed, QWidget* parent)
       m_seed(new QLineEdit(QString::number(seed), this)),
       m_consent(new QLineEdit(this)),
       m_arm(new QComboBox(this)),
+      m_showTarget(
+          new QCheckBox(tr("The target: a ghost of the left arm where it should be"), this)),
+      m_showBand(new QCheckBox(tr("The threshold band around the target"), this)),
+      m_showIntent(
+          new QCheckBox(tr("The agent's intent and uncertainty: an arc over μ ± σ"), this)),
+      m_showPlots(new QCheckBox(tr("The live plots beside the robot"), this)),
+      m_budget(new QSpinBox(this)),
       m_why(new QLabel(this)),
       m_buttons(new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this)) {
   setWindowTitle(tr("New study"));
@@ -42,6 +54,29 @@ NewStudyDialog::NewStudyDialog(quint64 seed, QWidget* parent)
   m_arm->addItem(tr("%1 (fast, as in batch sweeps)").arg(StudyLabels::arm("kinematic")),
                  "kinematic");
   form->addRow(tr("Arm:"), m_arm);
+  // the paper's display channel D: the environment's meta-state s+ (target, band) and the
+  // agent's meta-action a+ (intent mu and uncertainty sigma); the experimenter sees everything
+  auto* seen = new QGroupBox(tr("The participant's window shows"), this);
+  auto* seenLayout = new QVBoxLayout(seen);
+  const std::pair<QCheckBox*, const char*> boxes[] = {{m_showTarget, "showTarget"},
+                                                      {m_showBand, "showBand"},
+                                                      {m_showIntent, "showIntent"},
+                                                      {m_showPlots, "showPlots"}};
+  for (const auto& [box, key] : boxes) {
+    box->setObjectName(key);
+    box->setToolTip(tr("Parameter %1, recorded with every run").arg(key));
+    seenLayout->addWidget(box);
+  }
+  form->addRow(seen);
+  m_budget->setObjectName("feedbackBudget");
+  m_budget->setRange(0, 100000);
+  m_budget->setSpecialValueText(tr("unlimited"));
+  m_budget->setSuffix(tr(" presses per run"));
+  m_budget->setToolTip(
+      tr("Parameter feedbackBudget: presses beyond it are refused and logged; "
+         "the participant's window counts the presses left"));
+  form->addRow(tr("Feedback budget:"), m_budget);
+  setParameters(Parameters{});
   m_why->setObjectName("newStudyWhy");
   m_why->setStyleSheet("color: #6d4c00;");
   form->addRow(m_why);
@@ -52,6 +87,30 @@ NewStudyDialog::NewStudyDialog(quint64 seed, QWidget* parent)
   connect(m_name, &QLineEdit::textChanged, this, &NewStudyDialog::update);
   connect(m_seed, &QLineEdit::textChanged, this, &NewStudyDialog::update);
   update();
+}
+
+void NewStudyDialog::setParameters(const Parameters& params) {
+  m_showTarget->setChecked(params.display.showTarget);
+  m_showBand->setChecked(params.display.showBand);
+  m_showIntent->setChecked(params.display.showIntent);
+  m_showPlots->setChecked(params.display.showPlots);
+  m_budget->setValue(
+      static_cast<int>(std::clamp<std::int64_t>(params.feedback.budget, 0, m_budget->maximum())));
+}
+
+DisplayConfig NewStudyDialog::display() const {
+  DisplayConfig d;
+  d.showTarget = m_showTarget->isChecked();
+  d.showBand = m_showBand->isChecked();
+  d.showIntent = m_showIntent->isChecked();
+  d.showPlots = m_showPlots->isChecked();
+  return d;
+}
+
+void NewStudyDialog::applyTo(Parameters& params) const {
+  params.arm = arm().toStdString();
+  params.display = display();
+  params.feedback.budget = feedbackBudget();
 }
 
 void NewStudyDialog::update() {

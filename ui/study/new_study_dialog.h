@@ -1,16 +1,23 @@
 #pragma once
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QSpinBox>
+
+#include "core/study/parameters.h"
 
 namespace acrl {
 namespace ui {
 
-/// What a new study needs: its name, its seed, its consent form and the arm it runs (Simbody
-/// physics by default, or the kinematic ideal servo). OK stays disabled, with the reason under
+/// What a new study needs: its name, its seed, its consent form, the arm it runs (Simbody
+/// physics by default, or the kinematic ideal servo), what the participant's window shows (the
+/// paper's display channel D: the target ghost, the threshold band, the agent's intent, the
+/// plots; Parameters::display) and the feedback budget of each run (Parameters::feedbackBudget,
+/// 0 unlimited). OK stays disabled, with the reason under
 /// the fields, until the name is typed and the seed is a whole number. The dialog only
 /// collects: the study runner creates the study.
 ///
@@ -32,6 +39,20 @@ class NewStudyDialog : public QDialog {
   QLineEdit* nameEdit() const { return m_name; }
   QLineEdit* seedEdit() const { return m_seed; }
   QComboBox* armBox() const { return m_arm; }
+  QCheckBox* showTargetBox() const { return m_showTarget; }
+  QCheckBox* showBandBox() const { return m_showBand; }
+  QCheckBox* showIntentBox() const { return m_showIntent; }
+  QCheckBox* showPlotsBox() const { return m_showPlots; }
+  QSpinBox* budgetBox() const { return m_budget; }
+
+  /// Starts the display and budget fields from `params` (the main window's).
+  void setParameters(const Parameters& params);
+  /// What the participant sees, as chosen.
+  DisplayConfig display() const;
+  /// Presses per run; 0: unlimited.
+  std::int64_t feedbackBudget() const { return m_budget->value(); }
+  /// Writes the arm, the display and the budget chosen into `params`.
+  void applyTo(Parameters& params) const;
   QPushButton* okButton() const { return m_buttons->button(QDialogButtonBox::Ok); }
   /// Why OK is disabled; empty when it is not.
   QString whyText() const { return m_why->text(); }
@@ -43,6 +64,11 @@ class NewStudyDialog : public QDialog {
   QLineEdit* m_seed;
   QLineEdit* m_consent;
   QComboBox* m_arm;
+  QCheckBox* m_showTarget;
+  QCheckBox* m_showBand;
+  QCheckBox* m_showIntent;
+  QCheckBox* m_showPlots;
+  QSpinBox* m_budget;
   QLabel* m_why;
   QDialogButtonBox* m_buttons;
 };

@@ -346,11 +346,16 @@ bool StudyRunner::openStudy() {
 
 std::int64_t StudyRunner::createStudy(const QString& name, quint64 seed, const QString& consentForm,
                                       const QString& arm) {
+  Parameters params = m_window.parameters();
+  params.arm = arm.toStdString();
+  return createStudy(name, seed, consentForm, params);
+}
+
+std::int64_t StudyRunner::createStudy(const QString& name, quint64 seed, const QString& consentForm,
+                                      const Parameters& params) {
   const std::string form =
       consentForm.isEmpty() ? std::string("builtin") : consentForm.toStdString();
   if (form != "builtin") store::ConsentForm::load(form);  // refuse an unreadable form now
-  Parameters params = m_window.parameters();
-  params.arm = arm.toStdString();
   const std::int64_t id = m_db.createStudy(name.toStdString(), seed, params.toJson().dump(), form);
   refreshStudies(id);
   return id;
@@ -358,9 +363,13 @@ std::int64_t StudyRunner::createStudy(const QString& name, quint64 seed, const Q
 
 bool StudyRunner::newStudy() {
   NewStudyDialog dialog(QRandomGenerator::global()->bounded(1, 1000000), this);
+  dialog.setParameters(m_window.parameters());
   if (dialog.exec() != QDialog::Accepted) return false;
   try {
-    createStudy(dialog.name(), dialog.seed(), dialog.consentForm(), dialog.arm());
+    // the main window's parameters, with the arm, the display and the budget chosen
+    Parameters params = m_window.parameters();
+    dialog.applyTo(params);
+    createStudy(dialog.name(), dialog.seed(), dialog.consentForm(), params);
   } catch (const std::exception& e) {
     QMessageBox::warning(this, tr("New study"), qs(e.what()));
     return false;

@@ -68,6 +68,9 @@ class StudyRunner : public QWidget {
   /// unreadable consent form.
   std::int64_t createStudy(const QString& name, quint64 seed, const QString& consentForm,
                            const QString& arm = "simbody");
+  /// Creates a study with `params` (the new study dialog's choices over the main window's).
+  std::int64_t createStudy(const QString& name, quint64 seed, const QString& consentForm,
+                           const Parameters& params);
   /// Enrols a new participant (a note without identity) and selects them; false when refused.
   bool enrol(const QString& note);
   /// Selects an enrolled participant (to resume them); false when refused.
