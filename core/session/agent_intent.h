@@ -15,7 +15,8 @@ namespace acrl {
 /// left elbow's command per step (docs/design.md section 3.4, The actor-critic).
 /// MirrorTask::step() clips a displacement to ±maxDisplacementRad and adds it to the learner's
 /// angle *before* the step (the previous record's learnerRad; the task's initialAngleRad before
-/// step 0), then clamps the command to the joint range. The same mapping gives the intended angle of record k:
+/// step 0), then clamps the command to the joint range. The same mapping gives the intended angle
+/// of record k:
 ///   meanRad = clamp_joint(learner_{k-1} + clip(mu))
 ///   lowRad  = clamp_joint(learner_{k-1} + clip(mu - sigma))
 ///   highRad = clamp_joint(learner_{k-1} + clip(mu + sigma))

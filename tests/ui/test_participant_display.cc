@@ -219,6 +219,7 @@ class ParticipantDisplayTest : public QObject {
     ui::FeedbackPad* pad = participant->pad();
     QTest::mouseClick(pad->rewardButton(), Qt::LeftButton);
     QCOMPARE(participant->pressesLeftText(), QString("2 presses left"));
+    QVERIFY(participant->grab().save("/tmp/participant-budget-2-left.png"));
     QTest::mouseClick(pad->punishButton(), Qt::LeftButton);
     QTest::mouseClick(window.pad()->rewardButton(), Qt::LeftButton);  // the experimenter's
     QCOMPARE(participant->pressesLeftText(),
@@ -228,6 +229,7 @@ class ParticipantDisplayTest : public QObject {
     QVERIFY(pad->rewardButton()->isEnabled());
     QTest::mouseClick(pad->rewardButton(), Qt::LeftButton);
     QVERIFY(!pad->isLit(ui::FeedbackPad::Button::kReward));
+    QVERIFY(participant->grab().save("/tmp/participant-budget-spent.png"));
     const qint64 now = std::chrono::duration_cast<std::chrono::nanoseconds>(
                            std::chrono::steady_clock::now().time_since_epoch())
                            .count();
