@@ -376,6 +376,10 @@ class StudyRunnerTest : public QObject {
       QVERIFY(dialog);
       QTest::keyClicks(dialog->nameEdit(), "Fast study");
       dialog->armBox()->setCurrentIndex(dialog->armBox()->findData("kinematic"));
+      // what the participant sees, and a feedback budget
+      dialog->showBandBox()->setChecked(false);
+      dialog->showIntentBox()->setChecked(true);
+      dialog->budgetBox()->setValue(25);
       dialog->okButton()->click();
     });
     QVERIFY(click("newStudy"));
@@ -383,6 +387,12 @@ class StudyRunnerTest : public QObject {
         m_runner->currentPage()->findChild<QComboBox*>("studies")->currentData().toLongLong();
     QCOMPARE(m_db->study(fast).name, std::string("Fast study"));
     QCOMPARE(armOf(fast), std::string("kinematic"));
+    const Parameters stored = Parameters::fromJson(parseJson(m_db->study(fast).parametersJson));
+    QVERIFY(stored.display.showTarget);
+    QVERIFY(!stored.display.showBand);
+    QVERIFY(stored.display.showIntent);
+    QVERIFY(!stored.display.showPlots);
+    QCOMPARE(stored.feedback.budget, std::int64_t(25));
     QVERIFY(click("studyNext"));
     toParts();
     bool shown = false;
@@ -392,6 +402,13 @@ class StudyRunnerTest : public QObject {
     click("showInstructions");
     click("startPart");
     QCOMPARE(m_window->controller().params().arm, std::string("kinematic"));
+    // the run records the study's display, and the participant's window follows it
+    QVERIFY(m_window->controller().params().display.showIntent);
+    ui::ParticipantWindow* participant = m_window->participantWindow();
+    QVERIFY(participant);
+    QVERIFY(participant->display().showIntent);
+    QVERIFY(participant->armView()->options().ghost);
+    QVERIFY(!participant->armView()->options().band);
     waitFor(S::kBreak);
   }
 
