@@ -213,7 +213,7 @@ TEST(ReactionDelay, FindsEachDelayTheHumanModelDrewThroughItsNoiseSpikesAndDropo
         records(10400, paperIdeal, [&](std::int64_t t) { return control.signal(t); });
     for (std::int64_t t = 0; t < 10400; ++t) {
       const int d = drawn.delayAt(t);
-      if (human::ReactionDelay::changeStarts(trajectory, t)) delays.push_back(d);
+      if (setPointChange(trajectory, t)) delays.push_back(d);
     }
     const std::vector<ChangeResponse> responses = setPointResponses(run);
     ASSERT_EQ(responses.size(), delays.size()) << "seed " << seed;
