@@ -34,9 +34,11 @@ const Subcommand& reportSubcommand() {
       "report",
       "acrl-cli report (--db STUDY.sqlite [--study NAME] | --batch FOLDER) --out DIR [--force]",
       "Analyses a study (its complete C, C+F, F sessions and simulated runs) or a batch folder\n"
-      "and writes into DIR the paper's six figures as PNG and PDF, conditions_summary.csv\n"
-      "(median and IQR per condition and measure), statistics.csv (Friedman across C, C+F, F,\n"
-      "pairwise Wilcoxon with Holm), per_run.csv and summary.md. Needs no display.\n"
+      "and writes into DIR the paper's six figures and the feedback-MAE scatter as PNG and\n"
+      "PDF, conditions_summary.csv (median and IQR per condition and measure),\n"
+      "statistics.csv (MAE, EMG error: Friedman across C, C+F, F, pairwise Wilcoxon with\n"
+      "Holm; feedback, rewards, punishments: Wilcoxon C+F vs F; Spearman of feedback and\n"
+      "MAE), per_run.csv and summary.md. Needs no display.\n"
       "DIR is replaced whole or not at all: the files are written into .DIR.partial-PID\n"
       "beside it and swapped in once complete, with a manifest (.acrl-manifest) of the\n"
       "files written; with --force, the files of DIR that acrl-cli did not write are kept.\n"
@@ -107,7 +109,7 @@ int writeReport(const ReportOptions& o, SubcommandRun& run) {
   const auto app = makeQtApplication<QApplication>(true);
   run.keepsOutput(o.out);
   ProgressBar& bar = run.startProgress("report");
-  const int kSteps = 7;  // six figures and the tables, after the runs
+  const int kSteps = static_cast<int>(ui::kStudyFigureCount) + 1;  // the figures, the tables
   int runs = 0;
   const analysis::StudyData data = loadData(o, [&](int done, int total) {
     runs = total;

@@ -31,16 +31,6 @@ std::vector<int> binned(const std::vector<int>& perPosition, int binSteps) {
   return out;
 }
 
-// The mean of equal-length curves, element by element.
-std::vector<double> meanCurve(const std::vector<const std::vector<double>*>& curves) {
-  if (curves.empty()) return {};
-  std::vector<double> out(curves.front()->size(), 0.0);
-  for (const auto* c : curves)
-    for (std::size_t k = 0; k < out.size(); ++k) out[k] += (*c)[k];
-  for (double& v : out) v /= static_cast<double>(curves.size());
-  return out;
-}
-
 }  // namespace
 
 MaeOverTime maeOverTime(const StudyData& data) {
@@ -71,21 +61,25 @@ EmgWindow emgWindow(const StudyData& data) {
   EmgWindow fig;
   const TrajectoryConfig& trajectory = data.params.task.trajectory;
   for (int k = 0; k < trajectory.windowSteps; ++k) fig.ideal.push_back(idealEmg(trajectory, k));
-  for (std::size_t p = 0; p < data.participants.size(); ++p) {
-    std::vector<const std::vector<double>*> curves;
-    for (const AnalysedRun& r : data.runs)
-      if (r.participant == data.participants[p] && (r.condition == "C" || r.condition == "CF"))
-        curves.push_back(&r.emgByPosition);
-    if (curves.empty()) continue;
-    fig.curves.push_back({data.participants[p], static_cast<int>(p),
-                          static_cast<int>(curves.size()), meanCurve(curves)});
-  }
-  if (!fig.curves.empty()) return fig;
-  for (const std::string& code : conditionsPresent(data)) {
-    std::vector<const std::vector<double>*> curves;
-    for (const AnalysedRun* r : runsOf(data, code)) curves.push_back(&r->emgByPosition);
-    fig.curves.push_back(
-        {conditionLabel(code), -1, static_cast<int>(curves.size()), meanCurve(curves)});
+  const auto present = conditionsPresent(data);
+  const bool human = std::any_of(present.begin(), present.end(),
+                                 [](const std::string& c) { return c == "C" || c == "CF"; });
+  for (const std::string code : {"C", "CF", "simCF", "simC"}) {
+    if (human != (code == std::string("C") || code == std::string("CF"))) continue;
+    const auto runs = runsOf(data, code);
+    if (runs.empty()) continue;
+    EmgBand band;
+    band.condition = code;
+    band.curves = static_cast<int>(runs.size());
+    std::vector<double> at(runs.size());
+    for (std::size_t k = 0; k < fig.ideal.size(); ++k) {
+      for (std::size_t i = 0; i < runs.size(); ++i) at[i] = runs[i]->emgByPosition[k];
+      const Summary s = summarize(at);
+      band.median.push_back(s.median);
+      band.q1.push_back(s.q1);
+      band.q3.push_back(s.q3);
+    }
+    fig.bands.push_back(std::move(band));
   }
   return fig;
 }
@@ -96,9 +90,6 @@ FeedbackTiming feedbackTiming(const StudyData& data, int binSteps) {
   const TrajectoryConfig& trajectory = data.params.task.trajectory;
   fig.windowSteps = trajectory.windowSteps;
   fig.binSteps = binSteps;
-  // a window after the first, so that the high-to-low ramp at k = 0 shows
-  for (int k = 0; k < trajectory.windowSteps; ++k)
-    fig.targetRad.push_back(targetAngle(trajectory, trajectory.windowSteps + k));
   const auto present = conditionsPresent(data);
   for (const std::string code : {"CF", "F", "simCF"}) {
     if (std::find(present.begin(), present.end(), code) == present.end()) continue;
@@ -107,26 +98,45 @@ FeedbackTiming feedbackTiming(const StudyData& data, int binSteps) {
     std::vector<int> perPosition(static_cast<std::size_t>(fig.windowSteps), 0);
     for (const AnalysedRun* r : runsOf(data, code)) {
       ++s.runs;
+      s.windows += static_cast<double>(r->steps) / fig.windowSteps;
       for (std::size_t k = 0; k < perPosition.size(); ++k)
         perPosition[k] += r->metrics.feedbackTiming[k];
     }
     s.counts = binned(perPosition, binSteps);
     fig.series.push_back(std::move(s));
   }
+  std::int64_t windowStart = fig.windowSteps;  // without an example: a window after the first
   for (const std::string code : {"CF", "simCF", "F"}) {
     std::vector<const AnalysedRun*> runs = runsOf(data, code);
     if (runs.empty()) continue;
     std::stable_sort(runs.begin(), runs.end(), [](const AnalysedRun* a, const AnalysedRun* b) {
-      return a->metrics.feedbackCount < b->metrics.feedbackCount;
+      return a->metrics.mae < b->metrics.mae;
     });
     const AnalysedRun* example = runs[(runs.size() - 1) / 2];
     fig.exampleCondition = code;
     fig.exampleLabel = example->participant.empty() ? "seed " + std::to_string(example->seed)
                                                     : example->participant;
-    fig.exampleTotal = example->metrics.feedbackCount;
-    fig.exampleCounts = binned(example->metrics.feedbackTiming, binSteps);
+    fig.exampleRunId = example->runId;
+    const std::int64_t whole = example->steps / fig.windowSteps;
+    fig.exampleWindows = static_cast<int>((example->steps + fig.windowSteps - 1) / fig.windowSteps);
+    fig.exampleWindow = static_cast<int>(std::max<std::int64_t>(whole, 1));
+    windowStart = (fig.exampleWindow - 1) * static_cast<std::int64_t>(fig.windowSteps);
+    std::vector<int> rewards(static_cast<std::size_t>(fig.windowSteps), 0);
+    std::vector<int> punishments(rewards.size(), 0);
+    for (const PressStep& p : example->pressSteps) {
+      if (p.step < windowStart || p.step >= windowStart + fig.windowSteps) continue;
+      const auto k = static_cast<std::size_t>(p.step - windowStart);
+      rewards[k] += p.rewards;
+      punishments[k] += p.punishments;
+      fig.exampleRewards += p.rewards;
+      fig.examplePunishments += p.punishments;
+    }
+    fig.exampleRewardCounts = binned(rewards, binSteps);
+    fig.examplePunishCounts = binned(punishments, binSteps);
     break;
   }
+  for (int k = 0; k < trajectory.windowSteps; ++k)
+    fig.targetRad.push_back(targetAngle(trajectory, windowStart + k));
   return fig;
 }
 
@@ -156,24 +166,35 @@ BoxStats boxStats(const std::vector<double>& values) {
 
 const std::vector<Measure>& allMeasures() {
   static const std::vector<Measure> measures = {Measure::kMae, Measure::kEmgError,
-                                                Measure::kFeedbackCount};
+                                                Measure::kFeedbackCount, Measure::kRewards,
+                                                Measure::kPunishments};
   return measures;
 }
 
-double measureValue(const RunMetrics& metrics, Measure measure) {
+double measureValue(const AnalysedRun& run, Measure measure) {
   switch (measure) {
     case Measure::kMae:
-      return metrics.mae;
+      return run.metrics.mae;
     case Measure::kEmgError:
-      return metrics.emgError;
+      return run.metrics.emgError;
     case Measure::kFeedbackCount:
-      return metrics.feedbackCount;
+      return run.metrics.feedbackCount;
+    case Measure::kRewards:
+      return run.rewards;
+    case Measure::kPunishments:
+      return run.punishments;
   }
   return 0.0;
 }
 
+bool isFeedbackMeasure(Measure measure) {
+  return measure == Measure::kFeedbackCount || measure == Measure::kRewards ||
+         measure == Measure::kPunishments;
+}
+
 std::string measureKey(Measure measure) {
-  static const char* const kKeys[] = {"mae_rad", "emg_error", "feedback_count"};  // enum order
+  static const char* const kKeys[] = {"mae_rad", "emg_error", "feedback_count", "rewards",
+                                      "punishments"};  // enum order
   return kKeys[static_cast<int>(measure)];
 }
 
@@ -187,7 +208,7 @@ MeasureByCondition measureByCondition(const StudyData& data, Measure measure) {
     c.condition = code;
     std::vector<double> values;
     for (const AnalysedRun* r : runsOf(data, code)) {
-      const double v = measureValue(r->metrics, measure);
+      const double v = measureValue(*r, measure);
       values.push_back(v);
       c.points.push_back({v, participantIndex(data, r->participant), r->runId, r->seed});
     }
@@ -195,6 +216,11 @@ MeasureByCondition measureByCondition(const StudyData& data, Measure measure) {
     fig.conditions.push_back(std::move(c));
   }
   return fig;
+}
+
+FeedbackByCondition feedbackByCondition(const StudyData& data) {
+  return {measureByCondition(data, Measure::kRewards),
+          measureByCondition(data, Measure::kPunishments)};
 }
 
 }  // namespace acrl::analysis

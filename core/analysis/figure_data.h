@@ -24,20 +24,23 @@ struct MaeOverTime {
 };
 MaeOverTime maeOverTime(const StudyData& data);
 
-/// One curve of Fig. 2: a participant's EMG reshaped into one window.
-struct EmgCurve {
-  std::string label;        ///< participant code, or the condition's label for simulated EMG
-  int participant = -1;     ///< index into StudyData::participants; -1 for simulated EMG
-  int runs = 0;             ///< runs averaged
-  std::vector<double> emg;  ///< mean EMG at each window position k
+/// One condition's band of Fig. 2: at each window position k, the median and the type-7
+/// quartiles over the condition's curves, each curve one run's EMG by position
+/// (AnalysedRun::emgByPosition).
+struct EmgBand {
+  std::string condition;
+  int curves = 0;              ///< runs it spans: one per participant in C and C+F
+  std::vector<double> median;  ///< at each k
+  std::vector<double> q1;      ///< lower quartile at each k
+  std::vector<double> q3;      ///< upper quartile at each k
 };
 
-/// Fig. 2: EMG over one window. The ideal signal, and for each participant the mean over their
-/// human-control runs (C, C+F) of each run's EMG by window position. Without any participant
-/// (a batch folder) one curve per simulated condition stands in.
+/// Fig. 2: EMG over one window. The ideal signal, and for each human-control condition (C, C+F)
+/// the median over its participants with the IQR band, the spread of the participants' control.
+/// Without any participant (a batch folder) the simulated conditions stand in, over their runs.
 struct EmgWindow {
-  std::vector<double> ideal;  ///< ideal EMG at each k: 0 while extended, 1 while flexed
-  std::vector<EmgCurve> curves;
+  std::vector<double> ideal;   ///< ideal EMG at each k: 0 while extended, 1 while flexed
+  std::vector<EmgBand> bands;  ///< C, C+F; or sim(C+F), sim(C); paper's order
 };
 EmgWindow emgWindow(const StudyData& data);
 
@@ -45,22 +48,33 @@ EmgWindow emgWindow(const StudyData& data);
 struct TimingSeries {
   std::string condition;
   int runs = 0;
+  double windows = 0.0;     ///< windows its runs span: Σ steps / windowSteps
   std::vector<int> counts;  ///< presses of all its runs per bin
 };
 
-/// Fig. 3: feedback timing over the window, one example run highlighted, the target overlaid.
+/// Fig. 3: feedback timing over the window: per feedback condition the presses per window of
+/// all its runs, and, as in the paper, the rewards and punishments of one window of one run,
+/// with that window's target.
 struct FeedbackTiming {
   int windowSteps = 800;
   int binSteps = 20;
-  std::vector<TimingSeries> series;  ///< conditions with feedback (CF, F, simCF), paper's order
-  std::string exampleCondition;      ///< empty when no run has feedback
-  std::string exampleLabel;          ///< the example run's participant code, or "seed N"
-  int exampleTotal = 0;              ///< its feedback count
-  std::vector<int> exampleCounts;    ///< its presses per bin
-  std::vector<double> targetRad;     ///< target angle at each k of a window after the first
+  std::vector<TimingSeries> series;      ///< conditions with feedback (CF, F, simCF), paper's order
+  std::string exampleCondition;          ///< empty when there is no run to take the example from
+  std::string exampleLabel;              ///< the example run's participant code, or "seed N"
+  std::int64_t exampleRunId = 0;         ///< its database run id (0 in a batch folder)
+  int exampleWindow = 0;                 ///< the window shown, 1-based
+  int exampleWindows = 0;                ///< the run's windows (the last may be partial)
+  int exampleRewards = 0;                ///< REWARD presses in that window
+  int examplePunishments = 0;            ///< PUNISH presses in that window
+  std::vector<int> exampleRewardCounts;  ///< its rewards per bin
+  std::vector<int> examplePunishCounts;  ///< its punishments per bin
+  /// The target angle at each k of the example's window; without an example, of a window after
+  /// the first (the high-to-low ramp at k = 0 shows).
+  std::vector<double> targetRad;
 };
-/// The example run is the median-feedback run of C+F (the lower median for an even count), or
-/// of sim(C+F) when there is no C+F run, or of F.
+/// The example run is the C+F run with the median MAE (the lower median for an even count), or
+/// the sim(C+F) run so chosen when there is no C+F run, or the F run; its window is the last
+/// whole one (a late window, the agent's behaviour settled), or the first if none is whole.
 FeedbackTiming feedbackTiming(const StudyData& data, int binSteps = 20);
 
 /// Box-plot statistics: type-7 quartiles, whiskers at the most extreme data within 1.5 IQR of
@@ -77,11 +91,13 @@ struct BoxStats {
 /// Throws std::invalid_argument for an empty sample.
 BoxStats boxStats(const std::vector<double>& values);
 
-/// The per-run measures of Figs. 4-6.
-enum class Measure { kMae, kEmgError, kFeedbackCount };
+/// The per-run measures of Figs. 4-6: the feedback count, and its rewards and punishments apart.
+enum class Measure { kMae, kEmgError, kFeedbackCount, kRewards, kPunishments };
 const std::vector<Measure>& allMeasures();
-double measureValue(const RunMetrics& metrics, Measure measure);
-/// Column-style key: "mae_rad", "emg_error", "feedback_count".
+double measureValue(const AnalysedRun& run, Measure measure);
+/// Whether the measure counts feedback (which condition C has none of by design).
+bool isFeedbackMeasure(Measure measure);
+/// Column-style key: "mae_rad", "emg_error", "feedback_count", "rewards", "punishments".
 std::string measureKey(Measure measure);
 
 /// One run's value in a box figure.
@@ -108,5 +124,12 @@ struct MeasureByCondition {
   std::int64_t maeTailSteps = 5000;  ///< the MAE's tail: StudyData::params.maeTailSteps
 };
 MeasureByCondition measureByCondition(const StudyData& data, Measure measure);
+
+/// Fig. 6: the feedback by condition, its rewards and punishments apart.
+struct FeedbackByCondition {
+  MeasureByCondition rewards;
+  MeasureByCondition punishments;
+};
+FeedbackByCondition feedbackByCondition(const StudyData& data);
 
 }  // namespace acrl::analysis

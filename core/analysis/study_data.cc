@@ -22,6 +22,31 @@ void analyseSteps(const std::vector<StepRecord>& records, const Parameters& para
   run.emgByPosition.assign(w, 0.0);
   for (std::size_t k = 0; k < w; ++k)
     if (count[k] > 0) run.emgByPosition[k] = sum[k] / count[k];
+
+  run.rewards = run.punishments = run.refused = 0;
+  run.pressSteps.clear();
+  long long moving = 0, movingPresses = 0, rest = 0, restPresses = 0;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const StepRecord& r = records[i];
+    run.rewards += r.rewardCount;
+    run.punishments += r.punishCount;
+    run.refused += r.refusedCount;
+    if (r.rewardCount + r.punishCount > 0)
+      run.pressSteps.push_back({r.step, r.rewardCount, r.punishCount});
+    if (i == 0) continue;
+    if (r.targetRad != records[i - 1].targetRad) {
+      ++moving;
+      movingPresses += r.pressCount;
+    } else {
+      ++rest;
+      restPresses += r.pressCount;
+    }
+  }
+  run.pressesMovingPerStep.reset();
+  run.pressesRestPerStep.reset();
+  if (!hasFeedback(run.condition)) return;
+  if (moving > 0) run.pressesMovingPerStep = static_cast<double>(movingPresses) / moving;
+  if (rest > 0) run.pressesRestPerStep = static_cast<double>(restPresses) / rest;
 }
 
 int participantIndex(const StudyData& data, const std::string& code) {
@@ -44,6 +69,11 @@ std::vector<std::string> conditionsPresent(const StudyData& data) {
 std::string conditionLabel(const std::string& code) {
   const Condition* c = findCondition(code);
   return c ? std::string(c->label) : code;
+}
+
+bool hasFeedback(const std::string& code) {
+  const Condition* c = findCondition(code);
+  return c && c->feedback != FeedbackKind::kNone;
 }
 
 const std::vector<std::string>& humanConditions() {

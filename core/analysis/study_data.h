@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,13 @@
 #include "core/study/step_record.h"
 
 namespace acrl::analysis {
+
+/// The presses counted on one step of a run (a step with at least one).
+struct PressStep {
+  std::int64_t step = 0;
+  int rewards = 0;
+  int punishments = 0;
+};
 
 /// One run that the analyses use: its identity and what the figures and tests need of its steps.
 struct AnalysedRun {
@@ -26,6 +34,17 @@ struct AnalysedRun {
   /// Mean EMG (the control signal the agent saw) at each window position k over the run's
   /// steps, windowSteps values: the run's EMG reshaped into one window (the paper's Fig. 2).
   std::vector<double> emgByPosition;
+  int rewards = 0;      ///< REWARD presses counted over the run (StepRecord::rewardCount)
+  int punishments = 0;  ///< PUNISH presses counted (StepRecord::punishCount)
+  int refused = 0;      ///< presses refused, the feedback budget spent (StepRecord::refusedCount)
+  /// The steps with counted presses, in step order: the single window of Fig. 3.
+  std::vector<PressStep> pressSteps;
+  /// Presses per step on the steps where the target moves (its angle differs from the previous
+  /// step's) and on those where it rests, for the paper's Fig. 3 remark that feedback drops
+  /// while the target moves; the first step, with no previous one, counts in neither. Empty for
+  /// a condition without feedback (C, sim(C)) and where the run has no step of the kind.
+  std::optional<double> pressesMovingPerStep;
+  std::optional<double> pressesRestPerStep;
 };
 
 /// A run that is listed but left out of the figures and statistics, and why.
@@ -48,8 +67,9 @@ struct StudyData {
   std::vector<ExcludedRun> excluded;
 };
 
-/// Fills an AnalysedRun's step-derived fields (steps, windowSteps, metrics, emgByPosition)
-/// from its records and parameters; the identity fields are left as they are.
+/// Fills an AnalysedRun's step-derived fields (steps, windowSteps, metrics, emgByPosition, the
+/// press counts and rates) from its records and parameters; the identity fields are left as they
+/// are, and run.condition must be set (the press rates are kept for feedback conditions only).
 void analyseSteps(const std::vector<StepRecord>& records, const Parameters& params,
                   AnalysedRun& run);
 
@@ -61,6 +81,9 @@ std::vector<std::string> conditionsPresent(const StudyData& data);
 
 /// The paper's name of a condition code ("CF" -> "C+F"); the code itself if unknown.
 std::string conditionLabel(const std::string& code);
+
+/// Whether a condition has feedback (C+F, F, sim(C+F)).
+bool hasFeedback(const std::string& code);
 
 /// Whether a condition code is one of the participant's (C, CF, F).
 bool isHumanCondition(const std::string& code);

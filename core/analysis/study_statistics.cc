@@ -15,35 +15,48 @@ const AnalysedRun* runOf(const StudyData& data, const std::string& participant,
   return nullptr;
 }
 
-std::vector<std::string> completeParticipants(const StudyData& data) {
+std::vector<std::string> completeParticipants(const StudyData& data,
+                                              const std::vector<std::string>& conditions) {
   std::vector<std::string> out;
   for (const std::string& p : data.participants) {
     bool all = true;
-    for (const std::string& c : humanConditions()) all = all && runOf(data, p, c) != nullptr;
+    for (const std::string& c : conditions) all = all && runOf(data, p, c) != nullptr;
     if (all) out.push_back(p);
   }
   return out;
 }
 
+std::string conditionList(const std::vector<std::string>& codes) {
+  std::string out;
+  for (std::size_t i = 0; i < codes.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == codes.size() ? " and " : ", ") + conditionLabel(codes[i]);
+  return out;
+}
+
 void runTests(const StudyData& data, MeasureStatistics& s) {
   const int n = static_cast<int>(s.completeParticipants.size());
+  const bool friedman = s.testedConditions.size() > 2;
   if (n < kMinTestParticipants) {
-    s.note = "not tested: Friedman and Wilcoxon need at least " +
-             std::to_string(kMinTestParticipants) +
-             " participants with C, C+F and F complete; the study has " + std::to_string(n);
+    s.note = std::string("not tested: ") +
+             (friedman ? "Friedman and Wilcoxon need" : "Wilcoxon needs") + " at least " +
+             std::to_string(kMinTestParticipants) + " participants with " +
+             conditionList(s.testedConditions) + " complete; the study has " + std::to_string(n);
     return;
   }
   std::vector<NamedSample> samples;
-  for (const std::string& c : humanConditions()) {
+  for (const std::string& c : s.testedConditions) {
     NamedSample sample{c, {}};
     for (const std::string& p : s.completeParticipants)
-      sample.values.push_back(measureValue(runOf(data, p, c)->metrics, s.measure));
+      sample.values.push_back(measureValue(*runOf(data, p, c), s.measure));
     samples.push_back(std::move(sample));
   }
   try {
-    std::vector<std::vector<double>> blocks;
-    for (const NamedSample& sample : samples) blocks.push_back(sample.values);
-    s.friedman = friedmanTest(blocks);
+    if (friedman) {
+      std::vector<std::vector<double>> blocks;
+      for (const NamedSample& sample : samples) blocks.push_back(sample.values);
+      s.friedman = friedmanTest(blocks);
+      s.hasFriedman = true;
+    }
     s.pairwise = pairwiseWilcoxon(samples);
     s.tested = true;
   } catch (const std::invalid_argument& e) {
@@ -53,22 +66,24 @@ void runTests(const StudyData& data, MeasureStatistics& s) {
 
 }  // namespace
 
-std::vector<MeasureStatistics> studyStatistics(const StudyData& data) {
-  const std::vector<std::string> complete = completeParticipants(data);
-  std::vector<MeasureStatistics> out;
+StudyStatistics studyStatistics(const StudyData& data) {
+  StudyStatistics out;
+  const std::vector<std::string> feedbackConditions = {"CF", "F"};
   for (Measure measure : allMeasures()) {
     MeasureStatistics s;
     s.measure = measure;
-    s.completeParticipants = complete;
+    s.testedConditions = isFeedbackMeasure(measure) ? feedbackConditions : humanConditions();
+    s.completeParticipants = completeParticipants(data, s.testedConditions);
     for (const std::string& code : conditionsPresent(data)) {
       std::vector<double> values;
       for (const AnalysedRun& r : data.runs)
-        if (r.condition == code) values.push_back(measureValue(r.metrics, measure));
+        if (r.condition == code) values.push_back(measureValue(r, measure));
       s.table.push_back({code, summarize(values)});
     }
     runTests(data, s);
-    out.push_back(std::move(s));
+    out.measures.push_back(std::move(s));
   }
+  out.correlation = feedbackAndPerformance(data);
   return out;
 }
 

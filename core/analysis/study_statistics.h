@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/feedback_correlation.h"
 #include "core/analysis/figure_data.h"
 #include "core/analysis/study_data.h"
 #include "core/stats/descriptive.h"
@@ -19,25 +20,39 @@ struct ConditionMeasure {
 };
 
 /// The statistics of one measure: its per-condition table and the within-participant tests.
+/// MAE and EMG error: Friedman over C, C+F and F, then the three pairs. A feedback measure
+/// (isFeedbackMeasure): C+F against F alone, since C has no feedback by design and any test that
+/// includes it is significant by construction.
 struct MeasureStatistics {
   Measure measure = Measure::kMae;
   std::vector<ConditionMeasure> table;  ///< every condition present, paper's order
-  /// Participants with a complete run in each of C, C+F and F: the blocks of the tests.
+  /// The conditions the tests compare: C, CF, F; or CF, F for a feedback measure.
+  std::vector<std::string> testedConditions;
+  /// Participants with a complete run in each tested condition: the blocks of the tests.
   std::vector<std::string> completeParticipants;
-  bool tested = false;      ///< whether Friedman and the pairwise tests ran
-  std::string note;         ///< why they did not, when tested is false
-  FriedmanResult friedman;  ///< over C, C+F, F (in that order)
-  /// Wilcoxon signed-rank C vs CF, C vs F, CF vs F, Holm-adjusted over the three.
+  bool tested = false;       ///< whether the tests ran
+  std::string note;          ///< why they did not, when tested is false
+  bool hasFriedman = false;  ///< whether `friedman` holds a result (three conditions tested)
+  FriedmanResult friedman;   ///< over C, C+F, F (in that order)
+  /// Wilcoxon signed-rank C vs CF, C vs F, CF vs F, Holm-adjusted over the three; or the one
+  /// test CF vs F (pHolm is then its own p).
   std::vector<PairwiseComparison> pairwise;
 };
 
-/// Friedman needs at least this many complete participants (core/stats/friedman.h).
+/// Everything the report and the review's statistics tab say.
+struct StudyStatistics {
+  std::vector<MeasureStatistics> measures;  ///< allMeasures(), in that order
+  FeedbackAndPerformance correlation;       ///< feedback count against MAE, across participants
+};
+
+/// Friedman and Wilcoxon need at least this many complete participants (core/stats).
 constexpr int kMinTestParticipants = 2;
 
-/// Every measure of allMeasures(): the tables from summarize(), and the Friedman test, the
-/// pairwise Wilcoxon tests with Holm's adjustment and their effect sizes (Kendall's W, r,
-/// rank-biserial) from core/stats over the complete participants. With fewer than
-/// kMinTestParticipants of them, or when a test rejects its input, `note` says so instead.
-std::vector<MeasureStatistics> studyStatistics(const StudyData& data);
+/// Every measure of allMeasures(): the tables from summarize(), and the tests with their effect
+/// sizes (Friedman with Kendall's W; Wilcoxon with r = z/√N and the matched-pairs rank-biserial
+/// correlation; Holm's adjustment over the three pairs) from core/stats over the complete
+/// participants; with fewer than kMinTestParticipants of them, or when a test rejects its input,
+/// `note` says so instead. And feedbackAndPerformance(): Spearman's ρ of feedback count and MAE.
+StudyStatistics studyStatistics(const StudyData& data);
 
 }  // namespace acrl::analysis

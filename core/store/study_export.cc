@@ -123,9 +123,10 @@ const std::vector<std::string> kRunsHeader = {"run_id",
                                               "software_version"};
 
 const std::vector<std::string> kSummaryHeader = {
-    "run_id",    "participant",    "condition",        "order_position", "kind",
-    "status",    "steps",          "mae_last5000_rad", "mae_tail_steps", "mae_first1000_rad",
-    "emg_error", "feedback_count", "presses_reward",   "presses_punish", "convergence_step"};
+    "run_id",          "participant",    "condition",        "order_position", "kind",
+    "status",          "steps",          "mae_last5000_rad", "mae_tail_steps", "mae_first1000_rad",
+    "emg_error",       "feedback_count", "presses_reward",   "presses_punish", "presses_refused",
+    "convergence_step"};
 
 const std::vector<std::string> kPressesColumns = {"value", "press_time_s", "applied_step",
                                                   "applied_time_s", "simulated"};
@@ -404,6 +405,10 @@ class Exporter {
     w.field(m.feedbackCount);
     w.field(rewards);
     w.field(punishments);
+    // presses the feedback budget refused: never applied, so counted from the steps
+    long long refused = 0;
+    for (const StepRecord& r : steps) refused += r.refusedCount;
+    w.field(refused);
     integerOr(w, m.convergenceStep, -1);
     out.endRow();
   }

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/store/study_database.h"
@@ -26,12 +27,26 @@ inline Parameters syntheticParameters() {
 
 /// One run's chosen numbers.
 struct SyntheticRun {
+  SyntheticRun(std::string code, double first, double last, double low, double high,
+               std::vector<std::int64_t> rewards = {}, std::vector<std::int64_t> punishments = {},
+               std::vector<std::int64_t> refused = {})
+      : condition(std::move(code)),
+        firstWindowError(first),
+        lastWindowError(last),
+        emgLow(low),
+        emgHigh(high),
+        pressSteps(std::move(rewards)),
+        punishSteps(std::move(punishments)),
+        refusedSteps(std::move(refused)) {}
+
   std::string condition;
-  double firstWindowError = 0.0;         ///< |error| over steps [0, 800)
-  double lastWindowError = 0.0;          ///< |error| over steps [800, 1600): the run's MAE
-  double emgLow = 0.0;                   ///< emg = ideal + emgLow while the ideal is 0
-  double emgHigh = 0.0;                  ///< emg = ideal - emgHigh while the ideal is 1
-  std::vector<std::int64_t> pressSteps;  ///< one REWARD press on each of these steps
+  double firstWindowError = 0.0;           ///< |error| over steps [0, 800)
+  double lastWindowError = 0.0;            ///< |error| over steps [800, 1600): the run's MAE
+  double emgLow = 0.0;                     ///< emg = ideal + emgLow while the ideal is 0
+  double emgHigh = 0.0;                    ///< emg = ideal - emgHigh while the ideal is 1
+  std::vector<std::int64_t> pressSteps;    ///< one REWARD press on each of these steps
+  std::vector<std::int64_t> punishSteps;   ///< one PUNISH press (value -1) on each of these
+  std::vector<std::int64_t> refusedSteps;  ///< one refused press on each (a spent budget)
 };
 
 inline std::vector<StepRecord> syntheticSteps(const SyntheticRun& run) {
@@ -51,7 +66,16 @@ inline std::vector<StepRecord> syntheticSteps(const SyntheticRun& run) {
       if (s == t) {
         r.presses += 1.0;
         r.pressCount += 1;
+        r.rewardCount += 1;
       }
+    for (std::int64_t s : run.punishSteps)
+      if (s == t) {
+        r.presses -= 1.0;
+        r.pressCount += 1;
+        r.punishCount += 1;
+      }
+    for (std::int64_t s : run.refusedSteps)
+      if (s == t) r.refusedCount += 1;
     steps.push_back(r);
   }
   return steps;
@@ -60,6 +84,7 @@ inline std::vector<StepRecord> syntheticSteps(const SyntheticRun& run) {
 inline std::vector<PressEvent> syntheticPresses(const SyntheticRun& run) {
   std::vector<PressEvent> out;
   for (std::int64_t s : run.pressSteps) out.push_back({1.0, s * 0.03, s, false, s * 0.03});
+  for (std::int64_t s : run.punishSteps) out.push_back({-1.0, s * 0.03, s, false, s * 0.03});
   return out;
 }
 
@@ -122,9 +147,11 @@ inline std::vector<std::int64_t> pressesEvery(int count, int every, int first = 
 }
 
 /// The study the suites share, named "Synthetic":
-///   P0: C 0.25, CF 0.125, F 0.5 (MAE); feedback CF 40, F 60
-///   P1: C 0.1875, CF 0.0625, F 0.375; feedback CF 20, F 10
-///   P2: C 0.3125, CF 0.25, F 0.4375; feedback CF 30, F 50
+///   P0: C 0.25, CF 0.125, F 0.5 (MAE); feedback CF 40 (30 rewards every 37 steps from step 5,
+///       10 punishments every 37 from step 811, 2 presses refused at steps 100 and 101), F 60
+///   P1: C 0.1875, CF 0.0625, F 0.375; feedback CF 20, F 10 (all presses rewards unless said)
+///   P2: C 0.3125, CF 0.25, F 0.4375; feedback CF 30, F 50 (40 rewards every 31 steps from 5,
+///       10 punishments every 31 from 20)
 ///   P3: C 0.75 complete, CF aborted, F never run (planned)
 ///   two simulated runs (simC 0.5, 0.625) and one complete practice run (excluded)
 /// The sessions record the simbody arm, the simulated and practice runs the kinematic one.
@@ -144,14 +171,23 @@ inline SyntheticStudy createSyntheticStudy(store::StudyDatabase& db,
   const auto& c = s.codes;
   const std::int64_t st = s.studyId;
   addSession(db, st, c[0], {"C", 0.5, 0.25, 0.25, 0.125, {}});
-  addSession(db, st, c[0], {"CF", 0.5, 0.125, 0.125, 0.0625, pressesEvery(40, 37)});
+  addSession(db, st, c[0],
+             {"CF",
+              0.5,
+              0.125,
+              0.125,
+              0.0625,
+              pressesEvery(30, 37),
+              pressesEvery(10, 37, 811),
+              {100, 101}});
   addSession(db, st, c[0], {"F", 0.5, 0.5, 0.0, 0.0, pressesEvery(60, 23)});
   addSession(db, st, c[1], {"C", 0.25, 0.1875, 0.0625, 0.0625, {}});
   addSession(db, st, c[1], {"CF", 0.25, 0.0625, 0.5, 0.25, pressesEvery(20, 41)});
   addSession(db, st, c[1], {"F", 0.25, 0.375, 0.0, 0.0, pressesEvery(10, 101)});
   addSession(db, st, c[2], {"C", 0.75, 0.3125, 0.125, 0.375, {}});
   addSession(db, st, c[2], {"CF", 0.75, 0.25, 0.25, 0.25, pressesEvery(30, 50)});
-  addSession(db, st, c[2], {"F", 0.75, 0.4375, 0.0, 0.0, pressesEvery(50, 31)});
+  addSession(db, st, c[2],
+             {"F", 0.75, 0.4375, 0.0, 0.0, pressesEvery(40, 31), pressesEvery(10, 31, 20)});
   addSession(db, st, c[3], {"C", 1.0, 0.75, 0.5, 0.5, {}});
   addSession(db, st, c[3], {"CF", 1.0, 0.5, 0.0, 0.0, pressesEvery(5, 100)},
              store::RunStatus::kAborted);

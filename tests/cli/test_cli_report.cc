@@ -22,7 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* const kFigures[] = {"fig1_mae_over_time",    "fig2_emg_window", "fig3_feedback_timing",
-                                "fig4_mae_by_condition", "fig5_emg_error",  "fig6_feedback_count"};
+                                "fig4_mae_by_condition", "fig5_emg_error",  "fig6_feedback_count",
+                                "fig7_feedback_vs_mae"};
 
 std::string quoted(const std::string& text) { return "'" + text + "'"; }
 
@@ -75,7 +76,11 @@ TEST_F(CliReportTest, ConditionsSummaryCarriesTheHandComputedMediansAndCounts) {
   EXPECT_EQ(rows.at({"feedback_count", "CF"}), Row(3, 30));
   EXPECT_EQ(rows.at({"feedback_count", "F"}), Row(3, 50));
   EXPECT_EQ(rows.at({"emg_error", "CF"}), Row(3, 0.25));
-  EXPECT_EQ(rows.size(), 12u);
+  // rewards and punishments apart: C+F 30 20 30 and 10 0 0, F 60 10 40 and 0 0 10
+  EXPECT_EQ(rows.at({"rewards", "CF"}), Row(3, 30));
+  EXPECT_EQ(rows.at({"punishments", "CF"}), Row(3, 0));
+  EXPECT_EQ(rows.at({"rewards", "F"}), Row(3, 40));
+  EXPECT_EQ(rows.size(), 20u);
   const std::string md = readTextFile(path("r") / "summary.md");
   EXPECT_NE(md.find("3 runs excluded"), std::string::npos) << md;
   EXPECT_NE(md.find("Friedman: n = 3"), std::string::npos) << md;
@@ -84,9 +89,42 @@ TEST_F(CliReportTest, ConditionsSummaryCarriesTheHandComputedMediansAndCounts) {
             std::string::npos)
       << md;
   EXPECT_NE(m_err.find("Arms: simbody in 10 runs"), std::string::npos) << m_err;
+  EXPECT_NE(md.find("C is left out of the feedback tests"), std::string::npos) << md;
   EXPECT_NE(readTextFile(path("r") / "per_run.csv").find(",source,arm"), std::string::npos);
   const std::string stats = readTextFile(path("r") / "statistics.csv");
   EXPECT_NE(stats.find("mae_rad,friedman,C|CF|F,3,6,2,"), std::string::npos) << stats;
+  // feedback: C+F against F alone, no Friedman with C; the correlation with the MAE
+  EXPECT_EQ(stats.find("feedback_count,friedman"), std::string::npos) << stats;
+  EXPECT_NE(stats.find("feedback_count,wilcoxon,CF|F,3,"), std::string::npos) << stats;
+  EXPECT_NE(stats.find("feedback_count_vs_mae_rad,spearman,CF,3,"), std::string::npos) << stats;
+}
+
+TEST_F(CliReportTest, PerRunCsvCountsRewardsPunishmentsAndRefusedPressesApart) {
+  makeStudy();
+  ASSERT_EQ(cli("report --db " + arg("study.sqlite") + " --out " + arg("r")), 0) << m_err;
+  const CsvTable t = readCsvFile((path("r") / "per_run.csv").string());
+  const auto col = [&](const char* name) { return t.column(name, "per_run.csv"); };
+  int feedbackRuns = 0;
+  for (const auto& row : t.rows) {
+    const std::string& condition = row[col("condition")];
+    // every run: feedback = rewards + punishments
+    EXPECT_EQ(*parseDouble(row[col("feedback_count")]),
+              *parseDouble(row[col("rewards")]) + *parseDouble(row[col("punishments")]));
+    const bool feedback = condition == "CF" || condition == "F";
+    EXPECT_EQ(row[col("presses_rest_per_step")].empty(), !feedback) << condition;
+    feedbackRuns += feedback;
+  }
+  EXPECT_EQ(feedbackRuns, 6);
+  // P0's C+F run (synthetic_study.h), the one of 40 presses: 30 rewards, 10 punishments, 2
+  // refused
+  bool found = false;
+  for (const auto& row : t.rows)
+    if (row[col("condition")] == "CF" && row[col("feedback_count")] == "40") {
+      found = true;
+      EXPECT_EQ(row[col("punishments")], "10");
+      EXPECT_EQ(row[col("refused")], "2");
+    }
+  EXPECT_TRUE(found);
 }
 
 TEST_F(CliReportTest, EveryFigureIsWrittenAsANonBlankPngAndPdf) {
@@ -163,7 +201,7 @@ TEST_F(CliReportTest, ChoosesTheStudyByNameWhenTheDatabaseHoldsSeveral) {
   EXPECT_NE(m_err.find("--study"), std::string::npos) << m_err;
   ASSERT_EQ(cli("report --db " + arg("two.sqlite") + " --study First --out " + arg("r")), 0)
       << m_err;
-  EXPECT_EQ(summaryRows(path("r") / "conditions_summary.csv").size(), 12u);
+  EXPECT_EQ(summaryRows(path("r") / "conditions_summary.csv").size(), 20u);
 }
 
 TEST_F(CliReportTest, BadArgumentsExitTwo) {

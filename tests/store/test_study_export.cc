@@ -54,11 +54,12 @@ const std::map<std::string, std::vector<std::string>>& documentedHeaders() {
       {"summary.csv",
        {"run_id", "participant", "condition", "order_position", "kind", "status", "steps",
         "mae_last5000_rad", "mae_tail_steps", "mae_first1000_rad", "emg_error", "feedback_count",
-        "presses_reward", "presses_punish", "convergence_step"}},
-      {"steps.csv", {"run_id",      "participant",  "condition",    "step",       "time_s",
-                     "target_rad",  "learner_rad",  "error_rad",    "emg",        "ideal_emg",
-                     "action",      "mu",           "sigma",        "reward_mdp", "presses",
-                     "press_count", "reward_human", "reward_total", "delta",      "emg_stale"}},
+        "presses_reward", "presses_punish", "presses_refused", "convergence_step"}},
+      {"steps.csv", {"run_id",       "participant",  "condition",    "step",       "time_s",
+                     "target_rad",   "learner_rad",  "error_rad",    "emg",        "ideal_emg",
+                     "action",       "mu",           "sigma",        "reward_mdp", "presses",
+                     "press_count",  "reward_human", "reward_total", "delta",      "emg_stale",
+                     "reward_count", "punish_count", "refused_count"}},
       {"presses.csv",
        {"run_id", "participant", "condition", "value", "press_time_s", "applied_step",
         "applied_time_s", "simulated"}},
@@ -168,6 +169,9 @@ class StudyExportTest : public ::testing::Test {
     m_run0 = m_db->startParticipantRun(m_participants[0].id, 0, live());
     std::vector<StepRecord> steps0 = records(6000, run0Error, 0.5, 0.25);
     for (int step : {10, 20, 30}) steps0[static_cast<std::size_t>(step)].pressCount = 1;
+    // a spent feedback budget refused one press at step 40 and two at step 41
+    steps0[40].refusedCount = 1;
+    steps0[41].refusedCount = 2;
     const std::vector<PressEvent> presses = {
         {1.0, 0.29, 10, false, 0.3}, {1.0, 0.59, 20, false, 0.6}, {-0.5, 0.89, 30, true, 0.9}};
     std::vector<EmgRow> emg(3);
@@ -308,6 +312,7 @@ TEST_F(StudyExportTest, SummaryHoldsTheHandComputedMeasures) {
   EXPECT_EQ(s.at(r0, "feedback_count"), "3");
   EXPECT_EQ(s.at(r0, "presses_reward"), "2");
   EXPECT_EQ(s.at(r0, "presses_punish"), "1");
+  EXPECT_EQ(s.at(r0, "presses_refused"), "3");
   EXPECT_EQ(s.at(r0, "convergence_step"), "");  // never settles: -1 is a missing value
   EXPECT_EQ(s.at(r0, "steps"), "6000");
 }

@@ -67,7 +67,8 @@ class FiguresFitTest : public QObject {
                                                            : 10)
                                   .arg(size.width())
                                   .arg(size.height());
-        QImage grid(size.width() * 3, size.height() * 2, QImage::Format_RGB32);
+        QImage grid(size.width() * 3, size.height() * 3, QImage::Format_RGB32);
+        grid.fill(Qt::white);
         QPainter painter(&grid);
         for (std::size_t i = 0; i < figures->size(); ++i) {
           QCustomPlot plot;
@@ -80,7 +81,7 @@ class FiguresFitTest : public QObject {
           painter.drawPixmap(size.width() * static_cast<int>(i % 3),
                              size.height() * static_cast<int>(i / 3), plot.toPixmap());
         }
-        // ACRL_FIGURES_DIR=DIR keeps the six figures as the analyses grid shows them
+        // ACRL_FIGURES_DIR=DIR keeps the figures as the analyses grid shows them
         if (const QString dir = qEnvironmentVariable("ACRL_FIGURES_DIR"); !dir.isEmpty())
           grid.save(QStringLiteral("%1/%2.png").arg(dir, QString(where).replace(' ', '-')));
       }
@@ -101,7 +102,8 @@ class FiguresFitTest : public QObject {
     m_one = ui::studyFigures(demoStudy(m_dir.filePath("one.sqlite"), 1, 3));
     // more participants than the legend lists one by one
     m_many = ui::studyFigures(demoStudy(m_dir.filePath("many.sqlite"), 10, 2));
-    QCOMPARE(m_three.size(), std::size_t{6});
+    QCOMPARE(m_three.size(), ui::kStudyFigureCount);
+    QCOMPARE(m_three.size(), std::size_t{7});
   }
 
   // Translations stay installed, so English goes first and German, installed last, wins.
@@ -109,17 +111,93 @@ class FiguresFitTest : public QObject {
   void everyFigureFitsInFrench() { checkLanguage(QStringLiteral("fr")); }
   void everyFigureFitsInGerman() { checkLanguage(QStringLiteral("de")); }
 
-  // A batch folder has no participants: Fig. 2 then draws one curve per simulated condition,
+  // A batch folder has no participants: Fig. 2 then draws one band per simulated condition,
   // and each has its own colour.
-  void simulatedCurvesHaveTheirOwnColours() {
+  void simulatedBandsHaveTheirOwnColours() {
     analysis::EmgWindow data;
     data.ideal.assign(800, 0.0);
     std::fill(data.ideal.begin() + 400, data.ideal.end(), 1.0);
-    for (const char* label : {"sim(C+F)", "sim(C)"})
-      data.curves.push_back({label, -1, 30, data.ideal});
+    for (const char* code : {"simCF", "simC"}) {
+      std::vector<double> low = data.ideal, high = data.ideal;
+      for (double& v : low) v -= 0.05;
+      for (double& v : high) v += 0.05;
+      data.bands.push_back({code, 30, data.ideal, low, high});
+    }
     QCustomPlot plot;
     plot.resize(630, 470);
     ui::StudyFigures::emgWindow(plot, data);
+    const QStringList found = ui::figureLayoutProblems(plot);
+    QVERIFY2(found.isEmpty(), qPrintable(found.join(QLatin1Char('\n'))));
+    QVERIFY(plot.axisRect()->axis(QCPAxis::atLeft)->label().contains(QStringLiteral("runs")));
+  }
+
+  // Fig. 2's spread: per condition a median line over a filled band between the quartiles.
+  void theEmgFigureDrawsEachConditionsBand() {
+    QCustomPlot plot;
+    plot.resize(ui::kFigureWidth, ui::kFigureHeight);
+    m_three[1].draw(plot);
+    int filled = 0;
+    for (int i = 0; i < plot.graphCount(); ++i)
+      if (plot.graph(i)->channelFillGraph()) ++filled;
+    QCOMPARE(filled, 2);  // C and C+F
+  }
+
+  // Figs. 3 and 6 show rewards and punishments apart, each with its legend entry; Fig. 3 names
+  // the one window of one run it shows.
+  void theFeedbackFiguresShowRewardsAndPunishmentsApart() {
+    QVERIFY(ui::installTranslations(QStringLiteral("en")));
+    const auto names = [](QCustomPlot& plot) {
+      QStringList out;
+      for (int i = 0; i < plot.plottableCount(); ++i) {
+        QCPAbstractPlottable* p = plot.plottable(i);
+        const QVariant full = p->property(ui::figure_style::kFullTextProperty);
+        out << (full.isValid() ? full.toString() : p->name());
+      }
+      return out.join(QLatin1Char('|'));
+    };
+    QCustomPlot fig3;
+    fig3.resize(ui::kFigureWidth, ui::kFigureHeight);
+    m_three[2].draw(fig3);
+    QVERIFY2(names(fig3).contains(QStringLiteral("rewards in this window")),
+             qPrintable(names(fig3)));
+    QVERIFY(names(fig3).contains(QStringLiteral("punishments")));
+    QCPBars* rewards = nullptr;
+    QCPBars* punishments = nullptr;
+    for (int i = 0; i < fig3.plottableCount(); ++i)
+      if (auto* bars = qobject_cast<QCPBars*>(fig3.plottable(i)))
+        (bars->barBelow() ? punishments : rewards) = bars;
+    QVERIFY(rewards && punishments);
+    QCOMPARE(punishments->barBelow(), rewards);  // stacked on the rewards
+    auto* title = qobject_cast<QCPTextElement*>(fig3.plotLayout()->element(0, 0));
+    QVERIFY(title);
+    const QVariant full = title->property(ui::figure_style::kFullTextProperty);
+    const QString heading = full.isValid() ? full.toString() : title->text();
+    QVERIFY2(heading.contains(QStringLiteral("window")) && heading.contains(QStringLiteral("C+F")),
+             qPrintable(heading));
+
+    QCustomPlot fig6;
+    fig6.resize(ui::kFigureWidth, ui::kFigureHeight);
+    m_three[5].draw(fig6);
+    int boxes = 0;
+    for (int i = 0; i < fig6.plottableCount(); ++i)
+      boxes += qobject_cast<QCPStatisticalBox*>(fig6.plottable(i)) ? 1 : 0;
+    QCOMPARE(boxes, 2);
+    QVERIFY(names(fig6).contains(QStringLiteral("rewards")));
+    QVERIFY(names(fig6).contains(QStringLiteral("punishments")));
+  }
+
+  // The feedback–MAE scatter: a point per participant in C+F and in F, ρ and p in the legend.
+  void theScatterHasAPointPerParticipantAndNamesRho() {
+    QVERIFY(ui::installTranslations(QStringLiteral("en")));
+    QCustomPlot plot;
+    plot.resize(ui::kFigureWidth, ui::kFigureHeight);
+    m_three[6].draw(plot);
+    QCOMPARE(plot.graphCount(), 2);
+    for (int i = 0; i < plot.graphCount(); ++i) {
+      QCOMPARE(plot.graph(i)->dataCount(), 3);
+      QVERIFY2(plot.graph(i)->name().contains(QStringLiteral("ρ = ")),
+               qPrintable(plot.graph(i)->name()));
+    }
     const QStringList found = ui::figureLayoutProblems(plot);
     QVERIFY2(found.isEmpty(), qPrintable(found.join(QLatin1Char('\n'))));
   }
@@ -177,8 +255,9 @@ class FiguresFitTest : public QObject {
     QCOMPARE(QDir(m_dir.path()).entryList({"*.partial.*"}).size(), 0);
   }
 
-  // Six cards in a 3 × 2 grid, as the analyses pane shows them, in a 1280×720 and a 1920×1080
-  // window: each redraws at the size the grid gives it, and reads.
+  // The paper's six figures' cards in a 3 × 2 grid, as the analyses pane shows them (the scatter
+  // is a scroll below), in a 1280×720 and a 1920×1080 window: each redraws at the size the grid
+  // gives it, and reads.
   void cardsInAGridRedrawAtTheirSize() {
     for (const QSize& window : {QSize(1280, 720), QSize(1920, 1080)}) {
       QWidget pane;

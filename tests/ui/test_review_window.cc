@@ -214,7 +214,7 @@ class ReviewWindowTest : public QObject {
     QVERIFY(!w.analysesReady());
     QVERIFY(w.analysesText().contains("Computing"));
     QTRY_VERIFY_WITH_TIMEOUT(w.analysesReady(), 20000);
-    QCOMPARE(w.figures().size(), std::size_t(6));
+    QCOMPARE(w.figures().size(), std::size_t(7));  // the paper's six and the scatter
     // the window's own figures, drawn at their cells' size, fit (ui/figures/figure_layout)
     w.findChild<QTabWidget*>()->setCurrentIndex(1);
     QTest::qWait(50);

@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "core/analysis/feedback_correlation.h"
 #include "core/analysis/figure_data.h"
 #include "ui/figures/study_figures.h"
 
@@ -31,9 +32,10 @@ std::vector<StudyFigure> studyFigures(const analysis::StudyData& data) {
        drawing(measureByCondition(data, Measure::kMae), &StudyFigures::maeByCondition)},
       {"fig5_emg_error", "EMG error by condition",
        drawing(measureByCondition(data, Measure::kEmgError), &StudyFigures::emgErrorByCondition)},
-      {"fig6_feedback_count", "Feedback count by condition",
-       drawing(measureByCondition(data, Measure::kFeedbackCount),
-               &StudyFigures::feedbackCountByCondition)},
+      {"fig6_feedback_count", "Feedback by condition (rewards, punishments)",
+       drawing(analysis::feedbackByCondition(data), &StudyFigures::feedbackByCondition)},
+      {"fig7_feedback_vs_mae", "Feedback and MAE (Spearman)",
+       drawing(analysis::feedbackAndPerformance(data), &StudyFigures::feedbackAndPerformance)},
   };
 }
 

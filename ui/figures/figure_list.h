@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
@@ -15,7 +16,7 @@ namespace acrl::ui {
 /// Draws one figure into a plot, at the plot's present size.
 using FigureDraw = std::function<void(QCustomPlot&)>;
 
-/// One of the paper's six figures: the report's file stem, its English title (the report's
+/// One of the study's figures: the report's file stem, its English title (the report's
 /// summary.md lists it), and how it is drawn.
 struct StudyFigure {
   const char* stem;
@@ -23,10 +24,14 @@ struct StudyFigure {
   FigureDraw draw;
 };
 
-/// The six figures of a study, in the paper's order: the report writes them and the review
-/// shows them, from this one list. Their analyses are computed here, once; the draws hold them,
-/// outlive `data`, and only draw (cheap enough to redraw at each new size). This may run on a
-/// worker thread; the draws run where the plot lives.
+/// How many figures studyFigures() gives: the paper's six and the feedback–MAE scatter.
+constexpr std::size_t kStudyFigureCount = 7;
+
+/// The figures of a study, the paper's six in its order and then the feedback–MAE scatter the
+/// paper lacked: the report writes them and the review shows them, from this one list. Their
+/// analyses are computed here, once; the draws hold them, outlive `data`, and only draw (cheap
+/// enough to redraw at each new size). This may run on a worker thread; the draws run where the
+/// plot lives.
 std::vector<StudyFigure> studyFigures(const analysis::StudyData& data);
 
 }  // namespace acrl::ui

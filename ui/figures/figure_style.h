@@ -36,8 +36,10 @@ QFont font(const QCustomPlot& plot, double pointSize, bool bold = false);
 
 /// A condition's colour (Okabe–Ito, readable by colour-blind readers); grey if unknown.
 QColor conditionColour(const std::string& code);
-/// The highlighted example run of Fig. 3: a hue no condition uses.
-const QColor kExampleColour(230, 159, 0);
+/// Rewards and punishments wherever they are shown apart (Figs. 3 and 6): hues no condition
+/// and no participant of the first palette uses.
+const QColor kRewardColour(86, 180, 233);
+const QColor kPunishColour(170, 40, 90);
 /// A participant's colour: the same index gives the same colour in every figure, none grey
 /// (grey is the simulated runs') and none black (the ideal signal's).
 QColor participantColour(int index);

@@ -2,20 +2,27 @@
 
 #include <qcustomplot.h>
 #include <QDesktopServices>
+#include <QEvent>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 
 #include "ui/figures/figure_card.h"
+#include "ui/figures/figure_list.h"
 #include "ui/review/review_loader.h"
 
 namespace acrl {
 namespace ui {
 namespace {
 
-constexpr int kFigures = 6;
+constexpr int kFigures = static_cast<int>(kStudyFigureCount);
+constexpr int kColumns = 3;
+constexpr int kRows = (kFigures + kColumns - 1) / kColumns;
+constexpr int kRowsInView = 2;  // the paper's six fill the view; the scatter is a scroll below
 
 }  // namespace
 
@@ -43,13 +50,26 @@ AnalysesPane::AnalysesPane(QWidget* parent)
 }
 
 QWidget* AnalysesPane::buildFigures() {
-  auto* grid = new QWidget(this);
-  auto* gl = new QGridLayout(grid);
+  m_scroll = new QScrollArea(this);
+  m_scroll->setWidgetResizable(true);
+  m_scroll->setFrameShape(QFrame::NoFrame);
+  m_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  m_grid = new QWidget(m_scroll);
+  auto* gl = new QGridLayout(m_grid);
   for (int i = 0; i < kFigures; ++i) {
-    m_cards.push_back(new FigureCard(grid));
-    gl->addWidget(m_cards.back(), i / 3, i % 3);
+    m_cards.push_back(new FigureCard(m_grid));
+    gl->addWidget(m_cards.back(), i / kColumns, i % kColumns);
   }
-  return grid;
+  m_scroll->setWidget(m_grid);
+  m_scroll->viewport()->installEventFilter(this);
+  return m_scroll;
+}
+
+bool AnalysesPane::eventFilter(QObject* watched, QEvent* event) {
+  // kRowsInView rows of figures to the view's height, the rest below it
+  if (watched == m_scroll->viewport() && event->type() == QEvent::Resize)
+    m_grid->setMinimumHeight(m_scroll->viewport()->height() * kRows / kRowsInView);
+  return QWidget::eventFilter(watched, event);
 }
 
 std::vector<QCustomPlot*> AnalysesPane::figures() const {

@@ -10,6 +10,7 @@
 #include <vector>
 
 class QCustomPlot;
+class QScrollArea;
 
 namespace acrl {
 namespace ui {
@@ -17,8 +18,9 @@ namespace ui {
 class FigureCard;
 struct StudyAnalyses;
 
-/// The analyses of one study of the file: the paper's six figures in a grid and the statistics,
-/// in two tabs, with a study chooser. Each figure is a FigureCard: redrawn at its cell's size, and
+/// The analyses of one study of the file: the study's figures (figure_list.h) in a grid of
+/// three columns, two rows to the view and the rest a scroll below, and the statistics, in two
+/// tabs, with a study chooser. Each figure is a FigureCard: redrawn at its cell's size, and
 /// opened large or saved (PNG, PDF, SVG) from its menu. The analyses are computed elsewhere
 /// (ReviewLoader); until they arrive the pane says "Computing…", and the figures are drawn one per
 /// turn of the event loop, so that the window stays responsive.
@@ -43,7 +45,7 @@ class AnalysesPane : public QWidget {
 
   /// True once analyses (or why there are none) are shown, and not computing.
   bool ready() const { return m_ready; }
-  /// The six figures' plots, in the paper's order.
+  /// The figures' plots, in studyFigures() order.
   std::vector<QCustomPlot*> figures() const;
   const std::vector<FigureCard*>& cards() const { return m_cards; }
   QTextBrowser* statistics() const { return m_statistics; }
@@ -56,6 +58,9 @@ class AnalysesPane : public QWidget {
   /// The analyses (or the reason there are none) are on screen.
   void drawn();
 
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  private:
   QWidget* buildFigures();
   void clearFigures();
@@ -65,6 +70,8 @@ class AnalysesPane : public QWidget {
   QComboBox* m_studyBox;
   QLabel* m_state;
   QTabWidget* m_tabs;
+  QScrollArea* m_scroll = nullptr;
+  QWidget* m_grid = nullptr;
   std::vector<FigureCard*> m_cards;
   QTextBrowser* m_statistics;
   std::shared_ptr<const StudyAnalyses> m_analyses;
