@@ -26,6 +26,12 @@ std::string pText(double p) {
   return fixed(p, 3);
 }
 
+// "p = 0.012", or "p < 0.001"
+std::string pIs(double p) {
+  const std::string text = pText(p);
+  return text.rfind("<", 0) == 0 ? "p " + text : "p = " + text;
+}
+
 int measureDigits(Measure m) { return isFeedbackMeasure(m) ? 1 : 4; }
 
 // The heading of a measure's tables; the MAE's names its number of steps, as the text above it.
@@ -154,8 +160,8 @@ std::string perRunCsv(const StudyData& data) {
   CsvWriter csv;
   csv.row({"run_id", "condition", "label", "participant", "seed", "steps", "mae_rad",
            "mae_first1000_rad", "emg_error", "feedback_count", "rewards", "punishments", "refused",
-           "presses_moving_per_step", "presses_rest_per_step", "convergence_step", "source",
-           "arm"});
+           "presses_moving_per_step", "presses_rest_per_step", "reaction_delay_steps",
+           "convergence_step", "source", "arm"});
   for (const AnalysedRun& r : data.runs) {
     const RunMetrics& m = r.metrics;
     csv.field(static_cast<long long>(r.runId))
@@ -166,6 +172,7 @@ std::string perRunCsv(const StudyData& data) {
     csv.field(r.rewards).field(r.punishments).field(r.refused);
     optionalField(csv, r.pressesMovingPerStep);
     optionalField(csv, r.pressesRestPerStep);
+    optionalField(csv, r.reactionDelaySteps);
     csv.field(static_cast<long long>(m.convergenceStep)).field(r.source).field(r.arm).endRow();
   }
   return csv.take();
@@ -201,6 +208,144 @@ std::string armsLine(const StudyData& data) {
   }
   return line + ".";
 }
+
+namespace {
+
+// summary.md's section: the tests of each measure
+std::string testsSection(const StudyData& data, const std::vector<MeasureStatistics>& measures) {
+  std::string md;
+  md += "## Within-participant tests\n\n";
+  md +=
+      "MAE and EMG error: Friedman's test across C, C+F and F (tie-corrected; the exact "
+      "permutation p where the design is small enough), effect size Kendall's W; then Wilcoxon "
+      "signed-rank tests of each pair with Holm's adjustment over the three. Feedback (its "
+      "count, rewards and punishments): one Wilcoxon signed-rank test of C+F against F. C is "
+      "left out of the feedback tests: it has no feedback by design (every C run counts 0), so "
+      "a test including it is significant by construction and says nothing about the "
+      "participants. Wilcoxon's effect sizes are r = z/√N (N the non-zero differences, z "
+      "continuity-corrected) and the matched-pairs rank-biserial correlation "
+      "(W+ − W−)/(W+ + W−).\n\n";
+  for (const MeasureStatistics& s : measures) {
+    md += "### " + measureTitle(s.measure, data.params.maeTailSteps) + "\n\n";
+    if (!s.tested) {
+      md += s.note + ".\n\n";
+      continue;
+    }
+    if (s.hasFriedman) {
+      const FriedmanResult& f = s.friedman;
+      md += "Friedman: n = " + std::to_string(f.n) + ", χ²(" + std::to_string(f.df) +
+            ") = " + fixed(f.statistic, 3) + ", " + pIs(f.p) +
+            (f.hasExactP ? " (exact " + pIs(f.pExact) + ")" : std::string()) +
+            ", Kendall's W = " + fixed(f.kendallW, 3) + "\n\n";
+    }
+    const bool one = !s.hasFriedman;
+    md += one ? "| pair | n | T | z | p | r | rank-biserial |\n"
+                "|---|---:|---:|---:|---:|---:|---:|\n"
+              : "| pair | n | T | z | p | p (Holm) | r | rank-biserial |\n"
+                "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const PairwiseComparison& c : s.pairwise) {
+      const WilcoxonResult& w = c.wilcoxon;
+      md += "| " + pairName(c) + " | " + std::to_string(w.n) + " | " + fixed(w.statistic, 1) +
+            " | " + fixed(w.z, 3) + " | " + pText(w.p) + " (" + methodName(w.method) + ") | " +
+            (one ? std::string() : pText(c.pHolm) + " | ") + fixed(w.r, 3) + " | " +
+            fixed(w.rankBiserial, 3) + " |\n";
+    }
+    md += "\n";
+  }
+
+  return md;
+}
+
+// summary.md's section: Spearman's rho of feedback and MAE
+std::string correlationSection(const StudyData& data, const FeedbackAndPerformance& fp) {
+  std::string md;
+  md += "## Feedback and performance\n\n";
+  if (fp.conditions.empty()) {
+    md += "No run with feedback to correlate.\n\n";
+  } else {
+    md +=
+        "The paper's remark that the participants who gave the most feedback performed best, "
+        "as a statistic: Spearman's ρ of the feedback count (presses per run) and the MAE "
+        "over the last " +
+        std::to_string(data.params.maeTailSteps) +
+        " steps, within each condition (ties at average ranks; p two-sided, exact over every "
+        "pairing of the ranks up to " +
+        std::to_string(kSpearmanExactMaxN) +
+        " points, from Student's t with n − 2 degrees of freedom above that). A negative ρ: "
+        "more feedback, smaller error.\n\n";
+    md += "| condition | n | ρ | p |\n|---|---:|---:|---:|\n";
+    for (const FeedbackMaeCorrelation& c : fp.conditions) {
+      md += "| " + conditionLabel(c.condition) + " | " + std::to_string(c.points.size()) + " | ";
+      md += c.tested ? fixed(c.spearman.rho, 3) + " | " + pText(c.spearman.p) + " (" +
+                           spearmanMethodName(c.spearman.method) + ") |\n"
+                     : "– | " + c.note + " |\n";
+    }
+    md += "\n";
+  }
+
+  return md;
+}
+
+// summary.md's section: the reaction delays of C and C+F
+std::string delaySection(const StudyData& data) {
+  std::string md;
+  md += "## Reaction delay\n\n";
+  std::string delayRows;
+  for (const std::string code : {"C", "CF"}) {
+    std::vector<double> delays;
+    for (const AnalysedRun& r : data.runs)
+      if (r.condition == code && r.reactionDelaySteps) delays.push_back(*r.reactionDelaySteps);
+    if (delays.empty()) continue;
+    const Summary s = summarize(delays);
+    delayRows += "| " + conditionLabel(code) + " | " + std::to_string(s.n) + " | " +
+                 fixed(s.median, 1) + " | " + fixed(s.q1, 1) + " | " + fixed(s.q3, 1) + " |\n";
+  }
+  if (delayRows.empty()) {
+    md += "No C or C+F run with a set-point change the control signal answered.\n\n";
+  } else {
+    md +=
+        "Steps from each set-point change until the participant's control signal answered it "
+        "(a step fit of the EMG around each change, against the ideal EMG; the median over "
+        "the run's changes; docs/design.md section 4, Reaction delay), in the runs where the "
+        "participant controls (per_run.csv's `reaction_delay_steps`), over each condition's "
+        "runs:\n\n";
+    md += "| condition | runs | median (steps) | Q1 | Q3 |\n|---|---:|---:|---:|---:|\n" +
+          delayRows + "\n";
+  }
+
+  return md;
+}
+
+// summary.md's section: the presses while the target moves and rests
+std::string movingSection(const StudyData& data) {
+  std::string md;
+  md += "## Feedback while the target moves\n\n";
+  md +=
+      "Presses per step while the target moves (its angle changed since the previous step) "
+      "and while it rests, the median over each feedback condition's runs (per_run.csv has "
+      "every run's; the paper's Fig. 3 has feedback drop while the target moves).\n\n";
+  md += "| condition | runs | moving | at rest |\n|---|---:|---:|---:|\n";
+  for (const std::string& code : conditionsPresent(data)) {
+    if (!hasFeedback(code)) continue;
+    std::vector<double> moving, rest;
+    for (const AnalysedRun& r : data.runs) {
+      if (r.condition != code) continue;
+      if (r.pressesMovingPerStep) moving.push_back(*r.pressesMovingPerStep);
+      if (r.pressesRestPerStep) rest.push_back(*r.pressesRestPerStep);
+    }
+    const auto median = [](const std::vector<double>& v) {
+      return v.empty() ? std::string("–") : fixed(summarize(v).median, 4);
+    };
+    md += "| " + conditionLabel(code) + " | " +
+          std::to_string(std::max(moving.size(), rest.size())) + " | " + median(moving) + " | " +
+          median(rest) + " |\n";
+  }
+  md += "\n";
+
+  return md;
+}
+
+}  // namespace
 
 std::string summaryMarkdown(const StudyData& data, const StudyStatistics& statistics,
                             const std::vector<FigureFile>& figures) {
@@ -271,92 +416,10 @@ std::string summaryMarkdown(const StudyData& data, const StudyStatistics& statis
     md += "\n";
   }
 
-  md += "## Within-participant tests\n\n";
-  md +=
-      "MAE and EMG error: Friedman's test across C, C+F and F (tie-corrected; the exact "
-      "permutation p where the design is small enough), effect size Kendall's W; then Wilcoxon "
-      "signed-rank tests of each pair with Holm's adjustment over the three. Feedback (its "
-      "count, rewards and punishments): one Wilcoxon signed-rank test of C+F against F. C is "
-      "left out of the feedback tests: it has no feedback by design (every C run counts 0), so "
-      "a test including it is significant by construction and says nothing about the "
-      "participants. Wilcoxon's effect sizes are r = z/√N (N the non-zero differences, z "
-      "continuity-corrected) and the matched-pairs rank-biserial correlation "
-      "(W+ − W−)/(W+ + W−).\n\n";
-  for (const MeasureStatistics& s : measures) {
-    md += "### " + measureTitle(s.measure, data.params.maeTailSteps) + "\n\n";
-    if (!s.tested) {
-      md += s.note + ".\n\n";
-      continue;
-    }
-    if (s.hasFriedman) {
-      const FriedmanResult& f = s.friedman;
-      md += "Friedman: n = " + std::to_string(f.n) + ", χ²(" + std::to_string(f.df) +
-            ") = " + fixed(f.statistic, 3) + ", p = " + pText(f.p) +
-            (f.hasExactP ? " (exact p = " + pText(f.pExact) + ")" : std::string()) +
-            ", Kendall's W = " + fixed(f.kendallW, 3) + "\n\n";
-    }
-    const bool one = !s.hasFriedman;
-    md += one ? "| pair | n | T | z | p | r | rank-biserial |\n"
-                "|---|---:|---:|---:|---:|---:|---:|\n"
-              : "| pair | n | T | z | p | p (Holm) | r | rank-biserial |\n"
-                "|---|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (const PairwiseComparison& c : s.pairwise) {
-      const WilcoxonResult& w = c.wilcoxon;
-      md += "| " + pairName(c) + " | " + std::to_string(w.n) + " | " + fixed(w.statistic, 1) +
-            " | " + fixed(w.z, 3) + " | " + pText(w.p) + " (" + methodName(w.method) + ") | " +
-            (one ? std::string() : pText(c.pHolm) + " | ") + fixed(w.r, 3) + " | " +
-            fixed(w.rankBiserial, 3) + " |\n";
-    }
-    md += "\n";
-  }
-
-  md += "## Feedback and performance\n\n";
-  const FeedbackAndPerformance& fp = statistics.correlation;
-  if (fp.conditions.empty()) {
-    md += "No run with feedback to correlate.\n\n";
-  } else {
-    md +=
-        "The paper's remark that the participants who gave the most feedback performed best, "
-        "as a statistic: Spearman's ρ of the feedback count (presses per run) and the MAE "
-        "over the last " +
-        std::to_string(data.params.maeTailSteps) +
-        " steps, within each condition (ties at average ranks; p two-sided, exact over every "
-        "pairing of the ranks up to " +
-        std::to_string(kSpearmanExactMaxN) +
-        " points, from Student's t with n − 2 degrees of freedom above that). A negative ρ: "
-        "more feedback, smaller error.\n\n";
-    md += "| condition | n | ρ | p |\n|---|---:|---:|---:|\n";
-    for (const FeedbackMaeCorrelation& c : fp.conditions) {
-      md += "| " + conditionLabel(c.condition) + " | " + std::to_string(c.points.size()) + " | ";
-      md += c.tested ? fixed(c.spearman.rho, 3) + " | " + pText(c.spearman.p) + " (" +
-                           spearmanMethodName(c.spearman.method) + ") |\n"
-                     : "– | " + c.note + " |\n";
-    }
-    md += "\n";
-  }
-
-  md += "## Feedback while the target moves\n\n";
-  md +=
-      "Presses per step while the target moves (its angle changed since the previous step) "
-      "and while it rests, the median over each feedback condition's runs (per_run.csv has "
-      "every run's; the paper's Fig. 3 has feedback drop while the target moves).\n\n";
-  md += "| condition | runs | moving | at rest |\n|---|---:|---:|---:|\n";
-  for (const std::string& code : conditionsPresent(data)) {
-    if (!hasFeedback(code)) continue;
-    std::vector<double> moving, rest;
-    for (const AnalysedRun& r : data.runs) {
-      if (r.condition != code) continue;
-      if (r.pressesMovingPerStep) moving.push_back(*r.pressesMovingPerStep);
-      if (r.pressesRestPerStep) rest.push_back(*r.pressesRestPerStep);
-    }
-    const auto median = [](const std::vector<double>& v) {
-      return v.empty() ? std::string("–") : fixed(summarize(v).median, 4);
-    };
-    md += "| " + conditionLabel(code) + " | " +
-          std::to_string(std::max(moving.size(), rest.size())) + " | " + median(moving) + " | " +
-          median(rest) + " |\n";
-  }
-  md += "\n";
+  md += testsSection(data, measures);
+  md += correlationSection(data, statistics.correlation);
+  md += delaySection(data);
+  md += movingSection(data);
 
   if (figures.empty()) return md;  // nothing written (the review window): no links to follow
   md += "## Files\n\n";

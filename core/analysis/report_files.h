@@ -23,8 +23,9 @@ std::string statisticsCsv(const StudyStatistics& statistics);
 
 /// per_run.csv: one row per analysed run: run_id, condition, label, participant, seed, steps,
 /// mae_rad, mae_first1000_rad, emg_error, feedback_count, rewards, punishments, refused,
-/// presses_moving_per_step, presses_rest_per_step, convergence_step, source, arm. A cell that
-/// does not apply (a press rate of a run without feedback) is empty.
+/// presses_moving_per_step, presses_rest_per_step, reaction_delay_steps, convergence_step,
+/// source, arm. A cell that does not apply (a press rate of a run without feedback, the
+/// reaction delay outside C and C+F or of a run with no usable set-point change) is empty.
 std::string perRunCsv(const StudyData& data);
 
 /// One written figure, for summary.md.

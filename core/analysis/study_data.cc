@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/analysis/reaction_delay.h"
 #include "core/study/conditions.h"
 
 namespace acrl::analysis {
@@ -42,6 +43,9 @@ void analyseSteps(const std::vector<StepRecord>& records, const Parameters& para
       restPresses += r.pressCount;
     }
   }
+  run.reactionDelaySteps.reset();
+  if (run.condition == "C" || run.condition == "CF")
+    run.reactionDelaySteps = estimateReactionDelaySteps(records);
   run.pressesMovingPerStep.reset();
   run.pressesRestPerStep.reset();
   if (!hasFeedback(run.condition)) return;

@@ -45,6 +45,10 @@ struct AnalysedRun {
   /// a condition without feedback (C, sim(C)) and where the run has no step of the kind.
   std::optional<double> pressesMovingPerStep;
   std::optional<double> pressesRestPerStep;
+  /// The participant's reaction delay, steps: estimateReactionDelaySteps() on a C or C+F run
+  /// (core/analysis/reaction_delay.h, docs/design.md section 4); empty for the other conditions,
+  /// whose control signal is not the participant's, and for a run with no usable set-point change.
+  std::optional<double> reactionDelaySteps;
 };
 
 /// A run that is listed but left out of the figures and statistics, and why.

@@ -306,6 +306,17 @@ TEST_F(AnalysisTest, PerRunCsvHasTheHandCountedColumns) {
   EXPECT_EQ(cell(p1c, "rewards"), "0");
   EXPECT_EQ(cell(p1c, "presses_moving_per_step"), "");
   EXPECT_EQ(cell(p1c, "presses_rest_per_step"), "");
+  // the reaction delay in the runs the participant controls: the synthetic EMG steps with the
+  // ideal at every change (400, 800, 1200), so 0; F's control is simulated: empty
+  EXPECT_EQ(cell(p1c, "reaction_delay_steps"), "0");
+  EXPECT_EQ(cell(p0cf, "reaction_delay_steps"), "0");
+  EXPECT_EQ(cell(p2f, "reaction_delay_steps"), "");
+  // P3's C run sits at 0.5 whatever the ideal (emgLow = emgHigh = 0.5): no change answered
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    if (cell(i, "participant") == m_study.codes[3]) {
+      EXPECT_EQ(cell(i, "reaction_delay_steps"), "");
+    }
+  }
 }
 
 TEST_F(AnalysisTest, FeedbackIsTestedCfAgainstFOnlyWithItsEffectSizes) {
@@ -497,6 +508,7 @@ TEST_F(AnalysisTest, ReportTablesHaveOneRowPerConditionAndTest) {
   EXPECT_NE(md.find("## Feedback and performance"), std::string::npos);
   EXPECT_NE(md.find("| F | 3 | 1.000 | 0.333 (exact) |"), std::string::npos) << md;
   EXPECT_NE(md.find("## Feedback while the target moves"), std::string::npos);
+  EXPECT_NE(md.find("| C | 3 | 0.0 | 0.0 | 0.0 |"), std::string::npos) << md;  // P3: none
 }
 
 }  // namespace

@@ -8,6 +8,9 @@ acrl_add_test(test_cli_report SOURCES test_cli_report.cc LIBS acrl_store acrl_io
 add_dependencies(test_cli_report acrl-cli)
 acrl_add_test(test_cli_demo SOURCES test_cli_demo.cc LIBS acrl_store acrl_io LABELS cli)
 add_dependencies(test_cli_demo acrl-cli)
+# the paper's findings in a 13-participant paper2017 demo study's report (per_run.csv)
+acrl_add_test(test_paper_findings SOURCES test_paper_findings.cc LIBS acrl_io LABELS cli)
+add_dependencies(test_paper_findings acrl-cli)
 # every command that opens a study database, against foreign, read-only and busy files
 acrl_add_test(test_cli_database_files SOURCES test_cli_database_files.cc
               LIBS acrl_store acrl_io acrl_ui_application LABELS cli)
