@@ -7,7 +7,7 @@
 
 namespace acrl::human {
 
-/// The flexed plateau at `step` (docs/design.md section 3.7, The human model): the amplitude,
+/// The flexed plateau at `step` (docs/design.md section 3.8, The human model): the amplitude,
 /// less fatiguePerWindow for every window of the trajectory gone by (a slow linear drift, in
 /// fractions of a window), never below 0.
 double plateauAt(const ControlStyle& control, const TrajectoryConfig& trajectory,

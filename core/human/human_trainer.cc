@@ -5,7 +5,7 @@
 
 #include "core/human/press_balance.h"
 #include "core/human/press_rate.h"
-#include "core/human/target_motion.h"
+#include "core/task/trajectory.h"
 
 namespace acrl::human {
 
@@ -24,7 +24,7 @@ HumanTrainer::HumanTrainer(const FeedbackStyle& style, const acrl::FeedbackConfi
 acrl::Presses HumanTrainer::presses(std::int64_t step, const acrl::TrainerView& view) {
   m_judged.record(view);
   // every number is drawn on every step, so that the streams stay aligned whatever happens
-  const bool give = m_rng.bernoulli(pressChance(m_style, targetMoving(m_trajectory, step)));
+  const bool give = m_rng.bernoulli(pressChance(m_style, acrl::targetMoving(m_trajectory, step)));
   const bool correct = m_rng.bernoulli(m_style.accuracy);
   const bool biased = m_balance.bernoulli(std::fabs(m_style.rewardBias));
   const std::optional<acrl::TrainerView> judged = m_judged.judged();

@@ -9,7 +9,7 @@
 namespace acrl::human {
 
 /// What a participant saw of the last steps, so that a press can judge the step it lands
-/// pressDelaySteps after (docs/design.md section 3.7, The human model).
+/// pressDelaySteps after (docs/design.md section 3.8, The human model).
 class JudgedSteps {
  public:
   /// `delaySteps` >= 0: a press judges the view of that many steps before its own.

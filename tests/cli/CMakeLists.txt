@@ -27,3 +27,7 @@ acrl_add_test(test_cli_subcommands SOURCES test_cli_subcommands.cc LIBS acrl_cli
 add_dependencies(test_cli_subcommands acrl-cli)
 acrl_add_test(test_cli_fit SOURCES test_cli_fit.cc LIBS acrl_analysis acrl_human acrl_io LABELS cli)
 add_dependencies(test_cli_fit acrl-cli)
+# the task variants (trajectory, feedbackBudget) through batch, report, render, a session, a study
+acrl_add_test(test_cli_variants SOURCES test_cli_variants.cc
+              LIBS acrl_session acrl_store acrl_study acrl_io LABELS cli)
+add_dependencies(test_cli_variants acrl-cli)

@@ -1,6 +1,7 @@
 // A simulated participant's presses, effect by effect: the rate, its fall while the target
-// moves, the step a press judges, the reward/punish balance and accuracy, and the whole
-// trainer against the simulated trainer it generalises.
+// moves (acrl::targetMoving, tested with the trajectory), the step a press judges, the
+// reward/punish balance and accuracy, and the whole trainer against the simulated trainer it
+// generalises.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,8 +10,8 @@
 #include "core/human/judged_steps.h"
 #include "core/human/press_balance.h"
 #include "core/human/press_rate.h"
-#include "core/human/target_motion.h"
 #include "core/signals/simulated_trainer.h"
+#include "core/task/trajectory.h"
 
 namespace acrl::human {
 namespace {
@@ -23,21 +24,6 @@ FeedbackStyle plain(double rate) {
   f.accuracy = 1.0;
   f.pressDelaySteps = 0.0;
   return f;
-}
-
-TEST(TargetMotion, MovesOnTheRampsOnly) {
-  const TrajectoryConfig t;
-  EXPECT_FALSE(targetMoving(t, 0));
-  EXPECT_FALSE(targetMoving(t, 399));
-  EXPECT_FALSE(targetMoving(t, 400));  // the ramp's first step is still the low set point
-  EXPECT_TRUE(targetMoving(t, 401));
-  EXPECT_TRUE(targetMoving(t, 450));
-  EXPECT_FALSE(targetMoving(t, 451));
-  EXPECT_FALSE(targetMoving(t, 20));  // the first window starts low with no ramp
-  EXPECT_TRUE(targetMoving(t, 820));
-  int moving = 0;
-  for (std::int64_t s = 0; s < 10400; ++s) moving += targetMoving(t, s);
-  EXPECT_EQ(moving, 13 * 50 + 12 * 50);  // 13 rises and 12 falls in a run
 }
 
 TEST(PressRate, IsTheRateAtRestAndLowerWhileTheTargetMoves) {
@@ -84,7 +70,7 @@ Counts pressesOf(HumanTrainer& trainer, std::int64_t steps, TrainerView view = {
   const TrajectoryConfig t;
   for (std::int64_t s = 0; s < steps; ++s) {
     const Presses p = trainer.presses(s, view);
-    const bool moving = targetMoving(t, s);
+    const bool moving = acrl::targetMoving(t, s);
     (moving ? c.moving : c.rest) += p.count;
     ++(moving ? c.movingSteps : c.restSteps);
     c.rewards += p.rewards;
