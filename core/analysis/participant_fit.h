@@ -45,7 +45,21 @@ struct ControlFit {
   /// median distance divided by 0.6745 (a half-normal's median), so spikes and drop-outs
   /// hardly move it.
   double noiseSd = 0.0;
+  /// Artefacts, counted from kSettleSteps after each answer to the end of its plateau. A spike:
+  /// one step past half-way between the signal's levels where it rests (after a fall), its
+  /// neighbours not; a drop-out: a stretch below half-way on a flexed plateau (after a rise),
+  /// its length known when it ends within the plateau. Their rates are per step looked at.
+  std::int64_t restStepsSeen = 0;
+  std::int64_t flexedStepsSeen = 0;
+  int spikes = 0;
+  int dropouts = 0;
+  double spikeRate = 0.0;
+  double dropoutRate = 0.0;
+  std::optional<int> dropoutSteps;  ///< the median length of the drop-outs seen whole
 };
+
+/// Steps after an answer before fitControl() looks for artefacts: the answer's own edge.
+inline constexpr int kSettleSteps = 5;
 
 /// Estimates the control style from `runs`; nullopt when none has a usable set-point change.
 std::optional<ControlFit> fitControl(const std::vector<LoggedRun>& runs);
@@ -70,7 +84,7 @@ struct FeedbackFit {
   /// qR = P(REWARD | deserved PUNISH): the human model's bias b and accuracy a give
   /// pR + qR = 1 + b and pR - qR = (1 - |b|)(2a - 1) (FeedbackStyle::rewardBias), so
   /// b = pR + qR - 1 and a = (1 + (pR - qR) / (1 - |b|)) / 2, kept to [-1, 1] and [0, 1].
-  /// Unset when the presses judged fewer than 10 steps of either kind, or |b| = 1.
+  /// Unset when fewer than 10 presses judged a step of either kind, or when |b| = 1.
   std::optional<double> rewardBias;
   std::optional<double> accuracy;
 };
@@ -94,13 +108,13 @@ struct ParticipantFit {
 };
 
 /// Fits a twin to `runs`:
-///  - control (delay mean and spread, amplitude, fatigue, noise) from C, else from C+F;
+///  - control (delay mean and spread, amplitude, fatigue, noise, spikes and drop-outs) from C,
+///    else from C+F;
 ///  - the dual-task cost from C+F against C (extraDelaySteps, the difference of the delays,
 ///    at least 0; noiseFactor, the ratio of the noise, at least 1) and against F
 ///    (feedbackFactor, the ratio of the presses per step at rest, at most 1);
 ///  - feedback style from F, else from C+F.
 /// Each value is kept to the range a population file allows (core/human/parameter_table.h).
-/// Spikes and drop-outs are not estimated (control.spikeRate, dropoutRate, dropoutSteps).
 ParticipantFit fitParticipant(const ParticipantRuns& runs);
 
 /// A participant code (or study name) the database does not hold, or one that is ambiguous.

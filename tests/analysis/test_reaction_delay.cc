@@ -7,6 +7,8 @@
 #include <functional>
 
 #include "core/analysis/reaction_delay.h"
+#include "core/human/human_control.h"
+#include "core/human/reaction_delay.h"
 #include "core/random/rng.h"
 #include "core/study/conditions.h"
 #include "core/study/run.h"
@@ -148,6 +150,24 @@ TEST(ReactionDelay, MeasuresFromTheIdealsHalfWayPointOnARampedIdeal) {
   EXPECT_EQ(responses[0].delaySteps, 15);
 }
 
+TEST(ReactionDelay, FindsTheChangesBetweenSeveralSetPoints) {
+  // the multi trajectory's ideal EMG with set points 0.35, 0.8, 1.22: levels 0, 0.517, 1 in turn,
+  // one per half window of 400 steps; the participant answers 20 steps late at 0.8 of each
+  const double levels[] = {0.0, (0.8 - 0.35) / (1.22 - 0.35), 1.0};
+  const auto ideal = [&levels](std::int64_t t) { return levels[(t / 400) % 3]; };
+  const auto signal = [&](std::int64_t t) {
+    return 0.8 * ideal(std::max<std::int64_t>(t - 20, 0));
+  };
+  const std::vector<ChangeResponse> responses = setPointResponses(records(4800, ideal, signal));
+  ASSERT_EQ(responses.size(), 11u);  // every half window but the first starts a change
+  for (const ChangeResponse& r : responses) {
+    EXPECT_EQ(r.delaySteps, 20) << "at " << r.step;
+    EXPECT_NEAR(r.toSignal, 0.8 * r.toIdeal, 1e-12) << "at " << r.step;
+  }
+  EXPECT_DOUBLE_EQ(responses[0].toIdeal, levels[1]);
+  EXPECT_DOUBLE_EQ(responses[2].toIdeal, 0.0);  // from the top back to the lowest
+}
+
 TEST(ReactionDelay, NoUsableChangeGivesNoEstimate) {
   EXPECT_FALSE(estimateReactionDelaySteps({}));
   const auto rest = [](std::int64_t) { return 0.0; };
@@ -177,6 +197,34 @@ TEST(ReactionDelay, RecoversTheSimulatedEmgsDelayOnSimulatedRuns) {
       EXPECT_NEAR(*estimate, d, 2.0) << "delay " << d << " seed " << seed;
     }
   }
+}
+
+TEST(ReactionDelay, FindsEachDelayTheHumanModelDrewThroughItsNoiseSpikesAndDropouts) {
+  // the human model's defaults: delays N(20, 4) drawn per change, plateau 0.85 with fatigue,
+  // noise 0.06, spikes and drop-outs; its ReactionDelay with the same seed tells what it drew
+  const TrajectoryConfig trajectory;
+  const human::ControlStyle style;
+  int changes = 0, exact = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    human::HumanControl control(style, trajectory, seed);
+    human::ReactionDelay drawn(style.delayMeanSteps, style.delaySdSteps, trajectory, seed);
+    std::vector<int> delays;  // drawn at each change
+    const std::vector<StepRecord> run =
+        records(10400, paperIdeal, [&](std::int64_t t) { return control.signal(t); });
+    for (std::int64_t t = 0; t < 10400; ++t) {
+      const int d = drawn.delayAt(t);
+      if (human::ReactionDelay::changeStarts(trajectory, t)) delays.push_back(d);
+    }
+    const std::vector<ChangeResponse> responses = setPointResponses(run);
+    ASSERT_EQ(responses.size(), delays.size()) << "seed " << seed;
+    for (std::size_t j = 0; j < responses.size(); ++j) {
+      ++changes;
+      exact += responses[j].delaySteps == delays[j];
+      EXPECT_NEAR(responses[j].delaySteps, delays[j], 10) << "seed " << seed << " change " << j;
+    }
+  }
+  EXPECT_EQ(changes, 250);
+  EXPECT_GE(exact, 240);  // 249 of 250 when this was written
 }
 
 }  // namespace
