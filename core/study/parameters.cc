@@ -54,7 +54,7 @@ bool parseInto(T& target, const std::string& text) {
     while (std::getline(in, item, ',')) {
       const auto v = parseDouble(item);
       if (!v) return false;
-      values.push_back(*v);
+      values.push_back(*v + 0.0);  // -0 is 0, as a JSON record gives it back
     }
     target = values;
   } else if constexpr (std::is_same_v<T, std::vector<int>>) {

@@ -42,6 +42,11 @@ acrl_add_fuzz_target(NAME fuzz_control_script_csv
   SOURCES fuzz_control_script_csv.cc ${src}/core/signals/script_files.cc ${io_sources}
   CORPUS ${seeds}/control_script_csv)
 
+acrl_add_fuzz_target(NAME fuzz_population
+  SOURCES fuzz_population.cc ${src}/core/human/population.cc ${src}/core/human/parameter_table.cc
+          ${src}/core/human/builtin_populations.cc ${src}/core/random/rng.cc ${io_sources}
+  CORPUS ${seeds}/population)
+
 # the armband's notifications (its seeds live beside it in tests/device)
 acrl_add_fuzz_target(NAME fuzz_myo_protocol
   SOURCES ${src}/tests/device/fuzz_myo_protocol.cc ${src}/core/device/myo_protocol.cc
