@@ -231,10 +231,6 @@
         <translation>Position k im Fenster (Schritte)</translation>
     </message>
     <message>
-        <source>EMG (0–1), mean over the run&apos;s windows</source>
-        <translation>EMG (0–1), Mittelwert über die Fenster des Durchgangs</translation>
-    </message>
-    <message>
         <source>ideal EMG</source>
         <translation>ideales EMG</translation>
     </message>
@@ -243,16 +239,8 @@
         <translation>Zeitliche Verteilung des Feedbacks im Fenster</translation>
     </message>
     <message>
-        <source>presses per run per %1-step bin</source>
-        <translation>Eingaben pro Durchgang je Intervall von %1 Schritten</translation>
-    </message>
-    <message>
         <source>target angle (rad)</source>
         <translation>Zielwinkel (rad)</translation>
-    </message>
-    <message>
-        <source>%1, all %2 runs</source>
-        <translation>%1, alle %2 Durchgänge</translation>
     </message>
     <message>
         <source>target angle</source>
@@ -269,10 +257,6 @@
     <message>
         <source>EMG error, mean |EMG − ideal| (0–1)</source>
         <translation>EMG-Fehler, Mittelwert von |EMG − ideal| (0–1)</translation>
-    </message>
-    <message>
-        <source>Feedback count by condition</source>
-        <translation>Anzahl der Feedback-Eingaben nach Bedingung</translation>
     </message>
     <message>
         <source>presses per run</source>
@@ -302,8 +286,89 @@
         </translation>
     </message>
     <message>
-        <source>example: %1 %2, %3 presses</source>
-        <translation>Beispiel: %1 %2, %3 Eingaben</translation>
+        <source>EMG (0–1), median and IQR over runs</source>
+        <translation>EMG (0–1), Median und IQR über die Durchgänge</translation>
+    </message>
+    <message>
+        <source>EMG (0–1), median and IQR over participants</source>
+        <translation>EMG (0–1), Median und IQR über die Teilnehmenden</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, %n runs</source>
+        <translation>
+            <numerusform>%1, %n Durchgang</numerusform>
+            <numerusform>%1, %n Durchgänge</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, %n participants</source>
+        <translation>
+            <numerusform>%1, %n Teilnehmende:r</numerusform>
+            <numerusform>%1, %n Teilnehmende</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Feedback timing: window %1 of %2 of the %3 run of %4</source>
+        <translation>Zeitpunkte des Feedbacks: Fenster %1 von %2 des Durchgangs %3 von %4</translation>
+    </message>
+    <message>
+        <source>presses per %1-step bin in a window</source>
+        <translation>Tastendrücke je Abschnitt von %1 Schritten in einem Fenster</translation>
+    </message>
+    <message>
+        <source>rewards in this window: %1</source>
+        <translation>Belohnungen in diesem Fenster: %1</translation>
+    </message>
+    <message>
+        <source>punishments: %1</source>
+        <translation>Bestrafungen: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, mean of %n runs</source>
+        <translation>
+            <numerusform>%1, Mittel aus %n Durchgang</numerusform>
+            <numerusform>%1, Mittel aus %n Durchgängen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Feedback by condition: rewards, punishments</source>
+        <translation>Feedback je Bedingung: Belohnungen, Bestrafungen</translation>
+    </message>
+    <message>
+        <source>rewards</source>
+        <translation>Belohnungen</translation>
+    </message>
+    <message>
+        <source>punishments</source>
+        <translation>Bestrafungen</translation>
+    </message>
+    <message>
+        <source>Feedback and MAE across runs</source>
+        <translation>Feedback und MAE über die Durchgänge</translation>
+    </message>
+    <message>
+        <source>Feedback and MAE across participants</source>
+        <translation>Feedback und MAE über die Teilnehmenden</translation>
+    </message>
+    <message>
+        <source>MAE over the last %1 steps (rad)</source>
+        <translation>MAE über die letzten %1 Schritte (rad)</translation>
+    </message>
+    <message>
+        <source>n = %1</source>
+        <translation>n = %1</translation>
+    </message>
+    <message>
+        <source>%1 (%2): ρ = %3, p = %4</source>
+        <translation>%1 (%2): ρ = %3, p = %4</translation>
+    </message>
+    <message>
+        <source>&lt; 0.001</source>
+        <translation>&lt; 0,001</translation>
+    </message>
+    <message>
+        <source>%1 (%2): not tested</source>
+        <translation>%1 (%2): nicht getestet</translation>
     </message>
 </context>
 <context>
@@ -841,6 +906,14 @@
         <source>− press</source>
         <translation>Eingabe −</translation>
     </message>
+    <message>
+        <source>intent μ ± σ</source>
+        <translation>Absicht μ ± σ</translation>
+    </message>
+    <message>
+        <source>intent μ</source>
+        <translation>Absicht μ</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::MainWindow</name>
@@ -1057,6 +1130,10 @@
             <numerusform>NICHT GESPEICHERT: %n Schritte des letzten Durchgangs (%1); bleiben bis zum Beenden im Speicher, dann werden Sie gefragt, was damit geschehen soll</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Feedback: %1, budget: %2 left</source>
+        <translation>Feedback: %1, Budget: noch %2</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::NewStudyDialog</name>
@@ -1111,6 +1188,46 @@
     <message>
         <source>The study seed must be a whole number.</source>
         <translation>Der Zufallsstartwert der Studie muss eine ganze Zahl sein.</translation>
+    </message>
+    <message>
+        <source>The target: a ghost of the left arm where it should be</source>
+        <translation>Das Ziel: ein Schattenbild des linken Arms, wo er sein sollte</translation>
+    </message>
+    <message>
+        <source>The threshold band around the target</source>
+        <translation>Das Schwellenband um das Ziel</translation>
+    </message>
+    <message>
+        <source>The agent&apos;s intent and uncertainty: an arc over μ ± σ</source>
+        <translation>Absicht und Unsicherheit des Agenten: ein Bogen über μ ± σ</translation>
+    </message>
+    <message>
+        <source>The live plots beside the robot</source>
+        <translation>Die Live-Diagramme neben dem Roboter</translation>
+    </message>
+    <message>
+        <source>The participant&apos;s window shows</source>
+        <translation>Das Fenster der Teilnehmenden zeigt</translation>
+    </message>
+    <message>
+        <source>Parameter %1, recorded with every run</source>
+        <translation>Parameter %1, mit jedem Durchgang gespeichert</translation>
+    </message>
+    <message>
+        <source>unlimited</source>
+        <translation>unbegrenzt</translation>
+    </message>
+    <message>
+        <source> presses per run</source>
+        <translation> Tastendrücke je Durchgang</translation>
+    </message>
+    <message>
+        <source>Parameter feedbackBudget: presses beyond it are refused and logged; the participant&apos;s window counts the presses left</source>
+        <translation>Parameter feedbackBudget: Tastendrücke darüber hinaus werden abgelehnt und protokolliert; das Fenster der Teilnehmenden zählt die verbleibenden</translation>
+    </message>
+    <message>
+        <source>Feedback budget:</source>
+        <translation>Feedback-Budget:</translation>
     </message>
 </context>
 <context>
@@ -1232,6 +1349,18 @@
     <message>
         <source>Robot</source>
         <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>%1 presses left</source>
+        <translation>noch %1 Tastendrücke</translation>
+    </message>
+    <message>
+        <source>1 press left</source>
+        <translation>noch 1 Tastendruck</translation>
+    </message>
+    <message>
+        <source>No presses left: the feedback budget is spent.</source>
+        <translation>Keine Tastendrücke mehr: Das Feedback-Budget ist aufgebraucht.</translation>
     </message>
 </context>
 <context>
@@ -1357,6 +1486,34 @@
     <message>
         <source>Pause</source>
         <translation>Pause</translation>
+    </message>
+    <message>
+        <source>target</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <source>band</source>
+        <translation>Band</translation>
+    </message>
+    <message>
+        <source>the agent&apos;s intent</source>
+        <translation>die Absicht des Agenten</translation>
+    </message>
+    <message>
+        <source>plots</source>
+        <translation>Diagramme</translation>
+    </message>
+    <message>
+        <source>Participant saw: the arms only.</source>
+        <translation>Die Teilnehmenden sahen: nur die Arme.</translation>
+    </message>
+    <message>
+        <source>Participant saw: the arms, %1.</source>
+        <translation>Die Teilnehmenden sahen: die Arme, %1.</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
     </message>
 </context>
 <context>
@@ -1664,6 +1821,33 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
     <message>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Piloting %n simulated participant(s) of %1…</source>
+        <translation>
+            <numerusform>Pilot mit %n simulierten Teilnehmenden aus %1…</numerusform>
+            <numerusform>Pilot mit %n simulierten Teilnehmenden aus %1…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Population file…</source>
+        <translation>Populationsdatei…</translation>
+    </message>
+    <message>
+        <source>Simulated participants</source>
+        <translation>Simulierte Teilnehmende</translation>
+    </message>
+    <message>
+        <source>Population the participants are drawn from:</source>
+        <translation>Population, aus der die Teilnehmenden gezogen werden:</translation>
+    </message>
+    <message>
+        <source>Population file</source>
+        <translation>Populationsdatei</translation>
+    </message>
+    <message>
+        <source>Population files (*.json)</source>
+        <translation>Populationsdateien (*.json)</translation>
     </message>
 </context>
 <context>

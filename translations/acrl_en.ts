@@ -229,10 +229,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>EMG (0–1), mean over the run&apos;s windows</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>ideal EMG</source>
         <translation type="unfinished"></translation>
     </message>
@@ -241,15 +237,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>presses per run per %1-step bin</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>target angle (rad)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1, all %2 runs</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -266,10 +254,6 @@
     </message>
     <message>
         <source>EMG error, mean |EMG − ideal| (0–1)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Feedback count by condition</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -300,7 +284,88 @@
         </translation>
     </message>
     <message>
-        <source>example: %1 %2, %3 presses</source>
+        <source>EMG (0–1), median and IQR over runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EMG (0–1), median and IQR over participants</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, %n runs</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, %n participants</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Feedback timing: window %1 of %2 of the %3 run of %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>presses per %1-step bin in a window</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rewards in this window: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>punishments: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, mean of %n runs</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Feedback by condition: rewards, punishments</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rewards</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>punishments</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feedback and MAE across runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feedback and MAE across participants</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAE over the last %1 steps (rad)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>n = %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2): ρ = %3, p = %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt; 0.001</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2): not tested</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -838,6 +903,14 @@
         <source>− press</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>intent μ ± σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>intent μ</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::MainWindow</name>
@@ -1053,6 +1126,10 @@
             <numerusform></numerusform>
         </translation>
     </message>
+    <message>
+        <source>Feedback: %1, budget: %2 left</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::NewStudyDialog</name>
@@ -1106,6 +1183,46 @@
     </message>
     <message>
         <source>The study seed must be a whole number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The target: a ghost of the left arm where it should be</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The threshold band around the target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The agent&apos;s intent and uncertainty: an arc over μ ± σ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The live plots beside the robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The participant&apos;s window shows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter %1, recorded with every run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unlimited</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> presses per run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter feedbackBudget: presses beyond it are refused and logged; the participant&apos;s window counts the presses left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Feedback budget:</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1227,6 +1344,18 @@
     <name>acrl::ui::ParticipantWindow</name>
     <message>
         <source>Robot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 presses left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1 press left</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No presses left: the feedback budget is spent.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1352,6 +1481,34 @@
     </message>
     <message>
         <source>Pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>band</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the agent&apos;s intent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plots</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Participant saw: the arms only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Participant saw: the arms, %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, </source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1655,6 +1812,33 @@ The file may be damaged or not a study database.</source>
     </message>
     <message>
         <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Piloting %n simulated participant(s) of %1…</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Population file…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated participants</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Population the participants are drawn from:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Population file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Population files (*.json)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -231,10 +231,6 @@
         <translation>position k dans la fenêtre (pas)</translation>
     </message>
     <message>
-        <source>EMG (0–1), mean over the run&apos;s windows</source>
-        <translation>EMG (0–1), moyenne sur les fenêtres de la passation</translation>
-    </message>
-    <message>
         <source>ideal EMG</source>
         <translation>EMG idéal</translation>
     </message>
@@ -243,16 +239,8 @@
         <translation>Répartition des rétroactions dans la fenêtre</translation>
     </message>
     <message>
-        <source>presses per run per %1-step bin</source>
-        <translation>appuis par passation et par intervalle de %1 pas</translation>
-    </message>
-    <message>
         <source>target angle (rad)</source>
         <translation>angle cible (rad)</translation>
-    </message>
-    <message>
-        <source>%1, all %2 runs</source>
-        <translation>%1, ensemble des %2 passations</translation>
     </message>
     <message>
         <source>target angle</source>
@@ -269,10 +257,6 @@
     <message>
         <source>EMG error, mean |EMG − ideal| (0–1)</source>
         <translation>erreur EMG, moyenne de |EMG − idéal| (0–1)</translation>
-    </message>
-    <message>
-        <source>Feedback count by condition</source>
-        <translation>Nombre de rétroactions par condition</translation>
     </message>
     <message>
         <source>presses per run</source>
@@ -302,8 +286,89 @@
         </translation>
     </message>
     <message>
-        <source>example: %1 %2, %3 presses</source>
-        <translation>exemple : %1 %2, %3 appuis</translation>
+        <source>EMG (0–1), median and IQR over runs</source>
+        <translation>EMG (0–1), médiane et EIQ sur les passations</translation>
+    </message>
+    <message>
+        <source>EMG (0–1), median and IQR over participants</source>
+        <translation>EMG (0–1), médiane et EIQ sur les participants</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, %n runs</source>
+        <translation>
+            <numerusform>%1, %n passation</numerusform>
+            <numerusform>%1, %n passations</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, %n participants</source>
+        <translation>
+            <numerusform>%1, %n participant</numerusform>
+            <numerusform>%1, %n participants</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Feedback timing: window %1 of %2 of the %3 run of %4</source>
+        <translation>Répartition des rétroactions : fenêtre %1 sur %2 de la passation %3 de %4</translation>
+    </message>
+    <message>
+        <source>presses per %1-step bin in a window</source>
+        <translation>appuis par tranche de %1 pas dans une fenêtre</translation>
+    </message>
+    <message>
+        <source>rewards in this window: %1</source>
+        <translation>récompenses dans cette fenêtre : %1</translation>
+    </message>
+    <message>
+        <source>punishments: %1</source>
+        <translation>punitions : %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, mean of %n runs</source>
+        <translation>
+            <numerusform>%1, moyenne de %n passation</numerusform>
+            <numerusform>%1, moyenne de %n passations</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Feedback by condition: rewards, punishments</source>
+        <translation>Rétroactions par condition : récompenses, punitions</translation>
+    </message>
+    <message>
+        <source>rewards</source>
+        <translation>récompenses</translation>
+    </message>
+    <message>
+        <source>punishments</source>
+        <translation>punitions</translation>
+    </message>
+    <message>
+        <source>Feedback and MAE across runs</source>
+        <translation>Rétroactions et MAE entre passations</translation>
+    </message>
+    <message>
+        <source>Feedback and MAE across participants</source>
+        <translation>Rétroactions et MAE entre participants</translation>
+    </message>
+    <message>
+        <source>MAE over the last %1 steps (rad)</source>
+        <translation>MAE sur les %1 derniers pas (rad)</translation>
+    </message>
+    <message>
+        <source>n = %1</source>
+        <translation>n = %1</translation>
+    </message>
+    <message>
+        <source>%1 (%2): ρ = %3, p = %4</source>
+        <translation>%1 (%2) : ρ = %3, p = %4</translation>
+    </message>
+    <message>
+        <source>&lt; 0.001</source>
+        <translation>&lt; 0,001</translation>
+    </message>
+    <message>
+        <source>%1 (%2): not tested</source>
+        <translation>%1 (%2) : non testé</translation>
     </message>
 </context>
 <context>
@@ -841,6 +906,14 @@
         <source>− press</source>
         <translation>appui −</translation>
     </message>
+    <message>
+        <source>intent μ ± σ</source>
+        <translation>intention μ ± σ</translation>
+    </message>
+    <message>
+        <source>intent μ</source>
+        <translation>intention μ</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::MainWindow</name>
@@ -1057,6 +1130,10 @@
             <numerusform>NON ENREGISTRÉS&#xa0;: %n pas de la dernière passation (%1)&#xa0;; conservés jusqu&apos;à ce que vous quittiez l&apos;application, qui vous demandera alors quoi en faire</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Feedback: %1, budget: %2 left</source>
+        <translation>Rétroactions : %1, budget : %2 restantes</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::NewStudyDialog</name>
@@ -1111,6 +1188,46 @@
     <message>
         <source>The study seed must be a whole number.</source>
         <translation>La graine aléatoire de l&apos;étude doit être un nombre entier.</translation>
+    </message>
+    <message>
+        <source>The target: a ghost of the left arm where it should be</source>
+        <translation>La cible : un fantôme du bras gauche là où il devrait être</translation>
+    </message>
+    <message>
+        <source>The threshold band around the target</source>
+        <translation>La bande de seuil autour de la cible</translation>
+    </message>
+    <message>
+        <source>The agent&apos;s intent and uncertainty: an arc over μ ± σ</source>
+        <translation>L&apos;intention et l&apos;incertitude de l&apos;agent : un arc sur μ ± σ</translation>
+    </message>
+    <message>
+        <source>The live plots beside the robot</source>
+        <translation>Les courbes en direct à côté du robot</translation>
+    </message>
+    <message>
+        <source>The participant&apos;s window shows</source>
+        <translation>La fenêtre du participant montre</translation>
+    </message>
+    <message>
+        <source>Parameter %1, recorded with every run</source>
+        <translation>Paramètre %1, enregistré avec chaque passation</translation>
+    </message>
+    <message>
+        <source>unlimited</source>
+        <translation>illimité</translation>
+    </message>
+    <message>
+        <source> presses per run</source>
+        <translation> appuis par passation</translation>
+    </message>
+    <message>
+        <source>Parameter feedbackBudget: presses beyond it are refused and logged; the participant&apos;s window counts the presses left</source>
+        <translation>Paramètre feedbackBudget : les appuis au-delà sont refusés et consignés ; la fenêtre du participant compte les appuis restants</translation>
+    </message>
+    <message>
+        <source>Feedback budget:</source>
+        <translation>Budget de rétroactions :</translation>
     </message>
 </context>
 <context>
@@ -1232,6 +1349,18 @@
     <message>
         <source>Robot</source>
         <translation>Robot</translation>
+    </message>
+    <message>
+        <source>%1 presses left</source>
+        <translation>%1 appuis restants</translation>
+    </message>
+    <message>
+        <source>1 press left</source>
+        <translation>1 appui restant</translation>
+    </message>
+    <message>
+        <source>No presses left: the feedback budget is spent.</source>
+        <translation>Plus aucun appui : le budget de rétroactions est épuisé.</translation>
     </message>
 </context>
 <context>
@@ -1357,6 +1486,34 @@
     <message>
         <source>Pause</source>
         <translation>Pause</translation>
+    </message>
+    <message>
+        <source>target</source>
+        <translation>cible</translation>
+    </message>
+    <message>
+        <source>band</source>
+        <translation>bande</translation>
+    </message>
+    <message>
+        <source>the agent&apos;s intent</source>
+        <translation>l&apos;intention de l&apos;agent</translation>
+    </message>
+    <message>
+        <source>plots</source>
+        <translation>courbes</translation>
+    </message>
+    <message>
+        <source>Participant saw: the arms only.</source>
+        <translation>Le participant voyait : les bras seulement.</translation>
+    </message>
+    <message>
+        <source>Participant saw: the arms, %1.</source>
+        <translation>Le participant voyait : les bras, %1.</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
     </message>
 </context>
 <context>
@@ -1664,6 +1821,33 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
     <message>
         <source>Cancel</source>
         <translation>Annuler</translation>
+    </message>
+    <message numerus="yes">
+        <source>Piloting %n simulated participant(s) of %1…</source>
+        <translation>
+            <numerusform>Pilote de %n participant simulé de %1…</numerusform>
+            <numerusform>Pilote de %n participants simulés de %1…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Population file…</source>
+        <translation>Fichier de population…</translation>
+    </message>
+    <message>
+        <source>Simulated participants</source>
+        <translation>Participants simulés</translation>
+    </message>
+    <message>
+        <source>Population the participants are drawn from:</source>
+        <translation>Population dont les participants sont tirés :</translation>
+    </message>
+    <message>
+        <source>Population file</source>
+        <translation>Fichier de population</translation>
+    </message>
+    <message>
+        <source>Population files (*.json)</source>
+        <translation>Fichiers de population (*.json)</translation>
     </message>
 </context>
 <context>
