@@ -313,7 +313,7 @@
     </message>
     <message>
         <source>presses per %1-step bin in a window</source>
-        <translation>Tastendrücke je Abschnitt von %1 Schritten in einem Fenster</translation>
+        <translation>Eingaben je Abschnitt von %1 Schritten in einem Fenster</translation>
     </message>
     <message>
         <source>rewards in this window: %1</source>
@@ -1219,11 +1219,11 @@
     </message>
     <message>
         <source> presses per run</source>
-        <translation> Tastendrücke je Durchgang</translation>
+        <translation> Eingaben je Durchgang</translation>
     </message>
     <message>
         <source>Parameter feedbackBudget: presses beyond it are refused and logged; the participant&apos;s window counts the presses left</source>
-        <translation>Parameter feedbackBudget: Tastendrücke darüber hinaus werden abgelehnt und protokolliert; das Fenster der Teilnehmenden zählt die verbleibenden</translation>
+        <translation>Parameter feedbackBudget: Eingaben darüber hinaus werden abgelehnt und protokolliert; das Fenster der Teilnehmenden zählt die verbleibenden</translation>
     </message>
     <message>
         <source>Feedback budget:</source>
@@ -1352,15 +1352,15 @@
     </message>
     <message>
         <source>%1 presses left</source>
-        <translation>noch %1 Tastendrücke</translation>
+        <translation>noch %1 Eingaben</translation>
     </message>
     <message>
         <source>1 press left</source>
-        <translation>noch 1 Tastendruck</translation>
+        <translation>noch 1 Eingabe</translation>
     </message>
     <message>
         <source>No presses left: the feedback budget is spent.</source>
-        <translation>Keine Tastendrücke mehr: Das Feedback-Budget ist aufgebraucht.</translation>
+        <translation>Keine Eingaben mehr: Das Feedback-Budget ist aufgebraucht.</translation>
     </message>
 </context>
 <context>

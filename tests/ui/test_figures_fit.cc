@@ -9,6 +9,7 @@
 #include <QPainter>
 #include <QTemporaryDir>
 #include <QToolButton>
+#include <QTranslator>
 #include <QtTest>
 
 #include "app/cli/commands.h"
@@ -105,8 +106,14 @@ class FiguresFitTest : public QObject {
     QCOMPARE(m_three.size(), ui::kStudyFigureCount);
     QCOMPARE(m_three.size(), std::size_t{7});
   }
+  // Each test starts in English: the translators a language test installed are removed.
+  void init() {
+    for (QTranslator* t : QCoreApplication::instance()->findChildren<QTranslator*>()) {
+      QCoreApplication::removeTranslator(t);
+      delete t;
+    }
+  }
 
-  // Translations stay installed, so English goes first and German, installed last, wins.
   void everyFigureFitsInEnglish() { checkLanguage(QStringLiteral("en")); }
   void everyFigureFitsInFrench() { checkLanguage(QStringLiteral("fr")); }
   void everyFigureFitsInGerman() { checkLanguage(QStringLiteral("de")); }
