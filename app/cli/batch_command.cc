@@ -7,6 +7,7 @@
 #include "app/cli/arguments.h"
 #include "app/cli/commands.h"
 #include "app/cli/emg_options.h"
+#include "app/cli/parameter_options.h"
 #include "app/cli/progress_bar.h"
 #include "app/cli/subcommand.h"
 #include "core/batch/batch_runner.h"
@@ -177,29 +178,7 @@ BatchOptions parseBatchOptions(const Arguments& a) {
       throw UsageError("--shard must be I/N with 1 <= I <= N, not \"" + a.value("shard") + "\"");
     o.shard = *shard;
   }
-  try {
-    if (a.has("params")) {
-      try {  // the one reader of parameters files, acrl-studio's: key=value or JSON
-        o.params = readParametersFile(a.value("params"));
-      } catch (const ParameterError& e) {
-        throw UsageError(e.what());  // names the file, the line and the column
-      }
-      if (const auto errors = o.params.validate(); !errors.empty())
-        throw UsageError(a.value("params") + ": invalid parameter " + errors.front());
-    }
-    if (a.has("steps")) o.params.set("steps", a.value("steps"));
-    if (a.has("arm")) o.params.set("arm", a.value("arm"));
-    if (a.has("model")) o.params.set("armModel", a.value("model"));
-    for (const std::string& kv : a.values("set")) {
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos) throw UsageError("--set expects KEY=VALUE, not \"" + kv + "\"");
-      o.params.set(kv.substr(0, eq), kv.substr(eq + 1));
-    }
-  } catch (const ParameterError& e) {
-    throw UsageError(e.what());
-  }
-  const std::vector<std::string> errors = o.params.validate();
-  if (!errors.empty()) throw UsageError("invalid parameter " + errors.front());
+  o.params = parametersFromOptions(a);
   if (a.has("emg")) {
     readEmgControl(a, o);
   } else {

@@ -5,6 +5,7 @@
 
 #include "app/cli/arguments.h"
 #include "app/cli/commands.h"
+#include "app/cli/parameter_options.h"
 #include "app/cli/progress_bar.h"
 #include "app/cli/subcommand.h"
 #include "core/human/population.h"
@@ -25,7 +26,7 @@ const Subcommand& demoSubcommand() {
   static const Subcommand command{
       "demo-study",
       "acrl-cli demo-study --db FILE [--participants N] [--population NAME|FILE] "
-      "[--seeds N] [--seed S] [--force]",
+      "[--seeds N] [--seed S] [--set KEY=VALUE ...] [--params FILE] [--force]",
       "Creates a study database holding a demo study: N simulated participants drawn from a\n"
       "population (their EMG with their own reaction delay, amplitude, noise, artefacts and\n"
       "fatigue, their feedback with their own rate, balance, accuracy and delay, and their\n"
@@ -38,7 +39,10 @@ const Subcommand& demoSubcommand() {
               std::string(kDefaultPopulation),
           "--seeds N: runs of each simulated condition, default 30",
           "--seed S: study seed, default 2017",
-          "--steps N: steps per run, default 10400",
+          "--steps N: steps per run (at least 1000), default 10400",
+          "--set KEY=VALUE: a parameter of every run, e.g. punishment=constant or\n"
+          "trajectory=multi (repeatable); recorded as the study's parameters",
+          "--params FILE: the study's parameters from a file: key=value lines or JSON",
           "--force: replace FILE if it is a study database no program has open",
       },
       ""};
@@ -71,7 +75,10 @@ DemoOptions parseDemoOptions(const Arguments& a) {
   o.participants = static_cast<int>(a.integer("participants", 3, 1, 600));
   o.seeds = static_cast<int>(a.integer("seeds", 30, 0, 10000));
   o.studySeed = static_cast<std::uint64_t>(a.integer("seed", 2017, 0, 1LL << 52));
-  o.params.steps = a.integer("steps", o.params.steps, 1000, 100000000);
+  o.params = parametersFromOptions(a);
+  if (o.params.steps < 1000)
+    throw UsageError("--steps: a demo study's runs need at least 1000 steps, not " +
+                     std::to_string(o.params.steps));
   o.force = a.has("force");
   // a population that cannot be read is refused before anything is written
   o.population = human::loadPopulation(a.value("population", kDefaultPopulation));
