@@ -74,3 +74,8 @@ set_tests_properties(test_live_faults PROPERTIES LABELS "ui;device;faults" TIMEO
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LD_PRELOAD=${CMAKE_BINARY_DIR}/tests/$<TARGET_FILE_NAME:acrl_full_disk>")
 # what the participant sees (display channel D) and the live feedback budget
 acrl_add_qt_test(test_participant_display acrl_ui_main_window acrl_ui_review acrl_ui_study)
+# the live metrics' last window is one cycle of the run's trajectory
+acrl_add_qt_test(test_session_controller acrl_ui_session)
+# the study runner's pilot: simulated participants of a population, then the simulated conditions
+acrl_add_qt_test(test_simulated_pilot acrl_ui_study acrl_resources)
+target_compile_definitions(test_simulated_pilot PRIVATE ACRL_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")

@@ -1,9 +1,11 @@
 #include "ui/session/session_controller.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "core/signals/control_source.h"
 #include "core/study/run.h"
+#include "core/task/trajectory.h"
 
 namespace acrl {
 namespace ui {
@@ -58,7 +60,10 @@ bool SessionController::prepare(SessionSetup setup, QString* error) {
     return false;
   }
   m_guiReader = m_log->addReader();
-  m_metrics.reset();
+  // the last window is one cycle of the target (trajectoryPeriod): a multi trajectory's is
+  // longer than the paper's 800 steps; never longer than the run, which it could not fill
+  m_metrics = LiveMetrics(static_cast<int>(std::min(trajectoryPeriod(m_params.task.trajectory),
+                                                    std::max<std::int64_t>(m_params.steps, 1))));
   m_runInfo = {};
   m_runInfo.condition = std::string(m_condition->code);
   m_runInfo.seed = setup.seed;
@@ -197,10 +202,12 @@ void SessionController::poll() {
   if (m_writer)
     for (SessionNote& n : m_runner->takeNotes()) addNote(std::move(n.note), n.step);
   if (!m_unsavedNotes.empty()) saveNotes();
+  // the state before the records: a run that has ended logged every step before it said so,
+  // so the batch of its last poll holds its last steps (read after, they could be missed)
+  const SessionState state = m_runner->status().state;
   SessionBatch fresh = m_log->read(m_guiReader);
   for (const StepRecord& r : fresh.records) m_metrics.add(r);
   if (!fresh.records.empty() || !fresh.presses.empty()) emit batch(fresh.records, fresh.presses);
-  const SessionState state = m_runner->status().state;
   if (state != m_lastState) {
     m_lastState = state;
     if (state == SessionState::kFinished || state == SessionState::kStopped ||

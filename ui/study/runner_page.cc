@@ -13,12 +13,18 @@ RunnerPage::RunnerPage(const StudyWorkflow& workflow, const QString& title, QWid
       m_body(new QVBoxLayout),
       m_left(new QHBoxLayout),
       m_right(new QHBoxLayout),
-      m_why(new QLabel(this)) {
+      m_why(new QLabel(this)),
+      m_note(new QLabel(this)) {
   auto* layout = new QVBoxLayout(this);
   auto* heading = new QLabel(title, this);
   heading->setStyleSheet("font-size: 16pt; font-weight: bold;");
   layout->addWidget(heading);
   layout->addLayout(m_body, 1);
+  m_note->setObjectName("note");
+  m_note->setWordWrap(true);
+  m_note->setStyleSheet("color: #1b5e20;");
+  m_note->hide();
+  layout->addWidget(m_note);
   auto* row = new QHBoxLayout;
   row->addLayout(m_left);
   row->addStretch();
@@ -39,6 +45,11 @@ QPushButton* RunnerPage::addActionButton(WorkflowAction action, const QString& t
   connect(button, &QPushButton::clicked, this, [this, action] { emit actionRequested(action); });
   m_bound.push_back({button, action});
   return button;
+}
+
+void RunnerPage::setNote(const QString& text) {
+  m_note->setText(text);
+  m_note->setVisible(!text.isEmpty());
 }
 
 QPushButton* RunnerPage::addBackButton() {

@@ -35,6 +35,10 @@ class RunnerPage : public QWidget {
   static QString refusalText(Refusal refusal);
   /// The line under the buttons (empty when every button is enabled).
   QString whyText() const { return m_why->text(); }
+  /// A line above the buttons with news of the page's work (what a batch stored), named
+  /// "note"; hidden while empty.
+  void setNote(const QString& text);
+  QString noteText() const { return m_note->text(); }
 
  signals:
   void actionRequested(acrl::WorkflowAction action);
@@ -71,6 +75,7 @@ class RunnerPage : public QWidget {
   QHBoxLayout* m_left;
   QHBoxLayout* m_right;
   QLabel* m_why;
+  QLabel* m_note;
   std::vector<Bound> m_bound;
 };
 

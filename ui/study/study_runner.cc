@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <iterator>
 
+#include "core/human/population.h"
 #include "core/study/randomizer.h"
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/main_window/main_window.h"
@@ -111,12 +112,7 @@ void StudyRunner::connectPages() {
   connect(m_participantPage, &ParticipantPage::participantChosen, this,
           &StudyRunner::chooseParticipant);
   connect(m_consentPage, &ConsentPage::consentRequested, this, &StudyRunner::takeConsent);
-  connect(m_simulated, &SimulatedRuns::finished, this, [this](int stored, const QString& error) {
-    if (!error.isEmpty())
-      QMessageBox::warning(this, tr("Simulated conditions"),
-                           tr("Stopped after %1 runs: %2").arg(stored).arg(error));
-    emit simulatedRunsStored(stored);
-  });
+  connect(m_simulated, &SimulatedRuns::finished, this, &StudyRunner::onSimulatedFinished);
 }
 
 RunnerPage* StudyRunner::runnerPage() const {
@@ -314,6 +310,7 @@ void StudyRunner::onStudySelected(std::int64_t studyId) {
   QString name;
   const std::optional<StudyFacts> facts = studyId ? studyFacts(studyId, &name) : std::nullopt;
   if (m_workflow.selectStudy(facts) == Refusal::kNone) {
+    if (m_studyId != (facts ? studyId : 0)) m_studyPage->setNote({});  // another study's news
     m_studyId = facts ? studyId : 0;
     m_studyName = name;
   }
@@ -381,11 +378,22 @@ bool StudyRunner::askSimulated() {
   bool ok = false;
   const int seeds = QInputDialog::getInt(
       this, tr("Simulated conditions"), tr("Runs of sim(C+F) and of sim(C):"), 30, 1, 1000, 1, &ok);
-  return ok && runSimulated(seeds);
+  if (!ok) return false;
+  const int participants = QInputDialog::getInt(
+      this, tr("Simulated participants"),
+      tr("Simulated participants to pilot first, each through C, C+F and F (0: none):"), 0, 0, 1000,
+      1, &ok);
+  if (!ok) return false;
+  if (participants == 0) return runSimulated(seeds);
+  // cancelled, or a refused population file (its message said why): nothing is stored
+  const std::optional<human::Population> population = SimulatedRuns::askPopulation(this);
+  return population && runPilot(seeds, *population, participants);
 }
 
+bool StudyRunner::simulating() const { return m_simulated->running(); }
+
 bool StudyRunner::runSimulated(int seeds) {
-  if (!m_workflow.allowed(WorkflowAction::kRunSimulated) || m_simulated->running()) return false;
+  if (!m_workflow.allowed(WorkflowAction::kRunSimulated) || simulating()) return false;
   store::StudyRow study;
   if (!attempt([&] { study = m_db.study(m_studyId); })) return false;
   if (!m_simulated->start(m_db.path(), study,
@@ -393,6 +401,58 @@ bool StudyRunner::runSimulated(int seeds) {
     return false;
   m_workflow.apply(WorkflowAction::kRunSimulated);
   return true;
+}
+
+bool StudyRunner::runPilot(int seeds, const human::Population& population, int participants) {
+  if (participants <= 0) return runSimulated(seeds);
+  if (!m_workflow.allowed(WorkflowAction::kRunSimulated) || simulating()) return false;
+  store::StudyRow study;
+  if (!attempt([&] { study = m_db.study(m_studyId); })) return false;
+  if (!m_simulated->startParticipants(m_db.path(), study, population, participants)) return false;
+  m_pilot = Pilot{seeds, participants, qs(population.name)};
+  m_pilotResult.clear();
+  m_studyPage->setNote({});
+  m_workflow.apply(WorkflowAction::kRunSimulated);
+  return true;
+}
+
+// A batch ended: a pilot's participants (then its simulated conditions start), or the
+// simulated conditions. The study page says what was stored; an error is told at once.
+void StudyRunner::onSimulatedFinished(int stored, const QString& error) {
+  if (m_pilot) {
+    const Pilot pilot = *m_pilot;
+    m_pilot.reset();
+    if (m_studyId) refreshParticipants();  // the participant page lists them
+    emit simulatedParticipantsStored(stored);
+    const QString piloted = tr("%n run(s) of simulated participants (%1) stored.", nullptr, stored)
+                                .arg(pilot.population);
+    if (!error.isEmpty()) {
+      QMessageBox::warning(this, tr("Simulated participants"),
+                           tr("The pilot stopped after %n run(s): %1", nullptr, stored).arg(error));
+      m_studyPage->setNote(piloted + " " + tr("The simulated conditions were not started."));
+      return;
+    }
+    if (stored < 3 * pilot.participants) {  // cancelled
+      m_studyPage->setNote(tr("Pilot cancelled.") + " " + piloted + " " +
+                           tr("The simulated conditions were not started."));
+      return;
+    }
+    m_pilotResult = tr("%n simulated participant(s) of %1 piloted through C, C+F and F (%2 runs).",
+                       nullptr, pilot.participants)
+                        .arg(pilot.population)
+                        .arg(stored);
+    m_studyPage->setNote(m_pilotResult);
+    if (!runSimulated(pilot.seeds))
+      m_studyPage->setNote(m_pilotResult + " " + tr("The simulated conditions were not started."));
+    return;
+  }
+  if (!error.isEmpty())
+    QMessageBox::warning(this, tr("Simulated conditions"),
+                         tr("Stopped after %1 runs: %2").arg(stored).arg(error));
+  const QString conditions = tr("%n run(s) of sim(C+F) and sim(C) stored.", nullptr, stored);
+  m_studyPage->setNote(m_pilotResult.isEmpty() ? conditions : m_pilotResult + " " + conditions);
+  m_pilotResult.clear();
+  emit simulatedRunsStored(stored);
 }
 
 bool StudyRunner::askEnrol() {

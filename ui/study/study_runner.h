@@ -15,6 +15,9 @@
 #include "core/study/study_workflow.h"
 
 namespace acrl {
+namespace human {
+struct Population;
+}
 namespace ui {
 
 class MainWindow;
@@ -92,10 +95,21 @@ class StudyRunner : public QWidget {
   /// Starts the study's simulated conditions (sim(C+F) and sim(C), `seeds` each) on a worker,
   /// with a progress dialog; simulatedRunsStored() reports. False when refused or busy.
   bool runSimulated(int seeds);
+  /// Pilots the study in simulation (README.md, Piloting a study in simulation): enrols
+  /// `participants` simulated participants of `population` and takes each through C, C+F and F
+  /// in their order, as acrl-cli demo-study does, on a worker with a progress dialog; once they
+  /// are all stored, starts the simulated conditions (`seeds` each). 0 participants: the
+  /// simulated conditions alone. simulatedParticipantsStored(), then simulatedRunsStored()
+  /// report; the study page says what was stored. False when refused or busy.
+  bool runPilot(int seeds, const human::Population& population, int participants);
+  /// Simulated runs or a pilot are going (one batch at a time).
+  bool simulating() const;
 
  signals:
   /// The simulated runs ended, `stored` of them in the database.
   void simulatedRunsStored(int stored);
+  /// The pilot's participants ended (done, cancelled or stopped), `runs` of theirs stored.
+  void simulatedParticipantsStored(int runs);
   /// The workflow moved on or its facts changed (quitMeaning() may differ).
   void workflowChanged();
 
@@ -118,6 +132,7 @@ class StudyRunner : public QWidget {
   bool newStudy();
   bool askEnrol();
   bool askSimulated();
+  void onSimulatedFinished(int stored, const QString& error);
   void takeConsent();
   bool launchRun(const PlannedRun& run);
   bool saveComments();
@@ -160,6 +175,14 @@ class StudyRunner : public QWidget {
   CommentsPage* m_commentsPage;
   DonePage* m_donePage;
   SimulatedRuns* m_simulated;
+  /// The pilot under way: its simulated conditions start once its participants are stored.
+  struct Pilot {
+    int seeds = 0;
+    int participants = 0;
+    QString population;
+  };
+  std::optional<Pilot> m_pilot;
+  QString m_pilotResult;  // what the pilot stored, for the study page's note
 };
 
 }  // namespace ui
