@@ -107,25 +107,9 @@ int writeDemoStudy(const DemoOptions& o, SubcommandRun& command) {
   const int total = 3 * o.participants + 2 * o.seeds;
   int done = 0;
   for (const SimulatedParticipant& person : people) {
-    const store::ParticipantRow p = db.enrolParticipant(study, simulatedParticipantSource(person));
-    for (int position = 0; position < 3; ++position) {
-      store::RunInfo info;
-      info.softwareVersion = ACRL_VERSION;
-      info.arm = params.arm;
-      // the sources this position's condition takes: the participant's or none / simulated
-      const Condition& planned = *findCondition(conditionOrders()[p.conditionOrder][position]);
-      info.emgSource =
-          planned.control == ControlKind::kHuman ? simulatedParticipantSource(person) : "simulated";
-      info.feedbackSource = planned.humanFeedback() ? simulatedTrainerSource(person) : "none";
-      info.stepsPlanned = params.steps;
-      const std::int64_t id = db.startParticipantRun(p.id, position, info);
-      const store::RunRow run = db.run(id);
-      store::storeRunResult(db, id,
-                            simulateParticipantRun(params, *findCondition(run.info.condition),
-                                                   person, run.info.seed));
-      bar.update(++done, total);
-    }
-    db.setParticipantStatus(p.id, "complete");
+    store::storeSimulatedParticipant(
+        db, study, params, person, ACRL_VERSION, [] { return false; },
+        [&] { bar.update(++done, total); });
   }
   for (const char* code : {"simCF", "simC"}) {
     for (int k = 0; k < o.seeds; ++k) {

@@ -1,5 +1,8 @@
 #include "core/store/run_results.h"
 
+#include "core/study/conditions.h"
+#include "core/study/randomizer.h"
+
 namespace acrl::store {
 
 std::vector<PressEvent> simulatedPresses(const std::vector<StepRecord>& records) {
@@ -44,6 +47,34 @@ std::int64_t storeSimulatedRun(StudyDatabase& db, const StudyRow& study,
   const std::int64_t id = db.createRun(info);
   storeRunResult(db, id, result);
   return id;
+}
+
+bool storeSimulatedParticipant(StudyDatabase& db, std::int64_t studyId, const Parameters& params,
+                               const SimulatedParticipant& person,
+                               const std::string& softwareVersion,
+                               const std::function<bool()>& cancelled,
+                               const std::function<void()>& partStored) {
+  const ParticipantRow p = db.enrolParticipant(studyId, simulatedParticipantSource(person));
+  for (int position = 0; position < 3; ++position) {
+    if (cancelled()) return false;
+    // the sources this position's condition takes: the participant's, or none / simulated
+    const Condition& planned = *findCondition(conditionOrders()[p.conditionOrder][position]);
+    RunInfo info;
+    info.softwareVersion = softwareVersion;
+    info.arm = params.arm;
+    info.emgSource =
+        planned.control == ControlKind::kHuman ? simulatedParticipantSource(person) : "simulated";
+    info.feedbackSource = planned.humanFeedback() ? simulatedTrainerSource(person) : "none";
+    info.stepsPlanned = params.steps;
+    const std::int64_t id = db.startParticipantRun(p.id, position, info);
+    const RunRow run = db.run(id);
+    storeRunResult(
+        db, id,
+        simulateParticipantRun(params, *findCondition(run.info.condition), person, run.info.seed));
+    partStored();
+  }
+  db.setParticipantStatus(p.id, "complete");
+  return true;
 }
 
 }  // namespace acrl::store

@@ -70,38 +70,6 @@ bool SimulatedRuns::start(const std::string& path, const store::StudyRow& study,
       });
 }
 
-namespace {
-
-// One simulated participant enrolled in `study` and through their three parts, as acrl-cli
-// demo-study takes them; false when cancelled on the way.
-bool pilotParticipant(store::StudyDatabase& db, const store::StudyRow& study,
-                      const Parameters& params, const SimulatedParticipant& person,
-                      const std::string& version, QPromise<void>& promise,
-                      std::atomic<int>& stored) {
-  const store::ParticipantRow p = db.enrolParticipant(study.id, simulatedParticipantSource(person));
-  for (int position = 0; position < 3; ++position) {
-    if (promise.isCanceled()) return false;
-    const Condition& planned = *findCondition(conditionOrders()[p.conditionOrder][position]);
-    store::RunInfo info;
-    info.softwareVersion = version;
-    info.arm = params.arm;
-    info.emgSource =
-        planned.control == ControlKind::kHuman ? simulatedParticipantSource(person) : "simulated";
-    info.feedbackSource = planned.humanFeedback() ? simulatedTrainerSource(person) : "none";
-    info.stepsPlanned = params.steps;
-    const std::int64_t id = db.startParticipantRun(p.id, position, info);
-    const store::RunRow run = db.run(id);
-    store::storeRunResult(
-        db, id,
-        simulateParticipantRun(params, *findCondition(run.info.condition), person, run.info.seed));
-    promise.setProgressValue(++stored);
-  }
-  db.setParticipantStatus(p.id, "complete");
-  return true;
-}
-
-}  // namespace
-
 bool SimulatedRuns::startParticipants(const std::string& path, const store::StudyRow& study,
                                       const human::Population& population, int participants) {
   const std::string version = QCoreApplication::applicationVersion().toStdString();
@@ -116,8 +84,10 @@ bool SimulatedRuns::startParticipants(const std::string& path, const store::Stud
                   const std::vector<SimulatedParticipant> people =
                       simulatedParticipants(population, enrolled + participants, study.seed);
                   for (int i = enrolled; i < enrolled + participants; ++i)
-                    if (!pilotParticipant(db, study, params, people[static_cast<std::size_t>(i)],
-                                          version, promise, outcome.stored))
+                    if (!store::storeSimulatedParticipant(
+                            db, study.id, params, people[static_cast<std::size_t>(i)], version,
+                            [&promise] { return promise.isCanceled(); },
+                            [&outcome, &promise] { promise.setProgressValue(++outcome.stored); }))
                       return;
                 });
 }
