@@ -2231,5 +2231,49 @@ Notieren Sie niemals Namen, Initialen oder andere Angaben, die die Person identi
         <source>Participant withdrawn</source>
         <translation>Teilnehmer zurückgetreten</translation>
     </message>
+    <message>
+        <source>Simulated participants</source>
+        <translation>Simulierte Teilnehmende</translation>
+    </message>
+    <message>
+        <source>Simulated participants to pilot first, each through C, C+F and F (0: none):</source>
+        <translation>Simulierte Teilnehmende, die zuerst C, C+F und F durchlaufen (0: keine):</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) of simulated participants (%1) stored.</source>
+        <translation>
+            <numerusform>%n Durchgang simulierter Teilnehmender (%1) gespeichert.</numerusform>
+            <numerusform>%n Durchgänge simulierter Teilnehmender (%1) gespeichert.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The pilot stopped after %n run(s): %1</source>
+        <translation>
+            <numerusform>Der Pilot hielt nach %n Durchgang an: %1</numerusform>
+            <numerusform>Der Pilot hielt nach %n Durchgängen an: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The simulated conditions were not started.</source>
+        <translation>Die simulierten Bedingungen wurden nicht gestartet.</translation>
+    </message>
+    <message>
+        <source>Pilot cancelled.</source>
+        <translation>Pilot abgebrochen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n simulated participant(s) of %1 piloted through C, C+F and F (%2 runs).</source>
+        <translation>
+            <numerusform>%n simulierte:r Teilnehmende:r aus %1 durch C, C+F und F geführt (%2 Durchgänge).</numerusform>
+            <numerusform>%n simulierte Teilnehmende aus %1 durch C, C+F und F geführt (%2 Durchgänge).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) of sim(C+F) and sim(C) stored.</source>
+        <translation>
+            <numerusform>%n Durchgang von sim(C+F) und sim(C) gespeichert.</numerusform>
+            <numerusform>%n Durchgänge von sim(C+F) und sim(C) gespeichert.</numerusform>
+        </translation>
+    </message>
 </context>
 </TS>

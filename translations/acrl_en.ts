@@ -293,16 +293,16 @@
     </message>
     <message numerus="yes">
         <source>%1, %n runs</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1, %n run</numerusform>
+            <numerusform>%1, %n runs</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%1, %n participants</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1, %n participant</numerusform>
+            <numerusform>%1, %n participants</numerusform>
         </translation>
     </message>
     <message>
@@ -323,9 +323,9 @@
     </message>
     <message numerus="yes">
         <source>%1, mean of %n runs</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1, mean of %n run</numerusform>
+            <numerusform>%1, mean of %n runs</numerusform>
         </translation>
     </message>
     <message>
@@ -1584,9 +1584,9 @@ The file may be damaged or not a study database.</source>
     </message>
     <message numerus="yes">
         <source>%n run(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n run.</numerusform>
+            <numerusform>%n runs.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
@@ -1816,9 +1816,9 @@ The file may be damaged or not a study database.</source>
     </message>
     <message numerus="yes">
         <source>Piloting %n simulated participant(s) of %1…</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Piloting %n simulated participant of %1…</numerusform>
+            <numerusform>Piloting %n simulated participants of %1…</numerusform>
         </translation>
     </message>
     <message>
@@ -2209,6 +2209,50 @@ Never write a name, initials or anything that identifies the person.</source>
     <message>
         <source>Participant withdrawn</source>
         <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated participants</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulated participants to pilot first, each through C, C+F and F (0: none):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) of simulated participants (%1) stored.</source>
+        <translation>
+            <numerusform>%n run of simulated participants (%1) stored.</numerusform>
+            <numerusform>%n runs of simulated participants (%1) stored.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The pilot stopped after %n run(s): %1</source>
+        <translation>
+            <numerusform>The pilot stopped after %n run: %1</numerusform>
+            <numerusform>The pilot stopped after %n runs: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The simulated conditions were not started.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pilot cancelled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n simulated participant(s) of %1 piloted through C, C+F and F (%2 runs).</source>
+        <translation>
+            <numerusform>%n simulated participant of %1 piloted through C, C+F and F (%2 runs).</numerusform>
+            <numerusform>%n simulated participants of %1 piloted through C, C+F and F (%2 runs).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) of sim(C+F) and sim(C) stored.</source>
+        <translation>
+            <numerusform>%n run of sim(C+F) and sim(C) stored.</numerusform>
+            <numerusform>%n runs of sim(C+F) and sim(C) stored.</numerusform>
+        </translation>
     </message>
 </context>
 </TS>

@@ -309,19 +309,19 @@
     </message>
     <message>
         <source>Feedback timing: window %1 of %2 of the %3 run of %4</source>
-        <translation>Répartition des rétroactions : fenêtre %1 sur %2 de la passation %3 de %4</translation>
+        <translation>Répartition des rétroactions&#xa0;: fenêtre %1 sur %2 de la passation %3 de %4</translation>
     </message>
     <message>
         <source>presses per %1-step bin in a window</source>
-        <translation>appuis par tranche de %1 pas dans une fenêtre</translation>
+        <translation>appuis par tranche de %1&#xa0;pas dans une fenêtre</translation>
     </message>
     <message>
         <source>rewards in this window: %1</source>
-        <translation>récompenses dans cette fenêtre : %1</translation>
+        <translation>récompenses dans cette fenêtre&#xa0;: %1</translation>
     </message>
     <message>
         <source>punishments: %1</source>
-        <translation>punitions : %1</translation>
+        <translation>punitions&#xa0;: %1</translation>
     </message>
     <message numerus="yes">
         <source>%1, mean of %n runs</source>
@@ -332,7 +332,7 @@
     </message>
     <message>
         <source>Feedback by condition: rewards, punishments</source>
-        <translation>Rétroactions par condition : récompenses, punitions</translation>
+        <translation>Rétroactions par condition&#xa0;: récompenses, punitions</translation>
     </message>
     <message>
         <source>rewards</source>
@@ -360,7 +360,7 @@
     </message>
     <message>
         <source>%1 (%2): ρ = %3, p = %4</source>
-        <translation>%1 (%2) : ρ = %3, p = %4</translation>
+        <translation>%1 (%2)&#xa0;: ρ = %3, p = %4</translation>
     </message>
     <message>
         <source>&lt; 0.001</source>
@@ -368,7 +368,7 @@
     </message>
     <message>
         <source>%1 (%2): not tested</source>
-        <translation>%1 (%2) : non testé</translation>
+        <translation>%1 (%2)&#xa0;: non testé</translation>
     </message>
 </context>
 <context>
@@ -1132,7 +1132,7 @@
     </message>
     <message>
         <source>Feedback: %1, budget: %2 left</source>
-        <translation>Rétroactions : %1, budget : %2 restantes</translation>
+        <translation>Rétroactions&#xa0;: %1, budget&#xa0;: %2 restantes</translation>
     </message>
 </context>
 <context>
@@ -1191,7 +1191,7 @@
     </message>
     <message>
         <source>The target: a ghost of the left arm where it should be</source>
-        <translation>La cible : un fantôme du bras gauche là où il devrait être</translation>
+        <translation>La cible&#xa0;: un fantôme du bras gauche là où il devrait être</translation>
     </message>
     <message>
         <source>The threshold band around the target</source>
@@ -1199,7 +1199,7 @@
     </message>
     <message>
         <source>The agent&apos;s intent and uncertainty: an arc over μ ± σ</source>
-        <translation>L&apos;intention et l&apos;incertitude de l&apos;agent : un arc sur μ ± σ</translation>
+        <translation>L&apos;intention et l&apos;incertitude de l&apos;agent&#xa0;: un arc sur μ ± σ</translation>
     </message>
     <message>
         <source>The live plots beside the robot</source>
@@ -1223,11 +1223,11 @@
     </message>
     <message>
         <source>Parameter feedbackBudget: presses beyond it are refused and logged; the participant&apos;s window counts the presses left</source>
-        <translation>Paramètre feedbackBudget : les appuis au-delà sont refusés et consignés ; la fenêtre du participant compte les appuis restants</translation>
+        <translation>Paramètre feedbackBudget&#xa0;: les appuis au-delà sont refusés et consignés&#xa0;; la fenêtre du participant compte les appuis restants</translation>
     </message>
     <message>
         <source>Feedback budget:</source>
-        <translation>Budget de rétroactions :</translation>
+        <translation>Budget de rétroactions&#xa0;:</translation>
     </message>
 </context>
 <context>
@@ -1360,7 +1360,7 @@
     </message>
     <message>
         <source>No presses left: the feedback budget is spent.</source>
-        <translation>Plus aucun appui : le budget de rétroactions est épuisé.</translation>
+        <translation>Plus aucun appui&#xa0;: le budget de rétroactions est épuisé.</translation>
     </message>
 </context>
 <context>
@@ -1505,11 +1505,11 @@
     </message>
     <message>
         <source>Participant saw: the arms only.</source>
-        <translation>Le participant voyait : les bras seulement.</translation>
+        <translation>Le participant voyait&#xa0;: les bras seulement.</translation>
     </message>
     <message>
         <source>Participant saw: the arms, %1.</source>
-        <translation>Le participant voyait : les bras, %1.</translation>
+        <translation>Le participant voyait&#xa0;: les bras, %1.</translation>
     </message>
     <message>
         <source>, </source>
@@ -1839,7 +1839,7 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
     </message>
     <message>
         <source>Population the participants are drawn from:</source>
-        <translation>Population dont les participants sont tirés :</translation>
+        <translation>Population dont les participants sont tirés&#xa0;:</translation>
     </message>
     <message>
         <source>Population file</source>
@@ -2230,6 +2230,50 @@ N&apos;écrivez jamais de nom, d&apos;initiales ni rien qui permette d&apos;iden
     <message>
         <source>Participant withdrawn</source>
         <translation>Participant retiré de l&apos;étude</translation>
+    </message>
+    <message>
+        <source>Simulated participants</source>
+        <translation>Participants simulés</translation>
+    </message>
+    <message>
+        <source>Simulated participants to pilot first, each through C, C+F and F (0: none):</source>
+        <translation>Participants simulés à piloter d&apos;abord, chacun à travers C, C+F et F (0 : aucun) :</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) of simulated participants (%1) stored.</source>
+        <translation>
+            <numerusform>%n passation de participants simulés (%1) enregistrée.</numerusform>
+            <numerusform>%n passations de participants simulés (%1) enregistrées.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The pilot stopped after %n run(s): %1</source>
+        <translation>
+            <numerusform>Le pilote s&apos;est arrêté après %n passation : %1</numerusform>
+            <numerusform>Le pilote s&apos;est arrêté après %n passations : %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The simulated conditions were not started.</source>
+        <translation>Les conditions simulées n&apos;ont pas été lancées.</translation>
+    </message>
+    <message>
+        <source>Pilot cancelled.</source>
+        <translation>Pilote annulé.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n simulated participant(s) of %1 piloted through C, C+F and F (%2 runs).</source>
+        <translation>
+            <numerusform>%n participant simulé de %1 piloté à travers C, C+F et F (%2 passations).</numerusform>
+            <numerusform>%n participants simulés de %1 pilotés à travers C, C+F et F (%2 passations).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) of sim(C+F) and sim(C) stored.</source>
+        <translation>
+            <numerusform>%n passation de sim(C+F) et sim(C) enregistrée.</numerusform>
+            <numerusform>%n passations de sim(C+F) et sim(C) enregistrées.</numerusform>
+        </translation>
     </message>
 </context>
 </TS>
