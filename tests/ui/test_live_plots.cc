@@ -264,6 +264,37 @@ class LivePlotsTest : public QObject {
     QCOMPARE(valueAt(envelope, 19), 0.6);
   }
 
+  // In a narrow window (the participant's, with its plots) every legend entry stays inside its
+  // plot: the entries wrap to more rows; in a wide one the angle plot's five share one row.
+  void theLegendsWrapToFitTheirPlot() {
+    for (const int width : {1200, 520, 360}) {
+      ui::LivePlots plots;
+      plots.resize(width, 600);
+      plots.show();
+      plots.append(records(0, 20), {});
+      plots.plot()->replot();
+      for (int r = 0; r < 3; ++r) {
+        QCPAxisRect* rect = plots.plot()->axisRect(r);
+        QCPLegend* legend = nullptr;
+        for (int i = 0; i < rect->insetLayout()->elementCount(); ++i)
+          if (auto* l = qobject_cast<QCPLegend*>(rect->insetLayout()->elementAt(i))) legend = l;
+        QVERIFY(legend);
+        for (int i = 0; i < legend->elementCount(); ++i) {
+          if (!legend->elementAt(i)) continue;  // an empty cell of the wrapped grid
+          const QRect item = legend->elementAt(i)->outerRect();
+          QVERIFY2(item.right() <= plots.plot()->width(),
+                   qPrintable(QStringLiteral("width %1, plot %2, entry %3 ends at %4")
+                                  .arg(width)
+                                  .arg(r)
+                                  .arg(i)
+                                  .arg(item.right())));
+        }
+        if (r == 0 && width == 1200) QCOMPARE(legend->columnCount(), legend->itemCount());
+        if (r == 0 && width == 360) QVERIFY(legend->rowCount() > 1);
+      }
+    }
+  }
+
   void appendsQueueOneReplot() {
     ui::LivePlots plots;
     plots.show();

@@ -88,6 +88,37 @@ QCPGraph* addMarkers(QCPAxisRect* rect, const QString& name, const QColor& colou
 }
 
 // One row of entries in the rect's top left corner, over a translucent white.
+// The most columns of the legend's entries that fit in `width` px, the rest wrapped to further
+// rows, so that a narrow window (the participant's, with its plots) cuts no entry off.
+void wrapLegendTo(QCPLegend& legend, int width) {
+  const QFontMetrics metrics(legend.font());
+  std::vector<int> entry;  // as QCPPlottableLegendItem lays an entry out
+  for (int i = 0; i < legend.elementCount(); ++i) {
+    auto* item = qobject_cast<QCPPlottableLegendItem*>(legend.elementAt(i));
+    if (!item) continue;  // an empty cell of the grid
+    const QMargins m = item->margins();
+    entry.push_back(legend.iconSize().width() + legend.iconTextPadding() +
+                    metrics.horizontalAdvance(item->plottable()->name()) + m.left() + m.right());
+  }
+  const int n = static_cast<int>(entry.size());
+  if (n == 0) return;
+  int columns = n;
+  for (; columns > 1; --columns) {
+    int total =
+        legend.margins().left() + legend.margins().right() + (columns - 1) * legend.columnSpacing();
+    for (int c = 0; c < columns; ++c) {
+      int widest = 0;
+      for (int i = c; i < n; i += columns) widest = std::max(widest, entry[i]);
+      total += widest;
+    }
+    if (total <= width) break;
+  }
+  if (legend.wrap() != columns) {
+    legend.setWrap(columns);
+    legend.setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+  }
+}
+
 QCPLegend* addLegend(QCPAxisRect* rect, const QFont& font) {
   auto* legend = new QCPLegend;
   rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignLeft);
@@ -204,12 +235,25 @@ void LivePlots::setUpGraphs() {
               m_rewardMdp, m_rewardHuman, m_pressPlus, m_pressMinus};
   for (QCPAxisRect* rect : {m_angleRect, m_emgRect, m_rewardRect}) {
     QCPLegend* legend = addLegend(rect, font);
+    m_legends.push_back(legend);
     if (rect == m_emgRect) m_emgLegend = legend;
     for (QCPGraph* graph : m_graphs)
       if (graph->keyAxis()->axisRect() == rect && graph != m_bandLow && graph != m_intentLow &&
           graph != m_envelope)
         graph->addToLegend(legend);
   }
+}
+
+void LivePlots::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  wrapLegends();
+}
+
+void LivePlots::wrapLegends() {
+  // the plot's own width less the axes' room (the rects are laid out only at the next replot)
+  const int width = std::max(80, m_plot->width() - 90);
+  for (QCPLegend* legend : m_legends) wrapLegendTo(*legend, width);
+  m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void LivePlots::append(const std::vector<StepRecord>& records,
@@ -256,6 +300,7 @@ void LivePlots::appendEnvelope(std::int64_t step, double value) {
   if (!m_envelope->visible()) {
     m_envelope->setVisible(true);
     m_envelope->addToLegend(m_emgLegend);
+    wrapLegends();
   }
   m_latestStep = std::max(m_latestStep, step);
   scrollAndTrim();

@@ -85,7 +85,12 @@ class LivePlots : public QWidget {
   const QCPGraph* intentHighGraph() const { return m_intentHigh; }
   QSize sizeHint() const override { return {900, 600}; }
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
+  // each legend's entries in as many columns as the plot's width holds
+  void wrapLegends();
   static constexpr int kLeadInSteps = 1;
 
   void setUpAxes();
@@ -99,7 +104,8 @@ class LivePlots : public QWidget {
   QCPAxisRect* m_angleRect = nullptr;
   QCPAxisRect* m_emgRect = nullptr;
   QCPAxisRect* m_rewardRect = nullptr;
-  QCPLegend* m_emgLegend = nullptr;  // the envelope joins it with its first value
+  std::vector<QCPLegend*> m_legends;  // the three plots' legends
+  QCPLegend* m_emgLegend = nullptr;   // the envelope joins it with its first value
 
   QCPGraph* m_bandLow = nullptr;     // target - threshold
   QCPGraph* m_bandHigh = nullptr;    // target + threshold, filled down to m_bandLow
