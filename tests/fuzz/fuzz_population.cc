@@ -9,8 +9,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text = acrl::fuzz::text(data, size);
   acrl::human::Population population;
-  if (acrl::fuzz::accepts(
-          [&] { population = acrl::human::parsePopulation(text, "fuzz.json"); })) {
+  if (acrl::fuzz::accepts([&] { population = acrl::human::parsePopulation(text, "fuzz.json"); })) {
     const std::string written = acrl::human::populationJson(population);
     acrl::fuzz::require(acrl::human::parsePopulation(written, "written.json") == population);
     acrl::fuzz::require(acrl::human::drawParticipants(population, 3, 7).size() == 3u);
