@@ -272,6 +272,58 @@ class ParticipantDisplayTest : public QObject {
     QVERIFY(back.display.showIntent);
   }
 
+  // the task variants (docs/design.md sections 3.1 and 3.5): read from the given parameters,
+  // and what is chosen is what the study records
+  void theNewStudyDialogOffersTheTaskVariants() {
+    ui::NewStudyDialog dialog(7);
+    QCOMPARE(dialog.punishmentBox()->currentData().toString(), QString("proportional"));
+    QCOMPARE(dialog.trajectoryBox()->currentData().toString(), QString("setpoints"));
+    QCOMPARE(dialog.setPointsEdit()->text(), QString("0.35,0.8,1.22"));
+    QVERIFY(!dialog.constantPunishmentBox()->isEnabled());
+    QVERIFY(!dialog.setPointsEdit()->isEnabled());
+    Parameters start;
+    start.set("punishment", "constant");
+    start.set("constantPunishment", "2");
+    start.set("trajectory", "fluid");
+    start.set("setPoints", "0.5,1");
+    dialog.setParameters(start);
+    QCOMPARE(dialog.punishmentBox()->currentData().toString(), QString("constant"));
+    QCOMPARE(dialog.constantPunishmentBox()->value(), 2.0);
+    QVERIFY(dialog.constantPunishmentBox()->isEnabled());
+    QCOMPARE(dialog.trajectoryBox()->currentData().toString(), QString("fluid"));
+    QCOMPARE(dialog.setPointsEdit()->text(), QString("0.5,1"));
+    QVERIFY(!dialog.setPointsEdit()->isEnabled());
+    QVERIFY(dialog.punishmentBox()->itemText(0).contains("proportional to the error"));
+    QCOMPARE(dialog.setPointsEdit()->accessibleName(), QString("Set points in radians"));
+    QVERIFY(dialog.setPointsEdit()->toolTip().contains("setPoints"));
+
+    // multi with typed set points, spaces and all; the constant punishment halved
+    dialog.constantPunishmentBox()->setValue(0.5);
+    dialog.trajectoryBox()->setCurrentIndex(dialog.trajectoryBox()->findData("multi"));
+    QVERIFY(dialog.setPointsEdit()->isEnabled());
+    dialog.setPointsEdit()->setText("0.4, 1.1, 0.7");
+    Parameters chosen;
+    dialog.applyTo(chosen);
+    QCOMPARE(chosen.task.reward.punishment, Punishment::kConstant);
+    QCOMPARE(chosen.task.reward.constantPunishment, 0.5);
+    QCOMPARE(chosen.task.trajectory.kind, TrajectoryKind::kMulti);
+    QCOMPARE(chosen.task.trajectory.setPoints, (std::vector<double>{0.4, 1.1, 0.7}));
+    const Parameters back = Parameters::fromJson(chosen.toJson());
+    QCOMPARE(back.get("setPoints"), std::string("0.4,1.1,0.7"));
+    QCOMPARE(back.get("punishment"), std::string("constant"));
+
+    // proportional and the paper's two set points: the other fields keep the given values
+    dialog.punishmentBox()->setCurrentIndex(0);
+    dialog.trajectoryBox()->setCurrentIndex(0);
+    Parameters paper;
+    paper.task.reward.constantPunishment = 3.0;
+    dialog.applyTo(paper);
+    QCOMPARE(paper.task.reward.punishment, Punishment::kProportional);
+    QCOMPARE(paper.task.reward.constantPunishment, 3.0);
+    QCOMPARE(paper.task.trajectory.kind, TrajectoryKind::kSetPoints);
+    QCOMPARE(paper.get("setPoints"), std::string("0.35,0.8,1.22"));
+  }
+
   void theReviewSaysWhatTheParticipantSaw() {
     DisplayConfig d;
     QCOMPARE(ui::ReplayPane::displayText(d), QString("Participant saw: the arms, target, band."));

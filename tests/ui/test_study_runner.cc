@@ -11,6 +11,7 @@
 #include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTranslator>
 #include <QtTest>
 
 #include "core/store/consent_store.h"
@@ -18,6 +19,7 @@
 #include "core/study/parameters.h"
 #include "core/study/randomizer.h"
 #include "ui/emg_source/emg_source_panel.h"
+#include "ui/i18n/translations.h"
 #include "ui/main_window/main_window.h"
 #include "ui/study/consent_dialog.h"
 #include "ui/study/new_study_dialog.h"
@@ -410,6 +412,84 @@ class StudyRunnerTest : public QObject {
     QVERIFY(participant->armView()->options().ghost);
     QVERIFY(!participant->armView()->options().band);
     waitFor(S::kBreak);
+  }
+
+  // the task variants: a study records the punishment and the target motion chosen, and set
+  // points the validator refuses are refused in the dialog, with its message
+  void theStudysTaskIsChosenAndStored() {
+    m_runner->request(WorkflowAction::kBack);
+    const std::size_t before = m_db->studies().size();
+    QTimer::singleShot(0, this, [] {
+      auto* dialog = qobject_cast<ui::NewStudyDialog*>(QApplication::activeModalWidget());
+      QVERIFY(dialog);
+      QTest::keyClicks(dialog->nameEdit(), "Bad study");
+      dialog->trajectoryBox()->setCurrentIndex(dialog->trajectoryBox()->findData("multi"));
+      QVERIFY(dialog->okButton()->isEnabled());  // the given 0.35,0.8,1.22
+      dialog->setPointsEdit()->setText("0.4");
+      QVERIFY(!dialog->okButton()->isEnabled());
+      QCOMPARE(dialog->whyText(), QString("The parameters are refused: setPoints: must name at "
+                                          "least 2 set points for trajectory=multi, or the "
+                                          "target never moves"));
+      dialog->setPointsEdit()->setText("0.4,up");
+      QVERIFY(!dialog->okButton()->isEnabled());
+      QCOMPARE(dialog->whyText(),
+               QString("The parameters are refused: parameter setPoints: cannot read \"0.4,up\""));
+      dialog->setPointsEdit()->setText("0.4,3");  // past the joint's 1.5446 rad
+      QVERIFY(!dialog->okButton()->isEnabled());
+      QVERIFY(
+          dialog->whyText().contains("setPoints: must be 1 to 1000 finite angles in the "
+                                     "joint range"));
+      QVERIFY(dialog->grab().save(QString(ACRL_SCREENSHOT_DIR) + "/new-study-refused.png"));
+      dialog->okButton()->click();  // disabled: nothing happens
+      QVERIFY(dialog->isVisible());
+      dialog->reject();
+    });
+    QVERIFY(click("newStudy"));
+    QCOMPARE(m_db->studies().size(), before);
+
+    QTimer::singleShot(0, this, [] {
+      auto* dialog = qobject_cast<ui::NewStudyDialog*>(QApplication::activeModalWidget());
+      QVERIFY(dialog);
+      QTest::keyClicks(dialog->nameEdit(), "Harder study");
+      dialog->punishmentBox()->setCurrentIndex(dialog->punishmentBox()->findData("constant"));
+      dialog->constantPunishmentBox()->setValue(0.5);
+      dialog->trajectoryBox()->setCurrentIndex(dialog->trajectoryBox()->findData("multi"));
+      dialog->setPointsEdit()->setText("0.4,1.1,0.7");
+      QVERIFY(dialog->okButton()->isEnabled());
+      QVERIFY(dialog->grab().save(QString(ACRL_SCREENSHOT_DIR) + "/new-study-task-en.png"));
+      dialog->okButton()->click();
+    });
+    QVERIFY(click("newStudy"));
+    QCOMPARE(m_db->studies().size(), before + 1);
+    const std::int64_t harder =
+        m_runner->currentPage()->findChild<QComboBox*>("studies")->currentData().toLongLong();
+    QCOMPARE(m_db->study(harder).name, std::string("Harder study"));
+    const Parameters stored = Parameters::fromJson(parseJson(m_db->study(harder).parametersJson));
+    QCOMPARE(stored.get("punishment"), std::string("constant"));
+    QCOMPARE(stored.task.reward.constantPunishment, 0.5);
+    QCOMPARE(stored.get("trajectory"), std::string("multi"));
+    QCOMPARE(stored.task.trajectory.setPoints, (std::vector<double>{0.4, 1.1, 0.7}));
+    QCOMPARE(stored.steps, std::int64_t(40));  // the rest is the main window's
+
+    // the dialog in German (the new strings' translations may still be missing); the German
+    // translators are taken out again after, for the tests that follow
+    const QList<QTranslator*> english = qApp->findChildren<QTranslator*>();
+    QVERIFY(ui::installTranslations("de"));
+    {
+      ui::NewStudyDialog german(42);
+      german.setParameters(stored);
+      QTest::keyClicks(german.nameEdit(), "Schwerere Studie");
+      german.show();
+      QVERIFY(german.okButton()->isEnabled());
+      QVERIFY(german.grab().save(QString(ACRL_SCREENSHOT_DIR) + "/new-study-task-de.png"));
+      QCOMPARE(german.windowTitle(), QString("Neue Studie"));
+    }
+    for (QTranslator* t : qApp->findChildren<QTranslator*>())
+      if (!english.contains(t)) {
+        QCoreApplication::removeTranslator(t);
+        delete t;
+      }
+    QCOMPARE(ui::NewStudyDialog(1).windowTitle(), QString("New study"));
   }
 
   // item 6: Back where it is safe, never out of a live run
