@@ -1229,6 +1229,82 @@
         <source>Feedback budget:</source>
         <translation>Feedback-Budget:</translation>
     </message>
+    <message>
+        <source>Task</source>
+        <translation>Aufgabe</translation>
+    </message>
+    <message>
+        <source>proportional to the error (the paper&apos;s)</source>
+        <translation>proportional zum Fehler (wie im Artikel)</translation>
+    </message>
+    <message>
+        <source>constant</source>
+        <translation>konstant</translation>
+    </message>
+    <message>
+        <source>Parameter punishment: what the reward gives outside the band, recorded with every run</source>
+        <translation>Parameter punishment: was die Belohnung außerhalb des Bands gibt, mit jedem Durchgang gespeichert</translation>
+    </message>
+    <message>
+        <source>Punishment outside the band</source>
+        <translation>Bestrafung außerhalb des Bands</translation>
+    </message>
+    <message>
+        <source>Punishment outside the band:</source>
+        <translation>Bestrafung außerhalb des Bands:</translation>
+    </message>
+    <message>
+        <source>Parameter constantPunishment: with a constant punishment, the reward outside the band is minus this</source>
+        <translation>Parameter constantPunishment: bei konstanter Bestrafung ist die Belohnung außerhalb des Bands minus dieser Wert</translation>
+    </message>
+    <message>
+        <source>Constant punishment</source>
+        <translation>Konstante Bestrafung</translation>
+    </message>
+    <message>
+        <source>Constant punishment:</source>
+        <translation>Konstante Bestrafung:</translation>
+    </message>
+    <message>
+        <source>two set points (the paper&apos;s)</source>
+        <translation>zwei Sollwerte (wie im Artikel)</translation>
+    </message>
+    <message>
+        <source>several set points in turn</source>
+        <translation>mehrere Sollwerte nacheinander</translation>
+    </message>
+    <message>
+        <source>fluid, no set points</source>
+        <translation>fließend, ohne Sollwerte</translation>
+    </message>
+    <message>
+        <source>Parameter trajectory: how the right arm moves, recorded with every run</source>
+        <translation>Parameter trajectory: wie sich der rechte Arm bewegt, mit jedem Durchgang gespeichert</translation>
+    </message>
+    <message>
+        <source>Target motion</source>
+        <translation>Bewegung des Ziels</translation>
+    </message>
+    <message>
+        <source>Target motion:</source>
+        <translation>Bewegung des Ziels:</translation>
+    </message>
+    <message>
+        <source>Parameter setPoints: the angles visited in turn, one per half window, in radians, separated by commas (0.35,0.8,1.22)</source>
+        <translation>Parameter setPoints: die nacheinander angefahrenen Winkel, einer je halbes Fenster, in Radiant, durch Kommas getrennt (0.35,0.8,1.22)</translation>
+    </message>
+    <message>
+        <source>Set points in radians</source>
+        <translation>Sollwerte in Radiant</translation>
+    </message>
+    <message>
+        <source>Set points (rad):</source>
+        <translation>Sollwerte (rad):</translation>
+    </message>
+    <message>
+        <source>The parameters are refused: %1</source>
+        <translation>Die Parameter werden abgelehnt: %1</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::PartPage</name>

@@ -1225,6 +1225,82 @@
         <source>Feedback budget:</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Task</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>proportional to the error (the paper&apos;s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>constant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter punishment: what the reward gives outside the band, recorded with every run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Punishment outside the band</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Punishment outside the band:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter constantPunishment: with a constant punishment, the reward outside the band is minus this</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Constant punishment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Constant punishment:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>two set points (the paper&apos;s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>several set points in turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fluid, no set points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter trajectory: how the right arm moves, recorded with every run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target motion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target motion:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter setPoints: the angles visited in turn, one per half window, in radians, separated by commas (0.35,0.8,1.22)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set points in radians</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set points (rad):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The parameters are refused: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::PartPage</name>

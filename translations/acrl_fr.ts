@@ -1229,6 +1229,82 @@
         <source>Feedback budget:</source>
         <translation>Budget de rétroactions&#xa0;:</translation>
     </message>
+    <message>
+        <source>Task</source>
+        <translation>Tâche</translation>
+    </message>
+    <message>
+        <source>proportional to the error (the paper&apos;s)</source>
+        <translation>proportionnelle à l&apos;erreur (celle de l&apos;article)</translation>
+    </message>
+    <message>
+        <source>constant</source>
+        <translation>constante</translation>
+    </message>
+    <message>
+        <source>Parameter punishment: what the reward gives outside the band, recorded with every run</source>
+        <translation>Paramètre punishment : ce que donne la récompense hors de la bande, enregistré avec chaque passation</translation>
+    </message>
+    <message>
+        <source>Punishment outside the band</source>
+        <translation>Punition hors de la bande</translation>
+    </message>
+    <message>
+        <source>Punishment outside the band:</source>
+        <translation>Punition hors de la bande :</translation>
+    </message>
+    <message>
+        <source>Parameter constantPunishment: with a constant punishment, the reward outside the band is minus this</source>
+        <translation>Paramètre constantPunishment : avec une punition constante, la récompense hors de la bande vaut moins cette valeur</translation>
+    </message>
+    <message>
+        <source>Constant punishment</source>
+        <translation>Punition constante</translation>
+    </message>
+    <message>
+        <source>Constant punishment:</source>
+        <translation>Punition constante :</translation>
+    </message>
+    <message>
+        <source>two set points (the paper&apos;s)</source>
+        <translation>deux consignes (celles de l&apos;article)</translation>
+    </message>
+    <message>
+        <source>several set points in turn</source>
+        <translation>plusieurs consignes tour à tour</translation>
+    </message>
+    <message>
+        <source>fluid, no set points</source>
+        <translation>fluide, sans consigne</translation>
+    </message>
+    <message>
+        <source>Parameter trajectory: how the right arm moves, recorded with every run</source>
+        <translation>Paramètre trajectory : comment bouge le bras droit, enregistré avec chaque passation</translation>
+    </message>
+    <message>
+        <source>Target motion</source>
+        <translation>Mouvement de la cible</translation>
+    </message>
+    <message>
+        <source>Target motion:</source>
+        <translation>Mouvement de la cible :</translation>
+    </message>
+    <message>
+        <source>Parameter setPoints: the angles visited in turn, one per half window, in radians, separated by commas (0.35,0.8,1.22)</source>
+        <translation>Paramètre setPoints : les angles visités tour à tour, un par demi-fenêtre, en radians, séparés par des virgules (0.35,0.8,1.22)</translation>
+    </message>
+    <message>
+        <source>Set points in radians</source>
+        <translation>Consignes en radians</translation>
+    </message>
+    <message>
+        <source>Set points (rad):</source>
+        <translation>Consignes (rad) :</translation>
+    </message>
+    <message>
+        <source>The parameters are refused: %1</source>
+        <translation>Les paramètres sont refusés : %1</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::PartPage</name>
@@ -2237,7 +2313,7 @@ N&apos;écrivez jamais de nom, d&apos;initiales ni rien qui permette d&apos;iden
     </message>
     <message>
         <source>Simulated participants to pilot first, each through C, C+F and F (0: none):</source>
-        <translation>Participants simulés à piloter d&apos;abord, chacun à travers C, C+F et F (0 : aucun) :</translation>
+        <translation>Participants simulés à piloter d&apos;abord, chacun à travers C, C+F et F (0&#xa0;: aucun)&#xa0;:</translation>
     </message>
     <message numerus="yes">
         <source>%n run(s) of simulated participants (%1) stored.</source>
@@ -2249,8 +2325,8 @@ N&apos;écrivez jamais de nom, d&apos;initiales ni rien qui permette d&apos;iden
     <message numerus="yes">
         <source>The pilot stopped after %n run(s): %1</source>
         <translation>
-            <numerusform>Le pilote s&apos;est arrêté après %n passation : %1</numerusform>
-            <numerusform>Le pilote s&apos;est arrêté après %n passations : %1</numerusform>
+            <numerusform>Le pilote s&apos;est arrêté après %n passation&#xa0;: %1</numerusform>
+            <numerusform>Le pilote s&apos;est arrêté après %n passations&#xa0;: %1</numerusform>
         </translation>
     </message>
     <message>

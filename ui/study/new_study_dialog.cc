@@ -58,6 +58,30 @@ NewStudyDialog::NewStudyDialog(quint64 seed, QWidget* parent)
   m_arm->addItem(tr("%1 (fast, as in batch sweeps)").arg(StudyLabels::arm("kinematic")),
                  "kinematic");
   form->addRow(tr("Arm:"), m_arm);
+  addDisplayGroup(*form);
+  addTaskGroup(*form);
+  setParameters(Parameters{});
+  m_why->setObjectName("newStudyWhy");
+  m_why->setStyleSheet("color: #6d4c00;");
+  m_why->setWordWrap(true);
+  form->addRow(m_why);
+  okButton()->setObjectName("newStudyOk");
+  form->addRow(m_buttons);
+  connect(m_buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+  connect(m_buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  connect(m_name, &QLineEdit::textChanged, this, &NewStudyDialog::update);
+  connect(m_seed, &QLineEdit::textChanged, this, &NewStudyDialog::update);
+  connect(m_punishment, qOverload<int>(&QComboBox::currentIndexChanged), this,
+          &NewStudyDialog::update);
+  connect(m_constantPunishment, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          &NewStudyDialog::update);
+  connect(m_trajectory, qOverload<int>(&QComboBox::currentIndexChanged), this,
+          &NewStudyDialog::update);
+  connect(m_setPoints, &QLineEdit::textChanged, this, &NewStudyDialog::update);
+  update();
+}
+
+void NewStudyDialog::addDisplayGroup(QFormLayout& form) {
   // the paper's display channel D: the environment's meta-state s+ (target, band) and the
   // agent's meta-action a+ (intent mu and uncertainty sigma); the experimenter sees everything
   auto* seen = new QGroupBox(tr("The participant's window shows"), this);
@@ -71,7 +95,7 @@ NewStudyDialog::NewStudyDialog(quint64 seed, QWidget* parent)
     box->setToolTip(tr("Parameter %1, recorded with every run").arg(key));
     seenLayout->addWidget(box);
   }
-  form->addRow(seen);
+  form.addRow(seen);
   m_budget->setObjectName("feedbackBudget");
   m_budget->setRange(0, 100000);
   m_budget->setSpecialValueText(tr("unlimited"));
@@ -79,7 +103,10 @@ NewStudyDialog::NewStudyDialog(quint64 seed, QWidget* parent)
   m_budget->setToolTip(
       tr("Parameter feedbackBudget: presses beyond it are refused and logged; "
          "the participant's window counts the presses left"));
-  form->addRow(tr("Feedback budget:"), m_budget);
+  form.addRow(tr("Feedback budget:"), m_budget);
+}
+
+void NewStudyDialog::addTaskGroup(QFormLayout& form) {
   // the task variants: the earlier work's harder constant punishment (docs/design.md section
   // 3.5) and the paper's future work, several set points or a fluid motion (section 3.1)
   auto* task = new QGroupBox(tr("Task"), this);
@@ -115,26 +142,7 @@ NewStudyDialog::NewStudyDialog(quint64 seed, QWidget* parent)
          "separated by commas (0.35,0.8,1.22)"));
   m_setPoints->setAccessibleName(tr("Set points in radians"));
   taskForm->addRow(tr("Set points (rad):"), m_setPoints);
-  form->addRow(task);
-  setParameters(Parameters{});
-  m_why->setObjectName("newStudyWhy");
-  m_why->setStyleSheet("color: #6d4c00;");
-  m_why->setWordWrap(true);
-  form->addRow(m_why);
-  okButton()->setObjectName("newStudyOk");
-  form->addRow(m_buttons);
-  connect(m_buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
-  connect(m_buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
-  connect(m_name, &QLineEdit::textChanged, this, &NewStudyDialog::update);
-  connect(m_seed, &QLineEdit::textChanged, this, &NewStudyDialog::update);
-  connect(m_punishment, qOverload<int>(&QComboBox::currentIndexChanged), this,
-          &NewStudyDialog::update);
-  connect(m_constantPunishment, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
-          &NewStudyDialog::update);
-  connect(m_trajectory, qOverload<int>(&QComboBox::currentIndexChanged), this,
-          &NewStudyDialog::update);
-  connect(m_setPoints, &QLineEdit::textChanged, this, &NewStudyDialog::update);
-  update();
+  form.addRow(task);
 }
 
 void NewStudyDialog::setParameters(const Parameters& params) {

@@ -11,6 +11,8 @@
 
 #include "core/study/parameters.h"
 
+class QFormLayout;
+
 namespace acrl {
 namespace ui {
 
@@ -71,6 +73,10 @@ class NewStudyDialog : public QDialog {
   QString whyText() const { return m_why->text(); }
 
  private:
+  // what the participant's window shows, and the feedback budget
+  void addDisplayGroup(QFormLayout& form);
+  // the task variants: the punishment and the target's motion
+  void addTaskGroup(QFormLayout& form);
   void update();
   /// The validator's problems with the chosen task on the given parameters; empty when none.
   QString taskProblems() const;
