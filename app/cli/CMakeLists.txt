@@ -3,7 +3,7 @@
 add_library(acrl_cli_commands STATIC arguments.cc subcommand.cc commands.cc progress_bar.cc
             batch_command.cc render_command.cc emg_command.cc myo_command.cc export_command.cc
             report_command.cc demo_command.cc fit_command.cc qt_application.cc
-            parameter_options.cc)
+            parameter_options.cc sweep_command.cc)
 target_link_libraries(acrl_cli_commands PUBLIC acrl_options acrl_batch acrl_render
                       acrl_ui_arm_overlay)
 target_compile_definitions(acrl_cli_commands PRIVATE ACRL_VERSION="${PROJECT_VERSION}")
@@ -13,6 +13,8 @@ target_link_libraries(acrl_cli_commands PUBLIC acrl_emg)
 target_link_libraries(acrl_cli_commands PUBLIC acrl_device_myo acrl_emg)
 # acrl-cli report
 target_link_libraries(acrl_cli_commands PUBLIC acrl_analysis acrl_ui_figures)
+# acrl-cli sweep
+target_link_libraries(acrl_cli_commands PUBLIC acrl_sweep acrl_ui_figures)
 # acrl-cli export
 target_link_libraries(acrl_cli_commands PUBLIC acrl_store)
 # acrl-cli fit-participant

@@ -5,6 +5,10 @@ namespace acrl::cli {
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
       {"batch", "run conditions x seeds headless and summarise them", {}, batchCommand},
+      {"sweep",
+       "plan, run, check and collect a sweep over a grid of parameter settings",
+       {"plan", "run", "status", "collect"},
+       sweepCommand},
       {"merge", "combine the shard folders of one batch sweep", {}, mergeCommand},
       {"render", "draw the arm view to a PNG, at given angles or a logged step", {}, renderCommand},
       {"emg", "turn an EMG recording into the control signal, one row per step", {}, emgCommand},

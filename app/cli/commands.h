@@ -26,6 +26,9 @@ int exportCommand(const std::vector<std::string>& args);
 /// file. Returns the exit code.
 int fitParticipantCommand(const std::vector<std::string>& args);
 
+/// `acrl-cli sweep plan|run|status|collect ...`: parameter sweeps over a grid of settings.
+int sweepCommand(const std::vector<std::string>& args);
+
 /// One command of acrl-cli, as `acrl-cli --help` lists it.
 struct Command {
   std::string name;                ///< the word after acrl-cli

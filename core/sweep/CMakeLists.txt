@@ -1,0 +1,6 @@
+# Parameter sweeps (docs/design.md, "Parameter sweeps"): a plan of grid points x conditions x
+# seeds, its tasks run and resumed through one small result file each, and their collection.
+add_library(acrl_sweep STATIC sweep_grid.cc sweep_plan.cc sweep_task_result.cc sweep_claim.cc sweep_runner.cc
+            sweep_status.cc sweep_collect.cc)
+target_link_libraries(acrl_sweep PUBLIC acrl_options acrl_batch acrl_study acrl_stats acrl_io
+                      Threads::Threads)

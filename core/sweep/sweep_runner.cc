@@ -1,0 +1,185 @@
+#include "core/sweep/sweep_runner.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <system_error>
+#include <thread>
+
+#include "core/io/atomic_file_writer.h"
+#include "core/io/number_format.h"
+#include "core/io/text_file.h"
+#include "core/study/run.h"
+#include "core/sweep/sweep_claim.h"
+
+namespace acrl {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string taskStem(int task) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06d", task);
+  return name;
+}
+
+// written under NAME.partial-PID and renamed into place
+void writeAtomically(const fs::path& path, const std::string& text) {
+  AtomicFileWriter writer(path, ".partial-" + std::to_string(::getpid()));
+  writer.write(text);
+  writer.commit();
+}
+
+}  // namespace
+
+std::optional<TaskRange> TaskRange::parse(const std::string& text) {
+  const auto dash = text.find('-');
+  const auto first = parseInt(text.substr(0, dash));
+  const auto last = dash == std::string::npos ? first : parseInt(text.substr(dash + 1));
+  if (!first || !last || *first < 1 || *last < *first || *last > 100000000) return std::nullopt;
+  return TaskRange{static_cast<int>(*first), static_cast<int>(*last)};
+}
+
+fs::path sweepTaskFile(const fs::path& dir, int task) {
+  return dir / "tasks" / (taskStem(task) + ".json");
+}
+fs::path sweepFailedFile(const fs::path& dir, int task) {
+  return dir / "tasks" / (taskStem(task) + ".failed.json");
+}
+fs::path sweepClaimFile(const fs::path& dir, int task) {
+  return dir / "tasks" / (taskStem(task) + ".claim");
+}
+fs::path sweepStepsFile(const fs::path& dir, int task) {
+  return dir / "steps" / (taskStem(task) + ".csv");
+}
+
+SweepTaskResult runSweepTask(const SweepPlan& plan, const SweepTask& task,
+                             const fs::path& stepsFile) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  SweepTaskResult r;
+  r.task = task.number;
+  r.point = task.point;
+  r.condition = task.condition;
+  r.seed = task.seed;
+  r.values = task.values;
+  try {
+    const Condition* condition = findCondition(task.condition);
+    if (!condition) throw SweepError("unknown condition " + quotedForMessage(task.condition));
+    const Parameters params = plan.parametersOf(task);
+    const RunResult run = simulateRun(params, *condition, task.seed);  // validates (RunError)
+    const RunMetrics& m = run.metrics;
+    r.maeRad = m.mae;
+    r.maeFirst1000 = m.maeFirst1000;
+    r.emgError = m.emgError;
+    r.feedbackCount = m.feedbackCount;
+    r.rewards = m.rewardCount;
+    r.punishments = m.punishCount;
+    r.refused = m.refusedCount;
+    r.convergenceStep = m.convergenceStep;
+    if (run.divergence.happened()) {
+      r.status = "diverged";
+      r.divergedStep = run.divergence.step;
+      r.message = run.divergence.text();
+    }
+    r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    if (!stepsFile.empty()) writeAtomically(stepsFile, stepRecordsCsv(run.records));
+  } catch (const RunError& e) {
+    r.status = "failed";
+    r.message = e.what();
+  } catch (const SweepError& e) {
+    r.status = "failed";
+    r.message = e.what();
+  }
+  if (r.status == "failed") r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return r;
+}
+
+SweepRunSummary runSweep(const SweepRunOptions& options, const SweepProgress& progress) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const SweepPlan plan = readSweepPlan(options.dir);
+  const int count = static_cast<int>(plan.tasks.size());
+  const TaskRange range = options.range.value_or(TaskRange{1, count});
+  if (range.last > count)
+    throw SweepError("--tasks " + std::to_string(range.first) + "-" + std::to_string(range.last) +
+                     ": the plan has " + std::to_string(count) + " tasks");
+  std::error_code ec;
+  fs::create_directories(options.dir / "tasks", ec);
+  if (ec)
+    throw FileError("cannot create " + (options.dir / "tasks").string() + ": " + ec.message());
+  if (plan.keepSteps) {
+    fs::create_directories(options.dir / "steps", ec);
+    if (ec)
+      throw FileError("cannot create " + (options.dir / "steps").string() + ": " + ec.message());
+  }
+
+  SweepRunSummary summary;
+  summary.tasks = range.last - range.first + 1;
+  std::atomic<int> next{range.first};
+  std::atomic<int> alreadyDone{0}, ran{0}, failed{0}, busy{0};
+  std::mutex progressMutex;
+  int dealt = 0;
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  std::atomic<bool> stop{false};
+
+  const auto dealWith = [&](const SweepTask& task) {
+    const fs::path resultFile = sweepTaskFile(options.dir, task.number);
+    if (fs::exists(resultFile)) return ++alreadyDone, void();
+    const std::optional<TaskClaim> claim =
+        TaskClaim::acquire(sweepClaimFile(options.dir, task.number));
+    if (!claim) return ++busy, void();
+    // finished by another process between the look and the claim
+    if (fs::exists(resultFile)) return ++alreadyDone, void();
+    const SweepTaskResult result = runSweepTask(
+        plan, task, plan.keepSteps ? sweepStepsFile(options.dir, task.number) : fs::path());
+    const std::string text = sweepTaskResultJson(result).dump(0) + "\n";
+    const fs::path failedFile = sweepFailedFile(options.dir, task.number);
+    if (result.status == "failed") {
+      writeAtomically(failedFile, text);
+      ++failed;
+    } else {
+      writeAtomically(resultFile, text);
+      std::error_code ignored;
+      fs::remove(failedFile, ignored);
+      ++ran;
+    }
+  };
+  const auto worker = [&]() {
+    while (!stop) {
+      const int n = next.fetch_add(1);
+      if (n > range.last) return;
+      try {
+        dealWith(plan.tasks[static_cast<std::size_t>(n - 1)]);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failureMutex);
+        if (!failure) failure = std::current_exception();
+        stop = true;
+        return;
+      }
+      std::lock_guard<std::mutex> lock(progressMutex);
+      ++dealt;
+      if (progress) progress(dealt, summary.tasks);
+    }
+  };
+  const int jobs = std::clamp(options.jobs, 1, std::max(1, summary.tasks));
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  summary.alreadyDone = alreadyDone;
+  summary.ran = ran;
+  summary.failed = failed;
+  summary.busy = busy;
+  summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace acrl

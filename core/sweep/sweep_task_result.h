@@ -1,0 +1,44 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "core/io/json.h"
+#include "core/sweep/sweep_plan.h"
+
+namespace acrl {
+
+/// What one finished task of a sweep measured (DIR/tasks/NNNNNN.json), or why it failed
+/// (DIR/tasks/NNNNNN.failed.json: status "failed" and the message). The task's point,
+/// condition, seed and values are recorded with it, so that collect can tell a result of
+/// another plan.
+struct SweepTaskResult {
+  int task = 0;
+  int point = 0;
+  std::string condition;
+  std::uint64_t seed = 0;
+  std::map<std::string, std::string> values;
+  std::string status = "complete";  ///< "complete", "diverged" or "failed"
+  double maeRad = 0.0;
+  double maeFirst1000 = 0.0;
+  double emgError = 0.0;
+  int feedbackCount = 0;
+  int rewards = 0;
+  int punishments = 0;
+  int refused = 0;
+  std::int64_t convergenceStep = -1;
+  std::int64_t divergedStep = -1;
+  std::string message;   ///< why it failed, or where it diverged
+  double seconds = 0.0;  ///< compute time of the run
+
+  /// Whether this result is that of `t` (same number, point, condition, seed and values).
+  bool matches(const SweepTask& t) const;
+};
+
+/// The result file's JSON object.
+JsonValue sweepTaskResultJson(const SweepTaskResult& result);
+/// Reads it back; throws SweepError naming `sourceName`.
+SweepTaskResult sweepTaskResultFromJson(const JsonValue& json, const std::string& sourceName);
+
+}  // namespace acrl
