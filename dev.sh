@@ -21,7 +21,8 @@ JOBS=${JOBS:-$(nproc)}
 
 # Debian 12 packages the build, the tests and the application need. clang and its runtime build
 # the fuzz target; clang-format (14 on Debian 12) is the style check's; dbus and python3-dbusmock
-# run the mock BlueZ of the Bluetooth tests (with CI set, their absence fails those tests).
+# run the mock BlueZ of the Bluetooth tests, slurm-wlm and munge the one-node Slurm cluster of
+# tests/cluster/ (with CI set, their absence fails those tests).
 PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache
   qt6-base-dev qt6-connectivity-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
@@ -31,6 +32,7 @@ PACKAGES=(
   fonts-dejavu-core
   clang libclang-rt-14-dev clang-format
   dbus python3-dbusmock python3-gi
+  slurm-wlm munge
 )
 
 install_missing() {

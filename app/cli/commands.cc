@@ -7,7 +7,7 @@ const std::vector<Command>& commands() {
       {"batch", "run conditions x seeds headless and summarise them", {}, batchCommand},
       {"sweep",
        "plan, run, check and collect a sweep over a grid of parameter settings",
-       {"plan", "run", "status", "collect"},
+       {"plan", "run", "status", "collect", "slurm"},
        sweepCommand},
       {"merge", "combine the shard folders of one batch sweep", {}, mergeCommand},
       {"render", "draw the arm view to a PNG, at given angles or a logged step", {}, renderCommand},

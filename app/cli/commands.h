@@ -28,6 +28,8 @@ int fitParticipantCommand(const std::vector<std::string>& args);
 
 /// `acrl-cli sweep plan|run|status|collect ...`: parameter sweeps over a grid of settings.
 int sweepCommand(const std::vector<std::string>& args);
+/// `acrl-cli sweep slurm ...`: a sweep as a Slurm job array, submitted with --submit.
+int sweepSlurmCommand(const std::vector<std::string>& args);
 
 /// One command of acrl-cli, as `acrl-cli --help` lists it.
 struct Command {

@@ -299,13 +299,16 @@ int collectVerb(const std::vector<std::string>& a) {
 
 // in the order of commands()'s verbs for "sweep"
 const std::vector<SweepVerb>& sweepVerbs() {
-  static const std::vector<SweepVerb> verbs = {
-      {"plan", planVerb}, {"run", runVerb}, {"status", statusVerb}, {"collect", collectVerb}};
+  static const std::vector<SweepVerb> verbs = {{"plan", planVerb},
+                                               {"run", runVerb},
+                                               {"status", statusVerb},
+                                               {"collect", collectVerb},
+                                               {"slurm", sweepSlurmCommand}};
   return verbs;
 }
 
 std::string sweepHelp() {
-  return "Usage: acrl-cli sweep plan|run|status|collect [options]\n"
+  return "Usage: acrl-cli sweep plan|run|status|collect|slurm [options]\n"
          "Parameter sweeps: plan a grid of settings x conditions x seeds, run its tasks\n"
          "(resumable, shareable between processes), see where they stand, and collect them\n"
          "into tables and figures. acrl-cli sweep VERB --help describes each.\n";

@@ -4,3 +4,4 @@ add_library(acrl_sweep STATIC sweep_grid.cc sweep_plan.cc sweep_task_result.cc s
             sweep_status.cc sweep_collect.cc)
 target_link_libraries(acrl_sweep PUBLIC acrl_options acrl_batch acrl_study acrl_stats acrl_io
                       Threads::Threads)
+target_sources(acrl_sweep PRIVATE slurm_script.cc)  # the job array of `sweep slurm`
