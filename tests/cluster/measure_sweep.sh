@@ -2,7 +2,8 @@
 # Sweep throughput, locally and through the one-node cluster of start_local_slurm.sh (README,
 # "Running on a cluster"): the same plan run by `sweep run --jobs JOBS` and by
 # `sweep slurm --chunk K --submit` for each K given, timed from the command to the last task
-# done. Prints wall times, runs per second and the cost of each array task beyond the local run.
+# done, the local run again at the end. Prints wall times, runs per second and the cost of each
+# array task beyond the (first) local run.
 # Usage: measure_sweep.sh ACRL_CLI JOBS K... (as root); the plan is the README's 2,000 runs.
 set -euo pipefail
 [ $# -ge 3 ] || { echo "usage: $0 ACRL_CLI JOBS K..." >&2; exit 2; }
@@ -19,16 +20,21 @@ plan() {
 }
 now() { date +%s.%N; }
 
-plan "$work/local"
-tasks=$(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["tasks"]))' \
-  "$work/local/plan.json")
-t0=$(now)
-"$cli" sweep run "$work/local" --jobs "$jobs" 2>/dev/null
-t1=$(now)
-local_s=$(echo "$t1 - $t0" | bc -l)
-printf 'local, --jobs %s: %d runs in %.2f s, %.0f runs/s, %.1f ms of a core per task\n' \
-  "$jobs" "$tasks" "$local_s" "$(echo "$tasks / $local_s" | bc -l)" \
-  "$(echo "$local_s * $jobs * 1000 / $tasks" | bc -l)"
+run_local() {  # run_local DIR: sets local_s
+  plan "$1"
+  tasks=$(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["tasks"]))' \
+    "$1/plan.json")
+  local t0 t1
+  t0=$(now)
+  "$cli" sweep run "$1" --jobs "$jobs" 2>/dev/null
+  t1=$(now)
+  local_s=$(echo "$t1 - $t0" | bc -l)
+  printf 'local, --jobs %s: %d runs in %.2f s, %.0f runs/s, %.1f ms of a core per task\n' \
+    "$jobs" "$tasks" "$local_s" "$(echo "$tasks / $local_s" | bc -l)" \
+    "$(echo "$local_s * $jobs * 1000 / $tasks" | bc -l)"
+}
+uptime
+run_local "$work/local"
 
 eval "$("$here/start_local_slurm.sh" "$work/cluster")"
 for k in "$@"; do
@@ -50,3 +56,5 @@ for k in "$@"; do
   printf '%.3f s of a core more per array task\n' \
     "$(echo "($s - $local_s) * $jobs / $n" | bc -l)"
 done
+run_local "$work/local-again"  # the machine may be busier or quieter now
+uptime
