@@ -1,0 +1,7 @@
+acrl_add_test(test_sweep_grid SOURCES test_sweep_grid.cc LIBS acrl_sweep LABELS core)
+acrl_add_test(test_sweep_runner SOURCES test_sweep_runner.cc LIBS acrl_sweep LABELS core)
+acrl_add_test(test_sweep_collect SOURCES test_sweep_collect.cc LIBS acrl_sweep LABELS core)
+if(NOT ACRL_CORE_ONLY)
+  # the sweep's figures read at the report's size (figureLayoutProblems)
+  acrl_add_test(test_sweep_figures SOURCES test_sweep_figures.cc LIBS acrl_ui_figures LABELS ui)
+endif()
