@@ -31,3 +31,6 @@ acrl_add_test(test_cli_variants SOURCES test_cli_variants.cc
 add_dependencies(test_cli_variants acrl-cli)
 acrl_add_test(test_cli_fit SOURCES test_cli_fit.cc LIBS acrl_analysis acrl_human acrl_io LABELS cli)
 add_dependencies(test_cli_fit acrl-cli)
+# acrl-cli sweep plan, run, status and collect: runs equal batch's, shared, resumed, collected
+acrl_add_test(test_cli_sweep SOURCES test_cli_sweep.cc LIBS acrl_io LABELS cli)
+add_dependencies(test_cli_sweep acrl-cli)
