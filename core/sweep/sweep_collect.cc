@@ -59,7 +59,7 @@ SweepResults collectSweep(const fs::path& dir) {
   for (const SweepTask& t : out.plan.tasks) {
     const fs::path file = sweepTaskFile(dir, t.number);
     std::error_code ec;
-    if (!fs::exists(file, ec)) {
+    if (!taskDone(dir, t.number)) {
       (fs::exists(sweepFailedFile(dir, t.number), ec) ? failed : missing).push_back(t.number);
       continue;
     }

@@ -1,17 +1,19 @@
 #include "core/sweep/sweep_runner.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <mutex>
 #include <system_error>
 #include <thread>
 
-#include "core/io/atomic_file_writer.h"
 #include "core/io/number_format.h"
 #include "core/io/text_file.h"
 #include "core/study/run.h"
@@ -28,11 +30,40 @@ std::string taskStem(int task) {
   return name;
 }
 
-// written under NAME.partial-PID and renamed into place
+// Written under NAME.partial-PID and renamed into place: a reader sees the whole file or none.
+// Not synced one by one (a sync per task would cost more than a short run): runSweep() syncs
+// the folder's file system once at its end, and a result that a power cut left empty counts as
+// missing (taskDone()), so the task is simply run again.
 void writeAtomically(const fs::path& path, const std::string& text) {
-  AtomicFileWriter writer(path, ".partial-" + std::to_string(::getpid()));
-  writer.write(text);
-  writer.commit();
+  const fs::path temp = path.string() + ".partial-" + std::to_string(::getpid());
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw FileError("cannot write " + path.string() + ": " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = errno;
+      ::close(fd);
+      ::unlink(temp.c_str());
+      throw FileError("cannot write " + path.string() + ": " + std::strerror(error));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0 || ::rename(temp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temp.c_str());
+    throw FileError("cannot write " + path.string() + ": " + std::strerror(error));
+  }
+}
+
+// syncs the file system that holds `dir` (Linux syncfs): every result written so far is then
+// on the disk
+void syncFolder(const fs::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::syncfs(fd);
+  ::close(fd);
 }
 
 }  // namespace
@@ -43,6 +74,12 @@ std::optional<TaskRange> TaskRange::parse(const std::string& text) {
   const auto last = dash == std::string::npos ? first : parseInt(text.substr(dash + 1));
   if (!first || !last || *first < 1 || *last < *first || *last > 100000000) return std::nullopt;
   return TaskRange{static_cast<int>(*first), static_cast<int>(*last)};
+}
+
+bool taskDone(const fs::path& dir, int task) {
+  std::error_code ec;
+  const auto size = fs::file_size(sweepTaskFile(dir, task), ec);
+  return !ec && size > 0;
 }
 
 fs::path sweepTaskFile(const fs::path& dir, int task) {
@@ -131,12 +168,12 @@ SweepRunSummary runSweep(const SweepRunOptions& options, const SweepProgress& pr
 
   const auto dealWith = [&](const SweepTask& task) {
     const fs::path resultFile = sweepTaskFile(options.dir, task.number);
-    if (fs::exists(resultFile)) return ++alreadyDone, void();
+    if (taskDone(options.dir, task.number)) return ++alreadyDone, void();
     const std::optional<TaskClaim> claim =
         TaskClaim::acquire(sweepClaimFile(options.dir, task.number));
     if (!claim) return ++busy, void();
     // finished by another process between the look and the claim
-    if (fs::exists(resultFile)) return ++alreadyDone, void();
+    if (taskDone(options.dir, task.number)) return ++alreadyDone, void();
     const SweepTaskResult result = runSweepTask(
         plan, task, plan.keepSteps ? sweepStepsFile(options.dir, task.number) : fs::path());
     const std::string text = sweepTaskResultJson(result).dump(0) + "\n";
@@ -173,6 +210,7 @@ SweepRunSummary runSweep(const SweepRunOptions& options, const SweepProgress& pr
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
   for (std::thread& t : threads) t.join();
+  syncFolder(options.dir / "tasks");
   if (failure) std::rethrow_exception(failure);
   summary.alreadyDone = alreadyDone;
   summary.ran = ran;

@@ -21,6 +21,8 @@ struct TaskRange {
 /// The files of a sweep folder (docs/design.md, "Parameter sweeps"): DIR/plan.json, and per
 /// task N in DIR/tasks: NNNNNN.json (its result), NNNNNN.failed.json (why it failed),
 /// NNNNNN.claim (the process running it: "PID HOST"); DIR/steps/NNNNNN.csv with keep_steps.
+/// Whether task N has its result: NNNNNN.json, not empty (one a power cut emptied is run again).
+bool taskDone(const std::filesystem::path& dir, int task);
 std::filesystem::path sweepTaskFile(const std::filesystem::path& dir, int task);
 std::filesystem::path sweepFailedFile(const std::filesystem::path& dir, int task);
 std::filesystem::path sweepClaimFile(const std::filesystem::path& dir, int task);

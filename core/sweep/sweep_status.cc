@@ -24,7 +24,8 @@ SweepStatus sweepStatus(const fs::path& dir) {
     if (!number || dot == std::string::npos) continue;
     const std::string suffix = name.substr(dot);
     const int n = static_cast<int>(*number);
-    if (suffix == ".json") done.insert(n);
+    std::error_code sizeError;
+    if (suffix == ".json" && it->file_size(sizeError) > 0 && !sizeError) done.insert(n);
     if (suffix == ".failed.json") failed.insert(n);
     if (suffix == ".claim") claimed.insert(n);
   }

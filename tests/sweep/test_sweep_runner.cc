@@ -88,21 +88,22 @@ TEST(SweepRunner, AKilledSweepResumesWithTheTasksItLacks) {
   writePlan(dir.path());
   runSweep({dir.path(), 1, TaskRange{1, 12}});
   const std::string before = readTextFile(sweepTaskFile(dir.path(), 5));
-  // as a kill leaves it: results missing, a stale claim, a half-written temporary file
+  // as a kill leaves it: results missing or empty, a stale claim, a half-written temporary file
   fs::remove(sweepTaskFile(dir.path(), 3));
   fs::remove(sweepTaskFile(dir.path(), 5));
   fs::remove(sweepTaskFile(dir.path(), 9));
   writeClaim(sweepClaimFile(dir.path(), 5), deadPid());
+  std::ofstream(sweepTaskFile(dir.path(), 7)).flush();  // emptied by a power cut
   std::ofstream(sweepTaskFile(dir.path(), 9).string() + ".partial-1") << "{\"task\": 9, \"mae";
   const SweepStatus lacking = sweepStatus(dir.path());
-  EXPECT_EQ(lacking.done, 9);
-  EXPECT_EQ(lacking.missing, 3);  // the stale claim's task counts as missing, not running
+  EXPECT_EQ(lacking.done, 8);
+  EXPECT_EQ(lacking.missing, 4);  // the stale claim's task counts as missing, not running
   EXPECT_EQ(lacking.running, 0);
-  EXPECT_EQ(lacking.missingTasks, (std::vector<int>{3, 5, 9}));
+  EXPECT_EQ(lacking.missingTasks, (std::vector<int>{3, 5, 7, 9}));
 
   const SweepRunSummary s = runSweep({dir.path(), 2, std::nullopt});
-  EXPECT_EQ(s.ran, 3);
-  EXPECT_EQ(s.alreadyDone, 9);
+  EXPECT_EQ(s.ran, 4);
+  EXPECT_EQ(s.alreadyDone, 8);
   EXPECT_FALSE(fs::exists(sweepClaimFile(dir.path(), 5)));
   const JsonValue a = parseJson(before), b = parseJson(readTextFile(sweepTaskFile(dir.path(), 5)));
   EXPECT_EQ(a.at("mae_rad").asNumber(), b.at("mae_rad").asNumber());  // the same run again
