@@ -126,10 +126,11 @@ SweepTaskResult runSweepTask(const SweepPlan& plan, const SweepTask& task,
     }
     r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     if (!stepsFile.empty()) writeAtomically(stepsFile, stepRecordsCsv(run.records));
-  } catch (const RunError& e) {
-    r.status = "failed";
-    r.message = e.what();
-  } catch (const SweepError& e) {
+  } catch (const FileError&) {
+    throw;  // the disk's fault, not the task's: the sweep stops
+  } catch (const std::exception& e) {
+    // a run that cannot start (RunError), a plan value that does not read (SweepError), or
+    // any other throw of the run: this task's failure, retried by the next sweep run
     r.status = "failed";
     r.message = e.what();
   }

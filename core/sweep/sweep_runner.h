@@ -28,9 +28,9 @@ std::filesystem::path sweepFailedFile(const std::filesystem::path& dir, int task
 std::filesystem::path sweepClaimFile(const std::filesystem::path& dir, int task);
 std::filesystem::path sweepStepsFile(const std::filesystem::path& dir, int task);
 
-/// Runs one task (simulateRun with the plan's parameters at its point); a run that cannot start
-/// (RunError, SweepError) is returned with status "failed" and the message. Writes the task's
-/// per-step CSV when `stepsFile` is not empty.
+/// Runs one task (simulateRun with the plan's parameters at its point); a run that throws (one
+/// that cannot start: RunError, SweepError) is returned with status "failed" and the message.
+/// Writes the task's per-step CSV when `stepsFile` is not empty; FileError if it cannot.
 SweepTaskResult runSweepTask(const SweepPlan& plan, const SweepTask& task,
                              const std::filesystem::path& stepsFile = {});
 
