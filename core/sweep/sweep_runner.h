@@ -21,14 +21,16 @@ struct TaskRange {
 /// The files of a sweep folder (docs/design.md, "Parameter sweeps"): DIR/plan.json, and per
 /// task N in DIR/tasks: NNNNNN.json (its result), NNNNNN.failed.json (why it failed),
 /// NNNNNN.claim (the process running it: "PID HOST"); DIR/steps/NNNNNN.csv with keep_steps.
+/// Whether task N has its result: NNNNNN.json, not empty (one a power cut emptied is run again).
+bool taskDone(const std::filesystem::path& dir, int task);
 std::filesystem::path sweepTaskFile(const std::filesystem::path& dir, int task);
 std::filesystem::path sweepFailedFile(const std::filesystem::path& dir, int task);
 std::filesystem::path sweepClaimFile(const std::filesystem::path& dir, int task);
 std::filesystem::path sweepStepsFile(const std::filesystem::path& dir, int task);
 
-/// Runs one task (simulateRun with the plan's parameters at its point); a run that cannot start
-/// (RunError, SweepError) is returned with status "failed" and the message. Writes the task's
-/// per-step CSV when `stepsFile` is not empty.
+/// Runs one task (simulateRun with the plan's parameters at its point); a run that throws (one
+/// that cannot start: RunError, SweepError) is returned with status "failed" and the message.
+/// Writes the task's per-step CSV when `stepsFile` is not empty; FileError if it cannot.
 SweepTaskResult runSweepTask(const SweepPlan& plan, const SweepTask& task,
                              const std::filesystem::path& stepsFile = {});
 
