@@ -1,6 +1,8 @@
 // Speed of the engine: tile coding, one agent update, one run step, a whole kinematic run, and
 // the paper's simulated study (2 conditions × 30 runs). Run: build/bin/acrl-bench-core
+#include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include <benchmark/benchmark.h>
 
@@ -10,6 +12,7 @@
 #include "core/signals/simulated_emg.h"
 #include "core/study/learner_config.h"
 #include "core/study/run.h"
+#include "core/study/step_record.h"
 
 namespace acrl {
 namespace {
@@ -74,20 +77,40 @@ void BM_KinematicRun(benchmark::State& state) {
 }
 BENCHMARK(BM_KinematicRun)->Unit(benchmark::kMillisecond);
 
-// The paper's simulated study: sim(C) and sim(C+F), 30 runs each, per-run CSVs written.
-// Argument: worker threads.
+// The per-step CSV of one whole 10400-step sim(C+F) run (stepRecordsCsv): bytes of text.
+void BM_StepRecordsCsv(benchmark::State& state) {
+  const Parameters p;
+  const RunResult run = simulateRun(p, *findCondition("simCF"), 1);
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const std::string text = stepRecordsCsv(run.records);
+    bytes = text.size();
+    benchmark::DoNotOptimize(text.data());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
+}
+BENCHMARK(BM_StepRecordsCsv)->Unit(benchmark::kMillisecond);
+
+// The paper's simulated study: sim(C) and sim(C+F), 30 runs each, the output folder committed.
+// Arguments: worker threads, and whether the per-run CSVs are written (1) or not (0, --no-steps).
 void BM_Batch(benchmark::State& state) {
   BatchOptions o;
   o.conditions = {findCondition("simC"), findCondition("simCF")};
   o.runs = 30;
   o.jobs = static_cast<int>(state.range(0));
+  o.writeSteps = state.range(1) != 0;
   o.outDir = std::filesystem::temp_directory_path() / "acrl-bench-batch";
   o.force = true;
   for (auto _ : state) benchmark::DoNotOptimize(runBatch(o));
   std::filesystem::remove_all(o.outDir);
   state.SetItemsProcessed(state.iterations() * 60 * o.params.steps);
 }
-BENCHMARK(BM_Batch)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_Batch)
+    ->ArgsProduct({{1, 2}, {1, 0}})
+    ->ArgNames({"jobs", "steps"})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(2)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace acrl

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <deque>
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -62,6 +65,88 @@ void commitOutput(OutputFolder& out, std::vector<std::string>& notes) {
                     out.target().string() + " that acrl-cli did not write there");
 }
 
+// The per-step CSVs, formatted and written by a thread of their own beside the runs, so that
+// a run's simulation does not wait for its text or the disk (README "Benchmarks"). At most
+// `maxWaiting` runs' records wait for it: a worker that would exceed that waits instead, and
+// the records are dropped as soon as their file is written. The first error stops it; add()
+// then refuses more and finish() throws it.
+class StepFileWriter {
+ public:
+  StepFileWriter(const OutputFolder& out, std::size_t maxWaiting)
+      : m_out(out), m_maxWaiting(maxWaiting), m_thread([this] { work(); }) {}
+  ~StepFileWriter() {
+    stop();
+    if (m_thread.joinable()) m_thread.join();
+  }
+  StepFileWriter(const StepFileWriter&) = delete;
+  StepFileWriter& operator=(const StepFileWriter&) = delete;
+
+  // false once writing has failed (the batch stops)
+  bool add(std::string file, std::vector<StepRecord> records) {
+    std::unique_lock<std::mutex> lock(m_mutex);
+    m_changed.wait(lock, [this] { return m_failure || m_waiting.size() < m_maxWaiting; });
+    if (m_failure) return false;
+    m_waiting.push_back({std::move(file), std::move(records)});
+    m_changed.notify_all();
+    return true;
+  }
+
+  // waits until every file added is written; rethrows the first error
+  void finish() {
+    stop();
+    m_thread.join();
+    if (m_failure) std::rethrow_exception(m_failure);
+  }
+
+ private:
+  struct Item {
+    std::string file;
+    std::vector<StepRecord> records;
+  };
+
+  void stop() {
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    m_stopping = true;
+    m_changed.notify_all();
+  }
+
+  void work() {
+    std::string text;  // one buffer for every file: its pages are touched once
+    while (true) {
+      Item item;
+      {
+        std::unique_lock<std::mutex> lock(m_mutex);
+        m_changed.wait(lock, [this] { return m_stopping || !m_waiting.empty(); });
+        if (m_waiting.empty()) return;
+        item = std::move(m_waiting.front());
+        m_waiting.pop_front();
+        m_changed.notify_all();
+      }
+      try {
+        text.clear();
+        appendStepRecordsCsv(text, item.records);
+        item.records = {};
+        m_out.writeFile(item.file, text);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(m_mutex);
+        m_failure = std::current_exception();
+        m_waiting.clear();
+        m_changed.notify_all();
+        return;
+      }
+    }
+  }
+
+  const OutputFolder& m_out;
+  const std::size_t m_maxWaiting;
+  std::mutex m_mutex;
+  std::condition_variable m_changed;
+  std::deque<Item> m_waiting;
+  bool m_stopping = false;
+  std::exception_ptr m_failure;
+  std::thread m_thread;  // last: started once the members it uses are made
+};
+
 }  // namespace
 
 BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress) {
@@ -77,6 +162,9 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
   const std::unique_ptr<OutputFolder> out =
       openOutput(options.outDir, options.force, "acrl-cli batch");
 
+  const int jobs = std::clamp(options.jobs, 1, std::max(1, static_cast<int>(tasks.size())));
+  std::optional<StepFileWriter> stepFiles;
+  if (options.writeSteps) stepFiles.emplace(*out, static_cast<std::size_t>(jobs) + 1);
   std::vector<RunRow> rows(tasks.size());
   std::atomic<std::size_t> next{0};
   std::mutex progressMutex;
@@ -95,8 +183,7 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
       try {
         const BatchTask& task = tasks[i];
         const auto runStart = Clock::now();
-        const RunResult result =
-            simulateRun(options.params, *task.condition, task.seed, options.inputs);
+        RunResult result = simulateRun(options.params, *task.condition, task.seed, options.inputs);
         RunRow& row = rows[i];
         row.condition = std::string(task.condition->code);
         row.run = task.run;
@@ -115,9 +202,9 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
           row.divergedStep = result.divergence.step;
           row.divergedValue = result.divergence.value;
         }
-        if (options.writeSteps) {
+        if (stepFiles) {
           row.file = runFileName(task);
-          out->writeFile(row.file, stepRecordsCsv(result.records));
+          if (!stepFiles->add(row.file, std::move(result.records))) return;  // finish() says why
         }
         std::lock_guard<std::mutex> lock(progressMutex);
         ++done;
@@ -130,12 +217,12 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
     }
   };
 
-  const int jobs = std::clamp(options.jobs, 1, std::max(1, static_cast<int>(tasks.size())));
   std::vector<std::thread> threads;
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
   for (std::thread& t : threads) t.join();
   if (failure) std::rethrow_exception(failure);
+  if (stepFiles) stepFiles->finish();
 
   BatchResult result;
   result.rows = std::move(rows);  // in plan order: condition, then run

@@ -38,7 +38,8 @@ CsvWriter& CsvWriter::field(double value) {
 
 CsvWriter& CsvWriter::field(long long value) {
   separator();
-  m_text += std::to_string(value);
+  char buffer[20];
+  m_text.append(buffer, static_cast<std::size_t>(writeInt(buffer, value) - buffer));
   return *this;
 }
 

@@ -2,21 +2,39 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
 
 namespace acrl {
 
-void appendDouble(std::string& out, double value) {
+char* writeInt(char* out, std::int64_t value) { return std::to_chars(out, out + 20, value).ptr; }
+
+char* writeDouble(char* out, double value) {
   if (std::isnan(value)) {
-    out += "nan";
-    return;
+    std::memcpy(out, "nan", 3);
+    return out + 3;
   }
   if (std::isinf(value)) {
-    out += value > 0 ? "inf" : "-inf";
-    return;
+    if (value < 0) *out++ = '-';
+    std::memcpy(out, "inf", 3);
+    return out + 3;
   }
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
+  if (value == 0.0) {  // "-0" keeps the sign of negative zero
+    if (std::signbit(value)) *out++ = '-';
+    *out++ = '0';
+    return out;
+  }
+  // A whole number below 10^5 is its digits: no exponent form is shorter ("1e+04" ties
+  // "10000", and a tie is written without exponent), as std::to_chars would write it.
+  if (std::fabs(value) < 1e5) {
+    const auto whole = static_cast<std::int64_t>(value);
+    if (static_cast<double>(whole) == value) return writeInt(out, whole);
+  }
+  return std::to_chars(out, out + kMaxDoubleChars, value).ptr;
+}
+
+void appendDouble(std::string& out, double value) {
+  char buffer[kMaxDoubleChars];
+  out.append(buffer, static_cast<std::size_t>(writeDouble(buffer, value) - buffer));
 }
 
 std::string formatDouble(double value) {

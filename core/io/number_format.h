@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -12,6 +13,15 @@ namespace acrl {
 std::string formatDouble(double value);
 /// Appends formatDouble(value) to `out` without a temporary string.
 void appendDouble(std::string& out, double value);
+
+/// The most characters writeDouble() writes ("-2.2250738585072014e-308").
+constexpr std::size_t kMaxDoubleChars = 24;
+/// Writes formatDouble(value) at `out`, which has room for kMaxDoubleChars, and returns the
+/// end. The same text, for a writer that fills its own buffer (a per-step CSV: millions of
+/// numbers); zero and small whole numbers skip the general shortest-digits search.
+char* writeDouble(char* out, double value);
+/// Writes the decimal text of `value` at `out` (room for 20 characters) and returns the end.
+char* writeInt(char* out, std::int64_t value);
 
 /// Parses the whole of `text` as a number; nullopt if anything is left over or it is empty.
 std::optional<double> parseDouble(std::string_view text);

@@ -54,20 +54,26 @@ struct FileEntry {
 using Manifest = std::map<std::string, FileEntry>;
 
 // FNV-1a, 64 bits: enough to see that a file is not the one the program wrote
+constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
+void addToEntry(FileEntry& e, const char* data, std::size_t size) {
+  std::uint64_t hash = e.hash;
+  for (std::size_t i = 0; i < size; ++i) {
+    hash ^= static_cast<unsigned char>(data[i]);
+    hash *= 1099511628211ull;
+  }
+  e.hash = hash;
+  e.size += size;
+}
+
 FileEntry describe(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw FileError("cannot read " + file.string());
   FileEntry e;
-  e.hash = 14695981039346656037ull;
+  e.hash = kFnvOffset;
   char buffer[1 << 16];
   while (in) {
     in.read(buffer, sizeof buffer);
-    const std::streamsize n = in.gcount();
-    for (std::streamsize i = 0; i < n; ++i) {
-      e.hash ^= static_cast<unsigned char>(buffer[i]);
-      e.hash *= 1099511628211ull;
-    }
-    e.size += static_cast<std::uintmax_t>(n);
+    addToEntry(e, buffer, static_cast<std::size_t>(in.gcount()));
   }
   if (in.bad()) throw FileError("cannot read " + file.string());
   return e;
@@ -252,6 +258,12 @@ void OutputFolder::writeFile(const std::string& relative, std::string_view text)
   AtomicFileWriter writer(file);
   writer.write(text);
   writer.commit();
+  FileEntry e;
+  e.hash = kFnvOffset;
+  addToEntry(e, text.data(), text.size());
+  const std::string key = fs::path(relative).lexically_normal().generic_string();
+  const std::lock_guard<std::mutex> lock(m_writtenMutex);
+  m_written[key] = {e.size, e.hash};
 }
 
 void OutputFolder::dealWithLeftovers() {
@@ -304,8 +316,18 @@ void OutputFolder::commit() {
                          " wrote these files (size in bytes, FNV-1a 64 hash, path). With --force "
                          "it replaces them and keeps every other file of this folder.\n";
   for (const std::string& f : files) {
-    syncToDisk(m_temp / f, false);
-    const FileEntry e = describe(m_temp / f);
+    FileEntry e;
+    const auto written = m_written.find(f);
+    std::error_code ec;
+    // writeFile() synced it and knows its text; a file written some other way (a figure, a
+    // hard link to a shard's file) is synced and read here
+    if (written != m_written.end() && fs::file_size(m_temp / f, ec) == written->second.first) {
+      e.size = written->second.first;
+      e.hash = written->second.second;
+    } else {
+      syncToDisk(m_temp / f, false);
+      e = describe(m_temp / f);
+    }
     manifest += std::to_string(e.size) + " " + hex(e.hash) + " " + f + "\n";
   }
   AtomicFileWriter writer(m_temp / kManifestName);

@@ -1,6 +1,9 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -50,8 +53,10 @@ class OutputFolder {
   /// Where the results go until commit(): the temporary folder.
   const std::filesystem::path& dir() const { return m_temp; }
   const std::filesystem::path& target() const { return m_target; }
-  /// Writes `text` to dir()/relative under a temporary name, renamed once complete; creates
-  /// the folders on the way. Throws FileError naming the file.
+  /// Writes `text` to dir()/relative under a temporary name, synced and renamed once complete;
+  /// creates the folders on the way. Throws FileError naming the file. Safe to call from
+  /// several threads at once (a batch's workers); its size and hash are kept for the manifest,
+  /// so commit() neither reads nor syncs the file again.
   void writeFile(const std::string& relative, std::string_view text) const;
 
   /// Syncs, writes the manifest and swaps the folders (see above). Once only.
@@ -77,6 +82,9 @@ class OutputFolder {
   bool m_committed = false;
   std::vector<std::string> m_kept;
   std::vector<std::string> m_leftovers;
+  // size in bytes and FNV-1a hash of each file writeFile() wrote and synced, by relative path
+  mutable std::mutex m_writtenMutex;
+  mutable std::map<std::string, std::pair<std::uintmax_t, std::uint64_t>> m_written;
 };
 
 }  // namespace acrl

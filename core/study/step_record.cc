@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "core/io/csv.h"
+#include "core/io/number_format.h"
 
 namespace acrl {
 
@@ -76,19 +79,94 @@ int rewardsFromPressSum(double presses, int pressCount, double rewardValue, doub
   return std::clamp(static_cast<int>(std::lround(rewards)), 0, pressCount);
 }
 
-std::string stepRecordsCsv(const std::vector<StepRecord>& records) {
-  CsvWriter csv;
-  csv.reserve(records.size() * 200 + 256);
-  csv.row(stepRecordColumns());
-  for (const StepRecord& r : records) {
-    csv.field(static_cast<long long>(r.step)).field(r.timeS).field(r.targetRad).field(r.learnerRad);
-    csv.field(r.errorRad).field(r.emg).field(r.idealEmg).field(r.action).field(r.mu).field(r.sigma);
-    csv.field(r.rewardMdp).field(r.presses).field(r.pressCount).field(r.rewardHuman);
-    csv.field(r.rewardTotal).field(r.delta);
-    csv.field(r.emgStale ? 1 : 0).field(r.rewardCount).field(r.punishCount).field(r.refusedCount);
-    csv.endRow();
+namespace {
+
+// The text of the doubles written lately, by bit pattern, so that a value a record repeats
+// (error_rad is reward_mdp and reward_total outside the band; target_rad stays for many steps)
+// is copied rather than searched for its shortest digits again. Direct-mapped: a value takes
+// the slot its bits hash to.
+class RecentNumbers {
+ public:
+  char* write(char* out, double value) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &value, sizeof bits);
+    Entry& e = m_entries[(bits * 0x9E3779B97F4A7C15ull) >> (64 - kSlotBits)];
+    if (e.size != 0 && e.bits == bits) {
+      std::memcpy(out, e.text, kMaxDoubleChars);  // the room is there; only `size` counts
+      return out + e.size;
+    }
+    char* end = writeDouble(out, value);
+    e.bits = bits;
+    e.size = static_cast<unsigned char>(end - out);
+    std::memcpy(e.text, out, e.size);
+    return end;
   }
-  return csv.take();
+
+ private:
+  static constexpr int kSlotBits = 8;
+  struct Entry {
+    std::uint64_t bits = 0;
+    unsigned char size = 0;  // 0: empty
+    char text[kMaxDoubleChars] = {};
+  };
+  std::array<Entry, std::size_t{1} << kSlotBits> m_entries;
+};
+
+}  // namespace
+
+void appendStepRecordsCsv(std::string& out, const std::vector<StepRecord>& records) {
+  CsvWriter header;
+  header.row(stepRecordColumns());
+  out += header.text();
+  // the same text as CsvWriter's fields: numbers need no quotes, so each record is written
+  // straight into the buffer, which has room for the longest record
+  constexpr std::size_t kRecordMax = kStepRecordFields * (kMaxDoubleChars + 1) + 2;
+  RecentNumbers recent;
+  std::size_t used = out.size();
+  for (const StepRecord& r : records) {
+    if (out.size() - used < kRecordMax) out.resize(used + std::max(kRecordMax, used));
+    char* const start = &out[used];
+    char* p = start;
+    const auto number = [&p, &recent](double v) {
+      p = recent.write(p, v);
+      *p++ = ',';
+    };
+    const auto whole = [&p](std::int64_t v) {
+      p = writeInt(p, v);
+      *p++ = ',';
+    };
+    whole(r.step);
+    number(r.timeS);
+    number(r.targetRad);
+    number(r.learnerRad);
+    number(r.errorRad);
+    number(r.emg);
+    number(r.idealEmg);
+    number(r.action);
+    number(r.mu);
+    number(r.sigma);
+    number(r.rewardMdp);
+    number(r.presses);
+    whole(r.pressCount);
+    number(r.rewardHuman);
+    number(r.rewardTotal);
+    number(r.delta);
+    whole(r.emgStale ? 1 : 0);
+    whole(r.rewardCount);
+    whole(r.punishCount);
+    whole(r.refusedCount);
+    p[-1] = '\r';  // the last field's comma
+    *p++ = '\n';
+    used += static_cast<std::size_t>(p - start);
+  }
+  out.resize(used);
+}
+
+std::string stepRecordsCsv(const std::vector<StepRecord>& records) {
+  std::string out;
+  out.reserve(records.size() * 200 + 256);
+  appendStepRecordsCsv(out, records);
+  return out;
 }
 
 }  // namespace acrl

@@ -58,5 +58,7 @@ int rewardsFromPressSum(double presses, int pressCount, double rewardValue, doub
 
 /// The records as CSV text with a header (stepRecordColumns()), RFC 4180.
 std::string stepRecordsCsv(const std::vector<StepRecord>& records);
+/// Appends stepRecordsCsv(records) to `out`: a writer that keeps one buffer for many runs.
+void appendStepRecordsCsv(std::string& out, const std::vector<StepRecord>& records);
 
 }  // namespace acrl

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -16,9 +17,11 @@
 #include <utility>
 #include <vector>
 
+#include "core/io/csv.h"
 #include "core/io/json.h"
 #include "core/io/text_file.h"
 #include "core/study/conditions.h"
+#include "core/study/step_record.h"
 #include "tests/io/temp_dir.h"
 
 namespace acrl {
@@ -335,6 +338,64 @@ TEST(RunBatch, PerStepCsvsDoNotDependOnJobs) {
   runBatch(tinyBatch(dir / "two", 3));
   for (const char* name : {"runs/simC-seed2.csv", "runs/simCF-seed3.csv"})
     EXPECT_EQ(readTextFile(dir / "one" / name), readTextFile(dir / "two" / name)) << name;
+}
+
+// FNV-1a 64 of a file's bytes, as the manifest lists it
+std::uint64_t fnv1a(const std::string& bytes) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const char c : bytes) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+TEST(RunBatch, PerStepCsvsAreByteForByteTheTextOfTheReleaseBeforeTheFastWriter) {
+  // `acrl-cli batch --conditions simC,simCF --runs 2 --steps 400 --seed 7`, written by the
+  // CsvWriter and std::to_chars per field before the per-step writer was made fast
+  const std::map<std::string, std::pair<std::size_t, std::uint64_t>> released = {
+      {"runs/simC-seed7.csv", {77982, 0x460af00c199890f5ull}},
+      {"runs/simC-seed8.csv", {78245, 0xdbc80f00ef08e962ull}},
+      {"runs/simCF-seed7.csv", {84096, 0xe1d9a625814cc0c2ull}},
+      {"runs/simCF-seed8.csv", {85667, 0xfa762d8e8fcc02bbull}}};
+  test::TempDir dir("acrl-batch");
+  BatchOptions o;
+  o.params.steps = 400;
+  o.conditions = {findCondition("simC"), findCondition("simCF")};
+  o.runs = 2;
+  o.seed = 7;
+  o.outDir = dir / "out";
+  runBatch(o);
+  for (const auto& [name, entry] : released) {
+    const std::string text = readTextFile(dir / "out" / name);
+    EXPECT_EQ(text.size(), entry.first) << name;
+    EXPECT_EQ(fnv1a(text), entry.second) << name;
+  }
+  // and the manifest lists what is on the disk
+  const std::string manifest = readTextFile(dir / "out" / ".acrl-manifest");
+  EXPECT_NE(manifest.find("84096 e1d9a625814cc0c2 runs/simCF-seed7.csv\n"), std::string::npos);
+}
+
+TEST(RunBatch, PerStepCsvsMatchTheFieldByFieldWriter) {
+  // stepRecordsCsv writes each record straight into its buffer; CsvWriter, field by field,
+  // is the reference for the same records (a longer run: presses, band and all)
+  Parameters p;
+  p.steps = 3000;
+  const RunResult run = simulateRun(p, *findCondition("simCF"), 3);
+  CsvWriter reference;
+  reference.row(stepRecordColumns());
+  for (const StepRecord& r : run.records) {
+    reference.field(static_cast<long long>(r.step)).field(r.timeS).field(r.targetRad);
+    reference.field(r.learnerRad).field(r.errorRad).field(r.emg).field(r.idealEmg);
+    reference.field(r.action).field(r.mu).field(r.sigma).field(r.rewardMdp).field(r.presses);
+    reference.field(r.pressCount).field(r.rewardHuman).field(r.rewardTotal).field(r.delta);
+    reference.field(r.emgStale ? 1 : 0).field(r.rewardCount).field(r.punishCount);
+    reference.field(r.refusedCount).endRow();
+  }
+  EXPECT_EQ(stepRecordsCsv(run.records), reference.text());
+  std::string appended = "kept";
+  appendStepRecordsCsv(appended, run.records);
+  EXPECT_EQ(appended, "kept" + reference.text());
 }
 
 TEST(RunBatch, RefusesExistingFolderWithoutForceAndLeavesItUntouched) {

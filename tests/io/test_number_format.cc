@@ -3,11 +3,17 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <optional>
+#include <random>
 #include <string>
+#include <vector>
 
 namespace acrl {
 namespace {
@@ -86,6 +92,177 @@ TEST(NumberFormat, AppendDoubleAppendsFormatDoubleText) {
   out += ',';
   appendDouble(out, 1e-12);
   EXPECT_EQ(out, "x=0.25,1e-12");
+}
+
+// An independent shortest formatter, for reference: the fewest significant digits whose
+// correctly rounded printf %.*e text reads back as `value`, laid out as std::to_chars lays out
+// its shortest form: plain decimal or exponent form, whichever is shorter, plain on a tie; a
+// whole number in plain form is written exactly, as printf's %.0f writes it.
+std::string referenceShortest(double value) {
+  if (value == 0.0) return std::signbit(value) ? "-0" : "0";
+  char buffer[64];
+  int precision = 1;
+  for (; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*e", precision - 1, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  const std::string text = buffer;  // [-]d.ddde±XX
+  const bool negative = text[0] == '-';
+  const std::size_t e = text.find('e');
+  std::string digits;
+  for (std::size_t i = negative ? 1 : 0; i < e; ++i)
+    if (text[i] != '.') digits += text[i];
+  while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
+  const int exponent = std::atoi(text.c_str() + e + 1);
+  const int n = static_cast<int>(digits.size());
+
+  std::string scientific = digits.substr(0, 1);
+  if (n > 1) scientific += "." + digits.substr(1);
+  const int magnitude = exponent < 0 ? -exponent : exponent;
+  scientific += std::string(exponent < 0 ? "e-" : "e+") + (magnitude < 10 ? "0" : "") +
+                std::to_string(magnitude);
+  std::string plain;
+  if (exponent >= 0) {
+    if (n <= exponent + 1) {  // a whole number: printf's %.0f digits, exact (not zero-padded)
+      std::snprintf(buffer, sizeof buffer, "%.0f", std::fabs(value));
+      plain = buffer;
+    } else {
+      plain = digits.substr(0, static_cast<std::size_t>(exponent + 1)) + "." +
+              digits.substr(static_cast<std::size_t>(exponent + 1));
+    }
+  } else {
+    plain = "0." + std::string(static_cast<std::size_t>(-exponent - 1), '0') + digits;
+  }
+  return (negative ? "-" : "") + (plain.size() <= scientific.size() ? plain : scientific);
+}
+
+std::string written(double value) {
+  char buffer[kMaxDoubleChars];
+  return std::string(buffer, writeDouble(buffer, value));
+}
+
+double fromBits(std::uint64_t bits) {
+  double value;
+  std::memcpy(&value, &bits, sizeof value);
+  return value;
+}
+
+std::uint64_t bitsOf(double value) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
+}
+
+TEST(NumberFormat, ReferenceFormatterAgreesWithHandWrittenTexts) {
+  // the reference itself, against texts worked out by hand
+  EXPECT_EQ(referenceShortest(0.1), "0.1");
+  EXPECT_EQ(referenceShortest(10000.0), "10000");
+  EXPECT_EQ(referenceShortest(100000.0), "1e+05");
+  EXPECT_EQ(referenceShortest(123456.0), "123456");
+  EXPECT_EQ(referenceShortest(0.001), "0.001");      // ties "1e-03"
+  EXPECT_EQ(referenceShortest(0.0001), "1e-04");     // shorter than "0.0001"
+  EXPECT_EQ(referenceShortest(0.00012), "0.00012");  // ties "1.2e-04"
+  EXPECT_EQ(referenceShortest(-940097107912278540288.0), "-940097107912278540288");
+  EXPECT_EQ(referenceShortest(1.5e-5), "1.5e-05");
+  EXPECT_EQ(referenceShortest(-2.5e300), "-2.5e+300");
+  EXPECT_EQ(referenceShortest(0.30000000000000004), "0.30000000000000004");
+}
+
+TEST(NumberFormat, WriteDoubleGivesTheReferenceTextOfRandomDoubles) {
+  // random bit patterns: every exponent, subnormals and both signs
+  std::mt19937_64 random(20170623);
+  int compared = 0;
+  for (int i = 0; i < 50000; ++i) {
+    const double v = fromBits(random());
+    if (!std::isfinite(v)) continue;
+    ASSERT_EQ(written(v), referenceShortest(v)) << std::hexfloat << v;
+    ++compared;
+  }
+  EXPECT_GT(compared, 49000);
+}
+
+TEST(NumberFormat, WriteDoubleGivesTheReferenceTextOfRunLikeValues) {
+  // values like a run's: angles, errors and times of a few significant digits
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> angle(-1.0, 1.0);
+  for (int i = 0; i < 30000; ++i) {
+    const double v = angle(random);
+    ASSERT_EQ(written(v), referenceShortest(v)) << v;
+    const double t = (i % 10400) * 0.03;
+    ASSERT_EQ(written(t), referenceShortest(t)) << t;
+    const double rounded = std::round(v * 1000.0) / 100.0;
+    ASSERT_EQ(written(rounded), referenceShortest(rounded)) << rounded;
+  }
+}
+
+TEST(NumberFormat, WriteDoubleIsToCharsTextForWholeNumbersAroundTheShortcut) {
+  // the whole-number shortcut stops below 10^5, where the exponent form becomes shorter
+  for (int i = -150000; i <= 150000; ++i) {
+    const double v = i;
+    char expected[kMaxDoubleChars];
+    const auto end = std::to_chars(expected, expected + sizeof expected, v).ptr;
+    ASSERT_EQ(written(v), std::string(expected, end)) << i;
+  }
+  EXPECT_EQ(written(99999.0), "99999");
+  EXPECT_EQ(written(100000.0), "1e+05");
+  EXPECT_EQ(written(-100000.0), "-1e+05");
+  EXPECT_EQ(written(99999.5), "99999.5");
+  EXPECT_EQ(written(-0.0), "-0");
+}
+
+TEST(NumberFormat, WriteDoubleIsToCharsTextAtTheEdges) {
+  const double values[] = {std::numeric_limits<double>::denorm_min(),
+                           -std::numeric_limits<double>::denorm_min(),
+                           std::numeric_limits<double>::min(),
+                           std::numeric_limits<double>::max(),
+                           -std::numeric_limits<double>::max(),
+                           std::numeric_limits<double>::epsilon(),
+                           9007199254740992.0,
+                           9007199254740993.0,
+                           1e15,
+                           1e16,
+                           1e22,
+                           1e23,
+                           5e-324,
+                           2.2250738585072009e-308};
+  for (int k = -1074; k <= 1023; ++k) {  // every power of two: a rounding interval's edge
+    const double v = std::ldexp(1.0, k);
+    char expected[kMaxDoubleChars];
+    const auto end = std::to_chars(expected, expected + sizeof expected, v).ptr;
+    ASSERT_EQ(written(v), std::string(expected, end)) << k;
+  }
+  for (const double v : values) {
+    char expected[kMaxDoubleChars];
+    const auto end = std::to_chars(expected, expected + sizeof expected, v).ptr;
+    EXPECT_EQ(written(v), std::string(expected, end)) << v;
+    EXPECT_LE(written(v).size(), kMaxDoubleChars);
+  }
+  EXPECT_EQ(written(-2.2250738585072014e-308), "-2.2250738585072014e-308");  // the longest
+}
+
+TEST(NumberFormat, EveryWrittenDoubleReadsBackBitForBit) {
+  std::mt19937_64 random(42);
+  std::vector<double> values = {-0.0,
+                                0.0,
+                                std::numeric_limits<double>::denorm_min(),
+                                std::numeric_limits<double>::max(),
+                                1e-310,
+                                -4.9e-320};
+  for (int i = 0; i < 200000; ++i) values.push_back(fromBits(random()));
+  for (const double v : values) {
+    if (!std::isfinite(v)) continue;
+    const std::optional<double> back = parseDouble(written(v));
+    ASSERT_TRUE(back) << written(v);
+    ASSERT_EQ(bitsOf(*back), bitsOf(v)) << written(v);
+  }
+}
+
+TEST(NumberFormat, WriteIntWritesDecimalDigits) {
+  char buffer[20];
+  EXPECT_EQ(std::string(buffer, writeInt(buffer, 0)), "0");
+  EXPECT_EQ(std::string(buffer, writeInt(buffer, -10400)), "-10400");
+  EXPECT_EQ(std::string(buffer, writeInt(buffer, std::numeric_limits<std::int64_t>::min())),
+            "-9223372036854775808");
 }
 
 TEST(ParseDouble, ReadsWholeNumbers) {

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -68,6 +70,33 @@ TEST(OutputFolder, TheFolderAppearsOnlyOnCommitWithAManifest) {
   EXPECT_NE(manifest.find("6 "), std::string::npos) << manifest;  // summary.txt's size
   EXPECT_NE(manifest.find(" runs/a.csv\n"), std::string::npos) << manifest;
   EXPECT_NE(manifest.find(" summary.txt\n"), std::string::npos) << manifest;
+}
+
+TEST(OutputFolder, TheManifestListsWhatIsOnTheDiskForEveryWayOfWriting) {
+  // writeFile's files are listed from their text, the others read back from the disk: both
+  // with the size and FNV-1a 64 hash of the bytes that are there
+  const auto fnv = [](const std::string& bytes) {
+    std::uint64_t h = 14695981039346656037ull;
+    for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    return h;
+  };
+  test::TempDir dir("acrl-outfolder");
+  const fs::path target = dir / "out";
+  OutputFolder out(target, false, "acrl-test");
+  out.writeFile("runs/a.csv", "ab\n");
+  out.writeFile("b.txt", "first text\n");
+  writeTextFileAtomic(out.dir() / "b.txt", "rewritten afterwards, longer\n");  // not by writeFile
+  writeTextFileAtomic(out.dir() / "c.txt", "by another writer\n");
+  out.commit();
+  const std::string manifest = readTextFile(target / OutputFolder::kManifestName);
+  for (const std::string name : {"runs/a.csv", "b.txt", "c.txt"}) {
+    const std::string bytes = readTextFile(target / name);
+    char line[128];
+    std::snprintf(line, sizeof line, "\n%zu %016llx %s\n", bytes.size(),
+                  static_cast<unsigned long long>(fnv(bytes)), name.c_str());
+    EXPECT_NE(manifest.find(line), std::string::npos) << line << manifest;
+  }
+  EXPECT_NE(manifest.find("\n3 e71ff9190541eb20 runs/a.csv\n"), std::string::npos) << manifest;
 }
 
 TEST(OutputFolder, AnExistingFolderIsRefusedWithoutReplaceAndLeftAlone) {
