@@ -37,6 +37,21 @@ fs::path beside(const fs::path& target, const char* kind, long pid) {
   throw FileError(what + ": " + std::strerror(error));
 }
 
+// write(2) until all of it is written; false with errno set on a failure
+bool writeAll(int fd, const char* data, std::size_t size) {
+  std::size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::write(fd, data + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = EIO;
+      return false;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
 // Hands a file's or a folder's contents (a folder's: its names) to the disk.
 void syncToDisk(const fs::path& path, bool folder) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | (folder ? O_DIRECTORY : 0));
@@ -255,9 +270,24 @@ void OutputFolder::writeFile(const std::string& relative, std::string_view text)
   std::error_code ec;
   fs::create_directories(file.parent_path(), ec);
   if (ec) throw FileError("cannot create " + file.parent_path().string() + ": " + ec.message());
-  AtomicFileWriter writer(file);
-  writer.write(text);
-  writer.commit();
+  // Under its own name: the temporary folder is what is renamed into place, and only once
+  // commit() has synced every file in it; a file cut short is removed here.
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) fail("cannot create " + file.string(), errno);
+  bool written = writeAll(fd, text.data(), text.size());
+  int error = errno;
+#ifdef __linux__
+  // the disk starts on it now, so that commit()'s fsync finds it (mostly) done
+  if (written) ::sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+#endif
+  if (::close(fd) != 0 && written) {
+    written = false;
+    error = errno;
+  }
+  if (!written) {
+    std::remove(file.c_str());
+    fail("cannot write " + file.string(), error);
+  }
   FileEntry e;
   e.hash = kFnvOffset;
   addToEntry(e, text.data(), text.size());
@@ -319,13 +349,13 @@ void OutputFolder::commit() {
     FileEntry e;
     const auto written = m_written.find(f);
     std::error_code ec;
-    // writeFile() synced it and knows its text; a file written some other way (a figure, a
-    // hard link to a shard's file) is synced and read here
+    syncToDisk(m_temp / f, false);
+    // writeFile() knows its text; a file written some other way (a figure, a hard link to a
+    // shard's file) is read back here
     if (written != m_written.end() && fs::file_size(m_temp / f, ec) == written->second.first) {
       e.size = written->second.first;
       e.hash = written->second.second;
     } else {
-      syncToDisk(m_temp / f, false);
       e = describe(m_temp / f);
     }
     manifest += std::to_string(e.size) + " " + hex(e.hash) + " " + f + "\n";

@@ -53,10 +53,10 @@ class OutputFolder {
   /// Where the results go until commit(): the temporary folder.
   const std::filesystem::path& dir() const { return m_temp; }
   const std::filesystem::path& target() const { return m_target; }
-  /// Writes `text` to dir()/relative under a temporary name, synced and renamed once complete;
-  /// creates the folders on the way. Throws FileError naming the file. Safe to call from
-  /// several threads at once (a batch's workers); its size and hash are kept for the manifest,
-  /// so commit() neither reads nor syncs the file again.
+  /// Writes `text` to dir()/relative, creating the folders on the way, and starts it on its
+  /// way to the disk; commit() syncs it. Throws FileError naming the file (and removes what
+  /// was written of it). Safe to call from several threads at once (a batch's writers); its
+  /// size and hash are kept for the manifest, so commit() does not read the file back.
   void writeFile(const std::string& relative, std::string_view text) const;
 
   /// Syncs, writes the manifest and swaps the folders (see above). Once only.
