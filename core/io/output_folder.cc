@@ -37,6 +37,21 @@ fs::path beside(const fs::path& target, const char* kind, long pid) {
   throw FileError(what + ": " + std::strerror(error));
 }
 
+// write(2) until all of it is written; false with errno set on a failure
+bool writeAll(int fd, const char* data, std::size_t size) {
+  std::size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::write(fd, data + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = EIO;
+      return false;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
 // Hands a file's or a folder's contents (a folder's: its names) to the disk.
 void syncToDisk(const fs::path& path, bool folder) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | (folder ? O_DIRECTORY : 0));
@@ -54,20 +69,26 @@ struct FileEntry {
 using Manifest = std::map<std::string, FileEntry>;
 
 // FNV-1a, 64 bits: enough to see that a file is not the one the program wrote
+constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
+void addToEntry(FileEntry& e, const char* data, std::size_t size) {
+  std::uint64_t hash = e.hash;
+  for (std::size_t i = 0; i < size; ++i) {
+    hash ^= static_cast<unsigned char>(data[i]);
+    hash *= 1099511628211ull;
+  }
+  e.hash = hash;
+  e.size += size;
+}
+
 FileEntry describe(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw FileError("cannot read " + file.string());
   FileEntry e;
-  e.hash = 14695981039346656037ull;
+  e.hash = kFnvOffset;
   char buffer[1 << 16];
   while (in) {
     in.read(buffer, sizeof buffer);
-    const std::streamsize n = in.gcount();
-    for (std::streamsize i = 0; i < n; ++i) {
-      e.hash ^= static_cast<unsigned char>(buffer[i]);
-      e.hash *= 1099511628211ull;
-    }
-    e.size += static_cast<std::uintmax_t>(n);
+    addToEntry(e, buffer, static_cast<std::size_t>(in.gcount()));
   }
   if (in.bad()) throw FileError("cannot read " + file.string());
   return e;
@@ -249,9 +270,30 @@ void OutputFolder::writeFile(const std::string& relative, std::string_view text)
   std::error_code ec;
   fs::create_directories(file.parent_path(), ec);
   if (ec) throw FileError("cannot create " + file.parent_path().string() + ": " + ec.message());
-  AtomicFileWriter writer(file);
-  writer.write(text);
-  writer.commit();
+  // Under its own name: the temporary folder is what is renamed into place, and only once
+  // commit() has synced every file in it; a file cut short is removed here.
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) fail("cannot create " + file.string(), errno);
+  bool written = writeAll(fd, text.data(), text.size());
+  int error = errno;
+#ifdef __linux__
+  // the disk starts on it now, so that commit()'s fsync finds it (mostly) done
+  if (written) ::sync_file_range(fd, 0, 0, SYNC_FILE_RANGE_WRITE);
+#endif
+  if (::close(fd) != 0 && written) {
+    written = false;
+    error = errno;
+  }
+  if (!written) {
+    std::remove(file.c_str());
+    fail("cannot write " + file.string(), error);
+  }
+  FileEntry e;
+  e.hash = kFnvOffset;
+  addToEntry(e, text.data(), text.size());
+  const std::string key = fs::path(relative).lexically_normal().generic_string();
+  const std::lock_guard<std::mutex> lock(m_writtenMutex);
+  m_written[key] = {e.size, e.hash};
 }
 
 void OutputFolder::dealWithLeftovers() {
@@ -304,8 +346,18 @@ void OutputFolder::commit() {
                          " wrote these files (size in bytes, FNV-1a 64 hash, path). With --force "
                          "it replaces them and keeps every other file of this folder.\n";
   for (const std::string& f : files) {
+    FileEntry e;
+    const auto written = m_written.find(f);
+    std::error_code ec;
     syncToDisk(m_temp / f, false);
-    const FileEntry e = describe(m_temp / f);
+    // writeFile() knows its text; a file written some other way (a figure, a hard link to a
+    // shard's file) is read back here
+    if (written != m_written.end() && fs::file_size(m_temp / f, ec) == written->second.first) {
+      e.size = written->second.first;
+      e.hash = written->second.second;
+    } else {
+      e = describe(m_temp / f);
+    }
     manifest += std::to_string(e.size) + " " + hex(e.hash) + " " + f + "\n";
   }
   AtomicFileWriter writer(m_temp / kManifestName);
