@@ -71,6 +71,9 @@ add_library(acrl_ui_figures STATIC figures/figure_style.cc figures/study_figures
             figures/figure_layout.cc)
 target_link_libraries(acrl_ui_figures PUBLIC acrl_options acrl_analysis acrl_ui_plot_style
                       Qt6::Widgets Qt6::PrintSupport Qt6::Svg QCustomPlotQt6::QCustomPlotQt6)
+# the power curve of acrl-cli power, in the study figures' look
+add_library(acrl_ui_power_figure STATIC figures/power_figure.cc)
+target_link_libraries(acrl_ui_power_figure PUBLIC acrl_ui_figures acrl_power)
 
 # offline review of a study database, in three panes: the run browser, the replay of one run,
 # and the analyses (read in the background)

@@ -17,6 +17,9 @@ target_link_libraries(acrl_cli_commands PUBLIC acrl_analysis acrl_ui_figures)
 target_link_libraries(acrl_cli_commands PUBLIC acrl_store)
 # acrl-cli fit-participant
 target_link_libraries(acrl_cli_commands PUBLIC acrl_analysis acrl_human)
+# acrl-cli power
+target_sources(acrl_cli_commands PRIVATE power_command.cc)
+target_link_libraries(acrl_cli_commands PUBLIC acrl_power acrl_ui_power_figure)
 
 add_executable(acrl-cli main.cpp)
 target_link_libraries(acrl-cli PRIVATE acrl_cli_commands)

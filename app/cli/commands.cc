@@ -22,6 +22,7 @@ const std::vector<Command>& commands() {
        "a participant's twin from their logged runs, as a population file",
        {},
        fitParticipantCommand},
+      {"power", "a study's power by simulation: power.csv and the power curve", {}, powerCommand},
   };
   return list;
 }

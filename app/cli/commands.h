@@ -25,6 +25,8 @@ int exportCommand(const std::vector<std::string>& args);
 /// `acrl-cli fit-participant ...`: a participant's twin from their logged runs, as a population
 /// file. Returns the exit code.
 int fitParticipantCommand(const std::vector<std::string>& args);
+/// `acrl-cli power ...`: a study's power by simulation, as power.csv and a power curve.
+int powerCommand(const std::vector<std::string>& args);
 
 /// One command of acrl-cli, as `acrl-cli --help` lists it.
 struct Command {

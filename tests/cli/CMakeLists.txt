@@ -31,3 +31,6 @@ acrl_add_test(test_cli_variants SOURCES test_cli_variants.cc
 add_dependencies(test_cli_variants acrl-cli)
 acrl_add_test(test_cli_fit SOURCES test_cli_fit.cc LIBS acrl_analysis acrl_human acrl_io LABELS cli)
 add_dependencies(test_cli_fit acrl-cli)
+# acrl-cli power: its files, the report's own test on the same study, a seed, the null check
+acrl_add_test(test_cli_power SOURCES test_cli_power.cc LIBS acrl_io LABELS cli)
+add_dependencies(test_cli_power acrl-cli)
