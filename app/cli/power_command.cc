@@ -1,5 +1,5 @@
 // acrl-cli power: how many participants a study needs to detect an effect, by simulating whole
-// studies and running the report's own test on each (docs/design.md section 4.4).
+// studies and running the report's own test on each (docs/design.md section 4, Power analysis).
 #include <QApplication>
 #include <algorithm>
 #include <chrono>

@@ -29,7 +29,7 @@ bool isFeedbackMeasure(PowerMeasure measure);
 /// The measure's value in one run's metrics.
 double measureValue(const RunMetrics& metrics, PowerMeasure measure);
 
-/// What one power analysis simulates and tests (docs/design.md section 4.4, Power analysis):
+/// What one power analysis simulates and tests (docs/design.md section 4, Power analysis):
 /// studies of participants drawn from `population`, each through C, C+F and F in the
 /// counterbalanced orders with `params`, tested as the report tests `measure`.
 struct PowerDesign {

@@ -11,7 +11,7 @@ class QCustomPlot;
 
 namespace acrl::ui {
 
-/// The power curve of `acrl-cli power` (docs/design.md section 4.4, Power analysis): the power
+/// The power curve of `acrl-cli power` (docs/design.md section 4, Power analysis): the power
 /// against the number of participants with its 95 % Wilson band, a line at the conventional
 /// 0.8 and one at alpha, in the study figures' look (figure_style).
 class PowerFigure {
