@@ -9,6 +9,7 @@
 #include "core/human/population.h"
 #include "core/power/power_curve.h"
 #include "core/power/power_design.h"
+#include "core/power/power_task.h"
 #include "core/power/replication.h"
 
 namespace acrl::power {
@@ -168,6 +169,43 @@ TEST(AnalysePowerTest, NullRejectionRateStaysInTheBinomialBandAroundAlpha) {
   // and without --null the same design tells C+F from F at once (the paper's finding)
   d.null = false;
   EXPECT_GT(analysePower(d, {13}, 20, 2017, 2).points[0].power, 0.5);
+}
+
+// a design and a replication's result survive the trip through JSON (a task plan's and a task
+// result file's) exactly, and a malformed member is named
+TEST(PowerTaskTest, DesignAndResultRoundTripThroughJson) {
+  PowerDesign d = feedbackDesign(1234);
+  d.measure = PowerMeasure::kMae;
+  d.pair = {{"C", "CF"}};
+  d.alpha = 0.01;
+  d.null = true;
+  const PowerDesign back = powerDesignFromJson(parseJson(powerDesignJson(d).dump()), "plan");
+  EXPECT_EQ(back.population, d.population);
+  EXPECT_EQ(back.params, d.params);
+  EXPECT_EQ(back.params.steps, 1234);
+  EXPECT_EQ(back.measure, PowerMeasure::kMae);
+  EXPECT_EQ(back.test, PowerTest::kWilcoxon);
+  EXPECT_EQ(back.pair, d.pair);
+  EXPECT_DOUBLE_EQ(back.alpha, 0.01);
+  EXPECT_TRUE(back.null);
+
+  const ReplicationResult r = runReplication(feedbackDesign(300), 4, 3, 77);
+  const ReplicationResult again =
+      replicationResultFromJson(parseJson(replicationResultJson(r).dump()), "task");
+  EXPECT_EQ(replicationsCsv({again}), replicationsCsv({r}));
+  EXPECT_EQ(again.seed, replicationSeed(77, 4, 3));
+
+  JsonValue bad = powerDesignJson(d);
+  bad["alpha"] = "high";
+  try {
+    powerDesignFromJson(bad, "plan.json");
+    FAIL() << "a text alpha was read";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("plan.json: \"alpha\""), std::string::npos) << e.what();
+  }
+  bad = powerDesignJson(d);
+  bad["measure"] = "feedback_count";  // with the pair C,CF: not a test the report makes
+  EXPECT_THROW(powerDesignFromJson(bad, "plan.json"), std::invalid_argument);
 }
 
 }  // namespace
