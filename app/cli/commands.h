@@ -28,6 +28,9 @@ int fitParticipantCommand(const std::vector<std::string>& args);
 /// `acrl-cli power ...`: a study's power by simulation, as power.csv and a power curve.
 int powerCommand(const std::vector<std::string>& args);
 
+/// `acrl-cli sweep plan|run|status|collect ...`: parameter sweeps over a grid of settings.
+int sweepCommand(const std::vector<std::string>& args);
+
 /// One command of acrl-cli, as `acrl-cli --help` lists it.
 struct Command {
   std::string name;                ///< the word after acrl-cli
