@@ -34,3 +34,6 @@ add_dependencies(test_cli_fit acrl-cli)
 # acrl-cli sweep plan, run, status and collect: runs equal batch's, shared, resumed, collected
 acrl_add_test(test_cli_sweep SOURCES test_cli_sweep.cc LIBS acrl_io LABELS cli)
 add_dependencies(test_cli_sweep acrl-cli)
+# acrl-cli power: its files, the report's own test on the same study, a seed, the null check
+acrl_add_test(test_cli_power SOURCES test_cli_power.cc LIBS acrl_io LABELS cli)
+add_dependencies(test_cli_power acrl-cli)
