@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <string>
 
 #include "core/io/csv.h"
@@ -100,13 +99,16 @@ TEST_F(CliSweepTest, TwoProcessesOnTheSameTasksRunEachOnce) {
   const std::string both = "(" + one + " >" + arg("a.txt") + " 2>/dev/null & " + one + " >" +
                            arg("b.txt") + " 2>/dev/null & wait)";
   ASSERT_EQ(std::system(both.c_str()), 0);
-  const std::regex line("40 tasks: (\\d+) run, 0 failed");
+  // each process says "40 tasks: N run, 0 failed"
   int ran = 0;
   for (const char* name : {"a.txt", "b.txt"}) {
     const std::string text = readTextFile(path(name));
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(text, m, line)) << text;
-    ran += std::stoi(m[1]);
+    const std::size_t at = text.find("40 tasks: ");
+    ASSERT_NE(at, std::string::npos) << text;
+    const std::size_t number = at + std::string("40 tasks: ").size();
+    const std::size_t end = text.find(" run, 0 failed", number);
+    ASSERT_NE(end, std::string::npos) << text;
+    ran += std::stoi(text.substr(number, end - number));
   }
   EXPECT_EQ(ran, 40);  // no task run twice, none left out
   for (const auto& entry : fs::directory_iterator(path("sw/tasks"))) {

@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -134,17 +133,29 @@ class SweepOnSlurm : public ::testing::Test {
   // The states of the job's array tasks, until none is pending or running (or `timeout`).
   std::string waitForJob(const std::string& id, std::chrono::seconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
-    const std::regex active("JobState=(PENDING|RUNNING|CONFIGURING|COMPLETING|SUSPENDED)");
+    const auto active = [](const std::string& text) {
+      for (const char* state : {"PENDING", "RUNNING", "CONFIGURING", "COMPLETING", "SUSPENDED"})
+        if (text.find(std::string("JobState=") + state) != std::string::npos) return true;
+      return false;
+    };
     std::string states;
     while (std::chrono::steady_clock::now() < deadline) {
       const test::ProcessResult r = shell("scontrol -o show job " + shellQuoted(id));
       states = r.out + r.err;
-      if (r.code == 0 && !std::regex_search(states, active)) return states;
+      if (r.code == 0 && !active(states)) return states;
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
     }
     ADD_FAILURE() << "job " << id << " still running after " << timeout.count() << " s:\n"
                   << states;
     return states;
+  }
+  // The job id sbatch --parsable printed ("123\n"), or "" for anything else.
+  static std::string jobId(const std::string& out) {
+    if (out.size() < 2 || out.back() != '\n') return {};
+    const std::string id = out.substr(0, out.size() - 1);
+    for (const char c : id)
+      if (c < '0' || c > '9') return {};
+    return id;
   }
   std::string logs(const fs::path& dir) {
     std::string text;
@@ -165,12 +176,12 @@ TEST_F(SweepOnSlurm, GivesTheRunsOfALocalSweepOfThePlan) {
   const test::ProcessResult submitted =
       cli("sweep slurm " + shellQuoted(remote.string()) + " --chunk 4 --submit");
   ASSERT_EQ(submitted.code, 0) << submitted.err;
-  std::smatch id;
-  ASSERT_TRUE(std::regex_match(submitted.out, id, std::regex("([0-9]+)\n"))) << submitted.out;
-  const std::string states = waitForJob(id[1], std::chrono::seconds(45));
+  std::string id = jobId(submitted.out);
+  ASSERT_FALSE(id.empty()) << submitted.out;
+  const std::string states = waitForJob(id, std::chrono::seconds(45));
   // 20 tasks in chunks of 4: array tasks 0..4, each completed
   EXPECT_EQ(occurrences(states, "JobState=COMPLETED"), 5) << states << logs(remote);
-  EXPECT_TRUE(fs::exists(remote / "slurm" / (id[1].str() + "_4.out"))) << logs(remote);
+  EXPECT_TRUE(fs::exists(remote / "slurm" / (id + "_4.out"))) << logs(remote);
 
   const test::ProcessResult status = cli("sweep status " + shellQuoted(remote.string()));
   EXPECT_EQ(status.code, 0) << status.err << logs(remote);
@@ -192,8 +203,9 @@ TEST_F(SweepOnSlurm, GivesTheRunsOfALocalSweepOfThePlan) {
   const test::ProcessResult again =
       cli("sweep slurm " + shellQuoted(remote.string()) + " --chunk 4 --submit");
   ASSERT_EQ(again.code, 0) << again.err;
-  ASSERT_TRUE(std::regex_match(again.out, id, std::regex("([0-9]+)\n"))) << again.out;
-  waitForJob(id[1], std::chrono::seconds(30));
+  id = jobId(again.out);
+  ASSERT_FALSE(id.empty()) << again.out;
+  waitForJob(id, std::chrono::seconds(30));
   EXPECT_EQ(cli("sweep status " + shellQuoted(remote.string())).code, 0) << logs(remote);
   ASSERT_EQ(cli("sweep collect --force " + shellQuoted(remote.string())).code, 0);
   EXPECT_EQ(withoutColumn(readTextFile(remote / "results" / "runs.csv"), "seconds"), runs);
