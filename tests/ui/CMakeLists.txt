@@ -22,6 +22,8 @@ target_compile_definitions(test_review_window PRIVATE ACRL_SCREENSHOT_DIR="${CMA
 acrl_add_qt_test(test_studio_application acrl_ui_application acrl_resources)
 # every study figure at the review's, the large dialog's and the report's sizes, in en, fr, de
 acrl_add_qt_test(test_figures_fit acrl_ui_figures acrl_ui_i18n acrl_cli_commands)
+# every figure in three languages at five sizes: over two minutes under the sanitizers
+set_tests_properties(test_figures_fit PROPERTIES TIMEOUT 360)
 
 # --help and --version with no display at all (no DISPLAY, no platform plugin chosen): they
 # print and exit 0
