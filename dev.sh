@@ -108,8 +108,8 @@ asan_tests() {
   ctest --output-on-failure --repeat until-pass:2 -L '^(core|store|ui)$' -R "$TIMED_TESTS"
 }
 
-# the session runner, the database writer and the batch runner (label threads); the Myo client
-# over the mock BlueZ (its acrl-cli cases are the Release run's); the arm view's worker
+# the session runner, the database writer, the batch and sweep runners (label threads); the Myo
+# client over the mock BlueZ (its acrl-cli cases are the Release run's); the arm view's worker
 tsan_tests() {
   ctest --output-on-failure -j "$JOBS" -L '^threads$'
   ctest --output-on-failure -j "$JOBS" -R '^MockBluezTest\.' -E '^MockBluezTest\.Cli'

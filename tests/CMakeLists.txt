@@ -5,10 +5,11 @@ include(GoogleTest)
 
 # The threaded parts' suites, run again under ThreadSanitizer in CI (label "threads" in that
 # build, and the target threaded_tests below): the session runner and its step thread, the
-# database writer and the batch runner. The arm view's worker (test_arm_view) and the Myo client
-# over the mock BlueZ (test_myo_mock_bluez) are built by threaded_tests too; dev.sh selects
-# their tests by name.
-set(ACRL_THREADED_TESTS test_session test_step_thread test_study_database test_batch_runner)
+# database writer, the batch runner, and the sweep runner with its claim refresher. The arm
+# view's worker (test_arm_view) and the Myo client over the mock BlueZ (test_myo_mock_bluez) are
+# built by threaded_tests too; dev.sh selects their tests by name.
+set(ACRL_THREADED_TESTS test_session test_step_thread test_study_database test_batch_runner
+    test_sweep_runner test_power_sweep)
 
 function(acrl_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})

@@ -3,7 +3,7 @@
 add_library(acrl_cli_commands STATIC arguments.cc subcommand.cc commands.cc progress_bar.cc
             batch_command.cc render_command.cc emg_command.cc myo_command.cc export_command.cc
             report_command.cc demo_command.cc fit_command.cc qt_application.cc
-            parameter_options.cc sweep_command.cc sweep_slurm_command.cc)
+            parameter_options.cc sweep_command.cc sweep_slurm_command.cc slurm_job.cc)
 target_link_libraries(acrl_cli_commands PUBLIC acrl_options acrl_batch acrl_render
                       acrl_ui_arm_overlay)
 target_compile_definitions(acrl_cli_commands PRIVATE ACRL_VERSION="${PROJECT_VERSION}")
@@ -20,7 +20,7 @@ target_link_libraries(acrl_cli_commands PUBLIC acrl_store)
 # acrl-cli fit-participant
 target_link_libraries(acrl_cli_commands PUBLIC acrl_analysis acrl_human)
 # acrl-cli power
-target_sources(acrl_cli_commands PRIVATE power_command.cc)
+target_sources(acrl_cli_commands PRIVATE power_command.cc power_output.cc)
 target_link_libraries(acrl_cli_commands PUBLIC acrl_power acrl_ui_power_figure)
 
 add_executable(acrl-cli main.cpp)

@@ -11,12 +11,14 @@
 #include "app/cli/arguments.h"
 #include "app/cli/commands.h"
 #include "app/cli/parameter_options.h"
+#include "app/cli/power_output.h"
 #include "app/cli/progress_bar.h"
 #include "app/cli/qt_application.h"
 #include "app/cli/subcommand.h"
 #include "core/batch/batch_summary.h"
 #include "core/io/output_folder.h"
 #include "core/io/text_file.h"
+#include "core/sweep/power_sweep.h"
 #include "core/sweep/sweep_collect.h"
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_status.h"
@@ -55,7 +57,11 @@ const Subcommand& planSubcommand() {
           "--grid KEY=VALUES: a swept key and its values: V1,V2,..., lin:A:B:N (N values from "
           "A to B)\n"
           "or log:A:B:N (N values from A to B, evenly spaced in log10) (repeatable)",
-          "--conditions LIST: comma-separated simulated conditions: simC, simCF",
+          "--conditions LIST: comma-separated conditions: simC, simCF; with a population also\n"
+          "C, CF and F, run by simulated participants drawn from it",
+          "--population NAME|FILE: the simulated participants' population (paper2017, even or a\n"
+          "population file), the same as --grid population=NAME|FILE; --grid population=A,B\n"
+          "sweeps it. Run r of every point is the r-th participant drawn with --seed",
           "--runs N: runs (seeds) per grid point and condition, default 30",
           "--seed N: first seed, default 1; run r uses seed + r at every point",
           "--out DIR: the sweep's folder (created if needed)",
@@ -85,11 +91,15 @@ PlanOptions parsePlanOptions(const Arguments& a) {
   PlanOptions o;
   if (a.value("out").empty()) throw UsageError("--out is required and must name a folder");
   if (!a.has("conditions")) throw UsageError("--conditions is required");
-  if (!a.has("grid")) throw UsageError("--grid is required (at least one swept key)");
+  if (!a.has("grid") && !a.has("population"))
+    throw UsageError("--grid is required (at least one swept key)");
   const Parameters base = parametersFromOptions(a);
   try {
     std::vector<GridAxis> grid;
     for (const std::string& spec : a.values("grid")) grid.push_back(parseGridAxis(spec, base));
+    if (a.has("population"))
+      grid.push_back(
+          parseGridAxis(std::string(kPopulationKey) + "=" + a.value("population"), base));
     o.plan = makeSweepPlan(base, std::move(grid), parseSweepConditions(a.value("conditions")),
                            static_cast<int>(a.integer("runs", 30, 1, 1000000)),
                            static_cast<std::uint64_t>(a.integer("seed", 1, 0, (1LL << 52))),
@@ -207,7 +217,9 @@ const Subcommand& collectSubcommand() {
       "twice, and writes into OUT (default DIR/results): runs.csv (a row per run, a column\n"
       "per grid key), points.csv (a row per grid point and condition: median, quartiles, n)\n"
       "and figures as PNG and PDF: MAE against each swept key with its IQR band, per\n"
-      "condition, and a heat map of the median MAE for each pair of swept keys.\n"
+      "condition, and a heat map of the median MAE for each pair of swept keys. For a power\n"
+      "analysis's sweep (acrl-cli power --sweep): power.csv, replications.csv, settings.txt\n"
+      "and the power curve, as acrl-cli power writes them.\n"
       "OUT is replaced whole or not at all.",
       {
           "--out OUT: output folder, default DIR/results (which collect replaces)",
@@ -260,11 +272,30 @@ std::vector<std::string> drawFigures(const SweepResults& results, const OutputFo
   return files;
 }
 
+// a power analysis's sweep (acrl-cli power --sweep): the files acrl-cli power writes
+int collectPower(const CollectOptions& o, const SweepResults& results, OutputFolder& out) {
+  PowerRequest request;
+  const power::PowerAnalysis analysis = refusedAsUsage([&] {
+    request.design = powerDesignOf(results.plan);
+    request.participants = powerParticipantsOf(results.plan);
+    return powerAnalysisOf(results);
+  });
+  request.replications = results.plan.runs;
+  request.seed = results.plan.seed;
+  writePowerResults(request, analysis, out, "sweep collect");
+  out.commit();
+  printPowerSummary(analysis);
+  std::fprintf(stderr, "acrl-cli sweep collect: %zu replications -> %s\n",
+               analysis.replications.size(), o.out.string().c_str());
+  return kExitOk;
+}
+
 int collect(const CollectOptions& o, SubcommandRun& run) {
   const SweepResults results = refusedAsUsage([&] { return collectSweep(o.dir); });
   const auto app = makeQtApplication<QApplication>(true);  // QCustomPlot, offscreen
   run.keepsOutput(o.out);
   OutputFolder out(o.out, o.force, "acrl-cli sweep collect");
+  if (results.plan.kind == SweepKind::kPower) return collectPower(o, results, out);
   out.writeFile("runs.csv", sweepRunsCsv(results));
   out.writeFile("points.csv", sweepPointsCsv(results, summarizeSweepPoints(results)));
   const std::vector<std::string> figures = drawFigures(results, out);

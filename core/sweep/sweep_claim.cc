@@ -2,10 +2,12 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <system_error>
@@ -33,10 +35,33 @@ std::optional<std::string> readIfThere(const fs::path& path) {
 
 bool processAlive(long pid) { return pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM); }
 
+// The Slurm job and array task this process runs in ("JOB_TASK", "JOB"), or "" outside Slurm.
+std::string slurmJob() {
+  const char* array = std::getenv("SLURM_ARRAY_JOB_ID");
+  const char* task = std::getenv("SLURM_ARRAY_TASK_ID");
+  if (array && task && *array && *task) return std::string(array) + "_" + task;
+  const char* job = std::getenv("SLURM_JOB_ID");
+  return job && *job ? job : "";
+}
+
+// how long ago `path` was last written or refreshed; nullopt if it cannot be read
+std::optional<fs::file_time_type::duration> ageOf(const fs::path& path) {
+  std::error_code ec;
+  const auto written = fs::last_write_time(path, ec);
+  if (ec) return std::nullopt;
+  return fs::file_time_type::clock::now() - written;
+}
+
 }  // namespace
 
 std::string TaskClaim::ownText() {
-  return std::to_string(static_cast<long>(::getpid())) + " " + hostName() + "\n";
+  const std::string job = slurmJob();
+  return std::to_string(static_cast<long>(::getpid())) + " " + hostName() +
+         (job.empty() ? "" : " " + job) + "\n";
+}
+
+bool TaskClaim::refresh() const {
+  return !m_path.empty() && ::utimensat(AT_FDCWD, m_path.c_str(), nullptr, 0) == 0;
 }
 
 std::optional<ClaimOwner> readClaim(const fs::path& path) {
@@ -46,13 +71,18 @@ std::optional<ClaimOwner> readClaim(const fs::path& path) {
   std::istringstream in(*text);
   if (!(in >> owner.pid >> owner.host)) {
     // created but not yet written, or its writer died in between: stale once it is old
-    std::error_code ec;
-    const auto age = fs::file_time_type::clock::now() - fs::last_write_time(path, ec);
+    const auto age = ageOf(path);
     owner.pid = 0;
-    owner.stale = !ec && age > std::chrono::minutes(1);
+    owner.stale = age && *age > std::chrono::minutes(1);
     return owner;
   }
-  owner.stale = owner.host == hostName() && !processAlive(owner.pid);
+  in >> owner.job;  // absent outside Slurm
+  if (owner.host == hostName()) {
+    owner.stale = !processAlive(owner.pid);
+  } else {  // another node's: good while its holder refreshes it
+    const auto age = ageOf(path);
+    owner.stale = age && *age > kClaimLease;
+  }
   return owner;
 }
 

@@ -1,16 +1,27 @@
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <optional>
 #include <string>
 
 namespace acrl {
 
-/// Who holds a task's claim file: "PID HOST".
+/// How long a claim of another host stays good without being refreshed. Its holder refreshes
+/// it (TaskClaim::refresh()) every kClaimRefresh while it runs the task, so a claim older than
+/// this is one whose process was killed there (a node lost, a job past its time limit), and the
+/// next `sweep run` on any node takes the task over.
+inline constexpr std::chrono::minutes kClaimLease{10};
+inline constexpr std::chrono::seconds kClaimRefresh{60};
+
+/// Who holds a task's claim file: "PID HOST [JOB]", JOB being the Slurm job and array task
+/// that runs it ("123_4", or "123"), when it runs under Slurm.
 struct ClaimOwner {
   long pid = 0;
   std::string host;
-  /// On this host with its process gone (or unreadable and older than a minute): stale.
+  std::string job;
+  /// On this host with its process gone, on another host and not refreshed for kClaimLease,
+  /// or unreadable and older than a minute: stale.
   bool stale = false;
 };
 
@@ -29,7 +40,11 @@ class TaskClaim {
   TaskClaim(const TaskClaim&) = delete;
   ~TaskClaim();
 
-  /// "PID HOST" of this process.
+  /// Marks the claim as still held (its modification time set to now); false if it cannot.
+  bool refresh() const;
+  const std::filesystem::path& path() const { return m_path; }
+
+  /// "PID HOST [JOB]" of this process.
   static std::string ownText();
 
  private:

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/human/population.h"
 #include "core/io/number_format.h"
 #include "core/io/text_file.h"
 
@@ -47,6 +48,7 @@ std::vector<std::string> spacedValues(const std::string& kind, const std::string
 }  // namespace
 
 void applyGridValue(Parameters& params, const std::string& key, const std::string& value) {
+  if (key == kPopulationKey) return;  // the participants' population, not a run parameter
   try {
     params.set(key, value);
   } catch (const ParameterError& e) {
@@ -55,6 +57,14 @@ void applyGridValue(Parameters& params, const std::string& key, const std::strin
 }
 
 void checkGridValue(const Parameters& base, const std::string& key, const std::string& value) {
+  if (key == kPopulationKey) {
+    try {
+      human::loadPopulation(value);
+    } catch (const human::PopulationError& e) {
+      throw SweepError("--grid population=" + quotedForMessage(value) + ": " + e.what());
+    }
+    return;
+  }
   Parameters p = base;
   applyGridValue(p, key, value);
   const std::vector<std::string> problems = p.validate();

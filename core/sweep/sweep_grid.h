@@ -27,13 +27,19 @@ struct GridAxis {
 /// SweepError naming the option.
 GridAxis parseGridAxis(const std::string& spec, const Parameters& base);
 
+/// The grid key that is not a run parameter: the population (a built-in name or a population
+/// file, core/human/population.h) the participants of C, C+F and F runs are drawn from.
+inline constexpr const char* kPopulationKey = "population";
+
 /// Applies `key` = `value` to `params`: a run parameter (Parameters::set). This is the one place
-/// a grid key is interpreted; a key that is not a parameter (a population, say) gets its branch
-/// here and in the runner. Throws SweepError for an unknown key or a value that does not parse.
+/// a grid key is interpreted; kPopulationKey leaves the parameters as they are (the runner
+/// draws the participants). Throws SweepError for an unknown key or a value that does not
+/// parse.
 void applyGridValue(Parameters& params, const std::string& key, const std::string& value);
 
 /// applyGridValue() on a copy of `base`, then Parameters::validate(): throws SweepError naming
-/// the key, the value and the range it breaks.
+/// the key, the value and the range it breaks. A population is loaded (human::loadPopulation)
+/// and its refusal given.
 void checkGridValue(const Parameters& base, const std::string& key, const std::string& value);
 
 }  // namespace acrl

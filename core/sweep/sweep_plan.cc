@@ -1,5 +1,6 @@
 #include "core/sweep/sweep_plan.h"
 
+#include <algorithm>
 #include <sstream>
 #include <system_error>
 
@@ -25,6 +26,13 @@ Parameters SweepPlan::parametersOf(const SweepTask& task) const {
   return p;
 }
 
+std::map<std::string, std::vector<SimulatedParticipant>> sweepParticipants(const SweepPlan& plan) {
+  std::map<std::string, std::vector<SimulatedParticipant>> out;
+  for (const auto& [value, population] : plan.populations)
+    out[value] = simulatedParticipants(population, plan.runs, plan.seed);
+  return out;
+}
+
 std::vector<std::string> parseSweepConditions(const std::string& list) {
   std::vector<std::string> out;
   std::stringstream in(list);
@@ -47,16 +55,20 @@ SweepPlan makeSweepPlan(Parameters base, std::vector<GridAxis> grid,
                         bool keepSteps) {
   if (runs < 1) throw SweepError("runs must be at least 1");
   if (conditions.empty()) throw SweepError("no conditions to run");
+  const auto populationAxis = std::find_if(
+      grid.begin(), grid.end(), [](const GridAxis& a) { return a.key == kPopulationKey; });
   for (const std::string& c : conditions) {
     const Condition* condition = findCondition(c);
     if (!condition) throw SweepError("unknown condition " + quotedForMessage(c));
-    if (condition->needsParticipant())
-      throw SweepError("condition " + c + " needs a participant; a sweep simulates (use " +
-                       "simC or simCF)");
+    if (condition->needsParticipant() && populationAxis == grid.end())
+      throw SweepError("condition " + c + " needs a participant; give --population NAME|FILE " +
+                       "(or --grid population=...) to simulate them, or use simC or simCF");
   }
   for (std::size_t i = 0; i < grid.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (grid[i].key == grid[j].key) throw SweepError("--grid " + grid[i].key + " given twice");
+  const std::vector<std::string> populationValues =
+      populationAxis == grid.end() ? std::vector<std::string>() : populationAxis->values;
   SweepPlan plan;
   plan.base = std::move(base);
   plan.grid = std::move(grid);
@@ -64,6 +76,13 @@ SweepPlan makeSweepPlan(Parameters base, std::vector<GridAxis> grid,
   plan.runs = runs;
   plan.seed = seed;
   plan.keepSteps = keepSteps;
+  for (const std::string& v : populationValues) {
+    try {
+      plan.populations[v] = human::loadPopulation(v);
+    } catch (const human::PopulationError& e) {
+      throw SweepError("population " + quotedForMessage(v) + ": " + e.what());
+    }
+  }
   const long long total = static_cast<long long>(plan.pointCount()) *
                           static_cast<long long>(plan.conditions.size()) * runs;
   if (total > 10000000)
@@ -98,6 +117,8 @@ JsonValue sweepPlanJson(const SweepPlan& plan) {
   JsonValue json = JsonValue::object();
   json["format"] = "acrl-sweep-plan";
   json["version"] = 1;
+  json["kind"] = plan.kind == SweepKind::kPower ? "power" : "runs";
+  if (plan.kind == SweepKind::kPower) json["power_design"] = plan.powerDesign;
   json["parameters"] = plan.base.toJson();
   JsonValue grid = JsonValue::array();
   for (const GridAxis& axis : plan.grid) {
@@ -109,6 +130,12 @@ JsonValue sweepPlanJson(const SweepPlan& plan) {
     grid.push(a);
   }
   json["grid"] = grid;
+  if (!plan.populations.empty()) {
+    JsonValue populations = JsonValue::object();
+    for (const auto& [value, population] : plan.populations)
+      populations[value] = parseJson(human::populationJson(population));
+    json["populations"] = populations;
+  }
   JsonValue conditions = JsonValue::array();
   for (const std::string& c : plan.conditions) conditions.push(c);
   json["conditions"] = conditions;
@@ -143,6 +170,13 @@ SweepPlan sweepPlanFromJson(const JsonValue& json, const std::string& sourceName
     if (json.at("version").asNumber() != 1)
       throw SweepError(sourceName + ": plan version " + json.at("version").dump(0) +
                        " is not supported");
+    const std::string kind = json.contains("kind") ? json.at("kind").asString() : "runs";
+    if (kind != "runs" && kind != "power")
+      throw SweepError(sourceName + ": unknown plan kind " + quotedForMessage(kind));
+    if (kind == "power") {
+      plan.kind = SweepKind::kPower;
+      plan.powerDesign = json.at("power_design");
+    }
     try {
       plan.base = Parameters::fromJson(json.at("parameters"));
     } catch (const ParameterError& e) {
@@ -154,6 +188,21 @@ SweepPlan sweepPlanFromJson(const JsonValue& json, const std::string& sourceName
       for (const JsonValue& v : a.at("values").asArray()) axis.values.push_back(v.asString());
       plan.grid.push_back(axis);
     }
+    if (json.contains("populations"))
+      for (const auto& [value, population] : json.at("populations").asObject()) {
+        try {
+          plan.populations[value] =
+              human::parsePopulation(population.dump(), sourceName + " population " + value);
+        } catch (const human::PopulationError& e) {
+          throw SweepError(e.what());
+        }
+      }
+    for (const GridAxis& axis : plan.grid)
+      if (axis.key == kPopulationKey)
+        for (const std::string& v : axis.values)
+          if (!plan.populations.count(v))
+            throw SweepError(sourceName + ": population " + quotedForMessage(v) +
+                             " is swept but not given in \"populations\"");
     for (const JsonValue& c : json.at("conditions").asArray())
       plan.conditions.push_back(c.asString());
     plan.runs = static_cast<int>(json.at("runs").asNumber());
@@ -176,7 +225,7 @@ SweepPlan sweepPlanFromJson(const JsonValue& json, const std::string& sourceName
       for (const GridAxis& axis : plan.grid)
         if (!t.values.count(axis.key))
           throw SweepError(where + std::to_string(t.number) + " has no value of " + axis.key);
-      bool planned = false;
+      bool planned = plan.kind == SweepKind::kPower && t.condition.empty();
       for (const std::string& c : plan.conditions) planned = planned || c == t.condition;
       if (!planned)
         throw SweepError(where + std::to_string(t.number) + " names condition " +

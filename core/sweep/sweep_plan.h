@@ -6,14 +6,22 @@
 #include <string>
 #include <vector>
 
+#include "core/human/population.h"
 #include "core/io/json.h"
 #include "core/study/conditions.h"
 #include "core/study/parameters.h"
+#include "core/study/simulated_participant.h"
 #include "core/sweep/sweep_grid.h"
 
 namespace acrl {
 
-/// One numbered task of a sweep: a grid point, a condition and a seed.
+/// What a sweep's tasks are: simulated runs (a grid point, a condition and a seed each), or
+/// the replications of a power analysis (docs/design.md section 4, Power analysis: a whole
+/// simulated study each, at the study size its grid point gives).
+enum class SweepKind { kRuns, kPower };
+
+/// One numbered task of a sweep: a grid point, a condition and a seed. In a power plan the
+/// condition is empty, `run` is the replication's index and `seed` its study seed.
 struct SweepTask {
   int number = 0;  ///< 1-based, the order of plan.json's "tasks"
   int point = 0;   ///< 1-based grid point: the first grid key varies slowest
@@ -28,8 +36,15 @@ struct SweepTask {
 /// as batch pairs them), and every grid point x condition x seed as a numbered task:
 /// number = ((point - 1) x conditions + condition index) x runs + run + 1.
 struct SweepPlan {
+  SweepKind kind = SweepKind::kRuns;
+  /// A power plan's design (core/power/power_task.h powerDesignJson()); its one grid key is
+  /// "participants" and its `runs` the replications per study size.
+  JsonValue powerDesign;
   Parameters base;
   std::vector<GridAxis> grid;
+  /// Each value of the grid's "population" key (kPopulationKey), read when the plan was made
+  /// and kept in plan.json, so that every node runs the same participants.
+  std::map<std::string, human::Population> populations;
   std::vector<std::string> conditions;
   int runs = 1;
   std::uint64_t seed = 1;
@@ -42,16 +57,26 @@ struct SweepPlan {
 };
 
 /// Builds the plan's tasks from its grid, conditions, runs and seed (each point's parameters
-/// validated). Throws SweepError for an unknown condition, a key swept twice, no runs, or a
-/// point whose parameters are invalid together.
+/// validated). With a "population" grid key, the human conditions C, CF and F are run with
+/// simulated participants (sweepParticipants()); without one they are refused. Throws
+/// SweepError for an unknown condition, a key swept twice, no runs, a population that does not
+/// load, or a point whose parameters are invalid together.
 SweepPlan makeSweepPlan(Parameters base, std::vector<GridAxis> grid,
                         std::vector<std::string> conditions, int runs, std::uint64_t seed,
                         bool keepSteps);
 
+/// The simulated participants of each population of a plan: participants[value][r] takes run r
+/// (seed + r) of every point of that population and every condition, drawn with the plan's
+/// seed (simulatedParticipants(population, runs, seed)), as a study's participants are the
+/// same people in each condition.
+std::map<std::string, std::vector<SimulatedParticipant>> sweepParticipants(const SweepPlan& plan);
+
 /// Reads "simC,simCF" into condition codes; throws SweepError for an unknown or repeated one.
 std::vector<std::string> parseSweepConditions(const std::string& list);
 
-/// plan.json: {"format": "acrl-sweep-plan", "version": 1, "parameters": {...}, "grid":
+/// plan.json: {"format": "acrl-sweep-plan", "version": 1, "kind": "runs"|"power" (runs when
+/// absent), "power_design": {...} (power plans), "populations": {value: population file}
+/// (with a population key), "parameters": {...}, "grid":
 /// [{"key", "values": [text...]}], "conditions": [...], "runs", "seed", "keep_steps",
 /// "points", "task_count", "tasks": [{"task", "point", "condition", "run", "seed",
 /// "values": {key: text}}]}.

@@ -17,6 +17,8 @@
 #include "core/io/number_format.h"
 #include "core/io/text_file.h"
 #include "core/study/run.h"
+#include "core/sweep/claim_refresher.h"
+#include "core/sweep/power_sweep.h"
 #include "core/sweep/sweep_claim.h"
 
 namespace acrl {
@@ -95,21 +97,28 @@ fs::path sweepStepsFile(const fs::path& dir, int task) {
   return dir / "steps" / (taskStem(task) + ".csv");
 }
 
-SweepTaskResult runSweepTask(const SweepPlan& plan, const SweepTask& task,
-                             const fs::path& stepsFile) {
+SweepTaskResult runSweepTask(
+    const SweepPlan& plan, const SweepTask& task, const fs::path& stepsFile,
+    const std::map<std::string, std::vector<SimulatedParticipant>>& participants) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  SweepTaskResult r;
-  r.task = task.number;
-  r.point = task.point;
-  r.condition = task.condition;
-  r.seed = task.seed;
-  r.values = task.values;
+  SweepTaskResult r = SweepTaskResult::of(task);
   try {
     const Condition* condition = findCondition(task.condition);
     if (!condition) throw SweepError("unknown condition " + quotedForMessage(task.condition));
     const Parameters params = plan.parametersOf(task);
-    const RunResult run = simulateRun(params, *condition, task.seed);  // validates (RunError)
+    const auto population = task.values.find(kPopulationKey);
+    const RunResult run = [&] {  // each validates (RunError)
+      if (population == task.values.end()) return simulateRun(params, *condition, task.seed);
+      const auto drawn = participants.find(population->second);
+      if (drawn == participants.end() || task.run < 0 ||
+          task.run >= static_cast<int>(drawn->second.size()))
+        throw SweepError("task " + std::to_string(task.number) + ": no participant of " +
+                         quotedForMessage(population->second) + " for run " +
+                         std::to_string(task.run));
+      return simulateParticipantRun(params, *condition,
+                                    drawn->second[static_cast<std::size_t>(task.run)], task.seed);
+    }();
     const RunMetrics& m = run.metrics;
     r.maeRad = m.mae;
     r.maeFirst1000 = m.maeFirst1000;
@@ -142,6 +151,10 @@ SweepRunSummary runSweep(const SweepRunOptions& options, const SweepProgress& pr
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const SweepPlan plan = readSweepPlan(options.dir);
+  // a power plan's design, read once (its population file is in it)
+  const std::optional<power::PowerDesign> design =
+      plan.kind == SweepKind::kPower ? std::optional(powerDesignOf(plan)) : std::nullopt;
+  const auto participants = sweepParticipants(plan);  // drawn once, for every task
   const int count = static_cast<int>(plan.tasks.size());
   const TaskRange range = options.range.value_or(TaskRange{1, count});
   if (range.last > count)
@@ -166,6 +179,7 @@ SweepRunSummary runSweep(const SweepRunOptions& options, const SweepProgress& pr
   std::exception_ptr failure;
   std::mutex failureMutex;
   std::atomic<bool> stop{false};
+  ClaimRefresher refresher;  // the claims held stay fresh for the other nodes
 
   const auto dealWith = [&](const SweepTask& task) {
     const fs::path resultFile = sweepTaskFile(options.dir, task.number);
@@ -173,10 +187,20 @@ SweepRunSummary runSweep(const SweepRunOptions& options, const SweepProgress& pr
     const std::optional<TaskClaim> claim =
         TaskClaim::acquire(sweepClaimFile(options.dir, task.number));
     if (!claim) return ++busy, void();
+    refresher.hold(*claim);
+    struct Release {
+      ClaimRefresher& refresher;
+      const TaskClaim& claim;
+      ~Release() { refresher.release(claim); }
+    } release{refresher, *claim};
     // finished by another process between the look and the claim
     if (taskDone(options.dir, task.number)) return ++alreadyDone, void();
-    const SweepTaskResult result = runSweepTask(
-        plan, task, plan.keepSteps ? sweepStepsFile(options.dir, task.number) : fs::path());
+    const SweepTaskResult result =
+        design
+            ? runPowerTask(*design, task)
+            : runSweepTask(plan, task,
+                           plan.keepSteps ? sweepStepsFile(options.dir, task.number) : fs::path(),
+                           participants);
     const std::string text = sweepTaskResultJson(result).dump(0) + "\n";
     const fs::path failedFile = sweepFailedFile(options.dir, task.number);
     if (result.status == "failed") {

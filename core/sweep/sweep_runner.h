@@ -28,11 +28,14 @@ std::filesystem::path sweepFailedFile(const std::filesystem::path& dir, int task
 std::filesystem::path sweepClaimFile(const std::filesystem::path& dir, int task);
 std::filesystem::path sweepStepsFile(const std::filesystem::path& dir, int task);
 
-/// Runs one task (simulateRun with the plan's parameters at its point); a run that throws (one
-/// that cannot start: RunError, SweepError) is returned with status "failed" and the message.
-/// Writes the task's per-step CSV when `stepsFile` is not empty; FileError if it cannot.
-SweepTaskResult runSweepTask(const SweepPlan& plan, const SweepTask& task,
-                             const std::filesystem::path& stepsFile = {});
+/// Runs one task (simulateRun with the plan's parameters at its point; with a population key,
+/// simulateParticipantRun with `participants`' participant of the task's run, as
+/// sweepParticipants() draws them); a run that throws (one that cannot start: RunError,
+/// SweepError) is returned with status "failed" and the message. Writes the task's per-step CSV
+/// when `stepsFile` is not empty; FileError if it cannot.
+SweepTaskResult runSweepTask(
+    const SweepPlan& plan, const SweepTask& task, const std::filesystem::path& stepsFile = {},
+    const std::map<std::string, std::vector<SimulatedParticipant>>& participants = {});
 
 struct SweepRunOptions {
   std::filesystem::path dir;
@@ -53,7 +56,8 @@ struct SweepRunSummary {
 /// Called from the workers, serialised: tasks of the range dealt with so far, and their number.
 using SweepProgress = std::function<void(int done, int total)>;
 
-/// Runs the range's unfinished tasks on `jobs` threads. Each task is claimed first (an O_EXCL
+/// Runs the range's unfinished tasks on `jobs` threads: runSweepTask(), or runPowerTask() for
+/// a power plan (core/sweep/power_sweep.h). Each task is claimed first (an O_EXCL
 /// claim file; a claim left by a dead process of this host is taken over), its result written
 /// under a temporary name and renamed into place, and its claim removed: a killed run resumes
 /// where it stopped, and processes given the same range share it, each task run once. A task

@@ -6,6 +6,16 @@
 
 namespace acrl {
 
+SweepTaskResult SweepTaskResult::of(const SweepTask& t) {
+  SweepTaskResult r;
+  r.task = t.number;
+  r.point = t.point;
+  r.condition = t.condition;
+  r.seed = t.seed;
+  r.values = t.values;
+  return r;
+}
+
 bool SweepTaskResult::matches(const SweepTask& t) const {
   return task == t.number && point == t.point && condition == t.condition && seed == t.seed &&
          values == t.values;
@@ -24,6 +34,14 @@ JsonValue sweepTaskResultJson(const SweepTaskResult& r) {
   json["seconds"] = r.seconds;
   if (r.status == "failed") {
     json["message"] = r.message;
+    return json;
+  }
+  if (r.test) {  // a power replication
+    json["n"] = r.test->n;
+    json["tested"] = r.test->tested;
+    json["statistic"] = r.test->statistic;
+    json["p"] = r.test->p;
+    json["rejected"] = r.test->rejected;
     return json;
   }
   json["mae_rad"] = r.maeRad;
@@ -57,6 +75,16 @@ SweepTaskResult sweepTaskResultFromJson(const JsonValue& json, const std::string
     }
     if (r.status != "complete" && r.status != "diverged")
       throw SweepError(sourceName + ": unknown status " + quotedForMessage(r.status));
+    if (json.contains("rejected")) {  // a power replication
+      power::ReplicationTest t;
+      t.n = static_cast<int>(json.at("n").asNumber());
+      t.tested = json.at("tested").asBool();
+      t.statistic = json.at("statistic").asNumber();
+      t.p = json.at("p").asNumber();
+      t.rejected = json.at("rejected").asBool();
+      r.test = t;
+      return r;
+    }
     const auto number = [&json](const char* key) {
       return json.at(key).isNull() ? std::nan("") : json.at(key).asNumber();
     };

@@ -161,5 +161,34 @@ TEST(CliPower, RefusesWhatTheReportDoesNotTest) {
   EXPECT_FALSE(fs::exists(dir.path() / "x"));
 }
 
+// --sweep: the replications as a sweep folder's tasks; run in two pieces and collected, they
+// give the files of a run in one process with the same seed
+TEST(CliPower, AsASweepGivesTheFilesOfARunHere) {
+  const test::TempDir dir("cli-power-sweep");
+  const std::string common = "power --participants 4,6 --replications 3 --steps 300 --seed 9 ";
+  const fs::path here = dir.path() / "here", swept = dir.path() / "swept";
+  ASSERT_EQ(cli(common + "--out '" + here.string() + "'", dir.path()), 0) << err(dir.path());
+  ASSERT_EQ(cli(common + "--sweep --out '" + swept.string() + "'", dir.path()), 0)
+      << err(dir.path());
+  EXPECT_EQ(readTextFile(dir.path() / "out.txt"), (swept / "plan.json").string() + "\n");
+  EXPECT_FALSE(fs::exists(swept / "power.csv"));  // nothing run yet
+  const std::string folder = " '" + swept.string() + "'";
+  EXPECT_EQ(cli("sweep status" + folder, dir.path()), 8);
+  EXPECT_NE(readTextFile(dir.path() / "out.txt").find("6 tasks: 0 done"), std::string::npos);
+  EXPECT_EQ(cli("sweep collect" + folder, dir.path()), 2);  // not finished
+  ASSERT_EQ(cli("sweep run" + folder + " --tasks 1-4", dir.path()), 0) << err(dir.path());
+  ASSERT_EQ(cli("sweep run" + folder + " --jobs 2", dir.path()), 0) << err(dir.path());
+  ASSERT_EQ(cli("sweep collect" + folder, dir.path()), 0) << err(dir.path());
+  for (const char* file : {"power.csv", "replications.csv", "settings.txt"})
+    EXPECT_EQ(readTextFile(swept / "results" / file), readTextFile(here / file)) << file;
+  EXPECT_TRUE(fs::exists(swept / "results" / "power_curve.png"));
+  // an existing plan is kept without --force
+  EXPECT_EQ(cli(common + "--sweep --out '" + swept.string() + "'", dir.path()), 2);
+  EXPECT_NE(err(dir.path()).find("--force"), std::string::npos) << err(dir.path());
+  // the job array's options are --slurm's
+  EXPECT_EQ(cli(common + "--chunk 4 --out '" + (dir.path() / "y").string() + "'", dir.path()), 2);
+  EXPECT_NE(err(dir.path()).find("--chunk is for --slurm"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace acrl

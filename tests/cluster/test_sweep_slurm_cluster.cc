@@ -222,5 +222,24 @@ TEST_F(SweepOnSlurm, GivesTheMessageOfAClusterThatRefusesTheJob) {
   EXPECT_TRUE(contains(r.err, "invalid partition")) << r.err;  // sbatch's own words
 }
 
+// acrl-cli power --slurm --submit: the power analysis as a job array, collected into the
+// files a run in one process writes with the same seed
+TEST_F(SweepOnSlurm, RunsAPowerAnalysisAsARunHereDoes) {
+  const fs::path remote = m_dir.path() / "power-slurm";
+  const fs::path here = m_dir.path() / "power-here";
+  const std::string design = "power --participants 4,6 --replications 3 --steps 300 --seed 4 ";
+  ASSERT_EQ(cli(design + "--out " + shellQuoted(here.string())).code, 0);
+  const test::ProcessResult submitted =
+      cli(design + "--slurm --chunk 2 --submit --out " + shellQuoted(remote.string()));
+  ASSERT_EQ(submitted.code, 0) << submitted.err;
+  const std::string id = jobId(submitted.out);
+  ASSERT_FALSE(id.empty()) << submitted.out;
+  const std::string states = waitForJob(id, std::chrono::seconds(45));
+  EXPECT_EQ(occurrences(states, "JobState=COMPLETED"), 3) << states << logs(remote);
+  ASSERT_EQ(cli("sweep collect " + shellQuoted(remote.string())).code, 0) << logs(remote);
+  for (const char* file : {"power.csv", "replications.csv", "settings.txt"})
+    EXPECT_EQ(readTextFile(remote / "results" / file), readTextFile(here / file)) << file;
+}
+
 }  // namespace
 }  // namespace acrl

@@ -22,12 +22,7 @@ SweepPlan writeFakeSweep(const fs::path& dir, const std::vector<double>& mae,
   writeSweepPlan(plan, dir, false);
   fs::create_directories(dir / "tasks");
   for (const SweepTask& t : plan.tasks) {
-    SweepTaskResult r;
-    r.task = t.number;
-    r.point = t.point;
-    r.condition = t.condition;
-    r.seed = t.seed;
-    r.values = t.values;
+    SweepTaskResult r = SweepTaskResult::of(t);
     r.maeRad = mae[static_cast<std::size_t>(t.number - 1)];
     r.status = status[static_cast<std::size_t>(t.number - 1)];
     r.feedbackCount = 10 * t.number;
@@ -125,12 +120,7 @@ TEST(SweepCollect, APairOfSweptKeysGetsAHeatMapOfMedians) {
   writeSweepPlan(plan, dir.path(), false);
   fs::create_directories(dir.path() / "tasks");
   for (const SweepTask& t : plan.tasks) {
-    SweepTaskResult r;
-    r.task = t.number;
-    r.point = t.point;
-    r.condition = t.condition;
-    r.seed = t.seed;
-    r.values = t.values;
+    SweepTaskResult r = SweepTaskResult::of(t);
     r.maeRad = 0.01 * t.point;
     writeTextFileAtomic(sweepTaskFile(dir.path(), t.number), sweepTaskResultJson(r).dump(0));
   }

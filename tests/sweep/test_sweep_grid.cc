@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/human/population.h"
+#include "core/io/json.h"
 #include "core/io/number_format.h"
 #include "core/sweep/sweep_grid.h"
 #include "core/sweep/sweep_plan.h"
@@ -114,6 +116,34 @@ TEST(SweepPlan, ParticipantConditionsRepeatedKeysAndNoRunsAreRefused) {
   EXPECT_THROW(parseSweepConditions("simC,nope"), SweepError);
   EXPECT_THROW(parseSweepConditions("simC,simC"), SweepError);
   EXPECT_EQ(parseSweepConditions("simCF,simC"), (std::vector<std::string>{"simCF", "simC"}));
+}
+
+TEST(SweepPlan, APopulationIsAGridKeyThatLetsParticipantsTakePart) {
+  const Parameters base;
+  const GridAxis population = parseGridAxis("population=paper2017,even", base);
+  EXPECT_EQ(population.values, (std::vector<std::string>{"paper2017", "even"}));
+  EXPECT_THROW(parseGridAxis("population=nosuch", base), SweepError);
+  Parameters p = base;
+  applyGridValue(p, "population", "even");  // not a run parameter: the parameters stay
+  EXPECT_EQ(p.toJson().dump(0), base.toJson().dump(0));
+
+  const SweepPlan plan = makeSweepPlan(base, {population}, {"C", "F"}, 2, 3, false);
+  EXPECT_EQ(plan.tasks.size(), 8u);
+  ASSERT_EQ(plan.populations.size(), 2u);
+  EXPECT_EQ(plan.populations.at("even"), human::loadPopulation("even"));
+  // plan.json carries the populations themselves, so that every node draws the same people
+  const SweepPlan back = sweepPlanFromJson(parseJson(sweepPlanJson(plan).dump(1)), "plan.json");
+  EXPECT_EQ(back.populations.at("paper2017"), human::loadPopulation("paper2017"));
+  EXPECT_EQ(back.parametersOf(back.tasks[5]).toJson().dump(0), base.toJson().dump(0));
+  JsonValue lacking = sweepPlanJson(plan);
+  lacking["populations"] = JsonValue::object();
+  EXPECT_THROW(sweepPlanFromJson(lacking, "plan.json"), SweepError);
+  // run r of every condition is the same participant: the r-th drawn with the plan's seed
+  const auto drawn = sweepParticipants(plan);
+  ASSERT_EQ(drawn.at("paper2017").size(), 2u);
+  EXPECT_EQ(
+      drawn.at("paper2017")[1].human.control.delayMeanSteps,
+      human::drawParticipants(human::loadPopulation("paper2017"), 2, 3)[1].control.delayMeanSteps);
 }
 
 }  // namespace

@@ -5,11 +5,17 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdlib>
 #include <fstream>
+#include <thread>
 
+#include "core/human/population.h"
 #include "core/io/json.h"
 #include "core/io/text_file.h"
 #include "core/study/run.h"
+#include "core/study/simulated_participant.h"
+#include "core/sweep/claim_refresher.h"
 #include "core/sweep/sweep_claim.h"
 #include "core/sweep/sweep_runner.h"
 #include "core/sweep/sweep_status.h"
@@ -186,6 +192,74 @@ TEST(SweepRunner, ARangeOutsideThePlanAndAFolderWithoutOneAreRefused) {
                                                 "plan.json"),
                               dir.path(), false),
                SweepError);  // plan.json exists, no force
+}
+
+TEST(SweepRunner, APopulationsRunIsItsParticipantsRunOfTheCondition) {
+  const test::TempDir dir("sweep-runner");
+  const Parameters base = shortRuns();
+  const SweepPlan plan =
+      makeSweepPlan(base, {parseGridAxis("population=paper2017", base)}, {"C", "CF"}, 2, 4, false);
+  writeSweepPlan(plan, dir.path(), false);
+  EXPECT_EQ(runSweep({dir.path(), 2, std::nullopt}).ran, 4);
+  // task 4: C+F, run 1 (seed 5), by the second participant drawn from paper2017 with seed 4
+  const SimulatedParticipant second =
+      simulatedParticipants(human::loadPopulation("paper2017"), 2, 4)[1];
+  const RunResult direct = simulateParticipantRun(base, *findCondition("CF"), second, 5);
+  const SweepTaskResult r = resultOf(dir.path(), 4);
+  EXPECT_EQ(r.status, "complete");
+  EXPECT_EQ(r.values.at("population"), "paper2017");
+  EXPECT_EQ(r.maeRad, direct.metrics.mae);
+  EXPECT_EQ(r.emgError, direct.metrics.emgError);
+  EXPECT_EQ(r.feedbackCount, direct.metrics.feedbackCount);
+  EXPECT_GT(r.feedbackCount, 0);  // a simulated trainer pressed
+  // and not the first participant's run, nor the simulated condition's
+  EXPECT_NE(
+      r.feedbackCount,
+      simulateParticipantRun(base, *findCondition("CF"),
+                             simulatedParticipants(human::loadPopulation("paper2017"), 2, 4)[0], 5)
+          .metrics.feedbackCount);
+}
+
+TEST(SweepRunner, AnotherNodesClaimIsHeldWhileFreshAndTakenOverWhenItLapses) {
+  const test::TempDir dir("sweep-runner");
+  const fs::path file = dir.path() / "000001.claim";
+  std::ofstream(file) << "4242 another-node.cluster 880_3\n";
+  const std::optional<ClaimOwner> fresh = readClaim(file);
+  ASSERT_TRUE(fresh);
+  EXPECT_EQ(fresh->host, "another-node.cluster");
+  EXPECT_EQ(fresh->job, "880_3");
+  EXPECT_FALSE(fresh->stale);  // its node may still be running it
+  EXPECT_FALSE(TaskClaim::acquire(file).has_value());
+  // not refreshed for longer than the lease: its job was killed there
+  fs::last_write_time(file,
+                      fs::file_time_type::clock::now() - kClaimLease - std::chrono::minutes(1));
+  EXPECT_TRUE(readClaim(file)->stale);
+  EXPECT_TRUE(TaskClaim::acquire(file).has_value());
+}
+
+TEST(SweepRunner, AClaimNamesItsSlurmJobAndIsRefreshedWhileHeld) {
+  const test::TempDir dir("sweep-runner");
+  ::setenv("SLURM_ARRAY_JOB_ID", "77", 1);
+  ::setenv("SLURM_ARRAY_TASK_ID", "5", 1);
+  const std::string own = TaskClaim::ownText();
+  ::unsetenv("SLURM_ARRAY_JOB_ID");
+  ::unsetenv("SLURM_ARRAY_TASK_ID");
+  EXPECT_EQ(own.substr(own.size() - 6), " 77_5\n");
+  EXPECT_EQ(TaskClaim::ownText().find("77_5"), std::string::npos);
+
+  const fs::path file = dir.path() / "000002.claim";
+  const std::optional<TaskClaim> claim = TaskClaim::acquire(file);
+  ASSERT_TRUE(claim);
+  const auto longAgo = fs::file_time_type::clock::now() - std::chrono::hours(1);
+  fs::last_write_time(file, longAgo);
+  {
+    ClaimRefresher refresher(std::chrono::milliseconds(5));
+    refresher.hold(*claim);
+    for (int i = 0; i < 400 && fs::last_write_time(file) == longAgo; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    refresher.release(*claim);
+  }
+  EXPECT_GT(fs::last_write_time(file), longAgo + std::chrono::minutes(59));
 }
 
 }  // namespace
