@@ -41,7 +41,7 @@ const Subcommand& demoSubcommand() {
           "--seed S: study seed, default 2017",
           "--steps N: steps per run (at least 1000), default 10400",
           "--set KEY=VALUE: a parameter of every run, e.g. punishment=constant or\n"
-          "trajectory=multi (repeatable); recorded as the study's parameters",
+          "trajectory=multi; recorded as the study's parameters (repeatable)",
           "--params FILE: the study's parameters from a file: key=value lines or JSON",
           "--force: replace FILE if it is a study database no program has open",
       },

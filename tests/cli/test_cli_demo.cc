@@ -114,8 +114,9 @@ TEST(CliDemoStudy, APopulationFileIsReadAndAMalformedOneRefused) {
   EXPECT_EQ(run("--db '" + refused.string() + "' --population paper2018", dir.path()), 2);
 }
 
-// The paper's qualitative findings (../shared/DESIGN.md section 7) in a full-length demo study of
-// 13 participants of paper2017, read from the steps the database holds.
+// The paper's qualitative findings (docs/design.md section 3.8, The human model) in a
+// full-length demo study of 13 participants of paper2017, read from the steps the database
+// holds.
 struct RunMeasures {
   double emgError = 0;  // mean |emg - ideal EMG|
   double delay = 0;     // median steps from a set-point change to the EMG crossing 0.4

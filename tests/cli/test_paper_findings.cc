@@ -1,6 +1,6 @@
 // The "done when": a demo study of 13 participants of the paper2017 population, and its
-// report, show the paper's qualitative findings (../shared/DESIGN.md section 7), each checked
-// here from the report's per_run.csv as a researcher would read it: acrl-cli demo-study
+// report, show the paper's qualitative findings (docs/design.md section 3.8, The human model), each
+// checked here from the report's per_run.csv as a researcher would read it: acrl-cli demo-study
 // --population paper2017 --participants 13 --db D, then acrl-cli report --db D --out R.
 #include <sys/wait.h>
 

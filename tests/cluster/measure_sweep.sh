@@ -42,10 +42,12 @@ for k in "$@"; do
   plan "$dir"
   t0=$(now)
   id=$("$cli" sweep slurm "$dir" --chunk "$k" --submit 2>/dev/null)
-  # until scontrol answers with no array task pending or running (a busy slurmctld may not)
+  # until scontrol answers with no array task pending or running (a busy slurmctld may not);
+  # each look costs slurmctld and munged a few ms of the cores the tasks run on, so look twice
+  # a second (at most 0.5 s late) rather than twenty times (which slowed the tasks by half)
   while ! states=$(scontrol -o show job "$id" 2>/dev/null) ||
     grep -qE 'JobState=(PENDING|RUNNING|CONFIGURING|COMPLETING)' <<<"$states"; do
-    sleep 0.05
+    sleep 0.5
   done
   t1=$(now)
   "$cli" sweep status "$dir" || { echo "slurm --chunk $k: tasks not done" >&2; exit 1; }

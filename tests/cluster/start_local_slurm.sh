@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Brings up a one-node Slurm cluster in DIR, without systemd (../shared/DESIGN.md section 8;
-# docs/design.md, "Running on a cluster"): a munged of its own (its key, socket, pid and log in
+# Brings up a one-node Slurm cluster in DIR, without systemd (docs/design.md section 7.1,
+# "Running on a cluster"): a munged of its own (its key, socket, pid and log in
 # DIR, so a system munged is left alone), then slurmctld and slurmd with DIR/slurm.conf, every
 # port non-default and every pid, log, spool and state path inside DIR. Waits until sinfo
 # shows the node idle, then prints the line to paste on stdout:
@@ -68,7 +68,7 @@ host=$(hostname -s)
 cpus=$(nproc)
 conf="$dir/slurm.conf"
 cat >"$conf" <<CONF
-# One-node cluster of tests/cluster/start_local_slurm.sh (../shared/DESIGN.md section 8)
+# One-node cluster of tests/cluster/start_local_slurm.sh (docs/design.md section 7.1)
 ClusterName=acrllocal
 SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$ctld_port

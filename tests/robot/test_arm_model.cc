@@ -66,9 +66,9 @@ TEST(ArmModel, TheBuiltInModelIsTheFile) {
 }
 
 TEST(ArmModel, ForearmAndHandMatchTheDesignCardAboutTheElbowAxis) {
-  // design card: forearm + hand about 0.263 kg and Izz about 1.73e-3 kg m^2 about the elbow axis
-  // (z of the elbow frame). Parallel axes: Izz_com + m (x^2 + y^2), the hand shifted by the
-  // lower arm length.
+  // docs/design.md section 5: forearm + hand about 0.263 kg and Izz about 1.73e-3 kg m^2 about the
+  // elbow axis (z of the elbow frame). Parallel axes: Izz_com + m (x^2 + y^2), the hand shifted by
+  // the lower arm length.
   const ArmSideModel& a = ArmModel::nao().left;
   const double mf = a.forearm.massKg, mh = a.hand.massKg;
   const double xf = a.forearm.comM[0], yf = a.forearm.comM[1];

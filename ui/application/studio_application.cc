@@ -45,6 +45,7 @@ bool StudioApplication::start() {
   m_wall.start();
   if (!m_options.reviewPath.isEmpty()) {
     openReview(m_options.reviewPath);
+    scheduleTimedQuit();  // --quit-after and --screenshot hold for the review alone too
     return true;
   }
   MainWindowOptions windowOptions;
@@ -158,10 +159,15 @@ void StudioApplication::showStartMessages(int interrupted) {
 void StudioApplication::scheduleTimedQuit() {
   if (m_options.quitAfterS <= 0) return;
   QTimer::singleShot(static_cast<int>(m_options.quitAfterS * 1000), this, [this] {
-    if (!m_options.screenshotPath.isEmpty() && !m_main->grab().save(m_options.screenshotPath))
+    // the main window, or the review window when it was opened alone
+    QWidget* const shown = m_main ? static_cast<QWidget*>(m_main.get()) : m_review.data();
+    if (!m_options.screenshotPath.isEmpty() &&
+        (!shown || !shown->grab().save(m_options.screenshotPath)))
       std::fprintf(stderr, "acrl-studio: cannot save %s\n", qPrintable(m_options.screenshotPath));
-    m_main->controller().stop();
-    settleUnsavedRunUnattended();
+    if (m_main) {
+      m_main->controller().stop();
+      settleUnsavedRunUnattended();
+    }
     closeEverything();
   });
 }
