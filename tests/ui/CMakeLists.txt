@@ -42,7 +42,7 @@ set_tests_properties(studio_help_in_french_without_display PROPERTIES LABELS ui
                      PASS_REGULAR_EXPRESSION "Code de sortie.*EXIT-0")
 set_tests_properties(studio_version_without_display PROPERTIES LABELS ui
                      PASS_REGULAR_EXPRESSION "acrl-studio 0\\.1\\.0.*EXIT-0")
-acrl_add_qt_test(test_preferences acrl_ui_preferences acrl_ui_main_window)
+acrl_add_qt_test(test_preferences acrl_ui_preferences acrl_ui_main_window acrl_ui_application)
 # the EMG source panel against the mock armband (tests/device/mock_armband.h)
 acrl_add_qt_test(test_emg_source_panel acrl_ui_emg_source)
 target_compile_definitions(test_emg_source_panel PRIVATE ACRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,6 +7,7 @@
 #include <QtTest>
 
 #include "core/store/study_database.h"
+#include "ui/application/studio_options.h"
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/main_window/main_window.h"
 #include "ui/preferences/feedback_keys.h"
@@ -291,6 +292,25 @@ class PreferencesTest : public QObject {
     again->accept();
     QVERIFY(!QSettings().contains("storage/database"));
     QCOMPARE(m_settings->databasePathOrDefault(), StudioSettings::defaultDatabasePath());
+  }
+
+  void aChosenLanguageIsStoredAndTheSystemsForgetsIt() {
+    QCOMPARE(dialog()->languageBox()->currentData().toString(), QString());  // the system's
+    {
+      auto d = dialog();
+      d->languageBox()->setCurrentIndex(d->languageBox()->findData(QString("de")));
+      d->accept();
+    }
+    QCOMPARE(m_settings->language(), QString("de"));
+    QCOMPARE(acrl::ui::chosenLanguage(acrl::ui::StudioOptions{}), QString("de"));
+    {
+      auto d = dialog();
+      QCOMPARE(d->languageBox()->currentText(), QString("Deutsch"));  // shown as stored
+      d->languageBox()->setCurrentIndex(0);
+      d->accept();
+    }
+    QCOMPARE(m_settings->language(), QString());
+    QVERIFY(!storedKeys().contains("ui/language"));
   }
 
   void aStoredChordIsShownAndRefusedUntilMended() {

@@ -5,6 +5,7 @@
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <algorithm>
 
 namespace acrl {
 namespace ui {
@@ -30,14 +31,17 @@ PreferencesDialog::PreferencesDialog(StudioSettings& settings, const QString& da
       m_savedReward(settings.rewardKey()),
       m_savedPunish(settings.punishKey()),
       m_savedDatabase(settings.databasePath()),
+      m_savedLanguage(settings.language()),
       m_reward(new KeyCaptureEdit(this)),
       m_punish(new KeyCaptureEdit(this)),
       m_database(new QLineEdit(this)),
+      m_language(new QComboBox(this)),
       m_problem(wrappedLabel({}, this)) {
   setWindowTitle(tr("Preferences"));
   auto* form = new QFormLayout(this);
   buildKeys(form);
   buildDatabase(form, databaseInUse);
+  buildLanguage(form);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   m_ok = buttons->button(QDialogButtonBox::Ok);
   form->addRow(buttons);
@@ -85,6 +89,19 @@ void PreferencesDialog::buildDatabase(QFormLayout* form, const QString& database
                             this));
 }
 
+void PreferencesDialog::buildLanguage(QFormLayout* form) {
+  // each language by its own name, as a user who does not read the current one looks for it
+  m_language->addItem(tr("The system's"), QString());
+  m_language->addItem(QStringLiteral("English"), QStringLiteral("en"));
+  m_language->addItem(QStringLiteral("Français"), QStringLiteral("fr"));
+  m_language->addItem(QStringLiteral("Deutsch"), QStringLiteral("de"));
+  m_language->setCurrentIndex(std::max(0, m_language->findData(m_savedLanguage)));
+  form->addRow(tr("Language:"), m_language);
+  form->addRow(wrappedLabel(tr("A change applies from the next start; --language overrides it "
+                               "for one start."),
+                            this));
+}
+
 QKeySequence PreferencesDialog::rewardKey() const {
   return m_reward->key().isEmpty() ? FeedbackPad::defaultRewardKey() : m_reward->key();
 }
@@ -107,6 +124,8 @@ void PreferencesDialog::accept() {
   if (m_punish->key() != m_savedPunish) m_settings.setPunishKey(m_punish->key());
   const QString database = m_database->text().trimmed();
   if (database != m_savedDatabase) m_settings.setDatabasePath(database);
+  const QString language = m_language->currentData().toString();
+  if (language != m_savedLanguage) m_settings.setLanguage(language);
   QDialog::accept();
 }
 

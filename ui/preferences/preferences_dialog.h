@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QComboBox>
 #include <QDialog>
 #include <QKeySequence>
 #include <QLabel>
@@ -16,12 +17,13 @@ class QFormLayout;
 namespace acrl {
 namespace ui {
 
-/// Settings > Preferences: the REWARD and PUNISH shortcuts, and the study database to open at
-/// the next start. The form shows what the settings hold (an empty field is the default, which
-/// its placeholder names) and, apart from it, the database in use now. OK writes exactly the
-/// fields the user changed, so a path given on the command line never becomes a default; OK is
-/// refused, with the reason shown, while the keys break FeedbackKeys' rule.
-/// GUI thread only.
+/// Settings > Preferences: the REWARD and PUNISH shortcuts, the study database to open at the
+/// next start, and the language (the system's, or English, French or German, from the next
+/// start; --language overrides it for one start). The form shows what the settings hold (an empty
+/// field is the default, which its placeholder names) and, apart from it, the database in use now.
+/// OK writes exactly the fields the user changed, so a path given on the command line never becomes
+/// a default; OK is refused, with the reason shown, while the keys break FeedbackKeys' rule. GUI
+/// thread only.
 class PreferencesDialog : public QDialog {
   Q_OBJECT
 
@@ -39,6 +41,8 @@ class PreferencesDialog : public QDialog {
   KeyCaptureEdit* rewardEdit() const { return m_reward; }
   KeyCaptureEdit* punishEdit() const { return m_punish; }
   QLineEdit* databaseEdit() const { return m_database; }
+  /// The language chosen: its code as the item's data ("" for the system's).
+  QComboBox* languageBox() const { return m_language; }
   /// Says why the keys cannot be used; hidden while they can.
   QLabel* problemLabel() const { return m_problem; }
   QPushButton* okButton() const { return m_ok; }
@@ -50,15 +54,18 @@ class PreferencesDialog : public QDialog {
  private:
   void buildKeys(QFormLayout* form);
   void buildDatabase(QFormLayout* form, const QString& databaseInUse);
+  void buildLanguage(QFormLayout* form);
   bool refreshProblem();  // true while the keys can be used
 
   StudioSettings& m_settings;
   const QList<ReservedKey> m_reserved;
   const QKeySequence m_savedReward, m_savedPunish;
   const QString m_savedDatabase;
+  const QString m_savedLanguage;
   KeyCaptureEdit* m_reward;
   KeyCaptureEdit* m_punish;
   QLineEdit* m_database;
+  QComboBox* m_language;
   QLabel* m_problem;
   QPushButton* m_ok = nullptr;
 };
