@@ -24,6 +24,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 include(cmake/CompileOptions.cmake)
 include(cmake/Dependencies.cmake)
+include(GNUInstallDirs)
 
 add_subdirectory(core)
 if(NOT ACRL_CORE_ONLY)
@@ -38,4 +39,8 @@ if(ACRL_BUILD_TESTS)
 endif()
 if(ACRL_BUILD_BENCHMARKS AND NOT ACRL_CORE_ONLY)
   add_subdirectory(benchmarks)
+endif()
+# the Debian package (cpack -G DEB in build/): last, so that it sees every target
+if(NOT ACRL_CORE_ONLY)
+  include(cmake/Packaging.cmake)
 endif()

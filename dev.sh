@@ -9,6 +9,8 @@
 #                    and UI tests again under AddressSanitizer + UndefinedBehaviorSanitizer, and
 #                    the threaded parts' tests under ThreadSanitizer
 #   ./dev.sh build   install and build only
+#   ./dev.sh package install, build, and make the Debian package build/acrl-studio_VERSION_amd64.deb
+#                    (cpack -G DEB; install it with sudo apt-get install ./build/acrl-studio_*.deb)
 #
 # Build folders: build/ (Release), build-asan/ (ASan+UBSan) and build-tsan/ (TSan, only the
 # threaded parts' tests). The sanitizer builds are -O1 with line tables (-g1), without the
@@ -33,6 +35,7 @@ PACKAGES=(
   clang libclang-rt-14-dev clang-format
   dbus python3-dbusmock python3-gi
   slurm-wlm munge
+  dpkg-dev lintian appstream desktop-file-utils librsvg2-bin  # the .deb: cpack, its checks, icons
 )
 
 install_missing() {
@@ -131,9 +134,20 @@ start_app() {
   echo "dev.sh: per-run CSVs, summary.json and the report are in $out"
 }
 
+# the Debian package (cmake/Packaging.cmake), from the Release build
+build_package() {
+  build_release
+  rm -f build/acrl-studio_*.deb
+  (cd build && cpack -G DEB)
+  local deb
+  deb=$(ls build/acrl-studio_*_*.deb)
+  echo "dev.sh: the package is $deb (install it: sudo apt-get install ./$deb)"
+}
+
 case "${1:-}" in
   start) shift; install_missing; start_app "$@" ;;
   test) install_missing; run_tests ;;
   build) install_missing; build_release ;;
-  *) echo "usage: ./dev.sh start|test|build" >&2; exit 2 ;;
+  package) install_missing; build_package ;;
+  *) echo "usage: ./dev.sh start|test|build|package" >&2; exit 2 ;;
 esac

@@ -72,6 +72,10 @@ if(NOT ACRL_CORE_ONLY)
   add_subdirectory(analysis)
 endif()
 add_subdirectory(cluster)  # sweeps on Slurm, and the one-node cluster of its test
+# the Debian package of the Release build (label package): not of a sanitizer build
+if(NOT ACRL_CORE_ONLY AND NOT ACRL_SANITIZE AND NOT ACRL_SANITIZE_THREAD)
+  add_subdirectory(package)
+endif()
 # the libFuzzer targets, built with clang: only in the plain build (they carry their own
 # sanitizers)
 if(NOT ACRL_CORE_ONLY AND NOT ACRL_SANITIZE AND NOT ACRL_SANITIZE_THREAD)
