@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   }
   QApplication app(argc, argv);
   QApplication::setApplicationDisplayName("ACRL Studio");
+  // the installed desktop entry (packaging/): its name and icon stand for the window
+  QGuiApplication::setDesktopFileName("io.github.acrl_studio");
   const acrl::ui::StudioCommandLine line = acrl::ui::readCommandLine(app.arguments());
   if (!line.error.isEmpty()) return acrl::ui::refuseCommandLine(line.error);
   acrl::ui::StudioApplication studio(line.options);
