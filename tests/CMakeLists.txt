@@ -73,6 +73,10 @@ if(NOT ACRL_CORE_ONLY)
 endif()
 add_subdirectory(cluster)  # sweeps on Slurm, and the one-node cluster of its test
 add_subdirectory(docs)     # the README's commands run
+# the Debian package of the Release build (label package): not of a sanitizer build
+if(NOT ACRL_CORE_ONLY AND NOT ACRL_SANITIZE AND NOT ACRL_SANITIZE_THREAD)
+  add_subdirectory(package)
+endif()
 # the libFuzzer targets, built with clang: only in the plain build (they carry their own
 # sanitizers)
 if(NOT ACRL_CORE_ONLY AND NOT ACRL_SANITIZE AND NOT ACRL_SANITIZE_THREAD)
