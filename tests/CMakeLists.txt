@@ -72,6 +72,7 @@ if(NOT ACRL_CORE_ONLY)
   add_subdirectory(analysis)
 endif()
 add_subdirectory(cluster)  # sweeps on Slurm, and the one-node cluster of its test
+add_subdirectory(docs)  # the command-line reference: docs/cli.md, the man pages, the completion
 # the libFuzzer targets, built with clang: only in the plain build (they carry their own
 # sanitizers)
 if(NOT ACRL_CORE_ONLY AND NOT ACRL_SANITIZE AND NOT ACRL_SANITIZE_THREAD)

@@ -85,7 +85,11 @@ add_library(acrl_ui_review STATIC review/review_window.cc review/review_timing.c
 target_link_libraries(acrl_ui_review PUBLIC acrl_ui_arm_view acrl_ui_live_plots acrl_ui_figures
                       acrl_ui_preferences acrl_store acrl_analysis Qt6::Widgets Qt6::Concurrent)
 
+# acrl-studio's options, defined once: its parser and acrl-cli reference read them (QtCore only)
+add_library(acrl_ui_studio_option_table STATIC application/studio_option_table.cc)
+target_link_libraries(acrl_ui_studio_option_table PUBLIC acrl_options Qt6::Core)
 # the application object: owns the stores and every window, and decides what closing one means
 add_library(acrl_ui_application STATIC application/studio_application.cc application/studio_options.cc)
+target_link_libraries(acrl_ui_application PUBLIC acrl_ui_studio_option_table)
 target_link_libraries(acrl_ui_application PUBLIC acrl_ui_main_window acrl_ui_study acrl_ui_review acrl_ui_i18n
                       acrl_io acrl_study Qt6::Widgets)

@@ -23,6 +23,33 @@ target_link_libraries(acrl_cli_commands PUBLIC acrl_analysis acrl_human)
 target_sources(acrl_cli_commands PRIVATE power_command.cc power_output.cc)
 target_link_libraries(acrl_cli_commands PUBLIC acrl_power acrl_ui_power_figure)
 
+# acrl-cli reference: docs/cli.md, the man pages and the bash completion, from the definitions
+# --help shows (acrl-studio's from the list its parser is built from)
+target_sources(acrl_cli_commands PRIVATE reference_command.cc reference_model.cc
+               reference_markdown.cc reference_man.cc reference_completion.cc)
+target_link_libraries(acrl_cli_commands PUBLIC acrl_ui_studio_option_table)
+
 add_executable(acrl-cli main.cpp)
 target_link_libraries(acrl-cli PRIVATE acrl_cli_commands)
 target_compile_definitions(acrl-cli PRIVATE ACRL_VERSION="${PROJECT_VERSION}")
+
+# The reference, generated into the build tree at the paths the package installs from.
+set(ACRL_MAN1_DIR ${CMAKE_BINARY_DIR}/share/man/man1)
+set(ACRL_COMPLETION_DIR ${CMAKE_BINARY_DIR}/share/bash-completion/completions)
+add_custom_command(
+  OUTPUT ${ACRL_MAN1_DIR}/acrl-cli.1 ${ACRL_MAN1_DIR}/acrl-studio.1
+         ${ACRL_COMPLETION_DIR}/acrl-cli ${CMAKE_BINARY_DIR}/docs/cli.md
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ACRL_MAN1_DIR} ${ACRL_COMPLETION_DIR}
+          ${CMAKE_BINARY_DIR}/docs
+  COMMAND acrl-cli reference --format man --program acrl-cli --out ${ACRL_MAN1_DIR}/acrl-cli.1
+  COMMAND acrl-cli reference --format man --program acrl-studio
+          --out ${ACRL_MAN1_DIR}/acrl-studio.1
+  COMMAND acrl-cli reference --format bash-completion --program acrl-cli
+          --out ${ACRL_COMPLETION_DIR}/acrl-cli
+  COMMAND acrl-cli reference --format markdown --out ${CMAKE_BINARY_DIR}/docs/cli.md
+  DEPENDS acrl-cli
+  COMMENT "Generating the command-line reference (man pages, bash completion, docs/cli.md)"
+  VERBATIM)
+add_custom_target(cli_reference ALL
+                  DEPENDS ${ACRL_MAN1_DIR}/acrl-cli.1 ${ACRL_MAN1_DIR}/acrl-studio.1
+                          ${ACRL_COMPLETION_DIR}/acrl-cli ${CMAKE_BINARY_DIR}/docs/cli.md)

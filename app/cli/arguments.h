@@ -56,6 +56,8 @@ class ArgumentParser {
 
   Arguments parse(const std::vector<std::string>& args, bool allowPositional) const;
   std::string help() const;
+  /// The options in help()'s order, --help first.
+  const std::vector<OptionSpec>& options() const { return m_options; }
 
  private:
   std::string m_usage;

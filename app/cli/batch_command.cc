@@ -299,9 +299,13 @@ int merge(const MergeOptions& o, SubcommandRun& run) {
 
 }  // namespace
 
+std::vector<Subcommand> batchSubcommands() { return {batchSubcommand()}; }
+
 int batchCommand(const std::vector<std::string>& args) {
   return runSubcommand(args, batchSubcommand(), parseBatchOptions, sweep);
 }
+
+std::vector<Subcommand> mergeSubcommands() { return {mergeSubcommand()}; }
 
 int mergeCommand(const std::vector<std::string>& args) {
   return runSubcommand(args, mergeSubcommand(), parseMergeOptions, merge);

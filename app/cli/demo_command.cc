@@ -130,6 +130,8 @@ int writeDemoStudy(const DemoOptions& o, SubcommandRun& command) {
 
 }  // namespace
 
+std::vector<Subcommand> demoStudySubcommands() { return {demoSubcommand()}; }
+
 int demoStudyCommand(const std::vector<std::string>& args) {
   return runSubcommand(args, demoSubcommand(), parseDemoOptions, writeDemoStudy);
 }

@@ -159,6 +159,8 @@ int writeControlSignal(const EmgOptions& o, SubcommandRun&) {
 
 }  // namespace
 
+std::vector<Subcommand> emgSubcommands() { return {emgSubcommand()}; }
+
 int emgCommand(const std::vector<std::string>& args) {
   return runSubcommand(args, emgSubcommand(), parseEmgOptions, writeControlSignal);
 }

@@ -101,6 +101,8 @@ int exportStudy(const ExportOptions& o, SubcommandRun& run) {
 
 }  // namespace
 
+std::vector<Subcommand> exportSubcommands() { return {exportSubcommand()}; }
+
 int exportCommand(const std::vector<std::string>& args) {
   return runSubcommand(args, exportSubcommand(), parseExportOptions, exportStudy);
 }

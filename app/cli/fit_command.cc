@@ -137,6 +137,8 @@ int fitParticipant(const FitOptions& o, SubcommandRun& run) {
 
 }  // namespace
 
+std::vector<Subcommand> fitParticipantSubcommands() { return {fitSubcommand()}; }
+
 int fitParticipantCommand(const std::vector<std::string>& args) {
   return runSubcommand(args, fitSubcommand(), parseFitOptions, fitParticipant);
 }

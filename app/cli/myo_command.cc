@@ -349,6 +349,8 @@ int record(const RecordOptions& options, SubcommandRun&) {
 
 }  // namespace
 
+std::vector<Subcommand> myoSubcommands() { return {scanSubcommand(), recordSubcommand()}; }
+
 int myoCommand(const std::vector<std::string>& args) {
   const std::string sub = args.empty() ? std::string() : args[0];
   if (sub.empty() || sub == "--help" || sub == "-h" || sub == "help") {

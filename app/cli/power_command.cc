@@ -213,6 +213,8 @@ int writePower(const PowerOptions& o, SubcommandRun& run) {
 
 }  // namespace
 
+std::vector<Subcommand> powerSubcommands() { return {powerSubcommand()}; }
+
 int powerCommand(const std::vector<std::string>& args) {
   return runSubcommand(args, powerSubcommand(), parsePowerOptions, writePower);
 }

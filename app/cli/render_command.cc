@@ -143,6 +143,8 @@ int render(const RenderJob& job, SubcommandRun&) {
 
 }  // namespace
 
+std::vector<Subcommand> renderSubcommands() { return {renderSubcommand()}; }
+
 int renderCommand(const std::vector<std::string>& args) {
   return runSubcommand(args, renderSubcommand(), readRenderJob, render);
 }

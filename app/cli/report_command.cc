@@ -152,6 +152,8 @@ int writeReport(const ReportOptions& o, SubcommandRun& run) {
 
 }  // namespace
 
+std::vector<Subcommand> reportSubcommands() { return {reportSubcommand()}; }
+
 int reportCommand(const std::vector<std::string>& args) {
   return runSubcommand(args, reportSubcommand(), parseReportOptions, writeReport);
 }

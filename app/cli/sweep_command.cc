@@ -347,6 +347,13 @@ std::string sweepHelp() {
 
 }  // namespace
 
+std::vector<Subcommand> sweepSubcommands() {
+  std::vector<Subcommand> list = {planSubcommand(), runSubcommandSpec(), statusSubcommand(),
+                                  collectSubcommand()};
+  for (const Subcommand& slurm : sweepSlurmSubcommands()) list.push_back(slurm);
+  return list;  // in the order of sweepVerbs()
+}
+
 int sweepCommand(const std::vector<std::string>& args) {
   const std::string verb = args.empty() ? std::string() : args[0];
   if (verb.empty() || verb == "--help" || verb == "-h" || verb == "help") {

@@ -42,6 +42,8 @@ int writeSlurm(const SlurmJob& job, SubcommandRun&) { return writeSlurmJob(job, 
 
 }  // namespace
 
+std::vector<Subcommand> sweepSlurmSubcommands() { return {slurmSubcommand()}; }
+
 int sweepSlurmCommand(const std::vector<std::string>& args) {
   return runSubcommand(args, slurmSubcommand(), parseSlurmOptions, writeSlurm);
 }

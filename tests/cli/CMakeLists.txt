@@ -37,3 +37,11 @@ add_dependencies(test_cli_sweep acrl-cli)
 # acrl-cli power: its files, the report's own test on the same study, a seed, the null check
 acrl_add_test(test_cli_power SOURCES test_cli_power.cc LIBS acrl_io LABELS cli)
 add_dependencies(test_cli_power acrl-cli)
+# acrl-cli reference: --help is each definition's text, and the reference lists every option
+acrl_add_test(test_cli_reference SOURCES test_cli_reference.cc LIBS acrl_cli_commands LABELS cli)
+target_compile_definitions(test_cli_reference PRIVATE
+                           ACRL_STUDIO_PATH="$<$<TARGET_EXISTS:acrl-studio>:$<TARGET_FILE:acrl-studio>>")
+add_dependencies(test_cli_reference acrl-cli)
+if(TARGET acrl-studio)
+  add_dependencies(test_cli_reference acrl-studio)
+endif()

@@ -6,73 +6,59 @@
 #include <QFileInfo>
 #include <QLocale>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "core/study/conditions.h"
+#include "ui/application/studio_option_table.h"
 #include "ui/preferences/studio_settings.h"
 
 namespace acrl {
 namespace ui {
 namespace {
 
-/// The options of acrl-studio, described in the current language.
-struct OptionSet {
-  QCommandLineOption review{
-      "review",
-      QCoreApplication::translate("StudioOptions",
-                                  "Open this study database in the review window only."),
-      "path"};
-  QCommandLineOption database{
-      "database", QCoreApplication::translate("StudioOptions", "Study database file."), "path"};
-  QCommandLineOption consent{
-      "consent",
-      QCoreApplication::translate("StudioOptions",
-                                  "Consent records file (kept apart from the study database)."),
-      "path"};
-  QCommandLineOption condition{
-      "condition",
-      QCoreApplication::translate("StudioOptions",
-                                  "Condition to preselect: C, CF, F, simCF, simC."),
-      "code"};
-  QCommandLineOption emg{
-      "emg",
-      QCoreApplication::translate("StudioOptions", "EMG source: simulated, myo or file:PATH."),
-      "source"};
-  QCommandLineOption language{
-      "language", QCoreApplication::translate("StudioOptions", "Language: en, fr or de."), "code"};
-  QCommandLineOption seed{
-      "seed", QCoreApplication::translate("StudioOptions", "Seed of the first session."), "n"};
-  QCommandLineOption params{
-      "params",
-      QCoreApplication::translate("StudioOptions", "Parameters file (key=value or JSON)."), "file"};
-  QCommandLineOption set{
-      "set",
-      QCoreApplication::translate(
-          "StudioOptions", "Override a parameter for this start, e.g. steps=300 (repeatable)."),
-      "key=value"};
-  QCommandLineOption participant{
-      "participant-window",
-      QCoreApplication::translate("StudioOptions", "Open the participant's window.")};
-  QCommandLineOption autostart{
-      "autostart",
-      QCoreApplication::translate("StudioOptions", "Start the preselected session at once.")};
-  QCommandLineOption quitAfter{
-      "quit-after",
-      QCoreApplication::translate("StudioOptions", "Quit this many seconds after starting."),
-      "seconds"};
-  QCommandLineOption screenshot{
-      "screenshot",
-      QCoreApplication::translate("StudioOptions",
-                                  "Save the main window to this PNG before quitting."),
-      "file"};
-  QCommandLineOption timing{
-      "print-timing",
-      QCoreApplication::translate("StudioOptions", "Print the step-timing summary when quitting.")};
+/// One of studioOptionDefinitions() as the parser takes it, described in the current language.
+QCommandLineOption qtOption(const StudioOptionDefinition& d) {
+  QStringList names;
+  for (const char* name : d.names) names << QString::fromLatin1(name);
+  return QCommandLineOption(names, QCoreApplication::translate("StudioOptions", d.help),
+                            QString::fromLatin1(d.valueName));
+}
 
-  void addTo(QCommandLineParser& parser) const {
-    parser.addOptions({review, database, consent, condition, emg, language, seed, params, set,
-                       participant, autostart, quitAfter, screenshot, timing});
-  }
+/// The application's option called `name` (its word, without dashes).
+QCommandLineOption studioOption(const char* name) {
+  for (const StudioOptionDefinition& d : studioOptionDefinitions())
+    if (d.kind == StudioOptionKind::kOption && std::strcmp(d.names.back(), name) == 0)
+      return qtOption(d);
+  throw std::logic_error(std::string("acrl-studio has no option --") + name);
+}
+
+/// The options that need reading after the parse, from studioOptionDefinitions().
+struct OptionSet {
+  QCommandLineOption review = studioOption("review");
+  QCommandLineOption database = studioOption("database");
+  QCommandLineOption consent = studioOption("consent");
+  QCommandLineOption condition = studioOption("condition");
+  QCommandLineOption emg = studioOption("emg");
+  QCommandLineOption language = studioOption("language");
+  QCommandLineOption seed = studioOption("seed");
+  QCommandLineOption params = studioOption("params");
+  QCommandLineOption set = studioOption("set");
+  QCommandLineOption participant = studioOption("participant-window");
+  QCommandLineOption autostart = studioOption("autostart");
+  QCommandLineOption quitAfter = studioOption("quit-after");
+  QCommandLineOption screenshot = studioOption("screenshot");
+  QCommandLineOption timing = studioOption("print-timing");
 };
+
+/// Every option of studioOptionDefinitions(), in its order.
+void addStudioOptions(QCommandLineParser& parser) {
+  for (const StudioOptionDefinition& d : studioOptionDefinitions()) {
+    if (d.kind == StudioOptionKind::kHelp) parser.addHelpOption();  // with --help-all
+    if (d.kind == StudioOptionKind::kVersion) parser.addVersionOption();
+    if (d.kind == StudioOptionKind::kOption) parser.addOption(qtOption(d));
+  }
+}
 
 // The stores: the command line's paths, else the settings', else the per-user data folder.
 QString checkStores(const QCommandLineParser& parser, const OptionSet& set, StudioOptions& o) {
@@ -134,30 +120,22 @@ QString checkValues(const QCommandLineParser& parser, const OptionSet& set, Stud
 StudioCommandLine parseStudioCommandLine(const QStringList& arguments) {
   StudioCommandLine out;
   QCommandLineParser parser;
-  parser.setApplicationDescription(QCoreApplication::translate(
-      "StudioOptions",
-      "Interactive actor-critic RL user studies: a learning robot arm, live plots, and the "
-      "participant's EMG control and REWARD/PUNISH feedback."));
-  const QCommandLineOption help = parser.addHelpOption();
-  const QCommandLineOption version = parser.addVersionOption();
+  parser.setApplicationDescription(
+      QCoreApplication::translate("StudioOptions", studioDescription()));
+  addStudioOptions(parser);
   const OptionSet set;
-  set.addTo(parser);
   if (!parser.parse(arguments)) {
     out.error = parser.errorText();
     return out;
   }
   // the language, even with --help: the help is printed in it
   if (parser.isSet(set.language)) out.options.language = parser.value(set.language);
-  if (parser.isSet(help) || parser.isSet("help-all")) {
-    out.text = parser.helpText() + '\n' +
-               QCoreApplication::translate(
-                   "StudioOptions",
-                   "Exit status: 0 done; 1 the application could not start (a database it may not "
-                   "use, say); 2 a usage error; 3 steps of a run could not be saved and were "
-                   "lost (--quit-after on a full disk), as the message on stderr says.\n");
+  if (parser.isSet("help") || parser.isSet("help-all")) {
+    out.text =
+        parser.helpText() + '\n' + QCoreApplication::translate("StudioOptions", studioExitStatus());
     return out;
   }
-  if (parser.isSet(version)) {
+  if (parser.isSet("version")) {
     out.text =
         QCoreApplication::applicationName() + ' ' + QCoreApplication::applicationVersion() + '\n';
     return out;

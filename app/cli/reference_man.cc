@@ -1,0 +1,158 @@
+#include "app/cli/reference_man.h"
+
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+namespace acrl::cli {
+namespace {
+
+std::vector<std::string> linesOf(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  for (std::size_t end = text.find('\n'); end != std::string::npos; end = text.find('\n', start)) {
+    lines.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  lines.push_back(text.substr(start));
+  return lines;
+}
+
+// the code point of the UTF-8 sequence at text[i], its length in `length`
+unsigned codePoint(const std::string& text, std::size_t i, std::size_t& length) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned lead = byte(i);
+  length = lead >= 0xF0 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC0 ? 2 : 1;
+  if (i + length > text.size()) length = 1;
+  if (length == 1) return lead;
+  unsigned cp = lead & (0x7F >> length);
+  for (std::size_t k = 1; k < length; ++k) cp = (cp << 6) | (byte(i + k) & 0x3F);
+  return cp;
+}
+
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size();) {
+    std::size_t length = 1;
+    const unsigned cp = codePoint(text, i, length);
+    if (cp == '\\') {
+      out += "\\e";
+    } else if (cp == '-') {
+      out += "\\-";
+    } else if (cp < 0x80) {
+      out += static_cast<char>(cp);
+    } else {
+      char u[16];
+      std::snprintf(u, sizeof u, "\\[u%04X]", cp);
+      out += u;
+    }
+    i += length;
+  }
+  return out;
+}
+
+std::string bold(const std::string& text) { return "\\fB" + escaped(text) + "\\fR"; }
+
+// text as --help shows it: laid out (lines indented) as it is, else filled, a paragraph each;
+// a new paragraph unless right after a heading
+void writeText(std::ostringstream& out, const std::string& text, bool afterHeading = false) {
+  const std::vector<std::string> lines = linesOf(text);
+  bool laidOut = false;
+  for (const std::string& line : lines) laidOut = laidOut || line.rfind("  ", 0) == 0;
+  out << (afterHeading ? "" : ".PP\n") << (laidOut ? ".nf\n" : "");
+  for (const std::string& line : lines) {
+    if (line.empty())
+      out << (laidOut ? "\\&\n" : ".PP\n");
+    else
+      out << roffLine(line) << "\n";
+  }
+  if (laidOut) out << ".fi\n";
+}
+
+// "acrl-cli batch --out DIR": one filled line (the usage's own line breaks and indents are
+// for a terminal), the program's name in bold, then a break
+std::string usageLine(const std::string& program, const std::string& usage) {
+  std::string line;
+  for (char c : usage)
+    if (c != ' ' && c != '\n')
+      line += c;
+    else if (!line.empty() && line.back() != ' ')
+      line += ' ';
+  if (line.rfind(program, 0) != 0) return roffLine(line) + "\n.br";
+  return bold(program) + escaped(line.substr(program.size())) + "\n.br";
+}
+
+void writeOptions(std::ostringstream& out, const std::vector<ReferenceOption>& options) {
+  for (const ReferenceOption& o : options) {
+    std::string names;
+    for (const std::string& n : o.names) names += (names.empty() ? "" : ", ") + bold(n);
+    out << ".TP\n" << names;
+    if (!o.valueName.empty()) out << " \\fI" << escaped(o.valueName) << "\\fR";
+    out << "\n";
+    for (const std::string& line : linesOf(o.help)) out << roffLine(line) << "\n";
+  }
+}
+
+void writeCommands(std::ostringstream& out, const ProgramReference& p) {
+  out << ".SH COMMANDS\n";
+  for (const ReferenceCommand& c : p.commands) {
+    for (const ReferenceEntry& e : c.entries) {
+      out << ".SS \"" << escaped(p.program + " " + e.name) << "\"\n";
+      out << usageLine(p.program, e.usage) << "\n";
+      if (!e.description.empty()) writeText(out, e.description);
+      writeOptions(out, e.options);
+      if (!e.exitCodes.empty()) writeText(out, e.exitCodes);
+    }
+  }
+}
+
+std::string upper(std::string text) {
+  for (char& c : text)
+    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+  return text;
+}
+
+void writeEnd(std::ostringstream& out, const ProgramReference& p) {
+  out << ".SH \"EXIT STATUS\"\n";
+  writeText(out, p.main.exitCodes, true);
+  out << ".SH FILES\n";
+  for (const auto& [path, what] : p.files)
+    out << ".TP\n\\fI" << escaped(path) << "\\fR\n" << roffLine(what) << "\n";
+  out << ".SH \"SEE ALSO\"\n";
+  for (std::size_t i = 0; i < p.seeAlso.size(); ++i) {
+    const std::string& page = p.seeAlso[i];
+    const std::size_t paren = page.find('(');
+    out << ".BR " << escaped(page.substr(0, paren)) << " " << page.substr(paren)
+        << (i + 1 < p.seeAlso.size() ? " ," : "") << "\n";
+  }
+}
+
+}  // namespace
+
+std::string roffLine(const std::string& line) {
+  const std::string text = escaped(line);
+  return !text.empty() && (text[0] == '.' || text[0] == '\'') ? "\\&" + text : text;
+}
+
+std::string manPage(const ProgramReference& p, const std::string& version) {
+  std::ostringstream out;
+  out << ".\\\" " << p.program << ".1, generated by acrl-cli reference --format man from the\n"
+      << ".\\\" definitions that --help shows: do not edit.\n"
+      << ".TH " << escaped(upper(p.program)) << " 1 \"\" \"acrl\\-studio " << escaped(version)
+      << "\" \"User Commands\"\n"
+      << ".SH NAME\n"
+      << escaped(p.program) << " \\- " << escaped(p.summary) << "\n"
+      << ".SH SYNOPSIS\n"
+      << usageLine(p.program, p.main.usage) << "\n";
+  for (const ReferenceCommand& c : p.commands)
+    for (const ReferenceEntry& e : c.entries) out << usageLine(p.program, e.usage) << "\n";
+  out << ".SH DESCRIPTION\n";
+  writeText(out, p.main.description, true);
+  out << ".SH OPTIONS\n";
+  writeOptions(out, p.main.options);
+  if (!p.commands.empty()) writeCommands(out, p);
+  writeEnd(out, p);
+  return out.str();
+}
+
+}  // namespace acrl::cli
