@@ -47,6 +47,35 @@ void writeTail(std::ostringstream& out, const std::string& function) {
       << "  fi\n";
 }
 
+// "mav|rms": the words a value may be (lower case: "NAME|FILE" names kinds of value); else none
+std::vector<std::string> choicesOf(const std::string& valueName) {
+  if (valueName.find('|') == std::string::npos) return {};
+  std::vector<std::string> words(1);
+  for (char c : valueName) {
+    if (c == '|')
+      words.emplace_back();
+    else if ((c >= 'a' && c <= 'z') || c == '-')
+      words.back() += c;
+    else
+      return {};
+  }
+  return words;
+}
+
+// the values of options that take one of a few words: offered when the option comes before
+std::string choiceCases(const ReferenceEntry& e) {
+  std::string cases;
+  for (const ReferenceOption& o : e.options) {
+    const std::vector<std::string> words = choicesOf(o.valueName);
+    if (words.empty()) continue;
+    std::string names;
+    for (const std::string& n : o.names) names += (names.empty() ? "" : "|") + n;
+    cases += " " + names + ") COMPREPLY=($(compgen -W \"" + joined(words) +
+             "\" -- \"$cur\")); return 0 ;;";
+  }
+  return cases.empty() ? "" : "\n      case \"$prev\" in" + cases + " esac";
+}
+
 void writeCommandLines(std::ostringstream& out, const ProgramReference& p) {
   std::vector<std::string> first;
   for (const ReferenceCommand& c : p.commands) first.push_back(c.name);
@@ -71,7 +100,7 @@ void writeCommandLines(std::ostringstream& out, const ProgramReference& p) {
       << "  case \"$line\" in\n";
   for (const ReferenceCommand& c : p.commands)
     for (const ReferenceEntry& e : c.entries)
-      out << "    \"" << e.name << "\")\n      " << optionVariables(e) << " ;;\n";
+      out << "    \"" << e.name << "\")\n      " << optionVariables(e) << choiceCases(e) << " ;;\n";
   out << "    *) return 0 ;;\n"
       << "  esac\n";
 }
@@ -93,7 +122,7 @@ std::string bashCompletion(const ProgramReference& p) {
       << "# from the definitions that --help shows: do not edit.\n\n"
       << function << "_paths() {\n"
       << "  compopt -o filenames 2>/dev/null\n"
-      << "  COMPREPLY=($(compgen \"$1\" -- \"$2\"))\n"
+      << "  mapfile -t COMPREPLY < <(compgen \"$1\" -- \"$2\")  # names with spaces stay whole\n"
       << "}\n\n"
       << function << "() {\n"
       << "  local cur=\"${COMP_WORDS[COMP_CWORD]}\" prev=\"\"\n"
@@ -101,7 +130,7 @@ std::string bashCompletion(const ProgramReference& p) {
       << "  [[ $COMP_CWORD -gt 0 ]] && prev=\"${COMP_WORDS[COMP_CWORD - 1]}\"\n"
       << "  COMPREPLY=()\n";
   if (p.commands.empty())
-    out << "  " << optionVariables(p.main) << "\n";
+    out << "  " << optionVariables(p.main) << choiceCases(p.main) << "\n";
   else
     writeCommandLines(out, p);
   writeTail(out, function);

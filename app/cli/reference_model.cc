@@ -110,7 +110,7 @@ ProgramReference studioReference() {
 }
 
 bool namesFile(const std::string& valueName) {
-  for (const char* word : {"FILE", "file", "path", "PATH"})
+  for (const char* word : {"FILE", "file", "path", "PATH", "CSV"})
     if (valueName.find(word) != std::string::npos && valueName.rfind("file:", 0) != 0) return true;
   return false;
 }

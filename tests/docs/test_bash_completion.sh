@@ -26,7 +26,7 @@ expect() {  # expect "WANTED" WORDS...: the completions are exactly WANTED (line
   fi
 }
 
-mkdir -p "$work/results" && : > "$work/params.json"
+mkdir -p "$work/results" "$work/my folder" && : > "$work/params.json"
 expect "sweep" acrl-cli sw
 expect "--no-steps" acrl-cli batch --no-
 expect "scan" acrl-cli myo s
@@ -36,7 +36,9 @@ expect "--study" acrl-cli report --stu
 expect "--tasks" acrl-cli sweep run --ta
 expect "params.json" acrl-cli batch --params par    # a FILE value: files
 expect "results" acrl-cli batch --out res            # a DIR value: folders
+expect "my folder" acrl-cli batch --out my          # a name with a space stays whole
 expect "" acrl-cli batch --runs 3                    # a number: nothing to offer
+expect "principal" acrl-cli batch --emg-reduction p  # one of a few words
 expect $'render\nreport\nreference' acrl-cli re  # in the usage's order
 expect "" acrl-cli no-such-command --
 if [[ $failures -ne 0 ]]; then
