@@ -20,14 +20,16 @@ std::size_t blockMarkerAt(const std::string& line) {
   return ordered ? digits : std::string::npos;
 }
 
-std::string escapedLine(const std::string& line) {
-  const std::size_t marker = blockMarkerAt(line);
+// a line of text, `inCode` while within a `code span` (shown as it is, so left as it is)
+std::string escapedLine(const std::string& line, bool& inCode) {
+  const std::size_t marker = inCode ? std::string::npos : blockMarkerAt(line);
   std::string out;
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
-    if (i == marker || c == '\\' || c == '*' || c == '_' || c == '<' || c == '>' || c == '[' ||
-        c == ']')
-      out += '\\';
+    if (c == '`') inCode = !inCode;
+    const bool marks =
+        c == '\\' || c == '*' || c == '_' || c == '<' || c == '>' || c == '[' || c == ']';
+    if (i == marker || (marks && !inCode)) out += '\\';
     out += c;
   }
   return out;
@@ -115,12 +117,13 @@ void writeProgram(std::ostringstream& out, const ProgramReference& p) {
 
 std::string markdownText(const std::string& text) {
   std::string out;
+  bool inCode = false;
   std::size_t start = 0;
   for (std::size_t end = text.find('\n'); end != std::string::npos; end = text.find('\n', start)) {
-    out += escapedLine(text.substr(start, end - start)) + "\n";
+    out += escapedLine(text.substr(start, end - start), inCode) + "\n";
     start = end + 1;
   }
-  return out + escapedLine(text.substr(start));
+  return out + escapedLine(text.substr(start), inCode);
 }
 
 std::string markdownReference(const std::vector<ProgramReference>& programs) {

@@ -12,7 +12,7 @@ namespace acrl::cli {
 std::string markdownReference(const std::vector<ProgramReference>& programs);
 
 /// `text` as Markdown shows it literally: the characters that mark up escaped, a line that
-/// would start a list, a quote or a heading escaped at its start.
+/// would start a list, a quote or a heading escaped at its start; a `code span` left as it is.
 std::string markdownText(const std::string& text);
 
 }  // namespace acrl::cli

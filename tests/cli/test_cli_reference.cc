@@ -146,6 +146,7 @@ TEST(CliReference, MarkdownTextIsLiteral) {
             "a\n\\- not a list\n\\+ nor this\n\\# nor a heading");
   EXPECT_EQ(cli::markdownText("12. not a list\n12 steps"), "12\\. not a list\n12 steps");
   EXPECT_EQ(cli::markdownText("--force: replace it"), "--force: replace it");
+  EXPECT_EQ(cli::markdownText("runs `a_b\n--c_d` as_is"), "runs `a_b\n--c_d` as\\_is");
 }
 
 TEST(CliReference, ExitCodesWithinADescriptionAreSetApart) {
