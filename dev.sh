@@ -36,6 +36,7 @@ PACKAGES=(
   dbus python3-dbusmock python3-gi
   slurm-wlm munge
   dpkg-dev lintian appstream desktop-file-utils librsvg2-bin  # the .deb: cpack, its checks, icons
+  groff-base man-db  # the man pages' check (tests/docs)
 )
 
 install_missing() {

@@ -72,7 +72,7 @@ if(NOT ACRL_CORE_ONLY)
   add_subdirectory(analysis)
 endif()
 add_subdirectory(cluster)  # sweeps on Slurm, and the one-node cluster of its test
-add_subdirectory(docs)     # the README's commands run
+add_subdirectory(docs)  # the README's commands, the command-line reference, the man pages
 # the Debian package of the Release build (label package): not of a sanitizer build
 if(NOT ACRL_CORE_ONLY AND NOT ACRL_SANITIZE AND NOT ACRL_SANITIZE_THREAD)
   add_subdirectory(package)
