@@ -3,6 +3,9 @@
 
 Usage: readme_commands.py README BUILD_DIR SOURCE_DIR
 
+Then checks that the images of docs/ that docs/screenshots.txt says these commands make
+("readme:") are made, at their size (check_screenshots.py).
+
 A README block fenced as ```sh is run with bash (errexit, pipefail) from a temporary folder in
 which build/ is the build tree and tests/ and models/ are the checkout's, unless the line before
 it is "<!-- docs-test: not run: REASON -->". Every fenced block must say its language (sh, text,
@@ -15,6 +18,8 @@ import re
 import subprocess
 import sys
 import tempfile
+
+import check_screenshots
 
 NOT_RUN = re.compile(r"^<!-- docs-test: not run: (.+) -->$")
 
@@ -117,9 +122,16 @@ def main():
                 print(f"README.md:{number}: FAILED with exit code {result.returncode}\n"
                       f"--- stderr (last 40 lines):\n" +
                       "\n".join(result.stderr.splitlines()[-40:]), flush=True)
+        # the images of docs/ that these commands make (docs/screenshots.txt, "readme:")
+        shots = check_screenshots.check(os.path.join(source, "docs", "screenshots.txt"),
+                                        os.path.join(source, "docs"), "readme", work)
     print(f"{ran} blocks run, {skipped} not run, {len(failures)} failed")
+    for problem in shots:
+        print(problem)
     if failures:
         raise SystemExit("README.md blocks that fail: lines " + ", ".join(map(str, failures)))
+    if shots:
+        raise SystemExit(f"{len(shots)} screenshot problem(s)")
 
 
 if __name__ == "__main__":

@@ -81,3 +81,20 @@ acrl_add_qt_test(test_session_controller acrl_ui_session)
 # the study runner's pilot: simulated participants of a population, then the simulated conditions
 acrl_add_qt_test(test_simulated_pilot acrl_ui_study acrl_resources)
 target_compile_definitions(test_simulated_pilot PRIVATE ACRL_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")
+
+# The images of docs/ that these suites write (docs/screenshots.txt, "build:"): the docs test
+# docs_screenshots checks that each is still made, at its size (label docs; the suites run
+# first, as its fixture's set-up). test_figures_fit keeps its grids in tests/figures for it.
+if(NOT ACRL_SANITIZE AND NOT ACRL_SANITIZE_THREAD)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/tests/figures)
+  set_tests_properties(test_figures_fit PROPERTIES ENVIRONMENT
+                       "QT_QPA_PLATFORM=offscreen;ACRL_FIGURES_DIR=${CMAKE_BINARY_DIR}/tests/figures")
+  set_tests_properties(test_main_window test_study_runner test_walkthrough test_review_window
+                       test_figures_fit PROPERTIES FIXTURES_SETUP docs_screenshots)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME docs_screenshots
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/docs/check_screenshots.py
+                   ${PROJECT_SOURCE_DIR}/docs/screenshots.txt ${PROJECT_SOURCE_DIR}/docs build
+                   ${CMAKE_BINARY_DIR})
+  set_tests_properties(docs_screenshots PROPERTIES LABELS docs FIXTURES_REQUIRED docs_screenshots)
+endif()
