@@ -31,9 +31,9 @@ const Subcommand& exportSubcommand() {
       "export",
       "acrl-cli export --db STUDY.sqlite --out DIR [--study NAME] [--force]",
       "Writes a study database as CSV files into DIR: runs.csv, summary.csv,\n"
-      "steps.csv, presses.csv, participants.csv, studies.csv,\n"
-      "study_parameters.csv, and emg.csv when raw EMG was recorded. The consent\n"
-      "store, and with it every participant's name, is never read.\n"
+      "steps.csv, presses.csv, notes.csv, calibrations.csv, participants.csv,\n"
+      "studies.csv, study_parameters.csv, and emg.csv when raw EMG was recorded.\n"
+      "The consent store, and with it every participant's name, is never read.\n"
       "README.md, \"Exporting a study\", describes every column.",
       {
           "--db FILE: the study database (an existing file; export never creates one)",

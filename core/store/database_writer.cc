@@ -31,6 +31,12 @@ void DatabaseWriter::pushEmg(const std::vector<EmgRow>& samples) {
   m_emgAll.insert(m_emgAll.end(), samples.begin(), samples.end());
 }
 
+void DatabaseWriter::pushNote(RunNote note) {
+  if (note.createdUtc.empty()) note.createdUtc = utcNow();  // made now, written up to a tick later
+  const std::lock_guard<std::mutex> lock(m_mutex);
+  m_notesPending.push_back(std::move(note));
+}
+
 bool DatabaseWriter::stopAndJoin(RunStatus status, const std::string& reason, bool discarding) {
   {
     const std::lock_guard<std::mutex> lock(m_mutex);
@@ -75,26 +81,32 @@ bool DatabaseWriter::flush(StudyDatabase& db) {
     const std::lock_guard<std::mutex> lock(m_mutex);
     m_emgBatch.insert(m_emgBatch.end(), m_emgPending.begin(), m_emgPending.end());
     m_emgPending.clear();
+    m_notesBatch.insert(m_notesBatch.end(), m_notesPending.begin(), m_notesPending.end());
+    m_notesPending.clear();
   }
   try {
-    db.append(m_runId, m_batch.records, m_batch.presses, m_emgBatch);
+    db.append(m_runId, m_batch.records, m_batch.presses, m_emgBatch, m_notesBatch);
   } catch (const StoreError& e) {
     const std::lock_guard<std::mutex> lock(m_mutex);
     m_status.lastError = e.what();
     m_status.stepsUnsaved = static_cast<std::int64_t>(m_batch.records.size());
     m_status.pressesUnsaved = static_cast<std::int64_t>(m_batch.presses.size());
     m_status.emgUnsaved = static_cast<std::int64_t>(m_emgBatch.size());
+    m_status.notesUnsaved = static_cast<std::int64_t>(m_notesBatch.size());
     return false;
   }
   const std::lock_guard<std::mutex> lock(m_mutex);
   m_status.stepsCommitted += static_cast<std::int64_t>(m_batch.records.size());
   m_status.pressesCommitted += static_cast<std::int64_t>(m_batch.presses.size());
   m_status.emgCommitted += static_cast<std::int64_t>(m_emgBatch.size());
+  m_status.notesCommitted += static_cast<std::int64_t>(m_notesBatch.size());
   m_status.stepsUnsaved = m_status.pressesUnsaved = m_status.emgUnsaved = 0;
+  m_status.notesUnsaved = 0;
   m_status.lastError.clear();
   m_batch.records.clear();
   m_batch.presses.clear();
   m_emgBatch.clear();
+  m_notesBatch.clear();
   return true;
 }
 
@@ -102,9 +114,12 @@ void DatabaseWriter::dropHeld() {
   m_log.read(m_reader);
   m_batch = {};
   m_emgBatch.clear();
+  m_notesBatch.clear();
   const std::lock_guard<std::mutex> lock(m_mutex);
   m_emgPending.clear();
+  m_notesPending.clear();
   m_status.stepsUnsaved = m_status.pressesUnsaved = m_status.emgUnsaved = 0;
+  m_status.notesUnsaved = 0;
 }
 
 bool DatabaseWriter::end(StudyDatabase* db, bool ok) {
@@ -173,8 +188,7 @@ std::int64_t saveRunCopy(const std::string& path, const RunCopy& run) {
   info.parametersVersion = 0;
   const std::int64_t id = db.createRun(info);
   if (!run.calibrationJson.empty()) db.addCalibration(id, run.calibrationJson);
-  db.append(id, run.steps, run.presses, run.emg);
-  for (const RunNote& n : run.notes) db.addNote(id, n.note, n.step);
+  db.append(id, run.steps, run.presses, run.emg, run.notes);
   db.finishRun(id, run.status, run.statusReason);
   return id;
 }

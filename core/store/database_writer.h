@@ -18,10 +18,12 @@ struct WriterStatus {
   std::int64_t stepsCommitted = 0;
   std::int64_t pressesCommitted = 0;
   std::int64_t emgCommitted = 0;
+  std::int64_t notesCommitted = 0;
   /// Held in memory after a failed commit, waiting for one that succeeds (as of the last try).
   std::int64_t stepsUnsaved = 0;
   std::int64_t pressesUnsaved = 0;
   std::int64_t emgUnsaved = 0;
+  std::int64_t notesUnsaved = 0;
   std::string lastError;  ///< empty while every commit succeeds
   bool finished = false;  ///< the run's final status is in the database
 };
@@ -34,7 +36,7 @@ struct RunCopy {
   std::vector<StepRecord> steps;
   std::vector<PressEvent> presses;
   std::vector<EmgRow> emg;
-  std::vector<RunNote> notes;  ///< their step and text (the copy stamps its own time)
+  std::vector<RunNote> notes;  ///< their time, step and text (none: the copy's time)
   RunStatus status = RunStatus::kAborted;
   std::string statusReason;
 };
@@ -51,8 +53,12 @@ std::int64_t saveRunCopy(const std::string& path, const RunCopy& run);
 /// finish() that cannot commit keeps everything too: finish() again retries, discard() gives
 /// it up knowingly, and allEmg() (with the session log) lets the run be saved elsewhere.
 ///
-/// Thread contract: construct, pushEmg(), status() and finish() from any thread; pushEmg()
-/// holds a mutex for one append. The writer's thread owns its own database connection.
+/// Run notes (a pause, a refused press, the experimenter's remark) go the same way, in the same
+/// transaction as the steps of their tick, with the time they were made.
+///
+/// Thread contract: construct, pushEmg(), pushNote(), status() and finish() from any thread;
+/// pushEmg() and pushNote() hold a mutex for one append. The writer's thread owns its own database
+/// connection.
 class DatabaseWriter {
  public:
   DatabaseWriter(std::string path, std::int64_t runId, SessionLog& log,
@@ -65,6 +71,8 @@ class DatabaseWriter {
 
   /// Raw Myo samples to store with the run.
   void pushEmg(const std::vector<EmgRow>& samples);
+  /// A note on the run, stored on the next tick; one without a createdUtc is stamped now.
+  void pushNote(RunNote note);
 
   /// Flushes everything, marks the run complete, aborted or diverged (with `reason` and the
   /// metrics of what was stored, computed here on the writer's thread), and stops. Returns false,
@@ -96,6 +104,7 @@ class DatabaseWriter {
   std::condition_variable m_wake;
   std::vector<EmgRow> m_emgPending;        // guarded by m_mutex
   std::vector<EmgRow> m_emgAll;            // guarded by m_mutex
+  std::vector<RunNote> m_notesPending;     // guarded by m_mutex
   bool m_stopping = false;                 // guarded by m_mutex
   bool m_discarding = false;               // guarded by m_mutex
   std::optional<RunStatus> m_finalStatus;  // guarded by m_mutex
@@ -105,6 +114,7 @@ class DatabaseWriter {
   // writer thread only: a batch read from the log but not yet committed
   SessionBatch m_batch;
   std::vector<EmgRow> m_emgBatch;
+  std::vector<RunNote> m_notesBatch;
   std::thread m_thread;
 };
 

@@ -258,8 +258,9 @@ QVariant integer(std::int64_t v) { return QVariant::fromValue<qlonglong>(v); }
 }  // namespace
 
 void StudyDatabase::append(std::int64_t runId, const std::vector<StepRecord>& steps,
-                           const std::vector<PressEvent>& presses, const std::vector<EmgRow>& emg) {
-  if (steps.empty() && presses.empty() && emg.empty()) return;
+                           const std::vector<PressEvent>& presses, const std::vector<EmgRow>& emg,
+                           const std::vector<RunNote>& notes) {
+  if (steps.empty() && presses.empty() && emg.empty() && notes.empty()) return;
   QSqlDatabase db = detail::database(m_connection);
   Transaction tx(db, m_path);
   QString stepsSql = "INSERT INTO steps (run_id";
@@ -286,6 +287,13 @@ void StudyDatabase::append(std::int64_t runId, const std::vector<StepRecord>& st
              emg, [](Statement& s, const EmgRow& e) {
                s.bind(integer(e.sampleIndex));
                for (std::int8_t v : e.channels) s.bind(static_cast<int>(v));
+             });
+  const std::string now = notes.empty() ? std::string() : utcNow();
+  insertEach(db, m_path, runId,
+             "INSERT INTO run_notes (run_id, created_utc, note, step) VALUES (?, ?, ?, ?)", notes,
+             [&now](Statement& s, const RunNote& n) {
+               s.bind(q(n.createdUtc.empty() ? now : n.createdUtc)).bind(q(n.note));
+               s.bind(n.step >= 0 ? integer(n.step) : QVariant());
              });
   tx.commit();
 }
@@ -877,6 +885,17 @@ std::vector<std::string> StudyDatabase::calibrations(std::int64_t runId) const {
   s.run();
   std::vector<std::string> out;
   while (s.query().next()) out.push_back(textOf(s.query(), "calibration"));
+  return out;
+}
+
+std::vector<RunCalibration> StudyDatabase::calibrationRows(std::int64_t runId) const {
+  Statement s(detail::database(m_connection), m_path,
+              "SELECT created_utc, calibration FROM calibrations WHERE run_id = ? ORDER BY id");
+  s.bind(QVariant::fromValue<qlonglong>(runId));
+  s.run();
+  std::vector<RunCalibration> out;
+  while (s.query().next())
+    out.push_back({textOf(s.query(), "created_utc"), textOf(s.query(), "calibration")});
   return out;
 }
 

@@ -105,9 +105,15 @@ struct EmgRow {
 
 /// A note on a run: a pause, a resume, a refused press, an experimenter's remark.
 struct RunNote {
-  std::string createdUtc;
+  std::string createdUtc;  ///< when it was made; empty: stamped when it is written
   std::int64_t step = -1;  ///< the step it refers to; -1 for none
   std::string note;
+};
+
+/// An EMG calibration stored with a run (EmgCalibration::toJson, core/emg).
+struct RunCalibration {
+  std::string createdUtc;
+  std::string calibrationJson;
 };
 
 /// The study database: one SQLite file, through QtSql, in WAL mode so that a reader (the
@@ -154,9 +160,11 @@ class StudyDatabase {
 
   /// Starts a run (status 'running', started now); returns its id.
   std::int64_t createRun(const RunInfo& info);
-  /// Appends steps, presses and raw EMG of a run in one transaction.
+  /// Appends steps, presses, raw EMG and notes of a run in one transaction. A note keeps its
+  /// createdUtc (the time it was made), or is stamped now when that is empty.
   void append(std::int64_t runId, const std::vector<StepRecord>& steps,
-              const std::vector<PressEvent>& presses, const std::vector<EmgRow>& emg);
+              const std::vector<PressEvent>& presses, const std::vector<EmgRow>& emg,
+              const std::vector<RunNote>& notes = {});
   void addCalibration(std::int64_t runId, const std::string& calibrationJson);
   /// Adds a note to a run, at `step` (-1: none).
   void addNote(std::int64_t runId, const std::string& note, std::int64_t step = -1);
@@ -223,6 +231,8 @@ class StudyDatabase {
   std::vector<PressEvent> presses(std::int64_t runId) const;
   std::vector<EmgRow> emg(std::int64_t runId) const;
   std::vector<std::string> calibrations(std::int64_t runId) const;
+  /// The run's calibrations with the time each was stored, oldest first.
+  std::vector<RunCalibration> calibrationRows(std::int64_t runId) const;
   /// The run's notes, oldest first.
   std::vector<RunNote> notes(std::int64_t runId) const;
 

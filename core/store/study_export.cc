@@ -134,9 +134,14 @@ const std::vector<std::string> kPressesColumns = {"value", "press_time_s", "appl
 const std::vector<std::string> kEmgColumns = {"sample_index", "ch0", "ch1", "ch2", "ch3",
                                               "ch4",          "ch5", "ch6", "ch7"};
 
-// every run note: the pauses and resumes with their reasons, refused presses, remarks
-const std::vector<std::string> kNotesHeader = {"run_id", "participant", "condition",
-                                               "step",   "utc",         "note"};
+// every run note: the pauses and resumes with their reasons, refused presses, the experimenter's
+// remarks; elapsed_s is the run's time at the note's step, as the main window's clock shows it
+const std::vector<std::string> kNotesHeader = {"run_id",    "participant", "condition", "step",
+                                               "elapsed_s", "created_utc", "note"};
+
+// every EMG calibration stored with a run (EmgCalibration::toJson, on one line)
+const std::vector<std::string> kCalibrationsHeader = {"run_id", "participant", "condition",
+                                                      "created_utc", "calibration"};
 
 const std::vector<std::string> kParticipantsHeader = {"participant",     "study",  "enrol_index",
                                                       "condition_order", "status", "enrolled_utc",
@@ -277,6 +282,7 @@ class Exporter {
     CsvFileOut pressesOut(m_outDir / "presses.csv",
                           withRunColumns({"run_id", "participant", "condition"}, kPressesColumns));
     CsvFileOut notesOut(m_outDir / "notes.csv", kNotesHeader);
+    CsvFileOut calibrationsOut(m_outDir / "calibrations.csv", kCalibrationsHeader);
     std::optional<CsvFileOut> emgOut;  // only once some raw EMG turns up
 
     for (std::size_t i = 0; i < all.size(); ++i) {
@@ -314,13 +320,26 @@ class Exporter {
         for (const std::int8_t c : e.channels) w.field(static_cast<int>(c));
         emgOut->endRow();
       }
-      for (const RunNote& n : m_db.notes(run.id)) {
+      const std::vector<RunNote> notes = m_db.notes(run.id);
+      const double stepS = notes.empty() ? 0.0 : runParameters(m_db, run).stepMs / 1000.0;
+      for (const RunNote& n : notes) {
         CsvWriter& w = runKey(notesOut.row(), run);
         text(w, run.info.condition);
         integerOr(w, n.step, -1);
+        if (n.step >= 0)
+          number(w, static_cast<double>(n.step) * stepS);
+        else
+          empty(w);
         text(w, n.createdUtc);
         text(w, n.note);
         notesOut.endRow();
+      }
+      for (const RunCalibration& c : m_db.calibrationRows(run.id)) {
+        CsvWriter& w = runKey(calibrationsOut.row(), run);
+        text(w, run.info.condition);
+        text(w, c.createdUtc);
+        text(w, oneLine(c.calibrationJson));
+        calibrationsOut.endRow();
       }
       runRow(runsOut, run, static_cast<std::int64_t>(steps.size()));
       if (!steps.empty()) summaryRow(summaryOut, run, steps, rewards, punishments);
@@ -336,6 +355,8 @@ class Exporter {
     commit(pressesOut, "presses.csv");
     m_summary.notes = notesOut.rows();
     commit(notesOut, "notes.csv");
+    m_summary.calibrations = calibrationsOut.rows();
+    commit(calibrationsOut, "calibrations.csv");
     if (emgOut) {
       m_summary.emgSamples = emgOut->rows();
       commit(*emgOut, "emg.csv");
@@ -429,9 +450,8 @@ class Exporter {
 
 const std::vector<std::string>& exportFileNames() {
   static const std::vector<std::string> names = {
-      "studies.csv", "study_parameters.csv", "participants.csv",
-      "steps.csv",   "presses.csv",          "notes.csv",
-      "emg.csv",     "summary.csv",          "runs.csv"};
+      "studies.csv", "study_parameters.csv", "participants.csv", "steps.csv",   "presses.csv",
+      "notes.csv",   "calibrations.csv",     "emg.csv",          "summary.csv", "runs.csv"};
   return names;
 }
 

@@ -21,6 +21,7 @@ struct ExportSummary {
   std::int64_t steps = 0;          ///< rows of steps.csv
   std::int64_t presses = 0;        ///< rows of presses.csv
   std::int64_t notes = 0;          ///< rows of notes.csv
+  std::int64_t calibrations = 0;   ///< rows of calibrations.csv
   std::int64_t emgSamples = 0;     ///< rows of emg.csv (0: the file was not written)
 };
 
@@ -40,8 +41,9 @@ void checkExportDir(const std::filesystem::path& outDir, bool force);
 
 /// Writes a study (or, with `studyId` 0, every run in the database, runs outside any study
 /// included) as CSV files into `outDir`: runs.csv, summary.csv, steps.csv, presses.csv,
-/// notes.csv (each run note: pauses and resumes with their reason and step, refused presses),
-/// participants.csv, studies.csv, study_parameters.csv, and emg.csv when raw EMG was recorded.
+/// notes.csv (each run note: pauses and resumes with their reason and step, refused presses,
+/// the experimenter's notes), calibrations.csv (each run's EMG calibration), participants.csv,
+/// studies.csv, study_parameters.csv, and emg.csv when raw EMG was recorded.
 /// The files are UTF-8 with '\n' line ends and a header row; a missing value is an empty field.
 ///
 /// checkExportDir() rules apply; with `force`, the export files already in `outDir` are

@@ -37,3 +37,5 @@ add_dependencies(test_cli_sweep acrl-cli)
 # acrl-cli power: its files, the report's own test on the same study, a seed, the null check
 acrl_add_test(test_cli_power SOURCES test_cli_power.cc LIBS acrl_io LABELS cli)
 add_dependencies(test_cli_power acrl-cli)
+acrl_add_test(test_cli_export_notes SOURCES test_cli_export_notes.cc LIBS acrl_store acrl_io LABELS cli)
+add_dependencies(test_cli_export_notes acrl-cli)

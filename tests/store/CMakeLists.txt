@@ -12,3 +12,4 @@ set_target_properties(test_consent PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_B
 gtest_discover_tests(test_consent PROPERTIES LABELS store DISCOVERY_TIMEOUT 60)
 acrl_add_test(test_study_export SOURCES test_study_export.cc LIBS acrl_store LABELS store)
 acrl_add_test(test_store_files SOURCES test_store_files.cc LIBS acrl_store LABELS store)
+acrl_add_test(test_run_notes SOURCES test_run_notes.cc LIBS acrl_store LABELS store)

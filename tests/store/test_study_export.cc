@@ -63,7 +63,9 @@ const std::map<std::string, std::vector<std::string>>& documentedHeaders() {
       {"presses.csv",
        {"run_id", "participant", "condition", "value", "press_time_s", "applied_step",
         "applied_time_s", "simulated"}},
-      {"notes.csv", {"run_id", "participant", "condition", "step", "utc", "note"}},
+      {"notes.csv",
+       {"run_id", "participant", "condition", "step", "elapsed_s", "created_utc", "note"}},
+      {"calibrations.csv", {"run_id", "participant", "condition", "created_utc", "calibration"}},
       {"participants.csv",
        {"participant", "study", "enrol_index", "condition_order", "status", "enrolled_utc",
         "comments", "note"}},
@@ -276,7 +278,7 @@ TEST_F(StudyExportTest, NotesCarryThePausesWithTheirStepAndReason) {
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(notes.at(i, "run_id"), std::to_string(m_run1));
     EXPECT_EQ(notes.at(i, "participant"), m_participants[1].code);
-    const std::string utc = notes.at(i, "utc");  // ISO 8601 UTC
+    const std::string utc = notes.at(i, "created_utc");  // ISO 8601 UTC
     EXPECT_TRUE(utc.size() >= 20 && utc[10] == 'T' && utc.back() == 'Z') << utc;
   }
   EXPECT_EQ(notes.at(0, "note"), "paused: no EMG for 0.12 s");

@@ -83,7 +83,6 @@ bool SessionController::prepare(SessionSetup setup, QString* error) {
   m_orderPosition = setup.orderPosition;
   m_runId = 0;
   m_endedWriterStatus = {};
-  m_unsavedNotes.clear();
   m_allNotes.clear();
   m_finalStatus = store::RunStatus::kAborted;
   m_finalReason.clear();
@@ -155,24 +154,20 @@ bool SessionController::runLive() const {
   return state == SessionState::kRunning || state == SessionState::kPaused;
 }
 
-void SessionController::addNote(std::string note, std::int64_t step) {
+store::RunNote SessionController::addNote(std::string note, std::int64_t step) {
   store::RunNote n;
+  n.createdUtc = store::utcNow();  // when it was made, not when the writer's tick stores it
   n.step = step;
   n.note = std::move(note);
   m_allNotes.push_back(n);
-  m_unsavedNotes.push_back(std::move(n));
-  saveNotes();
+  m_writer->pushNote(n);
+  return n;
 }
 
-void SessionController::saveNotes() {
-  try {
-    while (!m_unsavedNotes.empty()) {
-      m_database.addNote(m_runId, m_unsavedNotes.front().note, m_unsavedNotes.front().step);
-      m_unsavedNotes.erase(m_unsavedNotes.begin());
-    }
-  } catch (const std::exception&) {
-    // a locked or full disk: the notes wait for the next poll, as the writer's rows do
-  }
+std::optional<store::RunNote> SessionController::addExperimenterNote(const std::string& text) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  if (!runLive() || std::all_of(text.begin(), text.end(), blank)) return std::nullopt;
+  return addNote(text, m_runner->status().step);
 }
 
 void SessionController::pushEmg(const std::vector<store::EmgRow>& samples) {
@@ -201,7 +196,6 @@ void SessionController::poll() {
   if (!m_runner) return;
   if (m_writer)
     for (SessionNote& n : m_runner->takeNotes()) addNote(std::move(n.note), n.step);
-  if (!m_unsavedNotes.empty()) saveNotes();
   // the state before the records: a run that has ended logged every step before it said so,
   // so the batch of its last poll holds its last steps (read after, they could be missed)
   const SessionState state = m_runner->status().state;
@@ -233,7 +227,7 @@ void SessionController::end() {
     m_finalReason = "stopped by the experimenter at step " + std::to_string(s.step);
   }
   m_unsaved = true;
-  if (m_writer->finish(m_finalStatus, m_finalReason) && m_unsavedNotes.empty()) settled();
+  if (m_writer->finish(m_finalStatus, m_finalReason)) settled();
 }
 
 void SessionController::settled() {
@@ -250,20 +244,15 @@ std::optional<UnsavedRun> SessionController::unsaved() const {
   u.steps = w.stepsUnsaved;
   u.presses = w.pressesUnsaved;
   u.emgSamples = w.emgUnsaved;
-  u.notes = static_cast<std::int64_t>(m_unsavedNotes.size());
+  u.notes = w.notesUnsaved;
   u.stepsTaken = m_log ? m_log->size() : 0;
-  if (!w.lastError.empty())
-    u.error = w.lastError;
-  else  // the notes go through this thread's connection, whose error is not kept
-    u.error = w.finished ? "the run's notes could not be written"
-                         : "the run's final status was not written";
+  u.error = w.lastError.empty() ? "the run's final status was not written" : w.lastError;
   return u;
 }
 
 bool SessionController::retrySaving() {
   if (!m_unsaved) return true;
-  saveNotes();
-  if (!m_writer->finish(m_finalStatus, m_finalReason) || !m_unsavedNotes.empty()) return false;
+  if (!m_writer->finish(m_finalStatus, m_finalReason)) return false;
   settled();
   return true;
 }
@@ -314,7 +303,6 @@ bool SessionController::discardUnsaved() {
   const std::string reason = (m_finalReason.empty() ? std::string() : m_finalReason + "; ") + lost +
                              " were not saved and were discarded at quit";
   const bool written = m_writer->discard(store::RunStatus::kAborted, reason);
-  m_unsavedNotes.clear();
   settled();
   return written;
 }

@@ -97,6 +97,11 @@ class SessionController : public QObject {
   /// How many more presses the run's feedback budget (Parameters::feedbackBudget) allows; -1
   /// when it has none, its condition takes no feedback, or no run is prepared.
   std::int64_t pressesLeft() const;
+  /// The experimenter's note on the live run ("participant sneezed"), stored with the step the
+  /// run is at and the time now (docs/design.md section 9), through the run's database writer
+  /// like every run note, so that neither this thread nor the step thread waits on the disk.
+  /// nullopt (nothing stored) when no run is live or `text` is blank; else the note as stored.
+  std::optional<store::RunNote> addExperimenterNote(const std::string& text);
   /// Raw Myo samples, stored with the running run when its control signal is the participant's
   /// (dropped when no run is being written, or the run simulates its control signal).
   void pushEmg(const std::vector<store::EmgRow>& samples);
@@ -137,8 +142,8 @@ class SessionController : public QObject {
  private:
   void poll();
   void end();
-  void saveNotes();  // writes m_unsavedNotes to the run; what fails waits for the next poll
-  void addNote(std::string note, std::int64_t step);
+  // a note on the run, handed to its writer; returns it with its time
+  store::RunNote addNote(std::string note, std::int64_t step);
   bool runLive() const;
   void settled();                // the ended run is in the database (or given up): the writer goes
   std::string lostText() const;  // "850 of 1000 steps, 3 presses and 5100 EMG samples"
@@ -158,8 +163,7 @@ class SessionController : public QObject {
   std::int64_t m_participantId = 0;
   int m_orderPosition = -1;
   int m_guiReader = -1;
-  std::vector<store::RunNote> m_unsavedNotes;  // notes not yet in the database
-  std::vector<store::RunNote> m_allNotes;      // every note of the run, for a copy elsewhere
+  std::vector<store::RunNote> m_allNotes;  // every note of the run, for a copy elsewhere
   store::RunStatus m_finalStatus = store::RunStatus::kAborted;  // how the ended run is marked
   std::string m_finalReason;
   bool m_unsaved = false;  // the ended run's writer holds what the database refused
