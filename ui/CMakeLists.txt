@@ -40,6 +40,8 @@ add_library(acrl_ui_main_window STATIC main_window/main_window.cc main_window/pa
 target_link_libraries(acrl_ui_main_window PUBLIC acrl_ui_arm_view acrl_ui_feedback_pad acrl_ui_session
                       acrl_ui_live_plots acrl_ui_emg_source Qt6::Widgets)
 target_link_libraries(acrl_ui_main_window PUBLIC acrl_ui_preferences)
+# the experimenter's note on the live run
+target_sources(acrl_ui_main_window PRIVATE main_window/note_bar.cc)
 
 # English, French and German; the .qm files are built in as resources under :/i18n. lupdate
 # reads every widget's and the application's sources for the strings.

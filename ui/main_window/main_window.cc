@@ -14,6 +14,7 @@
 #include "ui/about/about_dialog.h"
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/live_plots/live_plots.h"
+#include "ui/main_window/note_bar.h"
 #include "ui/preferences/preferences_dialog.h"
 
 namespace acrl {
@@ -41,6 +42,7 @@ MainWindow::MainWindow(store::StudyDatabase& database, EmgSourcePanel* emgPanel,
       m_armView(new ArmView(ArmModel::nao(), this)),
       m_plots(new LivePlots(this)),
       m_pad(new FeedbackPad(this)),
+      m_noteBar(new NoteBar(this)),
       m_condition(new QComboBox(this)) {
   setWindowTitle(tr("ACRL Studio"));
   m_pad->setShortcuts(options.rewardKey, options.punishKey);
@@ -56,6 +58,7 @@ MainWindow::MainWindow(store::StudyDatabase& database, EmgSourcePanel* emgPanel,
   connect(&m_controller, &SessionController::batch, this, &MainWindow::onBatch);
   connect(&m_controller, &SessionController::stateChanged, this, &MainWindow::onState);
   connect(m_pad, &FeedbackPad::pressed, this, &MainWindow::onPress);
+  connect(m_noteBar, &NoteBar::noteEntered, this, &MainWindow::saveNote);
   connect(m_condition, &QComboBox::currentIndexChanged, this, &MainWindow::conditionChanged);
   if (m_emgPanel) {
     connect(m_emgPanel, &EmgSourcePanel::healthChanged, this, &MainWindow::refreshStatus);
@@ -99,6 +102,7 @@ void MainWindow::buildActions() {
   session->addAction(m_start);
   session->addAction(m_pause);
   session->addAction(m_stop);
+  session->addAction(m_noteBar->focusAction());  // Ctrl+N, during a run
   session->addSeparator();
   QAction* quit = session->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
@@ -142,6 +146,7 @@ void MainWindow::buildLayout() {
   leftLayout->setContentsMargins(8, 8, 8, 8);
   leftLayout->addWidget(m_armView, 3);
   leftLayout->addWidget(m_pad, 1);
+  leftLayout->addWidget(m_noteBar);
   if (m_emgPanel) {
     m_emgPanel->setParent(left);
     leftLayout->addWidget(m_emgPanel);
@@ -322,6 +327,7 @@ void MainWindow::onState(SessionState state) {
                                                      : tr("Pause the session (F6)"));
   m_stop->setEnabled(live);
   m_condition->setEnabled(!live);
+  m_noteBar->setLive(live);
   if (m_emgPanel) m_emgPanel->setSessionLive(live, state == SessionState::kPaused);
   const SessionStatus s = m_controller.status();
   switch (state) {
@@ -414,6 +420,17 @@ void MainWindow::refreshStatus() {
                                                     .arg(QString::fromStdString(w.lastError)));
   const bool bad = unsaved || !w.lastError.empty();
   m_storeLabel->setStyleSheet(bad ? QString("color: #c62828; font-weight: bold;") : QString());
+}
+
+void MainWindow::saveNote(const QString& text) {
+  const std::optional<store::RunNote> note = m_controller.addExperimenterNote(text.toStdString());
+  if (!note) return;  // no live run: the field is disabled then
+  m_noteBar->clearNote();
+  const double stepS = m_controller.params().stepMs / 1000.0;
+  statusBar()->showMessage(tr("Note saved at %1 (step %2).")
+                               .arg(clock(static_cast<double>(note->step) * stepS))
+                               .arg(note->step),
+                           5000);
 }
 
 void MainWindow::editPreferences() {

@@ -20,6 +20,7 @@ namespace ui {
 
 class LivePlots;
 class EmgSourcePanel;
+class NoteBar;
 
 /// What the main window starts with (from the command line and the settings).
 struct MainWindowOptions {
@@ -49,6 +50,8 @@ class MainWindow : public QMainWindow {
   ArmView* armView() const { return m_armView; }
   QComboBox* conditionBox() const { return m_condition; }
   ParticipantWindow* participantWindow() const { return m_participant; }
+  /// The experimenter's note on the live run (Ctrl+N).
+  NoteBar* noteBar() const { return m_noteBar; }
 
   /// Builds a session for the chosen condition and source, and starts it.
   bool startSession();
@@ -86,6 +89,8 @@ class MainWindow : public QMainWindow {
   /// The participant's window shows what `params` choose (Parameters::display).
   void applyDisplay(const Parameters& params);
   void editPreferences();
+  /// Stores the experimenter's note with the run and says so in the status bar.
+  void saveNote(const QString& text);
 
   MainWindowOptions m_options;
   store::StudyDatabase& m_database;
@@ -95,6 +100,7 @@ class MainWindow : public QMainWindow {
   ArmView* m_armView;
   LivePlots* m_plots;
   FeedbackPad* m_pad;
+  NoteBar* m_noteBar;
   QPointer<ParticipantWindow> m_participant;
   QComboBox* m_condition;
 
