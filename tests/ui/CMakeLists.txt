@@ -83,3 +83,4 @@ acrl_add_qt_test(test_simulated_pilot acrl_ui_study acrl_resources)
 target_compile_definitions(test_simulated_pilot PRIVATE ACRL_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")
 # the experimenter's note during a run, and the notes in the review's replay
 acrl_add_qt_test(test_session_notes acrl_ui_main_window)
+acrl_add_qt_test(test_replay_notes acrl_ui_review)

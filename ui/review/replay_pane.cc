@@ -1,6 +1,7 @@
 #include "ui/review/replay_pane.h"
 
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QSplitter>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -21,6 +22,14 @@ constexpr int kTickMs = 30;  // one logged step per tick at 1x: the run's own pa
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
 
+// mm:ss, as the main window's clock showed the run's time
+QString minutes(double seconds) {
+  const int s = static_cast<int>(seconds + 0.5);
+  return QString("%1:%2").arg(s / 60, 2, 10, QChar('0')).arg(s % 60, 2, 10, QChar('0'));
+}
+
+constexpr int kNoteStepRole = Qt::UserRole;  // a note row's step; -1: a note on the whole run
+
 }  // namespace
 
 ReplayPane::ReplayPane(QWidget* parent)
@@ -31,7 +40,8 @@ ReplayPane::ReplayPane(QWidget* parent)
       m_play(new QPushButton(tr("Play"), this)),
       m_speedBox(new QComboBox(this)),
       m_stepLabel(new QLabel(this)),
-      m_metrics(new QLabel(this)) {
+      m_metrics(new QLabel(this)),
+      m_notes(new QTreeWidget(this)) {
   auto* layout = new QVBoxLayout(this);
   auto* views = new QSplitter(Qt::Horizontal, this);
   views->addWidget(m_armView);
@@ -41,7 +51,24 @@ ReplayPane::ReplayPane(QWidget* parent)
   layout->addWidget(views, 1);
   layout->addLayout(buildTransport());
   m_metrics->setWordWrap(true);
-  layout->addWidget(m_metrics);
+  auto* below = new QHBoxLayout;
+  below->addWidget(m_metrics, 3);
+  below->addWidget(m_notes, 2);
+  layout->addLayout(below);
+  m_notes->setObjectName("replayNotes");
+  m_notes->setHeaderLabels({tr("Step"), tr("Time"), tr("Note")});
+  m_notes->setRootIsDecorated(false);
+  m_notes->setToolTip(tr("The run's notes; click one to go to its step"));
+  m_notes->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  m_notes->header()->setStretchLastSection(true);
+  m_notes->setMaximumHeight(140);
+  m_notes->hide();
+  const auto seek = [this](QTreeWidgetItem* item) {
+    const qlonglong step = item ? item->data(0, kNoteStepRole).toLongLong() : -1;
+    if (step >= 0) scrubTo(step);
+  };
+  connect(m_notes, &QTreeWidget::itemClicked, this, seek);
+  connect(m_notes, &QTreeWidget::itemActivated, this, seek);
   m_timer.setInterval(kTickMs);
   connect(&m_timer, &QTimer::timeout, this, &ReplayPane::tick);
 }
@@ -70,12 +97,13 @@ void ReplayPane::clear(const QString& text) {
   m_records.clear();
   m_presses.clear();
   m_metrics->setText(text);
+  showNotes({});
   const QSignalBlocker block(m_slider);
   m_slider->setRange(0, 0);
 }
 
 bool ReplayPane::setRun(const store::RunRow& run, std::vector<StepRecord> records,
-                        std::vector<PressEvent> presses) {
+                        std::vector<PressEvent> presses, std::vector<store::RunNote> notes) {
   setPlaying(false);
   m_records = std::move(records);
   m_presses = std::move(presses);
@@ -84,6 +112,7 @@ bool ReplayPane::setRun(const store::RunRow& run, std::vector<StepRecord> record
   const QString status = RunBrowser::statusText(run.status);
   if (m_records.empty()) {
     clear(tr("Run %1 has no logged steps (%2).").arg(run.id).arg(status));
+    showNotes(notes);
     return false;
   }
   const RunMetrics m = computeMetrics(m_records, m_params);
@@ -111,6 +140,7 @@ bool ReplayPane::setRun(const store::RunRow& run, std::vector<StepRecord> record
     const QSignalBlocker block(m_slider);
     m_slider->setRange(0, static_cast<int>(m_records.size()) - 1);
   }
+  showNotes(notes);
   m_cursor = -1;
   scrubTo(0);
   return true;
@@ -160,6 +190,34 @@ void ReplayPane::showCursor() {
   m_plots->append(window, presses);
   m_stepLabel->setText(
       tr("step %1 / %2, %3 s").arg(r.step).arg(m_records.size()).arg(r.timeS, 0, 'f', 2));
+}
+
+void ReplayPane::showNotes(const std::vector<store::RunNote>& notes) {
+  m_notes->clear();
+  std::vector<TimelineSlider::Marker> markers;
+  const double stepS = m_params.stepMs / 1000.0;
+  const auto last = static_cast<std::int64_t>(m_records.size()) - 1;
+  for (const store::RunNote& n : notes) {
+    const QString text = qs(n.note);
+    auto* item = new QTreeWidgetItem(m_notes);
+    item->setData(0, kNoteStepRole, QVariant::fromValue<qlonglong>(n.step));
+    item->setToolTip(2, text);
+    item->setText(2, text);
+    if (n.step < 0) {                            // a note on the whole run: no step to go to
+      item->setText(0, QString(QChar(0x2013)));  // an en dash: none
+      item->setText(1, QString(QChar(0x2013)));
+      continue;
+    }
+    // the run's time at the step, as the main window's clock showed it during the run
+    item->setText(0, QString::number(n.step));
+    item->setText(1, minutes(static_cast<double>(n.step) * stepS));
+    // the steps taken when the note was made: the step that came next, the last if the run ended
+    if (last >= 0)
+      markers.push_back({static_cast<int>(std::min<std::int64_t>(n.step, last)),
+                         tr("Step %1: %2").arg(n.step).arg(text)});
+  }
+  m_slider->setMarkers(std::move(markers));
+  m_notes->setVisible(!notes.empty());
 }
 
 QString ReplayPane::displayText(const DisplayConfig& display) {

@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QTimer>
+#include <QTreeWidget>
 #include <QWidget>
 #include <cstdint>
 #include <vector>
@@ -24,7 +25,9 @@ class TimelineSlider;
 /// plots the window that ends there, with a timeline (a click jumps to the clicked step),
 /// play/pause and 1×, 4× or 16× speed. Interrupted and aborted runs are flagged. The arm and
 /// the angle plot show the agent's intent, and the run's summary says what its participant's
-/// window showed.
+/// window showed. The run's notes (pauses, refused presses, the experimenter's remarks) are
+/// markers on the timeline at their step, with their text as tooltip, and a list (step, the
+/// run's time at it, text) in which a click seeks the replay to the note's step.
 ///
 /// GUI thread only.
 class ReplayPane : public QWidget {
@@ -33,9 +36,10 @@ class ReplayPane : public QWidget {
  public:
   explicit ReplayPane(QWidget* parent = nullptr);
 
-  /// Replays `run` from its first step. False, saying so, if it has no steps.
+  /// Replays `run` from its first step, with its notes. False, saying so, if it has no steps
+  /// (its notes are listed all the same).
   bool setRun(const store::RunRow& run, std::vector<StepRecord> records,
-              std::vector<PressEvent> presses);
+              std::vector<PressEvent> presses, std::vector<store::RunNote> notes = {});
   /// Shows `text` in place of a run (one that cannot be read).
   void clear(const QString& text = {});
   /// Moves the cursor to `step` (clamped).
@@ -50,6 +54,8 @@ class ReplayPane : public QWidget {
   LivePlots* plots() const { return m_plots; }
   QLabel* metricsLabel() const { return m_metrics; }
   TimelineSlider* timeline() const { return m_slider; }
+  /// The run's notes: step, time and text, one row each, oldest first.
+  QTreeWidget* notesList() const { return m_notes; }
 
   /// What a run's participant window showed (Parameters::display, recorded with the run):
   /// "Participant saw: the arms, target, band." or "Participant saw: the arms only."
@@ -59,6 +65,7 @@ class ReplayPane : public QWidget {
   QLayout* buildTransport();
   void showCursor();
   void tick();
+  void showNotes(const std::vector<store::RunNote>& notes);
 
   std::vector<StepRecord> m_records;
   std::vector<PressEvent> m_presses;
@@ -73,6 +80,7 @@ class ReplayPane : public QWidget {
   QComboBox* m_speedBox;
   QLabel* m_stepLabel;
   QLabel* m_metrics;
+  QTreeWidget* m_notes;
   QTimer m_timer;
 };
 

@@ -201,7 +201,7 @@ bool ReviewWindow::openRun(std::int64_t runId) {
   if (!m_db || run == m_runRows.end()) return false;
   try {
     // one run's steps: a few milliseconds for the paper's 10,400
-    return m_replay->setRun(*run, m_db->steps(runId), m_db->presses(runId));
+    return m_replay->setRun(*run, m_db->steps(runId), m_db->presses(runId), m_db->notes(runId));
   } catch (const std::exception& e) {
     m_replay->clear(tr("Run %1 cannot be read: %2").arg(runId).arg(qs(e.what())));
     return false;

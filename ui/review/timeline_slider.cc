@@ -1,11 +1,20 @@
 #include "ui/review/timeline_slider.h"
 
+#include <QHelpEvent>
 #include <QMouseEvent>
+#include <QPainter>
 #include <QStyle>
 #include <QStyleOptionSlider>
+#include <QToolTip>
+#include <cstdlib>
 
 namespace acrl {
 namespace ui {
+namespace {
+
+constexpr int kMarkerHalfWidth = 4;  // px each side: the marker's triangle, and its tooltip's reach
+
+}  // namespace
 
 TimelineSlider::TimelineSlider(QWidget* parent) : QSlider(Qt::Horizontal, parent) {}
 
@@ -22,6 +31,30 @@ int TimelineSlider::valueAt(int x) const {
   return QStyle::sliderValueFromPosition(minimum(), maximum(), position, span, option.upsideDown);
 }
 
+int TimelineSlider::xOf(int value) const {
+  QStyleOptionSlider option;
+  initStyleOption(&option);
+  const QRect groove =
+      style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderGroove, this);
+  const QRect handle =
+      style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, this);
+  const int span = groove.width() - handle.width();
+  return groove.x() + handle.width() / 2 +
+         QStyle::sliderPositionFromValue(minimum(), maximum(), value, span, option.upsideDown);
+}
+
+void TimelineSlider::setMarkers(std::vector<Marker> markers) {
+  m_markers = std::move(markers);
+  update();
+}
+
+QString TimelineSlider::markerTextAt(int x) const {
+  QStringList texts;
+  for (const Marker& m : m_markers)
+    if (std::abs(xOf(m.value) - x) <= kMarkerHalfWidth) texts << m.text;
+  return texts.join('\n');
+}
+
 void TimelineSlider::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::LeftButton) {
     QStyleOptionSlider option;
@@ -33,6 +66,36 @@ void TimelineSlider::mousePressEvent(QMouseEvent* event) {
       setValue(valueAt(event->position().toPoint().x()));
   }
   QSlider::mousePressEvent(event);
+}
+
+void TimelineSlider::paintEvent(QPaintEvent* event) {
+  QSlider::paintEvent(event);
+  if (m_markers.empty()) return;
+  // a small triangle above the groove at each marker, in the palette's highlight (a dark theme
+  // keeps it readable)
+  QPainter p(this);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.setPen(Qt::NoPen);
+  p.setBrush(
+      palette().color(isEnabled() ? QPalette::Active : QPalette::Disabled, QPalette::Highlight));
+  const int h = kMarkerHalfWidth + 2;
+  for (const Marker& m : m_markers) {
+    const int x = xOf(m.value);
+    const QPointF triangle[3] = {QPointF(x - kMarkerHalfWidth, 0), QPointF(x + kMarkerHalfWidth, 0),
+                                 QPointF(x, h)};
+    p.drawPolygon(triangle, 3);
+  }
+}
+
+bool TimelineSlider::event(QEvent* event) {
+  if (event->type() == QEvent::ToolTip) {
+    const auto* help = static_cast<QHelpEvent*>(event);
+    const QString text = markerTextAt(help->pos().x());
+    if (text.isEmpty()) return QSlider::event(event);  // the slider's own tooltip, if any
+    QToolTip::showText(help->globalPos(), text, this);
+    return true;
+  }
+  return QSlider::event(event);
 }
 
 }  // namespace ui
