@@ -206,6 +206,16 @@ Parameters runParameters(const StudyDatabase& db, const RunRow& run) {
   }
 }
 
+// The run's step length in seconds, for a note's time in the run; NaN (an empty elapsed_s) when
+// its parameters cannot be read: a note is exported whatever its run's record holds.
+double stepSeconds(const RunRow& run) {
+  try {
+    return Parameters::fromJson(parseJson(run.info.parametersJson)).stepMs / 1000.0;
+  } catch (const std::exception&) {  // JsonError or ParameterError
+    return std::nan("");
+  }
+}
+
 // ---- the output folder ----
 
 void clearExportFiles(const fs::path& outDir) {
@@ -321,15 +331,12 @@ class Exporter {
         emgOut->endRow();
       }
       const std::vector<RunNote> notes = m_db.notes(run.id);
-      const double stepS = notes.empty() ? 0.0 : runParameters(m_db, run).stepMs / 1000.0;
+      const double stepS = notes.empty() ? 0.0 : stepSeconds(run);
       for (const RunNote& n : notes) {
         CsvWriter& w = runKey(notesOut.row(), run);
         text(w, run.info.condition);
         integerOr(w, n.step, -1);
-        if (n.step >= 0)
-          number(w, static_cast<double>(n.step) * stepS);
-        else
-          empty(w);
+        number(w, n.step >= 0 ? static_cast<double>(n.step) * stepS : std::nan(""));
         text(w, n.createdUtc);
         text(w, n.note);
         notesOut.endRow();

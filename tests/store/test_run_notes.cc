@@ -180,25 +180,30 @@ class NotesExportTest : public StoreTestFolder {
     m_outside = m_db->createRun(demo);  // no study, no participant
     m_db->addNote(m_outside, "demo: resumed", 50);
     m_db->finishRun(m_outside, RunStatus::kAborted, "stopped");
+
+    RunInfo damaged = demo;
+    damaged.parametersJson = "{not json";
+    m_damaged = m_db->createRun(damaged);
+    m_db->addNote(m_damaged, "kept all the same", 7);
   }
 
   fs::path out() const { return m_dir / "export"; }
   Table read(const std::string& name) const { return Table{readCsvFile(out() / name)}; }
 
   std::unique_ptr<StudyDatabase> m_db;
-  std::int64_t m_study = 0, m_run = 0, m_outside = 0;
+  std::int64_t m_study = 0, m_run = 0, m_outside = 0, m_damaged = 0;
   ParticipantRow m_participant;
   std::string m_condition;
 };
 
 TEST_F(NotesExportTest, NotesCsvHoldsEachNoteWithItsStepAndTimeInTheRun) {
   const ExportSummary summary = exportStudy(*m_db, 0, out(), false);
-  EXPECT_EQ(summary.notes, 3);
+  EXPECT_EQ(summary.notes, 4);
   const Table notes = read("notes.csv");
   EXPECT_EQ(notes.csv.header,
             (std::vector<std::string>{"run_id", "participant", "condition", "step", "elapsed_s",
                                       "created_utc", "note"}));
-  ASSERT_EQ(notes.csv.rows.size(), 3u);
+  ASSERT_EQ(notes.csv.rows.size(), 4u);
   EXPECT_EQ(notes.at(0, "run_id"), std::to_string(m_run));
   EXPECT_EQ(notes.at(0, "participant"), m_participant.code);
   EXPECT_EQ(notes.at(0, "condition"), m_condition);
@@ -216,6 +221,11 @@ TEST_F(NotesExportTest, NotesCsvHoldsEachNoteWithItsStepAndTimeInTheRun) {
   EXPECT_EQ(notes.at(2, "condition"), "simCF");
   EXPECT_EQ(parseDouble(notes.at(2, "elapsed_s")).value_or(-1.0), 2.0);
   EXPECT_EQ(notes.at(2, "note"), "demo: resumed");
+  // a run whose parameters cannot be read: the note is there, its time in the run unknown
+  EXPECT_EQ(notes.at(3, "run_id"), std::to_string(m_damaged));
+  EXPECT_EQ(notes.at(3, "step"), "7");
+  EXPECT_EQ(notes.at(3, "elapsed_s"), "");
+  EXPECT_EQ(notes.at(3, "note"), "kept all the same");
 }
 
 TEST_F(NotesExportTest, CalibrationsCsvHoldsEachCalibrationOnOneLine) {
