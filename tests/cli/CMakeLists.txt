@@ -45,3 +45,7 @@ add_dependencies(test_cli_reference acrl-cli)
 if(TARGET acrl-studio)
   add_dependencies(test_cli_reference acrl-studio)
 endif()
+# acrl-cli export's notes.csv and calibrations.csv
+acrl_add_test(test_cli_export_notes SOURCES test_cli_export_notes.cc LIBS acrl_store acrl_io
+              LABELS cli)
+add_dependencies(test_cli_export_notes acrl-cli)
