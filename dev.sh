@@ -29,7 +29,7 @@ PACKAGES=(
   libqt6sql6-sqlite libqcustomplot-dev qt6-svg-dev
   libsimbody-dev libeigen3-dev libosmesa6-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  fonts-dejavu-core
+  fonts-dejavu-core qt6-translations-l10n
   clang libclang-rt-14-dev clang-format
   dbus python3-dbusmock python3-gi
   slurm-wlm munge

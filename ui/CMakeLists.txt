@@ -10,7 +10,7 @@ add_library(acrl_ui_arm_view STATIC arm_view/arm_view_worker.cc arm_view/arm_vie
 target_link_libraries(acrl_ui_arm_view PUBLIC acrl_ui_arm_overlay acrl_render Qt6::Widgets)
 
 add_library(acrl_ui_feedback_pad STATIC feedback_pad/feedback_pad.cc)
-target_link_libraries(acrl_ui_feedback_pad PUBLIC acrl_options Qt6::Widgets)
+target_link_libraries(acrl_ui_feedback_pad PUBLIC acrl_options acrl_ui_theme Qt6::Widgets)
 
 add_library(acrl_ui_session STATIC session/session_controller.cc)
 target_link_libraries(acrl_ui_session PUBLIC acrl_options acrl_session acrl_store Qt6::Core)
@@ -26,20 +26,20 @@ target_link_libraries(acrl_ui_live_plots PUBLIC acrl_options acrl_session acrl_u
 
 # the participant's control signal: simulated, a recording, or the Myo with its calibration
 add_library(acrl_ui_emg_source STATIC emg_source/emg_source_panel.cc emg_source/myo_error_text.cc)
-target_link_libraries(acrl_ui_emg_source PUBLIC acrl_ui_session acrl_emg acrl_device_myo Qt6::Widgets)
+target_link_libraries(acrl_ui_emg_source PUBLIC acrl_ui_theme acrl_ui_session acrl_emg acrl_device_myo Qt6::Widgets)
 
 # Preferences: the feedback keys' rule, the one-key capture field, and the settings, which store
 # only what the user chose
 add_library(acrl_ui_preferences STATIC preferences/feedback_keys.cc preferences/key_capture_edit.cc
             preferences/studio_settings.cc preferences/preferences_dialog.cc)
-target_link_libraries(acrl_ui_preferences PUBLIC acrl_options acrl_ui_feedback_pad Qt6::Widgets)
+target_link_libraries(acrl_ui_preferences PUBLIC acrl_options acrl_ui_theme acrl_ui_feedback_pad Qt6::Widgets)
 
 # the experimenter's and the participant's windows, and the About dialog
 add_library(acrl_ui_main_window STATIC main_window/main_window.cc main_window/participant_window.cc
             about/about_dialog.cc)
 target_link_libraries(acrl_ui_main_window PUBLIC acrl_ui_arm_view acrl_ui_feedback_pad acrl_ui_session
                       acrl_ui_live_plots acrl_ui_emg_source Qt6::Widgets)
-target_link_libraries(acrl_ui_main_window PUBLIC acrl_ui_preferences)
+target_link_libraries(acrl_ui_main_window PUBLIC acrl_ui_preferences acrl_ui_theme)
 
 # English, French and German; the .qm files are built in as resources under :/i18n. lupdate
 # reads every widget's and the application's sources for the strings.
@@ -60,7 +60,7 @@ add_library(acrl_ui_study STATIC study/consent_dialog.cc study/study_runner.cc s
             study/participant_page.cc study/consent_page.cc study/armband_page.cc
             study/practice_page.cc study/part_page.cc study/comments_page.cc study/done_page.cc
             study/simulated_runs.cc)
-target_link_libraries(acrl_ui_study PUBLIC acrl_ui_main_window acrl_store Qt6::Widgets Qt6::Concurrent)
+target_link_libraries(acrl_ui_study PUBLIC acrl_ui_theme acrl_ui_main_window acrl_store Qt6::Widgets Qt6::Concurrent)
 
 # the paper's Figures 1-6 as QCustomPlot figures fitted to their size, their one list, their
 # PNG/PDF/SVG export, the card that shows one in a window, and the check of their layout: the
@@ -82,10 +82,18 @@ target_link_libraries(acrl_ui_power_figure PUBLIC acrl_ui_figures acrl_power)
 add_library(acrl_ui_review STATIC review/review_window.cc review/review_timing.cc
             review/run_browser.cc review/replay_pane.cc review/timeline_slider.cc
             review/analyses_pane.cc review/review_loader.cc)
-target_link_libraries(acrl_ui_review PUBLIC acrl_ui_arm_view acrl_ui_live_plots acrl_ui_figures
+target_link_libraries(acrl_ui_review PUBLIC acrl_ui_theme acrl_ui_arm_view acrl_ui_live_plots acrl_ui_figures
                       acrl_ui_preferences acrl_store acrl_analysis Qt6::Widgets Qt6::Concurrent)
 
 # the application object: owns the stores and every window, and decides what closing one means
 add_library(acrl_ui_application STATIC application/studio_application.cc application/studio_options.cc)
 target_link_libraries(acrl_ui_application PUBLIC acrl_ui_main_window acrl_ui_study acrl_ui_review acrl_ui_i18n
                       acrl_io acrl_study Qt6::Widgets)
+
+# the palette's meaningful colours, readable in a light and a dark theme
+add_library(acrl_ui_theme STATIC theme/theme_colours.cc)
+target_link_libraries(acrl_ui_theme PUBLIC acrl_options Qt6::Gui)
+
+# the check that no text of a window is cut, in any language (the windows' fit test's)
+add_library(acrl_ui_widget_fit STATIC widget_fit/widget_fit.cc)
+target_link_libraries(acrl_ui_widget_fit PUBLIC acrl_options acrl_ui_figures Qt6::Widgets)

@@ -17,14 +17,11 @@ using namespace acrl;
 
 namespace {
 
-// The room QStatusBar gives its temporary message: from its left margin to the first
-// permanent widget (QStatusBarPrivate::messageRect's rule).
+// The room of one line of the status bar's message: the label that shows it, wrapped
+// (MainWindow's "statusMessage").
 int messageRoom(QStatusBar* bar) {
-  int right = bar->width() - 12;
-  for (QWidget* w : bar->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
-    if (w->isVisible() && w->geometry().left() > 0)
-      right = std::min(right, w->geometry().left() - 1);
-  return right - 6;
+  const auto* label = bar->findChild<QLabel*>(QStringLiteral("statusMessage"));
+  return label ? label->contentsRect().width() : 0;
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "core/emg/recorded_emg_control.h"
 #include "core/signals/simulated_emg.h"
 #include "ui/emg_source/myo_error_text.h"
+#include "ui/theme/theme_colours.h"
 
 namespace acrl {
 namespace ui {
@@ -137,7 +138,8 @@ void EmgSourcePanel::buildLayout() {
   grid->addLayout(myoButtons, 3, 1, 1, 3);
   m_myoStatus->setWordWrap(true);
   grid->addWidget(m_myoStatus, 4, 0, 1, 4);
-  m_instruction->setStyleSheet("font-size: 20pt; font-weight: bold; color: #1565c0;");
+  m_instruction->setStyleSheet("font-size: 20pt; font-weight: bold; " +
+                               theme::textStyle(theme::instruction(palette())));
   m_instruction->setVisible(false);
   grid->addWidget(m_instruction, 5, 0, 1, 4);
   const std::pair<QWidget*, const char*> names[] = {{m_simulated, "emgSimulated"},
@@ -153,6 +155,8 @@ void EmgSourcePanel::buildLayout() {
                                                     {m_myoStatus, "myoStatus"},
                                                     {m_instruction, "emgInstruction"}};
   for (const auto& [widget, name] : names) widget->setObjectName(name);
+  m_devices->setAccessibleName(tr("Myo armbands found"));
+  m_devices->setAccessibleDescription(tr("The armbands Scan found: choose the participant's"));
   connect(group, &QButtonGroup::buttonToggled, this, [this] {
     updateButtons();
     emit healthChanged();

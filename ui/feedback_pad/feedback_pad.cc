@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "ui/theme/theme_colours.h"
+
 namespace acrl {
 namespace ui {
 namespace {
@@ -15,9 +17,8 @@ constexpr int kLargestPt = 28;  // the label's size where the button is wide eno
 constexpr int kSmallestPt = 10;
 constexpr int kInsetPx = 2 * (12 + 6) + 8;  // padding and rim on both sides, and a margin
 
-QString buttonStyle(const char* colour, bool lit, int fontPt) {
+QString buttonStyle(const QColor& base, bool lit, int fontPt) {
   // lit, the flash: a pale face in the button's colour, with the label and a thick rim in it
-  const QColor base(colour);
   const QString face = lit ? base.lighter(185).name() : base.name();
   const QString text = lit ? base.darker(130).name() : QString("white");
   const QString rim =
@@ -78,6 +79,9 @@ void FeedbackPad::setShortcuts(const QKeySequence& reward, const QKeySequence& p
       tr("Reward the robot (+). Shortcut: %1").arg(reward.toString(QKeySequence::NativeText)));
   m_punish->setToolTip(
       tr("Punish the robot (−). Shortcut: %1").arg(punish.toString(QKeySequence::NativeText)));
+  // a screen reader says what the button does and its key, as the tooltip shows them
+  m_reward->setAccessibleDescription(m_reward->toolTip());
+  m_punish->setAccessibleDescription(m_punish->toolTip());
 }
 
 void FeedbackPad::setFeedbackEnabled(bool enabled, const QString& why) {
@@ -127,8 +131,9 @@ void FeedbackPad::resizeEvent(QResizeEvent* event) {
 
 void FeedbackPad::restyle() {
   const int pt = labelPointSize();
-  m_reward->setStyleSheet(buttonStyle("#2e7d32", m_rewardFlash.isActive(), pt));
-  m_punish->setStyleSheet(buttonStyle("#c62828", m_punishFlash.isActive(), pt));
+  // green and red in a light and a dark theme alike: their meaning is the colour
+  m_reward->setStyleSheet(buttonStyle(theme::rewardFace(), m_rewardFlash.isActive(), pt));
+  m_punish->setStyleSheet(buttonStyle(theme::punishFace(), m_punishFlash.isActive(), pt));
 }
 
 }  // namespace ui

@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDialog>
+#include <QGridLayout>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSplitter>
@@ -15,6 +16,7 @@
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/live_plots/live_plots.h"
 #include "ui/preferences/preferences_dialog.h"
+#include "ui/theme/theme_colours.h"
 
 namespace acrl {
 namespace ui {
@@ -69,6 +71,8 @@ MainWindow::MainWindow(store::StudyDatabase& database, EmgSourcePanel* emgPanel,
   conditionChanged();  // says what Start will run
   onState(SessionState::kReady);
   resize(1400, 860);
+  // a 1024 x 768 laptop's screen, less its panel: every language fits from this size up
+  setMinimumSize(1024, 720);
 }
 
 MainWindow::~MainWindow() {
@@ -162,9 +166,30 @@ void MainWindow::buildLayout() {
   m_feedbackLabel->setObjectName("feedbackLabel");
   m_emgLabel = new QLabel(this);
   m_storeLabel = new QLabel(this);
-  for (QLabel* l : {m_conditionLabel, m_stepLabel, m_timeLabel, m_maeLabel, m_feedbackLabel,
-                    m_emgLabel, m_storeLabel})
-    statusBar()->addPermanentWidget(l);
+  m_storeLabel->setWordWrap(true);  // NOT SAVED says what happened in full
+  // the message wraps where the figures leave it too little room, in every language: it is
+  // the status bar's own (showMessage), shown by a label that takes the room left
+  m_message = new QLabel(this);
+  m_message->setObjectName("statusMessage");
+  m_message->setWordWrap(true);
+  m_message->setAccessibleName(tr("Session message"));
+  connect(statusBar(), &QStatusBar::messageChanged, m_message, &QLabel::setText);
+  statusBar()->addPermanentWidget(m_message, 1);
+  // the session's figures in two rows, so that the window may be narrow in German too
+  auto* figures = new QWidget(this);
+  figures->setObjectName("sessionFigures");
+  auto* grid = new QGridLayout(figures);
+  grid->setContentsMargins(0, 0, 0, 0);
+  grid->setHorizontalSpacing(14);
+  grid->setVerticalSpacing(0);
+  grid->addWidget(m_conditionLabel, 0, 0);
+  grid->addWidget(m_stepLabel, 0, 1);
+  grid->addWidget(m_timeLabel, 0, 2);
+  grid->addWidget(m_maeLabel, 0, 3);
+  grid->addWidget(m_feedbackLabel, 1, 0);
+  grid->addWidget(m_emgLabel, 1, 1);
+  grid->addWidget(m_storeLabel, 1, 2, 1, 2);
+  statusBar()->addPermanentWidget(figures);
 }
 
 bool MainWindow::startSession() {
@@ -396,7 +421,7 @@ void MainWindow::refreshStatus() {
   m_feedbackLabel->setText(
       left < 0 ? tr("Feedback: %1").arg(m.feedbackCount())
                : tr("Feedback: %1, budget: %2 left").arg(m.feedbackCount()).arg(left));
-  m_feedbackLabel->setStyleSheet(left == 0 ? QString("color: #b71c1c;") : QString());
+  m_feedbackLabel->setStyleSheet(left == 0 ? theme::textStyle(theme::alert(palette())) : QString());
   refreshPressesLeft();
   const bool simulated = !c || c->control == ControlKind::kSimulated;
   m_emgLabel->setText(simulated ? tr("EMG: simulated")
@@ -413,7 +438,9 @@ void MainWindow::refreshStatus() {
                                               : tr("NOT SAVING: %1 (retrying; nothing is lost)")
                                                     .arg(QString::fromStdString(w.lastError)));
   const bool bad = unsaved || !w.lastError.empty();
-  m_storeLabel->setStyleSheet(bad ? QString("color: #c62828; font-weight: bold;") : QString());
+  m_storeLabel->setStyleSheet(bad ? theme::textStyle(theme::alert(palette())) +
+                                        QStringLiteral(" font-weight: bold;")
+                                  : QString());
 }
 
 void MainWindow::editPreferences() {

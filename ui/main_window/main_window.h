@@ -110,6 +110,7 @@ class MainWindow : public QMainWindow {
   QLabel* m_feedbackLabel;
   QLabel* m_emgLabel;
   QLabel* m_storeLabel;
+  QLabel* m_message;  // the status bar's message, wrapped
   QTimer m_statusTimer;
   double m_learnerBeforeRad = 0.0;  // the learner's angle before the next batch's first step
 };

@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 
 #include "ui/live_plots/live_plots.h"
+#include "ui/theme/theme_colours.h"
 
 namespace acrl {
 namespace ui {
@@ -85,7 +86,8 @@ void ParticipantWindow::setPressesLeft(std::int64_t left) {
                          : left == 1 ? tr("1 press left")
                                      : tr("No presses left: the feedback budget is spent."));
   m_pressesLeft->setStyleSheet(left > 0 ? QString("font-size: 20pt;")
-                                        : QString("font-size: 20pt; color: #b71c1c;"));
+                                        : QString("font-size: 20pt; ") +
+                                              theme::textStyle(theme::alert(palette())));
 }
 
 QString ParticipantWindow::pressesLeftText() const {

@@ -5,6 +5,7 @@
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include "ui/theme/theme_colours.h"
 
 namespace acrl {
 namespace ui {
@@ -56,7 +57,7 @@ void PreferencesDialog::buildKeys(QFormLayout* form) {
       defaultText(FeedbackPad::defaultPunishKey().toString(QKeySequence::NativeText)));
   form->addRow(tr("REWARD key:"), m_reward);
   form->addRow(tr("PUNISH key:"), m_punish);
-  m_problem->setStyleSheet(QStringLiteral("color: #c62828;"));
+  m_problem->setStyleSheet(theme::textStyle(theme::alert(palette())));
   form->addRow(m_problem);
   connect(m_reward, &KeyCaptureEdit::keyChanged, this, &PreferencesDialog::refreshProblem);
   connect(m_punish, &KeyCaptureEdit::keyChanged, this, &PreferencesDialog::refreshProblem);
@@ -67,6 +68,8 @@ void PreferencesDialog::buildDatabase(QFormLayout* form, const QString& database
   m_database->setPlaceholderText(
       defaultText(QDir::toNativeSeparators(StudioSettings::defaultDatabasePath())));
   m_database->setClearButtonEnabled(true);
+  m_database->setAccessibleName(tr("Study database"));
+  m_database->setAccessibleDescription(tr("The file the next start opens; empty for the default"));
   auto* browse = new QPushButton(tr("Browse…"), this);
   connect(browse, &QPushButton::clicked, this, [this, databaseInUse] {
     const QString start = m_database->text().isEmpty() ? databaseInUse : m_database->text();

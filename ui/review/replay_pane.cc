@@ -12,6 +12,7 @@
 #include "ui/live_plots/live_plots.h"
 #include "ui/review/run_browser.h"
 #include "ui/review/timeline_slider.h"
+#include "ui/theme/theme_colours.h"
 
 namespace acrl {
 namespace ui {
@@ -55,6 +56,10 @@ QLayout* ReplayPane::buildTransport() {
   m_play->setShortcut(Qt::Key_Space);
   connect(m_play, &QPushButton::toggled, this, &ReplayPane::setPlaying);
   for (int f : {1, 4, 16}) m_speedBox->addItem(tr("%1×").arg(f), f);
+  m_speedBox->setAccessibleName(tr("Replay speed"));
+  m_speedBox->setAccessibleDescription(tr("How many times faster than the run the replay plays"));
+  m_slider->setAccessibleName(tr("Replay position"));
+  m_slider->setAccessibleDescription(tr("The step the replay shows; the arrow keys step"));
   connect(m_speedBox, &QComboBox::currentIndexChanged, this,
           [this] { setSpeed(m_speedBox->currentData().toInt()); });
   auto* transport = new QHBoxLayout;
@@ -90,6 +95,7 @@ bool ReplayPane::setRun(const store::RunRow& run, std::vector<StepRecord> record
   QString flag;
   if (store::endedEarly(run.status))
     flag = tr("  <b style='color:#b71c1c'>%1: %2</b>")
+               .replace(QStringLiteral("#b71c1c"), theme::alert(palette()).name())  // dark too
                .arg(status, RunBrowser::reasonText(run.statusReason));
   m_metrics->setText(
       tr("Run %1, %2, %3 steps on the %8 arm. MAE over the last %9 steps %4 rad; EMG error "

@@ -3,6 +3,7 @@
 #include <QHeaderView>
 #include <QRegularExpression>
 #include <QVBoxLayout>
+#include "ui/theme/theme_colours.h"
 
 namespace acrl {
 namespace ui {
@@ -16,6 +17,10 @@ QString qs(const std::string& s) { return QString::fromStdString(s); }
 }  // namespace
 
 RunBrowser::RunBrowser(QWidget* parent) : QWidget(parent), m_tree(new QTreeWidget(this)) {
+  m_tree->setAccessibleName(tr("Runs"));
+  m_tree->setAccessibleDescription(
+      tr("The database's runs by study and participant: choose one "
+         "to replay it"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(m_tree);
@@ -108,7 +113,8 @@ void RunBrowser::setRuns(const std::vector<store::RunRow>& runs) {
     item->setText(kSteps, r.stepsLogged < 0 ? tr("counting…") : QString::number(r.stepsLogged));
     item->setText(kArm, qs(r.info.arm));
     if (store::endedEarly(r.status)) {
-      for (int c = 0; c < m_tree->columnCount(); ++c) item->setForeground(c, QColor("#b71c1c"));
+      for (int c = 0; c < m_tree->columnCount(); ++c)
+        item->setForeground(c, theme::alert(palette()));
       item->setToolTip(kStatus, tr("This run did not finish; what was logged is shown."));
     }
     if (r.metrics)

@@ -1,4 +1,5 @@
 #include "ui/study/armband_page.h"
+#include "ui/theme/theme_colours.h"
 
 namespace acrl {
 namespace ui {
@@ -15,7 +16,7 @@ ArmbandPage::ArmbandPage(const StudyWorkflow& workflow, QWidget* parent)
       tr("Not a real participant signal: a simulated or recorded source is for piloting only. "
          "Choose the Myo armband for a participant."));
   m_pilot->setObjectName("armbandPilot");
-  m_pilot->setStyleSheet("color: #c62828; font-weight: bold;");
+  m_pilot->setStyleSheet(theme::textStyle(theme::alert(palette())) + " font-weight: bold;");
   body()->addStretch();
   addBackButton();
   addActionButton(WorkflowAction::kNext, tr("Next"), "armbandNext");

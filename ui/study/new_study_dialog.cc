@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "ui/study/study_labels.h"
+#include "ui/theme/theme_colours.h"
 
 namespace acrl {
 namespace ui {
@@ -41,7 +42,11 @@ NewStudyDialog::NewStudyDialog(quint64 seed, QWidget* parent)
   m_arm->setObjectName("studyArm");
   form->addRow(tr("Name:"), m_name);
   form->addRow(tr("Study seed:"), m_seed);
+  m_name->setAccessibleDescription(tr("The study's name in the runner and the review"));
+  m_seed->setAccessibleDescription(tr("The seed of the participants' condition orders and runs"));
   m_consent->setPlaceholderText(tr("built-in form"));
+  m_consent->setAccessibleName(tr("Consent form"));
+  m_consent->setAccessibleDescription(tr("A Markdown file; empty for the built-in form"));
   auto* browse = new QPushButton(tr("Browse…"), this);
   connect(browse, &QPushButton::clicked, this, [this] {
     const QString f = QFileDialog::getOpenFileName(this, tr("Consent form"), {},
@@ -57,12 +62,13 @@ NewStudyDialog::NewStudyDialog(quint64 seed, QWidget* parent)
                  "simbody");
   m_arm->addItem(tr("%1 (fast, as in batch sweeps)").arg(StudyLabels::arm("kinematic")),
                  "kinematic");
+  m_arm->setAccessibleDescription(tr("The simulated arm the participants train"));
   form->addRow(tr("Arm:"), m_arm);
   addDisplayGroup(*form);
   addTaskGroup(*form);
   setParameters(Parameters{});
   m_why->setObjectName("newStudyWhy");
-  m_why->setStyleSheet("color: #6d4c00;");
+  m_why->setStyleSheet(theme::textStyle(theme::caution(palette())));
   m_why->setWordWrap(true);
   form->addRow(m_why);
   okButton()->setObjectName("newStudyOk");

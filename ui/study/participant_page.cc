@@ -10,6 +10,8 @@ ParticipantPage::ParticipantPage(const StudyWorkflow& workflow, QWidget* parent)
   addParagraph(
       tr("Enrol a new participant, or choose one to resume at their next unfinished part. "
          "Participants are known by a generated code only."));
+  m_list->setAccessibleName(tr("Participants"));
+  m_list->setAccessibleDescription(tr("The study's participants by code: choose one to go on"));
   addContent(m_list, "participants", 1);
   m_selected = addParagraph();
   addBackButton();

@@ -3,6 +3,7 @@
 #include <QStringList>
 #include <cstddef>
 #include <iterator>
+#include "ui/theme/theme_colours.h"
 
 namespace acrl {
 namespace ui {
@@ -22,7 +23,7 @@ RunnerPage::RunnerPage(const StudyWorkflow& workflow, const QString& title, QWid
   layout->addLayout(m_body, 1);
   m_note->setObjectName("note");
   m_note->setWordWrap(true);
-  m_note->setStyleSheet("color: #1b5e20;");
+  m_note->setStyleSheet(theme::textStyle(theme::good(palette())));
   m_note->hide();
   layout->addWidget(m_note);
   auto* row = new QHBoxLayout;
@@ -32,7 +33,7 @@ RunnerPage::RunnerPage(const StudyWorkflow& workflow, const QString& title, QWid
   layout->addLayout(row);
   m_why->setObjectName("why");
   m_why->setWordWrap(true);
-  m_why->setStyleSheet("color: #6d4c00;");
+  m_why->setStyleSheet(theme::textStyle(theme::caution(palette())));
   m_why->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   layout->addWidget(m_why);
 }

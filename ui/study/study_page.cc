@@ -10,6 +10,8 @@ StudyPage::StudyPage(const StudyWorkflow& workflow, QWidget* parent)
   addParagraph(
       tr("Choose the study, or create one. Its parameters are those of the main window, and "
          "are locked once the first participant starts."));
+  m_studies->setAccessibleName(tr("Study"));
+  m_studies->setAccessibleDescription(tr("The study whose participants the runner enrols"));
   addContent(m_studies, "studies");
   m_details = addParagraph();
   body()->addStretch();

@@ -25,6 +25,7 @@
 #include "ui/study/simulated_runs.h"
 #include "ui/study/study_labels.h"
 #include "ui/study/study_page.h"
+#include "ui/theme/theme_colours.h"
 
 namespace acrl {
 namespace ui {
@@ -68,7 +69,7 @@ StudyRunner::StudyRunner(MainWindow& window, store::ConsentStore& consent, const
   setWindowTitle(tr("Study runner"));
   auto* layout = new QVBoxLayout(this);
   m_header->setObjectName("runnerHeader");
-  m_header->setStyleSheet("color: #455a64;");
+  m_header->setStyleSheet(theme::textStyle(theme::quiet(palette())));
   layout->addWidget(m_header);
   layout->addWidget(m_pages, 1);
   buildPages();
@@ -85,6 +86,7 @@ StudyRunner::StudyRunner(MainWindow& window, store::ConsentStore& consent, const
   m_tick.start();
   refreshStudies(0);
   resize(620, 520);
+  setMinimumSize(560, 480);  // every page reads in every language from this size up
 }
 
 StudyRunner::~StudyRunner() = default;
