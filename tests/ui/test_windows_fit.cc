@@ -20,6 +20,7 @@
 #include "ui/emg_source/emg_source_panel.h"
 #include "ui/i18n/translations.h"
 #include "ui/main_window/main_window.h"
+#include "ui/main_window/participant_window.h"
 #include "ui/study/study_runner.h"
 #include "ui/theme/theme_colours.h"
 #include "ui/widget_fit/widget_fit.h"
@@ -198,6 +199,50 @@ class WindowsFitTest : public QObject {
     }
   }
 
+  // what the participant reads between runs: the welcome, the practice's and each part's
+  // instructions, at 22 pt on the participant's window
+  void theParticipantsScreensFitInEveryLanguage_data() { theMainWindowFitsInEveryLanguage_data(); }
+  void theParticipantsScreensFitInEveryLanguage() {
+    QFETCH(QString, language);
+    useLanguage(language);
+    open();
+    m_window->showParticipantWindow();
+    ui::StudyRunner runner(*m_window, *m_consent, language);
+    QVERIFY(runner.chooseStudy(runner.createStudy("Fit", 2017, {})));
+    QVERIFY(runner.enrol({}));
+    store::ConsentRecord consent;
+    consent.participantCode = m_db->participant(runner.participantId()).code;
+    consent.fullName = "A";
+    consent.formVersion = "1.0";
+    consent.formSha256 = "x";
+    consent.itemsAgreed = {"all"};
+    consent.experimenterConfirmed = true;
+    QVERIFY(runner.recordConsent(consent));
+    const auto click = [&runner](const char* name) {
+      auto* b = runner.currentPage()->findChild<QPushButton*>(name);
+      QVERIFY2(b && b->isEnabled(), name);
+      b->click();
+    };
+    ui::ParticipantWindow* participant = m_window->participantWindow();
+    QVERIFY(participant);
+    QStringList seen;
+    const auto check = [&](const char* what) {
+      QTRY_VERIFY(participant->showingMessage());
+      seen << participant->messageText();
+      checkAllSizes(*participant, QString("the participant's %1 screen").arg(what), language,
+                    {QSize(1024, 768), QSize()});
+    };
+    check("welcome");
+    click("participantNext");
+    click("consentNext");
+    click("armbandNext");
+    check("practice");
+    click("practiceContinue");
+    QVERIFY(runner.showInstructions());
+    check("first part's");
+    QCOMPARE(seen.removeDuplicates(), qsizetype(0));  // three different screens
+  }
+
   // the check itself: a label too narrow for its text, a button too narrow for its label
   void theCheckFindsACutLabelAndACutButton() {
     QWidget window;
@@ -217,6 +262,10 @@ class WindowsFitTest : public QObject {
     QCOMPARE(problems.size(), 2);
     QVERIFY2(problems[0].startsWith("narrowLabel \"BESTRAFUNG\""), qPrintable(problems[0]));
     QVERIFY2(problems[1].startsWith("narrowButton \"Abbrechen\""), qPrintable(problems[1]));
+    // a button too low for its label
+    button->setGeometry(0, 40, 200, button->fontMetrics().height() / 2);
+    QVERIFY2(ui::cutTexts(window).last().startsWith("narrowButton \"Abbrechen\""),
+             qPrintable(ui::cutTexts(window).join('\n')));
     // word wrap: the same label fits on two lines where it has the height
     label->setText(QStringLiteral("BESTRAFUNG BESTRAFUNG"));
     label->setWordWrap(true);

@@ -109,16 +109,19 @@ void FeedbackPad::fire(Button button) {
 }
 
 int FeedbackPad::labelPointSize() const {
-  // the largest bold size at which both labels (in any language) fit their buttons' width
+  // the largest bold size at which both labels (in any language) fit their buttons' width and
+  // height
   QFont font = m_reward->font();
   font.setBold(true);
   // from the pad's width: its resize reaches the buttons only after this
   const int room = (width() - layout()->spacing()) / 2 - kInsetPx;
+  const int roomHigh = height() - kInsetPx;  // the buttons take the pad's height
   for (int pt = kLargestPt; pt > kSmallestPt; --pt) {
     font.setPointSize(pt);
     const QFontMetrics metrics(font);
     if (std::max(metrics.horizontalAdvance(m_reward->text()),
-                 metrics.horizontalAdvance(m_punish->text())) <= room)
+                 metrics.horizontalAdvance(m_punish->text())) <= room &&
+        metrics.height() <= roomHigh)
       return pt;
   }
   return kSmallestPt;

@@ -54,7 +54,8 @@ class FeedbackPad : public QWidget {
  private:
   void fire(Button button);
   void restyle();
-  /// The labels' point size: 28 pt where both fit, smaller where a language's label is long.
+  /// The labels' point size: 28 pt where both fit, smaller where a language's label is long or
+  /// the buttons are low.
   int labelPointSize() const;
 
   QPushButton* m_reward;

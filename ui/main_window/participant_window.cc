@@ -55,6 +55,8 @@ ParticipantWindow::ParticipantWindow(const ArmModel& model, QWidget* parent)
   outer->setContentsMargins(0, 0, 0, 0);
   outer->addWidget(m_pages);
   resize(1024, 768);
+  // the instructions at 22 pt read whole in every language from this size up
+  setMinimumSize(800, 600);
   setDisplay(m_display);
 }
 

@@ -117,9 +117,14 @@ void checkButton(const QAbstractButton& button, QStringList& out) {
     room = button.style()->subElementRect(QStyle::SE_PushButtonContents, &option, &button);
   else  // a tool button: its size hint is what its text and icon need
     room = QRect(0, 0, button.width() - (button.sizeHint().width() - needed), button.height());
-  if (needed > room.width())
+  const int high = metrics.height() * int(text.count(QLatin1Char('\n')) + 1);
+  if (needed > room.width() || high > room.height())
     out << problem(button, text,
-                   QStringLiteral("%1 px of text in %2 px").arg(needed).arg(room.width()));
+                   QStringLiteral("%1x%2 px of text in %3x%4")
+                       .arg(needed)
+                       .arg(high)
+                       .arg(room.width())
+                       .arg(room.height()));
 }
 
 void checkGroupBox(const QGroupBox& box, QStringList& out) {
