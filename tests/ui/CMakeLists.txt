@@ -81,10 +81,10 @@ acrl_add_qt_test(test_session_controller acrl_ui_session)
 # the study runner's pilot: simulated participants of a population, then the simulated conditions
 acrl_add_qt_test(test_simulated_pilot acrl_ui_study acrl_resources)
 target_compile_definitions(test_simulated_pilot PRIVATE ACRL_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")
-# every language fits the main, participant and runner windows at their sizes; the screenshots
-# of docs/ in French, German and a dark palette (written to the build tree's tests/)
-acrl_add_qt_test(test_windows_fit acrl_ui_study acrl_ui_widget_fit acrl_ui_theme acrl_ui_i18n
-                 acrl_resources)
+# every language fits the main, participant, runner and review windows at their sizes; the
+# screenshots of docs/ in French, German and a dark palette (written to the build tree's tests/)
+acrl_add_qt_test(test_windows_fit acrl_ui_study acrl_ui_review acrl_ui_widget_fit acrl_ui_theme
+                 acrl_ui_i18n acrl_resources)
 target_compile_definitions(test_windows_fit PRIVATE ACRL_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/tests")
 set_tests_properties(test_windows_fit PROPERTIES LABELS "ui;docs" TIMEOUT 240)
 # every control has an accessible name (and a description where it needs one); the session runs

@@ -1,9 +1,10 @@
-// Every language fits: the main window, the participant's window and the study runner's pages,
-// in English, French and German, at the sizes the application opens them at and at the
-// smallest each allows, show every label, button, group box title and tab whole (measured by
-// ui::cutTexts with QFontMetrics); the status bar's message wraps instead of being cut; Qt's
-// own buttons are translated; and the screenshots of docs/ in French, German and a dark
-// palette are drawn (docs/design.md section 3.7, What the participant sees).
+// Every language fits: the main window, the participant's window (the robot and the screens
+// between runs), the study runner's pages and the review window, in English, French and
+// German, at the sizes the application opens them at and at the smallest each allows, show
+// every label, button, group box title and tab whole (measured by ui::cutTexts with
+// QFontMetrics); the status bar's message wraps instead of being cut; Qt's own buttons are
+// translated; and the screenshots of docs/ in French, German and a dark palette are drawn
+// (docs/design.md section 3.7, What the participant sees).
 #include <QApplication>
 #include <QDialogButtonBox>
 #include <QLibraryInfo>
@@ -21,6 +22,7 @@
 #include "ui/i18n/translations.h"
 #include "ui/main_window/main_window.h"
 #include "ui/main_window/participant_window.h"
+#include "ui/review/review_window.h"
 #include "ui/study/study_runner.h"
 #include "ui/theme/theme_colours.h"
 #include "ui/widget_fit/widget_fit.h"
@@ -241,6 +243,14 @@ class WindowsFitTest : public QObject {
     QVERIFY(runner.showInstructions());
     check("first part's");
     QCOMPARE(seen.removeDuplicates(), qsizetype(0));  // three different screens
+  }
+
+  void theReviewWindowFitsInEveryLanguage_data() { theMainWindowFitsInEveryLanguage_data(); }
+  void theReviewWindowFitsInEveryLanguage() {
+    QFETCH(QString, language);
+    useLanguage(language);
+    ui::ReviewWindow review;
+    checkAllSizes(review, "the review window", language, {QSize(1400, 860), QSize()});
   }
 
   // the check itself: a label too narrow for its text, a button too narrow for its label
