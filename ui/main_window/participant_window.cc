@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 
 #include "ui/live_plots/live_plots.h"
+#include "ui/theme/theme_colours.h"
 
 namespace acrl {
 namespace ui {
@@ -54,6 +55,8 @@ ParticipantWindow::ParticipantWindow(const ArmModel& model, QWidget* parent)
   outer->setContentsMargins(0, 0, 0, 0);
   outer->addWidget(m_pages);
   resize(1024, 768);
+  // the instructions at 22 pt read whole in every language from this size up
+  setMinimumSize(800, 600);
   setDisplay(m_display);
 }
 
@@ -85,7 +88,8 @@ void ParticipantWindow::setPressesLeft(std::int64_t left) {
                          : left == 1 ? tr("1 press left")
                                      : tr("No presses left: the feedback budget is spent."));
   m_pressesLeft->setStyleSheet(left > 0 ? QString("font-size: 20pt;")
-                                        : QString("font-size: 20pt; color: #b71c1c;"));
+                                        : QString("font-size: 20pt; ") +
+                                              theme::textStyle(theme::alert(palette())));
 }
 
 QString ParticipantWindow::pressesLeftText() const {
