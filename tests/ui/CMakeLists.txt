@@ -103,7 +103,7 @@ if(NOT ACRL_SANITIZE AND NOT ACRL_SANITIZE_THREAD)
   set_tests_properties(test_figures_fit PROPERTIES ENVIRONMENT
                        "QT_QPA_PLATFORM=offscreen;ACRL_FIGURES_DIR=${CMAKE_BINARY_DIR}/tests/figures")
   set_tests_properties(test_main_window test_study_runner test_walkthrough test_review_window
-                       test_figures_fit PROPERTIES FIXTURES_SETUP docs_screenshots)
+                       test_figures_fit test_windows_fit PROPERTIES FIXTURES_SETUP docs_screenshots)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME docs_screenshots
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/docs/check_screenshots.py

@@ -61,6 +61,8 @@ void checkLabel(const QLabel& label, QStringList& out) {
     QTextDocument doc;
     doc.setHtml(text);
     text = doc.toPlainText();
+  } else if (label.buddy()) {
+    text = drawn(text);  // a buddy's label draws its mnemonic's '&' as an underline
   }
   const QFontMetrics metrics(label.font());
   const int indent = label.indent() < 0 ? 0 : label.indent();
