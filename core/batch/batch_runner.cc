@@ -67,9 +67,10 @@ void commitOutput(OutputFolder& out, std::vector<std::string>& notes) {
 
 // The per-step CSVs, formatted and written by a thread of their own beside the runs, so that
 // a run's simulation does not wait for its text or the disk (README "Benchmarks"). At most
-// `maxWaiting` runs' records wait for it: a worker that would exceed that waits instead, and
-// the records are dropped as soon as their file is written. The first error stops it; add()
-// then refuses more and finish() throws it.
+// `maxWaiting` runs' records wait for it: when it is that far behind (more workers than it can
+// keep up with), the worker that finished a run formats and writes its file itself, so that no
+// one waits and every core stays busy. Records are dropped as soon as their file is written.
+// The first error stops it; add() then refuses more and finish() throws it.
 class StepFileWriter {
  public:
   StepFileWriter(const OutputFolder& out, std::size_t maxWaiting)
@@ -81,14 +82,19 @@ class StepFileWriter {
   StepFileWriter(const StepFileWriter&) = delete;
   StepFileWriter& operator=(const StepFileWriter&) = delete;
 
-  // false once writing has failed (the batch stops)
-  bool add(std::string file, std::vector<StepRecord> records) {
-    std::unique_lock<std::mutex> lock(m_mutex);
-    m_changed.wait(lock, [this] { return m_failure || m_waiting.size() < m_maxWaiting; });
-    if (m_failure) return false;
-    m_waiting.push_back({std::move(file), std::move(records)});
-    m_changed.notify_all();
-    return true;
+  // The run's file, handed to the writer thread or, when it is behind, written here with the
+  // worker's own `buffer`; false once writing has failed (the batch stops).
+  bool add(std::string file, std::vector<StepRecord> records, std::string& buffer) {
+    {
+      const std::lock_guard<std::mutex> lock(m_mutex);
+      if (m_failure) return false;
+      if (m_waiting.size() < m_maxWaiting) {
+        m_waiting.push_back({std::move(file), std::move(records)});
+        m_changed.notify_all();
+        return true;
+      }
+    }
+    return write(buffer, file, records);
   }
 
   // waits until every file added is written; rethrows the first error
@@ -110,30 +116,36 @@ class StepFileWriter {
     m_changed.notify_all();
   }
 
+  // formats the records into `text` (a buffer kept for many files: its pages are touched
+  // once) and writes them; false, with the error kept, if that fails
+  bool write(std::string& text, const std::string& file, std::vector<StepRecord>& records) {
+    try {
+      text.clear();
+      appendStepRecordsCsv(text, records);
+      records = {};
+      m_out.writeFile(file, text);
+      return true;
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(m_mutex);
+      if (!m_failure) m_failure = std::current_exception();
+      m_waiting.clear();
+      m_changed.notify_all();
+      return false;
+    }
+  }
+
   void work() {
-    std::string text;  // one buffer for every file: its pages are touched once
+    std::string text;
     while (true) {
       Item item;
       {
         std::unique_lock<std::mutex> lock(m_mutex);
-        m_changed.wait(lock, [this] { return m_stopping || !m_waiting.empty(); });
-        if (m_waiting.empty()) return;
+        m_changed.wait(lock, [this] { return m_stopping || m_failure || !m_waiting.empty(); });
+        if (m_failure || m_waiting.empty()) return;
         item = std::move(m_waiting.front());
         m_waiting.pop_front();
-        m_changed.notify_all();
       }
-      try {
-        text.clear();
-        appendStepRecordsCsv(text, item.records);
-        item.records = {};
-        m_out.writeFile(item.file, text);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(m_mutex);
-        m_failure = std::current_exception();
-        m_waiting.clear();
-        m_changed.notify_all();
-        return;
-      }
+      if (!write(text, item.file, item.records)) return;
     }
   }
 
@@ -173,6 +185,7 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
   std::mutex failureMutex;
 
   const auto worker = [&]() {
+    std::string stepText;  // this worker's buffer, when it writes a run's file itself
     while (true) {
       const std::size_t i = next.fetch_add(1);
       if (i >= tasks.size()) return;
@@ -204,7 +217,8 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
         }
         if (stepFiles) {
           row.file = runFileName(task);
-          if (!stepFiles->add(row.file, std::move(result.records))) return;  // finish() says why
+          if (!stepFiles->add(row.file, std::move(result.records), stepText))
+            return;  // finish() says why
         }
         std::lock_guard<std::mutex> lock(progressMutex);
         ++done;

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "core/io/atomic_file_writer.h"
+#include "core/io/content_hash.h"
 #include "core/io/text_file.h"
 
 namespace acrl {
@@ -66,31 +67,37 @@ struct FileEntry {
   std::uintmax_t size = 0;
   std::uint64_t hash = 0;
 };
-using Manifest = std::map<std::string, FileEntry>;
 
-// FNV-1a, 64 bits: enough to see that a file is not the one the program wrote
-constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
-void addToEntry(FileEntry& e, const char* data, std::size_t size) {
-  std::uint64_t hash = e.hash;
-  for (std::size_t i = 0; i < size; ++i) {
-    hash ^= static_cast<unsigned char>(data[i]);
-    hash *= 1099511628211ull;
-  }
-  e.hash = hash;
-  e.size += size;
-}
+// The hash a manifest's entries were made with: ContentHash's, or FNV-1a in the manifests of
+// earlier versions (which name none), or one this version does not know (a later version's).
+enum class HashKind { kLanes64, kFnv1a, kUnknown };
 
-FileEntry describe(const fs::path& file) {
+struct Manifest {
+  HashKind hash = HashKind::kFnv1a;
+  std::map<std::string, FileEntry> entries;
+};
+
+constexpr const char* kHashLine = "hash ";  // "hash lanes64": the manifest's own line
+
+// The size and hash of the file as it is on the disk.
+FileEntry describe(const fs::path& file, HashKind kind) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw FileError("cannot read " + file.string());
   FileEntry e;
-  e.hash = kFnvOffset;
-  char buffer[1 << 16];
+  ContentHash lanes;
+  std::uint64_t fnv = 14695981039346656037ull;
+  std::vector<char> buffer(std::size_t{1} << 16);
   while (in) {
-    in.read(buffer, sizeof buffer);
-    addToEntry(e, buffer, static_cast<std::size_t>(in.gcount()));
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const auto n = static_cast<std::size_t>(in.gcount());
+    if (kind == HashKind::kFnv1a)
+      fnv = fnv1a64(buffer.data(), n, fnv);
+    else
+      lanes.update(buffer.data(), n);
+    e.size += n;
   }
   if (in.bad()) throw FileError("cannot read " + file.string());
+  e.hash = kind == HashKind::kFnv1a ? fnv : lanes.digest();
   return e;
 }
 
@@ -125,13 +132,20 @@ std::optional<Manifest> readManifest(const fs::path& dir) {
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
+    if (line.rfind(kHashLine, 0) == 0) {  // without this line: an earlier version's, FNV-1a
+      const std::string name = line.substr(std::strlen(kHashLine));
+      m.hash = name == ContentHash::kName ? HashKind::kLanes64
+               : name == "fnv1a64"        ? HashKind::kFnv1a
+                                          : HashKind::kUnknown;
+      continue;
+    }
     std::istringstream fields(line);
     FileEntry e;
     std::string hash, path;
     if (!(fields >> e.size >> hash) || !std::getline(fields >> std::ws, path) || path.empty())
       continue;  // a damaged line: that file counts as the user's, so it is kept
     e.hash = std::strtoull(hash.c_str(), nullptr, 16);
-    m[path] = e;
+    m.entries[path] = e;
   }
   return m;
 }
@@ -168,10 +182,12 @@ std::set<std::string> programFiles(const fs::path& old, const fs::path& fresh) {
   std::set<std::string> ours;
   if (const std::optional<Manifest> m = readManifest(old)) {
     // a listed file the user has since changed is theirs now
+    // a hash this version does not know cannot vouch for any file: all count as the user's
+    if (m->hash == HashKind::kUnknown) return ours;
     std::error_code ec;
-    for (const auto& [path, entry] : *m) {
+    for (const auto& [path, entry] : m->entries) {
       if (!fs::is_regular_file(fs::symlink_status(old / path, ec))) continue;
-      const FileEntry now = describe(old / path);
+      const FileEntry now = describe(old / path, m->hash);
       if (now.size == entry.size && now.hash == entry.hash) ours.insert(path);
     }
     return ours;
@@ -288,12 +304,10 @@ void OutputFolder::writeFile(const std::string& relative, std::string_view text)
     std::remove(file.c_str());
     fail("cannot write " + file.string(), error);
   }
-  FileEntry e;
-  e.hash = kFnvOffset;
-  addToEntry(e, text.data(), text.size());
+  const std::uint64_t hash = ContentHash::of(text);
   const std::string key = fs::path(relative).lexically_normal().generic_string();
   const std::lock_guard<std::mutex> lock(m_writtenMutex);
-  m_written[key] = {e.size, e.hash};
+  m_written[key] = {text.size(), hash};
 }
 
 void OutputFolder::dealWithLeftovers() {
@@ -342,9 +356,11 @@ void OutputFolder::commit() {
   std::vector<std::string> files, folders;
   walk(m_temp, files, &folders);
   std::sort(files.begin(), files.end());
-  std::string manifest = "# " + m_program +
-                         " wrote these files (size in bytes, FNV-1a 64 hash, path). With --force "
-                         "it replaces them and keeps every other file of this folder.\n";
+  std::string manifest = "# " + m_program + " wrote these files (size in bytes, " +
+                         ContentHash::kName +
+                         " hash, path). With --force it replaces them and keeps every other "
+                         "file of this folder.\n" +
+                         kHashLine + ContentHash::kName + "\n";
   for (const std::string& f : files) {
     FileEntry e;
     const auto written = m_written.find(f);
@@ -356,7 +372,7 @@ void OutputFolder::commit() {
       e.size = written->second.first;
       e.hash = written->second.second;
     } else {
-      e = describe(m_temp / f);
+      e = describe(m_temp / f, HashKind::kLanes64);
     }
     manifest += std::to_string(e.size) + " " + hex(e.hash) + " " + f + "\n";
   }

@@ -21,8 +21,9 @@ class OutputFolderError : public std::runtime_error {
 
 /// A command's results folder, replaced whole or not at all. The results are written into a
 /// temporary folder beside the target, `.NAME.partial-PID`; commit() syncs every file and
-/// folder to the disk, writes a manifest (`.acrl-manifest`: size, FNV-1a hash and path of
-/// every file the program wrote), and only then swaps the new folder in: the old one is renamed
+/// folder to the disk, writes a manifest (`.acrl-manifest`: size, hash (ContentHash) and path
+/// of every file the program wrote; the manifests of earlier versions, with FNV-1a hashes, are
+/// still honoured), and only then swaps the new folder in: the old one is renamed
 /// aside (`.NAME.old-PID`), the new one renamed into place, the user's own files (everything
 /// the old manifest does not list, or, in a folder without a manifest, every file the new
 /// results do not replace) moved over into it, and only the files the old manifest lists are
@@ -82,7 +83,7 @@ class OutputFolder {
   bool m_committed = false;
   std::vector<std::string> m_kept;
   std::vector<std::string> m_leftovers;
-  // size in bytes and FNV-1a hash of each file writeFile() wrote and synced, by relative path
+  // size in bytes and ContentHash of each file writeFile() wrote and synced, by relative path
   mutable std::mutex m_writtenMutex;
   mutable std::map<std::string, std::pair<std::uintmax_t, std::uint64_t>> m_written;
 };

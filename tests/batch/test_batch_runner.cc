@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -17,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/io/content_hash.h"
 #include "core/io/csv.h"
 #include "core/io/json.h"
 #include "core/io/text_file.h"
@@ -371,9 +373,13 @@ TEST(RunBatch, PerStepCsvsAreByteForByteTheTextOfTheReleaseBeforeTheFastWriter) 
     EXPECT_EQ(text.size(), entry.first) << name;
     EXPECT_EQ(fnv1a(text), entry.second) << name;
   }
-  // and the manifest lists what is on the disk
+  // and the manifest lists what is on the disk, by its own hash
   const std::string manifest = readTextFile(dir / "out" / ".acrl-manifest");
-  EXPECT_NE(manifest.find("84096 e1d9a625814cc0c2 runs/simCF-seed7.csv\n"), std::string::npos);
+  char line[96];
+  std::snprintf(line, sizeof line, "\n84096 %016llx runs/simCF-seed7.csv\n",
+                static_cast<unsigned long long>(
+                    ContentHash::of(readTextFile(dir / "out" / "runs/simCF-seed7.csv"))));
+  EXPECT_NE(manifest.find(line), std::string::npos) << manifest;
 }
 
 TEST(RunBatch, PerStepCsvsMatchTheFieldByFieldWriter) {

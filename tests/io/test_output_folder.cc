@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/io/atomic_file_writer.h"
+#include "core/io/content_hash.h"
 #include "core/io/output_folder.h"
 #include "core/io/text_file.h"
 #include "tests/io/temp_dir.h"
@@ -74,29 +75,90 @@ TEST(OutputFolder, TheFolderAppearsOnlyOnCommitWithAManifest) {
 
 TEST(OutputFolder, TheManifestListsWhatIsOnTheDiskForEveryWayOfWriting) {
   // writeFile's files are listed from their text, the others read back from the disk: both
-  // with the size and FNV-1a 64 hash of the bytes that are there
-  const auto fnv = [](const std::string& bytes) {
-    std::uint64_t h = 14695981039346656037ull;
-    for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-    return h;
-  };
+  // with the size and ContentHash of the bytes that are there, under a line naming the hash
   test::TempDir dir("acrl-outfolder");
   const fs::path target = dir / "out";
   OutputFolder out(target, false, "acrl-test");
   out.writeFile("runs/a.csv", "ab\n");
   out.writeFile("b.txt", "first text\n");
   writeTextFileAtomic(out.dir() / "b.txt", "rewritten afterwards, longer\n");  // not by writeFile
-  writeTextFileAtomic(out.dir() / "c.txt", "by another writer\n");
+  writeTextFileAtomic(out.dir() / "c.txt", std::string(70000, 'c'));           // more than one read
   out.commit();
   const std::string manifest = readTextFile(target / OutputFolder::kManifestName);
+  EXPECT_EQ(manifest.find("# acrl-test wrote these files (size in bytes, lanes64 hash, path)."), 0u)
+      << manifest;
+  EXPECT_NE(manifest.find("\nhash lanes64\n"), std::string::npos) << manifest;
   for (const std::string name : {"runs/a.csv", "b.txt", "c.txt"}) {
     const std::string bytes = readTextFile(target / name);
     char line[128];
     std::snprintf(line, sizeof line, "\n%zu %016llx %s\n", bytes.size(),
-                  static_cast<unsigned long long>(fnv(bytes)), name.c_str());
+                  static_cast<unsigned long long>(ContentHash::of(bytes)), name.c_str());
     EXPECT_NE(manifest.find(line), std::string::npos) << line << manifest;
   }
-  EXPECT_NE(manifest.find("\n3 e71ff9190541eb20 runs/a.csv\n"), std::string::npos) << manifest;
+  // the value a separate script of ContentHash's definition gives for "ab\n"
+  EXPECT_NE(manifest.find("\n3 252c4202997b08d3 runs/a.csv\n"), std::string::npos) << manifest;
+}
+
+// A manifest as the versions before ContentHash wrote it: no "hash" line, FNV-1a 64 hashes.
+void writeFnvManifest(const fs::path& target, const std::vector<std::string>& files) {
+  std::string manifest =
+      "# acrl-test wrote these files (size in bytes, FNV-1a 64 hash, path). With --force it "
+      "replaces them and keeps every other file of this folder.\n";
+  for (const std::string& f : files) {
+    const std::string bytes = "old " + f + "\n";
+    writeTextFileAtomic(target / f, bytes);
+    char line[128];
+    std::snprintf(line, sizeof line, "%zu %016llx %s\n", bytes.size(),
+                  static_cast<unsigned long long>(fnv1a64(bytes.data(), bytes.size())), f.c_str());
+    manifest += line;
+  }
+  writeTextFileAtomic(target / OutputFolder::kManifestName, manifest);
+}
+
+TEST(OutputFolder, AnEarlierVersionsFnvManifestIsStillHonoured) {
+  test::TempDir dir("acrl-outfolder");
+  const fs::path target = dir / "out";
+  fs::create_directories(target / "runs");
+  writeFnvManifest(target, {"summary.txt", "runs/a.csv", "runs/b.csv", "edited.txt"});
+  // FNV-1a 64 of "old summary.txt\n", worked out with a separate script
+  EXPECT_NE(readTextFile(target / OutputFolder::kManifestName)
+                .find("\n16 " + std::string("7337720e0931a226") + " summary.txt\n"),
+            std::string::npos);
+  writeTextFileAtomic(target / "edited.txt", "changed by the user since");
+  writeTextFileAtomic(target / "notes.txt", "my notes");
+
+  writeResults(target, true, {"summary.txt", "runs/a.csv"});
+  // the files the old manifest vouches for are replaced or removed; the rest are the user's
+  EXPECT_EQ(entriesUnder(target),
+            (std::vector<std::string>{".acrl-manifest", "edited.txt", "notes.txt", "runs",
+                                      "runs/a.csv", "summary.txt"}));
+  EXPECT_EQ(readTextFile(target / "summary.txt"), "new summary.txt\n");
+  EXPECT_EQ(readTextFile(target / "edited.txt"), "changed by the user since");
+  // and the new manifest is ContentHash's
+  EXPECT_NE(readTextFile(target / OutputFolder::kManifestName).find("\nhash lanes64\n"),
+            std::string::npos);
+}
+
+TEST(OutputFolder, AFileAnFnvManifestListsButTheUserChangedBlocksTheSwap) {
+  test::TempDir dir("acrl-outfolder");
+  const fs::path target = dir / "out";
+  fs::create_directories(target);
+  writeFnvManifest(target, {"summary.txt"});
+  writeTextFileAtomic(target / "summary.txt", "edited by hand");
+  EXPECT_THROW(writeResults(target, true, {"summary.txt"}), OutputFolderError);
+  EXPECT_EQ(readTextFile(target / "summary.txt"), "edited by hand");
+}
+
+TEST(OutputFolder, AManifestOfAnUnknownHashVouchesForNoFile) {
+  // a later version's manifest: its hashes cannot be checked, so no file is taken for ours
+  test::TempDir dir("acrl-outfolder");
+  const fs::path target = dir / "out";
+  fs::create_directories(target);
+  writeTextFileAtomic(target / "summary.txt", "old summary.txt\n");
+  writeTextFileAtomic(target / OutputFolder::kManifestName,
+                      "# a later version\nhash sha3-256\n16 7337720e0931a226 summary.txt\n");
+  EXPECT_THROW(writeResults(target, true, {"summary.txt"}), OutputFolderError);
+  EXPECT_EQ(readTextFile(target / "summary.txt"), "old summary.txt\n");
 }
 
 TEST(OutputFolder, AnExistingFolderIsRefusedWithoutReplaceAndLeftAlone) {
