@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/batch/batch_runner.h"
+#include "core/io/content_hash.h"
 #include "core/robot/kinematic_arm.h"
 #include "core/signals/feedback_source.h"
 #include "core/signals/simulated_emg.h"
@@ -90,6 +91,18 @@ void BM_StepRecordsCsv(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
 }
 BENCHMARK(BM_StepRecordsCsv)->Unit(benchmark::kMillisecond);
+
+// The manifest's hash of one run's per-step CSV (about 2 MB): ContentHash (lanes64), and the
+// FNV-1a of earlier manifests, which --force still checks in their folders.
+void BM_ManifestHash(benchmark::State& state) {
+  const Parameters p;
+  const std::string text = stepRecordsCsv(simulateRun(p, *findCondition("simCF"), 1).records);
+  const bool lanes = state.range(0) == 1;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(lanes ? ContentHash::of(text) : fnv1a64(text.data(), text.size()));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+}
+BENCHMARK(BM_ManifestHash)->Arg(1)->Arg(0)->ArgName("lanes64")->Unit(benchmark::kMillisecond);
 
 // The paper's simulated study: sim(C) and sim(C+F), 30 runs each, the output folder committed.
 // Arguments: worker threads, and whether the per-run CSVs are written (1) or not (0, --no-steps).

@@ -16,9 +16,14 @@ void appendDouble(std::string& out, double value);
 
 /// The most characters writeDouble() writes ("-2.2250738585072014e-308").
 constexpr std::size_t kMaxDoubleChars = 24;
-/// Writes formatDouble(value) at `out`, which has room for kMaxDoubleChars, and returns the
-/// end. The same text, for a writer that fills its own buffer (a per-step CSV: millions of
-/// numbers); zero and small whole numbers skip the general shortest-digits search.
+/// The room writeDouble() needs at `out`: it may store a few bytes past the end of the text,
+/// 8 at a time.
+constexpr std::size_t kDoubleRoom = 32;
+/// Writes formatDouble(value) at `out`, which has room for kDoubleRoom, and returns the end.
+/// The same text, for a writer that fills its own buffer (a per-step CSV: millions of
+/// numbers); zero and small whole numbers skip the general shortest-digits search, and most
+/// other values (magnitudes from about 1e-11 to 1e16) are found with a search of its own,
+/// exact in 128-bit integers, which gives std::to_chars's text (the tests compare millions).
 char* writeDouble(char* out, double value);
 /// Writes the decimal text of `value` at `out` (room for 20 characters) and returns the end.
 char* writeInt(char* out, std::int64_t value);

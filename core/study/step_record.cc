@@ -84,7 +84,8 @@ namespace {
 // The text of the doubles written lately, by bit pattern, so that a value a record repeats
 // (error_rad is reward_mdp and reward_total outside the band; target_rad stays for many steps)
 // is copied rather than searched for its shortest digits again. Direct-mapped: a value takes
-// the slot its bits hash to.
+// the slot its bits hash to. Only for the columns that repeat: the time, the action, mu,
+// sigma and delta are new on every step, and are written straight away.
 class RecentNumbers {
  public:
   char* write(char* out, double value) {
@@ -92,7 +93,7 @@ class RecentNumbers {
     std::memcpy(&bits, &value, sizeof bits);
     Entry& e = m_entries[(bits * 0x9E3779B97F4A7C15ull) >> (64 - kSlotBits)];
     if (e.size != 0 && e.bits == bits) {
-      std::memcpy(out, e.text, kMaxDoubleChars);  // the room is there; only `size` counts
+      std::memcpy(out, e.text, kDoubleRoom);  // the room is there; only `size` counts
       return out + e.size;
     }
     char* end = writeDouble(out, value);
@@ -107,7 +108,7 @@ class RecentNumbers {
   struct Entry {
     std::uint64_t bits = 0;
     unsigned char size = 0;  // 0: empty
-    char text[kMaxDoubleChars] = {};
+    char text[kDoubleRoom] = {};
   };
   std::array<Entry, std::size_t{1} << kSlotBits> m_entries;
 };
@@ -120,7 +121,7 @@ void appendStepRecordsCsv(std::string& out, const std::vector<StepRecord>& recor
   out += header.text();
   // the same text as CsvWriter's fields: numbers need no quotes, so each record is written
   // straight into the buffer, which has room for the longest record
-  constexpr std::size_t kRecordMax = kStepRecordFields * (kMaxDoubleChars + 1) + 2;
+  constexpr std::size_t kRecordMax = kStepRecordFields * (kDoubleRoom + 1) + 2;
   RecentNumbers recent;
   std::size_t used = out.size();
   for (const StepRecord& r : records) {
@@ -131,26 +132,30 @@ void appendStepRecordsCsv(std::string& out, const std::vector<StepRecord>& recor
       p = recent.write(p, v);
       *p++ = ',';
     };
+    const auto fresh = [&p](double v) {  // a column whose values do not repeat
+      p = writeDouble(p, v);
+      *p++ = ',';
+    };
     const auto whole = [&p](std::int64_t v) {
       p = writeInt(p, v);
       *p++ = ',';
     };
     whole(r.step);
-    number(r.timeS);
+    fresh(r.timeS);
     number(r.targetRad);
     number(r.learnerRad);
     number(r.errorRad);
     number(r.emg);
     number(r.idealEmg);
-    number(r.action);
-    number(r.mu);
-    number(r.sigma);
+    fresh(r.action);
+    fresh(r.mu);
+    fresh(r.sigma);
     number(r.rewardMdp);
     number(r.presses);
     whole(r.pressCount);
     number(r.rewardHuman);
     number(r.rewardTotal);
-    number(r.delta);
+    fresh(r.delta);
     whole(r.emgStale ? 1 : 0);
     whole(r.rewardCount);
     whole(r.punishCount);

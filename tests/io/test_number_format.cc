@@ -137,7 +137,7 @@ std::string referenceShortest(double value) {
 }
 
 std::string written(double value) {
-  char buffer[kMaxDoubleChars];
+  char buffer[kDoubleRoom];
   return std::string(buffer, writeDouble(buffer, value));
 }
 
@@ -238,6 +238,60 @@ TEST(NumberFormat, WriteDoubleIsToCharsTextAtTheEdges) {
     EXPECT_LE(written(v).size(), kMaxDoubleChars);
   }
   EXPECT_EQ(written(-2.2250738585072014e-308), "-2.2250738585072014e-308");  // the longest
+}
+
+// writeDouble's own shortest-digits search covers about 1e-11 to 1e16; std::to_chars is the
+// reference for every value, inside that range, at its ends and outside it.
+std::string toChars(double v) {
+  char expected[kMaxDoubleChars];
+  return std::string(expected, std::to_chars(expected, expected + sizeof expected, v).ptr);
+}
+
+TEST(NumberFormat, WriteDoubleIsStdToCharsForMillionsOfRandomDoubles) {
+  // random mantissas at every exponent from 2^-70 to 2^70, both signs: 3 million
+  std::mt19937_64 random(2026);
+  for (int i = 0; i < 3000000; ++i) {
+    const std::uint64_t bits = random();
+    const std::uint64_t exponent = 1023 - 70 + (bits >> 56) % 141;
+    const double v = fromBits((bits & 0x800FFFFFFFFFFFFFull) | (exponent << 52));
+    ASSERT_EQ(written(v), toChars(v)) << std::hexfloat << v;
+  }
+}
+
+TEST(NumberFormat, WriteDoubleIsStdToCharsForShortDecimalsAndTheirNeighbours) {
+  // n / 10^j and n·10^j: the values with few digits, and the doubles either side of them,
+  // whose intervals end close to a short decimal; 3 million in all
+  std::mt19937_64 random(17);
+  for (int i = 0; i < 1000000; ++i) {
+    const double n = static_cast<double>(random() % 10000000 + 1);
+    const int j = static_cast<int>(random() % 23);
+    const double v = i % 2 ? n / std::pow(10.0, j) : n * std::pow(10.0, j % 12);
+    for (const double w : {v, std::nextafter(v, 0.0), std::nextafter(v, 1e300)})
+      ASSERT_EQ(written(w), toChars(w)) << std::hexfloat << w;
+  }
+}
+
+TEST(NumberFormat, WriteDoubleIsStdToCharsForDyadicValuesAndPowers) {
+  // k·2^j: exact binary fractions, whose decimal expansions end, so that exact ties between
+  // two candidates can arise; powers of ten and of two and their neighbours (interval edges)
+  for (int k = 1; k <= 4000; ++k)
+    for (int j = -64; j <= 64; ++j) {
+      const double v = std::ldexp(static_cast<double>(k), j);
+      ASSERT_EQ(written(v), toChars(v)) << k << " " << j;
+      ASSERT_EQ(written(-v), toChars(-v)) << k << " " << j;
+    }
+  for (int j = -20; j <= 20; ++j) {
+    const double p = std::pow(10.0, j);
+    for (double v = p, n = 0; n < 50; v = std::nextafter(v, 0.0), ++n)
+      ASSERT_EQ(written(v), toChars(v)) << std::hexfloat << v;
+    for (double v = p, n = 0; n < 50; v = std::nextafter(v, 1e300), ++n)
+      ASSERT_EQ(written(v), toChars(v)) << std::hexfloat << v;
+  }
+  for (int j = -70; j <= 70; ++j) {
+    const double p = std::ldexp(1.0, j);
+    for (const double v : {p, std::nextafter(p, 0.0), std::nextafter(p, 1e300)})
+      ASSERT_EQ(written(v), toChars(v)) << std::hexfloat << v;
+  }
 }
 
 TEST(NumberFormat, EveryWrittenDoubleReadsBackBitForBit) {
