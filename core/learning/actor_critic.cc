@@ -54,11 +54,25 @@ inline ActorCritic::Weights ActorCritic::current(const Feature& f) const {
 }
 
 bool ActorCritic::weightsFinite(const int* x, int n) const {
+  // Every weight is w0 + k·P with |w0| and |k| within the bounds kept by update() and
+  // endEpoch(): if the bound on |w0| + |k|·|P| is far below the largest double, every weight
+  // is finite, whichever features x holds (a NaN anywhere makes the bound NaN, and fails it).
+  // The bounds are sums of the changes' sizes, rounded to nearest; their relative error after
+  // even 10^8 steps is below 10^-7, well inside the margin of 10^8 to the largest double.
+  const WeightBounds b = weightBounds();
+  if (b.v + b.wMu + b.wSigma < 1e300) return true;
+  // Otherwise each weight, as current() computes it
   for (int i = 0; i < n; ++i) {
     const Weights w = current(m_features[static_cast<std::size_t>(x[i])]);
     if (!std::isfinite(w.v) || !std::isfinite(w.wMu) || !std::isfinite(w.wSigma)) return false;
   }
   return true;
+}
+
+ActorCritic::WeightBounds ActorCritic::weightBounds() const {
+  return {m_bounds.v0 + m_bounds.kV * std::abs(m_sumV),
+          m_bounds.wMu0 + m_bounds.kMu * std::abs(m_sumW),
+          m_bounds.wSigma0 + m_bounds.kSigma * std::abs(m_sumW)};
 }
 
 Policy ActorCritic::policy(const int* x, int n) const {
@@ -110,6 +124,14 @@ double ActorCritic::update(const int* x, int n, double a, const Policy& pi, doub
   const double dkMu = m_alphaMu * gradMu * m_invPowW[static_cast<std::size_t>(next)];
   const double dkSigma = m_alphaSigma * gradSigma * m_invPowW[static_cast<std::size_t>(next)];
   const double dMu0 = dkMu * nowW, dSigma0 = dkSigma * nowW;
+  // the bounds on |w0| and |k| of every feature (weightsFinite()): the features of s change by
+  // these amounts, |f.kV - kV| being at most the bound on |f.kV| plus |kV|
+  m_bounds.kV += std::abs(kV);
+  m_bounds.v0 += m_bounds.kV * std::abs(nowV);
+  m_bounds.wMu0 += std::abs(dMu0);
+  m_bounds.kMu += std::abs(dkMu);
+  m_bounds.wSigma0 += std::abs(dSigma0);
+  m_bounds.kSigma += std::abs(dkSigma);
   Feature* const features = m_features.data();
   unsigned char* const isLive = m_isLive.data();
   for (int i = 0; i < n; ++i) {
@@ -162,6 +184,13 @@ void ActorCritic::endEpoch() {
     kept += keep ? 1 : 0;
   }
   m_live.resize(kept);
+  // w0 takes up k·P, and k is scaled by the decay (at most 1) or dropped
+  m_bounds.v0 += m_bounds.kV * std::abs(m_sumV);
+  m_bounds.wMu0 += m_bounds.kMu * std::abs(m_sumW);
+  m_bounds.wSigma0 += m_bounds.kSigma * std::abs(m_sumW);
+  m_bounds.kV *= decayV;
+  m_bounds.kMu *= decayW;
+  m_bounds.kSigma *= decayW;
   m_now = 0;
   m_sumV = m_sumW = 0.0;
 }

@@ -69,9 +69,17 @@ class ActorCritic {
   double update(const int* x, int n, double a, const Policy& pi, double r, const int* xNext,
                 int nNext);
 
-  /// Whether the three weights of the features x[0..n) are finite: O(n), for the divergence
-  /// check of every step.
+  /// Whether the three weights of the features x[0..n) are finite, for the divergence check
+  /// of every step: O(1) while bounds on every feature's w0 and k (kept as they change) show
+  /// that no weight can be infinite or NaN, O(n) after that.
   bool weightsFinite(const int* x, int n) const;
+  /// Upper bounds on |v|, |w_mu| and |w_sigma| of every feature, kept in O(1) a step (NaN
+  /// once a change was): |w0| + |k|·|P| of the bounds on |w0| and |k|, which grow by the size
+  /// of each change (to rounding).
+  struct WeightBounds {
+    double v, wMu, wSigma;
+  };
+  WeightBounds weightBounds() const;
 
   /// The current weight vectors (computed on demand: for tests and inspection).
   Eigen::VectorXd v() const;
@@ -111,6 +119,11 @@ class ActorCritic {
   std::vector<Feature> m_features;
   std::vector<unsigned char> m_isLive;  // feature -> 1 if it is in m_live
   std::vector<int> m_live;              // features with stored traces
+  // upper bounds on |w0| and |k| over all features, for weightsFinite()
+  struct Bounds {
+    double v0 = 0.0, kV = 0.0, wMu0 = 0.0, kMu = 0.0, wSigma0 = 0.0, kSigma = 0.0;
+  };
+  Bounds m_bounds;
 };
 
 }  // namespace acrl

@@ -1,8 +1,10 @@
 // The divergence check: which value of a learning step is not finite, and a Run that stops at it.
 #include "core/learning/divergence.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -36,6 +38,66 @@ TEST(Divergence, AnInfiniteRewardMakesTheUpdatedWeightsNonFinite) {
   EXPECT_TRUE(agent.weightsFinite(x, 2));
   agent.update(x, 2, 0.5, agent.policy(x, 2), kInf, next, 2);
   EXPECT_FALSE(agent.weightsFinite(x, 2));
+}
+
+// weightsFinite() against every weight tested one by one (v(), wMu(), wSigma()), at every step
+// of agents that stay finite, grow past 1e300 while still finite, and overflow.
+bool everyWeightFinite(const ActorCritic& agent, const int* x, int n) {
+  const Eigen::VectorXd v = agent.v(), mu = agent.wMu(), sigma = agent.wSigma();
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(v[x[i]]) || !std::isfinite(mu[x[i]]) || !std::isfinite(sigma[x[i]]))
+      return false;
+  return true;
+}
+
+TEST(Divergence, WeightsFiniteIsEveryWeightTestedAtEveryStep) {
+  // each weight vector learning alone, and all three: a weight that overflows on its own
+  // must be seen
+  const AgentParams all;
+  AgentParams critic = all, mean = all, spread = all;
+  critic.alphaMu = critic.alphaSigma = 0.0;
+  mean.alphaV = mean.alphaSigma = 0.0;
+  spread.alphaV = spread.alphaMu = 0.0;
+  for (const AgentParams& learning : {all, critic, mean, spread})
+    for (const double rewardScale : {1.0, 1e150, 1e290, 1e306}) {
+      ActorCriticConfig c;
+      c.numFeatures = 40;
+      c.activeFeatures = 3;
+      c.agent = learning;
+      ActorCritic agent(c);
+      std::mt19937_64 random(7);
+      std::uniform_int_distribution<int> feature(0, c.numFeatures - 1);
+      std::normal_distribution<double> noise(0.0, 1.0);
+      int x[3], next[3];
+      for (int& f : x) f = feature(random);
+      int finiteSteps = 0;
+      for (int step = 0; step < 600; ++step) {
+        for (int& f : next) f = feature(random);
+        const Policy pi = agent.policy(x, 3);
+        const double a = pi.mu + pi.sigma * noise(random);
+        agent.update(x, 3, a, pi, rewardScale * noise(random), next, 3);
+        const bool finite = agent.weightsFinite(x, 3) && agent.weightsFinite(next, 3);
+        ASSERT_EQ(finite, everyWeightFinite(agent, x, 3) && everyWeightFinite(agent, next, 3))
+            << rewardScale << " step " << step;
+        // the bounds that let it skip the features hold for every weight (to rounding)
+        const ActorCritic::WeightBounds b = agent.weightBounds();
+        const double v = agent.v().cwiseAbs().maxCoeff(), mu = agent.wMu().cwiseAbs().maxCoeff(),
+                     sigma = agent.wSigma().cwiseAbs().maxCoeff();
+        if (std::isfinite(v + mu + sigma)) {
+          ASSERT_LE(v, b.v * (1 + 1e-12)) << rewardScale << " " << step;
+          ASSERT_LE(mu, b.wMu * (1 + 1e-12)) << rewardScale << " " << step;
+          ASSERT_LE(sigma, b.wSigma * (1 + 1e-12)) << rewardScale << " " << step;
+        }
+        if (!finite) break;
+        ++finiteSteps;
+        std::copy(next, next + 3, x);
+      }
+      if (rewardScale == 1.0) {
+        EXPECT_EQ(finiteSteps, 600);  // never diverges
+      } else if (rewardScale == 1e306 && &learning == &all) {
+        EXPECT_LT(finiteSteps, 600);  // overflows
+      }
+    }
 }
 
 // alphaV = 100 (the step size 1000 times too large) overflows within a few hundred steps
