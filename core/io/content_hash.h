@@ -7,13 +7,13 @@
 namespace acrl {
 
 /// The 64-bit hash of a file's bytes that an output folder's manifest lists ("lanes64",
-/// docs/design.md section "Output folders"): enough to see that a file is not the one the
-/// program wrote, not a defence against someone who means to forge one. The bytes are read
-/// as 8-byte little-endian words, dealt in turn to four lanes, each of which takes a word as
+/// docs/design.md section 9, "Output folders' manifest"): enough to see that a file is not the one
+/// the program wrote, not a defence against someone who means to forge one. The bytes are read as
+/// 8-byte little-endian words, dealt in turn to four lanes, each of which takes a word as
 ///   lane = rotl(lane ^ word, 29) · 0xBF58476D1CE4E5B9
 /// (a last word of 1 to 7 bytes is padded with zeros); the four lanes, the byte count first,
 /// are then folded through the MurmurHash3 finaliser. Four independent lanes of whole words
-/// make it about ten times cheaper than FNV-1a, which takes one byte at a time; the result
+/// make it about twenty times cheaper than FNV-1a, which takes one byte at a time; the result
 /// does not depend on how the bytes are split over update() calls.
 class ContentHash {
  public:
