@@ -250,7 +250,8 @@ char* writeDouble(char* out, double value) {
   const double scaled = value * 1000.0;
   if (std::fabs(scaled) < 1e15) {
     const auto q = static_cast<std::int64_t>(scaled + (scaled < 0 ? -0.5 : 0.5));
-    if (q != 0 && static_cast<double>(q) / 1000.0 == value) {
+    // (q is whole: most values fail already there, before the division)
+    if (q != 0 && static_cast<double>(q) == scaled && static_cast<double>(q) / 1000.0 == value) {
       auto d = static_cast<std::uint64_t>(q < 0 ? -q : q);
       int exponent = -3;
       while (d % 10 == 0) {
