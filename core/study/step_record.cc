@@ -99,7 +99,7 @@ class RecentNumbers {
     char* end = writeDouble(out, value);
     e.bits = bits;
     e.size = static_cast<unsigned char>(end - out);
-    std::memcpy(e.text, out, e.size);
+    std::memcpy(e.text, out, kDoubleRoom);  // a fixed size: no call; only `size` counts
     return end;
   }
 
