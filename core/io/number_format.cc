@@ -220,7 +220,13 @@ char* writeShortest(char*, double) { return nullptr; }  // std::to_chars writes 
 
 }  // namespace
 
-char* writeInt(char* out, std::int64_t value) { return std::to_chars(out, out + 20, value).ptr; }
+char* writeInt(char* out, std::int64_t value) {
+  if (static_cast<std::uint64_t>(value) < 10) {  // a count of a step: mostly 0
+    *out = static_cast<char>('0' + value);
+    return out + 1;
+  }
+  return std::to_chars(out, out + 20, value).ptr;
+}
 
 char* writeDouble(char* out, double value) {
   if (std::isnan(value)) {

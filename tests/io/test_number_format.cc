@@ -314,6 +314,8 @@ TEST(NumberFormat, EveryWrittenDoubleReadsBackBitForBit) {
 TEST(NumberFormat, WriteIntWritesDecimalDigits) {
   char buffer[20];
   EXPECT_EQ(std::string(buffer, writeInt(buffer, 0)), "0");
+  for (int i = -12; i <= 12; ++i)  // the one-digit shortcut and its neighbours
+    EXPECT_EQ(std::string(buffer, writeInt(buffer, i)), std::to_string(i));
   EXPECT_EQ(std::string(buffer, writeInt(buffer, -10400)), "-10400");
   EXPECT_EQ(std::string(buffer, writeInt(buffer, std::numeric_limits<std::int64_t>::min())),
             "-9223372036854775808");
