@@ -206,7 +206,8 @@ char* writeShortest(char* out, double value) {
                           : (lastDropped > 5) - (lastDropped < 5) + (lastDropped == 5 && !restZero);
   std::uint64_t d = vi + (side > 0 || (side == 0 && (vi & 1) != 0) ? 1 : 0);
   d = d < low ? low : d > high ? high : d;
-  int exponent = j - k;  // value reads as d·10^exponent
+  if (d >= kPow10[17]) return nullptr;  // cannot happen: 17 digits always suffice
+  int exponent = j - k;                 // value reads as d·10^exponent
   while (d % 10 == 0) {
     d /= 10;
     ++exponent;
