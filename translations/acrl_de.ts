@@ -95,6 +95,65 @@
     </message>
 </context>
 <context>
+    <name>PowerFigure</name>
+    <message>
+        <source>MAE</source>
+        <translation>MAE</translation>
+    </message>
+    <message>
+        <source>EMG error</source>
+        <translation>EMG-Fehler</translation>
+    </message>
+    <message>
+        <source>feedback count</source>
+        <translation>Anzahl der Rückmeldungen</translation>
+    </message>
+    <message>
+        <source>rewards</source>
+        <translation>Belohnungen</translation>
+    </message>
+    <message>
+        <source>Friedman C, C+F, F</source>
+        <translation>Friedman C, C+F, F</translation>
+    </message>
+    <message>
+        <source>Wilcoxon %1 vs %2</source>
+        <translation>Wilcoxon %1 gegen %2</translation>
+    </message>
+    <message>
+        <source>Power of %1 on %2, α = %3</source>
+        <translation>Teststärke von %1 für %2, α = %3</translation>
+    </message>
+    <message>
+        <source>%1 (null check)</source>
+        <translation>%1 (Prüfung unter der Nullhypothese)</translation>
+    </message>
+    <message>
+        <source>participants</source>
+        <translation>Teilnehmer</translation>
+    </message>
+    <message>
+        <source>power (fraction of studies that reject)</source>
+        <translation>Teststärke (Anteil der Studien, die ablehnen)</translation>
+    </message>
+    <message>
+        <source>95 % Wilson interval</source>
+        <translation>95-%-Wilson-Intervall</translation>
+    </message>
+    <message>
+        <source>power</source>
+        <translation>Teststärke</translation>
+    </message>
+    <message>
+        <source>power %1</source>
+        <translation>Teststärke %1</translation>
+    </message>
+    <message>
+        <source>α = %1</source>
+        <translation>α = %1</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>ACRL Studio</source>
@@ -383,6 +442,21 @@
     </message>
 </context>
 <context>
+    <name>SweepFigures</name>
+    <message>
+        <source>MAE against %1</source>
+        <translation>MAE in Abhängigkeit von %1</translation>
+    </message>
+    <message>
+        <source>MAE (rad), median and IQR over runs</source>
+        <translation>MAE (rad), Median und Interquartilsabstand über die Durchgänge</translation>
+    </message>
+    <message>
+        <source>Median MAE (rad), %1</source>
+        <translation>Median des MAE (rad), %1</translation>
+    </message>
+</context>
+<context>
     <name>acrl::ui::AboutDialog</name>
     <message>
         <source>About ACRL Studio</source>
@@ -483,6 +557,14 @@
     <message>
         <source>Save and finish</source>
         <translation>Speichern und abschließen</translation>
+    </message>
+    <message>
+        <source>Participant&apos;s comments</source>
+        <translation>Kommentare des Teilnehmers</translation>
+    </message>
+    <message>
+        <source>In the participant&apos;s own words; never a name</source>
+        <translation>In den eigenen Worten des Teilnehmers; niemals ein Name</translation>
     </message>
 </context>
 <context>
@@ -784,6 +866,14 @@
     <message>
         <source>No armband is connected.</source>
         <translation>Es ist kein Armband verbunden.</translation>
+    </message>
+    <message>
+        <source>Myo armbands found</source>
+        <translation>Gefundene Myo-Armbänder</translation>
+    </message>
+    <message>
+        <source>The armbands Scan found: choose the participant&apos;s</source>
+        <translation>Die von „Suchen“ gefundenen Armbänder: Wählen Sie das des Teilnehmers</translation>
     </message>
 </context>
 <context>
@@ -1134,6 +1224,14 @@
         <source>Feedback: %1, budget: %2 left</source>
         <translation>Feedback: %1, Budget: noch %2</translation>
     </message>
+    <message>
+        <source>Session message</source>
+        <translation>Sitzungsmeldung</translation>
+    </message>
+    <message>
+        <source>Note saved at %1 (step %2).</source>
+        <translation>Notiz gespeichert bei %1 (Schritt %2).</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::NewStudyDialog</name>
@@ -1305,6 +1403,49 @@
         <source>The parameters are refused: %1</source>
         <translation>Die Parameter werden abgelehnt: %1</translation>
     </message>
+    <message>
+        <source>The study&apos;s name in the runner and the review</source>
+        <translation>Der Name der Studie bei Durchführung und Auswertung</translation>
+    </message>
+    <message>
+        <source>The seed of the participants&apos; condition orders and runs</source>
+        <translation>Der Startwert der Bedingungsreihenfolgen und Durchgänge der Teilnehmer</translation>
+    </message>
+    <message>
+        <source>A Markdown file; empty for the built-in form</source>
+        <translation>Eine Markdown-Datei; leer für das eingebaute Formular</translation>
+    </message>
+    <message>
+        <source>The simulated arm the participants train</source>
+        <translation>Der simulierte Arm, den die Teilnehmer trainieren</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::NoteBar</name>
+    <message>
+        <source>&amp;Note:</source>
+        <translation>&amp;Notiz:</translation>
+    </message>
+    <message>
+        <source>Write a &amp;note</source>
+        <translation>&amp;Notiz schreiben</translation>
+    </message>
+    <message>
+        <source>Note for the run&apos;s log, Enter to save</source>
+        <translation>Notiz für das Protokoll des Durchgangs, Eingabe zum Speichern</translation>
+    </message>
+    <message>
+        <source>A note on the run, stored with its step and time (%1). No names: it is study data. Enter saves it, Esc goes back to the session and keeps the text.</source>
+        <translation>Eine Notiz zum Durchgang, gespeichert mit Schritt und Uhrzeit (%1). Keine Namen: Sie gehört zu den Studiendaten. Eingabe speichert sie, Esc kehrt zur Sitzung zurück und behält den Text.</translation>
+    </message>
+    <message>
+        <source>Note on the run</source>
+        <translation>Notiz zum Durchgang</translation>
+    </message>
+    <message>
+        <source>Stored with the run&apos;s step and time when you press Enter; Esc returns to the session</source>
+        <translation>Wird beim Drücken der Eingabetaste mit Schritt und Uhrzeit des Durchgangs gespeichert; Esc kehrt zur Sitzung zurück</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::PartPage</name>
@@ -1419,6 +1560,14 @@
         <source>Selected: %1, order %2, next: part %3.</source>
         <translation>Ausgewählt: %1, Reihenfolge %2, als Nächstes: Teil %3.</translation>
     </message>
+    <message>
+        <source>Participants</source>
+        <translation>Teilnehmer</translation>
+    </message>
+    <message>
+        <source>The study&apos;s participants by code: choose one to go on</source>
+        <translation>Die Teilnehmer der Studie nach Code: Wählen Sie einen, um fortzufahren</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::ParticipantWindow</name>
@@ -1520,6 +1669,22 @@
         <source>In use now: %1. A change applies from the next start; an empty field opens the default.</source>
         <translation>Derzeit verwendet: %1. Eine Änderung gilt ab dem nächsten Start; ein leeres Feld öffnet die Standarddatenbank.</translation>
     </message>
+    <message>
+        <source>The file the next start opens; empty for the default</source>
+        <translation>Die Datei, die der nächste Start öffnet; leer für die Standarddatei</translation>
+    </message>
+    <message>
+        <source>The system&apos;s</source>
+        <translation>Die des Systems</translation>
+    </message>
+    <message>
+        <source>Language:</source>
+        <translation>Sprache:</translation>
+    </message>
+    <message>
+        <source>A change applies from the next start; --language overrides it for one start.</source>
+        <translation>Eine Änderung gilt ab dem nächsten Start; --language ersetzt sie für einen Start.</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::ReplayPane</name>
@@ -1590,6 +1755,42 @@
     <message>
         <source>, </source>
         <translation>, </translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>Notiz</translation>
+    </message>
+    <message>
+        <source>The run&apos;s notes; click one to go to its step</source>
+        <translation>Die Notizen des Durchgangs; ein Klick springt zu ihrem Schritt</translation>
+    </message>
+    <message>
+        <source>Replay speed</source>
+        <translation>Wiedergabegeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>How many times faster than the run the replay plays</source>
+        <translation>Wie viel schneller als der Durchgang die Wiedergabe abläuft</translation>
+    </message>
+    <message>
+        <source>Replay position</source>
+        <translation>Wiedergabeposition</translation>
+    </message>
+    <message>
+        <source>The step the replay shows; the arrow keys step</source>
+        <translation>Der angezeigte Schritt; die Pfeiltasten gehen schrittweise</translation>
+    </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation>Schritt %1: %2</translation>
     </message>
 </context>
 <context>
@@ -1817,6 +2018,14 @@ Die Datei ist möglicherweise beschädigt oder keine Studiendatenbank.</translat
     <message>
         <source>diverged at step %1 (%2 is not finite)</source>
         <translation>bei Schritt %1 divergiert (%2 ist nicht endlich)</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Durchgänge</translation>
+    </message>
+    <message>
+        <source>The database&apos;s runs by study and participant: choose one to replay it</source>
+        <translation>Die Durchgänge der Datenbank nach Studie und Teilnehmer: Wählen Sie einen zur Wiedergabe</translation>
     </message>
 </context>
 <context>
@@ -2181,6 +2390,14 @@ Es wurde nichts verworfen.</translation>
     <message>
         <source>No study yet: create one.</source>
         <translation>Noch keine Studie: Legen Sie eine an.</translation>
+    </message>
+    <message>
+        <source>Study</source>
+        <translation>Studie</translation>
+    </message>
+    <message>
+        <source>The study whose participants the runner enrols</source>
+        <translation>Die Studie, deren Teilnehmer die Durchführung aufnimmt</translation>
     </message>
 </context>
 <context>

@@ -95,6 +95,65 @@
     </message>
 </context>
 <context>
+    <name>PowerFigure</name>
+    <message>
+        <source>MAE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>EMG error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>feedback count</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>rewards</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Friedman C, C+F, F</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wilcoxon %1 vs %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Power of %1 on %2, α = %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (null check)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>participants</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>power (fraction of studies that reject)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>95 % Wilson interval</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>power</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>power %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>α = %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>ACRL Studio</source>
@@ -381,6 +440,21 @@
     </message>
 </context>
 <context>
+    <name>SweepFigures</name>
+    <message>
+        <source>MAE against %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAE (rad), median and IQR over runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Median MAE (rad), %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>acrl::ui::AboutDialog</name>
     <message>
         <source>About ACRL Studio</source>
@@ -480,6 +554,14 @@
     </message>
     <message>
         <source>Save and finish</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Participant&apos;s comments</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>In the participant&apos;s own words; never a name</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -780,6 +862,14 @@
     </message>
     <message>
         <source>No armband is connected.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Myo armbands found</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The armbands Scan found: choose the participant&apos;s</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1130,6 +1220,14 @@
         <source>Feedback: %1, budget: %2 left</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Session message</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note saved at %1 (step %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::NewStudyDialog</name>
@@ -1301,6 +1399,49 @@
         <source>The parameters are refused: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The study&apos;s name in the runner and the review</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The seed of the participants&apos; condition orders and runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A Markdown file; empty for the built-in form</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The simulated arm the participants train</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::NoteBar</name>
+    <message>
+        <source>&amp;Note:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write a &amp;note</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note for the run&apos;s log, Enter to save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A note on the run, stored with its step and time (%1). No names: it is study data. Enter saves it, Esc goes back to the session and keeps the text.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note on the run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stored with the run&apos;s step and time when you press Enter; Esc returns to the session</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::PartPage</name>
@@ -1415,6 +1556,14 @@
         <source>Selected: %1, order %2, next: part %3.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Participants</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The study&apos;s participants by code: choose one to go on</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::ParticipantWindow</name>
@@ -1516,6 +1665,22 @@
         <source>In use now: %1. A change applies from the next start; an empty field opens the default.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The file the next start opens; empty for the default</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The system&apos;s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Language:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A change applies from the next start; --language overrides it for one start.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::ReplayPane</name>
@@ -1585,6 +1750,42 @@
     </message>
     <message>
         <source>, </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The run&apos;s notes; click one to go to its step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How many times faster than the run the replay plays</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay position</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The step the replay shows; the arrow keys step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1808,6 +2009,14 @@ The file may be damaged or not a study database.</source>
     </message>
     <message>
         <source>diverged at step %1 (%2 is not finite)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The database&apos;s runs by study and participant: choose one to replay it</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2160,6 +2369,14 @@ Nothing was dropped.</source>
     </message>
     <message>
         <source>No study yet: create one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Study</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The study whose participants the runner enrols</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

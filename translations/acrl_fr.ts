@@ -95,6 +95,65 @@
     </message>
 </context>
 <context>
+    <name>PowerFigure</name>
+    <message>
+        <source>MAE</source>
+        <translation>MAE</translation>
+    </message>
+    <message>
+        <source>EMG error</source>
+        <translation>erreur d&apos;EMG</translation>
+    </message>
+    <message>
+        <source>feedback count</source>
+        <translation>nombre de rétroactions</translation>
+    </message>
+    <message>
+        <source>rewards</source>
+        <translation>récompenses</translation>
+    </message>
+    <message>
+        <source>Friedman C, C+F, F</source>
+        <translation>Friedman C, C+F, F</translation>
+    </message>
+    <message>
+        <source>Wilcoxon %1 vs %2</source>
+        <translation>Wilcoxon %1 contre %2</translation>
+    </message>
+    <message>
+        <source>Power of %1 on %2, α = %3</source>
+        <translation>Puissance de %1 sur %2, α = %3</translation>
+    </message>
+    <message>
+        <source>%1 (null check)</source>
+        <translation>%1 (contrôle sous l&apos;hypothèse nulle)</translation>
+    </message>
+    <message>
+        <source>participants</source>
+        <translation>participants</translation>
+    </message>
+    <message>
+        <source>power (fraction of studies that reject)</source>
+        <translation>puissance (part des études qui rejettent)</translation>
+    </message>
+    <message>
+        <source>95 % Wilson interval</source>
+        <translation>intervalle de Wilson à 95 %</translation>
+    </message>
+    <message>
+        <source>power</source>
+        <translation>puissance</translation>
+    </message>
+    <message>
+        <source>power %1</source>
+        <translation>puissance %1</translation>
+    </message>
+    <message>
+        <source>α = %1</source>
+        <translation>α = %1</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>ACRL Studio</source>
@@ -383,6 +442,21 @@
     </message>
 </context>
 <context>
+    <name>SweepFigures</name>
+    <message>
+        <source>MAE against %1</source>
+        <translation>MAE en fonction de %1</translation>
+    </message>
+    <message>
+        <source>MAE (rad), median and IQR over runs</source>
+        <translation>MAE (rad), médiane et écart interquartile sur les passations</translation>
+    </message>
+    <message>
+        <source>Median MAE (rad), %1</source>
+        <translation>MAE médiane (rad), %1</translation>
+    </message>
+</context>
+<context>
     <name>acrl::ui::AboutDialog</name>
     <message>
         <source>About ACRL Studio</source>
@@ -483,6 +557,14 @@
     <message>
         <source>Save and finish</source>
         <translation>Enregistrer et terminer</translation>
+    </message>
+    <message>
+        <source>Participant&apos;s comments</source>
+        <translation>Commentaires du participant</translation>
+    </message>
+    <message>
+        <source>In the participant&apos;s own words; never a name</source>
+        <translation>Dans les mots du participant ; jamais de nom</translation>
     </message>
 </context>
 <context>
@@ -784,6 +866,14 @@
     <message>
         <source>No armband is connected.</source>
         <translation>Aucun bracelet n&apos;est connecté.</translation>
+    </message>
+    <message>
+        <source>Myo armbands found</source>
+        <translation>Bracelets Myo trouvés</translation>
+    </message>
+    <message>
+        <source>The armbands Scan found: choose the participant&apos;s</source>
+        <translation>Les bracelets trouvés par Rechercher : choisissez celui du participant</translation>
     </message>
 </context>
 <context>
@@ -1134,6 +1224,14 @@
         <source>Feedback: %1, budget: %2 left</source>
         <translation>Rétroactions&#xa0;: %1, budget&#xa0;: %2 restantes</translation>
     </message>
+    <message>
+        <source>Session message</source>
+        <translation>Message de la session</translation>
+    </message>
+    <message>
+        <source>Note saved at %1 (step %2).</source>
+        <translation>Note enregistrée à %1 (pas %2).</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::NewStudyDialog</name>
@@ -1243,7 +1341,7 @@
     </message>
     <message>
         <source>Parameter punishment: what the reward gives outside the band, recorded with every run</source>
-        <translation>Paramètre punishment : ce que donne la récompense hors de la bande, enregistré avec chaque passation</translation>
+        <translation>Paramètre punishment&#xa0;: ce que donne la récompense hors de la bande, enregistré avec chaque passation</translation>
     </message>
     <message>
         <source>Punishment outside the band</source>
@@ -1251,11 +1349,11 @@
     </message>
     <message>
         <source>Punishment outside the band:</source>
-        <translation>Punition hors de la bande :</translation>
+        <translation>Punition hors de la bande&#xa0;:</translation>
     </message>
     <message>
         <source>Parameter constantPunishment: with a constant punishment, the reward outside the band is minus this</source>
-        <translation>Paramètre constantPunishment : avec une punition constante, la récompense hors de la bande vaut moins cette valeur</translation>
+        <translation>Paramètre constantPunishment&#xa0;: avec une punition constante, la récompense hors de la bande vaut moins cette valeur</translation>
     </message>
     <message>
         <source>Constant punishment</source>
@@ -1263,7 +1361,7 @@
     </message>
     <message>
         <source>Constant punishment:</source>
-        <translation>Punition constante :</translation>
+        <translation>Punition constante&#xa0;:</translation>
     </message>
     <message>
         <source>two set points (the paper&apos;s)</source>
@@ -1279,7 +1377,7 @@
     </message>
     <message>
         <source>Parameter trajectory: how the right arm moves, recorded with every run</source>
-        <translation>Paramètre trajectory : comment bouge le bras droit, enregistré avec chaque passation</translation>
+        <translation>Paramètre trajectory&#xa0;: comment bouge le bras droit, enregistré avec chaque passation</translation>
     </message>
     <message>
         <source>Target motion</source>
@@ -1287,11 +1385,11 @@
     </message>
     <message>
         <source>Target motion:</source>
-        <translation>Mouvement de la cible :</translation>
+        <translation>Mouvement de la cible&#xa0;:</translation>
     </message>
     <message>
         <source>Parameter setPoints: the angles visited in turn, one per half window, in radians, separated by commas (0.35,0.8,1.22)</source>
-        <translation>Paramètre setPoints : les angles visités tour à tour, un par demi-fenêtre, en radians, séparés par des virgules (0.35,0.8,1.22)</translation>
+        <translation>Paramètre setPoints&#xa0;: les angles visités tour à tour, un par demi-fenêtre, en radians, séparés par des virgules (0.35,0.8,1.22)</translation>
     </message>
     <message>
         <source>Set points in radians</source>
@@ -1299,11 +1397,54 @@
     </message>
     <message>
         <source>Set points (rad):</source>
-        <translation>Consignes (rad) :</translation>
+        <translation>Consignes (rad)&#xa0;:</translation>
     </message>
     <message>
         <source>The parameters are refused: %1</source>
-        <translation>Les paramètres sont refusés : %1</translation>
+        <translation>Les paramètres sont refusés&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>The study&apos;s name in the runner and the review</source>
+        <translation>Le nom de l&apos;étude dans le déroulement et la consultation</translation>
+    </message>
+    <message>
+        <source>The seed of the participants&apos; condition orders and runs</source>
+        <translation>La graine des ordres de conditions et des passations des participants</translation>
+    </message>
+    <message>
+        <source>A Markdown file; empty for the built-in form</source>
+        <translation>Un fichier Markdown ; vide pour le formulaire intégré</translation>
+    </message>
+    <message>
+        <source>The simulated arm the participants train</source>
+        <translation>Le bras simulé qu&apos;entraînent les participants</translation>
+    </message>
+</context>
+<context>
+    <name>acrl::ui::NoteBar</name>
+    <message>
+        <source>&amp;Note:</source>
+        <translation>&amp;Note :</translation>
+    </message>
+    <message>
+        <source>Write a &amp;note</source>
+        <translation>Écrire une &amp;note</translation>
+    </message>
+    <message>
+        <source>Note for the run&apos;s log, Enter to save</source>
+        <translation>Note pour le journal de la passation, Entrée pour l&apos;enregistrer</translation>
+    </message>
+    <message>
+        <source>A note on the run, stored with its step and time (%1). No names: it is study data. Enter saves it, Esc goes back to the session and keeps the text.</source>
+        <translation>Une note sur la passation, enregistrée avec son pas et son heure (%1). Aucun nom : ce sont des données d&apos;étude. Entrée l&apos;enregistre, Échap revient à la session et garde le texte.</translation>
+    </message>
+    <message>
+        <source>Note on the run</source>
+        <translation>Note sur la passation</translation>
+    </message>
+    <message>
+        <source>Stored with the run&apos;s step and time when you press Enter; Esc returns to the session</source>
+        <translation>Enregistrée avec le pas et l&apos;heure de la passation quand vous appuyez sur Entrée ; Échap revient à la session</translation>
     </message>
 </context>
 <context>
@@ -1419,6 +1560,14 @@
         <source>Selected: %1, order %2, next: part %3.</source>
         <translation>Sélection&#xa0;: %1, ordre %2, suivante&#xa0;: partie %3.</translation>
     </message>
+    <message>
+        <source>Participants</source>
+        <translation>Participants</translation>
+    </message>
+    <message>
+        <source>The study&apos;s participants by code: choose one to go on</source>
+        <translation>Les participants de l&apos;étude par code : choisissez-en un pour continuer</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::ParticipantWindow</name>
@@ -1520,6 +1669,22 @@
         <source>In use now: %1. A change applies from the next start; an empty field opens the default.</source>
         <translation>En cours d&apos;utilisation&#xa0;: %1. Une modification prend effet au prochain démarrage&#xa0;; un champ vide ouvre la base par défaut.</translation>
     </message>
+    <message>
+        <source>The file the next start opens; empty for the default</source>
+        <translation>Le fichier ouvert au prochain démarrage ; vide pour celui par défaut</translation>
+    </message>
+    <message>
+        <source>The system&apos;s</source>
+        <translation>Celle du système</translation>
+    </message>
+    <message>
+        <source>Language:</source>
+        <translation>Langue :</translation>
+    </message>
+    <message>
+        <source>A change applies from the next start; --language overrides it for one start.</source>
+        <translation>Un changement s&apos;applique au prochain démarrage ; --language le remplace pour un démarrage.</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::ReplayPane</name>
@@ -1590,6 +1755,42 @@
     <message>
         <source>, </source>
         <translation>, </translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Pas</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Temps</translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation>Note</translation>
+    </message>
+    <message>
+        <source>The run&apos;s notes; click one to go to its step</source>
+        <translation>Les notes de la passation ; cliquez sur l&apos;une d&apos;elles pour aller à son pas</translation>
+    </message>
+    <message>
+        <source>Replay speed</source>
+        <translation>Vitesse de relecture</translation>
+    </message>
+    <message>
+        <source>How many times faster than the run the replay plays</source>
+        <translation>Combien de fois plus vite que la passation la relecture défile</translation>
+    </message>
+    <message>
+        <source>Replay position</source>
+        <translation>Position de la relecture</translation>
+    </message>
+    <message>
+        <source>The step the replay shows; the arrow keys step</source>
+        <translation>Le pas affiché par la relecture ; les flèches avancent pas à pas</translation>
+    </message>
+    <message>
+        <source>Step %1: %2</source>
+        <translation>Pas %1 : %2</translation>
     </message>
 </context>
 <context>
@@ -1817,6 +2018,14 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
     <message>
         <source>diverged at step %1 (%2 is not finite)</source>
         <translation>divergé au pas %1 (%2 n’est pas fini)</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Passations</translation>
+    </message>
+    <message>
+        <source>The database&apos;s runs by study and participant: choose one to replay it</source>
+        <translation>Les passations de la base par étude et participant : choisissez-en une pour la relire</translation>
     </message>
 </context>
 <context>
@@ -2181,6 +2390,14 @@ Aucune donnée n&apos;a été supprimée.</translation>
     <message>
         <source>No study yet: create one.</source>
         <translation>Aucune étude&#xa0;: créez-en une.</translation>
+    </message>
+    <message>
+        <source>Study</source>
+        <translation>Étude</translation>
+    </message>
+    <message>
+        <source>The study whose participants the runner enrols</source>
+        <translation>L&apos;étude dont le déroulement inscrit les participants</translation>
     </message>
 </context>
 <context>
