@@ -337,9 +337,9 @@
     </message>
     <message numerus="yes">
         <source>%n participants, a colour each</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n participant, a colour each</numerusform>
+            <numerusform>%n participants, a colour each</numerusform>
         </translation>
     </message>
     <message>
@@ -698,9 +698,9 @@
     </message>
     <message numerus="yes">
         <source>%n armband(s) found.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n armband found.</numerusform>
+            <numerusform>%n armbands found.</numerusform>
         </translation>
     </message>
     <message>
@@ -1211,9 +1211,9 @@
     </message>
     <message numerus="yes">
         <source>NOT SAVED: %n step(s) of the last run (%1); kept until you quit, which asks what to do with them</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>NOT SAVED: %n step of the last run (%1); kept until you quit, which asks what to do with them</numerusform>
+            <numerusform>NOT SAVED: %n steps of the last run (%1); kept until you quit, which asks what to do with them</numerusform>
         </translation>
     </message>
     <message>
@@ -1868,9 +1868,9 @@ The file may be damaged or not a study database.</source>
     </message>
     <message numerus="yes">
         <source>%n problem(s) while reading.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n problem while reading.</numerusform>
+            <numerusform>%n problems while reading.</numerusform>
         </translation>
     </message>
     <message>
@@ -2083,9 +2083,9 @@ The file may be damaged or not a study database.</source>
     </message>
     <message numerus="yes">
         <source>The previous run&apos;s last %n step(s) are not saved yet: the study database cannot be written (%1). Free some space, or quit to save them elsewhere.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>The previous run&apos;s last %n step are not saved yet: the study database cannot be written (%1). Free some space, or quit to save them elsewhere.</numerusform>
+            <numerusform>The previous run&apos;s last %n steps are not saved yet: the study database cannot be written (%1). Free some space, or quit to save them elsewhere.</numerusform>
         </translation>
     </message>
 </context>
@@ -2163,9 +2163,9 @@ The file may be damaged or not a study database.</source>
     </message>
     <message numerus="yes">
         <source>%n run(s) ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n run ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</numerusform>
+            <numerusform>%n runs ended without being closed (the application stopped during them). They are marked interrupted; their steps up to the last second are kept.</numerusform>
         </translation>
     </message>
     <message>
