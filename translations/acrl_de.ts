@@ -1685,6 +1685,14 @@
         <source>A change applies from the next start; --language overrides it for one start.</source>
         <translation>Eine Änderung gilt ab dem nächsten Start; --language ersetzt sie für einen Start.</translation>
     </message>
+    <message>
+        <source>Language</source>
+        <translation>Sprache</translation>
+    </message>
+    <message>
+        <source>The language of the windows from the next start; the system&apos;s by default</source>
+        <translation>Die Sprache der Fenster ab dem nächsten Start; standardmäßig die des Systems</translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::ReplayPane</name>

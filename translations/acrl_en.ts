@@ -1681,6 +1681,14 @@
         <source>A change applies from the next start; --language overrides it for one start.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Language</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The language of the windows from the next start; the system&apos;s by default</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>acrl::ui::ReplayPane</name>

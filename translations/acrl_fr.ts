@@ -138,7 +138,7 @@
     </message>
     <message>
         <source>95 % Wilson interval</source>
-        <translation>intervalle de Wilson à 95 %</translation>
+        <translation>intervalle de Wilson à 95&#xa0;%</translation>
     </message>
     <message>
         <source>power</source>
@@ -564,7 +564,7 @@
     </message>
     <message>
         <source>In the participant&apos;s own words; never a name</source>
-        <translation>Dans les mots du participant ; jamais de nom</translation>
+        <translation>Dans les mots du participant&#xa0;; jamais de nom</translation>
     </message>
 </context>
 <context>
@@ -873,7 +873,7 @@
     </message>
     <message>
         <source>The armbands Scan found: choose the participant&apos;s</source>
-        <translation>Les bracelets trouvés par Rechercher : choisissez celui du participant</translation>
+        <translation>Les bracelets trouvés par Rechercher&#xa0;: choisissez celui du participant</translation>
     </message>
 </context>
 <context>
@@ -1413,7 +1413,7 @@
     </message>
     <message>
         <source>A Markdown file; empty for the built-in form</source>
-        <translation>Un fichier Markdown ; vide pour le formulaire intégré</translation>
+        <translation>Un fichier Markdown&#xa0;; vide pour le formulaire intégré</translation>
     </message>
     <message>
         <source>The simulated arm the participants train</source>
@@ -1424,7 +1424,7 @@
     <name>acrl::ui::NoteBar</name>
     <message>
         <source>&amp;Note:</source>
-        <translation>&amp;Note :</translation>
+        <translation>&amp;Note&#xa0;:</translation>
     </message>
     <message>
         <source>Write a &amp;note</source>
@@ -1436,7 +1436,7 @@
     </message>
     <message>
         <source>A note on the run, stored with its step and time (%1). No names: it is study data. Enter saves it, Esc goes back to the session and keeps the text.</source>
-        <translation>Une note sur la passation, enregistrée avec son pas et son heure (%1). Aucun nom : ce sont des données d&apos;étude. Entrée l&apos;enregistre, Échap revient à la session et garde le texte.</translation>
+        <translation>Une note sur la passation, enregistrée avec son pas et son heure (%1). Aucun nom&#xa0;: ce sont des données d&apos;étude. Entrée l&apos;enregistre, Échap revient à la session et garde le texte.</translation>
     </message>
     <message>
         <source>Note on the run</source>
@@ -1444,7 +1444,7 @@
     </message>
     <message>
         <source>Stored with the run&apos;s step and time when you press Enter; Esc returns to the session</source>
-        <translation>Enregistrée avec le pas et l&apos;heure de la passation quand vous appuyez sur Entrée ; Échap revient à la session</translation>
+        <translation>Enregistrée avec le pas et l&apos;heure de la passation quand vous appuyez sur Entrée&#xa0;; Échap revient à la session</translation>
     </message>
 </context>
 <context>
@@ -1566,7 +1566,7 @@
     </message>
     <message>
         <source>The study&apos;s participants by code: choose one to go on</source>
-        <translation>Les participants de l&apos;étude par code : choisissez-en un pour continuer</translation>
+        <translation>Les participants de l&apos;étude par code&#xa0;: choisissez-en un pour continuer</translation>
     </message>
 </context>
 <context>
@@ -1671,7 +1671,7 @@
     </message>
     <message>
         <source>The file the next start opens; empty for the default</source>
-        <translation>Le fichier ouvert au prochain démarrage ; vide pour celui par défaut</translation>
+        <translation>Le fichier ouvert au prochain démarrage&#xa0;; vide pour celui par défaut</translation>
     </message>
     <message>
         <source>The system&apos;s</source>
@@ -1679,11 +1679,19 @@
     </message>
     <message>
         <source>Language:</source>
-        <translation>Langue :</translation>
+        <translation>Langue&#xa0;:</translation>
     </message>
     <message>
         <source>A change applies from the next start; --language overrides it for one start.</source>
-        <translation>Un changement s&apos;applique au prochain démarrage ; --language le remplace pour un démarrage.</translation>
+        <translation>Un changement s&apos;applique au prochain démarrage&#xa0;; --language le remplace pour un démarrage.</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Langue</translation>
+    </message>
+    <message>
+        <source>The language of the windows from the next start; the system&apos;s by default</source>
+        <translation>La langue des fenêtres à partir du prochain démarrage ; celle du système par défaut</translation>
     </message>
 </context>
 <context>
@@ -1770,7 +1778,7 @@
     </message>
     <message>
         <source>The run&apos;s notes; click one to go to its step</source>
-        <translation>Les notes de la passation ; cliquez sur l&apos;une d&apos;elles pour aller à son pas</translation>
+        <translation>Les notes de la passation&#xa0;; cliquez sur l&apos;une d&apos;elles pour aller à son pas</translation>
     </message>
     <message>
         <source>Replay speed</source>
@@ -1786,11 +1794,11 @@
     </message>
     <message>
         <source>The step the replay shows; the arrow keys step</source>
-        <translation>Le pas affiché par la relecture ; les flèches avancent pas à pas</translation>
+        <translation>Le pas affiché par la relecture&#xa0;; les flèches avancent pas à pas</translation>
     </message>
     <message>
         <source>Step %1: %2</source>
-        <translation>Pas %1 : %2</translation>
+        <translation>Pas %1&#xa0;: %2</translation>
     </message>
 </context>
 <context>
@@ -2025,7 +2033,7 @@ Le fichier est peut-être endommagé, ou ce n&apos;est pas une base de données 
     </message>
     <message>
         <source>The database&apos;s runs by study and participant: choose one to replay it</source>
-        <translation>Les passations de la base par étude et participant : choisissez-en une pour la relire</translation>
+        <translation>Les passations de la base par étude et participant&#xa0;: choisissez-en une pour la relire</translation>
     </message>
 </context>
 <context>

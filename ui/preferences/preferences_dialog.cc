@@ -100,6 +100,9 @@ void PreferencesDialog::buildLanguage(QFormLayout* form) {
   m_language->addItem(QStringLiteral("Français"), QStringLiteral("fr"));
   m_language->addItem(QStringLiteral("Deutsch"), QStringLiteral("de"));
   m_language->setCurrentIndex(std::max(0, m_language->findData(m_savedLanguage)));
+  m_language->setAccessibleName(tr("Language"));
+  m_language->setAccessibleDescription(
+      tr("The language of the windows from the next start; the system's by default"));
   form->addRow(tr("Language:"), m_language);
   form->addRow(wrappedLabel(tr("A change applies from the next start; --language overrides it "
                                "for one start."),
