@@ -18,7 +18,7 @@ constexpr int kMarkerHalfWidth = 4;  // px each side: the marker's triangle, and
 
 TimelineSlider::TimelineSlider(QWidget* parent) : QSlider(Qt::Horizontal, parent) {}
 
-int TimelineSlider::valueAt(int x) const {
+TimelineSlider::Track TimelineSlider::track() const {
   QStyleOptionSlider option;
   initStyleOption(&option);
   const QRect groove =
@@ -26,21 +26,18 @@ int TimelineSlider::valueAt(int x) const {
   const QRect handle =
       style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, this);
   // the handle's centre travels from the groove's start + half a handle to its end - half
-  const int span = groove.width() - handle.width();
-  const int position = x - groove.x() - handle.width() / 2;
-  return QStyle::sliderValueFromPosition(minimum(), maximum(), position, span, option.upsideDown);
+  return {groove.x() + handle.width() / 2, groove.width() - handle.width(), option.upsideDown};
+}
+
+int TimelineSlider::valueAt(int x) const {
+  const Track t = track();
+  return QStyle::sliderValueFromPosition(minimum(), maximum(), x - t.start, t.span, t.upsideDown);
 }
 
 int TimelineSlider::xOf(int value) const {
-  QStyleOptionSlider option;
-  initStyleOption(&option);
-  const QRect groove =
-      style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderGroove, this);
-  const QRect handle =
-      style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, this);
-  const int span = groove.width() - handle.width();
-  return groove.x() + handle.width() / 2 +
-         QStyle::sliderPositionFromValue(minimum(), maximum(), value, span, option.upsideDown);
+  const Track t = track();
+  return t.start +
+         QStyle::sliderPositionFromValue(minimum(), maximum(), value, t.span, t.upsideDown);
 }
 
 void TimelineSlider::setMarkers(std::vector<Marker> markers) {

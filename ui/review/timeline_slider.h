@@ -38,6 +38,13 @@ class TimelineSlider : public QSlider {
   bool event(QEvent* event) override;
 
  private:
+  /// Where the handle's centre travels: from `start` over `span` px, as the style lays it out.
+  struct Track {
+    int start = 0;
+    int span = 0;
+    bool upsideDown = false;
+  };
+  Track track() const;
   std::vector<Marker> m_markers;
 };
 
