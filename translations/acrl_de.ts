@@ -209,8 +209,8 @@
         <translation>So viele Sekunden nach dem Start beenden.</translation>
     </message>
     <message>
-        <source>Save the main window to this PNG before quitting.</source>
-        <translation>Das Hauptfenster vor dem Beenden in diese PNG-Datei speichern.</translation>
+        <source>Save the main window (with --review, the review window) to this PNG before quitting.</source>
+        <translation>Das Hauptfenster (mit --review das Auswertungsfenster) vor dem Beenden in diese PNG-Datei speichern.</translation>
     </message>
     <message>
         <source>Print the step-timing summary when quitting.</source>

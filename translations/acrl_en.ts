@@ -208,7 +208,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Save the main window to this PNG before quitting.</source>
+        <source>Save the main window (with --review, the review window) to this PNG before quitting.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -209,8 +209,8 @@
         <translation>Quitter ce nombre de secondes après le démarrage.</translation>
     </message>
     <message>
-        <source>Save the main window to this PNG before quitting.</source>
-        <translation>Enregistrer la fenêtre principale dans ce fichier PNG avant de quitter.</translation>
+        <source>Save the main window (with --review, the review window) to this PNG before quitting.</source>
+        <translation>Enregistrer la fenêtre principale (avec --review, la fenêtre de consultation) dans ce fichier PNG avant de quitter.</translation>
     </message>
     <message>
         <source>Print the step-timing summary when quitting.</source>
@@ -1691,7 +1691,7 @@
     </message>
     <message>
         <source>The language of the windows from the next start; the system&apos;s by default</source>
-        <translation>La langue des fenêtres à partir du prochain démarrage ; celle du système par défaut</translation>
+        <translation>La langue des fenêtres à partir du prochain démarrage&#xa0;; celle du système par défaut</translation>
     </message>
 </context>
 <context>

@@ -61,7 +61,9 @@ const std::vector<StudioOptionDefinition>& studioOptionDefinitions() {
       {K::kOption,
        {"screenshot"},
        "file",
-       QT_TRANSLATE_NOOP("StudioOptions", "Save the main window to this PNG before quitting.")},
+       QT_TRANSLATE_NOOP("StudioOptions",
+                         "Save the main window (with --review, the review window) to this PNG "
+                         "before quitting.")},
       {K::kOption,
        {"print-timing"},
        "",
