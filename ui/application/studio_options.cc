@@ -164,7 +164,11 @@ QString chosenLanguage(const StudioOptions& options) {
   if (!options.language.isEmpty()) return options.language;
   const QString saved = StudioSettings().language();
   if (!saved.isEmpty()) return saved;
-  return QLocale::system().name().left(2);
+  // the system's when it is one of ours; English otherwise (a C locale or another language),
+  // so that its plural forms are loaded too
+  const QString system = QLocale::system().name().left(2);
+  return system == QLatin1String("fr") || system == QLatin1String("de") ? system
+                                                                        : QStringLiteral("en");
 }
 
 }  // namespace ui

@@ -42,7 +42,8 @@ StudioCommandLine parseStudioCommandLine(const QStringList& arguments);
 /// QApplication, and so no display, is needed.
 bool asksForTextOnly(int argc, char** argv);
 
-/// The language to start in: the option, else the settings, else the system's.
+/// The language to start in: the option, else the settings, else the system's when it is
+/// en, fr or de, else en.
 QString chosenLanguage(const StudioOptions& options);
 
 }  // namespace ui
