@@ -33,6 +33,14 @@ class SweepSlurmCli : public ::testing::Test {
     return test::runCli(args, m_dir.path() / "cap", env);
   }
   fs::path sweep() const { return m_dir.path() / "sweep"; }
+  // A stand-in sbatch with the shell `script`, in a folder of its own; the PATH that puts it first.
+  std::string fakeSbatch(const std::string& script) {
+    const fs::path bin = m_dir.path() / "bin";
+    fs::create_directory(bin);
+    writeTextFileAtomic(bin / "sbatch", "#!/bin/sh\n" + script);
+    fs::permissions(bin / "sbatch", fs::perms::owner_all);
+    return "PATH=" + shellQuoted(bin.string()) + ":\"$PATH\"";
+  }
   std::string slurmArgs(const std::string& extra = "") const {
     return "sweep slurm " + shellQuoted(sweep().string()) + " --chunk 5" +
            (extra.empty() ? "" : " " + extra);
@@ -77,14 +85,10 @@ TEST_F(SweepSlurmCli, SaysSoWhenSbatchIsNotOnPath) {
 }
 
 TEST_F(SweepSlurmCli, GivesTheMessageOfAnSbatchThatRefuses) {
-  const fs::path bin = m_dir.path() / "bin";
-  fs::create_directory(bin);
-  writeTextFileAtomic(bin / "sbatch",
-                      "#!/bin/sh\necho 'sbatch: error: Batch job submission failed: Invalid "
-                      "account or account/partition combination specified' >&2\nexit 1\n");
-  fs::permissions(bin / "sbatch", fs::perms::owner_all);
   const test::ProcessResult r =
-      cli(slurmArgs("--submit"), "PATH=" + shellQuoted(bin.string()) + ":\"$PATH\"");
+      cli(slurmArgs("--submit"),
+          fakeSbatch("echo 'sbatch: error: Batch job submission failed: Invalid account or "
+                     "account/partition combination specified' >&2\nexit 1\n"));
   EXPECT_EQ(r.code, 4) << r.err;
   EXPECT_TRUE(contains(r.err, "sbatch refused")) << r.err;
   EXPECT_TRUE(contains(r.err, "exit code 1")) << r.err;
@@ -93,15 +97,11 @@ TEST_F(SweepSlurmCli, GivesTheMessageOfAnSbatchThatRefuses) {
 }
 
 TEST_F(SweepSlurmCli, PrintsTheJobIdThatSbatchGives) {
-  const fs::path bin = m_dir.path() / "bin";
-  fs::create_directory(bin);
   // --parsable prints "JOBID;CLUSTER" on a multi-cluster site; the arguments are kept to check
-  writeTextFileAtomic(bin / "sbatch",
-                      "#!/bin/sh\necho \"$@\" >\"$(dirname \"$0\")/args\"\n"
-                      "echo '4242;cluster1'\n");
-  fs::permissions(bin / "sbatch", fs::perms::owner_all);
   const test::ProcessResult r =
-      cli(slurmArgs("--submit"), "PATH=" + shellQuoted(bin.string()) + ":\"$PATH\"");
+      cli(slurmArgs("--submit"),
+          fakeSbatch("echo \"$@\" >\"$(dirname \"$0\")/args\"\necho '4242;cluster1'\n"));
+  const fs::path bin = m_dir.path() / "bin";
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, "4242\n");
   EXPECT_EQ(readTextFile(bin / "args"),
