@@ -1,13 +1,18 @@
-// Speed of the engine: tile coding, one agent update, one run step, a whole kinematic run, and
-// the paper's simulated study (2 conditions × 30 runs). Run: build/bin/acrl-bench-core
+// Speed of the engine: tile coding, one agent update, one run step, a whole kinematic run, the
+// per-step CSV and its numbers, and the paper's simulated study (2 conditions × 30 runs).
+// Run: build/bin/acrl-bench-core
+#include <charconv>
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "core/batch/batch_runner.h"
 #include "core/io/content_hash.h"
+#include "core/io/number_format.h"
+#include "core/io/text_buffer.h"
 #include "core/robot/kinematic_arm.h"
 #include "core/signals/feedback_source.h"
 #include "core/signals/simulated_emg.h"
@@ -78,19 +83,43 @@ void BM_KinematicRun(benchmark::State& state) {
 }
 BENCHMARK(BM_KinematicRun)->Unit(benchmark::kMillisecond);
 
-// The per-step CSV of one whole 10400-step sim(C+F) run (stepRecordsCsv): bytes of text.
+// The per-step CSV of one whole 10400-step sim(C+F) run, written as a batch writes it
+// (appendStepRecordsCsv into a buffer kept for many runs): bytes of text.
 void BM_StepRecordsCsv(benchmark::State& state) {
   const Parameters p;
   const RunResult run = simulateRun(p, *findCondition("simCF"), 1);
-  std::size_t bytes = 0;
+  TextBuffer text;
   for (auto _ : state) {
-    const std::string text = stepRecordsCsv(run.records);
-    bytes = text.size();
-    benchmark::DoNotOptimize(text.data());
+    text.clear();
+    appendStepRecordsCsv(text, run.records);
+    benchmark::DoNotOptimize(text.view().data());
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
 }
 BENCHMARK(BM_StepRecordsCsv)->Unit(benchmark::kMillisecond);
+
+// The shortest round-trip text of a run's numbers of many digits (its learner angles, errors,
+// actions, mu, sigma and TD errors): writeManyDigits (0), which the per-step writer uses, and
+// std::to_chars (1), the reference it is tested against. Items = numbers.
+void BM_ShortestDigits(benchmark::State& state) {
+  const RunResult run = simulateRun(Parameters(), *findCondition("simCF"), 1);
+  std::vector<double> values;
+  for (const StepRecord& r : run.records)
+    for (const double v : {r.learnerRad, r.errorRad, r.action, r.mu, r.sigma, r.delta})
+      values.push_back(v);
+  std::vector<char> text(values.size() * (kDoubleRoom + 1));
+  const bool reference = state.range(0) == 1;
+  for (auto _ : state) {
+    char* p = text.data();
+    for (const double v : values) {
+      p = reference ? std::to_chars(p, p + kMaxDoubleChars, v).ptr : writeManyDigits(p, v);
+      *p++ = ',';
+    }
+    benchmark::DoNotOptimize(text.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * values.size()));
+}
+BENCHMARK(BM_ShortestDigits)->Arg(0)->Arg(1)->ArgName("to_chars");
 
 // The manifest's hash of one run's per-step CSV (about 2 MB): ContentHash (lanes64), and the
 // FNV-1a of earlier manifests, which --force still checks in their folders.

@@ -69,12 +69,17 @@ void commitOutput(OutputFolder& out, std::vector<std::string>& notes) {
 // a run's simulation does not wait for its text or the disk (README "Benchmarks"). At most
 // `maxWaiting` runs' records wait for it: when it is that far behind (more workers than it can
 // keep up with), the worker that finished a run formats and writes its file itself, so that no
-// one waits and every core stays busy. Records are dropped as soon as their file is written.
-// The first error stops it; add() then refuses more and finish() throws it.
+// one waits and every core stays busy; with `maxWaiting` 0 there is no writer thread and every
+// worker writes its own. Once a file is written its records' memory goes back to the workers
+// for their next runs (takeRecords()), so that the batch's memory stays the same few buffers
+// rather than new pages for every run. The first error stops it; add() then refuses more and
+// finish() throws it.
 class StepFileWriter {
  public:
   StepFileWriter(const OutputFolder& out, std::size_t maxWaiting)
-      : m_out(out), m_maxWaiting(maxWaiting), m_thread([this] { work(); }) {}
+      : m_out(out), m_maxWaiting(maxWaiting) {
+    if (m_maxWaiting > 0) m_thread = std::thread([this] { work(); });
+  }
   ~StepFileWriter() {
     stop();
     if (m_thread.joinable()) m_thread.join();
@@ -84,7 +89,7 @@ class StepFileWriter {
 
   // The run's file, handed to the writer thread or, when it is behind, written here with the
   // worker's own `buffer`; false once writing has failed (the batch stops).
-  bool add(std::string file, std::vector<StepRecord> records, std::string& buffer) {
+  bool add(std::string file, std::vector<StepRecord> records, TextBuffer& buffer) {
     {
       const std::lock_guard<std::mutex> lock(m_mutex);
       if (m_failure) return false;
@@ -97,10 +102,36 @@ class StepFileWriter {
     return write(buffer, file, records);
   }
 
+  // the memory of records already written, for a worker's next run (empty if none is free)
+  std::vector<StepRecord> takeRecords() {
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    if (m_free.empty()) return {};
+    std::vector<StepRecord> records = std::move(m_free.back());
+    m_free.pop_back();
+    return records;
+  }
+
+  // Writes files still waiting, with the worker's own `buffer`, until none is left: a worker
+  // with no run left to do helps, so that the batch does not end with the writer thread
+  // alone on one core. False once writing has failed.
+  bool drain(TextBuffer& buffer) {
+    while (true) {
+      Item item;
+      {
+        const std::lock_guard<std::mutex> lock(m_mutex);
+        if (m_failure) return false;
+        if (m_waiting.empty()) return true;
+        item = std::move(m_waiting.front());
+        m_waiting.pop_front();
+      }
+      if (!write(buffer, item.file, item.records)) return false;
+    }
+  }
+
   // waits until every file added is written; rethrows the first error
   void finish() {
     stop();
-    m_thread.join();
+    if (m_thread.joinable()) m_thread.join();
     if (m_failure) std::rethrow_exception(m_failure);
   }
 
@@ -118,12 +149,16 @@ class StepFileWriter {
 
   // formats the records into `text` (a buffer kept for many files: its pages are touched
   // once) and writes them; false, with the error kept, if that fails
-  bool write(std::string& text, const std::string& file, std::vector<StepRecord>& records) {
+  bool write(TextBuffer& text, const std::string& file, std::vector<StepRecord>& records) {
     try {
       text.clear();
       appendStepRecordsCsv(text, records);
-      records = {};
-      m_out.writeFile(file, text);
+      records.clear();
+      {
+        const std::lock_guard<std::mutex> lock(m_mutex);
+        m_free.push_back(std::move(records));
+      }
+      m_out.writeFile(file, text.view());
       return true;
     } catch (...) {
       const std::lock_guard<std::mutex> lock(m_mutex);
@@ -135,7 +170,7 @@ class StepFileWriter {
   }
 
   void work() {
-    std::string text;
+    TextBuffer text;
     while (true) {
       Item item;
       {
@@ -154,10 +189,21 @@ class StepFileWriter {
   std::mutex m_mutex;
   std::condition_variable m_changed;
   std::deque<Item> m_waiting;
+  std::vector<std::vector<StepRecord>> m_free;  // written records' memory, for the next runs
   bool m_stopping = false;
   std::exception_ptr m_failure;
-  std::thread m_thread;  // last: started once the members it uses are made
+  std::thread m_thread;  // started once the members it uses are made
 };
+
+// How many runs' records may wait for the writer thread. While a core is left over for it
+// (fewer workers than cores) it formats and writes beside the runs. With a worker on every core
+// it could only take turns with them, so each worker writes its own run's file at once, while
+// the records are still in its core's cache: none wait.
+std::size_t stepFilesWaiting(int jobs) {
+  const unsigned cores = std::thread::hardware_concurrency();  // 0: not known
+  if (cores != 0 && static_cast<unsigned>(jobs) >= cores) return 0;
+  return static_cast<std::size_t>(jobs) + 1;
+}
 
 }  // namespace
 
@@ -176,7 +222,7 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
 
   const int jobs = std::clamp(options.jobs, 1, std::max(1, static_cast<int>(tasks.size())));
   std::optional<StepFileWriter> stepFiles;
-  if (options.writeSteps) stepFiles.emplace(*out, static_cast<std::size_t>(jobs) + 1);
+  if (options.writeSteps) stepFiles.emplace(*out, stepFilesWaiting(jobs));
   std::vector<RunRow> rows(tasks.size());
   std::atomic<std::size_t> next{0};
   std::mutex progressMutex;
@@ -185,10 +231,14 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
   std::mutex failureMutex;
 
   const auto worker = [&]() {
-    std::string stepText;  // this worker's buffer, when it writes a run's file itself
+    TextBuffer stepText;              // this worker's buffer, when it writes a run's file itself
+    std::vector<StepRecord> records;  // the memory of this worker's last run's records
     while (true) {
       const std::size_t i = next.fetch_add(1);
-      if (i >= tasks.size()) return;
+      if (i >= tasks.size()) {
+        if (stepFiles) stepFiles->drain(stepText);  // finish() says why if it fails
+        return;
+      }
       {
         std::lock_guard<std::mutex> lock(failureMutex);
         if (failure) return;
@@ -196,7 +246,9 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
       try {
         const BatchTask& task = tasks[i];
         const auto runStart = Clock::now();
-        RunResult result = simulateRun(options.params, *task.condition, task.seed, options.inputs);
+        if (stepFiles) records = stepFiles->takeRecords();
+        RunResult result = simulateRun(options.params, *task.condition, task.seed, options.inputs,
+                                       std::move(records));
         RunRow& row = rows[i];
         row.condition = std::string(task.condition->code);
         row.run = task.run;
@@ -219,6 +271,8 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
           row.file = runFileName(task);
           if (!stepFiles->add(row.file, std::move(result.records), stepText))
             return;  // finish() says why
+        } else {
+          records = std::move(result.records);
         }
         std::lock_guard<std::mutex> lock(progressMutex);
         ++done;

@@ -21,10 +21,14 @@ constexpr std::size_t kMaxDoubleChars = 24;
 constexpr std::size_t kDoubleRoom = 32;
 /// Writes formatDouble(value) at `out`, which has room for kDoubleRoom, and returns the end.
 /// The same text, for a writer that fills its own buffer (a per-step CSV: millions of
-/// numbers); zero and small whole numbers skip the general shortest-digits search, and most
-/// other values (magnitudes from about 1e-11 to 1e16) are found with a search of its own,
-/// exact in 128-bit integers, which gives std::to_chars's text (the tests compare millions).
+/// numbers): zero and small whole numbers skip the general shortest-digits search, and so do
+/// numbers of three decimals or fewer; most other values (magnitudes from about 1.5e-11 to
+/// 9e15) are found with a search of its own, exact in 128 bits, which gives std::to_chars's
+/// text (the tests compare millions).
 char* writeDouble(char* out, double value);
+/// The same text as writeDouble(), for a value that most likely needs 15 to 17 digits (an
+/// action, a TD error): it goes to the general search first, without trying the shortcuts.
+char* writeManyDigits(char* out, double value);
 /// Writes the decimal text of `value` at `out` (room for 20 characters) and returns the end.
 char* writeInt(char* out, std::int64_t value);
 

@@ -199,6 +199,11 @@ void measureRun(const Run& run, RunResult& result) {
 
 RunResult simulateRun(const Parameters& params, const Condition& condition, std::uint64_t seed,
                       const RunInputs& inputs) {
+  return simulateRun(params, condition, seed, inputs, {});
+}
+
+RunResult simulateRun(const Parameters& params, const Condition& condition, std::uint64_t seed,
+                      const RunInputs& inputs, std::vector<StepRecord> records) {
   checkStreams(params, condition, inputs);
   std::unique_ptr<Arm> arm = makeArm(params);  // loads and checks the robot model once
 
@@ -226,6 +231,8 @@ RunResult simulateRun(const Parameters& params, const Condition& condition, std:
 
   Run run(params, *arm, *control, *feedback, seed);
   RunResult result;
+  result.records = std::move(records);
+  result.records.clear();
   result.records.reserve(static_cast<std::size_t>(params.steps));
   while (!run.done()) result.records.push_back(run.step());
   measureRun(run, result);

@@ -132,5 +132,10 @@ void measureRun(const Run& run, RunResult& result);
 /// missing or too short.
 RunResult simulateRun(const Parameters& params, const Condition& condition, std::uint64_t seed,
                       const RunInputs& inputs = {});
+/// The same run, its records kept in the memory of `records` (whatever it holds is dropped):
+/// a caller that runs many, such as a batch worker, hands back the last run's records, and the
+/// run fills pages already in use rather than new ones the kernel must map and clear.
+RunResult simulateRun(const Parameters& params, const Condition& condition, std::uint64_t seed,
+                      const RunInputs& inputs, std::vector<StepRecord> records);
 
 }  // namespace acrl

@@ -115,25 +115,25 @@ class RecentNumbers {
 
 }  // namespace
 
-void appendStepRecordsCsv(std::string& out, const std::vector<StepRecord>& records) {
+void appendStepRecordsCsv(TextBuffer& out, const std::vector<StepRecord>& records) {
   CsvWriter header;
   header.row(stepRecordColumns());
-  out += header.text();
+  out.append(header.text());
   // the same text as CsvWriter's fields: numbers need no quotes, so each record is written
-  // straight into the buffer, which has room for the longest record
+  // straight into the buffer, which has room for the longest record; most records are under
+  // kRecordTypical, so that room is mostly there from the start
   constexpr std::size_t kRecordMax = kStepRecordFields * (kDoubleRoom + 1) + 2;
+  constexpr std::size_t kRecordTypical = 256;
+  out.reserve(out.size() + records.size() * kRecordTypical);
   RecentNumbers recent;
-  std::size_t used = out.size();
   for (const StepRecord& r : records) {
-    if (out.size() - used < kRecordMax) out.resize(used + std::max(kRecordMax, used));
-    char* const start = &out[used];
-    char* p = start;
+    char* p = out.room(kRecordMax);
     const auto number = [&p, &recent](double v) {
       p = recent.write(p, v);
       *p++ = ',';
     };
-    const auto fresh = [&p](double v) {  // a column whose values do not repeat
-      p = writeDouble(p, v);
+    const auto fresh = [&p](double v) {  // a column whose values do not repeat: 16-17 digits
+      p = writeManyDigits(p, v);
       *p++ = ',';
     };
     const auto whole = [&p](std::int64_t v) {
@@ -141,7 +141,8 @@ void appendStepRecordsCsv(std::string& out, const std::vector<StepRecord>& recor
       *p++ = ',';
     };
     whole(r.step);
-    fresh(r.timeS);
+    p = writeDouble(p, r.timeS);  // new on every step, but a few decimals only
+    *p++ = ',';
     number(r.targetRad);
     number(r.learnerRad);
     number(r.errorRad);
@@ -162,16 +163,14 @@ void appendStepRecordsCsv(std::string& out, const std::vector<StepRecord>& recor
     whole(r.refusedCount);
     p[-1] = '\r';  // the last field's comma
     *p++ = '\n';
-    used += static_cast<std::size_t>(p - start);
+    out.setEnd(p);
   }
-  out.resize(used);
 }
 
 std::string stepRecordsCsv(const std::vector<StepRecord>& records) {
-  std::string out;
-  out.reserve(records.size() * 200 + 256);
+  TextBuffer out;
   appendStepRecordsCsv(out, records);
-  return out;
+  return std::string(out.view());
 }
 
 }  // namespace acrl

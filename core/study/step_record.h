@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/io/text_buffer.h"
+
 namespace acrl {
 
 /// Everything that happened on one control step t. The state is (emg, learner angle before the
@@ -59,6 +61,6 @@ int rewardsFromPressSum(double presses, int pressCount, double rewardValue, doub
 /// The records as CSV text with a header (stepRecordColumns()), RFC 4180.
 std::string stepRecordsCsv(const std::vector<StepRecord>& records);
 /// Appends stepRecordsCsv(records) to `out`: a writer that keeps one buffer for many runs.
-void appendStepRecordsCsv(std::string& out, const std::vector<StepRecord>& records);
+void appendStepRecordsCsv(TextBuffer& out, const std::vector<StepRecord>& records);
 
 }  // namespace acrl

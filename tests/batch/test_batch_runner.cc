@@ -399,9 +399,13 @@ TEST(RunBatch, PerStepCsvsMatchTheFieldByFieldWriter) {
     reference.field(r.refusedCount).endRow();
   }
   EXPECT_EQ(stepRecordsCsv(run.records), reference.text());
-  std::string appended = "kept";
+  TextBuffer appended;  // a writer's buffer, kept for many runs: it appends
+  appended.append("kept");
   appendStepRecordsCsv(appended, run.records);
-  EXPECT_EQ(appended, "kept" + reference.text());
+  EXPECT_EQ(appended.view(), "kept" + reference.text());
+  appended.clear();
+  appendStepRecordsCsv(appended, run.records);
+  EXPECT_EQ(appended.view(), reference.text());
 }
 
 TEST(RunBatch, RefusesExistingFolderWithoutForceAndLeavesItUntouched) {

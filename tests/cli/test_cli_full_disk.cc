@@ -101,6 +101,22 @@ TEST_F(CliFullDisk, BatchIntoANewFolderLeavesNothing) {
   EXPECT_TRUE(fs::is_empty(full()));
 }
 
+TEST_F(CliFullDisk, BatchForceWithManyWorkersKeepsTheEarlierResultsWhole) {
+  // --jobs 4: with a worker on every core (or more), each writes its own runs' files, so the
+  // disk fills in a worker rather than in the writer thread
+  ASSERT_EQ(cli(tinyBatch(at("out"), 3)).code, 0);
+  const auto before = snapshot(full());
+  QStringList args = tinyBatch(at("out"), 4);
+  args << "--force"
+       << "--jobs"
+       << "4";
+  const Outcome o = cli(args, 400000);  // room for a few runs' CSVs, not for 8
+  EXPECT_EQ(o.code, 1) << o.err;
+  EXPECT_TRUE(says(o, "No space left on device")) << o.err;
+  EXPECT_TRUE(says(o, "the earlier results in " + at("out") + " are kept as they were")) << o.err;
+  EXPECT_TRUE(snapshot(full()) == before) << "the full folder changed";
+}
+
 TEST_F(CliFullDisk, MergeForceKeepsTheEarlierResultsWhole) {
   const fs::path shards = m_dir / "shards";
   for (const char* shard : {"1/2", "2/2"}) {

@@ -136,9 +136,19 @@ std::string referenceShortest(double value) {
   return (negative ? "-" : "") + (plain.size() <= scientific.size() ? plain : scientific);
 }
 
+// writeDouble's text. writeManyDigits must write the same (it only tries another path first)
+// and neither may store past kDoubleRoom: the text says so when one of them does otherwise.
 std::string written(double value) {
-  char buffer[kDoubleRoom];
-  return std::string(buffer, writeDouble(buffer, value));
+  constexpr char kUntouched = '#';
+  char buffer[kDoubleRoom + 16], other[kDoubleRoom + 16];
+  std::memset(buffer, kUntouched, sizeof buffer);
+  std::memset(other, kUntouched, sizeof other);
+  const std::string text(buffer, writeDouble(buffer, value));
+  const std::string many(other, writeManyDigits(other, value));
+  for (std::size_t i = kDoubleRoom; i < sizeof buffer; ++i)
+    if (buffer[i] != kUntouched || other[i] != kUntouched)
+      return "stored past kDoubleRoom: " + text;
+  return many == text ? text : "writeDouble " + text + " but writeManyDigits " + many;
 }
 
 double fromBits(std::uint64_t bits) {
@@ -240,7 +250,7 @@ TEST(NumberFormat, WriteDoubleIsToCharsTextAtTheEdges) {
   EXPECT_EQ(written(-2.2250738585072014e-308), "-2.2250738585072014e-308");  // the longest
 }
 
-// writeDouble's own shortest-digits search covers about 1e-11 to 1e16; std::to_chars is the
+// writeDouble's own shortest-digits search covers about 1.5e-11 to 9e15; std::to_chars is the
 // reference for every value, inside that range, at its ends and outside it.
 std::string toChars(double v) {
   char expected[kMaxDoubleChars];
@@ -291,6 +301,21 @@ TEST(NumberFormat, WriteDoubleIsStdToCharsForDyadicValuesAndPowers) {
     const double p = std::ldexp(1.0, j);
     for (const double v : {p, std::nextafter(p, 0.0), std::nextafter(p, 1e300)})
       ASSERT_EQ(written(v), toChars(v)) << std::hexfloat << v;
+  }
+}
+
+TEST(NumberFormat, WriteDoubleIsStdToCharsForEightAndNineDigits) {
+  // digits of 8 or fewer take a shorter path than those of 9 and more: numbers of 7 to 10
+  // digits around 10^8, as whole numbers, with three decimals and further down
+  for (std::int64_t d = 99990000; d <= 100010000; ++d)
+    for (const int j : {0, -3, -5, -9}) {
+      const double v = static_cast<double>(d) * std::pow(10.0, j);
+      ASSERT_EQ(written(v), toChars(v)) << std::hexfloat << v;
+      ASSERT_EQ(written(-v), toChars(-v)) << std::hexfloat << v;
+    }
+  for (std::int64_t d = 9999990; d <= 10000010; ++d) {
+    const double v = static_cast<double>(d) / 1000.0;
+    ASSERT_EQ(written(v), toChars(v)) << std::hexfloat << v;
   }
 }
 

@@ -40,6 +40,21 @@ TEST(Run, SameSeedGivesAnIdenticalRecord) {
                           simulateRun(shortRun(), simCF, 7).records));
 }
 
+TEST(Run, ARunInTheMemoryOfAnEarlierOnesRecordsIsTheSameRun) {
+  // a batch worker hands the last run's records back: the run writes into that memory, and
+  // its records and metrics are those of a run on its own
+  const Condition& simCF = *findCondition("simCF");
+  std::vector<StepRecord> earlier = simulateRun(shortRun(3000), simCF, 8).records;
+  const StepRecord* const memory = earlier.data();
+  const RunResult alone = simulateRun(shortRun(), simCF, 7);
+  const RunResult reused = simulateRun(shortRun(), simCF, 7, {}, std::move(earlier));
+  EXPECT_TRUE(sameRecords(reused.records, alone.records));
+  EXPECT_EQ(reused.records.data(), memory);  // no new allocation: it had room for 2000
+  EXPECT_EQ(reused.metrics.mae, alone.metrics.mae);
+  EXPECT_EQ(reused.metrics.feedbackCount, alone.metrics.feedbackCount);
+  EXPECT_EQ(reused.metrics.convergenceStep, alone.metrics.convergenceStep);
+}
+
 TEST(Run, DifferentSeedsGiveDifferentRecords) {
   const Condition& simCF = *findCondition("simCF");
   EXPECT_FALSE(sameRecords(simulateRun(shortRun(), simCF, 7).records,
