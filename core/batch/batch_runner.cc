@@ -113,19 +113,11 @@ class StepFileWriter {
 
   // Writes files still waiting, with the worker's own `buffer`, until none is left: a worker
   // with no run left to do helps, so that the batch does not end with the writer thread
-  // alone on one core. False once writing has failed.
-  bool drain(TextBuffer& buffer) {
-    while (true) {
-      Item item;
-      {
-        const std::lock_guard<std::mutex> lock(m_mutex);
-        if (m_failure) return false;
-        if (m_waiting.empty()) return true;
-        item = std::move(m_waiting.front());
-        m_waiting.pop_front();
-      }
-      if (!write(buffer, item.file, item.records)) return false;
-    }
+  // alone on one core. A failure stops it; finish() says why.
+  void drain(TextBuffer& buffer) {
+    Item item;
+    while (nextWaiting(item, false))
+      if (!write(buffer, item.file, item.records)) return;
   }
 
   // waits until every file added is written; rethrows the first error
@@ -169,19 +161,23 @@ class StepFileWriter {
     }
   }
 
+  // The next file waiting, moved into `item`; with `wait`, until there is one or the writer
+  // stops. False when there is none to write, or writing has failed.
+  bool nextWaiting(Item& item, bool wait) {
+    std::unique_lock<std::mutex> lock(m_mutex);
+    if (wait)
+      m_changed.wait(lock, [this] { return m_stopping || m_failure || !m_waiting.empty(); });
+    if (m_failure || m_waiting.empty()) return false;
+    item = std::move(m_waiting.front());
+    m_waiting.pop_front();
+    return true;
+  }
+
   void work() {
     TextBuffer text;
-    while (true) {
-      Item item;
-      {
-        std::unique_lock<std::mutex> lock(m_mutex);
-        m_changed.wait(lock, [this] { return m_stopping || m_failure || !m_waiting.empty(); });
-        if (m_failure || m_waiting.empty()) return;
-        item = std::move(m_waiting.front());
-        m_waiting.pop_front();
-      }
+    Item item;
+    while (nextWaiting(item, true))
       if (!write(text, item.file, item.records)) return;
-    }
   }
 
   const OutputFolder& m_out;
@@ -236,7 +232,7 @@ BatchResult runBatch(const BatchOptions& options, const BatchProgress& progress)
     while (true) {
       const std::size_t i = next.fetch_add(1);
       if (i >= tasks.size()) {
-        if (stepFiles) stepFiles->drain(stepText);  // finish() says why if it fails
+        if (stepFiles) stepFiles->drain(stepText);
         return;
       }
       {

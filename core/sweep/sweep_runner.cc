@@ -11,10 +11,12 @@
 #include <cstring>
 #include <exception>
 #include <mutex>
+#include <string_view>
 #include <system_error>
 #include <thread>
 
 #include "core/io/number_format.h"
+#include "core/io/text_buffer.h"
 #include "core/io/text_file.h"
 #include "core/study/run.h"
 #include "core/sweep/claim_refresher.h"
@@ -36,7 +38,7 @@ std::string taskStem(int task) {
 // Not synced one by one (a sync per task would cost more than a short run): runSweep() syncs
 // the folder's file system once at its end, and a result that a power cut left empty counts as
 // missing (taskDone()), so the task is simply run again.
-void writeAtomically(const fs::path& path, const std::string& text) {
+void writeAtomically(const fs::path& path, std::string_view text) {
   const fs::path temp = path.string() + ".partial-" + std::to_string(::getpid());
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw FileError("cannot write " + path.string() + ": " + std::strerror(errno));
@@ -134,7 +136,11 @@ SweepTaskResult runSweepTask(
       r.message = run.divergence.text();
     }
     r.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    if (!stepsFile.empty()) writeAtomically(stepsFile, stepRecordsCsv(run.records));
+    if (!stepsFile.empty()) {
+      TextBuffer text;
+      appendStepRecordsCsv(text, run.records);
+      writeAtomically(stepsFile, text.view());
+    }
   } catch (const FileError&) {
     throw;  // the disk's fault, not the task's: the sweep stops
   } catch (const std::exception& e) {
